@@ -1,0 +1,5 @@
+import sys
+
+from specloco.cli import main
+
+sys.exit(main())
