@@ -1,0 +1,167 @@
+"""Pull the JSON object (or the Python code) out of a model's free-form answer.
+
+Models wrap JSON in code fences, add prose before and after, put reasoning in ``<think>`` blocks,
+leave trailing commas and ``//`` comments, or answer with a Python dict literal. The extraction tries,
+in order: the whole text; each fenced block; every balanced ``{...}``/``[...]`` span; each of those
+again after a lenient clean-up (comments and trailing commas removed, smart quotes straightened) and
+finally as a Python literal (``ast.literal_eval``, which evaluates nothing).
+"""
+
+from __future__ import annotations
+
+import ast
+import json
+import re
+from typing import Any
+
+from specloco.llm.errors import LLMResponseError
+
+_THINK = re.compile(r"<(think|thinking|reasoning)>.*?</\1>", re.DOTALL | re.IGNORECASE)
+_FENCE = re.compile(r"```[ \t]*([A-Za-z0-9_+-]*)[^\n]*\n(.*?)(?:```|\Z)", re.DOTALL)
+_SMART = str.maketrans({"\u201c": '"', "\u201d": '"', "\u2018": "'", "\u2019": "'", "\u00a0": " "})
+
+
+def strip_reasoning(text: str) -> str:
+    """Remove ``<think>...</think>`` style blocks (and an unterminated leading one)."""
+    text = _THINK.sub("", text)
+    m = re.match(r"\s*<think>", text, re.IGNORECASE)
+    if m and "</think>" not in text.lower():
+        return ""
+    return text
+
+
+def _strip_comments_and_commas(text: str) -> str:
+    """Drop // and /* */ comments and trailing commas outside JSON strings."""
+    out: list[str] = []
+    i, n = 0, len(text)
+    in_str = False
+    while i < n:
+        c = text[i]
+        if in_str:
+            out.append(c)
+            if c == "\\" and i + 1 < n:
+                out.append(text[i + 1])
+                i += 2
+                continue
+            if c == '"':
+                in_str = False
+            i += 1
+            continue
+        if c == '"':
+            in_str = True
+            out.append(c)
+            i += 1
+        elif text.startswith("//", i) or c == "#":
+            j = text.find("\n", i)
+            i = n if j < 0 else j
+        elif text.startswith("/*", i):
+            j = text.find("*/", i + 2)
+            i = n if j < 0 else j + 2
+        else:
+            out.append(c)
+            i += 1
+    cleaned = "".join(out)
+    return re.sub(r",\s*([}\]])", r"\1", cleaned)
+
+
+def _balanced_spans(text: str) -> list[str]:
+    """Every top-level balanced ``{...}`` or ``[...]`` span, string-aware, in order of appearance."""
+    spans: list[str] = []
+    i, n = 0, len(text)
+    while i < n:
+        if text[i] not in "{[":
+            i += 1
+            continue
+        depth = 0
+        in_str: str | None = None
+        j = i
+        while j < n:
+            c = text[j]
+            if in_str:
+                if c == "\\":
+                    j += 2
+                    continue
+                if c == in_str:
+                    in_str = None
+            elif c in "\"'":
+                # single quotes only delimit strings in Python-literal answers; apostrophes in prose
+                # outside the span are never reached here because we start at a bracket
+                in_str = c if c == '"' else None
+            elif c in "{[":
+                depth += 1
+            elif c in "}]":
+                depth -= 1
+                if depth == 0:
+                    spans.append(text[i : j + 1])
+                    break
+            j += 1
+        i = j + 1 if depth == 0 and j < n else i + 1
+    return spans
+
+
+def _try_parse(candidate: str) -> Any:
+    candidate = candidate.strip()
+    if not candidate:
+        raise ValueError("empty")
+    for attempt in (candidate, _strip_comments_and_commas(candidate.translate(_SMART))):
+        try:
+            return json.loads(attempt)
+        except ValueError:
+            pass
+    try:
+        value = ast.literal_eval(candidate.translate(_SMART))
+    except (ValueError, SyntaxError, MemoryError, RecursionError, TypeError):
+        raise ValueError("not JSON") from None
+    if isinstance(value, (dict, list)):
+        return json.loads(json.dumps(value))  # normalise tuples etc.
+    raise ValueError("not a JSON container")
+
+
+def extract_json(text: str, *, want: type = dict) -> Any:
+    """The first JSON value of type ``want`` (``dict`` or ``list``) found in ``text``.
+
+    Raises:
+        LLMResponseError: when nothing in the text parses, with a short description of the text.
+    """
+    if text is None:
+        raise LLMResponseError("the answer is empty")
+    body = strip_reasoning(str(text)).strip()
+    if not body:
+        raise LLMResponseError("the answer is empty (or only reasoning)")
+    candidates: list[str] = [body]
+    candidates += [m.group(2) for m in _FENCE.finditer(body)]
+    spans = _balanced_spans(body)
+    candidates += sorted(spans, key=len, reverse=True)
+    for cand in candidates:
+        try:
+            value = _try_parse(cand)
+        except ValueError:
+            continue
+        if isinstance(value, want):
+            return value
+        if want is dict and isinstance(value, list) and len(value) == 1 and isinstance(value[0], dict):
+            return value[0]
+        if want is dict and isinstance(value, list) and value and all(isinstance(v, dict) for v in value):
+            return {"specs": value}
+    preview = body[:160].replace("\n", " ")
+    raise LLMResponseError(f"no JSON object found in the answer (it starts: {preview!r})")
+
+
+def extract_code(text: str) -> str:
+    """The Python source in an answer: the fenced block defining ``compute_dense_reward`` if any,
+    else the first ``python`` block, else the first fenced block, else the whole text."""
+    if text is None:
+        raise LLMResponseError("the answer is empty")
+    body = strip_reasoning(str(text)).strip()
+    if not body:
+        raise LLMResponseError("the answer is empty (or only reasoning)")
+    blocks = [(m.group(1).lower(), m.group(2)) for m in _FENCE.finditer(body)]
+    for _, code in blocks:
+        if "def compute_dense_reward" in code:
+            return code.strip() + "\n"
+    for lang, code in blocks:
+        if lang in ("python", "py", "python3"):
+            return code.strip() + "\n"
+    if blocks:
+        return blocks[0][1].strip() + "\n"
+    return body + "\n"
