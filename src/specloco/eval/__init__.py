@@ -1,0 +1,1 @@
+"""Evaluation: protocol metrics, gait classification, tables, plots and video (paper §IV)."""

@@ -1,0 +1,468 @@
+"""Automatic gait classification from foot-contact sequences.
+
+The paper labels gait match by eye; here it is computed from contacts. Foot order everywhere is
+FL, FR, HL, HR (index 0..3) and the control step is ``dt`` (0.02 s by default).
+
+Algorithm (per contact sequence ``[T, 4]``):
+
+1. **Denoise.** Each foot's 0/1 sequence goes through a running median of ``smooth_steps`` samples
+   (3 by default), which removes isolated flipped samples without moving real edges.
+2. **Touchdowns** are rising edges (swing → stance).
+3. **Strides** are the intervals ``[a, b)`` between consecutive touchdowns of the reference foot FL.
+   For each stride: period ``b − a``; duty factor = mean contact over the four feet and the stride;
+   phase of foot i = ``(touchdown_i − a) / (b − a)`` mod 1. Foot i's touchdown is looked up in a
+   one-period window centred on where that foot usually lands (the circular mean of its phases over
+   the sequence), so jitter of feet that land together with FL cannot push a touchdown across a
+   window edge. Strides whose window runs past the ends of the data and miss a touchdown are
+   dropped (that touchdown may lie outside the recording).
+4. **Stride label.**
+   - period longer than ``max_stride_s``: ``stand`` if the stride's duty ≥ ``stand_duty``, else
+     ``irregular`` (the robot paused or shuffled);
+   - period shorter than ``min_stride_s``, or some foot with zero or several touchdowns in its window:
+     ``irregular``;
+   - otherwise the nearest template by the RMS circular distance of the phases of FR, HL, HR
+     (circular distance of phases p, q = min(|p − q| mod 1, 1 − |p − q| mod 1), at most 0.5).
+     If the nearest template is farther than ``max_phase_distance`` the stride is ``irregular``.
+     A stride matching the trot family is ``walking_trot`` when its duty ≥ ``walking_trot_min_duty``
+     and ``trot`` otherwise (two-beat diagonal gaits share the phases and differ in stance time).
+5. **Sequence label.** Fewer than ``min_strides`` strides (the robot hardly lifted FL): ``stand`` if
+   the mean contact of all feet ≥ ``stand_duty``, else ``irregular`` (share 1). Otherwise the dominant
+   label is the label of most strides and its share is that count over all strides.
+
+Templates (phases of FR, HL, HR relative to FL; families are sampled on a 0.025 grid):
+
+==============  ======================================================================
+pronk           (0, 0, 0) — all four feet together
+trot            (x, x, 0), x ∈ [0.4, 0.6] — diagonal pairs FL+HR and FR+HL
+(walking_trot)  same phases as trot, duty ≥ ``walking_trot_min_duty``
+pace            (x, 0, x), x ∈ [0.4, 0.6] — lateral pairs FL+HL and FR+HR
+bound           (0, x, x), x ∈ [0.2, 0.8] — front pair, then hind pair
+walk            four-beat, lateral sequence (0.5, 1 − l, 0.5 − l) or diagonal sequence
+                (0.5, 0.5 − l, 1 − l), l ∈ [0.15, 0.35] (l = 0.25 is the even singlefoot)
+gallop          (±f, x, x ± h), f, h ∈ [0.15, 0.3], x ∈ [0.3, 0.7] — transverse or rotary
+==============  ======================================================================
+
+Gait match (see :func:`gait_match`): ``Success`` when the prescribed gait is the dominant label with
+share ≥ ``success_share`` (0.6); ``Partial`` when the prescribed gait is dominant with a smaller share
+or holds at least ``partial_share`` (0.2) of the strides ("intermittent matching"); ``Fail``
+otherwise; ``NA`` when there is nothing to judge (no rollout to classify — the evaluation also uses
+NA where no rollout tracked the command, as the paper's Table II does); ``—`` when no gait is
+prescribed (gait-agnostic setting).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+from collections import Counter
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+
+from specloco.eval.errors import EvalError
+
+FOOT_NAMES: tuple[str, ...] = ("FL", "FR", "HL", "HR")
+WALK, WALKING_TROT, TROT, PACE, BOUND, PRONK, GALLOP = (
+    "walk", "walking_trot", "trot", "pace", "bound", "pronk", "gallop")
+STAND, IRREGULAR = "stand", "irregular"
+GAIT_LABELS: tuple[str, ...] = (WALK, WALKING_TROT, TROT, PACE, BOUND, PRONK, GALLOP, STAND, IRREGULAR)
+
+MATCH_SUCCESS, MATCH_PARTIAL, MATCH_FAIL, MATCH_NA, NO_GAIT = "Success", "Partial", "Fail", "NA", "—"
+MATCH_LABELS: tuple[str, ...] = (MATCH_SUCCESS, MATCH_PARTIAL, MATCH_FAIL, MATCH_NA, NO_GAIT)
+
+# Gait bands of the gait-aware (multi-gait) setting, on the commanded |vx| in m/s.
+WALKING_TROT_MAX_SPEED = 0.7
+TROT_MAX_SPEED = 1.7
+
+
+@dataclasses.dataclass(frozen=True)
+class GaitConfig:
+    """Thresholds of the classifier and of the gait-match rule.
+
+    Attributes:
+      smooth_steps: window of the running median applied to each foot's contacts (odd; 1 = off).
+      max_gap_steps: swing gaps of at most this many samples inside stance are filled (0 = off).
+      min_stride_s: strides shorter than this are ``irregular`` (contact chatter).
+      max_stride_s: strides longer than this are ``stand`` (duty ≥ stand_duty) or ``irregular``.
+      min_strides: a sequence with fewer strides is labelled ``stand`` or ``irregular`` as a whole.
+      stand_duty: mean contact at or above which a pause (or a stride-less sequence) is ``stand``.
+      max_phase_distance: RMS circular phase distance beyond which a stride matches no template.
+      walking_trot_min_duty: duty at or above which a trot-phased stride is ``walking_trot``. The
+        paper code's walking-trot specs ask duty ≥ 0.62 and its trot specs duty ≥ 0.52; 0.6 separates them.
+      success_share: share of the dominant, prescribed gait needed for ``Success``.
+      partial_share: share of the prescribed gait needed for ``Partial`` when it is not dominant.
+    """
+
+    smooth_steps: int = 3
+    max_gap_steps: int = 2
+    min_stride_s: float = 0.1
+    max_stride_s: float = 2.0
+    min_strides: int = 2
+    stand_duty: float = 0.9
+    max_phase_distance: float = 0.1
+    walking_trot_min_duty: float = 0.6
+    success_share: float = 0.6
+    partial_share: float = 0.2
+
+    def __post_init__(self) -> None:
+        if self.smooth_steps < 1 or self.smooth_steps % 2 == 0:
+            raise EvalError(f"GaitConfig.smooth_steps must be a positive odd integer, got {self.smooth_steps}")
+        if not 0.0 < self.min_stride_s < self.max_stride_s:
+            raise EvalError(f"GaitConfig needs 0 < min_stride_s < max_stride_s, got "
+                            f"{self.min_stride_s} and {self.max_stride_s}")
+        if not 0.0 <= self.partial_share <= self.success_share <= 1.0:
+            raise EvalError(f"GaitConfig needs 0 <= partial_share <= success_share <= 1, got "
+                            f"{self.partial_share} and {self.success_share}")
+
+
+@dataclasses.dataclass(frozen=True)
+class Stride:
+    """One stride of the reference foot FL: samples ``[start, end)``.
+
+    Attributes:
+      start, end: sample indices of two consecutive FL touchdowns.
+      period_s: stride period in seconds.
+      duty: mean contact of all four feet over the stride.
+      duty_per_foot: (4,) mean contact of each foot over the stride.
+      phases: (4,) touchdown phase of each foot relative to FL in [0, 1) (NaN where a foot has no
+        single touchdown in the stride); phases[0] is 0.
+      label: one of GAIT_LABELS.
+      distance: RMS circular distance to the nearest template (NaN when not matched).
+    """
+
+    start: int
+    end: int
+    period_s: float
+    duty: float
+    duty_per_foot: tuple[float, ...]
+    phases: tuple[float, ...]
+    label: str
+    distance: float
+
+
+@dataclasses.dataclass(frozen=True)
+class GaitAnalysis:
+    """Classification of one contact sequence.
+
+    Attributes:
+      label: dominant label (one of GAIT_LABELS).
+      share: fraction of strides with that label (1.0 for stride-less sequences).
+      shares: label → fraction of strides, over all labels seen.
+      strides: the classified strides (empty for stride-less sequences).
+      touchdowns: per foot, the sample indices of touchdowns (after denoising).
+      stride_period_s: median stride period (NaN without strides).
+      duty_factor: mean contact of all feet over the whole (denoised) sequence.
+    """
+
+    label: str
+    share: float
+    shares: Mapping[str, float]
+    strides: tuple[Stride, ...]
+    touchdowns: tuple[np.ndarray, ...]
+    stride_period_s: float
+    duty_factor: float
+
+
+def _grid(lo: float, hi: float, step: float = 0.025) -> np.ndarray:
+    return np.round(np.arange(lo, hi + step / 2, step), 6)
+
+
+def _build_templates() -> tuple[np.ndarray, tuple[str, ...]]:
+    rows: list[tuple[float, float, float]] = []
+    labels: list[str] = []
+
+    def add(label: str, pts) -> None:
+        for p in pts:
+            rows.append(tuple(float(v) % 1.0 for v in p))
+            labels.append(label)
+
+    add(PRONK, [(0.0, 0.0, 0.0)])
+    add(TROT, [(x, x, 0.0) for x in _grid(0.4, 0.6)])
+    add(PACE, [(x, 0.0, x) for x in _grid(0.4, 0.6)])
+    add(BOUND, [(0.0, x, x) for x in _grid(0.2, 0.8)])
+    lags = _grid(0.15, 0.35)
+    add(WALK, [(0.5, 1.0 - lag, 0.5 - lag) for lag in lags])
+    add(WALK, [(0.5, 0.5 - lag, 1.0 - lag) for lag in lags])
+    offs = _grid(0.15, 0.3)
+    add(GALLOP, [(sf * f, x, x + sh * h) for f, h, x, sf, sh
+                 in itertools.product(offs, offs, _grid(0.3, 0.7), (1, -1), (1, -1))])
+    return np.asarray(rows, dtype=np.float64), tuple(labels)
+
+
+_TEMPLATES, _TEMPLATE_LABELS = _build_templates()
+
+
+def circular_distance(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Elementwise circular distance of phases in cycles: in [0, 0.5]."""
+    d = np.mod(np.asarray(p, dtype=np.float64) - np.asarray(q, dtype=np.float64), 1.0)
+    return np.minimum(d, 1.0 - d)
+
+
+def match_template(phases: Sequence[float]) -> tuple[str, float]:
+    """Nearest template family for the phases of FR, HL, HR relative to FL.
+
+    Args:
+      phases: (3,) touchdown phases of FR, HL, HR in cycles (or (4,) with FL's 0 first).
+
+    Returns:
+      (family label, RMS circular distance). The trot family is returned as ``trot``; the duty rule
+      that turns it into ``walking_trot`` is applied by the caller.
+    """
+    p = np.asarray(phases, dtype=np.float64).reshape(-1)
+    if p.shape[0] == 4:
+        p = p[1:] - p[0]
+    if p.shape != (3,):
+        raise EvalError(f"match_template expects 3 or 4 phases, got shape {np.shape(phases)}")
+    d = np.sqrt(np.mean(circular_distance(_TEMPLATES, p[None, :]) ** 2, axis=1))
+    i = int(np.argmin(d))
+    return _TEMPLATE_LABELS[i], float(d[i])
+
+
+def _as_contacts(contacts) -> np.ndarray:
+    c = np.asarray(contacts)
+    if c.ndim != 2 or c.shape[1] != 4:
+        raise EvalError(f"contacts must have shape [T, 4] (feet FL, FR, HL, HR), got {c.shape}")
+    if c.shape[0] == 0:
+        raise EvalError("contacts is empty (T = 0): nothing to classify")
+    if c.dtype != bool:
+        if not np.all(np.isfinite(c)):
+            raise EvalError("contacts contains NaN or inf")
+        c = c > 0.5
+    return c
+
+
+def smooth_contacts(contacts, window: int = 3) -> np.ndarray:
+    """Running median (majority vote) of each foot's contacts over ``window`` samples.
+
+    Args:
+      contacts: [T, 4] booleans (or 0/1 numbers).
+      window: odd window length; 1 returns the input. Edges use the samples that exist.
+
+    Returns:
+      [T, 4] booleans.
+    """
+    c = _as_contacts(contacts)
+    if window <= 1:
+        return c.copy()
+    half = window // 2
+    cs = np.concatenate([np.zeros((1, 4), np.int64), np.cumsum(c, axis=0, dtype=np.int64)])
+    t = np.arange(c.shape[0])
+    lo, hi = np.maximum(t - half, 0), np.minimum(t + half + 1, c.shape[0])
+    ones = cs[hi] - cs[lo]
+    return 2 * ones > (hi - lo)[:, None]
+
+
+def close_gaps(contacts, max_gap: int = 2) -> np.ndarray:
+    """Fill swing gaps of at most ``max_gap`` samples that lie between two stance samples of a foot.
+
+    Real swing phases last ≥ ~0.1 s (5 samples at 0.02 s), so shorter gaps are contact chatter.
+    """
+    c = _as_contacts(contacts).copy()
+    if max_gap <= 0:
+        return c
+    for i in range(4):
+        col = c[:, i]
+        on = np.flatnonzero(col)
+        if on.size < 2:
+            continue
+        gaps = np.diff(on) - 1
+        for k in np.flatnonzero((gaps > 0) & (gaps <= max_gap)):
+            col[on[k] + 1:on[k + 1]] = True
+    return c
+
+
+def touchdowns(contacts) -> tuple[np.ndarray, ...]:
+    """Touchdown (swing → stance) sample indices of each foot; no smoothing is applied here."""
+    c = _as_contacts(contacts)
+    rise = ~c[:-1] & c[1:]
+    return tuple(np.flatnonzero(rise[:, i]) + 1 for i in range(4))
+
+
+def _typical_phases(tds: tuple[np.ndarray, ...]) -> np.ndarray:
+    """Circular mean phase of each foot's touchdowns within the FL strides containing them."""
+    ref = tds[0]
+    out = np.zeros(4)
+    if ref.size < 2:
+        return out
+    for i in range(1, 4):
+        s = tds[i][(tds[i] >= ref[0]) & (tds[i] < ref[-1])]
+        if s.size == 0:
+            continue
+        k = np.searchsorted(ref, s, side="right") - 1
+        ph = (s - ref[k]) / (ref[k + 1] - ref[k])
+        ang = 2 * np.pi * ph
+        out[i] = (np.arctan2(np.sin(ang).mean(), np.cos(ang).mean()) / (2 * np.pi)) % 1.0
+    return out
+
+
+def classify_gait(contacts, dt: float = 0.02, config: GaitConfig = GaitConfig()) -> GaitAnalysis:
+    """Classify a contact sequence into a dominant gait.
+
+    Args:
+      contacts: [T, 4] foot contacts (FL, FR, HL, HR), booleans or 0/1 numbers.
+      dt: sample period in seconds.
+      config: classifier thresholds.
+
+    Returns:
+      The :class:`GaitAnalysis` (dominant label, its share, all strides).
+    """
+    if not dt > 0:
+        raise EvalError(f"dt must be positive, got {dt}")
+    c = close_gaps(smooth_contacts(contacts, config.smooth_steps), config.max_gap_steps)
+    tds = touchdowns(c)
+    ref = tds[0]
+    n = c.shape[0]
+    typical = _typical_phases(tds)
+    strides: list[Stride] = []
+    min_len, max_len = config.min_stride_s / dt, config.max_stride_s / dt
+    for a, b in zip(ref[:-1], ref[1:]):
+        a, b = int(a), int(b)
+        period = b - a
+        seg = c[a:b]
+        duty_foot = seg.mean(axis=0)
+        duty = float(duty_foot.mean())
+        phases = [0.0]
+        clipped = False
+        for i in range(1, 4):
+            # Look for foot i's touchdown in a one-period window centred on where it usually lands,
+            # so that jitter around a window edge cannot split or drop a touchdown.
+            lo = a + (typical[i] - 0.5) * period
+            hi = lo + period
+            clipped |= lo < 1 or hi > n
+            inside = tds[i][(tds[i] >= lo) & (tds[i] < hi)]
+            phases.append(float(((inside[0] - a) / period) % 1.0) if inside.size == 1 else float("nan"))
+        if clipped and period <= max_len and not np.all(np.isfinite(phases)):
+            continue  # the window runs past the data: this foot's touchdown may simply be unobserved
+        label, dist = IRREGULAR, float("nan")
+        if period > max_len:
+            label = STAND if duty >= config.stand_duty else IRREGULAR
+        elif period >= min_len and np.all(np.isfinite(phases)):
+            fam, dist = match_template(phases[1:])
+            if dist <= config.max_phase_distance:
+                label = fam
+                if fam == TROT and duty >= config.walking_trot_min_duty:
+                    label = WALKING_TROT
+        strides.append(Stride(start=a, end=b, period_s=period * dt, duty=duty,
+                              duty_per_foot=tuple(float(v) for v in duty_foot),
+                              phases=tuple(phases), label=label, distance=dist))
+    duty_all = float(c.mean())
+    if len(strides) < config.min_strides:
+        label = STAND if duty_all >= config.stand_duty else IRREGULAR
+        return GaitAnalysis(label=label, share=1.0, shares={label: 1.0}, strides=tuple(strides),
+                            touchdowns=tds, stride_period_s=float("nan"), duty_factor=duty_all)
+    counts = Counter(s.label for s in strides)
+    shares = {k: v / len(strides) for k, v in counts.most_common()}
+    label = _argmax_label(shares)
+    return GaitAnalysis(label=label, share=shares[label], shares=shares, strides=tuple(strides),
+                        touchdowns=tds, stride_period_s=float(np.median([s.period_s for s in strides])),
+                        duty_factor=duty_all)
+
+
+def _argmax_label(shares: Mapping[str, float]) -> str:
+    # Ties break by GAIT_LABELS order (locomotion labels before stand/irregular) so results are stable.
+    order = {g: i for i, g in enumerate(GAIT_LABELS)}
+    return min(shares, key=lambda g: (-shares[g], order.get(g, len(order)), g))
+
+
+def pool_gaits(analyses: Sequence[GaitAnalysis]) -> tuple[str | None, float, dict[str, float]]:
+    """Dominant gait over several rollouts; each rollout weighs equally.
+
+    Each rollout contributes its stride-label shares; the shares are averaged over rollouts, so a
+    rollout with more (shorter) strides does not outweigh the others.
+
+    Returns:
+      (dominant label or None when ``analyses`` is empty, its pooled share, pooled shares).
+    """
+    if not analyses:
+        return None, float("nan"), {}
+    total: dict[str, float] = {}
+    for a in analyses:
+        for k, v in a.shares.items():
+            total[k] = total.get(k, 0.0) + v / len(analyses)
+    label = _argmax_label(total)
+    return label, total[label], dict(sorted(total.items(), key=lambda kv: -kv[1]))
+
+
+def prescribed_gait(cmd_vx: float, setting: str) -> str | None:
+    """The gait the gait-aware setting prescribes for a forward command; None in the gait-agnostic one.
+
+    Bands on |vx| (m/s): walking_trot ≤ 0.7 < trot ≤ 1.7 < bound. A zero command falls in the
+    walking_trot band, like the env's regime bands.
+
+    Args:
+      cmd_vx: commanded forward speed.
+      setting: ``"mg"`` (multi-gait, gait-aware) or ``"ga"`` (gait-agnostic).
+    """
+    if setting == "ga":
+        return None
+    if setting != "mg":
+        raise EvalError(f"setting must be 'ga' or 'mg', got {setting!r}")
+    v = abs(float(cmd_vx))
+    if v <= WALKING_TROT_MAX_SPEED + 1e-9:
+        return WALKING_TROT
+    if v <= TROT_MAX_SPEED + 1e-9:
+        return TROT
+    return BOUND
+
+
+def gait_match(prescribed: str | None, dominant: str | None, share: float,
+               shares: Mapping[str, float] | None = None, config: GaitConfig = GaitConfig()) -> str:
+    """Success / Partial / Fail label of a dominant gait against the prescribed one.
+
+    Args:
+      prescribed: the prescribed gait, or None / "—" when none is prescribed (returns "—").
+      dominant: the dominant label, or None when there is nothing to judge (returns "NA").
+      share: the dominant label's share in [0, 1].
+      shares: optional label → share; lets a non-dominant prescribed gait with share ≥
+        ``partial_share`` count as Partial.
+      config: the share thresholds.
+    """
+    if prescribed is None or prescribed == NO_GAIT:
+        return NO_GAIT
+    if prescribed not in GAIT_LABELS:
+        raise EvalError(f"unknown prescribed gait {prescribed!r}; expected one of {', '.join(GAIT_LABELS)}")
+    if dominant is None:
+        return MATCH_NA
+    if dominant == prescribed:
+        return MATCH_SUCCESS if share >= config.success_share else MATCH_PARTIAL
+    if shares is not None and shares.get(prescribed, 0.0) >= config.partial_share:
+        return MATCH_PARTIAL
+    return MATCH_FAIL
+
+
+def synthesize_contacts(phases: Sequence[float], duty: float | Sequence[float], period_s: float, steps: int,
+                        dt: float = 0.02, *, phase_jitter: float = 0.0, period_jitter: float = 0.0,
+                        flip_prob: float = 0.0, seed: int = 0) -> np.ndarray:
+    """An ideal periodic contact sequence, optionally noisy (for tests and sanity checks).
+
+    Foot i touches down at (k + phases[i] + ε) · P and stays down for duty · P, for stride k.
+
+    Args:
+      phases: (4,) touchdown phases (FL, FR, HL, HR) in cycles.
+      duty: stance fraction, scalar or per foot.
+      period_s: stride period P in seconds.
+      steps: number of samples T.
+      dt: sample period.
+      phase_jitter: ε ~ U(−j, j) per stride and foot, in cycles.
+      period_jitter: relative jitter of each stride's period, U(−j, j).
+      flip_prob: probability that a sample is flipped after generation.
+      seed: RNG seed.
+
+    Returns:
+      [steps, 4] booleans.
+    """
+    rng = np.random.default_rng(seed)
+    duty_f = np.broadcast_to(np.asarray(duty, dtype=np.float64), (4,))
+    out = np.zeros((steps, 4), dtype=bool)
+    t_end = steps * dt
+    t0 = -2.0 * period_s
+    while t0 < t_end + period_s:
+        p = period_s * (1.0 + rng.uniform(-period_jitter, period_jitter))
+        for i in range(4):
+            td = t0 + (phases[i] + rng.uniform(-phase_jitter, phase_jitter)) * p
+            lo, hi = int(np.ceil(td / dt - 1e-9)), int(np.ceil((td + duty_f[i] * p) / dt - 1e-9))
+            out[max(lo, 0):max(min(hi, steps), 0), i] = True
+        t0 += p
+    if flip_prob > 0:
+        out ^= rng.random(out.shape) < flip_prob
+    return out
