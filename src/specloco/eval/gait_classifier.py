@@ -460,7 +460,7 @@ def synthesize_contacts(phases: Sequence[float], duty: float | Sequence[float], 
         p = period_s * (1.0 + rng.uniform(-period_jitter, period_jitter))
         for i in range(4):
             td = t0 + (phases[i] + rng.uniform(-phase_jitter, phase_jitter)) * p
-            lo, hi = int(np.ceil(td / dt - 1e-9)), int(np.ceil((td + duty_f[i] * p) / dt - 1e-9))
+            lo, hi = int(np.floor(td / dt + 0.5 + 1e-9)), int(np.floor((td + duty_f[i] * p) / dt + 0.5 + 1e-9))
             out[max(lo, 0):max(min(hi, steps), 0), i] = True
         t0 += p
     if flip_prob > 0:
