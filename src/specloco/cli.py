@@ -37,7 +37,8 @@ def build_parser() -> argparse.ArgumentParser:
         try:
             module = importlib.import_module(name)
         except ModuleNotFoundError as err:
-            if err.name == name:  # the stage does not exist (yet); a broken import inside it must surface
+            if err.name and (name == err.name or name.startswith(err.name + ".")):
+                # the stage does not exist (yet); a broken import inside it must surface
                 continue
             raise
         module.register(subparsers)

@@ -1,0 +1,75 @@
+"""specloco's STL engine: parse, print, and evaluate past-time STL robustness (offline and online).
+
+Public API::
+
+    from specloco import stl
+    f = stl.parse_formula("G[0,H](abs(vx - vx_cmd) <= eps)")
+    c = stl.compile_formula(f, signals=["vx", "vx_cmd"], horizon=10, semantics="softmin:5")
+    rho = c.robustness({"vx": vx, "vx_cmd": cmd}, {"eps": 0.2})      # [..., T]
+    state = c.init((num_envs,)); state, rho_t = c.update(state, signals_t, params, reset)
+"""
+
+from specloco.stl.ast import names_in, variables_in, window_symbols
+from specloco.stl.errors import (
+    SpecError,
+    SpecSetError,
+    SpecSyntaxError,
+    TraceError,
+    UnboundParameterError,
+    UnknownSignalError,
+    WindowError,
+)
+from specloco.stl.parse import parse_formula
+from specloco.stl.printer import format_formula
+from specloco.stl.robustness import CompiledFormula, MonitorState, compile_formula, lookback, resolve_windows
+from specloco.stl.semantics import Semantics
+from specloco.stl.specset import (
+    GROUPS,
+    MODES,
+    ParamRule,
+    Spec,
+    SpecSet,
+    bundled_spec_sets,
+    load_spec_set,
+    normalize_setting,
+    resolve_spec_set_path,
+    save_spec_set,
+    validate_spec_set,
+)
+
+GRAMMAR_DOC = """\
+Formulas (past-time STL over control steps of 0.02 s):
+  predicate   e1 <= e2 | e1 >= e2 | e1 < e2 | e1 > e2 | lo <= e <= hi (chained, one direction)
+  expression  numbers, signal names, parameter names, + - * /, unary -, abs(e), min(e1, e2, ...),
+              max(e1, e2, ...), parentheses
+  boolean     not f | f and g | f or g | f -> g   (also: ! ¬, & && ∧, | || ∨, => ⇒ implies)
+  temporal    G[a,b](f)  f held at every step from t-b to t-a   (also always, historically, □, G_[a,b])
+              F[a,b](f)  f held at some step from t-b to t-a    (also eventually, once, ◇, F_[a,b])
+              a, b: integers or symbols; H is the robustness horizon; G(f) means G[0,H](f)
+Identifiers that are not signals are parameters (thresholds) fitted from expert data.
+A predicate over a vector signal (e.g. joint_torque, 12 values) must hold for every component.
+Precedence, loosest first: ->, or, and, not/G/F, comparisons, + -, * /, unary -.
+"""
+
+
+def compile_spec(spec: Spec, signals, *, horizon: int | None, semantics="exact", max_window: int = 10_000):
+    """Compile a spec of a spec set: its window symbols come from its fixed parameters and ``horizon``.
+
+    Raises the engine's typed errors with the spec's name in the message.
+    """
+    formula = spec.ast
+    windows = {s: int(spec.params[s].value) for s in window_symbols(formula) - {"H"} if s in spec.params}
+    compiled = compile_formula(
+        formula, signals, windows=windows, horizon=horizon, semantics=semantics,
+        max_window=max_window, where=f"spec {spec.name!r}",
+    )
+    return compiled
+
+
+__all__ = [
+    "GRAMMAR_DOC", "GROUPS", "MODES", "CompiledFormula", "MonitorState", "ParamRule", "Semantics", "Spec",
+    "SpecError", "SpecSet", "SpecSetError", "SpecSyntaxError", "TraceError", "UnboundParameterError",
+    "UnknownSignalError", "WindowError", "bundled_spec_sets", "compile_formula", "compile_spec", "format_formula",
+    "load_spec_set", "lookback", "names_in", "normalize_setting", "parse_formula", "resolve_spec_set_path",
+    "resolve_windows", "save_spec_set", "validate_spec_set", "variables_in", "window_symbols",
+]

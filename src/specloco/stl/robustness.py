@@ -1,0 +1,423 @@
+"""Compile a formula once into pure JAX robustness functions, offline and online.
+
+Time runs along the last axis of offline traces. A temporal operator ``G[a,b]`` / ``F[a,b]`` at step
+t ranges over the samples t-b .. t-a **that exist**: at the start of a trace (or, online, of an
+episode) a window covers only the samples since the start, and an empty window (t < a) has the
+identity value, +inf for ``G`` and -inf for ``F`` — RTAMT's discrete-time rule.
+
+Thresholds are runtime arguments (float32 array leaves), so refitting never recompiles; window
+bounds are static and fixed at compile time.
+
+Online, every temporal node keeps a delay line of ``a`` samples and a van Herk / Gil-Werman block
+structure over its ``b - a + 1`` samples: blocks of ``B = ⌊W/2⌋`` samples, a running prefix of the
+current block, the aggregate of the previous block and the suffix aggregates of the block before,
+computed one element per step while the next block fills. Each step therefore does a fixed amount of
+work, whatever the window length.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Collection, Mapping
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from specloco.stl import ast
+from specloco.stl.errors import SpecError, TraceError, UnboundParameterError, WindowError
+from specloco.stl.parse import parse_formula
+from specloco.stl.semantics import Semantics
+
+DEFAULT_MAX_WINDOW = 10_000
+
+
+def _float():
+    """float32, or float64 when JAX's x64 mode is on (used by the RTAMT reference tests)."""
+    return jnp.result_type(float)
+
+
+def _resolve_bound(b: ast.Bound, windows: Mapping[str, int], where: str) -> int:
+    if isinstance(b, int):
+        return b
+    if b not in windows:
+        raise UnboundParameterError([b], where=f"{where}: window bound")
+    value = windows[b]
+    if isinstance(value, float) and value.is_integer():
+        value = int(value)
+    if not isinstance(value, (int, np.integer)) or isinstance(value, bool) or value < 0:
+        raise WindowError(f"{where}: window bound {b!r} = {value!r} must be a non-negative integer (control steps)")
+    return int(value)
+
+
+def resolve_windows(formula: ast.Formula, windows: Mapping[str, int], where: str = "formula") -> ast.Formula:
+    """Replace symbolic window bounds (``H``, ...) by integers from ``windows``."""
+
+    def go(f):
+        if isinstance(f, (ast.Always, ast.Eventually)):
+            lo = _resolve_bound(f.lo, windows, where)
+            hi = _resolve_bound(f.hi, windows, where)
+            if lo > hi:
+                raise WindowError(f"{where}: window [{lo},{hi}] is empty (lower bound > upper bound)")
+            return type(f)(lo, hi, go(f.operand))
+        if isinstance(f, ast.Not):
+            return ast.Not(go(f.operand))
+        if isinstance(f, (ast.And, ast.Or)):
+            return type(f)(tuple(go(o) for o in f.operands))
+        if isinstance(f, ast.Implies):
+            return ast.Implies(go(f.left), go(f.right))
+        return f
+
+    return go(formula)
+
+
+def lookback(formula: ast.Formula) -> int:
+    """How many past steps the formula's value at t depends on (sum of nested upper bounds)."""
+    if isinstance(formula, (ast.Always, ast.Eventually)):
+        return int(formula.hi) + lookback(formula.operand)
+    if isinstance(formula, ast.Compare):
+        return 0
+    return max((lookback(c) for c in ast.children(formula)), default=0)
+
+
+# ------------------------------------------------------------------------------------------
+# Shared (time-agnostic) evaluation of predicates and Boolean structure.
+
+
+class _Evaluator:
+    """Evaluates expressions and non-temporal formula nodes on arrays of shape [..., *components]."""
+
+    def __init__(self, compiled: "CompiledFormula", signals, params):
+        self.c = compiled
+        self.signals = signals
+        self.params = params
+
+    def rank(self, e: ast.Expr) -> int:
+        if isinstance(e, ast.Var):
+            return len(self.c.signal_shapes.get(e.name, ())) if e.name in self.c.signal_shapes else 0
+        return max((self.rank(x) for x in ast.children(e)), default=0)
+
+    def expr(self, e: ast.Expr, rank: int):
+        """Value of ``e`` padded with trailing singleton axes up to ``rank`` component axes."""
+        if isinstance(e, ast.Num):
+            return jnp.asarray(e.value, _float())
+        if isinstance(e, ast.Var):
+            if e.name in self.c.signal_shapes:
+                x = self.signals[e.name]
+                own = len(self.c.signal_shapes[e.name])
+                return x.reshape(x.shape + (1,) * (rank - own))
+            return self.params[e.name]
+        if isinstance(e, ast.Neg):
+            return -self.expr(e.operand, rank)
+        if isinstance(e, ast.BinOp):
+            a, b = self.expr(e.left, rank), self.expr(e.right, rank)
+            return {"+": jnp.add, "-": jnp.subtract, "*": jnp.multiply, "/": jnp.divide}[e.op](a, b)
+        if isinstance(e, ast.Call):
+            args = [self.expr(a, rank) for a in e.args]
+            if e.fn == "abs":
+                return jnp.abs(args[0])
+            out = args[0]
+            for a in args[1:]:
+                out = jnp.minimum(out, a) if e.fn == "min" else jnp.maximum(out, a)
+            return out
+        raise TypeError(e)
+
+    def compare(self, f: ast.Compare, sem: Semantics):
+        rank = max(self.rank(t) for t in f.terms)
+        terms = [self.expr(t, rank) for t in f.terms]
+        margins = []
+        for op, lhs, rhs in zip(f.ops, terms, terms[1:]):
+            margins.append(rhs - lhs if op[0] == "<" else lhs - rhs)
+        shape = jnp.broadcast_shapes(*(jnp.shape(m) for m in margins))
+        margins = [jnp.broadcast_to(m, shape).astype(_float()) for m in margins]
+        value = margins[0] if len(margins) == 1 else sem.min(jnp.stack(margins, -1))
+        if rank:  # a predicate over vector signals is the conjunction over their components
+            value = sem.min(value.reshape(value.shape[: value.ndim - rank] + (-1,)))
+        return value
+
+    def boolean(self, f, values, sem: Semantics):
+        """Combine child values of a non-temporal node."""
+        if isinstance(f, ast.Not):
+            return -values[0]
+        if isinstance(f, ast.And):
+            return sem.min(jnp.stack(values, -1))
+        if isinstance(f, ast.Or):
+            return sem.max(jnp.stack(values, -1))
+        if isinstance(f, ast.Implies):
+            return sem.max(jnp.stack([-values[0], values[1]], -1))
+        raise TypeError(f)
+
+
+# ------------------------------------------------------------------------------------------
+# Online state.
+
+
+@jax.tree_util.register_dataclass
+@dataclasses.dataclass(frozen=True)
+class MonitorState:
+    """Online monitor state for one formula.
+
+    Attributes:
+        count: [*batch] int32, samples seen since the last reset.
+        nodes: per temporal node (pre-order), a dict of ring buffers and block aggregates.
+    """
+
+    count: jax.Array
+    nodes: tuple
+
+
+def _node_state(sem: Semantics, lo: int, width: int) -> dict:
+    state: dict[str, Any] = {}
+    if lo > 0:
+        state["delay"] = jnp.zeros((lo,), _float())
+    if width >= 2:
+        b = width // 2
+        ident = sem.identity((), _float())
+        state["raw"] = sem.identity((2, b), _float())
+        state["suffix"] = sem.identity((2, b), _float())
+        state["prefix"] = ident
+        state["block"] = ident
+        state["acc"] = ident
+    return state
+
+
+def _index(elem: tuple, *idx):
+    return tuple(x[idx] for x in elem)
+
+
+def _set(elem: tuple, value: tuple, *idx):
+    return tuple(x.at[idx].set(v) for x, v in zip(elem, value))
+
+
+def _where(cond, a: tuple, b: tuple):
+    return tuple(jnp.where(cond, x, y) for x, y in zip(a, b))
+
+
+def _window_step(sem: Semantics, lo: int, width: int, state: dict, value, n):
+    """Push ``value`` (the operand at sample n) and return (state, aggregate of the window)."""
+    new: dict[str, Any] = {}
+    if lo > 0:
+        slot = n % lo
+        delayed = state["delay"][slot]
+        new["delay"] = state["delay"].at[slot].set(value)
+        entering = jnp.where(n >= lo, delayed, jnp.inf)
+    else:
+        entering = value
+    elem = sem.lift(entering)
+    if width == 1:
+        return new, sem.lower(elem)
+    b = width // 2
+    extra = width - 2 * b
+    k, p = n // b, n % b
+    ident = sem.identity((), value.dtype)
+    starts_block = p == 0
+    prev_prefix = state["prefix"]
+    block = _where(starts_block, _where(k >= 1, prev_prefix, ident), state["block"])
+    prefix = sem.combine(_where(starts_block, ident, prev_prefix), elem)
+    raw = _set(state["raw"], elem, k % 2, p)
+    # One more suffix aggregate of the previous block (walking backwards from its end).
+    q = b - 1 - p
+    acc = sem.combine(_index(raw, (k - 1) % 2, q), _where(starts_block, ident, state["acc"]))
+    suffix = _set(state["suffix"], acc, (k - 1) % 2, q)
+    ps = p + 1 - extra
+    older = _where((ps < b) & (k >= 2), _index(suffix, k % 2, jnp.minimum(ps, b - 1)), ident)
+    total = sem.combine(sem.combine(older, block), prefix)
+    new.update(raw=raw, suffix=suffix, prefix=prefix, block=block, acc=acc)
+    return new, sem.lower(total)
+
+
+# ------------------------------------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class CompiledFormula:
+    """A formula with resolved windows, bound to a signal set and a semantics.
+
+    Use :func:`compile_formula` to build one. All methods are pure and jit/vmap-able.
+
+    Attributes:
+        formula: the AST with integer windows.
+        signal_shapes: component shape of each signal the formula reads (``()`` for scalars).
+        params: names of the threshold parameters the formula needs, sorted.
+        semantics: min/max semantics.
+        lookback: number of past steps a value depends on.
+    """
+
+    formula: ast.Formula
+    signal_shapes: Mapping[str, tuple]
+    params: tuple[str, ...]
+    semantics: Semantics
+    lookback: int
+
+    @property
+    def signals(self) -> tuple[str, ...]:
+        return tuple(sorted(self.signal_shapes))
+
+    def _check_params(self, params: Mapping[str, Any]) -> dict:
+        missing = [p for p in self.params if p not in params]
+        if missing:
+            raise UnboundParameterError(missing, where=f"formula '{_short(self.formula)}'")
+        return {p: jnp.asarray(params[p], _float()) for p in self.params}
+
+    def _check_signals(self, signals: Mapping[str, Any]) -> dict:
+        out = {}
+        for name in self.signal_shapes:
+            if name not in signals:
+                raise TraceError(f"signal {name!r} is missing from the data (formula '{_short(self.formula)}')")
+            out[name] = jnp.asarray(signals[name], _float())
+        return out
+
+    # --- offline ----------------------------------------------------------------------------
+    def robustness(self, signals: Mapping[str, Any], params: Mapping[str, Any] | None = None) -> jax.Array:
+        """Robustness at every step of every trace.
+
+        Args:
+            signals: name -> array of shape [..., T, *signal_shape] (time on the axis before the
+                signal's own components).
+            params: name -> scalar threshold (a float or 0-d array).
+
+        Returns:
+            [..., T] float32 robustness.
+        """
+        params = self._check_params(params or {})
+        signals = self._check_signals(signals)
+        ev = _Evaluator(self, signals, params)
+        sem = self.semantics
+
+        def go(f):
+            if isinstance(f, ast.Compare):
+                return ev.compare(f, sem)
+            if isinstance(f, (ast.Always, ast.Eventually)):
+                child = go(f.operand)
+                sign = 1.0 if isinstance(f, ast.Always) else -1.0
+                return sign * _sliding_min(sem, sign * child, f.lo, f.hi)
+            return ev.boolean(f, [go(c) for c in ast.children(f)], sem)
+
+        return go(self.formula)
+
+    # --- online -----------------------------------------------------------------------------
+    def init(self, batch_shape: tuple[int, ...] = ()) -> MonitorState:
+        """Fresh online state (no history) for a batch of independent streams."""
+        nodes = tuple(
+            _node_state(self.semantics, f.lo, f.hi - f.lo + 1)
+            for f in ast.walk(self.formula)
+            if isinstance(f, (ast.Always, ast.Eventually))
+        )
+        state = MonitorState(jnp.zeros((), jnp.int32), nodes)
+        return jax.tree.map(lambda x: jnp.broadcast_to(x, tuple(batch_shape) + jnp.shape(x)), state)
+
+    def update(
+        self,
+        state: MonitorState,
+        signals: Mapping[str, Any],
+        params: Mapping[str, Any] | None = None,
+        reset: jax.Array | None = None,
+    ) -> tuple[MonitorState, jax.Array]:
+        """Push one sample per stream and return the robustness at that sample.
+
+        Args:
+            state: from :meth:`init` or a previous update; leading axes are the batch.
+            signals: name -> [*batch, *signal_shape] values at this step.
+            params: name -> scalar threshold.
+            reset: optional [*batch] bool; where True the history is cleared before this sample,
+                so it is the first sample of a new episode.
+
+        Returns:
+            (new_state, robustness [*batch]).
+        """
+        params = self._check_params(params or {})
+        signals = self._check_signals(signals)
+        batch_shape = state.count.shape
+        if reset is not None:
+            state = dataclasses.replace(state, count=jnp.where(reset, 0, state.count))
+        step = self._update_one
+        for _ in batch_shape:
+            step = jax.vmap(step, in_axes=(0, 0, None))
+        return step(state, signals, params)
+
+    def _update_one(self, state: MonitorState, signals, params):
+        ev = _Evaluator(self, signals, params)
+        sem = self.semantics
+        n = state.count
+        new_nodes = []
+        nodes = iter(state.nodes)
+
+        def go(f):
+            if isinstance(f, ast.Compare):
+                return ev.compare(f, sem)
+            if isinstance(f, (ast.Always, ast.Eventually)):
+                node_state = next(nodes)  # pre-order: this node's state precedes its children's
+                slot = len(new_nodes)
+                new_nodes.append(None)
+                child = go(f.operand)
+                sign = 1.0 if isinstance(f, ast.Always) else -1.0
+                ns, value = _window_step(sem, f.lo, f.hi - f.lo + 1, node_state, sign * child, n)
+                new_nodes[slot] = ns
+                return sign * value
+            return ev.boolean(f, [go(c) for c in ast.children(f)], sem)
+
+        rho = go(self.formula)
+        return MonitorState(n + 1, tuple(new_nodes)), rho
+
+
+def _sliding_min(sem: Semantics, x, lo: int, hi: int):
+    """Semantic min over x[..., t-hi .. t-lo] (existing samples only) for every t. x: [..., T]."""
+    t = x.shape[-1]
+    width = hi - lo + 1
+    pad = jnp.full(x.shape[:-1] + (hi,), jnp.inf, x.dtype)
+    padded = jnp.concatenate([pad, x], axis=-1)  # padded[..., hi + t] == x[..., t]
+    # window element j (0..width-1) at time t is x[t - lo - j]
+    cols = [jax.lax.slice_in_dim(padded, hi - lo - j, hi - lo - j + t, axis=-1) for j in range(width)]
+    stacked = jnp.stack(cols, axis=-1)
+    return sem.min(stacked)
+
+
+def _short(f: ast.Formula) -> str:
+    from specloco.stl.printer import format_formula
+
+    text = format_formula(f)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def compile_formula(
+    formula: ast.Formula | str,
+    signals: Collection[str] | Mapping[str, tuple],
+    *,
+    windows: Mapping[str, int] | None = None,
+    horizon: int | None = None,
+    semantics: Semantics | str = "exact",
+    max_window: int = DEFAULT_MAX_WINDOW,
+    where: str = "formula",
+) -> CompiledFormula:
+    """Bind a formula to signals, windows and semantics.
+
+    Args:
+        formula: AST or text.
+        signals: the known signals: names (all scalar) or name -> component shape (``(12,)`` for
+            the joint torques). Identifiers not in ``signals`` are threshold parameters.
+        windows: values of symbolic window bounds, e.g. ``{"h": 5}``.
+        horizon: shorthand for ``windows["H"]``, the robustness horizon.
+        semantics: ``"exact"``, ``"softmin:BETA"``, ``"lse:TEMP"`` or a :class:`Semantics`.
+        max_window: reject formulas whose lookback exceeds this many steps.
+        where: a label (e.g. the spec name) used in error messages.
+
+    Raises:
+        SpecSyntaxError, UnboundParameterError, WindowError: with ``where`` in the message.
+    """
+    if isinstance(formula, str):
+        formula = parse_formula(formula)
+    if not isinstance(formula, ast.FORMULA_TYPES):
+        raise SpecError(f"{where}: expected a formula, got {type(formula).__name__}")
+    windows = dict(windows or {})
+    if horizon is not None:
+        windows["H"] = horizon
+    resolved = resolve_windows(formula, windows, where)
+    total = lookback(resolved)
+    if total > max_window:
+        raise WindowError(f"{where}: needs {total} steps of history, more than the limit of {max_window}")
+    shapes = dict(signals) if isinstance(signals, Mapping) else {s: () for s in signals}
+    names = ast.variables_in(resolved)
+    used = {n: tuple(shapes[n]) for n in sorted(names) if n in shapes}
+    params = tuple(sorted(names - set(shapes)))
+    return CompiledFormula(resolved, used, params, Semantics.parse(semantics), total)

@@ -1,0 +1,366 @@
+"""Spec-set files: named PSTL specs with groups, gait modes, parameters and provenance.
+
+Schema (YAML, format version 1)::
+
+    specloco_spec_set: 1
+    name: human-mg
+    setting: mg                  # ga (gait-agnostic) | mg (gait-aware / multi-gait)
+    description: free text
+    horizon: 10                  # default robustness horizon H (control steps); optional
+    metadata: {source: human, ...}
+    specs:
+      - name: roll_limit         # [A-Za-z_][A-Za-z0-9_]*, unique; used in metric names stl/<name>
+        group: safety            # safety | tracking | pattern
+        mode: null               # walking_trot | trot | bound (gait-aware sets only), or null
+        formula: G[0,H](abs(roll) <= roll_max)
+        description: free text
+        params:
+          roll_max: {fit: auto, quantile: 0.95}   # to be fitted from expert data
+          tau_max: {value: 18.0, fit: fixed}      # fixed value
+        status: active           # active | dropped (set by the expert-consistency filter)
+        filter: {}               # filter statistics and the reason of the decision
+
+A parameter rule has ``value`` (float or null), ``fit`` (auto | upper | lower | fixed), an
+optional ``quantile`` and ``provenance`` (a mapping written by the fitter). Window symbols other than
+``H`` must be declared as fixed integer parameters.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+import re
+import tempfile
+from collections.abc import Collection, Mapping
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from specloco.stl import ast
+from specloco.stl.errors import SpecError, SpecSetError, UnboundParameterError, UnknownSignalError
+from specloco.stl.parse import parse_formula
+
+FORMAT_VERSION = 1
+GROUPS = ("safety", "tracking", "pattern")
+MODES = ("walking_trot", "trot", "bound")
+SETTINGS = ("ga", "mg")
+FIT_RULES = ("auto", "upper", "lower", "fixed")
+STATUSES = ("active", "dropped")
+_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+_SETTING_ALIASES = {"ga": "ga", "gait_agnostic": "ga", "mg": "mg", "gait_aware": "mg", "multi_gait": "mg"}
+
+
+def normalize_setting(value: str) -> str:
+    """``ga``/``gait_agnostic`` -> ``ga``; ``mg``/``gait_aware``/``multi_gait`` -> ``mg``."""
+    key = str(value).strip().lower().replace("-", "_")
+    if key not in _SETTING_ALIASES:
+        raise SpecSetError(f"unknown setting {value!r}; use 'ga' (gait-agnostic) or 'mg' (gait-aware)")
+    return _SETTING_ALIASES[key]
+
+
+@dataclasses.dataclass(frozen=True)
+class ParamRule:
+    """How a parameter gets its value."""
+
+    value: float | None = None
+    fit: str = "auto"
+    quantile: float | None = None
+    provenance: Mapping[str, Any] = dataclasses.field(default_factory=dict)
+
+    def to_dict(self) -> dict:
+        out: dict[str, Any] = {"value": self.value, "fit": self.fit}
+        if self.quantile is not None:
+            out["quantile"] = self.quantile
+        if self.provenance:
+            out["provenance"] = _plain(self.provenance)
+        return out
+
+
+@dataclasses.dataclass(frozen=True)
+class Spec:
+    """One PSTL specification."""
+
+    name: str
+    group: str
+    formula: str
+    mode: str | None = None
+    params: Mapping[str, ParamRule] = dataclasses.field(default_factory=dict)
+    description: str = ""
+    status: str = "active"
+    filter: Mapping[str, Any] = dataclasses.field(default_factory=dict)
+
+    @property
+    def ast(self) -> ast.Formula:
+        return parse_formula(self.formula)
+
+    @property
+    def active(self) -> bool:
+        return self.status == "active"
+
+    def param_values(self) -> dict[str, float]:
+        """Values of all parameters; raises UnboundParameterError naming the spec if any is unfitted."""
+        missing = [n for n, r in self.params.items() if r.value is None]
+        if missing:
+            raise UnboundParameterError(missing, where=f"spec {self.name!r} (not fitted yet; run `specloco fit`)")
+        return {n: float(r.value) for n, r in self.params.items()}
+
+    def to_dict(self) -> dict:
+        out: dict[str, Any] = {"name": self.name, "group": self.group, "mode": self.mode, "formula": self.formula}
+        if self.description:
+            out["description"] = self.description
+        out["params"] = {n: r.to_dict() for n, r in self.params.items()}
+        out["status"] = self.status
+        if self.filter:
+            out["filter"] = _plain(self.filter)
+        return out
+
+
+@dataclasses.dataclass(frozen=True)
+class SpecSet:
+    """A named collection of specs for one setting."""
+
+    name: str
+    setting: str
+    specs: tuple[Spec, ...]
+    horizon: int | None = None
+    description: str = ""
+    metadata: Mapping[str, Any] = dataclasses.field(default_factory=dict)
+
+    def spec(self, name: str) -> Spec:
+        for s in self.specs:
+            if s.name == name:
+                return s
+        raise SpecSetError(f"spec set {self.name!r} has no spec named {name!r}")
+
+    @property
+    def active_specs(self) -> tuple[Spec, ...]:
+        return tuple(s for s in self.specs if s.active)
+
+    def replace_spec(self, spec: Spec) -> "SpecSet":
+        return dataclasses.replace(self, specs=tuple(spec if s.name == spec.name else s for s in self.specs))
+
+    def to_dict(self) -> dict:
+        out: dict[str, Any] = {"specloco_spec_set": FORMAT_VERSION, "name": self.name, "setting": self.setting}
+        if self.description:
+            out["description"] = self.description
+        out["horizon"] = self.horizon
+        out["metadata"] = _plain(self.metadata)
+        out["specs"] = [s.to_dict() for s in self.specs]
+        return out
+
+
+def _plain(value):
+    """Mappings/tuples -> dicts/lists so that yaml.safe_dump accepts them."""
+    if isinstance(value, Mapping):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if hasattr(value, "item") and callable(value.item):  # numpy scalars
+        return value.item()
+    return value
+
+
+# ------------------------------------------------------------------------------------------
+# Parsing from plain data (with errors that name the spec and the field).
+
+
+def _err(where: str, message: str) -> SpecSetError:
+    return SpecSetError(f"{where}: {message}")
+
+
+def _param_rule(raw: Any, where: str) -> ParamRule:
+    if raw is None:
+        return ParamRule()
+    if isinstance(raw, (int, float)) and not isinstance(raw, bool):
+        return ParamRule(value=float(raw), fit="fixed")
+    if not isinstance(raw, Mapping):
+        raise _err(where, f"must be a number or a mapping with value/fit/quantile, got {raw!r}")
+    unknown = set(raw) - {"value", "fit", "quantile", "provenance"}
+    if unknown:
+        raise _err(where, f"unknown field(s) {sorted(unknown)}; allowed: value, fit, quantile, provenance")
+    value = raw.get("value")
+    if value is not None:
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            raise _err(f"{where}.value", f"must be a finite number or null, got {value!r}")
+        value = float(value)
+    fit = str(raw.get("fit", "fixed" if value is not None and "fit" not in raw else "auto"))
+    if fit not in FIT_RULES:
+        raise _err(f"{where}.fit", f"{fit!r} is not one of {', '.join(FIT_RULES)}")
+    if fit == "fixed" and value is None:
+        raise _err(where, "fit: fixed needs a value")
+    quantile = raw.get("quantile")
+    if quantile is not None:
+        if isinstance(quantile, bool) or not isinstance(quantile, (int, float)) or not 0.0 <= quantile <= 1.0:
+            raise _err(f"{where}.quantile", f"must be a number in [0, 1], got {quantile!r}")
+        quantile = float(quantile)
+    provenance = raw.get("provenance") or {}
+    if not isinstance(provenance, Mapping):
+        raise _err(f"{where}.provenance", "must be a mapping")
+    return ParamRule(value, fit, quantile, dict(provenance))
+
+
+def spec_from_dict(raw: Any, setting: str, where: str) -> Spec:
+    if not isinstance(raw, Mapping):
+        raise _err(where, f"each spec must be a mapping, got {type(raw).__name__}")
+    name = raw.get("name")
+    if not isinstance(name, str) or not _NAME.match(name):
+        raise _err(f"{where}.name", f"{name!r} is not a valid spec name (letters, digits, underscores)")
+    where = f"spec {name!r}"
+    unknown = set(raw) - {"name", "group", "mode", "formula", "description", "params", "status", "filter"}
+    if unknown:
+        raise _err(where, f"unknown field(s) {sorted(unknown)}")
+    group = raw.get("group")
+    if group not in GROUPS:
+        raise _err(f"{where}.group", f"{group!r} is not one of {', '.join(GROUPS)}")
+    mode = raw.get("mode")
+    if mode is not None and mode not in MODES:
+        raise _err(f"{where}.mode", f"{mode!r} is not one of {', '.join(MODES)} (or null)")
+    if mode is not None and setting == "ga":
+        raise _err(f"{where}.mode", "a gait-agnostic (ga) spec set cannot have gait-specific specs")
+    formula = raw.get("formula")
+    if not isinstance(formula, str):
+        raise _err(f"{where}.formula", "missing or not text")
+    try:
+        parsed = parse_formula(formula)
+    except SpecError as exc:
+        raise SpecSetError(f"{where}.formula: {exc}") from None
+    params_raw = raw.get("params") or {}
+    if not isinstance(params_raw, Mapping):
+        raise _err(f"{where}.params", "must be a mapping of parameter name to rule")
+    params = {str(k): _param_rule(v, f"{where}.params.{k}") for k, v in params_raw.items()}
+    for sym in ast.window_symbols(parsed) - {"H"}:
+        rule = params.get(sym)
+        if rule is None or rule.value is None or not float(rule.value).is_integer():
+            raise _err(f"{where}.params.{sym}", f"window bound {sym!r} needs a fixed integer value")
+    status = raw.get("status", "active")
+    if status not in STATUSES:
+        raise _err(f"{where}.status", f"{status!r} is not one of {', '.join(STATUSES)}")
+    filt = raw.get("filter") or {}
+    if not isinstance(filt, Mapping):
+        raise _err(f"{where}.filter", "must be a mapping")
+    return Spec(name, group, formula, mode, params, str(raw.get("description") or ""), status, dict(filt))
+
+
+def spec_set_from_dict(raw: Any, source: str = "spec set") -> SpecSet:
+    if not isinstance(raw, Mapping):
+        raise SpecSetError(f"{source}: the top level must be a mapping, got {type(raw).__name__}")
+    version = raw.get("specloco_spec_set", FORMAT_VERSION)
+    if version != FORMAT_VERSION:
+        raise SpecSetError(f"{source}: unsupported format version {version!r} (this specloco reads {FORMAT_VERSION})")
+    name = raw.get("name")
+    if not isinstance(name, str) or not name:
+        raise SpecSetError(f"{source}: 'name' is missing")
+    setting = normalize_setting(raw.get("setting", ""))
+    horizon = raw.get("horizon")
+    if horizon is not None and (isinstance(horizon, bool) or not isinstance(horizon, int) or horizon < 0):
+        raise SpecSetError(f"{source}: 'horizon' must be a non-negative integer, got {horizon!r}")
+    specs_raw = raw.get("specs")
+    if not isinstance(specs_raw, list) or not specs_raw:
+        raise SpecSetError(f"{source}: 'specs' must be a non-empty list")
+    specs = tuple(spec_from_dict(s, setting, f"{source}: specs[{i}]") for i, s in enumerate(specs_raw))
+    seen: set[str] = set()
+    for s in specs:
+        if s.name in seen:
+            raise SpecSetError(f"{source}: spec name {s.name!r} appears twice")
+        seen.add(s.name)
+    metadata = raw.get("metadata") or {}
+    if not isinstance(metadata, Mapping):
+        raise SpecSetError(f"{source}: 'metadata' must be a mapping")
+    return SpecSet(name, setting, specs, horizon, str(raw.get("description") or ""), dict(metadata))
+
+
+# ------------------------------------------------------------------------------------------
+# Files and bundled sets.
+
+
+def bundled_spec_sets() -> tuple[str, ...]:
+    """Names of the spec sets shipped with specloco (``human-mg``, ``paper-gpt55-ga``, ...)."""
+    folder = resources.files("specloco").joinpath("specs")
+    if not folder.is_dir():
+        return ()
+    return tuple(sorted(p.name[: -len(".yaml")] for p in folder.iterdir() if p.name.endswith(".yaml")))
+
+
+def resolve_spec_set_path(ref: str | os.PathLike) -> Path:
+    """A path, or a bundled name (``human-mg``, also ``stl:human-mg``) -> the file to read."""
+    text = str(ref)
+    if text.startswith("stl:"):
+        text = text[4:]
+    path = Path(text)
+    if path.is_file():
+        return path
+    bundled = resources.files("specloco").joinpath("specs", f"{text}.yaml")
+    if bundled.is_file():
+        return Path(str(bundled))
+    names = ", ".join(bundled_spec_sets()) or "none"
+    raise SpecSetError(f"spec set {text!r} is neither a file nor a bundled spec set (bundled: {names})")
+
+
+def load_spec_set(ref: str | os.PathLike) -> SpecSet:
+    """Load and validate a spec set from a path or a bundled name."""
+    path = resolve_spec_set_path(ref)
+    try:
+        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise SpecSetError(f"{path}: not valid YAML{where}: {problem}") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SpecSetError(f"{path}: cannot read: {exc}") from None
+    return spec_set_from_dict(raw, source=str(path))
+
+
+def save_spec_set(spec_set: SpecSet, path: str | os.PathLike) -> Path:
+    """Write ``spec_set`` as YAML atomically (temp file + rename)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    text = yaml.safe_dump(spec_set.to_dict(), sort_keys=False, allow_unicode=True, width=100)
+    atomic_write_text(path, text)
+    return path
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+# ------------------------------------------------------------------------------------------
+# Validation against a signal set.
+
+
+def validate_spec_set(spec_set: SpecSet, signals: Collection[str], *, require_values: bool = False) -> None:
+    """Check every spec against the known signals.
+
+    An identifier in a formula that is neither a signal nor a declared parameter is reported as an
+    unknown signal (with the closest signal names); a declared parameter that the formula does not use
+    is an error too. With ``require_values``, every parameter of an active spec must have a value.
+
+    Raises:
+        UnknownSignalError, SpecSetError, UnboundParameterError: naming the spec.
+    """
+    known = set(signals)
+    for spec in spec_set.specs:
+        formula = spec.ast
+        used = ast.variables_in(formula) | (ast.window_symbols(formula) - {"H"})
+        for name in sorted(used):
+            if name not in known and name not in spec.params:
+                raise UnknownSignalError(name, known, where=f"spec {spec.name!r}")
+        clash = sorted(set(spec.params) & known)
+        if clash:
+            raise SpecSetError(f"spec {spec.name!r}: parameter(s) {clash} have the names of signals")
+        unused = sorted(set(spec.params) - used)
+        if unused:
+            raise SpecSetError(f"spec {spec.name!r}: parameter(s) {unused} are declared but not used in the formula")
+        if require_values and spec.active:
+            spec.param_values()
