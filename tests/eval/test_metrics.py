@@ -303,3 +303,12 @@ def test_eval_result_csv(tmp_path):
     assert lines[1] == "GPT-MG,mg,5,0.3,2,1.0,0.0,1,1.0,1.0,1.0,0.0,1.0,2.0,500.0,,,,—,0.5"
     assert lines[2].startswith("GPT-MG,mg,5,1.9,1,2.0,0.0,1,0.0,0.0,")
     assert not list(tmp_path.glob(".*tmp"))  # the atomic write left no temp file
+
+
+def test_public_api_names_resolve():
+    import specloco.eval as ev
+
+    for name in ev.__all__:
+        assert getattr(ev, name) is not None, name
+    with pytest.raises(AttributeError):
+        ev.no_such_thing  # noqa: B018
