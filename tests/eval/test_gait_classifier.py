@@ -168,12 +168,30 @@ def test_prescribed_gait_bad_setting():
     (gc.TROT, gc.BOUND, 0.7, {gc.BOUND: 0.7, gc.TROT: 0.3}, gc.MATCH_PARTIAL),
     (gc.TROT, gc.BOUND, 0.9, {gc.BOUND: 0.9, gc.TROT: 0.1}, gc.MATCH_FAIL),
     (gc.TROT, gc.BOUND, 0.7, None, gc.MATCH_FAIL),
+    (gc.TROT, gc.WALKING_TROT, 0.8, None, gc.MATCH_PARTIAL),   # same diagonal family, other duty
+    (gc.WALKING_TROT, gc.TROT, 0.5, {gc.TROT: 0.5, gc.WALKING_TROT: 0.15, gc.BOUND: 0.35}, gc.MATCH_PARTIAL),
+    (gc.WALKING_TROT, gc.TROT, 0.5, {gc.TROT: 0.5, gc.BOUND: 0.5}, gc.MATCH_FAIL),
+    (gc.BOUND, gc.GALLOP, 0.9, None, gc.MATCH_FAIL),
     (gc.BOUND, None, float("nan"), None, gc.MATCH_NA),    # nothing to judge
     (None, gc.BOUND, 1.0, None, gc.NO_GAIT),              # gait-agnostic
     (gc.NO_GAIT, gc.BOUND, 1.0, None, gc.NO_GAIT),
 ])
 def test_gait_match(prescribed, dominant, share, shares, want):
     assert gc.gait_match(prescribed, dominant, share, shares) == want
+
+
+def test_gait_match_strict_trot_family():
+    cfg = gc.GaitConfig(trot_family_partial=False)
+    assert gc.gait_match(gc.TROT, gc.WALKING_TROT, 0.8, config=cfg) == gc.MATCH_FAIL
+
+
+def test_diagonal_couplets_are_trot_singlefoot_is_walk():
+    # Hind feet landing 0.15 cycles before their diagonal fore feet: a trot with diagonal couplets.
+    c = gc.synthesize_contacts((0, 0.5, 0.35, 0.85), 0.45, 0.4, T)
+    assert gc.classify_gait(c).label == gc.TROT
+    # 0.25 cycles (evenly spaced footfalls): a diagonal-sequence singlefoot walk.
+    c = gc.synthesize_contacts((0, 0.5, 0.25, 0.75), 0.45, 0.4, T)
+    assert gc.classify_gait(c).label == gc.WALK
 
 
 def test_gait_match_unknown_prescribed():

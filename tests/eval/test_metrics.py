@@ -203,9 +203,12 @@ def test_evaluate_speed_with_gait_mg():
     # Same trot at 0.5 m/s (walking_trot prescribed, and tracking fails): NA, since nothing tracked.
     s2 = evaluate_speed(0.5, traces, MASS, setting="mg")
     assert s2.prescribed_gait == gc.WALKING_TROT and s2.success_rate == 0.0 and s2.gait_match == gc.MATCH_NA
-    # With the NA rule off the mismatch shows as Fail.
+    # With the NA rule off, trot where walking_trot is prescribed is Partial (same diagonal family) ...
     s3 = evaluate_speed(0.5, traces, MASS, setting="mg", config=MetricsConfig(gait_na_without_success=False))
-    assert s3.gait_match == gc.MATCH_FAIL
+    assert s3.gait_match == gc.MATCH_PARTIAL
+    # ... and Fail under the strict rule.
+    strict = MetricsConfig(gait_na_without_success=False, gait=gc.GaitConfig(trot_family_partial=False))
+    assert evaluate_speed(0.5, traces, MASS, setting="mg", config=strict).gait_match == gc.MATCH_FAIL
     # Gait-agnostic: dominant gait still reported, no match label.
     s4 = evaluate_speed(1.0, traces, MASS, setting="ga")
     assert s4.dominant_gait == gc.TROT and s4.gait_match == gc.NO_GAIT

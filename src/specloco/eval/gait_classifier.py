@@ -29,23 +29,34 @@ Algorithm (per contact sequence ``[T, 4]``):
    the mean contact of all feet ≥ ``stand_duty``, else ``irregular`` (share 1). Otherwise the dominant
    label is the label of most strides and its share is that count over all strides.
 
-Templates (phases of FR, HL, HR relative to FL; families are sampled on a 0.025 grid):
+Templates (phases of FR, HL, HR relative to FL; families are sampled on a fine grid):
 
 ==============  ======================================================================
 pronk           (0, 0, 0) — all four feet together
-trot            (x, x, 0), x ∈ [0.4, 0.6] — diagonal pairs FL+HR and FR+HL
+trot            symmetric (0.5, h, h + 0.5) with |h − 0.5| ≤ 3/16 (diagonal pairs FL+HR and
+                FR+HL, including diagonal couplets, where a hind foot lands a little before
+                or after its diagonal fore foot), or skewed (x, x, 0), x ∈ [0.4, 0.6]
 (walking_trot)  same phases as trot, duty ≥ ``walking_trot_min_duty``
-pace            (x, 0, x), x ∈ [0.4, 0.6] — lateral pairs FL+HL and FR+HR
+pace            symmetric with |h| ≤ 3/16 (lateral pairs FL+HL and FR+HR, including lateral
+                couplets), or skewed (x, 0, x), x ∈ [0.4, 0.6]
+walk            symmetric with h in between (four-beat singlefoot: diagonal sequence around
+                h = 0.25, lateral sequence around h = 0.75)
 bound           (0, x, x), x ∈ [0.2, 0.8] — front pair, then hind pair
-walk            four-beat, lateral sequence (0.5, 1 − l, 0.5 − l) or diagonal sequence
-                (0.5, 0.5 − l, 1 − l), l ∈ [0.15, 0.35] (l = 0.25 is the even singlefoot)
 gallop          (±f, x, x ± h), f, h ∈ [0.15, 0.3], x ∈ [0.3, 0.7] — transverse or rotary
 ==============  ======================================================================
 
+For symmetric gaits, h is the phase of HL after FL, and 1 − h is Hildebrand's limb phase (the
+part of a stride by which a fore foot follows the hind foot of its side: trot 50 %, pace 0 %,
+singlefoot walks 25 % and 75 %); the category limits follow Hildebrand's classes (trot ± 1/16,
+couplets up to ± 3/16). Lead offsets below 0.15 cycles are not called gallop: at a 0.3 s
+bound stride one 0.02 s sample is already 0.067 cycles, so smaller offsets are indistinguishable
+from contact timing noise.
+
 Gait match (see :func:`gait_match`): ``Success`` when the prescribed gait is the dominant label with
 share ≥ ``success_share`` (0.6); ``Partial`` when the prescribed gait is dominant with a smaller share
-or holds at least ``partial_share`` (0.2) of the strides ("intermittent matching"); ``Fail``
-otherwise; ``NA`` when there is nothing to judge (no rollout to classify — the evaluation also uses
+or holds at least ``partial_share`` (0.2) of the strides ("intermittent matching"), and when a
+walking_trot is shown where trot is prescribed or the reverse (same diagonal coordination, other
+stance time; ``trot_family_partial``); ``Fail`` otherwise; ``NA`` when there is nothing to judge (no rollout to classify — the evaluation also uses
 NA where no rollout tracked the command, as the paper's Table II does); ``—`` when no gait is
 prescribed (gait-agnostic setting).
 """
@@ -65,10 +76,15 @@ FOOT_NAMES: tuple[str, ...] = ("FL", "FR", "HL", "HR")
 WALK, WALKING_TROT, TROT, PACE, BOUND, PRONK, GALLOP = (
     "walk", "walking_trot", "trot", "pace", "bound", "pronk", "gallop")
 STAND, IRREGULAR = "stand", "irregular"
+TROT_FAMILY: tuple[str, ...] = (WALKING_TROT, TROT)
 GAIT_LABELS: tuple[str, ...] = (WALK, WALKING_TROT, TROT, PACE, BOUND, PRONK, GALLOP, STAND, IRREGULAR)
 
 MATCH_SUCCESS, MATCH_PARTIAL, MATCH_FAIL, MATCH_NA, NO_GAIT = "Success", "Partial", "Fail", "NA", "—"
 MATCH_LABELS: tuple[str, ...] = (MATCH_SUCCESS, MATCH_PARTIAL, MATCH_FAIL, MATCH_NA, NO_GAIT)
+
+# Half-width (cycles) of the trot and pace categories around h = 0.5 and h = 0 (Hildebrand: trot
+# 1/16 plus the diagonal-couplet band 1/8 on each side; the singlefoot walk lies between).
+SYMMETRIC_COUPLET_WIDTH = 0.1875
 
 # Gait bands of the gait-aware (multi-gait) setting, on the commanded |vx| in m/s.
 WALKING_TROT_MAX_SPEED = 0.7
@@ -91,6 +107,8 @@ class GaitConfig:
         paper code's walking-trot specs ask duty ≥ 0.62 and its trot specs duty ≥ 0.52; 0.6 separates them.
       success_share: share of the dominant, prescribed gait needed for ``Success``.
       partial_share: share of the prescribed gait needed for ``Partial`` when it is not dominant.
+      trot_family_partial: a walking_trot where trot is prescribed (or the reverse) is ``Partial``
+        rather than ``Fail`` when the two together hold ``success_share`` of the strides.
     """
 
     smooth_steps: int = 3
@@ -103,6 +121,7 @@ class GaitConfig:
     walking_trot_min_duty: float = 0.6
     success_share: float = 0.6
     partial_share: float = 0.2
+    trot_family_partial: bool = True
 
     def __post_init__(self) -> None:
         if self.smooth_steps < 1 or self.smooth_steps % 2 == 0:
@@ -177,14 +196,23 @@ def _build_templates() -> tuple[np.ndarray, tuple[str, ...]]:
             labels.append(label)
 
     add(PRONK, [(0.0, 0.0, 0.0)])
+    # Symmetric gaits (right feet half a cycle after the left ones), by the phase h of HL:
+    # Hildebrand's limb phase is 1 − h. Trot and diagonal couplets |h − 0.5| ≤ 3/16, pace and
+    # lateral couplets |h| ≤ 3/16, singlefoot walks in between.
+    h = _grid(0.0, 0.9875, 0.0125)
+    d_trot = np.abs(h - 0.5)
+    d_pace = np.minimum(h, 1.0 - h)
+    sym = [(0.5, hh, hh + 0.5) for hh in h]
+    add(TROT, [p for p, d in zip(sym, d_trot) if d <= SYMMETRIC_COUPLET_WIDTH + 1e-9])
+    add(PACE, [p for p, d in zip(sym, d_pace) if d <= SYMMETRIC_COUPLET_WIDTH + 1e-9])
+    add(WALK, [p for p, dt_, dp in zip(sym, d_trot, d_pace)
+               if dt_ > SYMMETRIC_COUPLET_WIDTH + 1e-9 and dp > SYMMETRIC_COUPLET_WIDTH + 1e-9])
+    # Skewed two-beat gaits: the pairs stay together but are not exactly half a cycle apart.
     add(TROT, [(x, x, 0.0) for x in _grid(0.4, 0.6)])
     add(PACE, [(x, 0.0, x) for x in _grid(0.4, 0.6)])
     add(BOUND, [(0.0, x, x) for x in _grid(0.2, 0.8)])
-    lags = _grid(0.15, 0.35)
-    add(WALK, [(0.5, 1.0 - lag, 0.5 - lag) for lag in lags])
-    add(WALK, [(0.5, 0.5 - lag, 1.0 - lag) for lag in lags])
     offs = _grid(0.15, 0.3)
-    add(GALLOP, [(sf * f, x, x + sh * h) for f, h, x, sf, sh
+    add(GALLOP, [(sf * f, x, x + sh * h_) for f, h_, x, sf, sh
                  in itertools.product(offs, offs, _grid(0.3, 0.7), (1, -1), (1, -1))])
     return np.asarray(rows, dtype=np.float64), tuple(labels)
 
@@ -427,6 +455,10 @@ def gait_match(prescribed: str | None, dominant: str | None, share: float,
         return MATCH_SUCCESS if share >= config.success_share else MATCH_PARTIAL
     if shares is not None and shares.get(prescribed, 0.0) >= config.partial_share:
         return MATCH_PARTIAL
+    if config.trot_family_partial and prescribed in TROT_FAMILY and dominant in TROT_FAMILY:
+        family = sum((shares or {dominant: share}).get(g, 0.0) for g in TROT_FAMILY)
+        if family >= config.success_share:
+            return MATCH_PARTIAL  # right diagonal coordination, other stance time
     return MATCH_FAIL
 
 
