@@ -52,13 +52,17 @@ couplets up to ± 3/16). Lead offsets below 0.15 cycles are not called gallop: a
 bound stride one 0.02 s sample is already 0.067 cycles, so smaller offsets are indistinguishable
 from contact timing noise.
 
-Gait match (see :func:`gait_match`): ``Success`` when the prescribed gait is the dominant label with
-share ≥ ``success_share`` (0.6); ``Partial`` when the prescribed gait is dominant with a smaller share
-or holds at least ``partial_share`` (0.2) of the strides ("intermittent matching"), and when a
-walking_trot is shown where trot is prescribed or the reverse (same diagonal coordination, other
-stance time; ``trot_family_partial``); ``Fail`` otherwise; ``NA`` when there is nothing to judge (no rollout to classify — the evaluation also uses
-NA where no rollout tracked the command, as the paper's Table II does); ``—`` when no gait is
-prescribed (gait-agnostic setting).
+Gait match (see :func:`gait_match`):
+
+- ``Success``: the prescribed gait is the dominant label with share ≥ ``success_share`` (0.6);
+- ``Partial``: the prescribed gait is dominant with a smaller share, or holds at least
+  ``partial_share`` (0.2) of the strides ("intermittent matching"), or a walking_trot is shown
+  where trot is prescribed or the reverse (same diagonal coordination, other stance time;
+  ``trot_family_partial``);
+- ``Fail``: otherwise;
+- ``NA``: nothing to judge (no rollout to classify; the evaluation also uses NA where no rollout
+  tracked the command, as the paper's Table II does);
+- ``—``: no gait prescribed (gait-agnostic setting).
 """
 
 from __future__ import annotations
