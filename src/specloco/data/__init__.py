@@ -1,0 +1,32 @@
+"""Expert datasets: the on-disk format, its reader/validator, and collection from an expert.
+
+Public API::
+
+    from specloco.data import load_dataset, validate_dataset, write_dataset, DatasetError
+    ds = load_dataset("data/scripted-mg")       # Dataset: .regimes[r].signals[name] -> [N, T, *shape]
+
+The format is documented in :mod:`specloco.data.dataset`; collection (``specloco collect``) lives in
+:mod:`specloco.data.collect`, which imports the env lazily so reading data never needs MJX.
+"""
+
+from specloco.data.dataset import (
+    FORMAT,
+    FORMAT_VERSION,
+    REGIMES,
+    Dataset,
+    DatasetError,
+    RegimeData,
+    SignalInfo,
+    build_meta,
+    data_hash_of,
+    file_sha256,
+    load_dataset,
+    summarize_dataset,
+    validate_dataset,
+    write_dataset,
+)
+
+__all__ = [
+    "FORMAT", "FORMAT_VERSION", "REGIMES", "Dataset", "DatasetError", "RegimeData", "SignalInfo", "build_meta",
+    "data_hash_of", "file_sha256", "load_dataset", "summarize_dataset", "validate_dataset", "write_dataset",
+]

@@ -1,0 +1,42 @@
+"""Fit PSTL thresholds to expert data (quantiles) and filter specs by expert consistency.
+
+Public API::
+
+    from specloco.fitting import fit_spec_set, filter_spec_set, render_report, FitConfig, FilterConfig
+    fitted = fit_spec_set(load_spec_set("human-mg"), load_dataset(DIR), FitConfig()).spec_set
+    result = filter_spec_set(fitted, dataset, FilterConfig(rule="ge0"))
+    markdown = render_report(result, dataset)
+
+Neither needs the env: they read only a dataset folder (:mod:`specloco.data.dataset`).
+"""
+
+from specloco.fitting.filtering import (
+    RULES,
+    FilterConfig,
+    FilterResult,
+    RegimeStats,
+    SpecStats,
+    filter_spec_set,
+    judge,
+    render_report,
+    spec_robustness,
+)
+from specloco.fitting.thresholds import (
+    DEFAULT_HORIZON,
+    DEFAULT_WARMUP,
+    Bound,
+    FitConfig,
+    FitError,
+    FitResult,
+    FitRow,
+    eval_expr,
+    fit_spec,
+    fit_spec_set,
+    infer_bounds,
+)
+
+__all__ = [
+    "DEFAULT_HORIZON", "DEFAULT_WARMUP", "RULES", "Bound", "FilterConfig", "FilterResult", "FitConfig", "FitError",
+    "FitResult", "FitRow", "RegimeStats", "SpecStats", "eval_expr", "filter_spec_set", "fit_spec", "fit_spec_set",
+    "infer_bounds", "judge", "render_report", "spec_robustness",
+]

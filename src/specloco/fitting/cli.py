@@ -1,0 +1,107 @@
+"""``specloco fit`` and ``specloco filter``."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+from specloco.data.dataset import load_dataset
+from specloco.fitting.filtering import RULES, FilterConfig, filter_spec_set, render_report
+from specloco.fitting.thresholds import DEFAULT_WARMUP, FitConfig, FitError, fit_spec_set
+from specloco.stl.specset import load_spec_set, save_spec_set
+
+
+def register(subparsers) -> None:
+    fit = subparsers.add_parser(
+        "fit",
+        help="fit a spec set's thresholds to expert data (upper quantile for ceilings, lower for floors)",
+        description="Set every free parameter of SPECSET to a quantile of the expression it bounds on the "
+        "expert data: upper for ceilings (e <= p), lower for floors (e >= p); per regime for "
+        "mode-specific specs, pooled for shared ones.",
+    )
+    fit.add_argument("spec_set", metavar="SPECSET", help="spec-set YAML path or bundled name (e.g. human-mg)")
+    fit.add_argument("--data", required=True, metavar="DATA_DIR", help="expert dataset folder (specloco collect)")
+    fit.add_argument("--out", required=True, metavar="FITTED.yaml", help="output spec set")
+    fit.add_argument("--upper-q", type=float, default=0.95, help="quantile for ceilings (default 0.95)")
+    fit.add_argument("--lower-q", type=float, default=0.05, help="quantile for floors (default 0.05)")
+    fit.add_argument("--horizon", type=int, default=None, help="robustness horizon H (default: the spec set's, or 10)")
+    fit.add_argument("--warmup", type=int, default=DEFAULT_WARMUP,
+                     help=f"steps dropped at the start of each trajectory (default {DEFAULT_WARMUP})")
+    fit.set_defaults(func=_fit)
+
+    flt = subparsers.add_parser(
+        "filter",
+        help="expert-consistency filter: drop specs whose median robustness on expert data is negative",
+        description="Evaluate each spec's exact robustness on the expert data at valid times and keep it iff "
+        "the median is >= 0 (--rule ge0, the paper) or > 0 (--rule gt0). Dropped specs stay in the "
+        "output, marked status: dropped.",
+    )
+    flt.add_argument("spec_set", metavar="FITTED.yaml", help="fitted spec set (path or bundled name)")
+    flt.add_argument("--data", required=True, metavar="DATA_DIR", help="expert dataset folder")
+    flt.add_argument("--out", required=True, metavar="FILTERED.yaml", help="output spec set")
+    flt.add_argument("--report", metavar="REPORT.md", help="Markdown report (default: next to --out)")
+    flt.add_argument("--rule", choices=sorted(RULES), default="ge0", help="ge0: median >= 0 (default); gt0: > 0")
+    flt.add_argument("--horizon", type=int, default=None, help="robustness horizon H (default: the spec set's, or 10)")
+    flt.add_argument("--warmup", type=int, default=DEFAULT_WARMUP,
+                     help=f"steps dropped at the start of each trajectory (default {DEFAULT_WARMUP})")
+    flt.set_defaults(func=_filter)
+
+
+def _console():
+    from rich.console import Console
+
+    return Console(highlight=False)
+
+
+def _fit(args) -> int:
+    config = FitConfig(upper_q=args.upper_q, lower_q=args.lower_q, horizon=args.horizon, warmup=args.warmup)
+    spec_set = load_spec_set(args.spec_set)
+    dataset = load_dataset(args.data)
+    result = fit_spec_set(spec_set, dataset, config)
+    save_spec_set(result.spec_set, args.out)
+    from rich.table import Table
+
+    table = Table(title=f"fitted {spec_set.name!r} on {args.data} (H = {result.spec_set.horizon})")
+    for col in ("spec", "param", "side", "q", "value", "samples", "regimes", "bounds"):
+        table.add_column(col, justify="right" if col in ("q", "value", "samples") else "left")
+    for r in result.rows:
+        table.add_row(r.spec, r.param, "ceiling" if r.side == "upper" else "floor", f"{r.quantile:g}",
+                      f"{r.value:.4g}", str(r.samples), ",".join(r.regimes), r.expression)
+    console = _console()
+    console.print(table)
+    for w in result.warnings:
+        console.print(f"warning: {w}")
+    console.print(f"wrote {args.out} ({len(result.rows)} value(s) fitted)")
+    return 0
+
+
+def _filter(args) -> int:
+    config = FilterConfig(rule=args.rule, horizon=args.horizon, warmup=args.warmup)
+    out = Path(args.out)
+    report = Path(args.report) if args.report else out.with_suffix(".md")
+    if report.resolve() == out.resolve():
+        raise FitError(f"--report and --out are the same file ({out})")
+    spec_set = load_spec_set(args.spec_set)
+    dataset = load_dataset(args.data)
+    result = filter_spec_set(spec_set, dataset, config)
+    text = render_report(result, dataset)
+    # Both outputs or neither: the report goes to a temp file that is renamed after the spec set is saved.
+    report.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=report.parent, prefix=f".{report.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        save_spec_set(result.spec_set, out)
+        os.replace(tmp, report)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    console = _console()
+    for s in result.stats:
+        mark = "[green]kept   [/green]" if s.kept else "[red]dropped[/red]"
+        console.print(f"{mark} {s.name:<28} median {s.median:+.4g}  q05 {s.q05:+.4g}  sat {100 * s.satisfaction:5.1f} %")
+    kept = sum(s.kept for s in result.stats)
+    console.print(f"kept {kept} of {len(result.stats)} specs; wrote {out} and {report}")
+    return 0

@@ -1,0 +1,275 @@
+"""The expert-consistency filter (paper §III-C): drop specs the expert itself violates.
+
+For each spec, its exact (min/max) robustness is evaluated on every expert trajectory of the regimes
+that judge it (its mode for a mode-specific spec, all regimes for a shared one). The values at the
+valid times — alive steps (up to and including ``done``) with ``t >= max(warmup, lookback)``, where
+``lookback >= H`` is the history the formula reads — form the set ``R``. The spec is kept iff
+``median(R) >= 0`` (rule ``ge0``, the paper's) or ``median(R) > 0`` (rule ``gt0``, one of the paper
+code's variants). Dropped specs stay in the output with ``status: dropped``; every spec gets a
+``filter`` mapping with its statistics and the reason of the decision.
+
+Statistics per spec: sample count, median, 5 % quantile (NumPy linear), satisfaction rate (share of
+samples with ``ρ >= 0`` for rule ``ge0``, ``ρ > 0`` for ``gt0``), and the same per regime.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import datetime as _dt
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from specloco.data.dataset import Dataset
+from specloco.fitting.thresholds import (
+    DEFAULT_WARMUP,
+    FitError,
+    check_against_data,
+    resolve_horizon,
+    spec_regimes,
+)
+from specloco.stl import compile_spec
+from specloco.stl.errors import UnboundParameterError
+from specloco.stl.specset import Spec, SpecSet
+
+RULES = {"ge0": "median >= 0", "gt0": "median > 0"}
+
+
+@dataclasses.dataclass(frozen=True)
+class FilterConfig:
+    """Settings of ``specloco filter``.
+
+    Attributes:
+        rule: ``ge0`` (keep iff median ρ >= 0, the paper) or ``gt0`` (keep iff median ρ > 0).
+        horizon: robustness horizon H; None uses the spec set's (or 10).
+        warmup: steps dropped at the start of each trajectory.
+    """
+
+    rule: str = "ge0"
+    horizon: int | None = None
+    warmup: int = DEFAULT_WARMUP
+
+    def __post_init__(self):
+        if self.rule not in RULES:
+            raise FitError(f"unknown filter rule {self.rule!r}; use 'ge0' (median >= 0) or 'gt0' (median > 0)")
+        if self.horizon is not None and (not isinstance(self.horizon, int) or self.horizon < 0):
+            raise FitError(f"horizon must be a non-negative integer, got {self.horizon!r}")
+        if not isinstance(self.warmup, int) or self.warmup < 0:
+            raise FitError(f"warmup must be a non-negative integer, got {self.warmup!r}")
+
+
+@dataclasses.dataclass(frozen=True)
+class RegimeStats:
+    samples: int
+    median: float
+    q05: float
+    satisfaction: float
+
+
+@dataclasses.dataclass(frozen=True)
+class SpecStats:
+    """The filter's findings for one spec.
+
+    Attributes:
+        name, group, mode: from the spec.
+        regimes: the regimes that judged it.
+        samples: number of robustness values in ``R``.
+        median, q05: median and 5 % quantile of ``R``.
+        satisfaction: share of ``R`` that satisfies the rule's sign test.
+        per_regime: regime -> :class:`RegimeStats`.
+        kept: the decision.
+        reason: one line explaining it.
+        params: the parameter values used.
+    """
+
+    name: str
+    group: str
+    mode: str | None
+    regimes: tuple[str, ...]
+    samples: int
+    median: float
+    q05: float
+    satisfaction: float
+    per_regime: Mapping[str, RegimeStats]
+    kept: bool
+    reason: str
+    params: Mapping[str, float]
+
+
+@dataclasses.dataclass(frozen=True)
+class FilterResult:
+    spec_set: SpecSet
+    stats: tuple[SpecStats, ...]
+    rule: str
+    horizon: int
+    warmup: int
+    data_hash: str
+    data_path: str
+
+
+def _satisfied(rho: np.ndarray, rule: str) -> np.ndarray:
+    return rho >= 0 if rule == "ge0" else rho > 0
+
+
+def _stats(rho: np.ndarray, rule: str) -> RegimeStats:
+    return RegimeStats(
+        samples=int(rho.size),
+        median=float(np.median(rho)),
+        q05=float(np.quantile(rho, 0.05)),
+        satisfaction=float(np.mean(_satisfied(rho, rule))),
+    )
+
+
+def spec_robustness(spec: Spec, dataset: Dataset, horizon: int, warmup: int) -> dict[str, np.ndarray]:
+    """Exact robustness of ``spec`` at its valid times, per judging regime: regime -> [K] float64.
+
+    Raises:
+        FitError: unfitted parameters, no valid samples, or NaN robustness.
+    """
+    where = f"spec {spec.name!r}"
+    try:
+        params = spec.param_values()
+    except UnboundParameterError as exc:  # names the spec and says to run `specloco fit`
+        raise FitError(str(exc)) from None
+    compiled = compile_spec(spec, dataset.signal_shapes(), horizon=horizon, semantics="exact")
+    start = max(int(warmup), compiled.lookback)
+    out: dict[str, np.ndarray] = {}
+    for r in spec_regimes(spec, dataset):
+        data = dataset.regimes[r]
+        rho = np.asarray(compiled.robustness({n: data.signals[n] for n in compiled.signals}, params), np.float64)
+        mask = data.valid(start)
+        values = rho[mask]
+        if not np.all(np.isfinite(values)):
+            bad = np.argwhere(~np.isfinite(rho) & mask)[0]
+            raise FitError(
+                f"{where}: robustness is NaN/inf on {r} data (first at trajectory {bad[0]}, step {bad[1]}); "
+                "does the formula divide by a signal that can be zero?"
+            )
+        out[r] = values
+    if sum(v.size for v in out.values()) == 0:
+        raise FitError(f"{where}: no valid samples (steps >= {start} of alive trajectories in {list(out)})")
+    return out
+
+
+def judge(spec: Spec, per_regime: Mapping[str, np.ndarray], rule: str) -> SpecStats:
+    """Decide on one spec from its robustness values per regime."""
+    pooled = np.concatenate([v for v in per_regime.values()])
+    total = _stats(pooled, rule)
+    stats = {r: _stats(v, rule) for r, v in per_regime.items() if v.size}
+    kept = total.median >= 0 if rule == "ge0" else total.median > 0
+    sign = (">=" if rule == "ge0" else ">") if kept else ("<" if rule == "ge0" else "<=")
+    scope = ", ".join(per_regime)
+    if kept:
+        reason = f"kept: median robustness {total.median:.4g} {sign} 0 on {total.samples} expert samples ({scope})"
+    else:
+        reason = (
+            f"dropped: median robustness {total.median:.4g} {sign} 0 on {total.samples} expert samples ({scope}); "
+            f"the expert satisfies it at only {100 * total.satisfaction:.1f} % of the valid steps"
+        )
+    return SpecStats(
+        spec.name, spec.group, spec.mode, tuple(per_regime), total.samples, total.median, total.q05,
+        total.satisfaction, stats, bool(kept), reason, spec.param_values(),
+    )
+
+
+def filter_spec_set(spec_set: SpecSet, dataset: Dataset, config: FilterConfig = FilterConfig()) -> FilterResult:
+    """Judge every spec (previous decisions are re-evaluated) and mark each active or dropped.
+
+    Returns:
+        :class:`FilterResult`: the spec set with ``status``/``filter`` per spec and
+        ``metadata.filter``, and the statistics per spec.
+
+    Raises:
+        FitError: a spec is not fitted, its regime is missing from the data, or its robustness is NaN.
+    """
+    horizon = resolve_horizon(spec_set, config.horizon)
+    check_against_data(spec_set, dataset)
+    date = _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+    all_stats, specs = [], []
+    for spec in spec_set.specs:
+        stats = judge(spec, spec_robustness(spec, dataset, horizon, config.warmup), config.rule)
+        all_stats.append(stats)
+        record: dict[str, Any] = {
+            "decision": "kept" if stats.kept else "dropped",
+            "reason": stats.reason,
+            "rule": RULES[config.rule],
+            "median": stats.median,
+            "q05": stats.q05,
+            "satisfaction": stats.satisfaction,
+            "samples": stats.samples,
+            "regimes": {
+                r: {"median": s.median, "q05": s.q05, "satisfaction": s.satisfaction, "samples": s.samples}
+                for r, s in stats.per_regime.items()
+            },
+            "data": dataset.data_hash,
+            "horizon": horizon,
+            "warmup": config.warmup,
+            "date": date,
+        }
+        specs.append(dataclasses.replace(spec, status="active" if stats.kept else "dropped", filter=record))
+    metadata = dict(spec_set.metadata)
+    metadata["filter"] = {
+        "rule": RULES[config.rule],
+        "data": dataset.data_hash,
+        "data_path": str(dataset.path),
+        "horizon": horizon,
+        "warmup": config.warmup,
+        "kept": [s.name for s in all_stats if s.kept],
+        "dropped": [s.name for s in all_stats if not s.kept],
+        "date": date,
+    }
+    out = dataclasses.replace(spec_set, specs=tuple(specs), horizon=horizon, metadata=metadata)
+    return FilterResult(out, tuple(all_stats), config.rule, horizon, config.warmup, dataset.data_hash, str(dataset.path))
+
+
+# ------------------------------------------------------------------------------------------
+# The Markdown report.
+
+
+def _num(x: float) -> str:
+    return f"{x:.4g}"
+
+
+def render_report(result: FilterResult, dataset: Dataset | None = None) -> str:
+    """The filter report: one table row per spec, then per-regime medians."""
+    ss = result.spec_set
+    kept = [s for s in result.stats if s.kept]
+    dropped = [s for s in result.stats if not s.kept]
+    lines = [
+        f"# Expert-consistency filter: `{ss.name}` ({ss.setting})",
+        "",
+        f"- Data: `{result.data_path}` (hash `{result.data_hash[:16]}`)",
+    ]
+    if dataset is not None:
+        counts = ", ".join(f"{r} {d.num_trajectories}×{d.steps}" for r, d in dataset.regimes.items())
+        expert = (dataset.meta.get("expert") or {}).get("id", "unknown")
+        lines.append(f"- Expert: `{expert}`; trajectories × steps per regime: {counts}")
+    lines += [
+        f"- Rule: keep a spec iff its {RULES[result.rule].replace('>=', '≥')} (exact robustness, horizon H = "
+        f"{result.horizon}, steps before max({result.warmup}, lookback) and after termination excluded)",
+        f"- Kept {len(kept)} of {len(result.stats)} specs"
+        + (f"; dropped: {', '.join(f'`{s.name}`' for s in dropped)}" if dropped else "; none dropped"),
+        "",
+        "| Spec | Group | Mode | Parameters | Samples | Median ρ | 5 % quantile ρ | Satisfied | Decision | Reason |",
+        "|---|---|---|---|---:|---:|---:|---:|---|---|",
+    ]
+    for s in result.stats:
+        params = ", ".join(f"{k}={_num(v)}" for k, v in s.params.items()) or "—"
+        decision = "**kept**" if s.kept else "**dropped**"
+        reason = s.reason.split(": ", 1)[1] if ": " in s.reason else s.reason
+        lines.append(
+            f"| `{s.name}` | {s.group} | {s.mode or 'all'} | {params} | {s.samples} | {_num(s.median)} | "
+            f"{_num(s.q05)} | {100 * s.satisfaction:.1f} % | {decision} | {reason} |"
+        )
+    regimes = [r for r in ("walking_trot", "trot", "bound") if any(r in s.per_regime for s in result.stats)]
+    lines += ["", "## Per regime", "", "Median robustness (satisfaction rate) on each regime's expert data.", ""]
+    lines.append("| Spec | " + " | ".join(regimes) + " |")
+    lines.append("|---|" + "---:|" * len(regimes))
+    for s in result.stats:
+        cells = []
+        for r in regimes:
+            st = s.per_regime.get(r)
+            cells.append("—" if st is None else f"{_num(st.median)} ({100 * st.satisfaction:.0f} %)")
+        lines.append(f"| `{s.name}` | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"

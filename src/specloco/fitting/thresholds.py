@@ -1,0 +1,533 @@
+"""Fit PSTL thresholds to expert data by quantiles, with the direction read off the formula.
+
+For every free parameter ``p`` of a spec (``fit: auto | upper | lower``) the fitter
+
+1. finds each predicate margin ``p`` appears in. A comparison ``l < r`` / ``l <= r`` has margin
+   ``r - l``, ``l > r`` / ``l >= r`` has ``l - r``; a chained ``a <= e <= b`` has one margin per
+   adjacent pair, so ``a`` and ``b`` are fitted separately;
+2. writes the margin as ``c·p + g`` with a constant ``c != 0``. This succeeds through ``+``, ``-``,
+   unary minus and multiplication / division by constants (numbers or fixed parameters); ``p``
+   inside ``abs``/``min``/``max``, multiplied by a signal, or in a denominator is rejected;
+3. takes the polarity of the predicate in the formula (``not`` and the left side of ``->`` flip it;
+   ``and``, ``or``, ``G``, ``F`` keep it). The spec's robustness then grows with ``p`` when
+   ``polarity·c > 0``: ``p`` is a *ceiling* (``e <= p``) and gets the upper quantile (default 0.95)
+   of the bounded expression ``e = -g/c``; otherwise ``p`` is a *floor* and gets the lower quantile
+   (default 0.05). A parameter used as a ceiling in one place and a floor in another is rejected;
+4. evaluates ``e`` on the expert data: only the regime of a mode-specific spec, all regimes pooled for
+   a shared spec; only alive steps (not after ``done``) with ``t >= max(warmup, lookback)``; all
+   components of vector signals pooled; all uses of the parameter pooled.
+
+Quantiles are NumPy's default (linear interpolation). Each fitted value carries provenance: data
+hash, quantile level and side, regimes, sample count, bounded expression, horizon, warm-up and date.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import datetime as _dt
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+from specloco.data.dataset import Dataset, RegimeData
+from specloco.stl import ast
+from specloco.stl.errors import SpecError, UnknownSignalError
+from specloco.stl.printer import format_node
+from specloco.stl.specset import MODES, ParamRule, Spec, SpecSet, validate_spec_set
+
+DEFAULT_HORIZON = 10
+DEFAULT_WARMUP = 50
+"""Control steps dropped at the start of every trajectory (the paper drops the first 50 of 500)."""
+
+
+class FitError(SpecError):
+    """A spec whose parameters cannot be fitted (not monotone, no data, ...); names spec and parameter."""
+
+
+@dataclasses.dataclass(frozen=True)
+class FitConfig:
+    """Settings of ``specloco fit``.
+
+    Attributes:
+        upper_q: quantile for ceilings (``e <= p``).
+        lower_q: quantile for floors (``e >= p``).
+        horizon: robustness horizon H; None uses the spec set's (or 10).
+        warmup: steps dropped at the start of each trajectory.
+    """
+
+    upper_q: float = 0.95
+    lower_q: float = 0.05
+    horizon: int | None = None
+    warmup: int = DEFAULT_WARMUP
+
+    def __post_init__(self):
+        for name in ("upper_q", "lower_q"):
+            q = getattr(self, name)
+            if isinstance(q, bool) or not isinstance(q, (int, float)) or not 0.0 <= q <= 1.0:
+                raise FitError(f"{name.replace('_', '-')} must be a number in [0, 1], got {q!r}")
+        if self.horizon is not None and (not isinstance(self.horizon, int) or self.horizon < 0):
+            raise FitError(f"horizon must be a non-negative integer, got {self.horizon!r}")
+        if not isinstance(self.warmup, int) or self.warmup < 0:
+            raise FitError(f"warmup must be a non-negative integer, got {self.warmup!r}")
+
+
+@dataclasses.dataclass(frozen=True)
+class Bound:
+    """One use of a parameter: the predicate margin is zero where ``param == expr``.
+
+    Attributes:
+        param: parameter name.
+        side: ``"upper"`` (a ceiling: robustness grows with the parameter) or ``"lower"`` (a floor).
+        expr: the bounded expression (signals, numbers, fixed parameters).
+        predicate: text of the comparison it comes from.
+    """
+
+    param: str
+    side: str
+    expr: ast.Expr
+    predicate: str
+
+    @property
+    def text(self) -> str:
+        return format_node(self.expr)
+
+
+@dataclasses.dataclass(frozen=True)
+class FitRow:
+    """One fitted value (for tables and tests)."""
+
+    spec: str
+    param: str
+    side: str
+    quantile: float
+    value: float
+    samples: int
+    regimes: tuple[str, ...]
+    expression: str
+
+
+@dataclasses.dataclass(frozen=True)
+class FitResult:
+    spec_set: SpecSet
+    rows: tuple[FitRow, ...]
+    warnings: tuple[str, ...] = ()
+
+
+# ------------------------------------------------------------------------------------------
+# Monotonicity / linearity analysis on the AST.
+
+
+def _is_constant(e: ast.Expr, known: Mapping[str, float]) -> bool:
+    return all(n.name in known for n in ast.walk(e) if isinstance(n, ast.Var))
+
+
+def _const_value(e: ast.Expr, known: Mapping[str, float]) -> float:
+    return float(eval_expr(e, {}, known))
+
+
+def _simplify(e: ast.Expr) -> ast.Expr:
+    """Fold numbers and drop neutral elements so bounded expressions print readably."""
+    if isinstance(e, ast.Neg):
+        x = _simplify(e.operand)
+        if isinstance(x, ast.Num):
+            return ast.Num(-x.value)
+        if isinstance(x, ast.Neg):
+            return x.operand
+        return ast.Neg(x)
+    if isinstance(e, ast.Call):
+        return ast.Call(e.fn, tuple(_simplify(a) for a in e.args))
+    if not isinstance(e, ast.BinOp):
+        return e
+    a, b = _simplify(e.left), _simplify(e.right)
+    an = a.value if isinstance(a, ast.Num) else None
+    bn = b.value if isinstance(b, ast.Num) else None
+    if an is not None and bn is not None:
+        if e.op == "/" and bn == 0:
+            return ast.BinOp(e.op, a, b)
+        return ast.Num({"+": an + bn, "-": an - bn, "*": an * bn, "/": an / bn if bn else 0.0}[e.op])
+    if e.op == "+":
+        if an == 0:
+            return b
+        if bn == 0:
+            return a
+        if isinstance(b, ast.Neg):
+            return _simplify(ast.BinOp("-", a, b.operand))
+        if bn is not None and bn < 0:
+            return ast.BinOp("-", a, ast.Num(-bn))
+    if e.op == "-":
+        if bn == 0:
+            return a
+        if an == 0:
+            return _simplify(ast.Neg(b))
+        if isinstance(b, ast.Neg):
+            return _simplify(ast.BinOp("+", a, b.operand))
+        if bn is not None and bn < 0:
+            return ast.BinOp("+", a, ast.Num(-bn))
+    if e.op == "*":
+        if an == 1:
+            return b
+        if bn == 1:
+            return a
+        if an == -1:
+            return _simplify(ast.Neg(b))
+        if bn == -1:
+            return _simplify(ast.Neg(a))
+    if e.op == "/":
+        if bn == 1:
+            return a
+        if bn == -1:
+            return _simplify(ast.Neg(a))
+    return ast.BinOp(e.op, a, b)
+
+
+def _linear(e: ast.Expr, p: str, known: Mapping[str, float], where: str) -> tuple[float, ast.Expr]:
+    """Write ``e`` as ``coef * p + rest`` (``rest`` free of ``p``); raise FitError if it is not linear."""
+    if not any(isinstance(n, ast.Var) and n.name == p for n in ast.walk(e)):
+        return 0.0, e
+    if isinstance(e, ast.Var):
+        return 1.0, ast.Num(0.0)
+    if isinstance(e, ast.Neg):
+        a, r = _linear(e.operand, p, known, where)
+        return -a, ast.Neg(r)
+    if isinstance(e, ast.Call):
+        raise FitError(
+            f"{where}: parameter {p!r} appears inside {e.fn}(...) in '{format_node(e)}', so the margin is "
+            f"not monotone in it (write the predicate with {p!r} outside {e.fn}, e.g. 'abs(x) <= {p}')"
+        )
+    if isinstance(e, ast.BinOp):
+        al, rl = _linear(e.left, p, known, where)
+        ar, rr = _linear(e.right, p, known, where)
+        if e.op in "+-":
+            sign = 1.0 if e.op == "+" else -1.0
+            return al + sign * ar, ast.BinOp(e.op, rl, rr)
+        if e.op == "*":
+            if _mentions(e.left, p) and _mentions(e.right, p):
+                raise FitError(f"{where}: parameter {p!r} is multiplied by itself in '{format_node(e)}' (not linear)")
+            other, coef, rest = (e.right, al, rl) if _mentions(e.left, p) else (e.left, ar, rr)
+            if not _is_constant(other, known):
+                raise FitError(
+                    f"{where}: parameter {p!r} is multiplied by '{format_node(other)}' in '{format_node(e)}'; "
+                    "the margin is monotone in a parameter only when it is multiplied by constants"
+                )
+            k = _const_value(other, known)
+            return coef * k, ast.BinOp("*", rest, ast.Num(k))
+        if e.op == "/":
+            if _mentions(e.right, p):
+                raise FitError(
+                    f"{where}: parameter {p!r} appears in the denominator of '{format_node(e)}'; "
+                    "the fitter needs it linear (e.g. multiply both sides out)"
+                )
+            if not _is_constant(e.right, known):
+                raise FitError(
+                    f"{where}: parameter {p!r} is divided by '{format_node(e.right)}' in '{format_node(e)}'; "
+                    "the margin is monotone in a parameter only when it is divided by constants"
+                )
+            k = _const_value(e.right, known)
+            if k == 0:
+                raise FitError(f"{where}: '{format_node(e)}' divides by zero")
+            return al / k, ast.BinOp("/", rl, ast.Num(k))
+    raise TypeError(e)
+
+
+def _mentions(e: ast.Expr, p: str) -> bool:
+    return any(isinstance(n, ast.Var) and n.name == p for n in ast.walk(e))
+
+
+def infer_bounds(
+    formula: ast.Formula | str,
+    params: Sequence[str],
+    known: Mapping[str, float] | None = None,
+    where: str = "formula",
+) -> dict[str, list[Bound]]:
+    """The uses of each parameter in ``params`` and the direction the formula's robustness moves in it.
+
+    Args:
+        formula: AST or text.
+        params: the parameters to analyse (free thresholds).
+        known: values of fixed parameters (they count as constants).
+        where: label for error messages (e.g. ``spec 'roll_limit'``).
+
+    Returns:
+        param -> list of :class:`Bound`, one per predicate margin it appears in.
+
+    Raises:
+        FitError: a parameter is not linear with a constant coefficient in some margin, cancels
+            out, or is a ceiling in one place and a floor in another.
+    """
+    if isinstance(formula, str):
+        from specloco.stl.parse import parse_formula
+
+        formula = parse_formula(formula)
+    known = dict(known or {})
+    wanted = set(params)
+    uses: dict[str, list[Bound]] = {p: [] for p in params}
+
+    def visit(f: ast.Formula, polarity: float) -> None:
+        if isinstance(f, ast.Compare):
+            for op, lhs, rhs in zip(f.ops, f.terms, f.terms[1:]):
+                names = {n.name for t in (lhs, rhs) for n in ast.walk(t) if isinstance(n, ast.Var)}
+                for p in sorted(wanted & names):
+                    pred = f"{format_node(lhs)} {op} {format_node(rhs)}"
+                    al, rl = _linear(lhs, p, known, where)
+                    ar, rr = _linear(rhs, p, known, where)
+                    if op[0] == "<":  # margin = rhs - lhs = (ar - al) p + (rr - rl)
+                        coef, num = ar - al, ast.BinOp("-", rl, rr)
+                    else:  # margin = lhs - rhs = (al - ar) p + (rl - rr)
+                        coef, num = al - ar, ast.BinOp("-", rr, rl)
+                    if coef == 0:
+                        raise FitError(f"{where}: parameter {p!r} cancels out of '{pred}', so it cannot be fitted")
+                    others = sorted(
+                        n.name for n in ast.walk(num) if isinstance(n, ast.Var) and n.name in wanted
+                    )
+                    if others:
+                        raise FitError(
+                            f"{where}: parameter {p!r} is compared with an expression that contains the free "
+                            f"parameter(s) {others} in '{pred}'; fix all but one of them (fit: fixed)"
+                        )
+                    expr = _simplify(ast.BinOp("/", num, ast.Num(coef)))
+                    side = "upper" if polarity * coef > 0 else "lower"
+                    uses[p].append(Bound(p, side, expr, pred))
+            return
+        if isinstance(f, ast.Not):
+            visit(f.operand, -polarity)
+        elif isinstance(f, ast.Implies):
+            visit(f.left, -polarity)
+            visit(f.right, polarity)
+        else:
+            for child in ast.children(f):
+                visit(child, polarity)
+
+    visit(formula, 1.0)
+    for p, bounds in uses.items():
+        sides = {b.side for b in bounds}
+        if len(sides) > 1:
+            ups = "; ".join(f"'{b.predicate}'" for b in bounds if b.side == "upper")
+            lows = "; ".join(f"'{b.predicate}'" for b in bounds if b.side == "lower")
+            raise FitError(
+                f"{where}: parameter {p!r} is a ceiling in {ups} but a floor in {lows}; the spec is not "
+                "monotone in it (use two parameters)"
+            )
+    return uses
+
+
+# ------------------------------------------------------------------------------------------
+# Evaluating expressions on NumPy data.
+
+
+def _rank(e: ast.Expr, shapes: Mapping[str, tuple[int, ...]]) -> int:
+    return max((len(shapes[n.name]) for n in ast.walk(e) if isinstance(n, ast.Var) and n.name in shapes), default=0)
+
+
+def eval_expr(
+    e: ast.Expr,
+    signals: Mapping[str, np.ndarray],
+    params: Mapping[str, float],
+    shapes: Mapping[str, tuple[int, ...]] | None = None,
+) -> np.ndarray:
+    """Value of an expression on arrays (float64).
+
+    Args:
+        e: the expression.
+        signals: name -> [..., T, *shape] arrays.
+        params: name -> value for parameters.
+        shapes: component shape per signal (default: scalars).
+
+    Returns:
+        [..., T, *components] where components is the shape of the highest-rank signal used
+        (lower-rank signals get trailing singleton axes, as in the STL engine).
+    """
+    shapes = shapes or {n: () for n in signals}
+    rank = _rank(e, shapes)
+
+    def go(x):
+        if isinstance(x, ast.Num):
+            return np.float64(x.value)
+        if isinstance(x, ast.Var):
+            if x.name in signals:
+                a = np.asarray(signals[x.name], np.float64)
+                own = len(shapes.get(x.name, ()))
+                return a.reshape(a.shape + (1,) * (rank - own))
+            if x.name in params:
+                return np.float64(params[x.name])
+            raise FitError(f"'{x.name}' is neither a signal in the data nor a parameter with a value")
+        if isinstance(x, ast.Neg):
+            return -go(x.operand)
+        if isinstance(x, ast.BinOp):
+            a, b = go(x.left), go(x.right)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                return {"+": np.add, "-": np.subtract, "*": np.multiply, "/": np.divide}[x.op](a, b)
+        if isinstance(x, ast.Call):
+            args = [go(a) for a in x.args]
+            if x.fn == "abs":
+                return np.abs(args[0])
+            fn = np.minimum if x.fn == "min" else np.maximum
+            out = args[0]
+            for a in args[1:]:
+                out = fn(out, a)
+            return out
+        raise TypeError(x)
+
+    try:
+        return go(e)
+    except ValueError as exc:  # broadcasting of incompatible vector signals
+        raise FitError(f"cannot evaluate '{format_node(e)}': {exc}") from None
+
+
+# ------------------------------------------------------------------------------------------
+# Fitting a spec set.
+
+
+def spec_regimes(spec: Spec, dataset: Dataset) -> tuple[str, ...]:
+    """The regimes whose data judge ``spec``: its mode, or every regime in the data."""
+    if spec.mode is not None:
+        if spec.mode not in dataset.regimes:
+            have = ", ".join(dataset.regimes) or "none"
+            raise FitError(
+                f"spec {spec.name!r} is for regime {spec.mode!r}, but the dataset {dataset.path} has no "
+                f"{spec.mode} trajectories (it has: {have}); collect them with --regime {spec.mode}"
+            )
+        return (spec.mode,)
+    return tuple(dataset.regimes)
+
+
+def check_against_data(spec_set: SpecSet, dataset: Dataset) -> None:
+    """Every signal a spec uses is in the dataset (else a clear error naming spec and signal)."""
+    try:
+        validate_spec_set(spec_set, dataset.signal_info)
+    except UnknownSignalError as exc:
+        raise FitError(f"{exc} — the dataset {dataset.path} has no such signal") from None
+
+
+def resolve_horizon(spec_set: SpecSet, horizon: int | None) -> int:
+    if horizon is not None:
+        return int(horizon)
+    return int(spec_set.horizon) if spec_set.horizon is not None else DEFAULT_HORIZON
+
+
+def _lookback(spec: Spec, horizon: int, shapes) -> int:
+    from specloco.stl import compile_spec
+
+    return compile_spec(spec, shapes, horizon=horizon).lookback
+
+
+def valid_start(spec: Spec, horizon: int, warmup: int, shapes) -> int:
+    """First step at which a spec's value counts: ``max(warmup, lookback)``."""
+    return max(int(warmup), _lookback(spec, horizon, shapes))
+
+
+def _today() -> str:
+    return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+
+
+def fit_spec(
+    spec: Spec,
+    dataset: Dataset,
+    config: FitConfig,
+    horizon: int,
+) -> tuple[Spec, list[FitRow], list[str]]:
+    """Fit the free parameters of one spec. Returns (fitted spec, rows, warnings)."""
+    where = f"spec {spec.name!r}"
+    free = [n for n, r in spec.params.items() if r.fit != "fixed"]
+    if not free:
+        return spec, [], []
+    known = {n: float(r.value) for n, r in spec.params.items() if r.fit == "fixed"}
+    uses = infer_bounds(spec.ast, free, known, where)
+    shapes = dataset.signal_shapes()
+    regimes = spec_regimes(spec, dataset)
+    start = valid_start(spec, horizon, config.warmup, shapes)
+    params = dict(spec.params)
+    rows: list[FitRow] = []
+    warnings: list[str] = []
+    for p in free:
+        rule = spec.params[p]
+        bounds = uses[p]
+        if not bounds:
+            raise FitError(f"{where}: parameter {p!r} is not used in any predicate, so there is nothing to fit")
+        inferred = bounds[0].side
+        side = inferred
+        if rule.fit in ("upper", "lower"):
+            side = rule.fit
+            if side != inferred:
+                warnings.append(
+                    f"{where}: parameter {p!r} is a {'ceiling' if inferred == 'upper' else 'floor'} in the formula, "
+                    f"but fit: {rule.fit} asks for the {rule.fit} quantile; using {rule.fit} as asked"
+                )
+        q = rule.quantile if rule.quantile is not None else (config.upper_q if side == "upper" else config.lower_q)
+        values = []
+        for r in regimes:
+            data: RegimeData = dataset.regimes[r]
+            mask = data.valid(start)
+            for b in bounds:
+                names = {n.name for n in ast.walk(b.expr) if isinstance(n, ast.Var) and n.name in shapes}
+                v = eval_expr(b.expr, {n: data.signals[n] for n in names}, known, shapes)
+                components = np.shape(v)[mask.ndim:] if np.ndim(v) >= mask.ndim else ()
+                v = np.broadcast_to(v, mask.shape + components)
+                values.append(v[mask].reshape(-1))
+        pooled = np.concatenate(values) if values else np.zeros(0)
+        if pooled.size == 0:
+            raise FitError(
+                f"{where}: no valid samples to fit {p!r} (regimes {list(regimes)}, steps >= {start}; "
+                "every trajectory ended before that step?)"
+            )
+        bad = ~np.isfinite(pooled)
+        if bad.any():
+            raise FitError(
+                f"{where}: the expression bounded by {p!r} ('{bounds[0].text}') is NaN/inf on {int(bad.sum())} "
+                "expert samples (division by a signal that is zero?)"
+            )
+        value = float(np.quantile(pooled, q))
+        exprs = sorted({b.text for b in bounds})
+        provenance = {
+            "data": dataset.data_hash,
+            "quantile": float(q),
+            "side": side,
+            "expression": exprs[0] if len(exprs) == 1 else exprs,
+            "regimes": list(regimes),
+            "samples": int(pooled.size),
+            "horizon": horizon,
+            "warmup": config.warmup,
+            "from_step": start,
+            "date": _today(),
+        }
+        params[p] = ParamRule(value=value, fit=rule.fit, quantile=rule.quantile, provenance=provenance)
+        rows.append(FitRow(spec.name, p, side, float(q), value, int(pooled.size), tuple(regimes), ", ".join(exprs)))
+    return dataclasses.replace(spec, params=params), rows, warnings
+
+
+def fit_spec_set(spec_set: SpecSet, dataset: Dataset, config: FitConfig = FitConfig()) -> FitResult:
+    """Fit every free parameter of every spec (active or dropped) to ``dataset``.
+
+    Returns:
+        :class:`FitResult` with the fitted spec set (its ``horizon`` set to the one used, and
+        ``metadata.fit`` describing the run), one row per fitted value, and warnings.
+
+    Raises:
+        FitError: naming the spec and parameter (non-monotone use, signal missing from the data,
+            no data for a spec's regime, no valid samples, NaN).
+    """
+    horizon = resolve_horizon(spec_set, config.horizon)
+    check_against_data(spec_set, dataset)
+    for spec in spec_set.specs:
+        if spec.mode is not None and spec.mode not in MODES:
+            raise FitError(f"spec {spec.name!r}: unknown mode {spec.mode!r}")
+    specs, rows, warnings = [], [], []
+    for spec in spec_set.specs:
+        fitted, r, w = fit_spec(spec, dataset, config, horizon)
+        specs.append(fitted)
+        rows += r
+        warnings += w
+    metadata: dict[str, Any] = dict(spec_set.metadata)
+    metadata["fit"] = {
+        "data": dataset.data_hash,
+        "data_path": str(dataset.path),
+        "expert": dict(dataset.meta.get("expert") or {}),
+        "regimes": {r: d.num_trajectories for r, d in dataset.regimes.items()},
+        "upper_q": config.upper_q,
+        "lower_q": config.lower_q,
+        "horizon": horizon,
+        "warmup": config.warmup,
+        "date": _today(),
+    }
+    fitted_set = dataclasses.replace(spec_set, specs=tuple(specs), horizon=horizon, metadata=metadata)
+    return FitResult(fitted_set, tuple(rows), tuple(warnings))

@@ -1,0 +1,62 @@
+specloco_spec_set: 1
+name: human-ga
+setting: ga
+description: >-
+  Hand-written gait-agnostic spec set (the paper's Human-STL baseline), following the examples of
+  paper section III-A: motor torque limit (fixed at the 18 N·m actuator limit), roll and pitch bounds,
+  minimum centre-of-mass height, minimum number of support contacts, forward and lateral velocity
+  tracking. Thresholds are symbolic and fitted from expert data (`specloco fit`).
+horizon: 10
+metadata:
+  source: human
+  author: specloco
+specs:
+  - name: torque_limit
+    group: safety
+    mode: null
+    formula: G[0,H](max_abs_torque <= tau_max)
+    description: No motor exceeds the actuator's peak torque.
+    params:
+      tau_max: {value: 18.0, fit: fixed}
+  - name: roll_limit
+    group: safety
+    mode: null
+    formula: G[0,H](abs(roll) <= roll_max)
+    description: The torso stays level sideways.
+    params:
+      roll_max: {fit: auto}
+  - name: pitch_limit
+    group: safety
+    mode: null
+    formula: G[0,H](abs(pitch) <= pitch_max)
+    description: The torso stays level front to back.
+    params:
+      pitch_max: {fit: auto}
+  - name: com_height_min
+    group: safety
+    mode: null
+    formula: G[0,H](com_height >= z_min)
+    description: The centre of mass stays above a minimum height (no crouching or falling).
+    params:
+      z_min: {fit: auto}
+  - name: support_contacts
+    group: safety
+    mode: null
+    formula: G[0,H](contact_count >= n_min)
+    description: At least a minimum number of feet support the body.
+    params:
+      n_min: {fit: auto}
+  - name: vx_tracking
+    group: tracking
+    mode: null
+    formula: G[0,H](abs(vx - vx_cmd) <= eps_vx)
+    description: The forward velocity follows the command.
+    params:
+      eps_vx: {fit: auto}
+  - name: vy_tracking
+    group: tracking
+    mode: null
+    formula: G[0,H](abs(vy - vy_cmd) <= eps_vy)
+    description: The lateral velocity follows the command.
+    params:
+      eps_vy: {fit: auto}

@@ -1,0 +1,224 @@
+"""Monotonicity inference and quantile fits on synthetic data with known quantiles."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from specloco.fitting import FitConfig, FitError, fit_spec_set, infer_bounds
+from specloco.stl import SpecSet, load_spec_set
+from specloco.stl.specset import spec_set_from_dict
+
+# --------------------------------------------------------------------------------------------
+# Direction inference
+
+
+def _sides(formula, params, known=None):
+    return {p: [(b.side, b.text) for b in bs] for p, bs in infer_bounds(formula, params, known).items()}
+
+
+def test_abs_tracking_error_is_a_ceiling_on_the_abs_expression():
+    assert _sides("G[0,H](abs(vx - vx_cmd) <= eps)", ["eps"]) == {"eps": [("upper", "abs(vx - vx_cmd)")]}
+
+
+def test_chained_band_fits_both_ends():
+    assert _sides("G[0,H](p_min <= duty <= p_max)", ["p_min", "p_max"]) == {
+        "p_min": [("lower", "duty")],
+        "p_max": [("upper", "duty")],
+    }
+
+
+def test_negated_parameter_flips_direction():
+    # x >= -a  <=>  a >= -x: a larger a loosens it, so a is a ceiling on -x.
+    assert _sides("x >= -a", ["a"]) == {"a": [("upper", "-x")]}
+    # -a <= x written the other way round gives the same.
+    assert _sides("-a <= x", ["a"]) == {"a": [("upper", "-x")]}
+    # x >= a is a plain floor.
+    assert _sides("G[0,H](com_height >= z_min)", ["z_min"]) == {"z_min": [("lower", "com_height")]}
+
+
+def test_not_and_implies_flip_polarity():
+    assert _sides("not (e > p)", ["p"]) == {"p": [("upper", "e")]}
+    assert _sides("not not (e > p)", ["p"]) == {"p": [("lower", "e")]}
+    # the premise of an implication has negative polarity: e > p harder to meet -> looser spec
+    assert _sides("(e > p) -> (y < 1)", ["p"]) == {"p": [("upper", "e")]}
+    assert _sides("(y < 1) -> (e > p)", ["p"]) == {"p": [("lower", "e")]}
+    assert _sides("G[0,H](F[0,3](not (x >= p)))", ["p"]) == {"p": [("upper", "x")]}
+
+
+def test_constant_factors_and_fixed_parameters():
+    assert _sides("2 * p >= x", ["p"]) == {"p": [("upper", "x / 2")]}
+    assert _sides("x - 3 <= p / 0.5", ["p"]) == {"p": [("upper", "(x - 3) / 2")]}
+    assert _sides("x <= k * p", ["p"], {"k": 2.0}) == {"p": [("upper", "x / 2")]}
+    # a negative constant factor flips the direction: x <= -2 p  <=>  p <= -x / 2
+    assert _sides("x <= -2 * p", ["p"]) == {"p": [("lower", "x / -2")]}
+    assert _sides("x + p - 1 <= 0", ["p"]) == {"p": [("lower", "-(x - 1)")]}
+
+
+def test_each_use_of_a_shared_parameter_is_reported():
+    got = _sides("G[0,H](abs(roll) <= a and abs(pitch) <= a)", ["a"])
+    assert got == {"a": [("upper", "abs(roll)"), ("upper", "abs(pitch)")]}
+
+
+@pytest.mark.parametrize(
+    "formula, needle",
+    [
+        ("abs(x - p) <= 1", "inside abs"),
+        ("max(x, p) <= 1", "inside max"),
+        ("x * p <= 1", "multiplied by 'x'"),
+        ("p * p <= x", "multiplied by itself"),
+        ("1 / p <= x", "denominator"),
+        ("x / y <= p / y", "divided by 'y'"),
+        ("a <= p <= b", "ceiling in 'a <= p' but a floor in 'p <= b'"),
+        ("x <= p and y >= p", "not monotone"),
+        ("x - p <= 1 - p", "cancels out"),
+        ("x <= p + q", "free parameter(s) ['q']"),
+    ],
+)
+def test_non_monotone_uses_are_rejected_naming_spec_and_parameter(formula, needle):
+    with pytest.raises(FitError) as err:
+        infer_bounds(formula, ["p", "q"] if "q" in formula else ["p"], where="spec 'bad'")
+    msg = str(err.value)
+    assert needle in msg and "spec 'bad'" in msg and "'p'" in msg
+
+
+# --------------------------------------------------------------------------------------------
+# Quantile fits
+
+
+def _set(specs, horizon=0, setting="mg") -> SpecSet:
+    return spec_set_from_dict({"name": "t", "setting": setting, "horizon": horizon, "specs": specs})
+
+
+def _ramp(n_traj, steps, offset=0.0):
+    """[N, T] with values offset + 0, 1, 2, ... along time, the same for every trajectory."""
+    return np.tile(np.arange(steps, dtype=np.float32) + offset, (n_traj, 1))
+
+
+def test_upper_and_lower_quantiles_exact(make_dataset):
+    ds = make_dataset({"trot": {"x": _ramp(2, 101)}})
+    specs = [
+        {"name": "ceil", "group": "safety", "formula": "G[0,H](x <= hi)", "params": {"hi": {"fit": "auto"}}},
+        {"name": "floor", "group": "safety", "formula": "G[0,H](x >= lo)", "params": {"lo": {"fit": "auto"}}},
+        {"name": "band", "group": "pattern", "formula": "G[0,H](b_lo <= x <= b_hi)",
+         "params": {"b_lo": {"fit": "auto"}, "b_hi": {"fit": "auto", "quantile": 0.5}}},
+    ]
+    res = fit_spec_set(_set(specs, horizon=0), ds, FitConfig(warmup=0))
+    vals = {(r.spec, r.param): r.value for r in res.rows}
+    # x takes 0..100 (twice): linear quantiles are exact, q95 = 95, q05 = 5, q50 = 50.
+    assert vals[("ceil", "hi")] == pytest.approx(95.0)
+    assert vals[("floor", "lo")] == pytest.approx(5.0)
+    assert vals[("band", "b_lo")] == pytest.approx(5.0)
+    assert vals[("band", "b_hi")] == pytest.approx(50.0)
+    assert all(r.samples == 202 for r in res.rows)
+    fitted = res.spec_set.spec("ceil").params["hi"]
+    prov = fitted.provenance
+    assert prov["data"] == ds.data_hash and prov["quantile"] == 0.95 and prov["side"] == "upper"
+    assert prov["samples"] == 202 and prov["regimes"] == ["trot"] and prov["expression"] == "x"
+    assert {"date", "horizon", "warmup"} <= set(prov)
+    assert fitted.fit == "auto"
+
+
+def test_valid_times_skip_lookback_warmup_and_after_done(make_dataset):
+    x = _ramp(2, 101)
+    x[1, 40:] = 1e6  # trajectory 1 terminates at step 39; later values must not count
+    done = np.zeros((2, 101), bool)
+    done[1, 39] = True
+    ds = make_dataset({"trot": {"x": x}}, dones={"trot": done})
+    specs = [{"name": "ceil", "group": "safety", "formula": "G[0,H](x <= hi)", "params": {"hi": {"fit": "auto"}}}]
+    res = fit_spec_set(_set(specs, horizon=10), ds, FitConfig(warmup=5, upper_q=1.0, lower_q=0.0))
+    (row,) = res.rows
+    # start = max(warmup 5, lookback 10) = 10; traj 0: steps 10..100 (91), traj 1: 10..39 (30, done step kept)
+    assert row.samples == 91 + 30
+    assert row.value == pytest.approx(100.0)  # q = 1.0: the max of the valid values
+    assert res.spec_set.horizon == 10
+    assert res.spec_set.spec("ceil").params["hi"].provenance["from_step"] == 10
+    # an override of the horizon: H = 20 -> start 20: 81 + 20 samples
+    res = fit_spec_set(_set(specs, horizon=10), ds, FitConfig(warmup=5, horizon=20))
+    assert res.rows[0].samples == 81 + 20 and res.spec_set.horizon == 20
+
+
+def test_vector_signal_components_are_pooled(make_dataset):
+    # tau[0, t, j] = (-1)^j * (3 t + j): |tau| takes every integer 0..299 once.
+    t = np.arange(100)[:, None]
+    j = np.arange(3)[None, :]
+    tau = ((-1.0) ** j * (3 * t + j))[None].astype(np.float32)  # [1, 100, 3]
+    ds = make_dataset({"walking_trot": {"tau": tau, "x": _ramp(1, 100)}})
+    specs = [{"name": "torque", "group": "safety", "formula": "G[0,H](abs(tau) <= tmax)",
+              "params": {"tmax": {"fit": "auto"}}}]
+    res = fit_spec_set(_set(specs), ds, FitConfig(warmup=0))
+    (row,) = res.rows
+    # 300 samples 0..299: q95 = 0.95 * 299 = 284.05
+    assert row.samples == 300 and row.value == pytest.approx(284.05, rel=1e-6)
+
+
+def test_mode_specific_specs_use_their_regime_shared_specs_pool(make_dataset):
+    ds = make_dataset({"walking_trot": {"x": _ramp(1, 101)}, "trot": {"x": _ramp(1, 101, offset=1000.0)}})
+    specs = [
+        {"name": "walk", "group": "pattern", "mode": "walking_trot", "formula": "G[0,H](x <= a)",
+         "params": {"a": {"fit": "auto"}}},
+        {"name": "trot", "group": "pattern", "mode": "trot", "formula": "G[0,H](x <= b)",
+         "params": {"b": {"fit": "auto"}}},
+        {"name": "shared", "group": "safety", "formula": "G[0,H](x <= c)", "params": {"c": {"fit": "auto"}}},
+    ]
+    res = fit_spec_set(_set(specs), ds, FitConfig(warmup=0))
+    vals = {r.param: r for r in res.rows}
+    assert vals["a"].value == pytest.approx(95.0) and vals["a"].regimes == ("walking_trot",)
+    assert vals["b"].value == pytest.approx(1095.0) and vals["b"].regimes == ("trot",)
+    # pooled: 0..100 and 1000..1100 (202 values); position 0.95 * 201 = 190.95 between the sorted
+    # values #190 = 1089 and #191 = 1090 -> 1089.95
+    assert vals["c"].value == pytest.approx(1089.95) and vals["c"].samples == 202
+    assert vals["c"].regimes == ("walking_trot", "trot")
+
+
+def test_negated_and_scaled_parameters_fit_the_solved_expression(make_dataset):
+    ds = make_dataset({"trot": {"x": _ramp(1, 101)}})
+    specs = [
+        {"name": "neg", "group": "safety", "formula": "G[0,H](x >= -a)", "params": {"a": {"fit": "auto"}}},
+        {"name": "scaled", "group": "safety", "formula": "G[0,H](x <= 2 * k + 10)", "params": {"k": {"fit": "auto"}}},
+    ]
+    res = fit_spec_set(_set(specs), ds, FitConfig(warmup=0))
+    vals = {r.param: r.value for r in res.rows}
+    assert vals["a"] == pytest.approx(-5.0)  # q95 of -x = -q05(x) = -5, so the floor -a is 5
+    assert vals["k"] == pytest.approx(42.5)  # q95 of (x - 10) / 2 = (95 - 10) / 2
+
+
+def test_fixed_parameters_are_untouched_and_explicit_side_is_honoured(make_dataset):
+    ds = make_dataset({"trot": {"x": _ramp(1, 101)}})
+    specs = [
+        {"name": "fixed", "group": "safety", "formula": "G[0,H](x <= tau_max)", "params": {"tau_max": 18.0}},
+        {"name": "odd", "group": "safety", "formula": "G[0,H](x <= p)", "params": {"p": {"fit": "lower"}}},
+    ]
+    res = fit_spec_set(_set(specs), ds, FitConfig(warmup=0))
+    assert res.spec_set.spec("fixed").params["tau_max"].value == 18.0
+    assert [r.param for r in res.rows] == ["p"]
+    assert res.rows[0].value == pytest.approx(5.0)
+    assert len(res.warnings) == 1 and "ceiling" in res.warnings[0] and "'odd'" in res.warnings[0]
+
+
+def test_missing_signal_and_missing_regime_are_clear_errors(make_dataset):
+    ds = make_dataset({"trot": {"x": _ramp(1, 20)}})
+    missing = [{"name": "s", "group": "safety", "formula": "G[0,H](roll <= p)", "params": {"p": {"fit": "auto"}}}]
+    with pytest.raises(FitError, match=r"spec 's'.*unknown signal 'roll'.*no such signal"):
+        fit_spec_set(_set(missing), ds, FitConfig(warmup=0))
+    wrong = [{"name": "b", "group": "pattern", "mode": "bound", "formula": "G[0,H](x <= p)",
+              "params": {"p": {"fit": "auto"}}}]
+    with pytest.raises(FitError, match=r"spec 'b' is for regime 'bound'.*no bound trajectories"):
+        fit_spec_set(_set(wrong), ds, FitConfig(warmup=0))
+    with pytest.raises(FitError, match="no valid samples"):
+        fit_spec_set(_set(wrong[:0] + [dict(wrong[0], mode=None)]), ds, FitConfig(warmup=50))
+
+
+def test_bad_quantile_levels_are_rejected():
+    with pytest.raises(FitError, match="upper-q"):
+        FitConfig(upper_q=1.5)
+
+
+def test_bundled_human_sets_are_monotone_in_every_parameter():
+    for name in ("human-ga", "human-mg"):
+        ss = load_spec_set(name)
+        for spec in ss.specs:
+            free = [p for p, r in spec.params.items() if r.fit != "fixed"]
+            known = {p: r.value for p, r in spec.params.items() if r.fit == "fixed"}
+            uses = infer_bounds(spec.ast, free, known, where=spec.name)
+            assert all(uses[p] for p in free), spec.name
