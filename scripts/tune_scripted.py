@@ -1,0 +1,278 @@
+#!/usr/bin/env python
+"""Offline CMA-ES tuner of the scripted gait expert's parameter table (MuJoCo C rollouts).
+
+For one gait regime and one knot speed it searches a box of controller parameters
+(``SEARCH_SPACE[gait]``; the rest stay at the table's / default values) minimising
+
+    cost = mean_i [ 4 (1 - alive_i) + e_i + 3 max(0, e_i - 0.1) + w_pat * pattern_i ] + 2 max_i (1 - alive_i)
+
+over ``--rollouts`` rollouts per candidate (alive_i: share of the steps before termination;
+e_i: |mean body vx after the 50-step warm-up - cmd| / cmd; pattern_i: deviation from the gait's
+contact pattern, see ``pattern_penalty``). All candidates of a generation share their initial
+perturbation seed (common random numbers) and the seed changes every generation, so the search
+does not overfit one start. The best mean of a generation is re-evaluated on fresh seeds before it
+is accepted as the incumbent, and the incumbent is written to the table after every improvement
+(atomic write), so an interrupted run keeps its progress.
+
+Examples::
+
+    python scripts/tune_scripted.py --gait trot --speed 1.0 --gens 40
+    python scripts/tune_scripted.py --gait walking_trot --speed 0.3 --gens 30 --rollouts 4 --steps 300
+
+The CMA-ES here is a small self-contained implementation of Hansen's (mu/mu_w, lambda)-CMA-ES
+with rank-one and rank-mu updates and cumulative step-size adaptation, in normalised [0, 1]
+coordinates of the search box.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as _dt
+import json
+import math
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+os.environ.setdefault("JAX_PLATFORMS", "cpu")
+
+import numpy as np  # noqa: E402
+
+from specloco.experts import scripted as S  # noqa: E402
+
+SEARCH_SPACE: dict[str, dict[str, tuple[float, float]]] = {
+    "walking_trot": {
+        "freq": (1.5, 4.5), "duty": (0.5, 0.75), "step_gain": (0.5, 2.5), "swing_h": (0.03, 0.10),
+        "body_h": (0.21, 0.29), "x_nom": (-0.05, 0.05), "k_raibert": (0.0, 0.15),
+        "k_grav": (0.5, 1.3), "k_thrust": (0.0, 60.0), "kv_thrust": (0.0, 80.0),
+        "kp_pitch": (0.0, 200.0), "kd_pitch": (0.0, 15.0), "kp_roll": (0.0, 200.0), "kd_roll": (0.0, 15.0),
+        "k_amp": (0.0, 1.5), "lead": (0.0, 0.06), "k_int": (0.0, 2.0),
+    },
+    "trot": {
+        "freq": (2.0, 5.0), "duty": (0.35, 0.6), "step_gain": (0.5, 2.5), "swing_h": (0.03, 0.12),
+        "body_h": (0.21, 0.29), "x_nom": (-0.05, 0.05), "k_raibert": (0.0, 0.15),
+        "k_grav": (0.5, 1.3), "k_thrust": (0.0, 60.0), "kv_thrust": (0.0, 80.0),
+        "kp_pitch": (0.0, 200.0), "kd_pitch": (0.0, 15.0), "kp_roll": (0.0, 200.0), "kd_roll": (0.0, 15.0),
+        "k_amp": (0.0, 1.5), "lead": (0.0, 0.06), "k_int": (0.0, 2.0),
+    },
+    "bound": {
+        "freq": (2.0, 5.0), "duty": (0.25, 0.55), "step_gain": (0.5, 2.5), "swing_h": (0.03, 0.12),
+        "body_h": (0.21, 0.29), "x_nom": (-0.05, 0.05), "k_raibert": (0.0, 0.15),
+        "k_grav": (0.5, 1.5), "k_thrust": (0.0, 60.0), "kv_thrust": (0.0, 80.0),
+        "kp_pitch": (0.0, 300.0), "kd_pitch": (0.0, 30.0), "kp_roll": (0.0, 200.0), "kd_roll": (0.0, 15.0),
+        "k_amp": (0.0, 1.5), "lead": (0.0, 0.06), "k_int": (0.0, 2.0), "fh_offset": (0.3, 0.7),
+        "pitch_ref": (-0.1, 0.1),
+    },
+}
+
+
+class CMAES:
+    """Minimal (mu/mu_w, lambda)-CMA-ES (Hansen 2016 tutorial defaults)."""
+
+    def __init__(self, x0: np.ndarray, sigma0: float, seed: int = 0, popsize: int | None = None):
+        self.n = n = len(x0)
+        self.mean = np.array(x0, float)
+        self.sigma = float(sigma0)
+        self.lam = popsize or 4 + int(3 * math.log(n))
+        self.mu = self.lam // 2
+        w = math.log(self.mu + 0.5) - np.log(np.arange(1, self.mu + 1))
+        self.w = w / w.sum()
+        self.mueff = 1.0 / np.sum(self.w**2)
+        self.cc = (4 + self.mueff / n) / (n + 4 + 2 * self.mueff / n)
+        self.cs = (self.mueff + 2) / (n + self.mueff + 5)
+        self.c1 = 2 / ((n + 1.3) ** 2 + self.mueff)
+        self.cmu = min(1 - self.c1, 2 * (self.mueff - 2 + 1 / self.mueff) / ((n + 2) ** 2 + self.mueff))
+        self.damps = 1 + 2 * max(0.0, math.sqrt((self.mueff - 1) / (n + 1)) - 1) + self.cs
+        self.chin = math.sqrt(n) * (1 - 1 / (4 * n) + 1 / (21 * n * n))
+        self.pc = np.zeros(n)
+        self.ps = np.zeros(n)
+        self.C = np.eye(n)
+        self.B = np.eye(n)
+        self.D = np.ones(n)
+        self.gen = 0
+        self.rng = np.random.default_rng(seed)
+
+    def ask(self) -> np.ndarray:
+        z = self.rng.standard_normal((self.lam, self.n))
+        return self.mean + self.sigma * (z * self.D) @ self.B.T
+
+    def tell(self, xs: np.ndarray, costs: np.ndarray) -> None:
+        order = np.argsort(costs)
+        sel = xs[order[: self.mu]]
+        old = self.mean
+        self.mean = self.w @ sel
+        y = (self.mean - old) / self.sigma
+        invsqrt = self.B @ np.diag(1 / self.D) @ self.B.T
+        self.ps = (1 - self.cs) * self.ps + math.sqrt(self.cs * (2 - self.cs) * self.mueff) * invsqrt @ y
+        self.gen += 1
+        hsig = np.linalg.norm(self.ps) / math.sqrt(1 - (1 - self.cs) ** (2 * self.gen)) / self.chin < 1.4 + 2 / (self.n + 1)
+        self.pc = (1 - self.cc) * self.pc + hsig * math.sqrt(self.cc * (2 - self.cc) * self.mueff) * y
+        ys = (sel - old) / self.sigma
+        rank_mu = (ys.T * self.w) @ ys
+        self.C = (
+            (1 - self.c1 - self.cmu) * self.C
+            + self.c1 * (np.outer(self.pc, self.pc) + (not hsig) * self.cc * (2 - self.cc) * self.C)
+            + self.cmu * rank_mu
+        )
+        self.sigma *= math.exp((self.cs / self.damps) * (np.linalg.norm(self.ps) / self.chin - 1))
+        self.sigma = min(self.sigma, 1.0)
+        self.C = (self.C + self.C.T) / 2
+        d2, self.B = np.linalg.eigh(self.C)
+        self.D = np.sqrt(np.maximum(d2, 1e-20))
+
+
+def pattern_penalty(gait: str, shares: dict[str, float]) -> float:
+    """Deviation of a rollout's contact shares from the gait's pattern (0 when it matches)."""
+    if gait == "bound":
+        pair = shares["front_only"] + shares["hind_only"]
+        return max(0.0, 0.55 - pair) + 3.0 * max(0.0, shares["diagonal_only"] - 0.03)
+    # trotting gaits: diagonal pairs carry the body; lateral or single-pair support is a defect
+    bad = shares["front_only"] + shares["hind_only"] + shares["lateral_only"]
+    return max(0.0, bad - 0.15)
+
+
+def rollout_costs(out: dict, gait: str, speed: float, warmup: int = 50, w_pat: float = 1.0) -> np.ndarray:
+    """Per-rollout cost terms (see the module docstring)."""
+    alive = out["alive"]
+    T = alive.shape[1]
+    n_alive = alive.sum(1)
+    costs = []
+    for i in range(alive.shape[0]):
+        f = n_alive[i] / T
+        end = int(n_alive[i])
+        if end > warmup + 10:
+            vx = out["vx_body"][i, warmup:end].mean()
+            e = abs(vx - speed) / max(abs(speed), 0.1)
+            valid = np.zeros(T, bool)
+            valid[warmup:end] = True
+            pat = pattern_penalty(gait, S.contact_shares(out["contacts"][i], valid))
+        else:
+            e, pat = 1.0, 1.0
+        costs.append(4 * (1 - f) + e + 3 * max(0.0, e - 0.1) + w_pat * pat)
+    return np.asarray(costs), n_alive / T
+
+
+def evaluate(model, pvecs, gait, speed, rollouts, steps, seed, action_scale):
+    """Cost of each parameter vector (rows of pvecs) over ``rollouts`` seeded rollouts."""
+    k = len(pvecs)
+    rep = np.repeat(pvecs, rollouts, axis=0)
+    out = S.rollout_mujoco_params(
+        model, rep, S.GAITS.index(gait), speed, steps=steps, seed=seed, action_scale=action_scale
+    )
+    c, f = rollout_costs(out, gait, speed)
+    c = c.reshape(k, rollouts)
+    f = f.reshape(k, rollouts)
+    return c.mean(1) + 2 * (1 - f).max(1)
+
+
+def load_table_json(path: Path) -> dict:
+    if path.exists():
+        return json.loads(path.read_text())
+    return {"format": S.TABLE_FORMAT, "gaits": {}}
+
+
+def save_knot(path: Path, gait: str, speed: float, params: dict, meta: dict) -> None:
+    data = load_table_json(path)
+    data.setdefault("format", S.TABLE_FORMAT)
+    data.setdefault(
+        "description",
+        "Scripted-expert parameters per gait at tuned |vx| knots (interpolated linearly between "
+        "knots). Produced by scripts/tune_scripted.py (CMA-ES on MuJoCo C rollouts of "
+        "specloco/robot/barkour_vb.xml).",
+    )
+    knots = data.setdefault("gaits", {}).setdefault(gait, {}).setdefault("knots", [])
+    knots[:] = [k for k in knots if abs(float(k["speed"]) - speed) > 1e-9]
+    knots.append({"speed": speed, "params": {k: round(float(v), 6) for k, v in params.items()}, "tuning": meta})
+    knots.sort(key=lambda k: float(k["speed"]))
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".scripted_params.", suffix=".json")
+    with os.fdopen(fd, "w") as f:
+        json.dump(data, f, indent=1)
+        f.write("\n")
+    os.replace(tmp, path)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--gait", required=True, choices=S.GAITS)
+    ap.add_argument("--speed", type=float, required=True, help="knot speed |vx|, m/s")
+    ap.add_argument("--gens", type=int, default=40)
+    ap.add_argument("--time-budget", type=float, default=600.0, help="seconds; stop after this")
+    ap.add_argument("--rollouts", type=int, default=4)
+    ap.add_argument("--steps", type=int, default=300)
+    ap.add_argument("--sigma", type=float, default=0.15, help="initial step size in box units")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--popsize", type=int, default=None)
+    ap.add_argument("--table", type=Path, default=S.PARAMS_PATH)
+    ap.add_argument("--start", choices=("table", "default"), default="table",
+                    help="start from the table interpolated at --speed, or from DEFAULT_PARAMS")
+    ap.add_argument("--action-scale", type=float, default=0.3)
+    ap.add_argument("--only", default=None, help="comma-separated subset of the search space to tune")
+    args = ap.parse_args(argv)
+
+    model = S.load_model()
+    gait, speed = args.gait, args.speed
+    space = dict(SEARCH_SPACE[gait])
+    if args.only:
+        space = {k: space[k] for k in args.only.split(",")}
+    names = list(space)
+    lo = np.array([space[k][0] for k in names])
+    hi = np.array([space[k][1] for k in names])
+    if args.start == "table" and args.table.exists():
+        table = S.ParamTable.load(args.table)
+        base = np.asarray(table.params_at(S.GAITS.index(gait), speed), dtype=np.float64)
+    else:
+        base = np.array([S.DEFAULT_PARAMS[gait][k] for k in S.PARAM_NAMES], dtype=np.float64)
+    idx = [S.PARAM_NAMES.index(k) for k in names]
+
+    def to_pvec(u):
+        p = np.tile(base, (len(u), 1))
+        p[:, idx] = lo + np.clip(u, 0, 1) * (hi - lo)
+        return p
+
+    u0 = np.clip((base[idx] - lo) / (hi - lo), 0, 1)
+    es = CMAES(u0, args.sigma, seed=args.seed, popsize=args.popsize)
+    t0 = time.time()
+    eval_seed = 10_000 * (args.seed + 1)
+    best_u = u0
+    best_cost = float(evaluate(model, to_pvec(u0[None]), gait, speed, 2 * args.rollouts, args.steps, eval_seed, args.action_scale)[0])
+    print(f"start cost {best_cost:.3f} ({gait} @ {speed} m/s, {len(names)} params, lambda={es.lam})", flush=True)
+    for gen in range(args.gens):
+        if time.time() - t0 > args.time_budget:
+            print("time budget reached", flush=True)
+            break
+        u = es.ask()
+        pen = np.sum((u - np.clip(u, 0, 1)) ** 2, axis=1)  # keep the mean inside the box
+        costs = evaluate(model, to_pvec(u), gait, speed, args.rollouts, args.steps, args.seed * 1000 + gen, args.action_scale)
+        es.tell(u, costs + 10 * pen)
+        cand = np.clip(u[int(np.argmin(costs))], 0, 1)
+        both = np.stack([cand, np.clip(es.mean, 0, 1)])
+        recheck = evaluate(model, to_pvec(both), gait, speed, 2 * args.rollouts, args.steps, eval_seed + gen + 1, args.action_scale)
+        j = int(np.argmin(recheck))
+        improved = recheck[j] < best_cost
+        if improved:
+            # confirm on the incumbent's seed too, so a lucky seed does not win
+            ref = evaluate(model, to_pvec(np.stack([best_u, both[j]])), gait, speed, 2 * args.rollouts, args.steps, eval_seed, args.action_scale)
+            improved = ref[1] <= ref[0]
+            if improved:
+                best_u, best_cost = both[j], float(max(recheck[j], ref[1]))
+                params = dict(zip(S.PARAM_NAMES, to_pvec(best_u[None])[0]))
+                meta = {
+                    "cost": round(best_cost, 4), "generation": gen, "rollouts": args.rollouts,
+                    "steps": args.steps, "seed": args.seed, "tuned": sorted(names),
+                    "date": _dt.date.today().isoformat(), "action_scale": args.action_scale,
+                }
+                save_knot(args.table, gait, speed, params, meta)
+        print(
+            f"gen {gen:3d}  min {costs.min():.3f}  median {np.median(costs):.3f}  recheck {recheck.min():.3f}"
+            f"  best {best_cost:.3f}{' *' if improved else ''}  sigma {es.sigma:.3f}  t {time.time() - t0:.0f}s",
+            flush=True,
+        )
+    final = dict(zip(names, to_pvec(best_u[None])[0][idx]))
+    print("best", json.dumps({k: round(float(v), 4) for k, v in final.items()}))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
