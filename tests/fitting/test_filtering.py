@@ -1,0 +1,181 @@
+"""Expert-consistency filter: median at / just above / just below 0, regimes, report, CLI."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import yaml
+
+from specloco.cli import main
+from specloco.fitting import FilterConfig, FitError, filter_spec_set, render_report
+from specloco.stl.specset import load_spec_set, spec_set_from_dict
+
+
+def _set(specs, horizon=0, setting="mg"):
+    return spec_set_from_dict({"name": "t", "setting": setting, "horizon": horizon, "specs": specs})
+
+
+def _ceiling(name="c", value=1.0, mode=None):
+    return {"name": name, "group": "safety", "mode": mode, "formula": "G[0,H](x <= p)", "params": {"p": value}}
+
+
+def _x(values, repeat=1):
+    """[1, T] trace: the values repeated."""
+    return np.asarray([list(values) * repeat], np.float32)
+
+
+@pytest.mark.parametrize(
+    "middle, ge0, gt0",
+    [
+        (0.75, True, True),    # robustness 0.5, 0.25, -0.5 -> median 0.25 (just above 0)
+        (1.0, True, False),    # 0.5, 0, -0.5 -> median exactly 0: kept by ge0 only
+        (1.25, False, False),  # 0.5, -0.25, -0.5 -> median -0.25 (just below 0)
+    ],
+)
+def test_median_rule_at_and_around_zero(make_dataset, middle, ge0, gt0):
+    ds = make_dataset({"trot": {"x": _x([0.5, middle, 1.5], repeat=3)}})
+    for rule, expected in (("ge0", ge0), ("gt0", gt0)):
+        res = filter_spec_set(_set([_ceiling()]), ds, FilterConfig(rule=rule, warmup=0))
+        (st,) = res.stats
+        assert st.kept is expected, (rule, middle)
+        assert st.median == pytest.approx(1.0 - middle)
+        assert res.spec_set.spec("c").status == ("active" if expected else "dropped")
+
+
+def test_statistics_q05_and_satisfaction(make_dataset):
+    # x = 0..99 against p = 89.5 -> robustness 89.5 - x = 89.5 .. -9.5
+    ds = make_dataset({"trot": {"x": np.arange(100, dtype=np.float32)[None]}})
+    res = filter_spec_set(_set([_ceiling(value=89.5)]), ds, FilterConfig(warmup=0))
+    (st,) = res.stats
+    assert st.samples == 100
+    assert st.median == pytest.approx(40.0)       # 89.5 - 49.5
+    assert st.q05 == pytest.approx(89.5 - 94.05)  # 5 % quantile of robustness = p - q95(x), q95 = 0.95 * 99
+    assert st.satisfaction == pytest.approx(0.90)  # x <= 89 for 90 of 100 steps
+
+
+def test_window_valid_times_and_done(make_dataset):
+    # G[0,2] reads 2 past steps: valid times start at max(warmup 0, lookback 2) = 2.
+    x = _x([5.0, 5.0, 0.0, 0.0, 0.0, 5.0, 5.0, 5.0, 5.0])
+    done = np.zeros(x.shape, bool)
+    done[0, 4] = True  # steps 5.. are after termination
+    ds = make_dataset({"trot": {"x": x}}, dones={"trot": done})
+    spec = {"name": "w", "group": "safety", "formula": "G[0,2](x <= p)", "params": {"p": 1.0}}
+    res = filter_spec_set(_set([spec]), ds, FilterConfig(warmup=0))
+    (st,) = res.stats
+    # t = 2: window {5, 5, 0} -> -4; t = 3: {5, 0, 0} -> -4; t = 4: {0, 0, 0} -> 1; steps 5.. excluded
+    assert st.samples == 3 and st.median == pytest.approx(-4.0) and not st.kept
+
+
+def test_mode_specific_spec_is_judged_on_its_regime_only(make_dataset):
+    ds = make_dataset({"walking_trot": {"x": _x([0.0] * 10)}, "trot": {"x": _x([9.0] * 10)}})
+    specs = [_ceiling("walk_only", mode="walking_trot"), _ceiling("shared"), _ceiling("trot_only", mode="trot")]
+    res = filter_spec_set(_set(specs), ds, FilterConfig(warmup=0))
+    by = {s.name: s for s in res.stats}
+    assert by["walk_only"].kept and by["walk_only"].regimes == ("walking_trot",)
+    assert not by["trot_only"].kept
+    # shared: 10 values of +1 and 10 of -8 -> median (1 + -8) / 2 = -3.5; per regime medians 1 and -8
+    assert by["shared"].median == pytest.approx(-3.5) and not by["shared"].kept
+    assert by["shared"].per_regime["walking_trot"].median == pytest.approx(1.0)
+    assert by["shared"].per_regime["trot"].median == pytest.approx(-8.0)
+
+
+def test_dropped_specs_stay_in_the_output_with_their_statistics(make_dataset, tmp_path):
+    ds = make_dataset({"trot": {"x": _x([0.0, 2.0, 2.0])}})
+    res = filter_spec_set(_set([_ceiling("good", 3.0), _ceiling("bad", 1.0)]), ds, FilterConfig(warmup=0))
+    out = res.spec_set
+    assert [s.name for s in out.specs] == ["good", "bad"]
+    bad = out.spec("bad")
+    assert bad.status == "dropped" and bad.filter["decision"] == "dropped"
+    assert bad.filter["median"] == pytest.approx(-1.0) and "dropped: median robustness -1" in bad.filter["reason"]
+    assert bad.filter["regimes"]["trot"]["samples"] == 3 and bad.filter["data"] == ds.data_hash
+    assert out.spec("good").status == "active"
+    assert out.metadata["filter"]["dropped"] == ["bad"]
+    # the round trip through YAML keeps the decisions
+    from specloco.stl import save_spec_set
+
+    save_spec_set(out, tmp_path / "f.yaml")
+    again = load_spec_set(tmp_path / "f.yaml")
+    assert again.spec("bad").status == "dropped" and [s.name for s in again.active_specs] == ["good"]
+
+
+def test_report_lists_every_spec_decision_and_regime(make_dataset):
+    ds = make_dataset({"walking_trot": {"x": _x([0.0] * 4)}, "trot": {"x": _x([9.0] * 4)}})
+    res = filter_spec_set(_set([_ceiling("walk_only", mode="walking_trot"), _ceiling("shared")]), ds,
+                          FilterConfig(warmup=0))
+    md = render_report(res, ds)
+    assert "| `walk_only` | safety | walking_trot | p=1 | 4 | 1 |" in md
+    assert "**kept**" in md and "**dropped**" in md
+    assert "## Per regime" in md and "| `shared` | 1 (100 %) | -8 (0 %) |" in md
+    assert "dropped: `shared`" in md
+
+
+def test_unfitted_spec_is_an_error(make_dataset):
+    ds = make_dataset({"trot": {"x": _x([0.0] * 4)}})
+    spec = {"name": "u", "group": "safety", "formula": "G[0,H](x <= p)", "params": {"p": {"fit": "auto"}}}
+    with pytest.raises(FitError, match=r"spec 'u'.*specloco fit"):
+        filter_spec_set(_set([spec]), ds, FilterConfig(warmup=0))
+    with pytest.raises(FitError, match="unknown filter rule"):
+        FilterConfig(rule="median")
+
+
+def test_nan_robustness_is_reported(make_dataset):
+    ds = make_dataset({"trot": {"x": _x([0.0, 1.0]), "y": _x([0.0, 1.0])}})
+    spec = {"name": "div", "group": "safety", "formula": "G[0,H](x / y <= p)", "params": {"p": 1.0}}
+    with pytest.raises(FitError, match=r"spec 'div'.*NaN/inf.*trajectory 0, step 0"):
+        filter_spec_set(_set([spec]), ds, FilterConfig(warmup=0))
+
+
+# --------------------------------------------------------------------------------------------
+# CLI: fit then filter; corrupted data leaves no output.
+
+
+def test_cli_fit_and_filter(make_dataset, tmp_path, capsys):
+    rng = np.random.default_rng(0)
+    ds = make_dataset({
+        "walking_trot": {"x": rng.normal(0, 1, (3, 80)).astype(np.float32)},
+        "trot": {"x": rng.normal(5, 1, (3, 80)).astype(np.float32)},
+    })
+    spec_file = tmp_path / "s.yaml"
+    spec_file.write_text(yaml.safe_dump({
+        "specloco_spec_set": 1, "name": "cli", "setting": "mg", "horizon": 3,
+        "specs": [
+            {"name": "walk_x", "group": "pattern", "mode": "walking_trot", "formula": "G[0,H](x <= a)",
+             "params": {"a": {"fit": "auto"}}},
+            {"name": "shared_floor", "group": "safety", "formula": "G[0,H](x >= b)", "params": {"b": {"fit": "auto"}}},
+            {"name": "too_strict", "group": "safety", "formula": "G[0,H](x <= c)",
+             "params": {"c": {"fit": "auto", "quantile": 0.2}}},
+        ],
+    }))
+    fitted, filtered, report = tmp_path / "fitted.yaml", tmp_path / "filtered.yaml", tmp_path / "r.md"
+    assert main(["fit", str(spec_file), "--data", str(ds.path), "--out", str(fitted), "--warmup", "10"]) == 0
+    ss = load_spec_set(fitted)
+    assert ss.horizon == 3 and all(r.value is not None for s in ss.specs for r in s.params.values())
+    code = main(["filter", str(fitted), "--data", str(ds.path), "--out", str(filtered), "--report", str(report),
+                 "--warmup", "10"])
+    assert code == 0
+    out = load_spec_set(filtered)
+    assert out.spec("too_strict").status == "dropped" and out.spec("walk_x").status == "active"
+    text = report.read_text()
+    for name in ("walk_x", "shared_floor", "too_strict"):
+        assert f"`{name}`" in text
+    assert "kept 2 of 3" in capsys.readouterr().out
+
+
+def test_cli_errors_leave_no_output(make_dataset, tmp_path, capsys):
+    ds = make_dataset({"trot": {"x": _x([0.0] * 60)}})
+    fitted = tmp_path / "fitted.yaml"
+    # human-mg needs signals the synthetic data does not have: exit 2, clear message, no file.
+    assert main(["fit", "human-mg", "--data", str(ds.path), "--out", str(fitted)]) == 2
+    err = capsys.readouterr().err
+    assert "unknown signal" in err and "no such signal" in err and not fitted.exists()
+    # a dataset folder that does not exist
+    assert main(["fit", "human-mg", "--data", str(tmp_path / "nope"), "--out", str(fitted)]) == 2
+    assert not fitted.exists()
+    # an unfitted spec set in filter: no spec set and no report written
+    spec_file = tmp_path / "s.yaml"
+    spec_file.write_text(yaml.safe_dump({"name": "u", "setting": "ga", "specs": [
+        {"name": "u", "group": "safety", "formula": "G[0,H](x <= p)", "params": {"p": {"fit": "auto"}}}]}))
+    out, report = tmp_path / "o.yaml", tmp_path / "o.md"
+    assert main(["filter", str(spec_file), "--data", str(ds.path), "--out", str(out), "--report", str(report)]) == 2
+    assert not out.exists() and not report.exists()
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
