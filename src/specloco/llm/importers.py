@@ -284,13 +284,22 @@ def _read_pred(d: Any, path: str) -> _Pred:
     )
 
 
+_STRUCTURAL = ("predicate", "spec", "formula", "safety", "track", "pattern", "constraint", "template", "warning",
+               "note", "shared", "common", "global", "combined", "definition", "derived", "signal", "param")
+
+
+def _is_structural(nk: str) -> bool:
+    return any(w in nk for w in _STRUCTURAL)
+
+
 def _collect(data: Any) -> tuple[list[_Group], list[str], dict[str, str]]:
     """Groups, the model's warnings/recommendations, and file-level definitions."""
     groups: list[_Group] = []
     warnings: list[str] = []
     defs: dict[str, str] = {}
 
-    def visit(node: Any, path: str, key: str, group: str | None, mode_raw: Any, combined: bool) -> None:
+    def visit(node: Any, path: str, key: str, group: str | None, mode_raw: Any, combined: bool,
+              in_gaits: bool = False) -> None:
         if isinstance(node, list):
             for i, item in enumerate(node):
                 visit(item, f"{path}[{i}]", key, group, mode_raw, combined)
@@ -303,6 +312,8 @@ def _collect(data: Any) -> tuple[list[_Group], list[str], dict[str, str]]:
             g = group  # container names, not roles
         ok, mode_from_key = normalize_mode(key) if key else (False, None)
         m = key if (ok and mode_from_key and nk not in ("gait_templates",) and normalize_group(key) is None) else mode_raw
+        if in_gaits and key and not ok and normalize_group(key) is None and not _is_structural(nk):
+            m = key  # a key inside a gait container names a gait, even one we do not know ("gallop")
         comb = combined or any(w in nk for w in _COMBINED_WORDS)
         _, mv = _nget(node, _MODE_KEYS)
         if isinstance(mv, str):
@@ -319,6 +330,8 @@ def _collect(data: Any) -> tuple[list[_Group], list[str], dict[str, str]]:
                     sd = split_definition(item)
                     if sd:
                         defs.setdefault(sd[0], sd[1])
+        # the children of a dict such as "gait_specs" / "modes" are keyed by gait name
+        gait_container = m is None and any(w in nk for w in ("gait", "mode", "regime"))
         pk, preds = _nget(node, _PRED_LIST_KEYS)
         fk, formula = None, None
         for name in _GROUP_FORMULA_KEYS:
@@ -346,7 +359,7 @@ def _collect(data: Any) -> tuple[list[_Group], list[str], dict[str, str]]:
             if (pk is not None and k == pk) or (fk is not None and k == fk):
                 continue
             if isinstance(v, (dict, list)):
-                visit(v, f"{path}.{k}" if path else k, k, g, m, comb)
+                visit(v, f"{path}.{k}" if path else k, k, g, m, comb, gait_container)
 
     visit(data, "", "", None, None, False)
     return groups, list(dict.fromkeys(w for w in warnings if w.strip())), defs
@@ -458,8 +471,18 @@ def _resolve(name: str, env: _Env):
     return None  # undecided: the comparison decides (parameter beside a signal, else unknown signal)
 
 
+def _walk(node):
+    """Pre-order walk of an STL AST that may contain :class:`PredRef` leaves."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        yield n
+        if not isinstance(n, PredRef):
+            stack.extend(reversed(ast.children(n)))
+
+
 def _names(node) -> set[str]:
-    return {n.name for n in ast.walk(node) if isinstance(n, ast.Var)}
+    return {n.name for n in _walk(node) if isinstance(n, ast.Var)}
 
 
 def _has_signal(node, signals: Collection[str]) -> bool:
@@ -623,7 +646,7 @@ def _map_bound(b, env: _Env):
 
 
 def _has_temporal(node) -> bool:
-    return any(isinstance(n, (ast.Always, ast.Eventually)) for n in ast.walk(node))
+    return any(isinstance(n, (ast.Always, ast.Eventually)) for n in _walk(node))
 
 
 def _split_units(node) -> list[tuple[type | None, Any, Any, Any]]:
@@ -757,7 +780,7 @@ def import_llm_output(
             f"{label}: no predicates or formulas found (top-level keys: "
             f"{', '.join(map(str, data)) if isinstance(data, dict) else type(data).__name__})"
         )
-    set_name = name or (snake_name(Path(label).stem).replace("_", "-") if label != "<data>" else f"imported-{setting}")
+    set_name = name or (snake_name(Path(label).stem).replace("_", "-") if not label.startswith("<") else f"imported-{setting}")
 
     cands: list[_Cand] = []
     for g in groups:
@@ -989,10 +1012,12 @@ def _group_candidates(g: _Group, setting: str, signals: frozenset[str], file_def
 
                 matched = cand_by_text.get(format_node(_strip_temporal(mapped_atom)))
                 if matched is None:
-                    c = _Cand(f"{group_name}_{k + 1}", g.formula_path, _orig_key(atom) or g.formula, g.group,
+                    cname = group_name if len(units) == 1 and not g.preds else f"{group_name}_{k + 1}"
+                    c = _Cand(cname, g.formula_path, _orig_key(atom) or g.formula, g.group,
                               g.mode_raw, g.combined, g.description, atom=mapped_atom, notes=notes, approx=approx,
                               params=params, orig_key=_orig_key(atom))
-                    c.notes.append("appears only in the group formula")
+                    if g.preds:
+                        c.notes.append("appears only in the group formula")
                     c.wrapped = _wrap(mapped_atom, kind, lo, hi, env)
                     formula_cands.append(c)
                     continue
@@ -1033,7 +1058,8 @@ def _load_source(source: Any) -> tuple[Any, str, str]:
     if isinstance(source, (dict, list)):
         text = json.dumps(source, sort_keys=True)
         return source, "<data>", hashlib.sha256(text.encode()).hexdigest()
-    path = Path(str(source)) if not (isinstance(source, str) and source.lstrip()[:1] in "{[`") else None
+    is_text = isinstance(source, str) and ("\n" in source or source.lstrip()[:1] in "{[`" or len(source) > 1024)
+    path = None if is_text else Path(str(source))
     if path is not None:
         try:
             raw = path.read_bytes()

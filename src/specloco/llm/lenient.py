@@ -528,10 +528,10 @@ class _Parser:
         if isinstance(node, ast.Var):
             return PredRef(node.name)
         if isinstance(node, ast.EXPR_TYPES):
-            from specloco.stl import format_formula
+            from specloco.stl.printer import format_node
 
             raise LenientParseError(
-                f"the expression {format_formula(node)!r} is used as a formula (it compares nothing) in {self.source!r}"
+                f"the expression {format_node(node)!r} is used as a formula (it compares nothing) in {self.source!r}"
             )
         return node
 
