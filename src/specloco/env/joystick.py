@@ -1,0 +1,755 @@
+"""The Barkour vB joystick environment in MJX, trainable with ``brax.training.agents.ppo.train``.
+
+``BarkourJoystick`` implements Brax's ``Env`` interface directly on ``mujoco.mjx`` (``env.sys`` is the
+``mjx.Model``), so Brax's training wrappers work unchanged: ``DomainRandomizationVmapWrapper`` swaps
+``env.sys`` (see :func:`randomization_fn`), ``EpisodeWrapper`` adds the time limit and
+``AutoResetWrapper`` swaps in the first state on ``done``.
+
+One control step (``ctrl_dt`` = 0.02 s, 5 physics substeps of 0.004 s):
+
+* **action** (12,) in [-1, 1] -> joint targets ``home + 0.3 · action`` clipped to the env's joint
+  window (per leg [-0.7, -1.0, 0.05] .. [0.52, 2.1, 2.1] rad), tracked by the kp 35 position servos.
+* **observation** per frame: yaw rate × 0.25 (1), gravity in the body frame (3), command × (2, 2, 0.25)
+  (3), joint angles − home (12), the action just applied (12) and, gait-aware only, the gait-mode
+  one-hot (3); clipped to ±100 plus uniform noise ±``noise.obs``; the newest frame first, 15 frames
+  stacked (510 values gait-aware, 465 gait-agnostic).
+* **termination**: torso upside down (body z axis pointing below the horizon), any joint outside the
+  joint window, torso height < ``termination.min_height`` (0.18 m), or a non-finite state. Non-finite
+  observations, signals and rewards are replaced by 0, so NaN never reaches the learner.
+* **commands**: vy, wz ~ U[-0.2, 0.2]; vx from the regimes walking-trot [0, 0.7], trot (0.7, 1.7] and
+  bound (1.7, vmax] with probabilities (0.25, 0.35, 0.40) renormalised over the regimes reachable
+  under the current vmax; bound commands are straight (vy = wz = 0). Resampled at every episode start
+  and every ``command.resample_steps`` steps (500 = 10 s).
+* **curriculum**: ``vmax = curriculum.vx_max_stages[level]`` with ``level = start_level +
+  total_steps // steps_per_stage``, where ``total_steps`` counts this env's steps since ``reset`` and
+  survives auto-resets. Per-env steps are ``num_timesteps / num_envs`` of a PPO run, so a trainer sets
+  ``steps_per_stage = stage_budget / num_envs``. Disabled: ``vmax = command.vx_max``.
+
+State bookkeeping under ``AutoResetWrapper`` (which keeps ``info`` and swaps only
+``pipeline_state``/``obs``): ``info["needs_reset"]`` is set on ``done``; the next ``step`` then starts a
+fresh episode (new command, zeroed step counter, cleared contact window, observation history and
+reward state) before stepping the physics. The same code path builds the first episode in ``reset``.
+
+``state.info`` keys: ``rng``, ``command`` (3,), ``gait_mode`` () int32, ``command_fixed`` () float32,
+``step`` () int32 (transitions in this episode), ``total_steps`` () int32, ``curriculum_level`` ()
+int32, ``last_act`` (12,), ``window`` (:class:`~specloco.env.signals.ContactWindow`),
+``reward_state``, ``signals`` (dict name -> array), ``needs_reset`` () float32.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import typing
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import jax
+import jax.numpy as jnp
+import mujoco
+import numpy as np
+from brax.envs.base import Env, State
+from mujoco import mjx
+
+from specloco.env import EnvConfigError
+from specloco.env import gaits
+from specloco.env import signals as sig
+from specloco.rewards.base import RewardSource, check_reward_source
+from specloco.robot import constants as C
+from specloco.robot.model import foot_site_ids, home_key_id, load_model
+
+SETTINGS: dict[str, str] = {
+    "gait_aware": "gait_aware", "mg": "gait_aware", "multi_gait": "gait_aware",
+    "gait_agnostic": "gait_agnostic", "ga": "gait_agnostic",
+}
+
+
+# ------------------------------------------------------------------------------------------------
+# config
+
+
+@dataclass(frozen=True)
+class CommandConfig:
+    """Joystick command sampling.
+
+    Attributes:
+      vx_max: top forward speed when the curriculum is off, m/s.
+      vy_max: lateral commands are U[-vy_max, vy_max], m/s.
+      wz_max: yaw-rate commands are U[-wz_max, wz_max], rad/s.
+      resample_steps: a new command every this many control steps (and at each episode start).
+      regime_probs: probabilities of walking-trot, trot and bound commands.
+      regime_edges: lower vx edges of the three regimes; a regime spans up to the next edge (the last
+        up to vmax). A regime is reachable when its lower edge is below vmax.
+      bound_straight: bound commands have vy = wz = 0.
+      fixed: if set, (vx, vy, wz) used for every episode, never resampled.
+    """
+
+    vx_max: float = 1.9
+    vy_max: float = 0.2
+    wz_max: float = 0.2
+    resample_steps: int = 500
+    regime_probs: tuple[float, float, float] = (0.25, 0.35, 0.40)
+    regime_edges: tuple[float, float, float] = (0.0, 0.7, 1.7)
+    bound_straight: bool = True
+    fixed: tuple[float, float, float] | None = None
+
+
+@dataclass(frozen=True)
+class GaitConfig:
+    """Gait modes from |vx_cmd|: thresholds between walking-trot/trot and trot/bound, and hysteresis."""
+
+    thresholds: tuple[float, float] = gaits.DEFAULT_THRESHOLDS
+    hysteresis: float = 0.0
+
+
+@dataclass(frozen=True)
+class CurriculumConfig:
+    """Forward-speed curriculum (see the module docstring).
+
+    Attributes:
+      enabled: use the stages (else vmax = command.vx_max).
+      vx_max_stages: vmax of each stage, m/s.
+      steps_per_stage: per-env control steps per stage (50 M env steps / 8192 envs ≈ 6104 by default).
+      start_level: stage of a fresh env (a trainer resuming at stage k sets k).
+    """
+
+    enabled: bool = True
+    vx_max_stages: tuple[float, ...] = (0.5, 0.75, 1.0, 1.2, 1.4, 1.6, 1.8, 1.9)
+    steps_per_stage: int = 6104
+    start_level: int = 0
+
+
+@dataclass(frozen=True)
+class NoiseConfig:
+    """Uniform observation noise U[-obs, obs] added after the clip (0 disables)."""
+
+    obs: float = 0.05
+
+
+@dataclass(frozen=True)
+class PushConfig:
+    """Random pushes: every ``interval`` steps the torso's xy velocity gets ``kick_vel`` in a random direction."""
+
+    enabled: bool = False
+    interval: int = 10
+    kick_vel: float = 0.05
+
+
+@dataclass(frozen=True)
+class DRConfig:
+    """Domain randomisation applied through :func:`randomization_fn` (per env, per training run).
+
+    Attributes:
+      enabled: ``make_randomization_fn`` returns None when False.
+      friction: range of the sliding friction of every geom (so of every foot-floor contact).
+      kp_delta: range of the offset added to kp 35 (the bias is matched: biasprm[1] = -kp).
+    """
+
+    enabled: bool = True
+    friction: tuple[float, float] = (0.6, 1.4)
+    kp_delta: tuple[float, float] = (-5.0, 5.0)
+
+
+@dataclass(frozen=True)
+class TerminationConfig:
+    """Termination: torso height below ``min_height`` (``min_height_bound`` in bound mode if set)."""
+
+    min_height: float = 0.18
+    min_height_bound: float | None = None
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """The joystick env's configuration (one per setting, see :func:`default_config`).
+
+    Attributes:
+      setting: "gait_aware" (gait-mode one-hot in the observation) or "gait_agnostic".
+      ctrl_dt: control period, s.
+      sim_dt: physics step, s (overrides the model's timestep).
+      action_scale: joint-target offset per unit action, rad.
+      history: observation frames stacked.
+      window: W, length of the window statistics' contact buffer, control steps.
+      sensors: keep MuJoCo's sensors on (off by default: the env computes everything from the state and
+        MJX sensors cost about a third of the physics time).
+      command, gait, curriculum, noise, push, dr, termination: sub-configs.
+    """
+
+    setting: str = "gait_aware"
+    ctrl_dt: float = C.CTRL_DT
+    sim_dt: float = C.SIM_DT
+    action_scale: float = 0.3
+    history: int = 15
+    window: int = sig.DEFAULT_WINDOW
+    sensors: bool = False
+    command: CommandConfig = field(default_factory=CommandConfig)
+    gait: GaitConfig = field(default_factory=GaitConfig)
+    curriculum: CurriculumConfig = field(default_factory=CurriculumConfig)
+    noise: NoiseConfig = field(default_factory=NoiseConfig)
+    push: PushConfig = field(default_factory=PushConfig)
+    dr: DRConfig = field(default_factory=DRConfig)
+    termination: TerminationConfig = field(default_factory=TerminationConfig)
+
+    @property
+    def gait_aware(self) -> bool:
+        return self.setting == "gait_aware"
+
+
+def _normalise_setting(setting: str) -> str:
+    try:
+        return SETTINGS[setting]
+    except KeyError:
+        raise EnvConfigError(f"unknown setting {setting!r}; valid: {', '.join(SETTINGS)}") from None
+
+
+def default_config(setting: str = "gait_aware") -> EnvConfig:
+    """Default config of a setting: "gait_aware" (alias "mg") or "gait_agnostic" (alias "ga").
+
+    Gait-aware samples all reachable regimes from the start (curriculum off, as the paper's multi-gait
+    runs); gait-agnostic uses the 8-stage vmax curriculum (0.5 -> 1.9 m/s).
+    """
+    s = _normalise_setting(setting)
+    cfg = EnvConfig(setting=s)
+    if s == "gait_aware":
+        cfg = dataclasses.replace(cfg, curriculum=dataclasses.replace(cfg.curriculum, enabled=False))
+    validate_config(cfg)
+    return cfg
+
+
+def _coerce(value: Any, target: Any, key: str) -> Any:
+    """Coerce an override value to the type of the current value (lists -> tuples, ints -> floats)."""
+    if dataclasses.is_dataclass(target):
+        raise EnvConfigError(f"config key {key!r} is a section; override its fields, e.g. {key}.<field>")
+    if isinstance(value, list):
+        value = tuple(value)
+    if target is None or value is None:
+        return value
+    if isinstance(target, bool):
+        if not isinstance(value, bool):
+            raise EnvConfigError(f"config key {key!r} expects true/false, got {value!r}")
+        return value
+    if isinstance(target, float) and isinstance(value, (int, float)) and not isinstance(value, bool):
+        return float(value)
+    if isinstance(target, int) and isinstance(value, int) and not isinstance(value, bool):
+        return value
+    if isinstance(target, str) and isinstance(value, str):
+        return value
+    if isinstance(target, tuple) and isinstance(value, tuple):
+        return tuple(float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) and
+                     (not target or isinstance(target[0], float)) else v for v in value)
+    raise EnvConfigError(f"config key {key!r} expects {type(target).__name__}, got {value!r}")
+
+
+def override_config(cfg: EnvConfig, overrides: dict[str, Any]) -> EnvConfig:
+    """Return ``cfg`` with dotted-key overrides applied, e.g. ``{"command.vx_max": 1.0}``.
+
+    Raises:
+      EnvConfigError: unknown key (the message lists the valid keys of that section) or bad type.
+    """
+    for key, value in overrides.items():
+        parts = key.split(".")
+        chain = [cfg]
+        for i, p in enumerate(parts):
+            node = chain[-1]
+            names = [f.name for f in dataclasses.fields(node)]
+            if p not in names:
+                where = ".".join(parts[:i]) or "env config"
+                raise EnvConfigError(f"unknown config key {key!r}: {where} has no {p!r}; valid: {', '.join(names)}")
+            if i < len(parts) - 1:
+                child = getattr(node, p)
+                if not dataclasses.is_dataclass(child):
+                    raise EnvConfigError(f"unknown config key {key!r}: {'.'.join(parts[: i + 1])} is not a section")
+                chain.append(child)
+        new = _coerce(value, getattr(chain[-1], parts[-1]), key)
+        if parts[-1] == "setting":
+            new = _normalise_setting(new)
+        for node, p in zip(reversed(chain), reversed(parts)):
+            new = dataclasses.replace(node, **{p: new})
+        cfg = new
+    validate_config(cfg)
+    return cfg
+
+
+def validate_config(cfg: EnvConfig) -> None:
+    """Raise :class:`EnvConfigError` for values that cannot work."""
+    _normalise_setting(cfg.setting)
+    n = cfg.ctrl_dt / cfg.sim_dt
+    if cfg.sim_dt <= 0 or abs(n - round(n)) > 1e-6 or round(n) < 1:
+        raise EnvConfigError(f"ctrl_dt ({cfg.ctrl_dt}) must be a positive multiple of sim_dt ({cfg.sim_dt})")
+    if cfg.history < 1 or cfg.window < 1:
+        raise EnvConfigError(f"history ({cfg.history}) and window ({cfg.window}) must be >= 1")
+    c = cfg.command
+    if len(c.regime_probs) != 3 or min(c.regime_probs) < 0 or sum(c.regime_probs) <= 0:
+        raise EnvConfigError(f"command.regime_probs must be 3 non-negative numbers, got {c.regime_probs}")
+    if len(c.regime_edges) != 3 or list(c.regime_edges) != sorted(c.regime_edges) or c.regime_edges[0] < 0:
+        raise EnvConfigError(f"command.regime_edges must be 3 increasing speeds >= 0, got {c.regime_edges}")
+    if c.fixed is not None and len(c.fixed) != 3:
+        raise EnvConfigError(f"command.fixed must be (vx, vy, wz), got {c.fixed}")
+    if c.resample_steps < 1:
+        raise EnvConfigError(f"command.resample_steps must be >= 1, got {c.resample_steps}")
+    cu = cfg.curriculum
+    if not cu.vx_max_stages or cu.steps_per_stage < 1 or not 0 <= cu.start_level < len(cu.vx_max_stages):
+        raise EnvConfigError(
+            f"curriculum needs stages, steps_per_stage >= 1 and 0 <= start_level < {len(cu.vx_max_stages)}; "
+            f"got stages={cu.vx_max_stages}, steps_per_stage={cu.steps_per_stage}, start_level={cu.start_level}")
+    if len(cfg.gait.thresholds) != 2 or cfg.gait.thresholds[0] >= cfg.gait.thresholds[1]:
+        raise EnvConfigError(f"gait.thresholds must be two increasing speeds, got {cfg.gait.thresholds}")
+    if cfg.dr.friction[0] <= 0 or cfg.dr.friction[0] > cfg.dr.friction[1]:
+        raise EnvConfigError(f"dr.friction must be an increasing positive range, got {cfg.dr.friction}")
+
+
+def config_dict(cfg: EnvConfig) -> dict[str, Any]:
+    """The config as a plain (JSON-ready) nested dict."""
+    return dataclasses.asdict(cfg)
+
+
+# ------------------------------------------------------------------------------------------------
+# domain randomisation
+
+
+def randomization_fn(sys: mjx.Model, rng: jax.Array, config: DRConfig | None = None) -> tuple[mjx.Model, Any]:
+    """Brax-style domain randomisation: one friction and one kp per env.
+
+    Args:
+      sys: the env's ``mjx.Model``.
+      rng: (N, 2) keys, one per env (Brax's PPO passes ``num_envs // devices`` of them).
+      config: ranges (default :class:`DRConfig`).
+
+    Returns:
+      (batched model, in_axes): ``geom_friction[:, 0]`` (all geoms, so the foot-floor contact) ~
+      U[0.6, 1.4]; ``actuator_gainprm[:, 0] = 35 + U[-5, 5]`` and ``actuator_biasprm[:, 1] = -gain``.
+    """
+    cfg = config or DRConfig()
+
+    @jax.vmap
+    def one(key):
+        k1, k2 = jax.random.split(key)
+        friction = jax.random.uniform(k1, (), minval=cfg.friction[0], maxval=cfg.friction[1])
+        geom_friction = sys.geom_friction.at[:, 0].set(friction)
+        gain = sys.actuator_gainprm[:, 0] + jax.random.uniform(k2, (), minval=cfg.kp_delta[0], maxval=cfg.kp_delta[1])
+        gainprm = sys.actuator_gainprm.at[:, 0].set(gain)
+        biasprm = sys.actuator_biasprm.at[:, 1].set(-gain)
+        return geom_friction, gainprm, biasprm
+
+    friction, gainprm, biasprm = one(rng)
+    in_axes = jax.tree_util.tree_map(lambda x: None, sys)
+    in_axes = in_axes.tree_replace({"geom_friction": 0, "actuator_gainprm": 0, "actuator_biasprm": 0})
+    sys_v = sys.tree_replace({"geom_friction": friction, "actuator_gainprm": gainprm, "actuator_biasprm": biasprm})
+    return sys_v, in_axes
+
+
+def make_randomization_fn(cfg: EnvConfig) -> Callable[..., tuple[mjx.Model, Any]] | None:
+    """``randomization_fn`` bound to ``cfg.dr`` for ``ppo.train(randomization_fn=...)``; None if DR is off."""
+    if not cfg.dr.enabled:
+        return None
+    return functools.partial(randomization_fn, config=cfg.dr)
+
+
+# ------------------------------------------------------------------------------------------------
+# the env
+
+
+class BarkourJoystick(Env):
+    """Barkour vB joystick env (Brax ``Env`` on MJX; unbatched reset/step, vmapped by Brax).
+
+    Args:
+      config: an :class:`EnvConfig` (default: ``default_config("gait_aware")``).
+      reward: a reward source (default: :class:`~specloco.rewards.heuristic.HeuristicReward`).
+      model_path: MJCF to load instead of the bundled model (see :func:`specloco.robot.load_model`).
+    """
+
+    def __init__(self, config: EnvConfig | None = None, reward: RewardSource | None = None,
+                 model_path: str | None = None):
+        self.config = config if config is not None else default_config("gait_aware")
+        validate_config(self.config)
+        if reward is None:
+            from specloco.rewards.heuristic import HeuristicReward
+
+            reward = HeuristicReward()
+        check_reward_source(reward)
+        self.reward = reward
+        cfg = self.config
+        m = load_model(model_path)
+        m.opt.timestep = cfg.sim_dt
+        if not cfg.sensors:
+            m.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_SENSOR
+        self.mj_model = m
+        self.sys = mjx.put_model(m)
+        self._n_substeps = int(round(cfg.ctrl_dt / cfg.sim_dt))
+        self._home_qpos = np.asarray(m.key_qpos[home_key_id(m)], np.float32)
+        self._home_joints = self._home_qpos[7:].copy()
+        self._lower = C.ENV_JOINT_LOWER.astype(np.float32)
+        self._upper = C.ENV_JOINT_UPPER.astype(np.float32)
+        self._torso = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, C.TORSO_BODY)
+        self._foot_sites = foot_site_ids(m)
+        self._foot_bodies = np.asarray(m.site_bodyid[self._foot_sites], np.int32)
+        self._frame_size = 31 + (3 if cfg.gait_aware else 0)
+        self._stages = np.asarray(cfg.curriculum.vx_max_stages, np.float32)
+
+    # --- Brax Env interface ---
+
+    @property
+    def observation_size(self) -> int:
+        return self._frame_size * self.config.history
+
+    @property
+    def action_size(self) -> int:
+        return self.mj_model.nu
+
+    @property
+    def backend(self) -> str:
+        return "mjx"
+
+    @property
+    def dt(self) -> float:
+        return self.config.ctrl_dt
+
+    @property
+    def frame_size(self) -> int:
+        """Observation values per history frame (34 gait-aware, 31 gait-agnostic)."""
+        return self._frame_size
+
+    def reset(self, rng: jax.Array) -> State:
+        rng, key = jax.random.split(rng)
+        qpos = jnp.asarray(self._home_qpos)
+        data = mjx.make_data(self.sys).replace(qpos=qpos, qvel=jnp.zeros(self.sys.nv), ctrl=qpos[7:])
+        data = mjx.forward(self.sys, data)
+        level = jnp.asarray(self.config.curriculum.start_level, jnp.int32)
+        persistent = {
+            "rng": rng,
+            "total_steps": jnp.zeros((), jnp.int32),
+            "curriculum_level": level,
+            "command_fixed": jnp.asarray(0.0 if self.config.command.fixed is None else 1.0, jnp.float32),
+            "command": (jnp.asarray(self.config.command.fixed, jnp.float32) if self.config.command.fixed is not None
+                        else jnp.zeros(3, jnp.float32)),
+            "gait_mode": jnp.zeros((), jnp.int32),
+        }
+        info, obs = self._episode_start(data, key, persistent)
+        metrics = {n: jnp.zeros((), jnp.float32) for n in self.reward.metric_names}
+        zero = jnp.zeros((), jnp.float32)
+        return State(pipeline_state=data, obs=obs, reward=zero, done=zero, metrics=metrics, info=info)
+
+    def step(self, state: State, action: jax.Array) -> State:
+        cfg = self.config
+        info = dict(state.info)
+        rng, k_start, k_cmd, k_push, k_noise = jax.random.split(info["rng"], 5)
+        info["rng"] = rng
+
+        # A new episode starts here when the previous step ended one (AutoResetWrapper has already put
+        # the first pipeline state back; we rebuild the episode's info and observation history).
+        first = info["needs_reset"] > 0.5
+        if "steps" in info:  # under Brax's EpisodeWrapper a time-limit reset zeroes its step counter
+            first = first | ((info["steps"] == 0) & (info["step"] > 0))
+        fresh_info, fresh_obs = self._episode_start(state.pipeline_state, k_start, info)
+        for k in _EPISODE_KEYS:
+            info[k] = jax.tree_util.tree_map(lambda a, b: jnp.where(first, a, b), fresh_info[k], info[k])
+        obs_hist = jnp.where(first, fresh_obs, state.obs)
+
+        # Curriculum level and periodic command resampling.
+        info["total_steps"] = info["total_steps"] + 1
+        info["curriculum_level"] = self._level(info["total_steps"])
+        step = info["step"] + 1
+        resample = (jnp.mod(step, cfg.command.resample_steps) == 0) & (info["command_fixed"] < 0.5)
+        new_cmd = self._sample_command(k_cmd, info["curriculum_level"])
+        info["command"] = jnp.where(resample, new_cmd, info["command"])
+        info["gait_mode"] = jnp.where(resample, self._mode(info["command"], info["gait_mode"]), info["gait_mode"])
+        info["step"] = step
+
+        # Physics.
+        action = jnp.clip(action, -1.0, 1.0)
+        targets = jnp.clip(self._home_joints + cfg.action_scale * action, self._lower, self._upper)
+        data = state.pipeline_state
+        if cfg.push.enabled:
+            data = self._push(data, k_push, step)
+        data = self._physics(data, targets)
+
+        # Signals, termination, observation, reward.
+        inputs, window = sig.inputs_from_data(
+            data, torso_body=self._torso, foot_sites=self._foot_sites, foot_bodies=self._foot_bodies,
+            command=info["command"], action=action, last_action=info["last_act"], window=info["window"])
+        signals = _finite_tree(sig.compute_signals(inputs))
+        done = self._terminated(data, info["gait_mode"])
+        obs = self._observe(data, info["command"], info["gait_mode"], action, obs_hist, k_noise)
+
+        rinfo = self._reward_info(info, done, action, first)
+        reward_state, reward, metrics = self.reward(info["reward_state"], signals, rinfo)
+        reward = jnp.nan_to_num(jnp.asarray(reward, jnp.float32), nan=0.0, posinf=0.0, neginf=0.0)
+        metrics = {k: jnp.nan_to_num(jnp.asarray(metrics[k], jnp.float32)) for k in self.reward.metric_names}
+
+        info["window"] = window
+        info["last_act"] = action
+        info["signals"] = signals
+        info["reward_state"] = reward_state
+        info["needs_reset"] = done
+        return state.replace(pipeline_state=data, obs=obs, reward=reward, done=done, metrics=metrics, info=info)
+
+    # --- helpers other modules may use ---
+
+    def with_command(self, state: State, command: jax.Array) -> State:
+        """Fix this env's command (no resampling, also across auto-resets) and refresh the newest obs frame.
+
+        Args:
+          state: an unbatched state (``jax.vmap`` it for batches).
+          command: (3,) (vx, vy, wz).
+        """
+        info = dict(state.info)
+        cmd = jnp.asarray(command, jnp.float32).reshape(3)
+        info["command"] = cmd
+        info["command_fixed"] = jnp.ones((), jnp.float32)
+        info["gait_mode"] = self._mode(cmd, None)
+        info["signals"] = dict(info["signals"])
+        for i, n in enumerate(("vx_cmd", "vy_cmd", "wz_cmd")):
+            info["signals"][n] = cmd[i]
+        frame = state.obs[: self._frame_size]
+        frame = frame.at[4:7].set(cmd * jnp.array([2.0, 2.0, 0.25]))
+        if self.config.gait_aware:
+            frame = frame.at[31:34].set(gaits.one_hot(info["gait_mode"]))
+        obs = state.obs.at[: self._frame_size].set(frame)
+        return state.replace(obs=obs, info=info)
+
+    def physics_step(self, data: mjx.Data, targets: jax.Array) -> mjx.Data:
+        """Advance one control step (all substeps) holding joint targets (12,) (no clipping)."""
+        return self._physics(data, targets)
+
+    def action_to_targets(self, action: jax.Array) -> jax.Array:
+        """(12,) normalised action -> joint targets (rad), as ``step`` applies them."""
+        return jnp.clip(self._home_joints + self.config.action_scale * jnp.clip(action, -1, 1), self._lower, self._upper)
+
+    def targets_to_action(self, targets: jax.Array) -> jax.Array:
+        """(12,) joint targets (rad) -> the normalised action that produces them (clipped to [-1, 1])."""
+        return jnp.clip((targets - self._home_joints) / self.config.action_scale, -1.0, 1.0)
+
+    # --- internals ---
+
+    def _physics(self, data: mjx.Data, targets: jax.Array) -> mjx.Data:
+        data = data.replace(ctrl=targets)
+
+        def body(d, _):
+            return mjx.step(self.sys, d), None
+
+        return jax.lax.scan(body, data, None, length=self._n_substeps)[0]
+
+    def _level(self, total_steps: jax.Array) -> jax.Array:
+        cu = self.config.curriculum
+        lvl = cu.start_level + total_steps // cu.steps_per_stage
+        return jnp.minimum(lvl, len(cu.vx_max_stages) - 1).astype(jnp.int32)
+
+    def _vmax(self, level: jax.Array) -> jax.Array:
+        if not self.config.curriculum.enabled:
+            return jnp.asarray(self.config.command.vx_max, jnp.float32)
+        return jnp.asarray(self._stages)[level]
+
+    def _sample_command(self, key: jax.Array, level: jax.Array) -> jax.Array:
+        c = self.config.command
+        k_reg, k_vx, k_vy, k_wz = jax.random.split(key, 4)
+        vmax = self._vmax(level)
+        edges = jnp.asarray(c.regime_edges, jnp.float32)
+        lo = edges
+        hi = jnp.minimum(jnp.concatenate([edges[1:], vmax[None]]), vmax)
+        reachable = lo < vmax
+        reachable = reachable.at[0].set(True)
+        p = jnp.asarray(c.regime_probs, jnp.float32) * reachable
+        p = p / jnp.sum(p)
+        regime = jax.random.choice(k_reg, 3, p=p)
+        vx = jax.random.uniform(k_vx, (), minval=lo[regime], maxval=jnp.maximum(hi[regime], lo[regime]))
+        vy = jax.random.uniform(k_vy, (), minval=-c.vy_max, maxval=c.vy_max)
+        wz = jax.random.uniform(k_wz, (), minval=-c.wz_max, maxval=c.wz_max)
+        if c.bound_straight:
+            straight = regime == gaits.BOUND
+            vy = jnp.where(straight, 0.0, vy)
+            wz = jnp.where(straight, 0.0, wz)
+        return jnp.stack([vx, vy, wz]).astype(jnp.float32)
+
+    def _mode(self, command: jax.Array, prev: jax.Array | None) -> jax.Array:
+        g = self.config.gait
+        return gaits.gait_mode(command[0], prev, g.thresholds, g.hysteresis)
+
+    def _episode_start(self, data: mjx.Data, key: jax.Array, info: dict[str, Any]) -> tuple[dict[str, Any], jax.Array]:
+        """Per-episode info and observation history for an episode starting at ``data``."""
+        fixed = info["command_fixed"] > 0.5
+        cmd = jnp.where(fixed, info["command"], self._sample_command(key, info["curriculum_level"]))
+        mode = self._mode(cmd, info["gait_mode"])
+        zeros12 = jnp.zeros(12, jnp.float32)
+        inputs, window = sig.inputs_from_data(
+            data, torso_body=self._torso, foot_sites=self._foot_sites, foot_bodies=self._foot_bodies,
+            command=cmd, action=zeros12, last_action=zeros12, window=sig.ContactWindow.empty(self.config.window))
+        signals = _finite_tree(sig.compute_signals(inputs))
+        new = dict(info)
+        new.update(
+            command=cmd, gait_mode=mode, step=jnp.zeros((), jnp.int32), last_act=zeros12, window=window,
+            signals=signals, reward_state=self.reward.init(signals), needs_reset=jnp.zeros((), jnp.float32),
+        )
+        hist = jnp.zeros(self.observation_size, jnp.float32)
+        obs = self._observe(data, cmd, mode, zeros12, hist, None)
+        return new, obs
+
+    def _observe(self, data, command, mode, action, hist, key) -> jax.Array:
+        rot = sig.quat_to_mat(data.qpos[3:7])
+        gravity = rot.T @ jnp.array([0.0, 0.0, -1.0])
+        parts = [
+            data.qvel[5:6] * 0.25,
+            gravity,
+            command * jnp.array([2.0, 2.0, 0.25]),
+            data.qpos[7:19] - self._home_joints,
+            action,
+        ]
+        if self.config.gait_aware:
+            parts.append(gaits.one_hot(mode))
+        frame = jnp.clip(jnp.concatenate(parts), -100.0, 100.0)
+        if key is not None and self.config.noise.obs > 0:
+            n = self.config.noise.obs
+            frame = frame + jax.random.uniform(key, frame.shape, minval=-n, maxval=n)
+        frame = jnp.nan_to_num(frame, nan=0.0, posinf=0.0, neginf=0.0).astype(jnp.float32)
+        return jnp.concatenate([frame, hist[: -self._frame_size]]) if self.config.history > 1 else frame
+
+    def _terminated(self, data: mjx.Data, mode: jax.Array) -> jax.Array:
+        t = self.config.termination
+        rot = sig.quat_to_mat(data.qpos[3:7])
+        upside_down = rot[2, 2] < 0.0
+        q = data.qpos[7:19]
+        out_of_window = jnp.any(q < self._lower) | jnp.any(q > self._upper)
+        min_h = t.min_height
+        if t.min_height_bound is not None:
+            min_h = jnp.where(mode == gaits.BOUND, t.min_height_bound, t.min_height)
+        low = data.qpos[2] < min_h
+        nonfinite = ~(jnp.all(jnp.isfinite(data.qpos)) & jnp.all(jnp.isfinite(data.qvel)))
+        return (upside_down | out_of_window | low | nonfinite).astype(jnp.float32)
+
+    def _push(self, data: mjx.Data, key: jax.Array, step: jax.Array) -> mjx.Data:
+        p = self.config.push
+        theta = jax.random.uniform(key, (), maxval=2 * jnp.pi)
+        kick = p.kick_vel * jnp.array([jnp.cos(theta), jnp.sin(theta)])
+        kick = kick * (jnp.mod(step, p.interval) == 0)
+        return data.replace(qvel=data.qvel.at[:2].add(kick))
+
+    def _reward_info(self, info, done, action, first) -> dict[str, Any]:
+        return {
+            "command": info["command"], "gait_mode": info["gait_mode"], "step": info["step"], "done": done,
+            "first": first.astype(jnp.float32), "action": action, "last_action": info["last_act"],
+            "dt": self.config.ctrl_dt, "setting": self.config.setting,
+        }
+
+
+_EPISODE_KEYS = ("command", "gait_mode", "step", "last_act", "window", "signals", "reward_state", "needs_reset")
+
+
+def _finite_tree(tree):
+    return jax.tree_util.tree_map(lambda x: jnp.nan_to_num(x, nan=0.0, posinf=0.0, neginf=0.0), tree)
+
+
+# ------------------------------------------------------------------------------------------------
+# rollouts (no auto-reset: an env that terminates keeps its terminal state and is marked dead)
+
+
+@dataclass(frozen=True)
+class RolloutResult:
+    """Arrays of a batched rollout (numpy, on the host).
+
+    Attributes:
+      signals: dict name -> (K, N, *shape) per-step signals.
+      qpos: (K, N, 19). done: (K, N) termination flag of each step. alive: (K, N) True for steps
+      before (and including) the first termination. command: (K, N, 3). gait_mode: (K, N).
+      reward: (K, N).
+    """
+
+    signals: dict[str, np.ndarray]
+    qpos: np.ndarray
+    done: np.ndarray
+    alive: np.ndarray
+    command: np.ndarray
+    gait_mode: np.ndarray
+    reward: np.ndarray
+
+    def summary(self) -> dict[str, Any]:
+        """Survival rate, mean base height, mean vx and contact-pattern shares over alive steps."""
+        a = self.alive
+        contacts = np.stack([self.signals[n] for n in ("contact_fl", "contact_fr", "contact_hl", "contact_hr")], -1)
+        return {
+            "envs": int(a.shape[0]),
+            "steps": int(a.shape[1]),
+            "survival_rate": float(np.mean(~np.any(self.done.astype(bool), axis=1))),
+            "mean_base_height": float(self.signals["base_height"][a].mean()),
+            "min_base_height": float(self.signals["base_height"][a].min()),
+            "mean_vx": float(self.signals["vx"][a].mean()),
+            "mean_vx_cmd": float(self.signals["vx_cmd"][a].mean()),
+            "mean_reward": float(self.reward[a].mean()),
+            "contact_pattern_share": gaits.pattern_shares(contacts, a),
+        }
+
+
+def rollout(
+    env: BarkourJoystick,
+    policy: str | Callable[[jax.Array, jax.Array], jax.Array] = "zero",
+    num_envs: int = 16,
+    steps: int = 500,
+    seed: int = 0,
+    dr: bool = True,
+    command: tuple[float, float, float] | None = None,
+) -> RolloutResult:
+    """Run ``num_envs`` envs for ``steps`` control steps in one jitted scan.
+
+    Args:
+      env: the env.
+      policy: "zero", "random" (uniform actions in [-1, 1]) or ``fn(obs (K, obs_size), key) -> (K, 12)``.
+      num_envs: K. steps: N. seed: PRNG seed.
+      dr: apply :func:`randomization_fn` (with ``env.config.dr``) per env.
+      command: fix (vx, vy, wz) for all envs (default: the env's sampling).
+
+    Returns:
+      A :class:`RolloutResult`.
+    """
+    from specloco.env import EnvError
+
+    if num_envs < 1 or steps < 1:
+        raise EnvError(f"rollout needs num_envs >= 1 and steps >= 1, got {num_envs} and {steps}")
+    if isinstance(policy, str):
+        if policy not in ("zero", "random"):
+            raise EnvError(f"unknown policy {policy!r}; use 'zero', 'random' or a callable")
+        kind = policy
+        policy = ((lambda obs, key: jnp.zeros((obs.shape[0], env.action_size))) if kind == "zero" else
+                  (lambda obs, key: jax.random.uniform(key, (obs.shape[0], env.action_size), minval=-1.0, maxval=1.0)))
+    key = jax.random.PRNGKey(seed)
+    k_dr, k_reset, k_run = jax.random.split(key, 3)
+
+    if dr:
+        sys_v, in_axes = randomization_fn(env.sys, jax.random.split(k_dr, num_envs), env.config.dr)
+    else:
+        sys_v, in_axes = env.sys, None
+
+    def with_sys(fn):
+        def wrapped(sys, *args):
+            old = env.sys
+            env.sys = sys
+            try:
+                return fn(*args)
+            finally:
+                env.sys = old
+        return jax.vmap(wrapped, in_axes=(in_axes,) + (0,) * fn.__code__.co_argcount)
+
+    v_reset = with_sys(lambda k: env.reset(k))
+    v_step = with_sys(lambda s, a: env.step(s, a))
+    v_cmd = jax.vmap(env.with_command)
+
+    @jax.jit
+    def run(k_reset, k_run):
+        state = v_reset(sys_v, jax.random.split(k_reset, num_envs))
+        if command is not None:
+            state = v_cmd(state, jnp.broadcast_to(jnp.asarray(command, jnp.float32), (num_envs, 3)))
+
+        def body(carry, key):
+            state, alive = carry
+            act = policy(state.obs, key)
+            state = v_step(sys_v, state, act)
+            out = (state.info["signals"], state.pipeline_state.qpos, state.done, alive, state.info["command"],
+                   state.info["gait_mode"], state.reward)
+            alive = alive & (state.done < 0.5)
+            return (state, alive), out
+
+        _, outs = jax.lax.scan(body, (state, jnp.ones(num_envs, bool)), jax.random.split(k_run, steps))
+        return outs
+
+    signals, qpos, done, alive, cmd, mode, reward = jax.device_get(run(k_reset, k_run))
+    t = lambda x: np.swapaxes(np.asarray(x), 0, 1)  # (N, K, ...) -> (K, N, ...)
+    return RolloutResult(
+        signals={k: t(v) for k, v in signals.items()}, qpos=t(qpos), done=t(done), alive=t(alive), command=t(cmd),
+        gait_mode=t(mode), reward=t(reward),
+    )
