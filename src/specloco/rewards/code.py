@@ -269,13 +269,13 @@ class _Checker(ast.NodeVisitor):
             if allowed is None or node.attr not in allowed:
                 raise _Reject(f"jnp.{base.attr}.{node.attr} is not allowed", node)
             return
+        self.visit(base)  # innermost problems first: open('x').read() is rejected for open
         if node.attr not in self.fields and node.attr not in ALLOWED_ARRAY_ATTRS:
             raise _Reject(
                 f"attribute {node.attr!r} is neither a ctx field nor an allowed array method "
                 f"({', '.join(sorted(ALLOWED_ARRAY_ATTRS))})",
                 node,
             )
-        self.visit(base)
 
     def visit_Subscript(self, node: ast.Subscript) -> None:
         if not isinstance(node.ctx, ast.Load):
@@ -313,6 +313,8 @@ class _Checker(ast.NodeVisitor):
     def visit_Call(self, node: ast.Call) -> None:
         f = node.func
         if isinstance(f, ast.Name):
+            if f.id.startswith("_"):
+                raise _Reject(f"name {f.id!r}: names starting with '_' are not allowed", node)
             if f.id in self.functions:
                 if self.current is not None:
                     self.calls[self.current].add(f.id)
