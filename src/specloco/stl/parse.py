@@ -76,7 +76,7 @@ class _ToAst(Transformer):
 
     def neg(self, minus, operand):
         operand = _need_expr(operand, minus, "unary minus")
-        if isinstance(operand, ast.Num):
+        if isinstance(operand, ast.Num) and operand.value >= 0:  # '-2' is the number -2
             return ast.Num(-operand.value)
         return ast.Neg(operand)
 
@@ -202,10 +202,13 @@ def parse_formula(text: str) -> ast.Formula:
         raise SpecSyntaxError(f"formula ends too early; expected {_expected(exc)}", text, line, col) from None
     except lark.exceptions.UnexpectedToken as exc:
         tok = exc.token
-        what = "end of formula" if tok.type == "$END" else repr(str(tok))
-        line = exc.line if exc.line not in (None, -1) else text.count("\n") + 1
-        col = exc.column if exc.column not in (None, -1) else len(text) - (text.rfind("\n") + 1) + 1
-        raise SpecSyntaxError(f"unexpected {what}; expected {_expected(exc)}", text, line, col) from None
+        if tok.type == "$END":
+            line = text.rstrip().count("\n") + 1
+            col = len(text.rstrip()) - (text.rstrip().rfind("\n") + 1) + 1
+            raise SpecSyntaxError(f"formula ends too early; expected {_expected(exc)}", text, line, col) from None
+        raise SpecSyntaxError(
+            f"unexpected {str(tok)!r}; expected {_expected(exc)}", text, exc.line, exc.column
+        ) from None
     try:
         node = _ToAst().transform(tree)
     except lark.exceptions.VisitError as exc:

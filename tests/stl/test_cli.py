@@ -1,0 +1,90 @@
+"""The `specloco stl` CLI: exit codes, messages, CSV output (in-process, plus one subprocess run)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+from specloco.cli import main
+
+
+def run(argv, capsys):
+    code = main(argv)
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_check_formula_ok(capsys):
+    code, out, _ = run(["stl", "check", "--formula", "G_[0,H](abs(vx - vx_cmd) <= eps)"], capsys)
+    assert code == 0 and out.startswith("ok: G[0,H](abs(vx - vx_cmd) <= eps)")
+
+
+def test_check_formula_error_exit_2(capsys):
+    code, out, err = run(["stl", "check", "--formula", "G[0,H](vx <= "], capsys)
+    assert code == 2 and "formula ends too early" in err and "^" in err and "Traceback" not in err
+
+
+@pytest.fixture
+def trace(tmp_path):
+    p = tmp_path / "trace.csv"
+    p.write_text("vx,vx_cmd\n0.1,0.5\n0.4,0.5\n0.45,0.5\n0.9,0.5\n")
+    return p
+
+
+def test_robustness_formulas_to_stdout(trace, capsys):
+    code, out, _ = run(
+        ["stl", "robustness", "--formula", "G[0,1](abs(vx - vx_cmd) <= eps)", "--formula", "vx >= 0.2",
+         "--trace", str(trace), "--param", "eps=0.2"], capsys)
+    assert code == 0
+    lines = out.strip().splitlines()
+    assert lines[0] == "t,f0,f1"
+    # t=1: min(0.2-0.4, 0.2-0.1) = -0.2 ; f1 = 0.4 - 0.2 = 0.2
+    assert lines[2].split(",")[0] == "1" and float(lines[2].split(",")[1]) == pytest.approx(-0.2)
+    assert float(lines[2].split(",")[2]) == pytest.approx(0.2)
+
+
+def test_robustness_to_file_with_spec_set(tmp_path, trace, capsys):
+    spec = tmp_path / "s.yaml"
+    spec.write_text(
+        "name: t\nsetting: ga\nhorizon: 1\nspecs:\n"
+        "  - {name: track, group: tracking, formula: 'G[0,H](abs(vx - vx_cmd) <= eps)', params: {eps: 0.2}}\n")
+    out = tmp_path / "rho.csv"
+    code, _, _ = run(["stl", "robustness", "--spec-set", str(spec), "--trace", str(trace), "--out", str(out)], capsys)
+    assert code == 0 and out.read_text().splitlines()[0] == "t,track"
+
+
+@pytest.mark.parametrize(
+    "extra, content, fragment",
+    [
+        (["--formula", "vz <= 1"], None, "no value for parameter(s) 'vz'"),
+        (["--formula", "vx <= eps"], None, "no value for parameter(s) 'eps'"),
+        (["--formula", "vx <= 1"], "vx\n0.1\nnan\n", "line 3, column 'vx': value nan is not finite"),
+        (["--formula", "vx <= 1"], "vx,vy\n0.1\n", "line 2 has 1 values"),
+        (["--formula", "vx <= 1"], "", "the trace is empty"),
+        (["--formula", "vx <= 1"], "vx\nabc\n", "'abc' is not a number"),
+        (["--formula", "G[0,H](vx <= 1)"], None, "window bound: no value for parameter(s) 'H'"),
+        (["--formula", "vx <= 1", "--semantics", "fuzzy"], None, "unknown semantics"),
+        (["--formula", "vx <= 1", "--param", "eps"], None, "expected NAME=VALUE"),
+    ],
+)
+def test_robustness_errors_exit_2(tmp_path, trace, capsys, extra, content, fragment):
+    if content is not None:
+        trace = tmp_path / "bad.csv"
+        trace.write_text(content)
+    code, _, err = run(["stl", "robustness", "--trace", str(trace)] + extra, capsys)
+    assert code == 2 and fragment in err and "Traceback" not in err
+
+
+def test_missing_trace_file(capsys, tmp_path):
+    code, _, err = run(["stl", "robustness", "--formula", "x <= 1", "--trace", str(tmp_path / "no.csv")], capsys)
+    assert code == 2 and "cannot read trace" in err
+
+
+def test_console_script_subprocess():
+    proc = subprocess.run(
+        [sys.executable, "-m", "specloco", "stl", "check", "--formula", "G[5,2](x <= 1)"],
+        capture_output=True, text=True, timeout=120,
+    )
+    assert proc.returncode == 2 and "window [5,2] is empty" in proc.stderr and "Traceback" not in proc.stderr
