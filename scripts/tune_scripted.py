@@ -63,7 +63,8 @@ SEARCH_SPACE: dict[str, dict[str, tuple[float, float]]] = {
         "k_grav": (0.5, 1.5), "k_thrust": (0.0, 60.0), "kv_thrust": (0.0, 80.0),
         "kp_pitch": (0.0, 300.0), "kd_pitch": (0.0, 30.0), "kp_roll": (0.0, 200.0), "kd_roll": (0.0, 15.0),
         "k_amp": (0.0, 1.5), "lead": (0.0, 0.06), "k_int": (0.0, 2.0), "fh_offset": (0.3, 0.7),
-        "pitch_ref": (-0.1, 0.1),
+        "pitch_ref": (-0.1, 0.1), "kh_pitch": (0.0, 80.0), "kh_pitch_d": (0.0, 6.0), "ramp_t": (0.2, 1.2),
+        "k_height": (0.0, 1500.0),
     },
 }
 

@@ -115,6 +115,9 @@ PARAM_NAMES: tuple[str, ...] = (
     "fh_offset",  # phase of the hind legs relative to the front legs (trot: 0.5)
     "pitch_ref",  # desired body pitch, rad (nose down +)
     "k_height",  # vertical force per m of base-height error (whole body), N/m
+    "kh_pitch",  # stance-hip torque per rad of pitch error (attitude servo through the hips), N m/rad
+    "kh_pitch_d",  # stance-hip torque per rad/s of pitch rate, N m s/rad
+    "ramp_t",  # time over which the commanded speed is ramped in after init(), s
 )
 
 DEFAULT_PARAMS: dict[str, dict[str, float]] = {
@@ -122,19 +125,19 @@ DEFAULT_PARAMS: dict[str, dict[str, float]] = {
         freq=2.5, duty=0.6, step_gain=1.0, swing_h=0.06, body_h=0.25, x_nom=0.0, y_nom=0.0,
         k_raibert=0.05, k_grav=1.0, k_thrust=0.0, kv_thrust=20.0, kp_pitch=60.0, kd_pitch=4.0,
         kp_roll=60.0, kd_roll=4.0, k_amp=0.5, lead=0.02, k_dq=1.0, k_int=0.5, fh_offset=0.5,
-        pitch_ref=0.0, k_height=0.0,
+        pitch_ref=0.0, k_height=0.0, kh_pitch=0.0, kh_pitch_d=0.0, ramp_t=0.4,
     ),
     "trot": dict(
         freq=3.0, duty=0.5, step_gain=1.0, swing_h=0.07, body_h=0.25, x_nom=0.0, y_nom=0.0,
         k_raibert=0.05, k_grav=1.0, k_thrust=0.0, kv_thrust=20.0, kp_pitch=60.0, kd_pitch=4.0,
         kp_roll=60.0, kd_roll=4.0, k_amp=0.5, lead=0.02, k_dq=1.0, k_int=0.5, fh_offset=0.5,
-        pitch_ref=0.0, k_height=0.0,
+        pitch_ref=0.0, k_height=0.0, kh_pitch=0.0, kh_pitch_d=0.0, ramp_t=0.4,
     ),
     "bound": dict(
         freq=3.0, duty=0.4, step_gain=1.0, swing_h=0.07, body_h=0.25, x_nom=0.0, y_nom=0.0,
         k_raibert=0.05, k_grav=1.0, k_thrust=0.0, kv_thrust=20.0, kp_pitch=60.0, kd_pitch=4.0,
         kp_roll=60.0, kd_roll=4.0, k_amp=0.5, lead=0.02, k_dq=1.0, k_int=0.5, fh_offset=0.5,
-        pitch_ref=0.0, k_height=0.0,
+        pitch_ref=0.0, k_height=0.0, kh_pitch=0.0, kh_pitch_d=0.0, ramp_t=0.4,
     ),
 }
 
@@ -146,7 +149,6 @@ _LOWER = jnp.asarray(C.ENV_JOINT_LOWER, dtype=jnp.float32)
 _UPPER = jnp.asarray(C.ENV_JOINT_UPPER, dtype=jnp.float32)
 _DT = C.CTRL_DT
 _VEL_FILTER_TAU = 0.1  # s, low-pass on the measured base velocity used for feedback
-_RAMP_TIME = 0.4  # s, the commanded speed is ramped in over this time after init()
 _K_YAW = 0.5  # yaw-rate feedback added to the commanded yaw rate
 
 
@@ -411,7 +413,7 @@ def step_with_params(
     alpha = _DT / (_VEL_FILTER_TAU + _DT)
     v_filt = state["v_filt"] + alpha * (v_h[:2] - state["v_filt"])
     t = state["t"] + _DT
-    ramp = jnp.clip(t / _RAMP_TIME, 0.0, 1.0)
+    ramp = jnp.clip(t / jnp.maximum(P["ramp_t"], _DT), 0.0, 1.0)
     v_cmd = jnp.stack([vx_c, vy_c]) * ramp
     v_int = jnp.clip(state["v_int"] + _DT * (v_cmd[0] - v_filt[0]), -1.0, 1.0)
     v_des = v_cmd + jnp.stack([P["k_int"] * v_int, 0.0])
@@ -486,6 +488,9 @@ def step_with_params(
     f_body = f_lvl @ R_rp  # rows: R_rp^T f
     J = _leg_jacobians(q)
     tau_ff = -jnp.einsum("lij,li->lj", J, f_body)  # (4, 3)
+    # attitude servo through the stance hips: a positive hip torque pitches the body nose down
+    tau_hip = -(P["kh_pitch"] * (pitch - P["pitch_ref"]) + P["kh_pitch_d"] * w_l[1])
+    tau_ff = tau_ff.at[:, 1].add(tau_hip * w / jnp.maximum(jnp.sum(w), 0.5))
 
     target = (
         q_des
