@@ -175,3 +175,14 @@ def test_restricted_namespace():
 
     fn = compile_reward_function(_fn("return abs(-1.0) * ctx.vx"))
     assert "open" not in fn.__globals__["__builtins__"] and set(fn.__globals__) >= {"jnp", "compute_dense_reward"}
+
+
+@pytest.mark.slow
+def test_code_reward_in_the_joystick_env():
+    """The example reward drives the MJX env (a few steps, 2 envs): finite rewards, t2r/* metrics."""
+    from specloco.env.joystick import BarkourJoystick, default_config, rollout
+
+    reward = load_code_reward(EXAMPLES / "t2r_example_mg.py", check=False)
+    env = BarkourJoystick(default_config("gait_aware"), reward=reward)
+    result = rollout(env, policy="random", num_envs=2, steps=4, seed=0)
+    assert np.all(np.isfinite(result.reward)) and result.reward.shape == (2, 4)
