@@ -13,6 +13,7 @@ from specloco.data import (
     RegimeData,
     SignalInfo,
     build_meta,
+    content_sha256,
     file_sha256,
     load_dataset,
     validate_dataset,
@@ -66,6 +67,7 @@ def _rewrite_npz(path, regime, edit, fix_hash=True):
     if fix_hash:
         meta = json.loads((path / "meta.json").read_text())
         meta["regimes"][regime]["sha256"] = file_sha256(file)
+        meta["regimes"][regime]["content_sha256"] = content_sha256(arrays)
         (path / "meta.json").write_text(json.dumps(meta))
 
 
@@ -91,6 +93,10 @@ def test_round_trip(tmp_path):
     assert meta["expert"] == {"id": "test"} and meta["model"] == {"sha256": "abc"} and "specloco_version" in meta
     # the identity hash is stable and changes with the data
     assert load_dataset(path).data_hash == ds.data_hash
+    # ... and depends on the arrays only (not on zip timestamps or where the folder is)
+    again = _write(tmp_path / "same")
+    assert load_dataset(again).data_hash == ds.data_hash
+    assert load_dataset(path, signals=["vx"]).data_hash == ds.data_hash
     other = _write(tmp_path / "ds2", trot=_regime("trot", seed=5))
     assert load_dataset(other).data_hash != ds.data_hash
     # a subset of signals
@@ -154,6 +160,22 @@ def test_shape_mismatch(tmp_path):
     _rewrite_npz(path, "trot", lambda a: {**a, "done": a["done"][:2]})
     msg = _only_problem(path)
     assert "trot.npz: 2 trajectories, but meta.json says 3" in msg
+
+
+def test_edited_arrays_with_a_fixed_file_hash_are_caught(tmp_path):
+    path = _write(tmp_path / "ds")
+    meta = json.loads((path / "meta.json").read_text())
+    old = meta["regimes"]["trot"]["content_sha256"]
+
+    def edit(a):
+        a["signals/vx"] = a["signals/vx"] + 1.0
+        return a
+
+    _rewrite_npz(path, "trot", edit)
+    meta = json.loads((path / "meta.json").read_text())
+    meta["regimes"]["trot"]["content_sha256"] = old
+    (path / "meta.json").write_text(json.dumps(meta))
+    assert "trot.npz: the arrays' content_sha256 differs from meta.json's" in _only_problem(path)
 
 
 def test_truncated_file(tmp_path):

@@ -179,3 +179,32 @@ def test_cli_errors_leave_no_output(make_dataset, tmp_path, capsys):
     assert main(["filter", str(spec_file), "--data", str(ds.path), "--out", str(out), "--report", str(report)]) == 2
     assert not out.exists() and not report.exists()
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
+
+
+def test_skipped_specs_are_dropped_with_the_fitters_reason(make_dataset):
+    from specloco.fitting import FitConfig, fit_spec_set
+
+    x = _x([0.0] * 60)
+    done = np.zeros(x.shape, bool)
+    done[0, 20] = True  # the only bound trajectory dies before the warm-up ends
+    ds = make_dataset({"trot": {"x": x}, "bound": {"x": x}}, dones={"bound": done})
+    specs = [
+        {"name": "bound_x", "group": "pattern", "mode": "bound", "formula": "G[0,H](x <= a)",
+         "params": {"a": {"fit": "auto"}}},
+        {"name": "shared_x", "group": "safety", "formula": "G[0,H](x <= b)", "params": {"b": {"fit": "auto"}}},
+    ]
+    with pytest.raises(FitError, match=r"spec 'bound_x': no valid samples.*1 of 1 trajectories end before step 50"):
+        fit_spec_set(_set(specs, horizon=2), ds, FitConfig())
+    res = fit_spec_set(_set(specs, horizon=2), ds, FitConfig(skip_unfittable=True))
+    assert res.spec_set.spec("bound_x").params["a"].value is None
+    assert "no valid samples" in res.spec_set.spec("bound_x").params["a"].provenance["skipped"]
+    assert len(res.warnings) == 1
+    # the shared spec is fitted on the regimes that have valid samples only
+    assert res.spec_set.spec("shared_x").params["b"].provenance["regimes"] == ["trot"]
+    out = filter_spec_set(res.spec_set, ds, FilterConfig())
+    by = {s.name: s for s in out.stats}
+    assert not by["bound_x"].kept and by["bound_x"].median is None
+    assert by["bound_x"].reason.startswith("dropped: not fitted, no valid samples")
+    assert by["shared_x"].kept and by["shared_x"].regimes == ("trot",)
+    md = render_report(out, ds)
+    assert "| `bound_x` | pattern | bound | — | 0 | — | — | — | **dropped** | not fitted" in md

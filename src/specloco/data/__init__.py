@@ -18,6 +18,7 @@ from specloco.data.dataset import (
     RegimeData,
     SignalInfo,
     build_meta,
+    content_sha256,
     data_hash_of,
     file_sha256,
     load_dataset,
@@ -28,5 +29,6 @@ from specloco.data.dataset import (
 
 __all__ = [
     "FORMAT", "FORMAT_VERSION", "REGIMES", "Dataset", "DatasetError", "RegimeData", "SignalInfo", "build_meta",
-    "data_hash_of", "file_sha256", "load_dataset", "summarize_dataset", "validate_dataset", "write_dataset",
+    "content_sha256", "data_hash_of", "file_sha256", "load_dataset", "summarize_dataset", "validate_dataset",
+    "write_dataset",
 ]

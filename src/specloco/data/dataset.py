@@ -37,7 +37,7 @@ finite everywhere.
       "expert": {"id": "scripted", ...}, "setting": "mg", "model": {"sha256": "..."},
       "signals": {"vx": {"unit": "m/s", "shape": [], "kind": "step", "description": "..."}, ...},
       "regimes": {
-        "trot": {"file": "trot.npz", "sha256": "...", "trajectories": 50, "steps": 500,
+        "trot": {"file": "trot.npz", "sha256": "...", "content_sha256": "...", "trajectories": 50, "steps": 500,
                  "band": [0.7, 1.6], "seed": 0, "terminated": 0,
                  "commands": [[1.02, 0.0, 0.0], ...]},
         ...
@@ -45,8 +45,10 @@ finite everywhere.
       "collection": {...}          # free-form: collector settings
     }
 
+Each regime entry carries two hashes: ``sha256`` of the file (catches truncation and edits) and
+``content_sha256`` of the arrays (sorted keys, dtype, shape, bytes; independent of zip timestamps).
 The dataset's identity (``Dataset.data_hash``, used in fitted-threshold provenance) is the sha256 of
-the sorted ``regime:file-sha256`` lines, so it changes whenever any array changes.
+the sorted ``regime:content_sha256`` lines: the same trajectories give the same hash.
 
 A dataset is written atomically: into a temporary sibling folder that is renamed into place once
 everything is written and verified. A failed write leaves nothing behind.
@@ -196,9 +198,19 @@ def file_sha256(path: str | os.PathLike) -> str:
     return h.hexdigest()
 
 
-def data_hash_of(file_hashes: Mapping[str, str]) -> str:
-    """sha256 of the sorted ``regime:sha256`` lines."""
-    text = "\n".join(f"{r}:{h}" for r, h in sorted(file_hashes.items()))
+def content_sha256(arrays: Mapping[str, np.ndarray]) -> str:
+    """sha256 over the arrays themselves (sorted keys, dtype, shape, bytes): independent of zip metadata."""
+    h = hashlib.sha256()
+    for key in sorted(arrays):
+        a = np.ascontiguousarray(arrays[key])
+        h.update(f"{key}|{a.dtype.str}|{a.shape}|".encode())
+        h.update(a.tobytes())
+    return h.hexdigest()
+
+
+def data_hash_of(content_hashes: Mapping[str, str]) -> str:
+    """sha256 of the sorted ``regime:content_sha256`` lines."""
+    text = "\n".join(f"{r}:{h}" for r, h in sorted(content_hashes.items()))
     return hashlib.sha256(text.encode()).hexdigest()
 
 
@@ -428,7 +440,6 @@ def _load(path: str | os.PathLike, signals: Sequence[str] | None) -> tuple[Datas
             problems.append(f"{flabel}: file is missing (listed in meta.json for regime {regime!r})")
             continue
         digest = file_sha256(file)
-        hashes[regime] = digest
         if rmeta.get("sha256") != digest:
             problems.append(
                 f"{flabel}: sha256 {digest[:12]}… differs from meta.json's {str(rmeta.get('sha256'))[:12]}… "
@@ -448,6 +459,15 @@ def _load(path: str | os.PathLike, signals: Sequence[str] | None) -> tuple[Datas
         problems.extend(found)
         if found:
             continue
+        stored = rmeta.get("content_sha256")
+        if signals is None:
+            content = content_sha256(arrays)
+            if stored is not None and stored != content:
+                problems.append(f"{flabel}: the arrays' content_sha256 differs from meta.json's")
+                continue
+            hashes[regime] = content
+        else:
+            hashes[regime] = str(stored or digest)
         cmd = arrays["command"].astype(np.float32)
         n, t = arrays["done"].shape
         if cmd.ndim == 2:
@@ -604,6 +624,7 @@ def write_dataset(
             entry = meta.setdefault("regimes", {}).setdefault(r, {})
             entry["file"] = file.name
             entry["sha256"] = file_sha256(file)
+            entry["content_sha256"] = content_sha256(_arrays_of(d))
         (tmp / "meta.json").write_text(json.dumps(meta, indent=1, allow_nan=False) + "\n", encoding="utf-8")
         load_dataset(tmp)  # verify before publishing
         if path.exists():

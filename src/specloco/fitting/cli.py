@@ -28,6 +28,9 @@ def register(subparsers) -> None:
     fit.add_argument("--horizon", type=int, default=None, help="robustness horizon H (default: the spec set's, or 10)")
     fit.add_argument("--warmup", type=int, default=DEFAULT_WARMUP,
                      help=f"steps dropped at the start of each trajectory (default {DEFAULT_WARMUP})")
+    fit.add_argument("--skip-unfittable", action="store_true",
+                     help="leave specs whose regime has no valid expert samples unfitted (the filter then drops "
+                     "them, with the reason) instead of failing")
     fit.set_defaults(func=_fit)
 
     flt = subparsers.add_parser(
@@ -55,7 +58,8 @@ def _console():
 
 
 def _fit(args) -> int:
-    config = FitConfig(upper_q=args.upper_q, lower_q=args.lower_q, horizon=args.horizon, warmup=args.warmup)
+    config = FitConfig(upper_q=args.upper_q, lower_q=args.lower_q, horizon=args.horizon, warmup=args.warmup,
+                       skip_unfittable=args.skip_unfittable)
     spec_set = load_spec_set(args.spec_set)
     dataset = load_dataset(args.data)
     result = fit_spec_set(spec_set, dataset, config)
@@ -101,7 +105,11 @@ def _filter(args) -> int:
     console = _console()
     for s in result.stats:
         mark = "[green]kept   [/green]" if s.kept else "[red]dropped[/red]"
-        console.print(f"{mark} {s.name:<28} median {s.median:+.4g}  q05 {s.q05:+.4g}  sat {100 * s.satisfaction:5.1f} %")
+        if s.median is None:
+            console.print(f"{mark} {s.name:<28} {s.reason}")
+        else:
+            console.print(f"{mark} {s.name:<28} median {s.median:+.4g}  q05 {s.q05:+.4g}  "
+                          f"sat {100 * s.satisfaction:5.1f} %")
     kept = sum(s.kept for s in result.stats)
     console.print(f"kept {kept} of {len(result.stats)} specs; wrote {out} and {report}")
     return 0

@@ -75,8 +75,8 @@ class SpecStats:
         name, group, mode: from the spec.
         regimes: the regimes that judged it.
         samples: number of robustness values in ``R``.
-        median, q05: median and 5 % quantile of ``R``.
-        satisfaction: share of ``R`` that satisfies the rule's sign test.
+        median, q05: median and 5 % quantile of ``R`` (None for a spec the fitter skipped).
+        satisfaction: share of ``R`` that satisfies the rule's sign test (None if skipped).
         per_regime: regime -> :class:`RegimeStats`.
         kept: the decision.
         reason: one line explaining it.
@@ -88,9 +88,9 @@ class SpecStats:
     mode: str | None
     regimes: tuple[str, ...]
     samples: int
-    median: float
-    q05: float
-    satisfaction: float
+    median: float | None
+    q05: float | None
+    satisfaction: float | None
     per_regime: Mapping[str, RegimeStats]
     kept: bool
     reason: str
@@ -146,8 +146,9 @@ def spec_robustness(spec: Spec, dataset: Dataset, horizon: int, warmup: int) -> 
                 f"{where}: robustness is NaN/inf on {r} data (first at trajectory {bad[0]}, step {bad[1]}); "
                 "does the formula divide by a signal that can be zero?"
             )
-        out[r] = values
-    if sum(v.size for v in out.values()) == 0:
+        if values.size:  # a regime whose trajectories all ended before `start` does not judge
+            out[r] = values
+    if not out:
         raise FitError(f"{where}: no valid samples (steps >= {start} of alive trajectories in {list(out)})")
     return out
 
@@ -173,6 +174,15 @@ def judge(spec: Spec, per_regime: Mapping[str, np.ndarray], rule: str) -> SpecSt
     )
 
 
+def _skipped_reason(spec: Spec) -> str:
+    """The fitter's reason when it left this spec's parameters unfitted (``--skip-unfittable``)."""
+    reasons = [r.provenance.get("skipped") for r in spec.params.values() if r.value is None]
+    if reasons and all(reasons):
+        text = str(reasons[0])
+        return text.split(": ", 1)[1] if text.startswith("spec ") and ": " in text else text
+    return ""
+
+
 def filter_spec_set(spec_set: SpecSet, dataset: Dataset, config: FilterConfig = FilterConfig()) -> FilterResult:
     """Judge every spec (previous decisions are re-evaluated) and mark each active or dropped.
 
@@ -188,7 +198,14 @@ def filter_spec_set(spec_set: SpecSet, dataset: Dataset, config: FilterConfig = 
     date = _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
     all_stats, specs = [], []
     for spec in spec_set.specs:
-        stats = judge(spec, spec_robustness(spec, dataset, horizon, config.warmup), config.rule)
+        skipped = _skipped_reason(spec)
+        if skipped:
+            stats = SpecStats(
+                spec.name, spec.group, spec.mode, (), 0, None, None, None, {}, False,
+                f"dropped: not fitted, {skipped}", {},
+            )
+        else:
+            stats = judge(spec, spec_robustness(spec, dataset, horizon, config.warmup), config.rule)
         all_stats.append(stats)
         record: dict[str, Any] = {
             "decision": "kept" if stats.kept else "dropped",
@@ -227,8 +244,12 @@ def filter_spec_set(spec_set: SpecSet, dataset: Dataset, config: FilterConfig = 
 # The Markdown report.
 
 
-def _num(x: float) -> str:
-    return f"{x:.4g}"
+def _num(x: float | None) -> str:
+    return "—" if x is None else f"{x:.4g}"
+
+
+def _pct(x: float | None) -> str:
+    return "—" if x is None else f"{100 * x:.1f} %"
 
 
 def render_report(result: FilterResult, dataset: Dataset | None = None) -> str:
@@ -242,7 +263,9 @@ def render_report(result: FilterResult, dataset: Dataset | None = None) -> str:
         f"- Data: `{result.data_path}` (hash `{result.data_hash[:16]}`)",
     ]
     if dataset is not None:
-        counts = ", ".join(f"{r} {d.num_trajectories}×{d.steps}" for r, d in dataset.regimes.items())
+        counts = ", ".join(
+            f"{r} {d.num_trajectories}×{d.steps} ({d.terminated()} terminated early)" for r, d in dataset.regimes.items()
+        )
         expert = (dataset.meta.get("expert") or {}).get("id", "unknown")
         lines.append(f"- Expert: `{expert}`; trajectories × steps per regime: {counts}")
     lines += [
@@ -260,7 +283,7 @@ def render_report(result: FilterResult, dataset: Dataset | None = None) -> str:
         reason = s.reason.split(": ", 1)[1] if ": " in s.reason else s.reason
         lines.append(
             f"| `{s.name}` | {s.group} | {s.mode or 'all'} | {params} | {s.samples} | {_num(s.median)} | "
-            f"{_num(s.q05)} | {100 * s.satisfaction:.1f} % | {decision} | {reason} |"
+            f"{_num(s.q05)} | {_pct(s.satisfaction)} | {decision} | {reason} |"
         )
     regimes = [r for r in ("walking_trot", "trot", "bound") if any(r in s.per_regime for s in result.stats)]
     lines += ["", "## Per regime", "", "Median robustness (satisfaction rate) on each regime's expert data.", ""]

@@ -54,12 +54,16 @@ class FitConfig:
         lower_q: quantile for floors (``e >= p``).
         horizon: robustness horizon H; None uses the spec set's (or 10).
         warmup: steps dropped at the start of each trajectory.
+        skip_unfittable: leave a spec's parameters unfitted (with the reason in their provenance)
+            instead of failing when its regime is missing from the data or has no valid samples;
+            the filter then drops that spec, naming the reason.
     """
 
     upper_q: float = 0.95
     lower_q: float = 0.05
     horizon: int | None = None
     warmup: int = DEFAULT_WARMUP
+    skip_unfittable: bool = False
 
     def __post_init__(self):
         for name in ("upper_q", "lower_q"):
@@ -416,6 +420,22 @@ def valid_start(spec: Spec, horizon: int, warmup: int, shapes) -> int:
     return max(int(warmup), _lookback(spec, horizon, shapes))
 
 
+def _no_samples_reason(spec: Spec, dataset: Dataset, regimes: Sequence[str], start: int) -> str:
+    """Why the spec's regimes hold no valid sample (empty string if they hold some)."""
+    parts = []
+    for r in regimes:
+        d = dataset.regimes[r]
+        valid = d.valid(start)
+        if valid.any():
+            return ""
+        dead = int((~valid.any(axis=1)).sum())
+        parts.append(
+            f"in regime {r}, {dead} of {d.num_trajectories} trajectories end before step {start}"
+            if d.steps > start else f"in regime {r}, trajectories have {d.steps} steps, none at or after step {start}"
+        )
+    return "; ".join(parts) + " (the first step that counts is max(warmup, lookback))"
+
+
 def _today() -> str:
     return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
 
@@ -434,11 +454,24 @@ def fit_spec(
     known = {n: float(r.value) for n, r in spec.params.items() if r.fit == "fixed"}
     uses = infer_bounds(spec.ast, free, known, where)
     shapes = dataset.signal_shapes()
-    regimes = spec_regimes(spec, dataset)
     start = valid_start(spec, horizon, config.warmup, shapes)
     params = dict(spec.params)
     rows: list[FitRow] = []
     warnings: list[str] = []
+    try:
+        regimes = spec_regimes(spec, dataset)
+        short = _no_samples_reason(spec, dataset, regimes, start)
+        if short:
+            raise FitError(f"{where}: no valid samples to fit {', '.join(repr(p) for p in free)}: {short}")
+    except FitError as exc:
+        if not config.skip_unfittable:
+            raise
+        for p in free:
+            rule = spec.params[p]
+            params[p] = ParamRule(value=None, fit=rule.fit, quantile=rule.quantile, provenance={
+                "skipped": str(exc), "data": dataset.data_hash, "date": _today()})
+        warnings.append(f"{exc} -- left unfitted (--skip-unfittable); the filter will drop this spec")
+        return dataclasses.replace(spec, params=params), rows, warnings
     for p in free:
         rule = spec.params[p]
         bounds = uses[p]
@@ -455,7 +488,8 @@ def fit_spec(
                 )
         q = rule.quantile if rule.quantile is not None else (config.upper_q if side == "upper" else config.lower_q)
         values = []
-        for r in regimes:
+        used = [r for r in regimes if dataset.regimes[r].valid(start).any()]
+        for r in used:
             data: RegimeData = dataset.regimes[r]
             mask = data.valid(start)
             for b in bounds:
@@ -465,11 +499,6 @@ def fit_spec(
                 v = np.broadcast_to(v, mask.shape + components)
                 values.append(v[mask].reshape(-1))
         pooled = np.concatenate(values) if values else np.zeros(0)
-        if pooled.size == 0:
-            raise FitError(
-                f"{where}: no valid samples to fit {p!r} (regimes {list(regimes)}, steps >= {start}; "
-                "every trajectory ended before that step?)"
-            )
         bad = ~np.isfinite(pooled)
         if bad.any():
             raise FitError(
@@ -483,7 +512,7 @@ def fit_spec(
             "quantile": float(q),
             "side": side,
             "expression": exprs[0] if len(exprs) == 1 else exprs,
-            "regimes": list(regimes),
+            "regimes": used,
             "samples": int(pooled.size),
             "horizon": horizon,
             "warmup": config.warmup,
@@ -491,7 +520,7 @@ def fit_spec(
             "date": _today(),
         }
         params[p] = ParamRule(value=value, fit=rule.fit, quantile=rule.quantile, provenance=provenance)
-        rows.append(FitRow(spec.name, p, side, float(q), value, int(pooled.size), tuple(regimes), ", ".join(exprs)))
+        rows.append(FitRow(spec.name, p, side, float(q), value, int(pooled.size), tuple(used), ", ".join(exprs)))
     return dataclasses.replace(spec, params=params), rows, warnings
 
 
