@@ -20,6 +20,22 @@ from pathlib import Path
 from specloco.llm.client import PROVIDERS, STRUCTURED_MODES
 
 
+_PROVIDER_HELP = """\
+providers (--provider, or guessed from --model when --base-url is not given):
+  openai      https://api.openai.com/v1                               key: OPENAI_API_KEY     (gpt-5.5, ...)
+  dashscope   https://dashscope-intl.aliyuncs.com/compatible-mode/v1  key: DASHSCOPE_API_KEY  (qwen3.6-plus, ...)
+  vllm        http://localhost:8000/v1                                key: VLLM_API_KEY (optional)
+  ollama      http://localhost:11434/v1                               no key (qwen3:8b, ...)
+  openrouter  https://openrouter.ai/api/v1                            key: OPENROUTER_API_KEY (vendor/model)
+A model name starting with "qwen" defaults to dashscope, one with a "/" to openrouter, others to openai.
+Answers are cached by (model, messages, sampling, schema); --offline replays the cache only.
+examples:
+  specloco generate --setting mg --model gpt-5.5 --out specs/gpt-mg.yaml
+  specloco generate --setting ga --model qwen3.6-plus --samples 3 --temperature 0.7 --seed 0 --out qwen-ga.yaml
+  specloco generate --setting mg --provider ollama --model qwen3:8b --out local-mg.yaml
+"""
+
+
 def _add_client_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--setting", required=True, choices=("ga", "mg"), help="ga: gait-agnostic, mg: gait-aware")
     p.add_argument("--model", required=True, help="model name as the server knows it (gpt-5.5, qwen3.6-plus, ...)")
@@ -62,7 +78,12 @@ def register(subparsers) -> None:
     al.set_defaults(func=lambda args: (print(__import__("specloco.llm.aliases", fromlist=["x"]).alias_table_markdown()), 0)[1])
     llm.set_defaults(func=lambda args: (llm.print_help(), 2)[1])
 
-    gen = subparsers.add_parser("generate", help="ask an LLM for a spec set (validated, repaired, cached)")
+    gen = subparsers.add_parser(
+        "generate", help="ask an LLM for a spec set (validated, repaired, cached)",
+        description="Ask a model for PSTL specs (structure only), validate every formula against the grammar "
+        "and the signal registry, re-ask with the errors, and write a spec set with provenance.",
+        epilog=_PROVIDER_HELP, formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     _add_client_args(gen)
     gen.add_argument("--samples", type=int, default=1, help="independent answers to merge (default 1)")
     gen.add_argument("--strict", action="store_true", help="fail if any spec is still invalid after the repairs")
@@ -70,7 +91,12 @@ def register(subparsers) -> None:
     gen.add_argument("--out", required=True, help="spec-set YAML to write (attempt log written beside it)")
     gen.set_defaults(func=_generate)
 
-    gr = subparsers.add_parser("generate-reward", help="Text2Reward: ask an LLM for reward code, check it, repair")
+    gr = subparsers.add_parser(
+        "generate-reward", help="Text2Reward: ask an LLM for reward code, check it, repair",
+        description="Ask a model for compute_dense_reward(ctx); accept it only after the AST allow-list, a "
+        "sandboxed jit+vmap trial and finite outputs; rejected code goes back with the reason.",
+        epilog=_PROVIDER_HELP, formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     _add_client_args(gr)
     gr.add_argument("--out", required=True, help="Python file to write (attempt log written beside it)")
     gr.set_defaults(func=_generate_reward)
