@@ -167,27 +167,25 @@ class MonitorState:
     nodes: tuple
 
 
+def _layout(lo: int, width: int) -> tuple[int, int]:
+    """(block size B, buffer length) of a temporal node: raw/suffix rows of 2 blocks each + delay line."""
+    b = width // 2 if width >= 2 else 0
+    return b, 4 * b + lo
+
+
 def _node_state(sem: Semantics, lo: int, width: int) -> dict:
+    """One flat buffer per monoid component (raw blocks, suffix blocks, delay line) + 3 aggregates.
+
+    A single buffer lets each step read with one gather and write with one scatter.
+    """
+    b, length = _layout(lo, width)
+    ident = sem.identity((), _float())
     state: dict[str, Any] = {}
-    if lo > 0:
-        state["delay"] = jnp.zeros((lo,), _float())
+    if length:
+        state["buf"] = sem.identity((length,), _float())
     if width >= 2:
-        b = width // 2
-        ident = sem.identity((), _float())
-        state["raw"] = sem.identity((2, b), _float())
-        state["suffix"] = sem.identity((2, b), _float())
-        state["prefix"] = ident
-        state["block"] = ident
-        state["acc"] = ident
+        state.update(prefix=ident, block=ident, acc=ident)
     return state
-
-
-def _index(elem: tuple, *idx):
-    return tuple(x[idx] for x in elem)
-
-
-def _set(elem: tuple, value: tuple, *idx):
-    return tuple(x.at[idx].set(v) for x, v in zip(elem, value))
 
 
 def _where(cond, a: tuple, b: tuple):
@@ -196,34 +194,49 @@ def _where(cond, a: tuple, b: tuple):
 
 def _window_step(sem: Semantics, lo: int, width: int, state: dict, value, n):
     """Push ``value`` (the operand at sample n) and return (state, aggregate of the window)."""
+    b, _ = _layout(lo, width)
+    elem = sem.lift(value)
+    ident = sem.identity((), value.dtype)
+    if width == 1 and lo == 0:
+        return {}, sem.lower(elem)
+    reads, writes, written = [], [], []
+    if lo > 0:
+        slot = 4 * b + n % lo
+        reads.append(slot)
+        writes.append(slot)
+        written.append(elem)
+    if b:
+        k, p = n // b, n % b
+        q = b - 1 - p
+        extra = width - 2 * b
+        ps = p + 1 - extra
+        reads += [((k - 1) % 2) * b + q, 2 * b + (k % 2) * b + jnp.minimum(ps, b - 1)]
+    buf = state["buf"]
+    gathered = tuple(x[jnp.stack(reads)] for x in buf)
+    got = [tuple(g[j] for g in gathered) for j in range(len(reads))]
     new: dict[str, Any] = {}
     if lo > 0:
-        slot = n % lo
-        delayed = state["delay"][slot]
-        new["delay"] = state["delay"].at[slot].set(value)
-        entering = jnp.where(n >= lo, delayed, jnp.inf)
+        entering = _where(n >= lo, got.pop(0), ident)
     else:
-        entering = value
-    elem = sem.lift(entering)
-    if width == 1:
-        return new, sem.lower(elem)
-    b = width // 2
-    extra = width - 2 * b
-    k, p = n // b, n % b
-    ident = sem.identity((), value.dtype)
-    starts_block = p == 0
-    prev_prefix = state["prefix"]
-    block = _where(starts_block, _where(k >= 1, prev_prefix, ident), state["block"])
-    prefix = sem.combine(_where(starts_block, ident, prev_prefix), elem)
-    raw = _set(state["raw"], elem, k % 2, p)
-    # One more suffix aggregate of the previous block (walking backwards from its end).
-    q = b - 1 - p
-    acc = sem.combine(_index(raw, (k - 1) % 2, q), _where(starts_block, ident, state["acc"]))
-    suffix = _set(state["suffix"], acc, (k - 1) % 2, q)
-    ps = p + 1 - extra
-    older = _where((ps < b) & (k >= 2), _index(suffix, k % 2, jnp.minimum(ps, b - 1)), ident)
-    total = sem.combine(sem.combine(older, block), prefix)
-    new.update(raw=raw, suffix=suffix, prefix=prefix, block=block, acc=acc)
+        entering = elem
+    if b:
+        raw_q, suffix_ps = got
+        starts_block = p == 0
+        prev_prefix = state["prefix"]
+        block = _where(starts_block, _where(k >= 1, prev_prefix, ident), state["block"])
+        prefix = sem.combine(_where(starts_block, ident, prev_prefix), entering)
+        # One more suffix aggregate of the previous block, walking backwards from its end. Its
+        # raw value was written during the previous block, so this step's write cannot alias it.
+        acc = sem.combine(raw_q, _where(starts_block, ident, state["acc"]))
+        older = _where((ps < b) & (k >= 2), suffix_ps, ident)
+        total = sem.combine(sem.combine(older, block), prefix)
+        writes += [(k % 2) * b + p, 2 * b + ((k - 1) % 2) * b + q]
+        written += [entering, acc]
+        new.update(prefix=prefix, block=block, acc=acc)
+    else:
+        total = entering
+    idx = jnp.stack(writes)
+    new["buf"] = tuple(x.at[idx].set(jnp.stack([w[c] for w in written])) for c, x in enumerate(buf))
     return new, sem.lower(total)
 
 
@@ -365,12 +378,30 @@ def _sliding_min(sem: Semantics, x, lo: int, hi: int):
     """Semantic min over x[..., t-hi .. t-lo] (existing samples only) for every t. x: [..., T]."""
     t = x.shape[-1]
     width = hi - lo + 1
+    if sem.kind == "exact" and width > 2:
+        return _sliding_min_van_herk(x, lo, width)
     pad = jnp.full(x.shape[:-1] + (hi,), jnp.inf, x.dtype)
     padded = jnp.concatenate([pad, x], axis=-1)  # padded[..., hi + t] == x[..., t]
     # window element j (0..width-1) at time t is x[t - lo - j]
     cols = [jax.lax.slice_in_dim(padded, hi - lo - j, hi - lo - j + t, axis=-1) for j in range(width)]
-    stacked = jnp.stack(cols, axis=-1)
-    return sem.min(stacked)
+    return sem.min(jnp.stack(cols, axis=-1))
+
+
+def _sliding_min_van_herk(x, lo: int, width: int):
+    """Exact sliding min in O(T) whatever the width: block prefix and suffix minima (van Herk)."""
+    t = x.shape[-1]
+    lead = lo + width - 1  # +inf samples before the trace: delay lo, and a window start before 0
+    blocks = -(-(lead + t) // width)
+    tail = blocks * width - lead - t
+    inf = lambda n: jnp.full(x.shape[:-1] + (n,), jnp.inf, x.dtype)  # noqa: E731
+    padded = jnp.concatenate([inf(lead), x, inf(tail)], axis=-1)
+    shaped = padded.reshape(x.shape[:-1] + (blocks, width))
+    prefix = jax.lax.cummin(shaped, axis=shaped.ndim - 1).reshape(padded.shape)
+    suffix = jax.lax.cummin(shaped, axis=shaped.ndim - 1, reverse=True).reshape(padded.shape)
+    # The window of output t ends at padded index lead + t - lo and starts width - 1 earlier.
+    end = jax.lax.slice_in_dim(prefix, lead - lo, lead - lo + t, axis=-1)
+    start = jax.lax.slice_in_dim(suffix, lead - lo - width + 1, lead - lo - width + 1 + t, axis=-1)
+    return jnp.minimum(start, end)
 
 
 def _short(f: ast.Formula) -> str:

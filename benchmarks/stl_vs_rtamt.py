@@ -1,0 +1,103 @@
+"""specloco's STL engine vs RTAMT, side by side in one run.
+
+(a) offline throughput: specloco batched over 256 traces vs RTAMT offline, samples/s;
+(b) online per-step cost: specloco at 4096 parallel streams vs RTAMT's ``update`` per sample;
+each for three formulas at H in {1, 10, 30}. Last line:
+``RESULT offline_speedup=<min> online_speedup=<min> h30_over_h1=<max online cost ratio>``.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+
+os.environ.setdefault("JAX_PLATFORMS", "cpu")
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import rtamt
+
+from specloco.stl import compile_formula
+
+SIGNALS = [f"x{i}" for i in range(6)]
+FORMULAS = {
+    "single": ("G[0,H](x0 <= 0.5)", "historically[0:{H}](x0 <= 0.5)"),
+    "conj6": (
+        "G[0,H](" + " and ".join(f"x{i} <= {0.2 * i}" for i in range(6)) + ")",
+        "historically[0:{H}](" + " and ".join(f"(x{i} <= {0.2 * i})" for i in range(6)) + ")",
+    ),
+    "nested": ("G[0,H](F[0,5](x0 >= 0.1) or x1 <= 0.3)", "historically[0:{H}]((once[0:5](x0 >= 0.1)) or (x1 <= 0.3))"),
+}
+HORIZONS = (1, 10, 30)
+T, N_OFFLINE, N_ONLINE, ONLINE_STEPS = 500, 256, 4096, 200
+
+
+def best_time(fn, repeats=5):
+    fn()  # warm-up / compile
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
+def rtamt_spec(text, h):
+    spec = rtamt.StlDiscreteTimeSpecification()
+    for s in SIGNALS:
+        spec.declare_var(s, "float")
+    spec.spec = text.format(H=h)
+    spec.parse()
+    return spec
+
+
+def main() -> None:
+    rng = np.random.default_rng(0)
+    data = {s: rng.normal(size=(N_OFFLINE, T)).astype(np.float32) for s in SIGNALS}
+    online_data = jnp.asarray(rng.normal(size=(ONLINE_STEPS, N_ONLINE, len(SIGNALS))).astype(np.float32))
+    offline_ratios, online_ratios, h_ratios = [], [], []
+    for name, (ours_text, rtamt_text) in FORMULAS.items():
+        online_cost = {}
+        for h in HORIZONS:
+            compiled = compile_formula(ours_text, SIGNALS, horizon=h)
+            offline = jax.jit(compiled.robustness)
+            t_ours = best_time(lambda: offline(data).block_until_ready())
+            ours_rate = N_OFFLINE * T / t_ours
+
+            traces = 2
+            def run_rtamt():
+                for b in range(traces):
+                    spec = rtamt_spec(rtamt_text, h)
+                    spec.evaluate({"time": list(range(T)), **{s: data[s][b].tolist() for s in SIGNALS}})
+            t_rt = best_time(run_rtamt, repeats=1)
+            rt_rate = traces * T / t_rt
+            offline_ratios.append(ours_rate / rt_rate)
+            print(f"offline {name:7s} H={h:2d}: specloco {ours_rate:12.0f} samples/s  rtamt {rt_rate:9.0f} samples/s  "
+                  f"speedup {ours_rate / rt_rate:9.0f}x")
+
+            def step(state, x):
+                return compiled.update(state, {s: x[:, i] for i, s in enumerate(SIGNALS)})
+            scan = jax.jit(lambda st, xs: jax.lax.scan(step, st, xs)[1])
+            init = compiled.init((N_ONLINE,))
+            t_on = best_time(lambda: scan(init, online_data).block_until_ready()) / ONLINE_STEPS
+            online_cost[h] = t_on
+
+            xs = rng.normal(size=(1000, len(SIGNALS))).tolist()
+            def run_online():
+                spec = rtamt_spec(rtamt_text, h)
+                for i, row in enumerate(xs):
+                    spec.update(i, list(zip(SIGNALS, row)))
+            t_rt_sample = best_time(run_online, repeats=1) / len(xs)
+            ratio = t_rt_sample / (t_on / N_ONLINE)
+            online_ratios.append(ratio)
+            print(f"online  {name:7s} H={h:2d}: specloco {t_on * 1e6:9.1f} us/step at {N_ONLINE} envs "
+                  f"({t_on / N_ONLINE * 1e9:7.1f} ns/sample)  rtamt {t_rt_sample * 1e6:8.1f} us/sample  speedup {ratio:9.0f}x")
+        h_ratios.append(online_cost[30] / online_cost[1])
+        print(f"online  {name:7s} cost H=30 / H=1: {online_cost[30] / online_cost[1]:.2f}")
+    print(f"RESULT offline_speedup={min(offline_ratios):.0f} online_speedup={min(online_ratios):.0f} "
+          f"h30_over_h1={max(h_ratios):.2f}")
+
+
+if __name__ == "__main__":
+    main()
