@@ -320,3 +320,36 @@ def test_lenient_parser_never_crashes_on_garbage():
 
     run()
     assert hypothesis is not None
+
+
+def test_import_never_crashes_on_odd_json():
+    """Any JSON: either an ImportResult (with a report) or ImportFormatError, never another exception."""
+    pytest.importorskip("hypothesis")
+    from hypothesis import HealthCheck, given, settings
+    from hypothesis import strategies as st
+
+    forms = st.sampled_from([
+        "Roll <= theta", "|v_x - v_x_cmd| <= eps", "a <= b <= c", "G_[0,H](x)", "P_flight ≥ p", "between",
+        "", "z_min <= z_base", "e = |a|", "Energy <= e", "G(p1 ∧ p2)", "max(|roll|,", "x ≈ y ± z", "1 <= 2",
+    ])
+    keys = st.sampled_from(["predicates", "formula", "symbolic_form", "signal", "operator", "symbolic_parameters",
+                            "name", "gait_family", "safety_specification", "gait_templates", "trot", "walk",
+                            "mode", "group", "combined_symbolic_stl", "definitions", "specs", "x"])
+    leaves = st.one_of(forms, st.integers(-3, 3), st.none(), st.booleans())
+    data = st.recursive(leaves, lambda inner: st.one_of(st.lists(inner, max_size=4),
+                                                         st.dictionaries(keys, inner, max_size=5)), max_leaves=25)
+
+    @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @given(st.dictionaries(keys, data, min_size=1, max_size=4))
+    def run(d):
+        for setting in ("ga", "mg"):
+            try:
+                r = import_llm_output(d, setting)
+            except ImportFormatError:
+                continue
+            r.report.to_markdown()
+            if r.spec_set is not None:
+                for s in r.spec_set.specs:
+                    parse_formula(s.formula)
+
+    run()

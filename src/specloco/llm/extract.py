@@ -139,10 +139,10 @@ def extract_json(text: str, *, want: type = dict) -> Any:
             continue
         if isinstance(value, want):
             return value
-        if want is dict and isinstance(value, list) and len(value) == 1 and isinstance(value[0], dict):
-            return value[0]
         if want is dict and isinstance(value, list) and value and all(isinstance(v, dict) for v in value):
-            return {"specs": value}
+            if len(value) == 1 and not ({"formula", "name", "group"} & set(value[0])):
+                return value[0]  # a wrapper object inside a one-element list
+            return {"specs": value}  # a bare list of spec objects
     preview = body[:160].replace("\n", " ")
     raise LLMResponseError(f"no JSON object found in the answer (it starts: {preview!r})")
 
