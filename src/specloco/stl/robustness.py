@@ -378,8 +378,8 @@ def _sliding_min(sem: Semantics, x, lo: int, hi: int):
     """Semantic min over x[..., t-hi .. t-lo] (existing samples only) for every t. x: [..., T]."""
     t = x.shape[-1]
     width = hi - lo + 1
-    if sem.kind == "exact" and width > 2:
-        return _sliding_min_van_herk(x, lo, width)
+    if sem.kind == "exact" and width > 32:
+        return _sliding_min_doubling(x, lo, width)
     pad = jnp.full(x.shape[:-1] + (hi,), jnp.inf, x.dtype)
     padded = jnp.concatenate([pad, x], axis=-1)  # padded[..., hi + t] == x[..., t]
     # window element j (0..width-1) at time t is x[t - lo - j]
@@ -387,21 +387,21 @@ def _sliding_min(sem: Semantics, x, lo: int, hi: int):
     return sem.min(jnp.stack(cols, axis=-1))
 
 
-def _sliding_min_van_herk(x, lo: int, width: int):
-    """Exact sliding min in O(T) whatever the width: block prefix and suffix minima (van Herk)."""
+def _sliding_min_doubling(x, lo: int, width: int):
+    """Exact sliding min in O(T log W): min is idempotent, so two overlapping power-of-two windows
+    cover any width. Used for long windows, where stacking W shifted copies costs O(T W)."""
     t = x.shape[-1]
-    lead = lo + width - 1  # +inf samples before the trace: delay lo, and a window start before 0
-    blocks = -(-(lead + t) // width)
-    tail = blocks * width - lead - t
-    inf = lambda n: jnp.full(x.shape[:-1] + (n,), jnp.inf, x.dtype)  # noqa: E731
-    padded = jnp.concatenate([inf(lead), x, inf(tail)], axis=-1)
-    shaped = padded.reshape(x.shape[:-1] + (blocks, width))
-    prefix = jax.lax.cummin(shaped, axis=shaped.ndim - 1).reshape(padded.shape)
-    suffix = jax.lax.cummin(shaped, axis=shaped.ndim - 1, reverse=True).reshape(padded.shape)
-    # The window of output t ends at padded index lead + t - lo and starts width - 1 earlier.
-    end = jax.lax.slice_in_dim(prefix, lead - lo, lead - lo + t, axis=-1)
-    start = jax.lax.slice_in_dim(suffix, lead - lo - width + 1, lead - lo - width + 1 + t, axis=-1)
-    return jnp.minimum(start, end)
+
+    def shift(a, k):
+        if k >= t:
+            return jnp.full_like(a, jnp.inf)
+        return jnp.concatenate([jnp.full(a.shape[:-1] + (k,), jnp.inf, a.dtype), a[..., : t - k]], axis=-1)
+
+    m, span = shift(x, lo) if lo else x, 1
+    while span * 2 <= width:
+        m = jnp.minimum(m, shift(m, span))
+        span *= 2
+    return jnp.minimum(m, shift(m, width - span)) if width > span else m
 
 
 def _short(f: ast.Formula) -> str:
