@@ -127,6 +127,28 @@ def _client(args):
     return ChatClient(cfg, ResponseCache(args.cache_dir), offline=args.offline)
 
 
+class _status:
+    """A rich status line on stderr (silent when stderr is not a terminal)."""
+
+    def __enter__(self):
+        from rich.console import Console
+
+        console = Console(stderr=True)
+        self._status = console.status("starting") if console.is_terminal else None
+        if self._status is not None:
+            self._status.__enter__()
+        return self
+
+    def __call__(self, message: str) -> None:
+        if self._status is not None:
+            self._status.update(message)
+
+    def __exit__(self, *exc):
+        if self._status is not None:
+            self._status.__exit__(*exc)
+        return False
+
+
 def _prompt(args) -> int:
     from specloco.llm.prompts import reward_prompt, spec_prompt
 
@@ -170,7 +192,8 @@ def _generate(args) -> int:
         max_repairs=args.max_repairs, strict=args.strict, name=args.name or Path(args.out).stem,
     )
     client = _client(args)
-    result = propose_spec_set(cfg, client)
+    with _status() as status:
+        result = propose_spec_set(cfg, client, progress=status)
     out, log = write_proposal(result, args.out)
     cached = sum(a.cached for a in result.attempts)
     print(f"{len(result.spec_set.specs)} specs from {cfg.samples} sample(s), {len(result.attempts)} attempt(s) "
@@ -185,9 +208,11 @@ def _generate_reward(args) -> int:
     from specloco.llm.reward_gen import generate_reward_code, write_reward_code
 
     client = _client(args)
-    result = generate_reward_code(
-        args.setting, client, max_repairs=args.max_repairs, temperature=args.temperature, seed=args.seed
-    )
+    with _status() as status:
+        result = generate_reward_code(
+            args.setting, client, max_repairs=args.max_repairs, temperature=args.temperature, seed=args.seed,
+            progress=status,
+        )
     out, log = write_reward_code(result, args.out)
     print(f"accepted after {len(result.attempts)} attempt(s); terms: {', '.join(result.summary.get('terms', [])) or 'none'}")
     print(f"wrote {out} and {log}")

@@ -25,7 +25,7 @@ import difflib
 import json
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Collection
+from typing import Any, Callable, Collection
 
 from specloco.llm.aliases import lookup_alias
 from specloco.llm.cache import atomic_write_text, sha256_text
@@ -243,6 +243,7 @@ def propose_spec_set(
     *,
     signals: Collection[str] | None = None,
     prompt: Prompt | None = None,
+    progress: Callable[[str], None] | None = None,
 ) -> ProposalResult:
     """Generate, validate and repair; returns the merged spec set of all samples.
 
@@ -250,6 +251,8 @@ def propose_spec_set(
         SpecGenerationError: no valid spec at all (or, with ``strict``, any spec left invalid), with
             every collected error.
         LLMError subclasses: the server could not be used (auth, unreachable, timeout, cache miss).
+
+    ``progress(message)`` is called before every request (the CLI shows it in a status line).
     """
     from specloco import __version__
     from specloco.stl import SpecSet
@@ -277,6 +280,9 @@ def propose_spec_set(
                 schema=prompt.schema,
                 schema_name=prompt.schema_name,
             )
+            if progress is not None:
+                progress(f"sample {sample + 1}/{config.samples}, attempt {attempt + 1}/{config.max_repairs + 1}: "
+                         f"asking {client.config.model}")
             resp: ChatResponse = client.complete(req)
             specs, errors, ans_notes = validate_answer(resp.text, config.setting, sigs, resp.finish_reason)
             for s in specs:

@@ -62,6 +62,7 @@ def generate_reward_code(
     temperature: float | None = None,
     seed: int | None = None,
     limits: Any = None,
+    progress: Any = None,
 ) -> RewardGenResult:
     """Generate, check and repair reward code (see module docstring)."""
     from specloco.rewards.code import TrialLimits, check_reward_code
@@ -73,7 +74,11 @@ def generate_reward_code(
     messages = list(prompt.messages)
     attempts: list[RewardAttempt] = []
     for attempt in range(max_repairs + 1):
+        if progress is not None:
+            progress(f"attempt {attempt + 1}/{max_repairs + 1}: asking {client.config.model}")
         resp = client.complete(ChatRequest(tuple(messages), temperature=temperature, seed=seed, schema=None))
+        if progress is not None:
+            progress(f"attempt {attempt + 1}/{max_repairs + 1}: checking the code (sandboxed trial)")
         code: str | None = None
         try:
             code = extract_code(resp.text)
