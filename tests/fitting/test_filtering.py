@@ -208,3 +208,38 @@ def test_skipped_specs_are_dropped_with_the_fitters_reason(make_dataset):
     assert by["shared_x"].kept and by["shared_x"].regimes == ("trot",)
     md = render_report(out, ds)
     assert "| `bound_x` | pattern | bound | — | 0 | — | — | — | **dropped** | not fitted" in md
+
+
+@pytest.mark.parametrize("corruption", ["truncate", "nan"])
+def test_cli_corrupted_data_is_a_clear_error_without_outputs(make_dataset, tmp_path, capsys, corruption):
+    import json
+
+    from specloco.data import content_sha256, file_sha256
+
+    ds = make_dataset({"trot": {"x": _x([0.0] * 60)}})
+    file = ds.path / "trot.npz"
+    if corruption == "truncate":
+        file.write_bytes(file.read_bytes()[:100])
+        expected = "trot.npz: cannot be read (truncated"
+    else:
+        with np.load(file) as z:
+            arrays = {k: z[k] for k in z.files}
+        arrays["signals/x"] = arrays["signals/x"].copy()
+        arrays["signals/x"][0, 7] = np.nan
+        with open(file, "wb") as fh:
+            np.savez_compressed(fh, **arrays)
+        meta = json.loads((ds.path / "meta.json").read_text())
+        meta["regimes"]["trot"].update(sha256=file_sha256(file), content_sha256=content_sha256(arrays))
+        (ds.path / "meta.json").write_text(json.dumps(meta))
+        expected = "signal 'x' has 1 NaN/inf value(s), first at trajectory 0, step 7"
+    spec_file = tmp_path / "s.yaml"
+    spec_file.write_text(yaml.safe_dump({"name": "u", "setting": "ga", "specs": [
+        {"name": "u", "group": "safety", "formula": "G[0,H](x <= p)", "params": {"p": {"fit": "auto"}}}]}))
+    out = tmp_path / "fitted.yaml"
+    assert main(["fit", str(spec_file), "--data", str(ds.path), "--out", str(out)]) == 2
+    assert expected in capsys.readouterr().err
+    assert not out.exists()
+    report = tmp_path / "r.md"
+    assert main(["filter", str(spec_file), "--data", str(ds.path), "--out", str(out), "--report", str(report)]) == 2
+    assert expected in capsys.readouterr().err
+    assert not out.exists() and not report.exists()
