@@ -353,3 +353,23 @@ def test_import_never_crashes_on_odd_json():
                     parse_formula(s.formula)
 
     run()
+
+
+@pytest.mark.parametrize(
+    "pred,formula",
+    [
+        ({"signal": "Base_height", "operator": "<= <=", "symbolic_parameters": ["h_min", "h_max"]},
+         "G[0,H](h_min <= base_height <= h_max)"),
+        ({"signal": "Duty_factor", "operator": "range", "symbolic_parameters": ["df_lo", "df_hi"]},
+         "G[0,H](df_lo <= duty_factor <= df_hi)"),
+        ({"signal": "P_flight", "operator": "leq", "symbolic_parameters": ["pf_max"]}, "G[0,H](p_flight <= pf_max)"),
+        ({"signal": "Swing_clearance", "operator": "geq", "symbolic_parameters": ["c_min"]},
+         "G[0,H](swing_clearance >= c_min)"),
+        ({"signal": "Contact_count", "operator": "≥", "symbolic_parameters": ["n_min"]}, "G[0,H](contact_count >= n_min)"),
+    ],
+    ids=["le-le", "range", "leq", "geq", "unicode"],
+)
+def test_predicates_without_symbolic_form(pred, formula):
+    r = import_llm_output({"safety_specification": {"predicates": [{"predicate_name": "p", **pred}]}}, "ga")
+    assert r.spec_set.specs[0].formula == formula
+    assert any("rebuilt from signal" in n for n in r.report.predicates[0].notes)
