@@ -1,0 +1,161 @@
+"""``specloco env ...``: model info, the signal registry and quick rollouts."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import tempfile
+from pathlib import Path
+
+from specloco.env import EnvConfigError
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("env", help="the Barkour vB model and joystick env")
+    sub = p.add_subparsers(dest="env_command", metavar="SUBCOMMAND")
+
+    info = sub.add_parser("info", help="print the robot model's numbers (mass, joints, actuators, feet, timing)")
+    info.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    info.add_argument("--model-path", default=None, help="MJCF to load instead of the bundled model (e.g. menagerie's scene_mjx.xml)")
+    info.set_defaults(func=_info)
+
+    sigs = sub.add_parser("signals", help="print the signal registry")
+    sigs.add_argument("--format", choices=("table", "markdown", "json"), default="table")
+    sigs.set_defaults(func=_signals)
+
+    ro = sub.add_parser("rollout", help="run K envs for N steps with a zero or random policy and summarise")
+    ro.add_argument("--policy", choices=("zero", "random"), default="zero")
+    ro.add_argument("--setting", default="mg", help="mg | gait_aware | ga | gait_agnostic")
+    ro.add_argument("--envs", type=int, default=16)
+    ro.add_argument("--steps", type=int, default=500)
+    ro.add_argument("--vx", type=float, default=None, help="fix the command to (vx, 0, 0) instead of sampling")
+    ro.add_argument("--seed", type=int, default=0)
+    ro.add_argument("--no-dr", action="store_true", help="disable domain randomisation")
+    ro.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="env config override by dotted key, e.g. --set noise.obs=0 (repeatable; VALUE is JSON or text)")
+    ro.add_argument("--model-path", default=None)
+    ro.add_argument("--out", default=None, help="write the trajectories to this .npz")
+    ro.add_argument("--json", action="store_true", help="print the summary as JSON")
+    ro.set_defaults(func=_rollout)
+
+    p.set_defaults(func=lambda args: (p.print_help(), 2)[1])
+
+
+def _info(args: argparse.Namespace) -> int:
+    from specloco.robot import load_model, model_info
+
+    info = model_info(load_model(args.model_path))
+    if args.json:
+        print(json.dumps(info, indent=2))
+        return 0
+    from rich.console import Console
+    from rich.table import Table
+
+    con = Console()
+    t = Table(title=f"Barkour vB model ({args.model_path or 'bundled'})", show_header=False)
+    rows = [
+        ("total mass", f"{info['total_mass_kg']:.6f} kg"),
+        ("nq / nv / nu", f"{info['nq']} / {info['nv']} / {info['nu']}"),
+        ("actuator kp", ", ".join(sorted({f'{v:g}' for v in info['actuator_kp']}))),
+        ("actuator bias", ", ".join(sorted({str([round(x, 4) for x in b]) for b in info['actuator_bias']}))),
+        ("force range", ", ".join(sorted({str(r) for r in info['actuator_forcerange']})) + " N·m"),
+        ("joint damping / armature", f"{info['joint_damping'][0]:g} / {info['joint_armature'][0]:g}"),
+        ("foot radius", f"{info['foot_radius_m']:g} m"),
+        ("foot friction", str(info["foot_friction"])),
+        ("sim_dt / ctrl_dt", f"{info['sim_dt_s']:g} s / {info['ctrl_dt_s']:g} s"),
+        ("home torso height", f"{info['home_torso_height_m']:.4f} m"),
+        ("leg length (home / max)", f"{info['leg_length_home_m']:.4f} m / {info['leg_length_max_m']:.4f} m"),
+        ("model hash", info["model_hash"]),
+    ]
+    for k, v in rows:
+        t.add_row(k, v)
+    con.print(t)
+    j = Table(title="joints (model order)")
+    for c in ("joint", "range (rad)", "ctrlrange (rad)"):
+        j.add_column(c)
+    for row in info["joints"]:
+        j.add_row(row["name"], "[{:.5g}, {:.5g}]".format(*row["range"]), "[{:.5g}, {:.5g}]".format(*row["ctrlrange"]))
+    con.print(j)
+    return 0
+
+
+def _signals(args: argparse.Namespace) -> int:
+    from specloco.env.signals import SIGNALS, signals_markdown
+
+    if args.format == "markdown":
+        print(signals_markdown(), end="")
+    elif args.format == "json":
+        print(json.dumps([{"name": s.name, "unit": s.unit, "shape": list(s.shape), "kind": s.kind,
+                           "description": s.description} for s in SIGNALS.values()], indent=2))
+    else:
+        from rich.console import Console
+        from rich.table import Table
+
+        t = Table(title="signals")
+        for c in ("name", "kind", "unit", "shape", "description"):
+            t.add_column(c, overflow="fold")
+        for s in SIGNALS.values():
+            t.add_row(s.name, s.kind, s.unit, str(s.shape or "scalar"), s.description)
+        Console().print(t)
+    return 0
+
+
+def _parse_overrides(items: list[str]) -> dict:
+    out = {}
+    for item in items:
+        if "=" not in item:
+            raise EnvConfigError(f"--set expects KEY=VALUE, got {item!r}")
+        k, v = item.split("=", 1)
+        try:
+            out[k.strip()] = json.loads(v)
+        except json.JSONDecodeError:
+            out[k.strip()] = v
+    return out
+
+
+def _rollout(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
+    con = Console()
+    if args.envs < 1 or args.steps < 1:
+        raise EnvConfigError(f"--envs and --steps must be >= 1, got {args.envs} and {args.steps}")
+    out_path = Path(args.out) if args.out else None
+    if out_path is not None and out_path.suffix != ".npz":
+        raise EnvConfigError(f"--out must end in .npz, got {out_path}")
+    from specloco.env.joystick import BarkourJoystick, default_config, override_config, rollout
+
+    cfg = override_config(default_config(args.setting), _parse_overrides(args.set))
+    env = BarkourJoystick(cfg, model_path=args.model_path)
+    command = None if args.vx is None else (args.vx, 0.0, 0.0)
+    with con.status(f"compiling and running {args.envs} envs x {args.steps} steps ({cfg.setting}, policy {args.policy})"):
+        res = rollout(env, args.policy, num_envs=args.envs, steps=args.steps, seed=args.seed, dr=not args.no_dr,
+                      command=command)
+    summary = res.summary()
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        con.print(f"setting {cfg.setting}  policy {args.policy}  envs {summary['envs']}  steps {summary['steps']}  "
+                  f"DR {'off' if args.no_dr else 'on'}")
+        con.print(f"survival rate     {summary['survival_rate']:.3f}")
+        con.print(f"mean base height  {summary['mean_base_height']:.4f} m (min {summary['min_base_height']:.4f} m)")
+        con.print(f"mean vx           {summary['mean_vx']:+.4f} m/s (mean command {summary['mean_vx_cmd']:+.4f} m/s)")
+        shares = "  ".join(f"{k} {v:.3f}" for k, v in summary["contact_pattern_share"].items() if v > 0)
+        con.print(f"contact patterns  {shares}")
+    if out_path is not None:
+        import numpy as np
+
+        arrays = {f"signals/{k}": v for k, v in res.signals.items()}
+        arrays.update(qpos=res.qpos, done=res.done, alive=res.alive, command=res.command, gait_mode=res.gait_mode,
+                      reward=res.reward)
+        out_path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=out_path.parent, suffix=".npz.tmp")
+        try:
+            with os.fdopen(fd, "wb") as f:
+                np.savez_compressed(f, **arrays)
+            os.replace(tmp, out_path)
+        finally:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+        con.print(f"wrote {out_path}")
+    return 0
