@@ -1,0 +1,211 @@
+"""Tests of the scripted gait expert: kinematics, parameter table, jit/vmap on MJX data, and the
+contact pattern of each regime on short MuJoCo C rollouts."""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("JAX_PLATFORMS", "cpu")
+
+import jax  # noqa: E402
+import jax.numpy as jnp  # noqa: E402
+import mujoco  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from specloco.experts import scripted as S  # noqa: E402
+from specloco.robot import constants as C  # noqa: E402
+
+FL, FR, HL, HR = range(4)  # contact columns follow C.FEET = (FL, FR, HL, HR)
+
+
+@pytest.fixture(scope="session")
+def model():
+    return S.load_model()
+
+
+def _corr(a, b):
+    a = a.astype(float) - a.mean()
+    b = b.astype(float) - b.mean()
+    return float((a * b).sum() / np.sqrt((a * a).sum() * (b * b).sum() + 1e-12))
+
+
+# ------------------------------------------------------------------------------- kinematics
+def test_fk_matches_mujoco_sites(model):
+    data = mujoco.MjData(model)
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        q = rng.uniform(np.tile([-0.4, 0.0, 0.4], 4), np.tile([0.4, 1.5, 2.0], 4))
+        data.qpos[:] = 0.0
+        data.qpos[3] = 1.0
+        data.qpos[7:] = q
+        mujoco.mj_kinematics(model, data)
+        ref = np.stack([data.site_xpos[model.site(f"foot_{leg}").id] for leg in C.LEGS])
+        fk = np.asarray(S.foot_positions_body(jnp.asarray(q.reshape(4, 3))))
+        np.testing.assert_allclose(fk, ref, atol=1e-6)
+
+
+def test_ik_inverts_fk():
+    rng = np.random.default_rng(1)
+    q = rng.uniform([-0.3, 0.1, 0.5], [0.3, 1.4, 1.9], size=(4, 3)).astype(np.float32)
+    p = S.leg_fk(jnp.asarray(q))
+    np.testing.assert_allclose(np.asarray(S.leg_ik(p)), q, atol=1e-4)
+
+
+def test_home_pose_foot_below_hip():
+    # home (0, 0.5, 1.0): foot 0.26225 m below the abduction axis, 0.0161 m behind the hip axis
+    # (numbers from MuJoCo's site positions at home, tests/experts FK check above).
+    p = np.asarray(S.leg_fk(jnp.tile(jnp.asarray([0.0, 0.5, 1.0]), (4, 1))))
+    np.testing.assert_allclose(p[:, 2], -0.26225, atol=1e-4)
+    np.testing.assert_allclose(p[0, 0] - 0.065, 0.22057 - 0.23667, atol=1e-4)
+
+
+# ------------------------------------------------------------------------------- gait and table
+def test_gait_index_thresholds():
+    speeds = jnp.asarray([0.0, 0.3, 0.7, 0.71, -1.0, 1.7, 1.71, 2.1])
+    np.testing.assert_array_equal(np.asarray(S.gait_index(speeds)), [0, 0, 0, 1, 1, 1, 2, 2])
+
+
+def test_gait_offsets():
+    # leg order FL, HL, FR, HR: trot pairs FL+HR / HL+FR, bound pairs FL+FR / HL+HR
+    np.testing.assert_allclose(np.asarray(S.gait_offsets(1, 0.5)), [0.0, 0.5, 0.5, 0.0])
+    np.testing.assert_allclose(np.asarray(S.gait_offsets(2, 0.5)), [0.0, 0.5, 0.0, 0.5])
+
+
+def test_table_interpolates_between_knots():
+    table = S.ParamTable.from_dict(
+        {"gaits": {"trot": {"knots": [{"speed": 1.0, "params": {"freq": 3.0}}, {"speed": 2.0, "params": {"freq": 5.0}}]}}}
+    )
+    i = S.PARAM_NAMES.index("freq")
+    assert float(table.params_at(1, 1.5)[i]) == pytest.approx(4.0)  # halfway: (3 + 5) / 2
+    assert float(table.params_at(1, 0.2)[i]) == pytest.approx(3.0)  # clamped below the first knot
+    assert float(table.params_at(1, 3.0)[i]) == pytest.approx(5.0)  # clamped above the last knot
+
+
+def test_bundled_table_loads_and_covers_all_gaits():
+    table = S.ParamTable.load()
+    assert table.values.shape[0] == 3 and table.values.shape[2] == len(S.PARAM_NAMES)
+    assert np.all(np.isfinite(table.values))
+
+
+@pytest.mark.parametrize(
+    "bad, match",
+    [
+        ({"gaits": {"gallop": {}}}, "unknown gait"),
+        ({"gaits": {"trot": {"knots": [{"speed": 1.0, "params": {"frq": 3.0}}]}}}, "unknown parameter"),
+        ({"gaits": {"trot": {"knots": [{"params": {}}]}}}, "bad entry"),
+        ({"gaits": 3}, "'gaits' mapping"),
+    ],
+)
+def test_bad_tables_raise_expert_error(bad, match):
+    with pytest.raises(S.ExpertError, match=match):
+        S.ParamTable.from_dict(bad)
+
+
+def test_bad_arguments_raise_expert_error(tmp_path):
+    with pytest.raises(S.ExpertError, match="unknown gait"):
+        S.ScriptedExpert(gait="pace")
+    with pytest.raises(S.ExpertError, match="not found"):
+        S.ScriptedExpert(params=tmp_path / "missing.json")
+    (tmp_path / "broken.json").write_text("{")
+    with pytest.raises(S.ExpertError, match="cannot read"):
+        S.ScriptedExpert(params=tmp_path / "broken.json")
+
+
+# ------------------------------------------------------------------------------- jit / vmap
+def test_act_jits_and_vmaps_on_mjx_data(model):
+    from mujoco import mjx
+
+    expert = S.ScriptedExpert()
+    mx = mjx.put_model(model)
+    cmds = jnp.asarray([[0.5, 0.0, 0.0], [1.2, 0.1, -0.1], [1.9, 0.0, 0.0]])
+    q0 = jnp.asarray(C.HOME_QPOS, jnp.float32)
+
+    d0 = mjx.make_data(mx)
+    datas = jax.tree_util.tree_map(lambda x: jnp.stack([x] * 3), d0)  # a batch of 3 mjx.Data
+    dq = jnp.linspace(-0.05, 0.05, 3)[:, None] * jnp.ones((3, 12))
+    datas = datas.replace(qpos=jnp.tile(q0, (3, 1)).at[:, 7:].add(dq), qvel=datas.qvel.at[:, 0].set(0.3))
+    states = jax.vmap(expert.init, in_axes=(None, 0))(None, cmds)
+    act = jax.jit(jax.vmap(expert.act))
+    new_states, actions = act(states, datas.qpos, datas.qvel, cmds)
+    assert actions.shape == (3, 12)
+    assert bool(jnp.all(jnp.isfinite(actions))) and float(jnp.max(jnp.abs(actions))) <= 1.0
+    assert jax.tree_util.tree_structure(new_states) == jax.tree_util.tree_structure(states)
+    # the batched, jitted call equals the plain unbatched call
+    st1, a1 = expert.act(jax.tree_util.tree_map(lambda x: x[1], states), datas.qpos[1], datas.qvel[1], cmds[1])
+    np.testing.assert_allclose(np.asarray(actions[1]), np.asarray(a1), atol=1e-5)
+    np.testing.assert_allclose(float(new_states["phase"][1]), float(st1["phase"]), atol=1e-6)
+
+
+# ------------------------------------------------------------------------------- contact patterns
+@pytest.fixture(scope="session")
+def rollouts(model):
+    """Short rollouts (200 steps, 2 each) per regime at a speed inside its band."""
+    # one batch of six rollouts (two per regime, the gait chosen from |vx|): one jit compile
+    vx = np.repeat([0.5, 1.2, 1.9], 2)
+    res = S.rollout_mujoco(model, vx, steps=200, seed=3, n=6, expert=S.ScriptedExpert())
+    out = {}
+    for k, gait in enumerate(("walking_trot", "trot", "bound")):
+        sl = slice(2 * k, 2 * k + 2)
+        out[gait] = {key: (v[sl] if np.ndim(v) else v) for key, v in res.items()}
+    return out
+
+
+def _post(out, warmup=50):
+    return out["contacts"][:, warmup:].reshape(-1, 4)
+
+
+@pytest.mark.parametrize("gait", ["walking_trot", "trot"])
+def test_trotting_gaits_alternate_diagonal_pairs(rollouts, gait):
+    out = rollouts[gait]
+    assert out["alive"][:, -1].all(), f"{gait} fell"
+    for i in range(out["contacts"].shape[0]):
+        c = out["contacts"][i, 50:]
+        assert _corr(c[:, FL], c[:, HR]) > 0.3 and _corr(c[:, FR], c[:, HL]) > 0.3  # pairs in sync
+        assert _corr(c[:, FL], c[:, FR]) < -0.2  # and alternating
+        # touchdowns of the two diagonal pairs alternate: A, B, A, B, ...
+        a_only = c[:, FL] & c[:, HR] & ~c[:, FR] & ~c[:, HL]
+        b_only = c[:, FR] & c[:, HL] & ~c[:, FL] & ~c[:, HR]
+        seq = [1 if a else 2 for a, b in zip(a_only, b_only) if a or b]
+        phases = [k for j, k in enumerate(seq) if j == 0 or k != seq[j - 1]]
+        assert len(phases) >= 6, "too few diagonal-pair support phases"
+    shares = S.contact_shares(_post(out))
+    assert shares["front_only"] + shares["hind_only"] + shares["lateral_only"] < 0.1
+    assert shares["diagonal_only"] > 0.25
+
+
+def test_bound_alternates_front_and_hind_pairs(rollouts):
+    out = rollouts["bound"]
+    assert out["alive"][:, -1].all(), "bound fell"
+    for i in range(out["contacts"].shape[0]):
+        c = out["contacts"][i, 50:]
+        assert _corr(c[:, FL], c[:, FR]) > 0.3 and _corr(c[:, HL], c[:, HR]) > 0.3
+        assert _corr(c[:, FL], c[:, HL]) < -0.2
+    shares = S.contact_shares(_post(out))
+    assert shares["front_only"] + shares["hind_only"] >= 0.4
+    assert shares["diagonal_only"] <= 0.05
+
+
+def test_tracking_on_short_rollouts(rollouts):
+    # mean body vx after warm-up within 15 % for the trotting regimes
+    for gait, vx in (("walking_trot", 0.5), ("trot", 1.2)):
+        s = S.summarize(rollouts[gait])
+        assert s["success"] == 1.0, (gait, s["mean_vx"], vx)
+
+
+def test_contact_shares_hand_computed():
+    # rows FL FR HL HR: front pair, hind pair, diagonal FL+HR, flight, three feet
+    c = np.array([[1, 1, 0, 0], [0, 0, 1, 1], [1, 0, 0, 1], [0, 0, 0, 0], [1, 1, 1, 0]], bool)
+    s = S.contact_shares(c)
+    assert s["front_only"] == pytest.approx(0.2) and s["hind_only"] == pytest.approx(0.2)
+    assert s["diagonal_only"] == pytest.approx(0.2) and s["flight"] == pytest.approx(0.2)
+    assert s["three_plus"] == pytest.approx(0.2) and s["lateral_only"] == 0.0
+
+
+@pytest.mark.slow
+def test_mjx_rollout_agrees_with_mujoco_c(model):
+    """MJX and MuJoCo C rollouts of the same controller: same survival and close mean speed."""
+    mj = S.summarize(S.rollout_mujoco(model, 1.0, steps=150, seed=0, n=2))
+    mx = S.summarize(S.rollout_mjx(model, 1.0, steps=150, seed=0, n=2))
+    assert mx["survival"] == mj["survival"] == 1.0
+    assert abs(mx["mean_vx"] - mj["mean_vx"]) < 0.1
