@@ -1,0 +1,143 @@
+"""The STL robustness reward (paper §III-B): a fitted spec set -> a pure JAX reward source.
+
+Per step, every retained (``status: active``) spec is evaluated online by the STL engine over its
+trailing window (ring buffers in the env state, re-initialised at each episode start). Per group
+g ∈ {safety, tracking, pattern}::
+
+    ρ_g = smin_β(ρ_spec for the group's active specs)         (soft-min; exact available)
+    r   = Σ_g w_g · tanh(ρ_g / α_g)  −  termination_penalty · done
+
+In the gait-aware setting a spec with a gait mode counts only while the env's commanded gait mode
+is that mode; specs without a mode always count. A group with no counting spec at a step
+contributes 0. Non-finite robustness never leaks into the reward: ``+inf`` (an empty past window
+at an episode's start) counts as satisfied (tanh → 1), ``-inf`` and NaN as violated (tanh → −1).
+
+Metrics: ``stl/<spec>`` (robustness, clipped to ±1e3 for logging) and ``stl_group/<g>``
+(the weighted tanh term).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from typing import Any
+
+import jax.numpy as jnp
+
+from specloco.rewards.base import RewardError
+from specloco.stl import Semantics, SpecSet, compile_spec, validate_spec_set
+from specloco.stl.specset import GROUPS, MODES
+
+_LOG_CLIP = 1e3
+
+
+@dataclasses.dataclass(frozen=True)
+class STLRewardConfig:
+    """Configuration of the STL reward.
+
+    Attributes:
+        horizon: robustness horizon H substituted into symbolic windows; None = the spec set's
+            ``horizon`` (10 if it has none).
+        spec_semantics: semantics inside each spec (over its window and its Boolean structure):
+            ``exact``, ``softmin:BETA`` or ``lse:TEMP``.
+        group_semantics: how a group aggregates its specs (the paper's soft-min by default).
+        weights: w_g per group (default 1).
+        alphas: α_g per group (default 1).
+        termination_penalty: subtracted on a terminating step (0 = off).
+        max_window: reject specs that need more history than this many steps.
+    """
+
+    horizon: int | None = None
+    spec_semantics: str = "exact"
+    group_semantics: str = "softmin:5"
+    weights: Mapping[str, float] = dataclasses.field(default_factory=lambda: {g: 1.0 for g in GROUPS})
+    alphas: Mapping[str, float] = dataclasses.field(default_factory=lambda: {g: 1.0 for g in GROUPS})
+    termination_penalty: float = 0.0
+    max_window: int = 256
+
+    def __post_init__(self):
+        for label, table in (("weights", self.weights), ("alphas", self.alphas)):
+            bad = sorted(set(table) - set(GROUPS))
+            if bad:
+                raise RewardError(f"STL reward {label}: unknown group(s) {bad}; groups are {', '.join(GROUPS)}")
+        for g, a in self.alphas.items():
+            if not a > 0:
+                raise RewardError(f"STL reward alphas: alpha for {g!r} must be > 0, got {a}")
+        Semantics.parse(self.spec_semantics)
+        Semantics.parse(self.group_semantics)
+
+
+class STLReward:
+    """Reward source compiled from a fitted spec set (see the module docstring)."""
+
+    def __init__(self, spec_set: SpecSet, config: STLRewardConfig | None = None, *,
+                 setting: str | None = None, signal_shapes: Mapping[str, tuple] | None = None):
+        """Validate and compile ``spec_set``; every problem is reported here, before any JAX tracing.
+
+        Args:
+            spec_set: a fitted spec set (every active spec's parameters have values).
+            config: reward configuration.
+            setting: the training setting ("ga"/"mg"); must match the spec set's.
+            signal_shapes: name -> shape of the env's signals (default: the signal registry).
+
+        Raises:
+            UnknownSignalError, UnboundParameterError, WindowError, SpecSetError, RewardError.
+        """
+        self.config = config = config or STLRewardConfig()
+        if signal_shapes is None:
+            from specloco.env.signals import SIGNALS
+
+            signal_shapes = {name: tuple(sig.shape) for name, sig in SIGNALS.items()}
+        if setting is not None:
+            from specloco.stl import normalize_setting
+
+            if normalize_setting(setting) != spec_set.setting:
+                raise RewardError(
+                    f"spec set {spec_set.name!r} is for setting {spec_set.setting!r}, "
+                    f"but the reward is built for {normalize_setting(setting)!r}"
+                )
+        validate_spec_set(spec_set, signal_shapes, require_values=True)
+        specs = spec_set.active_specs
+        if not specs:
+            raise RewardError(f"spec set {spec_set.name!r} has no active specs (all were dropped by the filter)")
+        horizon = config.horizon if config.horizon is not None else (spec_set.horizon if spec_set.horizon is not None else 10)
+        self.horizon = horizon
+        self.spec_set = spec_set
+        self.specs = specs
+        self.compiled = tuple(
+            compile_spec(s, signal_shapes, horizon=horizon, semantics=config.spec_semantics, max_window=config.max_window)
+            for s in specs
+        )
+        self.params = tuple({n: jnp.float32(v) for n, v in s.param_values().items()} for s in specs)
+        self.group_semantics = Semantics.parse(config.group_semantics)
+        self.groups = tuple(g for g in GROUPS if any(s.group == g for s in specs))
+        self.mode_index = tuple(-1 if s.mode is None else MODES.index(s.mode) for s in specs)
+        self.name = f"stl:{spec_set.name}"
+        self.metric_names = tuple(f"stl/{s.name}" for s in specs) + tuple(f"stl_group/{g}" for g in self.groups)
+
+    def init(self, signals: dict[str, Any]) -> tuple:
+        return tuple(c.init(()) for c in self.compiled)
+
+    def __call__(self, state: tuple, signals: dict[str, Any], info: dict[str, Any]):
+        cfg = self.config
+        new_state, rho = [], []
+        for c, st, p in zip(self.compiled, state, self.params):
+            st, r = c.update(st, signals, p)
+            new_state.append(st)
+            rho.append(jnp.where(jnp.isnan(r), -jnp.inf, r))
+        mode = jnp.asarray(info.get("gait_mode", -1), jnp.int32)
+        active = [jnp.asarray(True) if m < 0 else mode == m for m in self.mode_index]
+        metrics = {f"stl/{s.name}": jnp.clip(r, -_LOG_CLIP, _LOG_CLIP) for s, r in zip(self.specs, rho)}
+        reward = jnp.zeros((), jnp.float32)
+        for g in self.groups:
+            idx = [i for i, s in enumerate(self.specs) if s.group == g]
+            values = jnp.stack([rho[i] for i in idx])
+            valid = jnp.stack([active[i] for i in idx])
+            rho_g = self.group_semantics.min(values, valid)
+            term = cfg.weights.get(g, 1.0) * jnp.tanh(rho_g / cfg.alphas.get(g, 1.0))
+            term = jnp.where(valid.any(), term, 0.0).astype(jnp.float32)
+            metrics[f"stl_group/{g}"] = term
+            reward = reward + term
+        if cfg.termination_penalty:
+            reward = reward - cfg.termination_penalty * jnp.asarray(info.get("done", 0.0), jnp.float32)
+        return tuple(new_state), reward, metrics

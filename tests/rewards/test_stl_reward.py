@@ -1,0 +1,169 @@
+"""The STL reward: hand-computed group terms, gating, penalty, typed rejections, online == offline."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from specloco.rewards.registry import make_reward
+from specloco.rewards.stl import STLReward, STLRewardConfig
+from specloco.stl import (
+    ParamRule, SpecSet, UnboundParameterError, UnknownSignalError, WindowError, bundled_spec_sets,
+    load_spec_set,
+)
+from specloco.stl.specset import spec_set_from_dict
+
+SHAPES = {"roll": (), "vx": (), "vx_cmd": (), "p_diag2": (), "p_flight": (), "joint_torque": (3,)}
+
+
+def small_set(**overrides) -> SpecSet:
+    raw = {
+        "name": "small", "setting": "mg", "horizon": 2,
+        "specs": [
+            {"name": "roll", "group": "safety", "formula": "G[0,H](abs(roll) <= r)", "params": {"r": 0.3}},
+            {"name": "torque", "group": "safety", "formula": "abs(joint_torque) <= t", "params": {"t": 1.0}},
+            {"name": "track", "group": "tracking", "formula": "abs(vx - vx_cmd) <= e", "params": {"e": 0.2}},
+            {"name": "trot", "group": "pattern", "mode": "trot", "formula": "p_diag2 >= d", "params": {"d": 0.5}},
+            {"name": "bound", "group": "pattern", "mode": "bound", "formula": "p_flight >= f", "params": {"f": 0.1}},
+        ],
+    }
+    raw.update(overrides)
+    return spec_set_from_dict(raw)
+
+
+def signals(roll=0.0, vx=0.0, vx_cmd=0.0, p_diag2=0.0, p_flight=0.0, tau=(0.0, 0.0, 0.0)):
+    return {"roll": jnp.float32(roll), "vx": jnp.float32(vx), "vx_cmd": jnp.float32(vx_cmd),
+            "p_diag2": jnp.float32(p_diag2), "p_flight": jnp.float32(p_flight), "joint_torque": jnp.asarray(tau, jnp.float32)}
+
+
+def test_hand_computed_reward_exact_groups():
+    cfg = STLRewardConfig(group_semantics="exact", weights={"safety": 1.0, "tracking": 2.0, "pattern": 0.5},
+                          alphas={"safety": 0.5, "tracking": 1.0, "pattern": 1.0}, termination_penalty=3.0)
+    reward = STLReward(small_set(), cfg, signal_shapes=SHAPES)
+    state = reward.init({})
+    sig = signals(roll=0.1, vx=0.9, vx_cmd=1.0, p_diag2=0.8, p_flight=0.0, tau=(0.5, -0.7, 0.2))
+    state, r, m = reward(state, sig, {"gait_mode": 1, "done": 0.0})
+    # roll: 0.3-0.1 = 0.2 ; torque: min(1-0.5, 1-0.7, 1-0.2) = 0.3 -> safety = min = 0.2 -> 1*tanh(0.2/0.5)
+    # tracking: 0.2 - 0.1 = 0.1 -> 2*tanh(0.1) ; pattern (trot mode): 0.8-0.5 = 0.3 -> 0.5*tanh(0.3)
+    expected = math.tanh(0.4) + 2 * math.tanh(0.1) + 0.5 * math.tanh(0.3)
+    assert float(r) == pytest.approx(expected, rel=1e-5)
+    assert float(m["stl/torque"]) == pytest.approx(0.3, rel=1e-5)
+    assert float(m["stl_group/pattern"]) == pytest.approx(0.5 * math.tanh(0.3), rel=1e-5)
+    # bound mode: the trot spec no longer counts; p_flight 0 - 0.1 = -0.1 ; termination penalty 3
+    _, r2, m2 = reward(state, sig, {"gait_mode": 2, "done": 1.0})
+    assert float(m2["stl_group/pattern"]) == pytest.approx(0.5 * math.tanh(-0.1), rel=1e-5)
+    assert float(r2) == pytest.approx(math.tanh(0.4) + 2 * math.tanh(0.1) + 0.5 * math.tanh(-0.1) - 3.0, rel=1e-5)
+    # walking-trot mode: no pattern spec counts -> the group contributes 0
+    _, _, m3 = reward(state, sig, {"gait_mode": 0, "done": 0.0})
+    assert float(m3["stl_group/pattern"]) == 0.0
+
+
+def test_group_softmin_matches_paper_formula():
+    reward = STLReward(small_set(), STLRewardConfig(group_semantics="softmin:2"), signal_shapes=SHAPES)
+    sig = signals(roll=0.1, tau=(0.5, -0.7, 0.2))
+    _, _, m = reward(reward.init({}), sig, {"gait_mode": 0})
+    z = np.array([0.2, 0.3])  # roll margin, torque margin
+    w = np.exp(-2 * z) / np.exp(-2 * z).sum()
+    assert float(m["stl_group/safety"]) == pytest.approx(math.tanh(float((w * z).sum())), rel=1e-5)
+
+
+def test_window_history_and_horizon_override():
+    reward = STLReward(small_set(), STLRewardConfig(group_semantics="exact", horizon=1), signal_shapes=SHAPES)
+    st = reward.init({})
+    values = []
+    for roll in (0.0, 0.25, 0.0, 0.0):
+        st, _, m = reward(st, signals(roll=roll), {"gait_mode": 0})
+        values.append(float(m["stl/roll"]))
+    # H=1: window of 2 samples -> 0.3, 0.05, 0.05, 0.3
+    np.testing.assert_allclose(values, [0.3, 0.05, 0.05, 0.3], atol=1e-6)
+
+
+def test_rejections_name_the_spec():
+    with pytest.raises(UnknownSignalError, match="spec 'roll'.*'rol'"):
+        bad = small_set()
+        spec = dataclasses.replace(bad.spec("roll"), formula="G[0,H](abs(rol) <= r)")
+        STLReward(bad.replace_spec(spec), signal_shapes=SHAPES)
+    with pytest.raises(UnboundParameterError, match="spec 'track'"):
+        s = small_set()
+        STLReward(s.replace_spec(dataclasses.replace(s.spec("track"), params={"e": ParamRule(fit="auto")})),
+                  signal_shapes=SHAPES)
+    with pytest.raises(WindowError, match="spec 'roll'.*history"):
+        STLReward(small_set(), STLRewardConfig(horizon=5000), signal_shapes=SHAPES)
+    from specloco.rewards.base import RewardError
+
+    with pytest.raises(RewardError, match="setting"):
+        STLReward(small_set(), signal_shapes=SHAPES, setting="ga")
+    with pytest.raises(RewardError, match="unknown reward"):
+        make_reward("stlx:foo", "mg")
+
+
+def test_nan_and_inf_robustness_never_reach_the_reward():
+    raw = small_set().to_dict()
+    raw["specs"][0]["formula"] = "F[3,4](abs(roll) <= r)"  # empty window for 3 steps: -inf
+    reward = STLReward(spec_set_from_dict(raw), signal_shapes=SHAPES)
+    _, r, m = reward(reward.init({}), signals(roll=float("nan")), {"gait_mode": 1})
+    assert np.isfinite(float(r)) and all(np.isfinite(float(v)) for v in m.values())
+
+
+def filled(spec_set: SpecSet, value: float = 0.3) -> SpecSet:
+    """Every unfitted parameter set to ``value`` (for structural smoke tests of bundled sets)."""
+    specs = []
+    for s in spec_set.specs:
+        params = {n: (r if r.value is not None else ParamRule(value=value, fit="auto")) for n, r in s.params.items()}
+        specs.append(dataclasses.replace(s, params=params))
+    return dataclasses.replace(spec_set, specs=tuple(specs))
+
+
+@pytest.fixture(scope="module")
+def recorded_rollout():
+    """A short jitted rollout of the gait-aware env (2 envs, 30 steps) with the STL reward of human-mg."""
+    from specloco.env.joystick import BarkourJoystick, default_config, override_config
+
+    cfg = override_config(default_config("mg"), {"dr.enabled": False})
+    reward = STLReward(filled(load_spec_set("human-mg")), STLRewardConfig(horizon=5))
+    env = BarkourJoystick(cfg, reward=reward)
+    step = jax.jit(jax.vmap(env.step))
+    state = jax.jit(jax.vmap(env.reset))(jax.random.split(jax.random.PRNGKey(0), 2))
+    rng = np.random.default_rng(0)
+    sigs, metrics, dones = [], [], []
+    for _ in range(30):
+        state = step(state, jnp.asarray(rng.uniform(-0.3, 0.3, (2, 12)), jnp.float32))
+        sigs.append(jax.tree.map(np.asarray, state.info["signals"]))
+        metrics.append(jax.tree.map(np.asarray, state.metrics))
+        dones.append(np.asarray(state.done))
+    return reward, sigs, metrics, np.stack(dones)
+
+
+def test_env_reset_step_with_stl_reward_is_finite(recorded_rollout):
+    reward, _, metrics, _ = recorded_rollout
+    for name in reward.metric_names:
+        assert np.isfinite(np.stack([m[name] for m in metrics])).all(), name
+
+
+def test_online_reward_equals_offline_robustness(recorded_rollout):
+    reward, sigs, metrics, dones = recorded_rollout
+    assert not dones.any(), "the recorded rollout must stay in one episode"
+    for spec, compiled, params in zip(reward.specs, reward.compiled, reward.params):
+        traces = {n: np.stack([s[n] for s in sigs], axis=1) for n in compiled.signals}  # [2, T, ...]
+        offline = np.asarray(compiled.robustness(traces, params))
+        online = np.stack([m[f"stl/{spec.name}"] for m in metrics], axis=1)
+        np.testing.assert_allclose(np.clip(offline, -1e3, 1e3), online, rtol=1e-5, atol=1e-5, err_msg=spec.name)
+
+
+@pytest.mark.parametrize("name", [n for n in bundled_spec_sets() if not n.endswith("-fitted")])
+def test_every_bundled_spec_set_builds_and_steps(name):
+    spec_set = filled(load_spec_set(name))
+    from specloco.env.signals import SIGNALS
+
+    reward = STLReward(spec_set)
+    sig = {n: jnp.zeros(s.shape, jnp.float32) + 0.1 for n, s in SIGNALS.items()}
+    call = jax.jit(lambda st, sg: reward(st, sg, {"gait_mode": jnp.int32(1), "done": jnp.float32(0)}))
+    state = reward.init(sig)
+    for _ in range(3):
+        state, r, m = call(state, sig)
+    assert np.isfinite(float(r)) and set(m) == set(reward.metric_names)
