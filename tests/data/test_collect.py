@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 from specloco.cli import main
-from specloco.data import load_dataset
 from specloco.data.collect import (
     DEFAULT_BANDS,
     CollectConfig,

@@ -29,8 +29,9 @@ Protocol (``specloco collect``):
   ``SeedSequence([seed, r]).generate_state``, recorded per trajectory.
 
 Experts: ``scripted`` (:class:`specloco.experts.scripted.ScriptedExpert`, acting on raw qpos/qvel), or
-``policy:RUN_DIR`` (``specloco.train.load_policy(run_dir) -> fn(obs) -> action``, acting on the env's
-observation, deterministic).
+``policy:RUN_DIR`` (``specloco.train.load_policy(run_dir) -> fn(obs) -> action``, called inside the
+jitted scan on the batch of env observations ``[B, obs_size] -> [B, 12]``; the training stage decides
+whether it is deterministic).
 """
 
 from __future__ import annotations
@@ -272,8 +273,20 @@ def _runner_cache(env, kind, expert, batch, chunk):
     return _RUNNERS[key]
 
 
-def collect_arrays(config: CollectConfig, env=None, expert=None, progress: bool = False) -> tuple[dict[str, RegimeData], dict]:
-    """Roll out the expert and return (regime -> RegimeData, expert meta) without writing anything."""
+def collect_arrays(
+    config: CollectConfig, env=None, expert=None, progress: bool = False
+) -> tuple[dict[str, RegimeData], dict]:
+    """Roll out the expert and return (regime -> RegimeData, info) without writing anything.
+
+    Args:
+        config: the settings.
+        env: a ``BarkourJoystick`` to reuse (default: built from ``config.setting``, DR/noise/pushes off).
+        expert: a ``(kind, expert, meta)`` triple from :func:`make_expert` to reuse.
+        progress: show a rich progress bar.
+
+    Returns:
+        (regime -> :class:`RegimeData`, {"kind", "meta" (expert description), "env"}).
+    """
     config.check()
     from specloco.env.joystick import BarkourJoystick
 

@@ -336,14 +336,16 @@ def _check_arrays(
         if np.issubdtype(c.dtype, np.number):
             bad = np.isfinite(c) & (c != 0) & (c != 1)
             if bad.any():
-                problems.append(f"{label}: 'contacts' holds values other than 0/1, first at {_where(_first_index(bad))}")
+                first = _where(_first_index(bad))
+                problems.append(f"{label}: 'contacts' holds values other than 0/1, first at {first}")
     if check_shape("regime", (n,), "'regime'"):
         reg = arrays["regime"].astype(str)
         wrong = [int(i) for i in np.flatnonzero(reg != regime)]
         if wrong:
             found = sorted(set(reg[wrong].tolist()))
             problems.append(
-                f"{label}: 'regime' is {found} for trajectory(ies) {_listed(wrong)}, but the file holds regime {regime!r}"
+                f"{label}: 'regime' is {found} for trajectory(ies) {_listed(wrong)}, "
+                f"but the file holds regime {regime!r}"
             )
     check_shape("seed", (n,), "'seed'")
     return problems
@@ -387,7 +389,8 @@ def _read_meta(path: Path) -> dict:
         raise DatasetError(f"{meta_path}: 'format' is {meta.get('format')!r}; expected {FORMAT!r}")
     if meta.get("format_version") != FORMAT_VERSION:
         raise DatasetError(
-            f"{meta_path}: unsupported format_version {meta.get('format_version')!r} (this specloco reads {FORMAT_VERSION})"
+            f"{meta_path}: unsupported format_version {meta.get('format_version')!r} "
+            f"(this specloco reads {FORMAT_VERSION})"
         )
     return meta
 
@@ -432,7 +435,9 @@ def _load(path: str | os.PathLike, signals: Sequence[str] | None) -> tuple[Datas
             problems.append(f"{label}: unknown regime {regime!r}; valid: {', '.join(REGIMES)}")
             continue
         if not isinstance(rmeta, Mapping) or "file" not in rmeta:
-            problems.append(f"{label}: regimes.{regime} must be a mapping with 'file', 'sha256', 'trajectories', 'steps'")
+            problems.append(
+                f"{label}: regimes.{regime} must be a mapping with 'file', 'sha256', 'trajectories', 'steps'"
+            )
             continue
         file = path / str(rmeta["file"])
         flabel = str(file)

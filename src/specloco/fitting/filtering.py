@@ -237,7 +237,9 @@ def filter_spec_set(spec_set: SpecSet, dataset: Dataset, config: FilterConfig = 
         "date": date,
     }
     out = dataclasses.replace(spec_set, specs=tuple(specs), horizon=horizon, metadata=metadata)
-    return FilterResult(out, tuple(all_stats), config.rule, horizon, config.warmup, dataset.data_hash, str(dataset.path))
+    return FilterResult(
+        out, tuple(all_stats), config.rule, horizon, config.warmup, dataset.data_hash, str(dataset.path)
+    )
 
 
 # ------------------------------------------------------------------------------------------
@@ -264,7 +266,8 @@ def render_report(result: FilterResult, dataset: Dataset | None = None) -> str:
     ]
     if dataset is not None:
         counts = ", ".join(
-            f"{r} {d.num_trajectories}×{d.steps} ({d.terminated()} terminated early)" for r, d in dataset.regimes.items()
+            f"{r} {d.num_trajectories}×{d.steps} ({d.terminated()} terminated early)"
+            for r, d in dataset.regimes.items()
         )
         expert = (dataset.meta.get("expert") or {}).get("id", "unknown")
         lines.append(f"- Expert: `{expert}`; trajectories × steps per regime: {counts}")
