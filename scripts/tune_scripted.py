@@ -208,6 +208,8 @@ def main(argv=None) -> int:
     ap.add_argument("--table", type=Path, default=S.PARAMS_PATH)
     ap.add_argument("--start", choices=("table", "default"), default="table",
                     help="start from the table interpolated at --speed, or from DEFAULT_PARAMS")
+    ap.add_argument("--start-at", type=float, default=None,
+                    help="with --start table: interpolate the start point at this speed instead of --speed")
     ap.add_argument("--action-scale", type=float, default=0.3)
     ap.add_argument("--only", default=None, help="comma-separated subset of the search space to tune")
     args = ap.parse_args(argv)
@@ -222,7 +224,8 @@ def main(argv=None) -> int:
     hi = np.array([space[k][1] for k in names])
     if args.start == "table" and args.table.exists():
         table = S.ParamTable.load(args.table)
-        base = np.asarray(table.params_at(S.GAITS.index(gait), speed), dtype=np.float64)
+        at = speed if args.start_at is None else args.start_at
+        base = np.asarray(table.params_at(S.GAITS.index(gait), at), dtype=np.float64)
     else:
         base = np.array([S.DEFAULT_PARAMS[gait][k] for k in S.PARAM_NAMES], dtype=np.float64)
     idx = [S.PARAM_NAMES.index(k) for k in names]
