@@ -473,7 +473,9 @@ class BarkourJoystick(Env):
         rinfo = self._reward_info(info, done, action, first)
         reward_state, reward, metrics = self.reward(info["reward_state"], signals, rinfo)
         reward = jnp.nan_to_num(jnp.asarray(reward, jnp.float32), nan=0.0, posinf=0.0, neginf=0.0)
-        metrics = {k: jnp.nan_to_num(jnp.asarray(metrics[k], jnp.float32)) for k in self.reward.metric_names}
+        # keep keys that wrappers added (Brax's EvalWrapper stores "reward" in metrics)
+        metrics = {**state.metrics, **{k: jnp.nan_to_num(jnp.asarray(metrics[k], jnp.float32))
+                                       for k in self.reward.metric_names}}
 
         info["window"] = window
         info["last_act"] = action
