@@ -7,7 +7,8 @@ commands and every registry signal); "heuristic" adds the heuristic reward.
 
 Prints one line per (variant, env count) and a final
 ``RESULT signals_over_physics=<x> heuristic_over_physics=<y>`` (ratios of steps/s at the largest
-env count).
+env count; on the CPU backend measured in process CPU time, which other load on a shared machine
+barely disturbs, on accelerators in wall time; ``--clock`` overrides).
 
 Usage: python benchmarks/env_throughput.py [--envs 128 512] [--steps 100] [--unroll 20] [--repeats 3]
 """
@@ -77,8 +78,9 @@ def main() -> None:
     p.add_argument("--unroll", type=int, default=20)
     p.add_argument("--repeats", type=int, default=3, help="interleaved timing rounds (best counts)")
     p.add_argument("--setting", default="gait_aware")
-    p.add_argument("--cpu-time", action="store_true",
-                   help="RESULT from process CPU time instead of wall time (steadier on a shared CPU)")
+    p.add_argument("--clock", choices=("auto", "wall", "cpu"), default="auto",
+                   help="clock of the RESULT ratios: process CPU time (steady on a shared CPU), wall time, or "
+                        "auto = cpu on the CPU backend, wall on accelerators")
     args = p.parse_args()
     cfg = default_config(args.setting)
     variants = {
@@ -106,11 +108,13 @@ def main() -> None:
             print(f"envs={n} variant={name} steps_per_s={best[name]:.0f} steps_per_cpu_s={best_cpu[name]:.0f} "
                   f"device={jax.devices()[0].platform}", flush=True)
     n = max(args.envs)
-    key = "cpu" if args.cpu_time else None
+    clock = args.clock if args.clock != "auto" else ("cpu" if jax.devices()[0].platform == "cpu" else "wall")
+    key = "cpu" if clock == "cpu" else None
     r = lambda name: res[(name, n, key)] if key else res[(name, n)]
     for name in ("signals", "heuristic"):
         print(f"ratio {name}_over_physics wall={res[(name, n)] / res[('physics', n)]:.3f} "
               f"cpu={res[(name, n, 'cpu')] / res[('physics', n, 'cpu')]:.3f}")
+    print(f"clock {clock}")
     print(f"RESULT signals_over_physics={r('signals') / r('physics'):.3f} "
           f"heuristic_over_physics={r('heuristic') / r('physics'):.3f}")
 
