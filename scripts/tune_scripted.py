@@ -16,6 +16,8 @@ is accepted as the incumbent, and the incumbent is written to the table after ev
 
 Examples::
 
+    python scripts/tune_scripted.py --report --rollouts 20 --steps 500 --seed 777 --out runs/scripted
+    python scripts/tune_scripted.py --report --engine mjx --rollouts 4 --seed 777
     python scripts/tune_scripted.py --gait trot --speed 1.0 --gens 40
     python scripts/tune_scripted.py --gait walking_trot --speed 0.3 --gens 30 --rollouts 4 --steps 300
 
@@ -194,10 +196,70 @@ def save_knot(path: Path, gait: str, speed: float, params: dict, meta: dict) -> 
     os.replace(tmp, path)
 
 
+REPORT_COLUMNS = (
+    "engine", "cmd_vx", "gait", "rollouts", "steps", "survival", "success", "mean_vx", "std_vx", "cot",
+    "front_only", "hind_only", "diagonal_only", "three_plus", "flight", "dominant", "action_saturation",
+)
+
+
+def report(args) -> int:
+    """Protocol table of the bundled (or --table) expert: one row per engine and speed -> metrics.csv."""
+    import csv
+
+    model = S.load_model()
+    expert = S.ScriptedExpert(params=args.table if args.table.exists() else None)
+    speeds = [float(v) for v in args.speeds.split(",")]
+    engines = ["c", "mjx"] if args.engine == "both" else [args.engine]
+    rows = []
+    for engine in engines:
+        t0 = time.time()
+        if engine == "c":
+            outs = {v: S.rollout_mujoco(model, v, steps=args.steps, seed=args.seed, n=args.rollouts, expert=expert) for v in speeds}
+        else:
+            n = args.mjx_rollouts or args.rollouts
+            big = S.rollout_mjx(model, np.repeat(speeds, n), steps=args.steps, seed=args.seed, n=n * len(speeds), expert=expert)
+            outs = {v: {k: (a[i * n:(i + 1) * n] if np.ndim(a) else a) for k, a in big.items()} for i, v in enumerate(speeds)}
+        for v in speeds:
+            o = outs[v]
+            sm = S.summarize(o, warmup=args.warmup)
+            vx_mean = o["vx_body"][:, args.warmup:].mean(1)
+            rows.append({
+                "engine": engine, "cmd_vx": v, "gait": S.GAITS[int(S.gait_index(v))], "rollouts": len(o["cmd"]),
+                "steps": args.steps, "survival": sm["survival"], "success": sm["success"], "mean_vx": sm["mean_vx"],
+                "std_vx": float(vx_mean.std()), "cot": sm["cot"], **{k: sm["shares"][k] for k in
+                ("front_only", "hind_only", "diagonal_only", "three_plus", "flight")},
+                "dominant": sm["dominant"], "action_saturation": sm["saturation"],
+            })
+            r = rows[-1]
+            print(f"{engine:4s} vx {v:4.2f} {r['gait']:12s} survival {100 * r['survival']:5.1f}%  success "
+                  f"{100 * r['success']:5.1f}%  mean vx {r['mean_vx']:.3f}  cot {r['cot']:.2f}  front+hind "
+                  f"{r['front_only'] + r['hind_only']:.2f}  diag {r['diagonal_only']:.2f}  dominant {r['dominant']}",
+                  flush=True)
+        print(f"{engine}: {time.time() - t0:.0f}s", flush=True)
+    if args.out:
+        args.out.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=args.out, prefix=".metrics.", suffix=".csv")
+        with os.fdopen(fd, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=REPORT_COLUMNS)
+            w.writeheader()
+            for r in rows:
+                w.writerow({k: (round(x, 4) if isinstance(x, float) else x) for k, x in r.items()})
+        os.replace(tmp, args.out / "metrics.csv")
+        print(f"wrote {args.out / 'metrics.csv'}")
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--gait", required=True, choices=S.GAITS)
-    ap.add_argument("--speed", type=float, required=True, help="knot speed |vx|, m/s")
+    ap.add_argument("--report", action="store_true",
+                    help="instead of tuning, measure the protocol table (--speeds, --rollouts, --steps, --engine)")
+    ap.add_argument("--speeds", default="0.3,0.5,0.7,1.0,1.3,1.6,1.9,2.0,2.1")
+    ap.add_argument("--engine", choices=("c", "mjx", "both"), default="c")
+    ap.add_argument("--mjx-rollouts", type=int, default=None, help="rollouts per speed in MJX (default --rollouts)")
+    ap.add_argument("--warmup", type=int, default=50)
+    ap.add_argument("--out", type=Path, default=None, help="report: folder for metrics.csv")
+    ap.add_argument("--gait", choices=S.GAITS)
+    ap.add_argument("--speed", type=float, help="knot speed |vx|, m/s")
     ap.add_argument("--gens", type=int, default=40)
     ap.add_argument("--time-budget", type=float, default=600.0, help="seconds; stop after this")
     ap.add_argument("--rollouts", type=int, default=4)
@@ -213,6 +275,10 @@ def main(argv=None) -> int:
     ap.add_argument("--action-scale", type=float, default=0.3)
     ap.add_argument("--only", default=None, help="comma-separated subset of the search space to tune")
     args = ap.parse_args(argv)
+    if args.report:
+        return report(args)
+    if args.gait is None or args.speed is None:
+        ap.error("--gait and --speed are required unless --report is given")
 
     model = S.load_model()
     gait, speed = args.gait, args.speed

@@ -33,7 +33,25 @@ How one control step (0.02 s) is computed
 
 Parameters live per gait at a few tuned speeds (``scripted_params.json``, produced offline by
 ``scripts/tune_scripted.py`` with CMA-ES) and are interpolated linearly in ``|vx_cmd|`` between them
-(clamped at the ends of each gait's table).
+(clamped at the ends of each gait's table). Table layout::
+
+    {"format": "specloco-scripted-params/1",
+     "gaits": {"trot": {"knots": [{"speed": 1.0, "params": {"freq": 3.8, ...}, "tuning": {...}}, ...]},
+               ...}}
+
+Parameters missing from a knot take ``DEFAULT_PARAMS[gait]``.
+
+Action range. The env's interface (targets within home +- 0.3 rad) is tight for this robot: the
+tuned controller drives 10-15 % of the action entries to +-1 when walking, about 30-35 % in the
+fast trot and about 50 % in the bound (mostly the hips at the forward end of the swing and the knees
+at full extension). It still meets its targets with the default ``action_scale`` 0.3, so no
+override is needed; ``action_scale`` exists for experiments and must then match the env's scale.
+
+Usage in MJX (unbatched functions, vmapped by the caller)::
+
+    expert = ScriptedExpert()
+    ctrl = jax.vmap(expert.init)(keys, commands)                       # commands (B, 3)
+    ctrl, action = jax.vmap(expert.act)(ctrl, data.qpos, data.qvel, commands)
 """
 
 from __future__ import annotations
@@ -599,12 +617,10 @@ _JIT_CACHE: dict[Any, Any] = {}
 
 
 def _batched_act(expert: ScriptedExpert):
-    key = ("expert", id(expert.table), expert.gait, expert.action_scale)
-    fn = _JIT_CACHE.get(key)
-    if fn is None:
-        act = jax.jit(jax.vmap(expert.act_with_info))
-        fn = lambda state, qpos, qvel, cmd: act(state, qpos, qvel, cmd)  # noqa: E731
-        _JIT_CACHE[key] = fn
+    fn = getattr(expert, "_batched_jit", None)
+    if fn is None:  # compiled once per expert instance (its table is baked into the trace)
+        fn = jax.jit(jax.vmap(expert.act_with_info))
+        expert._batched_jit = fn
     return fn
 
 
