@@ -1,0 +1,716 @@
+"""Batched evaluation rollouts in MJX: the protocol of paper §IV-B for any controller.
+
+Protocol (``specloco evaluate``; defaults in brackets):
+
+* **Commands**: one forward speed at a time from ``speeds`` [0.3, 0.5, 0.7, 1.0, 1.3, 1.6, 1.9, 2.0,
+  2.1 m/s], vy = ωz = 0, fixed for the whole rollout (never resampled, also not across the env's
+  5 s resample period).
+* **Rollouts**: ``rollouts`` [20] envs per speed, ``steps`` [500] control steps (10 s) each, no reset:
+  a rollout that terminates is frozen at its terminal state and its later steps are ignored by the
+  metrics. The first ``warmup`` [50] steps are left out of tracking and robustness averages.
+* **What differs between rollouts** (so the ± std is meaningful): rollout *i* uses the key
+  ``fold_in(PRNGKey(seed), i)`` — the same key at every speed (common random numbers), so speeds are
+  compared on the same perturbations. From it come (1) an initial joint-angle perturbation, every
+  joint offset from the home pose by U[−``init_noise``, ``init_noise``] (0.05 rad), and (2) the env's
+  observation noise (U[−0.05, 0.05] per observation value, the env default; ``obs_noise`` overrides).
+  The scripted expert acts on the simulator state, not on observations, so for it only (1) differs.
+* **Actions**: deterministic by default (a policy's mean action); ``stochastic`` samples from the
+  policy's action distribution instead (as the paper code's Qwen evaluator did).
+* **Domain randomisation** off by default; ``dr`` draws one friction and one kp per rollout from the
+  env's DR ranges (same keys at every speed). Random pushes are always off.
+* **Metrics**: :mod:`specloco.eval.metrics` (CoT, survival, success, gait classification and match);
+  with a spec set, every active spec's exact robustness is evaluated offline on each rollout's recorded
+  signals (:mod:`specloco.stl`, min/max semantics, the spec set's horizon unless one is given). A
+  mode-specific spec of a gait-aware set is judged only at speeds whose regime is its mode
+  (elsewhere it is reported as undefined).
+
+Compilation: one jitted ``lax.scan`` over a chunk of ``chunk`` steps (vmap over the rollouts) is
+compiled per (env, controller structure, rollouts, chunk) and reused for every speed (the command is
+an argument). A policy's parameters are arguments too (its closure constants are hoisted), so
+policies of one architecture share the compile; JAX's persistent compilation cache
+(``JAX_COMPILATION_CACHE_DIR``) carries it across processes.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import math
+import os
+from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from specloco.eval.errors import EvalError
+from specloco.eval.metrics import EvalResult, MetricsConfig, RolloutTrace, SpeedResult, evaluate_speed, robot_mass
+
+PAPER_SPEEDS: tuple[float, ...] = (0.3, 0.5, 0.7, 1.0, 1.3, 1.6, 1.9, 2.0, 2.1)
+"""The paper's commanded forward speeds (m/s)."""
+
+REGIME_THRESHOLDS: tuple[float, float] = (0.7, 1.7)
+"""|vx| <= 0.7 walking_trot, <= 1.7 trot, above bound (the env's and the experts' regime bands)."""
+
+REGIMES: tuple[str, ...] = ("walking_trot", "trot", "bound")
+
+
+def regime_of(vx: float) -> str:
+    """The regime (walking_trot | trot | bound) of a commanded forward speed."""
+    s = abs(float(vx))
+    lo, hi = REGIME_THRESHOLDS
+    return REGIMES[0] if s <= lo else REGIMES[1] if s <= hi else REGIMES[2]
+
+
+@dataclasses.dataclass(frozen=True)
+class EvalConfig:
+    """Settings of one evaluation (see the module docstring for the protocol).
+
+    Attributes:
+      setting: ``ga`` (gait-agnostic) or ``mg`` (gait-aware): the env's observation layout and whether a
+        gait is prescribed per speed.
+      speeds: commanded forward speeds (m/s).
+      rollouts: rollouts per speed (per policy when several are pooled).
+      steps: control steps per rollout.
+      warmup: steps left out of tracking and robustness averages.
+      seed: base seed of the per-rollout keys.
+      stochastic: sample actions from the policy distribution instead of taking the mean.
+      dr: domain randomisation (friction, kp) per rollout.
+      init_noise: half-width (rad) of the uniform initial joint-angle perturbation.
+      obs_noise: half-width of the uniform observation noise; None keeps the env's default (0.05).
+      chunk: steps per jitted scan call (the progress bar advances per chunk); clipped to ``steps``.
+      horizon: robustness horizon H for ``spec_set`` robustness (None: the spec set's, else 10).
+    """
+
+    setting: str = "mg"
+    speeds: tuple[float, ...] = PAPER_SPEEDS
+    rollouts: int = 20
+    steps: int = 500
+    warmup: int = 50
+    seed: int = 0
+    stochastic: bool = False
+    dr: bool = False
+    init_noise: float = 0.05
+    obs_noise: float | None = None
+    chunk: int = 50
+    horizon: int | None = None
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "speeds", tuple(float(v) for v in self.speeds))
+        if self.setting not in ("ga", "mg"):
+            raise EvalError(f"setting must be 'ga' (gait-agnostic) or 'mg' (gait-aware), got {self.setting!r}")
+        if not self.speeds:
+            raise EvalError("no speeds to evaluate (speeds is empty)")
+        if any(not math.isfinite(v) for v in self.speeds):
+            raise EvalError(f"speeds must be finite numbers, got {list(self.speeds)}")
+        for name, low in (("rollouts", 1), ("steps", 1), ("warmup", 0), ("chunk", 1)):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < low:
+                raise EvalError(f"{name} must be an integer >= {low}, got {v!r}")
+        if self.steps <= self.warmup:
+            raise EvalError(f"steps ({self.steps}) must exceed the warm-up ({self.warmup}): the success "
+                            "metric averages the speed after the warm-up")
+        if not (0.0 <= self.init_noise <= 0.5):
+            raise EvalError(f"init_noise must be in [0, 0.5] rad, got {self.init_noise}")
+        if self.obs_noise is not None and not self.obs_noise >= 0:
+            raise EvalError(f"obs_noise must be >= 0, got {self.obs_noise}")
+        if self.horizon is not None and (isinstance(self.horizon, bool) or not isinstance(self.horizon, int)
+                                         or self.horizon < 0):
+            raise EvalError(f"horizon must be a non-negative integer, got {self.horizon!r}")
+
+    def protocol(self) -> dict[str, Any]:
+        """The protocol as recorded in ``metrics.json``."""
+        return {"rollouts": self.rollouts, "steps": self.steps, "warmup": self.warmup, "seed": self.seed,
+                "deterministic": not self.stochastic, "domain_randomization": self.dr,
+                "init_joint_noise_rad": self.init_noise,
+                "obs_noise": "env default (0.05)" if self.obs_noise is None else self.obs_noise,
+                "pushes": False, "command": "vx fixed per rollout, vy = wz = 0",
+                "rollout_keys": "fold_in(PRNGKey(seed), i), same at every speed"}
+
+
+# ------------------------------------------------------------------------------------------
+# Controllers
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class Actor:
+    """A controller the protocol can evaluate (batched over rollouts, pure JAX).
+
+    Attributes:
+      name: display name (the method's block in the tables).
+      kind: ``scripted`` | ``policy`` | ``oracle``.
+      init: ``(consts, keys [R, 2], commands [R, 3], state) -> carry`` (any pytree).
+      act: ``(consts, carry, state, key) -> (carry, actions [R, 12])``; ``state`` is the batched env
+        state (``state.obs`` [R, obs], ``state.pipeline_state.qpos`` [R, 19], ...).
+      consts: pytree of arrays passed to ``init``/``act`` as jit arguments (e.g. policy parameters).
+      signature: hashable description of the code of ``init``/``act``: actors with equal signatures
+        share a compiled rollout (their consts may differ).
+      meta: provenance recorded in ``metrics.json``.
+      window: robustness horizon H the controller was trained with, if any.
+      setting: the observation layout it needs (``ga``/``mg``), None if any.
+      for_speed: optional ``cmd_vx -> Actor``: the controller to run at a commanded speed (the oracle
+        picks its regime's expert this way, on the host, since evaluation commands are fixed).
+    """
+
+    name: str
+    kind: str
+    init: Callable[..., Any]
+    act: Callable[..., Any]
+    consts: Any = None
+    signature: Any = None
+    meta: Mapping[str, Any] = dataclasses.field(default_factory=dict)
+    window: int | None = None
+    setting: str | None = None
+    for_speed: Callable[[float], Actor] | None = None
+
+    def resolve(self, cmd_vx: float) -> Actor:
+        """The actor that runs at ``cmd_vx`` (itself unless ``for_speed`` picks another)."""
+        return self if self.for_speed is None else self.for_speed(cmd_vx).resolve(cmd_vx)
+
+
+def scripted_actor(name: str = "Scripted expert", gait: str | None = None, expert=None) -> Actor:
+    """The scripted gait controller (:class:`specloco.experts.scripted.ScriptedExpert`).
+
+    Args:
+      name: display name.
+      gait: force one gait; None picks it from |vx_cmd| (0.7 / 1.7 m/s).
+      expert: a ScriptedExpert to use instead of the bundled parameter table.
+    """
+    import jax
+
+    from specloco.experts import scripted
+
+    ex = expert if expert is not None else scripted.ScriptedExpert(gait=gait)
+
+    def init(consts, keys, commands, state):
+        return jax.vmap(ex.init)(keys, commands)
+
+    def act(consts, carry, state, key):
+        d = state.pipeline_state
+        return jax.vmap(ex.act)(carry, d.qpos, d.qvel, state.info["command"])
+
+    sha = _file_sha(scripted.PARAMS_PATH) if expert is None else None
+    return Actor(name=name, kind="scripted", init=init, act=act, consts=None,
+                 signature=("scripted", ex.gait, id(ex) if expert is not None else sha),
+                 meta={"expert": "scripted", "gait": ex.gait or "from |vx_cmd| (0.7 / 1.7 m/s)",
+                       "params_sha256": sha})
+
+
+def _file_sha(path: Path) -> str | None:
+    try:
+        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    except OSError:
+        return None
+
+
+def hoist_constants(fn: Callable, *example_args) -> tuple[Callable, list]:
+    """Turn the arrays a function closes over into explicit arguments.
+
+    ``fn(*args)`` is traced once; the returned ``apply(consts, *args)`` evaluates the traced program
+    with ``consts`` (the closed-over arrays, e.g. network weights) as inputs, so jitting ``apply``
+    compiles a program that does not depend on the weights' values.
+
+    Returns:
+      (apply, consts) plus, as ``apply.signature``, a hash of the traced program (equal for functions
+      of the same structure).
+    """
+    import jax
+
+    closed = jax.make_jaxpr(fn)(*example_args)
+    jaxpr, consts = closed.jaxpr, list(closed.consts)
+    out_tree = jax.tree_util.tree_structure(jax.eval_shape(fn, *example_args))
+
+    def apply(consts, *args):
+        flat = jax.tree_util.tree_leaves(args)
+        out = jax.core.eval_jaxpr(jaxpr, consts, *flat)
+        return jax.tree_util.tree_unflatten(out_tree, out)
+
+    text = str(jaxpr) + "|" + ",".join(f"{np.shape(c)}:{np.asarray(c).dtype}" for c in consts)
+    apply.signature = hashlib.sha256(text.encode()).hexdigest()  # type: ignore[attr-defined]
+    return apply, consts
+
+
+def _run_config(run_dir: Path) -> dict[str, Any]:
+    """The training run's resolved config, if it has one (config.yaml / config.json)."""
+    for name in ("config.yaml", "config.yml", "config.json"):
+        p = run_dir / name
+        if p.is_file():
+            try:
+                if p.suffix == ".json":
+                    import json
+
+                    data = json.loads(p.read_text(encoding="utf-8"))
+                else:
+                    import yaml
+
+                    data = yaml.safe_load(p.read_text(encoding="utf-8"))
+                return data if isinstance(data, dict) else {}
+            except Exception:  # noqa: BLE001 - provenance only; a bad file must not stop an evaluation
+                return {}
+    return {}
+
+
+def _find_key(tree: Any, names: Sequence[str]) -> Any:
+    """First value of any of ``names`` found in a nested dict (breadth first)."""
+    queue = [tree]
+    while queue:
+        node = queue.pop(0)
+        if isinstance(node, Mapping):
+            for n in names:
+                if n in node and not isinstance(node[n], Mapping):
+                    return node[n]
+            queue.extend(v for v in node.values() if isinstance(v, Mapping))
+    return None
+
+
+def policy_actor(run_dir: str | os.PathLike, *, obs_size: int, rollouts: int, stochastic: bool = False,
+                 name: str | None = None) -> Actor:
+    """A trained policy loaded with ``specloco.train.load_policy``.
+
+    Args:
+      run_dir: the training run directory.
+      obs_size: the env's observation size (to trace the policy on a batch of the right shape).
+      rollouts: R, the batch the policy is applied to.
+      stochastic: sample actions (needs ``load_policy(run_dir, deterministic=False)`` returning
+        ``fn(obs, key) -> action``).
+      name: display name (default: the run directory's name).
+
+    Raises:
+      EvalError: no such directory, the training stage is not installed, or the policy cannot be loaded.
+    """
+    import inspect
+
+    import jax
+    import jax.numpy as jnp
+
+    rd = Path(run_dir)
+    if not rd.is_dir():
+        raise EvalError(f"--policy {run_dir}: not a directory (expected a training run directory)")
+    try:
+        from specloco.train import load_policy
+    except ImportError as err:
+        raise EvalError(f"--policy {run_dir}: policies need specloco.train.load_policy, which is not "
+                        f"available ({err})") from None
+    try:
+        if stochastic:
+            params = inspect.signature(load_policy).parameters
+            if "deterministic" not in params:
+                raise EvalError(f"--stochastic: this version of specloco.train.load_policy has no "
+                                f"'deterministic' argument; evaluate {run_dir} deterministically")
+            fn = load_policy(rd, deterministic=False)
+        else:
+            fn = load_policy(rd)
+    except EvalError:
+        raise
+    except Exception as err:  # the train stage's typed errors are SpeclocoErrors; others are wrapped
+        from specloco.errors import SpeclocoError
+
+        if isinstance(err, SpeclocoError):
+            raise
+        raise EvalError(f"--policy {run_dir}: cannot load the policy: {err}") from err
+    obs = jnp.zeros((rollouts, obs_size), jnp.float32)
+    try:
+        if stochastic:
+            apply, consts = hoist_constants(lambda o, k: fn(o, k), obs, jax.random.PRNGKey(0))
+        else:
+            apply, consts = hoist_constants(lambda o: fn(o), obs)
+    except Exception as err:  # noqa: BLE001 - wrong observation size, policy of another setting, ...
+        raise EvalError(f"--policy {run_dir}: the policy does not accept observations of shape "
+                        f"({rollouts}, {obs_size}) (trained for another setting?): {err}") from err
+
+    def init(consts, keys, commands, state):
+        return jnp.zeros((commands.shape[0],), jnp.float32)
+
+    if stochastic:
+        def act(consts, carry, state, key):
+            return carry, jnp.asarray(apply(consts, state.obs, key), jnp.float32).reshape(state.obs.shape[0], -1)
+    else:
+        def act(consts, carry, state, key):
+            return carry, jnp.asarray(apply(consts, state.obs), jnp.float32).reshape(state.obs.shape[0], -1)
+
+    cfg = _run_config(rd)
+    window = _find_key(cfg, ("horizon", "window"))
+    setting = _find_key(cfg, ("setting",))
+    setting = {"gait_aware": "mg", "gait_agnostic": "ga", "mg": "mg", "ga": "ga"}.get(str(setting)) if setting else None
+    reward = _find_key(cfg, ("reward",))
+    return Actor(name=name or rd.name, kind="policy", init=init, act=act, consts=consts,
+                 signature=("policy", apply.signature, stochastic), setting=setting,
+                 window=int(window) if isinstance(window, (int, float)) and not isinstance(window, bool) else None,
+                 meta={"policy": str(rd.resolve()), "deterministic": not stochastic,
+                       **({"reward": str(reward)} if reward is not None else {})})
+
+
+# ------------------------------------------------------------------------------------------
+# The batched rollout
+
+
+def make_env(setting: str, obs_noise: float | None = None):
+    """The evaluation env: the setting's default config with the command fixed by the evaluator,
+    pushes off and (optionally) another observation noise level."""
+    from specloco.env import joystick
+
+    cfg = joystick.default_config(setting)
+    over: dict[str, Any] = {"push.enabled": False}
+    if obs_noise is not None:
+        over["noise.obs"] = float(obs_noise)
+    return joystick.BarkourJoystick(joystick.override_config(cfg, over))
+
+
+_RUNNERS: dict[tuple, tuple[Callable, Callable]] = {}
+
+
+def _build_runner(env, actor: Actor, rollouts: int, chunk: int, dr: bool, init_noise: float):
+    import jax
+    import jax.numpy as jnp
+
+    from specloco.env.joystick import randomization_fn
+
+    def per_env(fn, in_axes):
+        def wrapped(sys, *args):
+            old = env.sys
+            env.sys = sys
+            try:
+                return fn(*args)
+            finally:
+                env.sys = old
+        return jax.vmap(wrapped, in_axes=(in_axes, 0, 0))
+
+    def reset_one(key, cmd):
+        k_reset, k_pert = jax.random.split(key)
+        s = env.reset(k_reset)
+        d = s.pipeline_state
+        dq = jax.random.uniform(k_pert, (12,), minval=-init_noise, maxval=init_noise)
+        # No mjx.forward here: the first env.step recomputes all kinematics from qpos, and the
+        # controllers read only qpos/qvel/obs (saves a second forward pass in the compiled init).
+        d = d.replace(qpos=d.qpos.at[7:19].add(dq))
+        # The newest observation frame holds joint angles − home at [7:19] (env observation layout:
+        # yaw rate (1), gravity (3), command (3), joints (12), ...); keep it consistent with the pose.
+        s = s.replace(pipeline_state=d, obs=s.obs.at[7:19].add(dq))
+        return env.with_command(s, cmd)
+
+    def step_one(s, a):
+        return env.step(s, a)
+
+    in_axes = None  # unbatched model without DR
+
+    def sys_for(keys):
+        if dr:
+            sys_v, axes = randomization_fn(env.sys, keys, env.config.dr)
+            return sys_v, axes
+        return env.sys, None
+
+    if dr:
+        _, in_axes = randomization_fn(env.sys, jax.random.split(jax.random.PRNGKey(0), rollouts), env.config.dr)
+    v_reset = per_env(reset_one, in_axes)
+    v_step = per_env(step_one, in_axes)
+
+    def init(consts, keys, commands):
+        sys_v, _ = sys_for(jax.vmap(lambda k: jax.random.fold_in(k, 7))(keys))
+        state = v_reset(sys_v, keys, commands)
+        carry = actor.init(consts, keys, commands, state)
+        alive = jnp.ones((rollouts,), bool)
+        return (state, carry, alive, sys_v), state.pipeline_state.qpos[:, :2]
+
+    def one(consts, sys_v, c, key):
+        state, carry, alive = c
+        carry2, action = actor.act(consts, carry, state, key)
+        state2 = v_step(sys_v, state, action)
+        done = state2.done > 0.5
+        keep = lambda new, old: jax.tree_util.tree_map(  # noqa: E731
+            lambda a, b: jnp.where(alive.reshape((-1,) + (1,) * (a.ndim - 1)), a, b), new, old)
+        state3, carry3 = keep(state2, state), keep(carry2, carry)
+        out = (state3.info["signals"], state3.pipeline_state.qpos, done & alive)
+        return (state3, carry3, alive & ~done), out
+
+    def run_chunk(consts, c, keys):
+        state, carry, alive, sys_v = c
+        (state, carry, alive), out = jax.lax.scan(lambda cc, k: one(consts, sys_v, cc, k),
+                                                  (state, carry, alive), keys)
+        return (state, carry, alive, sys_v), out
+
+    return jax.jit(init), jax.jit(run_chunk)
+
+
+def _runner(env, actor: Actor, rollouts: int, chunk: int, dr: bool, init_noise: float):
+    sig = actor.signature if actor.signature is not None else ("id", id(actor))
+    key = (id(env), sig, rollouts, chunk, dr, float(init_noise))
+    if key not in _RUNNERS:
+        _RUNNERS[key] = _build_runner(env, actor, rollouts, chunk, dr, init_noise)
+    return _RUNNERS[key]
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class SpeedRecord:
+    """Raw arrays of one speed's rollouts (host NumPy, time-major).
+
+    Attributes:
+      cmd_vx: the commanded speed.
+      signals: name -> [T, R, ...] per-step signals (frozen after termination).
+      qpos: [T, R, 19]; done: [T, R] (true only at the terminating step); start_xy: [R, 2].
+    """
+
+    cmd_vx: float
+    signals: Mapping[str, np.ndarray]
+    qpos: np.ndarray
+    done: np.ndarray
+    start_xy: np.ndarray
+
+
+def rollout_speed(env, actor: Actor, cmd_vx: float, config: EvalConfig, *, on_chunk: Callable[[int], None] | None = None
+                  ) -> SpeedRecord:
+    """Run ``config.rollouts`` rollouts of ``actor`` at one commanded speed.
+
+    Args:
+      env: a BarkourJoystick (see :func:`make_env`).
+      actor: the controller.
+      cmd_vx: forward speed command (m/s).
+      config: protocol settings.
+      on_chunk: called with the number of steps done after each chunk (progress bars).
+    """
+    import jax
+    import jax.numpy as jnp
+
+    actor = actor.resolve(cmd_vx)
+    chunk = min(config.chunk, config.steps)
+    n_chunks = -(-config.steps // chunk)
+    init, run_chunk = _runner(env, actor, config.rollouts, chunk, config.dr, config.init_noise)
+    base = jax.random.PRNGKey(config.seed)
+    keys = jax.vmap(lambda i: jax.random.fold_in(base, i))(jnp.arange(config.rollouts))
+    cmds = jnp.zeros((config.rollouts, 3), jnp.float32).at[:, 0].set(float(cmd_vx))
+    carry, start_xy = init(actor.consts, keys, cmds)
+    step_base = jax.random.fold_in(base, 1_000_003)
+    outs = []
+    for c in range(n_chunks):
+        ks = jax.random.split(jax.random.fold_in(step_base, c), chunk)
+        carry, out = run_chunk(actor.consts, carry, ks)
+        outs.append(jax.device_get(out))
+        if on_chunk is not None:
+            on_chunk(min(chunk, config.steps - c * chunk))
+    T = config.steps
+    signals = {k: np.concatenate([o[0][k] for o in outs], 0)[:T] for k in outs[0][0]}
+    qpos = np.concatenate([o[1] for o in outs], 0)[:T]
+    done = np.concatenate([o[2] for o in outs], 0)[:T]
+    return SpeedRecord(float(cmd_vx), signals, qpos, done, np.asarray(start_xy))
+
+
+# ------------------------------------------------------------------------------------------
+# Spec robustness
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class SpecRobustness:
+    """Offline exact robustness of a spec set's active specs on recorded rollouts.
+
+    Attributes:
+      name: the spec set's name (or path).
+      specs: (spec name, mode or None, compiled formula, parameter values) per active spec.
+      setting: the spec set's setting.
+      horizon: the H used.
+    """
+
+    name: str
+    specs: tuple[tuple[str, str | None, Any, dict[str, float]], ...]
+    setting: str
+    horizon: int
+
+    @classmethod
+    def load(cls, ref: str | os.PathLike, setting: str, horizon: int | None = None) -> SpecRobustness:
+        """Load and compile a fitted spec set (path or bundled name).
+
+        Raises:
+          EvalError: a spec set of the other setting, or one with unfitted parameters.
+        """
+        from specloco.env.signals import SIGNALS
+        from specloco.stl import compile_spec, load_spec_set, validate_spec_set
+        from specloco.stl.errors import UnboundParameterError
+
+        ss = load_spec_set(ref)
+        if ss.setting != setting:
+            raise EvalError(f"--spec-set {ref}: a spec set for setting {ss.setting!r}, but the evaluation is {setting!r}")
+        shapes = {n: tuple(s.shape) for n, s in SIGNALS.items()}
+        validate_spec_set(ss, shapes)
+        h = int(horizon) if horizon is not None else (int(ss.horizon) if ss.horizon is not None else 10)
+        specs = []
+        for sp in ss.active_specs:
+            try:
+                params = sp.param_values()
+            except UnboundParameterError as err:
+                raise EvalError(f"--spec-set {ref}: {err} (evaluate robustness with a fitted spec set)") from None
+            specs.append((sp.name, sp.mode, compile_spec(sp, shapes, horizon=h, semantics="exact"), params))
+        if not specs:
+            raise EvalError(f"--spec-set {ref}: no active spec (all were dropped by the filter?)")
+        return cls(name=str(ss.name or ref), specs=tuple(specs), setting=setting, horizon=h)
+
+    def evaluate(self, record: SpeedRecord) -> dict[str, np.ndarray]:
+        """spec -> [T, R] robustness for the specs that apply at the record's speed."""
+        import jax
+
+        regime = regime_of(record.cmd_vx)
+        out = {}
+        for name, mode, compiled, params in self.specs:
+            if self.setting == "mg" and mode is not None and mode != regime:
+                continue
+            sig = {n: np.swapaxes(record.signals[n], 0, 1) for n in compiled.signals}  # [R, T, ...]
+            rho = np.asarray(jax.device_get(compiled.robustness(sig, params)), np.float64)
+            out[name] = np.swapaxes(rho, 0, 1)
+        return out
+
+
+# ------------------------------------------------------------------------------------------
+# Evaluation
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class EvalRun:
+    """An evaluation result plus the raw arrays of one rollout per speed.
+
+    Attributes:
+      result: the :class:`EvalResult` (what ``metrics.json`` holds).
+      examples: per speed, (trace of rollout 0, its qpos [T, 19], its signals name -> [T, ...]).
+    """
+
+    result: EvalResult
+    examples: tuple[tuple[RolloutTrace, np.ndarray, dict[str, np.ndarray]], ...]
+
+
+def _traces(record: SpeedRecord, rob: Mapping[str, np.ndarray], dt: float) -> list[RolloutTrace]:
+    from specloco.eval.metrics import traces_from_batch
+
+    return traces_from_batch(record.signals, record.qpos[:, :, :2], record.done, robustness=rob or None,
+                             start_xy=record.start_xy, dt=dt)
+
+
+def evaluate(actors: Actor | Sequence[Actor], config: EvalConfig, *, method: str | None = None,
+             spec_set: str | os.PathLike | None = None, window: int | None = None, env=None,
+             progress: bool = True, metrics_config: MetricsConfig | None = None,
+             meta: Mapping[str, Any] | None = None) -> EvalRun:
+    """Evaluate one controller (or pool several, e.g. the seeds of one method) with the protocol.
+
+    Args:
+      actors: the controller(s); with several, each runs ``config.rollouts`` rollouts per speed and
+        the per-speed statistics pool all of them.
+      config: protocol settings.
+      method: display name (default: the first actor's name).
+      spec_set: a fitted spec set whose per-spec robustness is reported.
+      window: robustness horizon the method was trained with (default: the actors' own).
+      env: an env from :func:`make_env` to reuse.
+      progress: show a rich progress bar over speeds.
+      metrics_config: protocol constants of the metrics (default: warm-up from ``config``).
+      meta: extra provenance.
+
+    Returns:
+      An :class:`EvalRun`.
+    """
+    actors = [actors] if isinstance(actors, Actor) else list(actors)
+    if not actors:
+        raise EvalError("nothing to evaluate: no controller given")
+    for a in actors:
+        if a.setting is not None and a.setting != config.setting:
+            raise EvalError(f"{a.name}: trained for setting {a.setting!r}, evaluated in {config.setting!r}; "
+                            f"pass --setting {a.setting}")
+        if config.stochastic and a.kind == "scripted":
+            raise EvalError("--stochastic applies to trained policies; the scripted expert is deterministic")
+    env = env if env is not None else make_env(config.setting, config.obs_noise)
+    mcfg = metrics_config or MetricsConfig(warmup_steps=config.warmup)
+    rob_eval = SpecRobustness.load(spec_set, config.setting, config.horizon) if spec_set is not None else None
+    mass = robot_mass(env.mj_model)
+    dt = float(env.config.ctrl_dt)
+    steps_total = len(config.speeds) * config.steps * len(actors)
+
+    bar = task = None
+    if progress:
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+        bar = Progress(TextColumn("evaluate {task.description}"), BarColumn(), MofNCompleteColumn(),
+                       TextColumn("steps"), TimeElapsedColumn(), transient=False)
+    speeds: list[SpeedResult] = []
+    examples = []
+    name = method or actors[0].name
+    with bar if bar is not None else _Null():
+        if bar is not None:
+            task = bar.add_task(f"{name} (compiling)", total=steps_total)
+        for vx in config.speeds:
+            traces: list[RolloutTrace] = []
+            example = None
+            for a in actors:
+                if bar is not None:
+                    bar.update(task, description=f"{name} vx={vx:g} m/s")
+                rec = rollout_speed(env, a, vx, config,
+                                    on_chunk=(lambda n: bar.advance(task, n)) if bar is not None else None)
+                rob = rob_eval.evaluate(rec) if rob_eval is not None else {}
+                tr = _traces(rec, rob, dt)
+                traces += tr
+                if example is None:
+                    example = (tr[0], rec.qpos[:, 0].astype(np.float32),
+                               {k: v[:, 0] for k, v in rec.signals.items()})
+            speeds.append(evaluate_speed(vx, traces, mass, setting=config.setting, config=mcfg))
+            examples.append(example)
+    windows = {a.window for a in actors}
+    win = window if window is not None else (windows.pop() if len(windows) == 1 else None)
+    info = {"controllers": [dict(a.meta, name=a.name, kind=a.kind) for a in actors], "robot_mass_kg": mass,
+            **(dict(meta) if meta else {})}
+    from specloco import __version__
+
+    info["specloco_version"] = __version__
+    protocol = dict(config.protocol(), speeds=list(config.speeds), pooled_controllers=len(actors))
+    if rob_eval is not None:
+        protocol["robustness"] = {"semantics": "exact", "horizon": rob_eval.horizon,
+                                  "mode_specific_specs": "judged only at speeds of their regime"}
+    result = EvalResult(method=name, setting=config.setting, speeds=tuple(speeds), window=win, protocol=protocol,
+                        spec_set=None if rob_eval is None else str(spec_set), meta=info)
+    return EvalRun(result, tuple(examples))
+
+
+class _Null:
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        return False
+
+
+def speed_tag(vx: float) -> str:
+    """File-name tag of a speed: 1.0 -> "vx1.00", 0.25 -> "vx0.25"."""
+    return f"vx{vx:.2f}"
+
+
+def write_eval_dir(run: EvalRun, out_dir: str | os.PathLike) -> dict[str, Path]:
+    """Write an evaluation directory.
+
+    Layout::
+
+        metrics.json            EvalResult (schema specloco.eval/1) with per-rollout metrics
+        metrics.csv             one row per speed
+        traces/vx1.00.npz       RolloutTrace of rollout 0 at that speed (metrics inputs + robustness)
+        traces/vx1.00.qpos.npy  its qpos [T, 19] (for video)
+        traces/vx1.00.signals.npz  all its registry signals [T, ...]
+
+    Returns:
+      name -> path of the main files.
+    """
+    from specloco.eval._io import atomic_write
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = {"json": run.result.write_json(out / "metrics.json"), "csv": run.result.write_csv(out / "metrics.csv")}
+    for s, (trace, qpos, signals) in zip(run.result.speeds, run.examples):
+        tag = speed_tag(s.cmd_vx)
+        trace.save_npz(out / "traces" / f"{tag}.npz")
+        atomic_write(out / "traces" / f"{tag}.qpos.npy", lambda fh, q=qpos: np.save(fh, q), binary=True)
+        atomic_write(out / "traces" / f"{tag}.signals.npz",
+                     lambda fh, sg=signals: np.savez_compressed(fh, **sg), binary=True)
+    return paths
+
+
+def load_example(eval_dir: str | os.PathLike, cmd_vx: float) -> tuple[RolloutTrace | None, np.ndarray | None]:
+    """The saved rollout of an evaluation directory at one speed: (trace, qpos), None where missing."""
+    d = Path(eval_dir) / "traces"
+    tag = speed_tag(cmd_vx)
+    trace = RolloutTrace.load_npz(d / f"{tag}.npz") if (d / f"{tag}.npz").is_file() else None
+    qpos = None
+    if (d / f"{tag}.qpos.npy").is_file():
+        try:
+            qpos = np.load(d / f"{tag}.qpos.npy", allow_pickle=False)
+        except (OSError, ValueError) as err:
+            raise EvalError(f"cannot read {d / f'{tag}.qpos.npy'}: {err}") from err
+    return trace, qpos
