@@ -4,11 +4,13 @@
 For one gait regime and one knot speed it searches a box of controller parameters
 (``SEARCH_SPACE[gait]``; the rest stay at the table's / default values) minimising
 
-    cost = mean_i [ 4 (1 - alive_i) + e_i + 3 max(0, e_i - 0.1) + w_pat * pattern_i ] + 2 max_i (1 - alive_i)
+    cost = mean_i [ 4 (1 - alive_i) + e_i + 3 max(0, e_i - 0.1) + pattern_i + 1.5 (1 - gait_i) ]
+           + 2 max_i (1 - alive_i)
 
 over ``--rollouts`` rollouts per candidate (alive_i: share of the steps before termination;
 e_i: |mean body vx after the 50-step warm-up - cmd| / cmd; pattern_i: deviation from the gait's
-contact pattern, see ``pattern_penalty``). All candidates of a generation share their initial
+contact-set pattern, see ``pattern_penalty``; gait_i: share of the strides that specloco's gait
+classifier, ``specloco.eval.gait_classifier``, labels as the regime's gait). All candidates of a generation share their initial
 perturbation seed (common random numbers) and the seed changes every generation, so the search
 does not overfit one start. The best mean of a generation is re-evaluated on fresh seeds before it
 is accepted as the incumbent, and the incumbent is written to the table after every improvement
@@ -46,6 +48,7 @@ from specloco.experts import scripted as S  # noqa: E402
 
 SEARCH_SPACE: dict[str, dict[str, tuple[float, float]]] = {
     "walking_trot": {
+        "fh_offset": (0.35, 0.65),
         "freq": (1.5, 4.5), "duty": (0.5, 0.75), "step_gain": (0.5, 2.5), "swing_h": (0.03, 0.10),
         "body_h": (0.21, 0.29), "x_nom": (-0.05, 0.05), "k_raibert": (0.0, 0.15),
         "k_grav": (0.5, 1.3), "k_thrust": (0.0, 60.0), "kv_thrust": (0.0, 80.0),
@@ -53,7 +56,8 @@ SEARCH_SPACE: dict[str, dict[str, tuple[float, float]]] = {
         "k_amp": (0.0, 1.5), "lead": (0.0, 0.06), "k_int": (0.0, 2.0),
     },
     "trot": {
-        "freq": (2.0, 5.0), "duty": (0.35, 0.6), "step_gain": (0.5, 2.5), "swing_h": (0.03, 0.12),
+        "fh_offset": (0.35, 0.65),
+        "freq": (2.0, 5.0), "duty": (0.3, 0.6), "step_gain": (0.5, 2.5), "swing_h": (0.03, 0.12),
         "body_h": (0.21, 0.29), "x_nom": (-0.05, 0.05), "k_raibert": (0.0, 0.15),
         "k_grav": (0.5, 1.3), "k_thrust": (0.0, 60.0), "kv_thrust": (0.0, 80.0),
         "kp_pitch": (0.0, 200.0), "kd_pitch": (0.0, 15.0), "kp_roll": (0.0, 200.0), "kd_roll": (0.0, 15.0),
@@ -136,7 +140,17 @@ def pattern_penalty(gait: str, shares: dict[str, float]) -> float:
     return max(0.0, bad - 0.15)
 
 
-def rollout_costs(out: dict, gait: str, speed: float, warmup: int = 50, w_pat: float = 1.0) -> np.ndarray:
+def classifier_share(gait: str, contacts: np.ndarray) -> float:
+    """Share of strides that specloco's gait classifier labels as ``gait`` (1.0 if unavailable)."""
+    try:
+        from specloco.eval import gait_classifier as gc
+    except ImportError:
+        return 1.0
+    return float(gc.classify_gait(contacts, dt=0.02).shares.get(gait, 0.0))
+
+
+def rollout_costs(out: dict, gait: str, speed: float, warmup: int = 50, w_pat: float = 1.0,
+                  w_cls: float = 1.5) -> np.ndarray:
     """Per-rollout cost terms (see the module docstring)."""
     alive = out["alive"]
     T = alive.shape[1]
@@ -151,6 +165,8 @@ def rollout_costs(out: dict, gait: str, speed: float, warmup: int = 50, w_pat: f
             valid = np.zeros(T, bool)
             valid[warmup:end] = True
             pat = pattern_penalty(gait, S.contact_shares(out["contacts"][i], valid))
+            if w_cls:
+                pat += (w_cls / w_pat) * (1.0 - classifier_share(gait, out["contacts"][i, warmup:end]))
         else:
             e, pat = 1.0, 1.0
         costs.append(4 * (1 - f) + e + 3 * max(0.0, e - 0.1) + w_pat * pat)
@@ -198,8 +214,24 @@ def save_knot(path: Path, gait: str, speed: float, params: dict, meta: dict) -> 
 
 REPORT_COLUMNS = (
     "engine", "cmd_vx", "gait", "rollouts", "steps", "survival", "success", "mean_vx", "std_vx", "cot",
-    "front_only", "hind_only", "diagonal_only", "three_plus", "flight", "dominant", "action_saturation",
+    "front_only", "hind_only", "diagonal_only", "three_plus", "flight", "dominant", "classified_gait",
+    "classified_share", "action_saturation",
 )
+
+
+def classified_gait(out: dict, warmup: int) -> tuple[str, float]:
+    """Pooled label of specloco's gait classifier over the rollouts (post-warm-up, alive steps)."""
+    try:
+        from specloco.eval import gait_classifier as gc
+    except ImportError:
+        return "n/a", float("nan")
+    analyses = []
+    for i in range(out["contacts"].shape[0]):
+        end = int(out["alive"][i].sum())
+        if end > warmup + 25:
+            analyses.append(gc.classify_gait(out["contacts"][i, warmup:end], dt=0.02))
+    label, share, _ = gc.pool_gaits(analyses)
+    return (label or "n/a"), float(share)
 
 
 def report(args) -> int:
@@ -230,10 +262,12 @@ def report(args) -> int:
                 ("front_only", "hind_only", "diagonal_only", "three_plus", "flight")},
                 "dominant": sm["dominant"], "action_saturation": sm["saturation"],
             })
+            rows[-1]["classified_gait"], rows[-1]["classified_share"] = classified_gait(o, args.warmup)
             r = rows[-1]
             print(f"{engine:4s} vx {v:4.2f} {r['gait']:12s} survival {100 * r['survival']:5.1f}%  success "
                   f"{100 * r['success']:5.1f}%  mean vx {r['mean_vx']:.3f}  cot {r['cot']:.2f}  front+hind "
-                  f"{r['front_only'] + r['hind_only']:.2f}  diag {r['diagonal_only']:.2f}  dominant {r['dominant']}",
+                  f"{r['front_only'] + r['hind_only']:.2f}  diag {r['diagonal_only']:.2f}  contacts {r['dominant']}  "
+                  f"gait {r['classified_gait']} ({100 * r['classified_share']:.0f}%)",
                   flush=True)
         print(f"{engine}: {time.time() - t0:.0f}s", flush=True)
     if args.out:

@@ -167,7 +167,7 @@ _LOWER = jnp.asarray(C.ENV_JOINT_LOWER, dtype=jnp.float32)
 _UPPER = jnp.asarray(C.ENV_JOINT_UPPER, dtype=jnp.float32)
 _DT = C.CTRL_DT
 _VEL_FILTER_TAU = 0.1  # s, low-pass on the measured base velocity used for feedback
-_K_YAW = 0.5  # yaw-rate feedback added to the commanded yaw rate
+_K_YAW = 0.5  # yaw-rate feedback added to the commanded yaw rate (larger gains oscillate)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -426,7 +426,6 @@ def step_with_params(
     v_h = Rz.T @ qvel[0:3]
     w_l = R_rp @ qvel[3:6]
     q = qpos[7:].reshape(4, 3)
-    dq = qvel[6:].reshape(4, 3)
 
     alpha = _DT / (_VEL_FILTER_TAU + _DT)
     v_filt = state["v_filt"] + alpha * (v_h[:2] - state["v_filt"])
@@ -666,7 +665,8 @@ def rollout_mujoco(
             values).
 
     Returns:
-        dict with ``vx_body (n, T)``, ``alive (n, T)`` (True while not terminated, after the step),
+        dict with ``vx_body (n, T)``, ``vy_body (n, T)``, ``wz (n, T)`` (body yaw rate),
+        ``alive (n, T)`` (True while not terminated, after the step),
         ``contacts (n, T, 4)`` in ``C.FEET`` order (FL, FR, HL, HR), ``height (n, T)``,
         ``pitch (n, T)``, ``power (n, T)`` (sum |tau * qdot|, W), ``path (n,)`` planar path length
         (m), ``actions (n, T, 12)``, ``saturation (n,)`` share of action entries at +-1, ``cmd (n,)``.
@@ -731,6 +731,8 @@ def _run_batch(model, act, state, cmd, steps, seed, perturb, action_scale, stop_
     alive = np.ones(n, bool)
     out = {
         "vx_body": np.zeros((n, steps)),
+        "vy_body": np.zeros((n, steps)),
+        "wz": np.zeros((n, steps)),
         "alive": np.zeros((n, steps), bool),
         "contacts": np.zeros((n, steps, 4), bool),
         "height": np.zeros((n, steps)),
@@ -752,7 +754,7 @@ def _run_batch(model, act, state, cmd, steps, seed, perturb, action_scale, stop_
         ctrl = np.clip(C.HOME_JOINTS + action_scale * action, C.ENV_JOINT_LOWER, C.ENV_JOINT_UPPER)
         for i, d in enumerate(datas):
             if not alive[i] and stop_on_done:
-                for k in ("vx_body", "height", "pitch", "contacts"):
+                for k in ("vx_body", "vy_body", "wz", "height", "pitch", "contacts"):
                     out[k][i, t] = out[k][i, t - 1]
                 continue
             xy0 = d.qpos[:2].copy()
@@ -761,6 +763,8 @@ def _run_batch(model, act, state, cmd, steps, seed, perturb, action_scale, stop_
             path[i] += float(np.hypot(*(d.qpos[:2] - xy0)))
             Rm = d.xmat[torso].reshape(3, 3)
             out["vx_body"][i, t] = float(Rm[:, 0] @ d.qvel[:3])
+            out["vy_body"][i, t] = float(Rm[:, 1] @ d.qvel[:3])
+            out["wz"][i, t] = float(d.qvel[5])
             out["height"][i, t] = d.qpos[2]
             out["pitch"][i, t] = float(np.arcsin(np.clip(-Rm[2, 0], -1.0, 1.0)))
             out["power"][i, t] = float(np.sum(np.abs(d.actuator_force * d.qvel[6:])))
@@ -908,6 +912,8 @@ def rollout_mjx(
         rm = d_next.xmat[torso]
         rec = {
             "vx_body": rm[:, 0] @ d_next.qvel[:3],
+            "vy_body": rm[:, 1] @ d_next.qvel[:3],
+            "wz": d_next.qvel[5],
             "alive": alive_next,
             "contacts": d_next.geom_xpos[foot_ids, 2] - C.FOOT_RADIUS <= FOOT_CONTACT_TOL,
             "height": d_next.qpos[2],
