@@ -20,7 +20,7 @@ from specloco.stl.errors import (
     WindowError,
 )
 from specloco.stl.parse import parse_formula
-from specloco.stl.printer import format_formula
+from specloco.stl.printer import format_formula, format_node
 from specloco.stl.robustness import CompiledFormula, MonitorState, compile_formula, lookback, resolve_windows
 from specloco.stl.semantics import Semantics
 from specloco.stl.specset import (
@@ -70,6 +70,6 @@ __all__ = [
     "GRAMMAR_DOC", "GROUPS", "MODES", "CompiledFormula", "MonitorState", "ParamRule", "Semantics", "Spec",
     "SpecError", "SpecSet", "SpecSetError", "SpecSyntaxError", "TraceError", "UnboundParameterError",
     "UnknownSignalError", "WindowError", "bundled_spec_sets", "compile_formula", "compile_spec", "format_formula",
-    "load_spec_set", "lookback", "names_in", "normalize_setting", "parse_formula", "resolve_spec_set_path",
+    "format_node", "load_spec_set", "lookback", "names_in", "normalize_setting", "parse_formula", "resolve_spec_set_path",
     "resolve_windows", "save_spec_set", "validate_spec_set", "variables_in", "window_symbols",
 ]
