@@ -1,0 +1,215 @@
+"""Checkpoints and the policy file of a run directory.
+
+A checkpoint is ``checkpoints/<step:012d>/`` with
+
+* ``params/``: the orbax PyTree of brax's ``(normalizer, policy, value)`` parameter tuple (the layout
+  brax's own ``ppo.checkpoint`` writes, so :func:`brax.training.checkpoint.load` reads it too);
+* ``meta.json``: the global env step, segment, reason (``eval`` / ``final`` / ``interrupt``), time and
+  the network description. It is written last (atomically), so a checkpoint without it is incomplete
+  and is ignored.
+
+The policy file ``policy.msgpack`` holds the normaliser and policy parameters plus the same meta in one
+msgpack document, written atomically; :func:`specloco.train.policy.load_policy` reads it.
+
+Brax's ``ppo.train`` does not expose its optimiser state, so checkpoints hold parameters, the
+observation normaliser and the step counter; a resumed run starts with fresh Adam moments (as the
+paper's code did at every curriculum stage).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from specloco.train.config import RunDirError
+
+CHECKPOINT_DIR = "checkpoints"
+POLICY_FILE = "policy.msgpack"
+POLICY_FORMAT = "specloco-policy"
+FORMAT_VERSION = 1
+
+
+def atomic_write_bytes(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` through a temp file in the same folder and ``os.replace``."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def write_json(path: Path, obj: Any) -> None:
+    atomic_write_text(path, json.dumps(obj, indent=2, sort_keys=False, default=_json_default) + "\n")
+
+
+def read_json(path: Path) -> Any:
+    """Parse a JSON file (RunDirError if unreadable)."""
+    try:
+        return json.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, json.JSONDecodeError) as err:
+        raise RunDirError(f"cannot read {path}: {err}") from None
+
+
+def _json_default(o: Any) -> Any:
+    if isinstance(o, (np.generic,)):
+        return o.item()
+    if isinstance(o, (np.ndarray, jax.Array)):
+        return np.asarray(o).tolist()
+    if isinstance(o, (tuple, set)):
+        return list(o)
+    if isinstance(o, Path):
+        return str(o)
+    raise TypeError(f"not JSON serialisable: {type(o).__name__}")
+
+
+def to_host(params: Any) -> Any:
+    """Parameters as numpy arrays (scalars included), detached from devices."""
+    return jax.tree_util.tree_map(lambda x: np.asarray(x), params)
+
+
+def to_device(params: Any) -> Any:
+    """Parameters as strongly typed jax arrays (brax compiles once for these; Python floats would be weak)."""
+    def f(x):
+        a = jnp.asarray(x)
+        return a.astype(a.dtype)
+
+    return jax.tree_util.tree_map(f, params)
+
+
+# ------------------------------------------------------------------------------------------------
+# checkpoints
+
+
+@dataclass(frozen=True)
+class Checkpoint:
+    """A complete checkpoint on disk: its folder, global env step and meta."""
+
+    path: Path
+    step: int
+    meta: dict[str, Any]
+
+    @property
+    def params_path(self) -> Path:
+        return self.path / "params"
+
+
+def save_checkpoint(run_dir: Path, step: int, params: Any, meta: dict[str, Any]) -> Checkpoint:
+    """Write ``params`` (brax's (normalizer, policy, value)) at global env step ``step``.
+
+    An existing checkpoint of the same step is replaced. ``meta`` gets ``step`` and ``time`` added.
+    """
+    from flax.training import orbax_utils
+    from orbax import checkpoint as ocp
+
+    folder = Path(run_dir) / CHECKPOINT_DIR / f"{int(step):012d}"
+    if folder.exists():
+        shutil.rmtree(folder)
+    folder.mkdir(parents=True)
+    host = to_host(params)
+    ocp.PyTreeCheckpointer().save(folder / "params", host, save_args=orbax_utils.save_args_from_target(host))
+    meta = {"format": "specloco-checkpoint", "version": FORMAT_VERSION, **meta, "step": int(step),
+            "time": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+    write_json(folder / "meta.json", meta)
+    return Checkpoint(folder, int(step), meta)
+
+
+def list_checkpoints(run_dir: Path) -> list[Checkpoint]:
+    """Complete checkpoints of a run, oldest first (folders without ``meta.json`` are skipped)."""
+    root = Path(run_dir) / CHECKPOINT_DIR
+    out = []
+    if not root.is_dir():
+        return out
+    for d in sorted(root.iterdir()):
+        meta_path = d / "meta.json"
+        if not (d.is_dir() and d.name.isdigit() and meta_path.is_file() and (d / "params").is_dir()):
+            continue
+        try:
+            meta = json.loads(meta_path.read_text(encoding="utf-8"))
+        except (OSError, json.JSONDecodeError):
+            continue
+        out.append(Checkpoint(d, int(meta.get("step", int(d.name))), meta))
+    out.sort(key=lambda c: c.step)
+    return out
+
+
+def latest_checkpoint(run_dir: Path) -> Checkpoint:
+    """The newest complete checkpoint.
+
+    Raises:
+      RunDirError: the run has none.
+    """
+    found = list_checkpoints(run_dir)
+    if not found:
+        raise RunDirError(f"{run_dir}: no complete checkpoint under {CHECKPOINT_DIR}/ (nothing to resume from)")
+    return found[-1]
+
+
+def load_checkpoint_params(ckpt: Checkpoint | Path) -> Any:
+    """(normalizer, policy, value) parameters of a checkpoint, as numpy arrays."""
+    from brax.training import checkpoint as brax_checkpoint
+
+    path = ckpt.params_path if isinstance(ckpt, Checkpoint) else Path(ckpt)
+    try:
+        params = brax_checkpoint.load(path)
+    except Exception as err:  # orbax raises many kinds for a damaged folder
+        raise RunDirError(f"cannot read checkpoint {path}: {err}") from None
+    return tuple(params)
+
+
+# ------------------------------------------------------------------------------------------------
+# policy file
+
+
+def save_policy_file(path: Path, params: Any, meta: dict[str, Any]) -> Path:
+    """Write the normaliser and policy parameters (``params[0]``, ``params[1]``) and ``meta`` atomically."""
+    from flax import serialization
+
+    state = serialization.to_state_dict((to_host(params[0]), to_host(params[1])))
+    doc = {"format": POLICY_FORMAT, "version": FORMAT_VERSION, "meta": json.loads(json.dumps(meta, default=_json_default)),
+           "params": state}
+    atomic_write_bytes(Path(path), serialization.msgpack_serialize(doc))
+    return Path(path)
+
+
+def read_policy_file(path: Path) -> tuple[dict[str, Any], dict[str, Any]]:
+    """(meta, raw parameter state dict) of a policy file.
+
+    Raises:
+      RunDirError: unreadable or not a specloco policy file.
+    """
+    from flax import serialization
+
+    path = Path(path)
+    try:
+        doc = serialization.msgpack_restore(path.read_bytes())
+    except OSError as err:
+        raise RunDirError(f"cannot read policy file {path}: {err}") from None
+    except Exception as err:
+        raise RunDirError(f"{path} is not a policy file ({err})") from None
+    if not isinstance(doc, dict) or doc.get("format") != POLICY_FORMAT:
+        raise RunDirError(f"{path} is not a specloco policy file (format {doc.get('format') if isinstance(doc, dict) else None!r})")
+    if doc.get("version") != FORMAT_VERSION:
+        raise RunDirError(f"{path}: policy file version {doc.get('version')!r} is not supported (expected {FORMAT_VERSION})")
+    return doc["meta"], doc["params"]

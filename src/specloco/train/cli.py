@@ -1,0 +1,160 @@
+"""``specloco train``: PPO on the joystick env with a heuristic, STL or code reward."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from pathlib import Path
+from typing import Any
+
+from specloco.train.config import TrainConfigError, normalize_setting
+
+_EPILOG = """\
+examples:
+  specloco train --reward heuristic --setting mg --preset smoke --steps 20000 --out runs/heur
+  specloco train --reward stl:human-mg-fitted --setting mg --preset smoke --horizon 30 --out runs/stl
+  specloco train --reward code:my_reward.py --setting ga --preset paper --steps 100000000 --out runs/t2r
+  specloco train --resume runs/heur --steps 40000          # continue to 40 000 env steps
+  specloco train --preset paper --out runs/x --dry-run      # print the resolved config only
+
+Run directory: config.yaml, run.json, metrics.csv, tb/ (TensorBoard), checkpoints/<step>/ and
+policy.msgpack (load with specloco.train.load_policy). Ctrl-C writes a final checkpoint; --resume
+continues from the last one with the step counter intact.
+"""
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser(
+        "train", help="train a policy with brax PPO (heuristic | stl:SPECSET | code:REWARD.py reward)",
+        description="Train a joystick policy with brax PPO and write a run directory.",
+        epilog=_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--reward", default=None, help="heuristic (default) | stl:<spec set name or path> | code:<reward.py>")
+    p.add_argument("--setting", default=None, help="mg (gait-aware, default) | ga (gait-agnostic)")
+    p.add_argument("--preset", default=None, help="smoke (CPU, default) | paper (GPU, the paper's PPO settings)")
+    p.add_argument("--steps", type=int, default=None, help="total env-step budget (brax rounds up to whole epochs)")
+    p.add_argument("--envs", type=int, default=None, help="parallel training envs (must divide batch_size*num_minibatches)")
+    p.add_argument("--seed", type=int, default=None, help="PRNG seed (default 0)")
+    p.add_argument("--horizon", type=int, default=None, help="STL robustness horizon H (default: the spec set's)")
+    p.add_argument("--eval-every", type=int, default=None, help="env steps between evaluations/checkpoints")
+    p.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
+                   help="any training-config field, e.g. --set learning_rate=1e-4 (VALUE is YAML; repeatable)")
+    p.add_argument("--env-set", action="append", default=[], metavar="KEY=VALUE",
+                   help="env config override by dotted key, e.g. --env-set noise.obs=0.001 (repeatable)")
+    p.add_argument("--resume", default=None, metavar="RUN_DIR", help="continue this run from its last checkpoint")
+    p.add_argument("--out", default=None, metavar="RUN_DIR", help="run directory to write (with --resume: default RUN_DIR)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--dry-run", action="store_true", help="print the resolved config and exit")
+    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    p.set_defaults(func=_train)
+
+
+def _parse_pairs(items: list[str], flag: str) -> dict[str, Any]:
+    import yaml
+
+    out = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise TrainConfigError(f"{flag} expects KEY=VALUE, got {item!r}")
+        try:
+            parsed = yaml.safe_load(value)
+        except yaml.YAMLError:
+            parsed = value
+        if isinstance(parsed, str):  # YAML 1.1 reads 1e-4 as text
+            try:
+                parsed = float(parsed)
+            except ValueError:
+                pass
+        out[key.strip()] = parsed
+    return out
+
+
+def _use_compile_cache() -> None:
+    if os.environ.get("JAX_COMPILATION_CACHE_DIR"):
+        return
+    import jax
+
+    jax.config.update("jax_compilation_cache_dir", str(Path.home() / ".cache" / "specloco" / "jax"))
+
+
+def _overrides(args: argparse.Namespace) -> dict[str, Any]:
+    ov: dict[str, Any] = {}
+    if args.reward is not None:
+        ov["reward"] = args.reward
+    if args.setting is not None:
+        ov["setting"] = normalize_setting(args.setting)
+    if args.steps is not None:
+        ov["num_timesteps"] = args.steps
+    if args.envs is not None:
+        ov["num_envs"] = args.envs
+    if args.seed is not None:
+        ov["seed"] = args.seed
+    if args.horizon is not None:
+        ov["horizon"] = args.horizon
+    if args.eval_every is not None:
+        ov["eval_every"] = args.eval_every
+    ov.update(_parse_pairs(args.set, "--set"))
+    env = _parse_pairs(args.env_set, "--env-set")
+    if env:
+        ov["env_overrides"] = {**ov.get("env_overrides", {}), **env}
+    for k in ("policy_hidden_layer_sizes", "value_hidden_layer_sizes"):
+        if isinstance(ov.get(k), list):
+            ov[k] = tuple(ov[k])
+    return ov
+
+
+def _train(args: argparse.Namespace) -> int:
+    from specloco.train import config as C
+    from specloco.train.presets import preset
+
+    ov = _overrides(args)
+    if args.resume:
+        from specloco.train.ppo import read_run_config, resume
+
+        stored = read_run_config(args.resume)
+        if args.preset is not None and args.preset != stored.preset:
+            raise TrainConfigError(f"--preset {args.preset} does not match the run's preset {stored.preset!r}; "
+                                   "a resumed run keeps its config (only --steps may change)")
+        budget = ov.pop("num_timesteps", None)
+        for key, value in ov.items():
+            if getattr(stored, key) != value:
+                raise TrainConfigError(f"cannot change {key} on --resume (run has {getattr(stored, key)!r}, "
+                                       f"asked {value!r}); only --steps may change")
+        if args.dry_run:
+            print(json.dumps(C.to_dict(stored if budget is None else stored.replace(num_timesteps=budget)), indent=2))
+            return 0
+        _use_compile_cache()
+        result = resume(args.resume, num_timesteps=budget, out=args.out, progress=not args.no_progress)
+    else:
+        if not args.out:
+            raise TrainConfigError("--out RUN_DIR is required (or --resume RUN_DIR to continue a run)")
+        cfg = preset(args.preset or "smoke", **ov)
+        if args.dry_run:
+            print(json.dumps(C.to_dict(cfg), indent=2))
+            return 0
+        from specloco.train.ppo import train
+
+        _use_compile_cache()
+        result = train(cfg, args.out, progress=not args.no_progress)
+    summary = {"run_dir": str(result.run_dir), "status": result.status, "steps": result.steps,
+               "checkpoint": None if result.checkpoint is None else str(result.checkpoint),
+               "eval_episode_reward": result.metrics.get("eval/episode_reward"),
+               "eval_avg_episode_length": result.metrics.get("eval/avg_episode_length"),
+               "wall_s": round(result.wall_s, 1)}
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        print(f"{result.status}: {result.steps} env steps in {result.run_dir} "
+              f"(eval episode reward {_fmt(summary['eval_episode_reward'])}, "
+              f"length {_fmt(summary['eval_avg_episode_length'])}; {summary['wall_s']} s)")
+    if result.status == "interrupted":
+        print(f"interrupted: final checkpoint {result.checkpoint}; continue with "
+              f"specloco train --resume {result.run_dir}", file=sys.stderr)
+        return 130
+    return 0
+
+
+def _fmt(v) -> str:
+    return "-" if v is None else f"{v:.4g}"

@@ -1,0 +1,615 @@
+"""PPO training: a thin adapter over ``brax.training.agents.ppo.train`` driven by one :class:`TrainConfig`.
+
+:func:`train` starts a run in a run directory, :func:`resume` continues one from its last checkpoint
+with the env-step counter intact. Both go through :func:`run_ppo`, the only place that calls brax.
+
+Run directory::
+
+    RUN_DIR/
+      config.yaml        resolved config: {train: TrainConfig fields, env: env config, reward: {...}}
+      run.json           status (running | complete | interrupted), steps reached, budget, segments
+      metrics.csv        one row per evaluation: step, segment, wall_s, every eval/* and training/*
+                         metric brax reports (reward terms as eval/episode_reward/*, eval/episode_stl/*,
+                         eval/episode_stl_group/*, eval/episode_t2r/*)
+      tb/                TensorBoard events of the same metrics (tensorboardX)
+      checkpoints/<step:012d>/{params/, meta.json}    at every evaluation and at the end
+      policy.msgpack     the latest policy (normaliser + policy parameters + meta), for load_policy
+
+How brax is driven (and why):
+
+* The env is wrapped like brax's default training wrapper (domain randomisation vmap, episode time
+  limit, auto-reset) plus a guard that replaces non-finite rewards, observations and metrics by 0
+  before anything reaches PPO, and — on a resumed run with the curriculum on — a wrapper that starts
+  every env's ``total_steps`` where the previous segment left it.
+* Brax counts env steps from 0 in every ``ppo.train`` call and only restores parameters, so a resumed
+  segment is trained for the remaining budget and every step it reports is offset by the steps done
+  before. Its Adam state starts fresh (brax does not expose it).
+* Initial parameters are built here with brax's own key derivation and passed as ``restore_params``:
+  the result is identical to brax's initialisation, but every leaf is a strongly typed array, so the
+  evaluation program is compiled once instead of twice (brax's initial normaliser holds a Python
+  float); see also :mod:`specloco.train.compat`.
+* Evaluation episodes run on an env whose curriculum is off and whose top speed is the last stage's:
+  evaluations measure the target task, not the stage the training envs are at.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import functools
+import io
+import math
+import os
+import shutil
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+import yaml
+
+from specloco.train import compat
+from specloco.train.checkpoints import (
+    POLICY_FILE, atomic_write_text, latest_checkpoint, load_checkpoint_params, save_checkpoint, save_policy_file,
+    read_json, to_device, write_json,
+)
+from specloco.train.config import (
+    RunDirError, TrainConfig, TrainConfigError, TrainError, from_dict, normalize_setting, resolved_stage_steps, to_dict,
+    validate,
+)
+from specloco.train.policy import network_meta
+
+CONFIG_FILE = "config.yaml"
+RUN_FILE = "run.json"
+METRICS_FILE = "metrics.csv"
+TB_DIR = "tb"
+
+
+# ------------------------------------------------------------------------------------------------
+# env construction
+
+
+@dataclass
+class EnvBundle:
+    """What :func:`run_ppo` trains on.
+
+    Attributes:
+      env: the (unwrapped, unbatched) training env.
+      eval_env: env for evaluation episodes (None: ``env``).
+      randomization_fn: brax-style ``fn(sys, rng) -> (sys_v, in_axes)`` or None (no DR).
+      total_steps_offset: per-env step count each env starts at (curriculum continuation; 0 = none).
+      env_config: the env config as a plain dict (recorded in config.yaml), or None.
+      reward_name: the reward source's name.
+      metric_names: the reward source's metric names.
+    """
+
+    env: Any
+    eval_env: Any = None
+    randomization_fn: Callable | None = None
+    total_steps_offset: int = 0
+    env_config: dict[str, Any] | None = None
+    reward_name: str = ""
+    metric_names: tuple[str, ...] = ()
+
+
+def build_reward(cfg: TrainConfig):
+    """The reward source named by ``cfg.reward`` (typed errors for broken references, before any JAX)."""
+    from specloco.rewards.registry import make_reward
+
+    return make_reward(cfg.reward, normalize_setting(cfg.setting), horizon=cfg.horizon)
+
+
+def make_env(cfg: TrainConfig, step_offset: int = 0, reward=None) -> EnvBundle:
+    """The Barkour joystick env for ``cfg``, with the curriculum placed at global env step ``step_offset``.
+
+    The env's curriculum counts per-env steps; brax spreads ``num_timesteps`` over ``num_envs``, so a
+    stage of ``S`` env steps is ``S // num_envs`` per-env steps (at least 1).
+    """
+    from specloco.env.joystick import BarkourJoystick, config_dict, default_config, make_randomization_fn, override_config
+
+    if reward is None:
+        reward = build_reward(cfg)
+    env_cfg = default_config(normalize_setting(cfg.setting))
+    if cfg.env_overrides:
+        env_cfg = override_config(env_cfg, dict(cfg.env_overrides))
+    if not cfg.domain_randomization:
+        env_cfg = dataclasses.replace(env_cfg, dr=dataclasses.replace(env_cfg.dr, enabled=False))
+    cu = env_cfg.curriculum
+    offset = 0
+    eval_cfg = env_cfg
+    if cu.enabled:
+        stages = len(cu.vx_max_stages)
+        per_env_stage = max(1, resolved_stage_steps(cfg, stages) // cfg.num_envs)
+        per_env_done = int(step_offset) // cfg.num_envs
+        level = min(cu.start_level + per_env_done // per_env_stage, stages - 1)
+        offset = per_env_done % per_env_stage if level < stages - 1 else 0
+        env_cfg = dataclasses.replace(env_cfg, curriculum=dataclasses.replace(cu, steps_per_stage=per_env_stage,
+                                                                              start_level=level))
+        eval_cfg = dataclasses.replace(
+            env_cfg, curriculum=dataclasses.replace(env_cfg.curriculum, enabled=False),
+            command=dataclasses.replace(env_cfg.command, vx_max=float(cu.vx_max_stages[-1])))
+    env = BarkourJoystick(env_cfg, reward, model_path=cfg.model_path)
+    eval_env = BarkourJoystick(eval_cfg, reward, model_path=cfg.model_path) if eval_cfg is not env_cfg else None
+    return EnvBundle(
+        env=env, eval_env=eval_env, randomization_fn=make_randomization_fn(env_cfg), total_steps_offset=offset,
+        env_config=config_dict(env_cfg), reward_name=getattr(reward, "name", type(reward).__name__),
+        metric_names=tuple(reward.metric_names),
+    )
+
+
+# ------------------------------------------------------------------------------------------------
+# wrappers
+
+
+def _finite(x):
+    import jax.numpy as jnp
+
+    return jnp.nan_to_num(x, nan=0.0, posinf=0.0, neginf=0.0)
+
+
+def _guard(state):
+    import jax
+
+    return state.replace(reward=_finite(state.reward), obs=jax.tree_util.tree_map(_finite, state.obs),
+                         metrics={k: _finite(v) for k, v in state.metrics.items()})
+
+
+def _wrappers():
+    from brax.envs.base import Wrapper
+
+    class FiniteGuard(Wrapper):
+        """Replaces non-finite rewards, observations and metrics by 0 (batched states)."""
+
+        def reset(self, rng):
+            return _guard(self.env.reset(rng))
+
+        def step(self, state, action):
+            return _guard(self.env.step(state, action))
+
+    class TotalStepsOffset(Wrapper):
+        """Starts ``info['total_steps']`` of every env at ``offset`` (batched states)."""
+
+        def __init__(self, env, offset: int):
+            super().__init__(env)
+            self.offset = int(offset)
+
+        def reset(self, rng):
+            import jax.numpy as jnp
+
+            state = self.env.reset(rng)
+            if "total_steps" not in state.info:
+                return state
+            info = dict(state.info)
+            info["total_steps"] = jnp.full_like(info["total_steps"], self.offset)
+            return state.replace(info=info)
+
+    return FiniteGuard, TotalStepsOffset
+
+
+def wrap_for_training(env, episode_length: int = 1000, action_repeat: int = 1, randomization_fn=None, *,
+                      total_steps_offset: int = 0):
+    """Brax's training wrapper stack with the NaN guard (and the curriculum offset when non-zero)."""
+    from brax.envs.wrappers.training import AutoResetWrapper, DomainRandomizationVmapWrapper, EpisodeWrapper, VmapWrapper
+
+    finite_guard, total_steps = _wrappers()
+    env = VmapWrapper(env) if randomization_fn is None else DomainRandomizationVmapWrapper(env, randomization_fn)
+    if total_steps_offset:
+        env = total_steps(env, total_steps_offset)
+    env = finite_guard(env)
+    env = EpisodeWrapper(env, episode_length, action_repeat)
+    return AutoResetWrapper(env)
+
+
+# ------------------------------------------------------------------------------------------------
+# the brax call
+
+
+def network_factory(cfg: TrainConfig):
+    from brax.training.agents.ppo import networks as ppo_networks
+
+    return functools.partial(ppo_networks.make_ppo_networks,
+                             policy_hidden_layer_sizes=tuple(cfg.policy_hidden_layer_sizes),
+                             value_hidden_layer_sizes=tuple(cfg.value_hidden_layer_sizes))
+
+
+def initial_params(cfg: TrainConfig, observation_size: int, action_size: int, seed: int):
+    """Fresh (normalizer, policy, value) parameters, as brax's ``ppo.train`` would make them for ``seed``."""
+    import jax
+    import jax.numpy as jnp
+    from brax.training.acme import running_statistics, specs
+
+    net = network_factory(cfg)(observation_size, action_size)
+    global_key, _ = jax.random.split(jax.random.PRNGKey(seed))
+    key_policy, key_value = jax.random.split(global_key)
+    norm = running_statistics.init_state(specs.Array((observation_size,), jnp.dtype("float32")))
+    return to_device((norm, net.policy_network.init(key_policy), net.value_network.init(key_value)))
+
+
+def num_evals_for(cfg: TrainConfig, num_timesteps: int) -> int:
+    """Brax's ``num_evals`` (evaluations including the one at the start) for a segment of ``num_timesteps``."""
+    return 1 + max(1, math.ceil(num_timesteps / cfg.eval_every))
+
+
+def realised_steps(cfg: TrainConfig, num_timesteps: int) -> int:
+    """Env steps brax will actually run for ``num_timesteps`` (whole batches per epoch)."""
+    epochs = num_evals_for(cfg, num_timesteps) - 1
+    per_epoch = math.ceil(num_timesteps / (epochs * cfg.steps_per_batch))
+    return epochs * per_epoch * cfg.steps_per_batch
+
+
+def run_ppo(cfg: TrainConfig, bundle: EnvBundle, *, num_timesteps: int, seed: int, restore_params=None,
+            progress_fn: Callable[[int, dict], None] = lambda *a: None,
+            policy_params_fn: Callable[..., None] = lambda *a: None):
+    """One ``brax.training.agents.ppo.train`` call with every setting taken from ``cfg``.
+
+    Args:
+      cfg: the run's config.
+      bundle: env, eval env, DR function and curriculum offset.
+      num_timesteps: env steps of this call (brax counts from 0).
+      seed: PRNG seed of this call.
+      restore_params: (normalizer, policy, value) to start from; None: fresh (see :func:`initial_params`).
+      progress_fn: brax's progress callback ``(step, metrics)``; step counts from 0 in this call.
+      policy_params_fn: brax's ``(step, make_policy, params)`` callback, called at the start and after
+        every epoch.
+
+    Returns:
+      brax's ``(make_policy, params, metrics)``.
+    """
+    compat.install()
+    from brax.training.agents.ppo import train as ppo_train
+
+    env = bundle.env
+    if restore_params is None:
+        restore_params = initial_params(cfg, env.observation_size, env.action_size, seed)
+    else:
+        restore_params = to_device(restore_params)
+    wrap = functools.partial(wrap_for_training, total_steps_offset=bundle.total_steps_offset)
+    kwargs = dict(
+        environment=env, eval_env=bundle.eval_env, num_timesteps=int(num_timesteps),
+        max_devices_per_host=cfg.max_devices_per_host, wrap_env_fn=wrap, randomization_fn=bundle.randomization_fn,
+        num_envs=cfg.num_envs, episode_length=cfg.episode_length, action_repeat=1,
+        learning_rate=cfg.learning_rate, entropy_cost=cfg.entropy_cost, discounting=cfg.discounting,
+        unroll_length=cfg.unroll_length, batch_size=cfg.batch_size, num_minibatches=cfg.num_minibatches,
+        num_updates_per_batch=cfg.num_updates_per_batch, normalize_observations=cfg.normalize_observations,
+        reward_scaling=cfg.reward_scaling, clipping_epsilon=cfg.clipping_epsilon, gae_lambda=cfg.gae_lambda,
+        max_grad_norm=cfg.max_grad_norm, network_factory=network_factory(cfg), seed=int(seed),
+        num_evals=num_evals_for(cfg, num_timesteps), num_eval_envs=cfg.num_eval_envs,
+        deterministic_eval=cfg.deterministic_eval, run_evals=cfg.run_evals,
+        log_training_metrics=cfg.log_training_metrics, progress_fn=progress_fn, policy_params_fn=policy_params_fn,
+        restore_params=restore_params,
+    )
+    with compat.pmap_without_recompile():
+        return ppo_train.train(**kwargs)
+
+
+# ------------------------------------------------------------------------------------------------
+# run directory
+
+
+@dataclass(frozen=True)
+class TrainResult:
+    """Outcome of :func:`train` / :func:`resume`.
+
+    Attributes:
+      run_dir: the run directory.
+      steps: global env steps reached.
+      status: ``complete`` or ``interrupted``.
+      metrics: the last evaluation's metrics (name -> float).
+      checkpoint: folder of the last checkpoint written.
+      wall_s: wall time of this call, s.
+    """
+
+    run_dir: Path
+    steps: int
+    status: str
+    metrics: dict[str, float]
+    checkpoint: Path | None
+    wall_s: float
+
+
+def _versions() -> dict[str, str]:
+    import importlib.metadata as md
+
+    out = {}
+    for pkg in ("specloco", "jax", "jaxlib", "brax", "mujoco", "mujoco-mjx", "flax", "optax", "orbax-checkpoint"):
+        try:
+            out[pkg] = md.version(pkg)
+        except md.PackageNotFoundError:
+            pass
+    return out
+
+
+def read_run_config(run_dir: str | Path) -> TrainConfig:
+    """The :class:`TrainConfig` stored in ``RUN_DIR/config.yaml``."""
+    path = Path(run_dir) / CONFIG_FILE
+    try:
+        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise RunDirError(f"{run_dir} is not a run directory: {CONFIG_FILE} is missing") from None
+    except (OSError, yaml.YAMLError) as err:
+        raise RunDirError(f"cannot read {path}: {err}") from None
+    if not isinstance(raw, dict) or "train" not in raw:
+        raise RunDirError(f"{path}: expected a mapping with a 'train' section")
+    return from_dict(raw["train"], where=str(path))
+
+
+def read_run_state(run_dir: str | Path) -> dict[str, Any]:
+    import json
+
+    path = Path(run_dir) / RUN_FILE
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise RunDirError(f"{run_dir} is not a run directory: {RUN_FILE} is missing") from None
+    except (OSError, ValueError) as err:
+        raise RunDirError(f"cannot read {path}: {err}") from None
+
+
+def _float(v: Any) -> float | None:
+    try:
+        a = np.asarray(v, dtype=np.float64)
+    except (TypeError, ValueError):
+        return None
+    return float(a.mean()) if a.size else None
+
+
+class _MetricsLog:
+    """metrics.csv (rewritten atomically with the union of columns) and TensorBoard events."""
+
+    def __init__(self, run_dir: Path):
+        self.path = run_dir / METRICS_FILE
+        self.rows: list[dict[str, Any]] = []
+        if self.path.exists():
+            with self.path.open(newline="", encoding="utf-8") as fh:
+                self.rows = [dict(r) for r in csv.DictReader(fh)]
+        self.tb = None
+        try:
+            from tensorboardX import SummaryWriter
+
+            self.tb = SummaryWriter(str(run_dir / TB_DIR))
+        except Exception:  # TensorBoard is a convenience; the CSV is the record
+            self.tb = None
+
+    def add(self, step: int, segment: int, wall_s: float, metrics: dict[str, float]) -> None:
+        row = {"step": int(step), "segment": int(segment), "wall_s": round(float(wall_s), 3)}
+        row.update({k: v for k, v in sorted(metrics.items())})
+        self.rows.append(row)
+        cols = ["step", "segment", "wall_s"]
+        for r in self.rows:
+            cols.extend(k for k in r if k not in cols)
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, fieldnames=cols, extrasaction="ignore", lineterminator="\n")
+        w.writeheader()
+        for r in self.rows:
+            w.writerow(r)
+        atomic_write_text(self.path, buf.getvalue())
+        if self.tb is not None:
+            for k, v in metrics.items():
+                if v is not None and math.isfinite(v):
+                    self.tb.add_scalar(k, v, int(step))
+            self.tb.flush()
+
+    def close(self) -> None:
+        if self.tb is not None:
+            self.tb.close()
+
+
+class _Progress:
+    """Rich progress bar: steps, steps/s, training episode reward and length, last eval reward."""
+
+    def __init__(self, enabled: bool, total: int, start: int, label: str):
+        self.bar = None
+        self.last = (time.monotonic(), start)
+        if not enabled:
+            return
+        from rich.console import Console
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+        self.bar = Progress(
+            TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
+            TextColumn("{task.fields[sps]} steps/s"), TextColumn("ep reward {task.fields[reward]}"),
+            TextColumn("ep len {task.fields[length]}"), TextColumn("eval {task.fields[eval]}"), TimeElapsedColumn(),
+            console=Console(stderr=True), refresh_per_second=4,
+        )
+        self.task = self.bar.add_task(label, total=total, completed=start, sps="-", reward="-", length="-", eval="-")
+        self.bar.start()
+
+    def update(self, step: int, **fields: Any) -> None:
+        if self.bar is None:
+            return
+        now = time.monotonic()
+        t0, s0 = self.last
+        if step > s0 and now > t0:
+            fields.setdefault("sps", f"{(step - s0) / (now - t0):,.0f}")
+            self.last = (now, step)
+        self.bar.update(self.task, completed=step, **{k: v for k, v in fields.items() if v is not None})
+
+    def note(self, text: str) -> None:
+        if self.bar is not None:
+            self.bar.console.print(text)
+
+    def stop(self) -> None:
+        if self.bar is not None:
+            self.bar.stop()
+
+
+def _fmt(v: float | None, digits: int = 3) -> str | None:
+    return None if v is None else f"{v:.{digits}g}"
+
+
+def _run_segment(cfg: TrainConfig, run_dir: Path, bundle: EnvBundle, *, offset: int, segment: int, restore,
+                 state: dict[str, Any], progress: bool = True) -> TrainResult:
+    t_start = time.monotonic()
+    seed = cfg.seed + segment
+    remaining = cfg.num_timesteps - offset
+    net = network_meta(bundle.env.observation_size, bundle.env.action_size, cfg.policy_hidden_layer_sizes,
+                       cfg.value_hidden_layer_sizes, cfg.normalize_observations)
+    common_meta = {"segment": segment, "setting": normalize_setting(cfg.setting), "reward": cfg.reward,
+                   "reward_name": bundle.reward_name, "network": net, "env_config": bundle.env_config}
+    log = _MetricsLog(run_dir)
+    bar = _Progress(progress, total=offset + realised_steps(cfg, remaining), start=offset,
+                    label=f"train {bundle.reward_name or cfg.reward}")
+    latest: dict[str, Any] = {"params": None, "step": offset, "ckpt": None, "metrics": {}}
+    seg = {"index": segment, "start_step": offset, "end_step": offset, "seed": seed, "num_timesteps": remaining,
+           "started": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "wall_s": 0.0, "status": "running"}
+    state["segments"].append(seg)
+
+    def save_state(status: str) -> None:
+        seg["end_step"] = latest["step"]
+        seg["wall_s"] = round(time.monotonic() - t_start, 3)
+        seg["status"] = status
+        state.update(status=status, steps=latest["step"],
+                     last_checkpoint=None if latest["ckpt"] is None else str(latest["ckpt"].relative_to(run_dir)))
+        write_json(run_dir / RUN_FILE, state)
+
+    def write_checkpoint(step: int, params, reason: str) -> None:
+        ck = save_checkpoint(run_dir, step, params, {**common_meta, "reason": reason})
+        save_policy_file(run_dir / POLICY_FILE, params, ck.meta)
+        latest.update(ckpt=ck.path)
+
+    def on_params(step, make_policy, params):
+        g = offset + int(step)
+        latest.update(params=params, step=g)
+        if int(step) == 0 and segment > 0:
+            return  # the previous segment's last checkpoint holds these parameters
+        write_checkpoint(g, params, "eval")
+        save_state("running")
+
+    def on_progress(step, metrics):
+        try:
+            g = offset + int(step)
+            if any(k.startswith("eval/") for k in metrics) or (not cfg.run_evals and "training/sps" in metrics):
+                vals = {k: _float(v) for k, v in metrics.items()}
+                vals = {k: v for k, v in vals.items() if v is not None}
+                latest["metrics"] = vals
+                if not (int(step) == 0 and segment > 0):
+                    log.add(g, segment, time.monotonic() - t_start, vals)
+                bar.update(g, eval=_fmt(vals.get("eval/episode_reward")))
+            else:
+                bar.update(g, reward=_fmt(_float(metrics.get("episode/sum_reward"))),
+                           length=_fmt(_float(metrics.get("episode/length")), 4))
+        except Exception as err:  # a callback must never take training down
+            bar.note(f"[yellow]progress callback failed: {err}")
+
+    status = "complete"
+    try:
+        _, params, _ = run_ppo(cfg, bundle, num_timesteps=remaining, seed=seed, restore_params=restore,
+                               progress_fn=on_progress, policy_params_fn=on_params)
+        latest["params"] = params
+        if latest["ckpt"] is None or int(latest["ckpt"].name) != latest["step"]:
+            write_checkpoint(latest["step"], params, "final")
+        else:  # the last epoch's checkpoint is the end of the run
+            meta = {**read_json(latest["ckpt"] / "meta.json"), "reason": "final"}
+            write_json(latest["ckpt"] / "meta.json", meta)
+            save_policy_file(run_dir / POLICY_FILE, params, meta)
+        save_state("complete")
+    except KeyboardInterrupt:
+        status = "interrupted"
+        if latest["params"] is not None:
+            write_checkpoint(latest["step"], latest["params"], "interrupt")
+        save_state("interrupted")
+    except BaseException:
+        save_state("failed")
+        raise
+    finally:
+        bar.stop()
+        log.close()
+    return TrainResult(run_dir=run_dir, steps=latest["step"], status=status, metrics=latest["metrics"],
+                       checkpoint=latest["ckpt"], wall_s=time.monotonic() - t_start)
+
+
+def _write_config(run_dir: Path, cfg: TrainConfig, bundle_env_config: dict | None, reward_info: dict) -> None:
+    doc = {"train": to_dict(cfg), "env": bundle_env_config, "reward": reward_info, "versions": _versions()}
+    atomic_write_text(run_dir / CONFIG_FILE, yaml.safe_dump(doc, sort_keys=False, width=100))
+
+
+def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Callable | None = None,
+          progress: bool = True) -> TrainResult:
+    """Train a policy from scratch into ``run_dir`` (created; must not hold a run already).
+
+    Args:
+      cfg: the config (see :mod:`specloco.train.presets`).
+      run_dir: output folder.
+      reward: a reward-source object to use instead of building ``cfg.reward`` (tests, notebooks).
+      env_factory: ``fn(cfg, step_offset) -> EnvBundle`` replacing :func:`make_env` (tests).
+      progress: show the rich progress bar (on stderr).
+
+    Returns:
+      A :class:`TrainResult`; ``status`` is ``interrupted`` after Ctrl-C (a final checkpoint is written).
+
+    Raises:
+      TrainConfigError, RunDirError, and the reward registry's typed errors — all before any compilation.
+    """
+    validate(cfg)
+    run_dir = Path(run_dir)
+    if (run_dir / CONFIG_FILE).exists() or (run_dir / RUN_FILE).exists():
+        raise RunDirError(f"{run_dir} already holds a run; continue it with --resume {run_dir} or choose another --out")
+    if reward is None and env_factory is None:
+        reward = build_reward(cfg)  # typed errors for a broken reference, before creating anything
+    from specloco.env.joystick import default_config
+
+    if cfg.curriculum_stage_steps is None:
+        stages = len(default_config(normalize_setting(cfg.setting)).curriculum.vx_max_stages)
+        cfg = cfg.replace(curriculum_stage_steps=resolved_stage_steps(cfg, stages))
+    run_dir.mkdir(parents=True, exist_ok=True)
+    bundle = env_factory(cfg, 0) if env_factory is not None else make_env(cfg, 0, reward=reward)
+    reward_info = {"ref": cfg.reward, "name": bundle.reward_name, "metrics": list(bundle.metric_names)}
+    _write_config(run_dir, cfg, bundle.env_config, reward_info)
+    state = {"format": "specloco-run", "version": 1, "status": "running", "steps": 0, "num_timesteps": cfg.num_timesteps,
+             "last_checkpoint": None, "segments": [], "compat": compat.install()}
+    write_json(run_dir / RUN_FILE, state)
+    return _run_segment(cfg, run_dir, bundle, offset=0, segment=0, restore=None, state=state, progress=progress)
+
+
+def resume(run_dir: str | Path, *, num_timesteps: int | None = None, out: str | Path | None = None, reward=None,
+           env_factory: Callable | None = None, progress: bool = True) -> TrainResult:
+    """Continue a run from its last checkpoint, with the env-step counter intact.
+
+    Args:
+      run_dir: the run to continue.
+      num_timesteps: new total budget (default: the stored one); must exceed the steps already done.
+      out: write the continued run here instead (a copy of ``run_dir`` is made first).
+      reward, env_factory, progress: as for :func:`train`.
+
+    Raises:
+      RunDirError: not a run, no checkpoint, or the budget is already reached.
+    """
+    run_dir = Path(run_dir)
+    cfg = read_run_config(run_dir)
+    state = read_run_state(run_dir)
+    ckpt = latest_checkpoint(run_dir)
+    if num_timesteps is not None:
+        cfg = cfg.replace(num_timesteps=int(num_timesteps))
+    if ckpt.step >= cfg.num_timesteps:
+        raise RunDirError(f"{run_dir} already reached {ckpt.step} env steps of its {cfg.num_timesteps}-step budget; "
+                          f"pass a larger --steps to continue")
+    if out is not None and Path(out).resolve() != run_dir.resolve():
+        out = Path(out)
+        if out.exists() and any(out.iterdir()):
+            raise RunDirError(f"--out {out} is not empty; give a new folder (the run is copied there) or the run itself")
+        if out.exists():
+            out.rmdir()
+        shutil.copytree(run_dir, out)
+        run_dir = out
+        ckpt = latest_checkpoint(run_dir)
+    if reward is None and env_factory is None:
+        reward = build_reward(cfg)
+    params = load_checkpoint_params(ckpt)
+    doc = yaml.safe_load((run_dir / CONFIG_FILE).read_text(encoding="utf-8"))
+    doc["train"] = to_dict(cfg)
+    atomic_write_text(run_dir / CONFIG_FILE, yaml.safe_dump(doc, sort_keys=False, width=100))
+    state["num_timesteps"] = cfg.num_timesteps
+    state["steps"] = ckpt.step
+    segment = len(state.get("segments", []))
+    state.setdefault("segments", [])
+    bundle = env_factory(cfg, ckpt.step) if env_factory is not None else make_env(cfg, ckpt.step, reward=reward)
+    return _run_segment(cfg, run_dir, bundle, offset=ckpt.step, segment=segment, restore=params, state=state,
+                        progress=progress)
+
+
+__all__ = [
+    "EnvBundle", "TrainError", "TrainConfigError", "TrainResult", "build_reward", "initial_params", "make_env",
+    "num_evals_for", "read_run_config", "read_run_state", "realised_steps", "resume", "run_ppo", "train",
+    "wrap_for_training",
+]

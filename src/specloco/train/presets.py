@@ -1,0 +1,59 @@
+"""Named starting points for :class:`~specloco.train.config.TrainConfig`.
+
+``smoke``
+    For a CPU: 32 envs, PPO batches of 32 × 4 minibatches × unroll 10 = 1280 env steps, 200-step
+    episodes, 16 evaluation envs, an evaluation + checkpoint every 10 000 steps, a 20 000-step budget.
+    It checks that everything runs (the policy does not learn to walk in that budget); on a 2-core
+    CPU the steps themselves take well under a minute, compiling the env and the PPO update takes
+    longer (a few minutes cold, much less from the persistent compilation cache).
+
+``paper``
+    The paper code's PPO settings (8192 envs, batch 256, 32 minibatches, 4 updates per batch, unroll
+    30, discount 0.955, lr 1.5e-4, entropy 0.004, policy 4×128, Brax's default value net 5×256,
+    observation normalisation, 1000-step episodes), for a GPU. The budget is a config value; the
+    default 400 M env steps is what the paper's code trained per policy. One PPO batch is 245 760
+    env steps; an evaluation + checkpoint every 40 M steps (10 over the default budget).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from specloco.train.config import TrainConfig, TrainConfigError, validate
+
+PRESETS: dict[str, TrainConfig] = {
+    "smoke": TrainConfig(preset="smoke"),
+    "paper": TrainConfig(
+        preset="paper",
+        num_timesteps=400_000_000,
+        num_envs=8192,
+        episode_length=1000,
+        unroll_length=30,
+        batch_size=256,
+        num_minibatches=32,
+        num_updates_per_batch=4,
+        discounting=0.955,
+        learning_rate=1.5e-4,
+        entropy_cost=0.004,
+        normalize_observations=True,
+        policy_hidden_layer_sizes=(128, 128, 128, 128),
+        value_hidden_layer_sizes=(256, 256, 256, 256, 256),
+        eval_every=40_000_000,
+        num_eval_envs=128,
+    ),
+}
+
+
+def preset(name: str, **overrides: Any) -> TrainConfig:
+    """The named preset with field overrides applied (and validated).
+
+    Raises:
+      TrainConfigError: unknown preset name (the message lists the valid ones) or bad override.
+    """
+    if name not in PRESETS:
+        raise TrainConfigError(f"unknown preset {name!r}; valid: {', '.join(PRESETS)}")
+    cfg = PRESETS[name]
+    if overrides:
+        cfg = cfg.replace(**overrides)
+    validate(cfg)
+    return cfg

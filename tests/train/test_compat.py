@@ -1,0 +1,128 @@
+"""The jax/brax compatibility shim: a replacement for the removed ``jax.device_put_replicated``."""
+
+from __future__ import annotations
+
+import contextlib
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from specloco.train import compat
+
+
+@contextlib.contextmanager
+def without_device_put_replicated():
+    """Simulate jax >= 0.10, where ``jax.device_put_replicated`` no longer exists.
+
+    jax 0.9 serves the name through a deprecation ``__getattr__`` (cached), so both the module
+    attribute and the deprecation entry are removed, and everything is put back afterwards.
+    """
+    name = "device_put_replicated"
+    module_had = vars(jax).get(name, _MISSING)
+    deps = getattr(jax, "_deprecations", {})
+    dep_had = deps.get(name, _MISSING)
+    clear = getattr(getattr(jax, "__getattr__", None), "cache_clear", lambda: None)
+    if module_had is not _MISSING:
+        delattr(jax, name)
+    if dep_had is not _MISSING:
+        del deps[name]
+    clear()
+    try:
+        yield
+    finally:
+        vars(jax).pop(name, None)
+        if module_had is not _MISSING:
+            setattr(jax, name, module_had)
+        if dep_had is not _MISSING:
+            deps[name] = dep_had
+        clear()
+
+
+_MISSING = object()
+
+
+@pytest.fixture
+def jax_without_device_put_replicated():
+    with without_device_put_replicated():
+        yield
+
+
+def test_installed_only_when_missing(jax_without_device_put_replicated):
+    assert not hasattr(jax, "device_put_replicated")
+    applied = compat.install()
+    assert "device_put_replicated" in applied
+    assert jax.device_put_replicated is compat.device_put_replicated
+    assert "device_put_replicated" not in compat.install()  # idempotent
+
+
+def test_native_function_is_kept():
+    with without_device_put_replicated():
+        native = object()
+        jax.device_put_replicated = native
+        assert "device_put_replicated" not in compat.install()
+        assert jax.device_put_replicated is native
+
+
+def test_simulation_restores_jax():
+    before = hasattr(jax, "device_put_replicated")
+    with without_device_put_replicated():
+        assert not hasattr(jax, "device_put_replicated")
+    assert hasattr(jax, "device_put_replicated") == before
+
+
+def test_replacement_semantics():
+    devices = jax.local_devices()
+    tree = {"a": np.arange(6, dtype=np.float32).reshape(2, 3), "b": (jnp.int32(7), 1.5)}
+    out = compat.device_put_replicated(tree, devices)
+    n = len(devices)
+    assert out["a"].shape == (n, 2, 3) and out["b"][0].shape == (n,) and out["b"][1].shape == (n,)
+    np.testing.assert_array_equal(np.asarray(out["a"])[0], tree["a"])
+    assert out["b"][0].dtype == jnp.int32 and int(out["b"][0][0]) == 7
+    # one slice per device, on that device
+    assert sorted(d.id for d in out["a"].sharding.device_set) == sorted(d.id for d in devices)
+    # usable as a pmap input, like the native function's output
+    doubled = jax.pmap(lambda x: 2 * x, axis_name="i")(out["a"])
+    np.testing.assert_array_equal(np.asarray(doubled)[0], 2 * tree["a"])
+    # brax reads replicated state back with addressable_shards[0] (ppo.train._unpmap)
+    np.testing.assert_array_equal(np.asarray(out["a"].addressable_shards[0].data.squeeze(0)), tree["a"])
+
+
+def test_replacement_matches_native_when_available():
+    native = getattr(jax, "device_put_replicated", None)
+    if native is None or getattr(native, "_specloco_compat", False):
+        pytest.skip("this jax has no native device_put_replicated")
+    x = {"w": np.random.default_rng(0).normal(size=(4, 5)).astype(np.float32)}
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        a = native(x, jax.local_devices())
+    b = compat.device_put_replicated(x, jax.local_devices())
+    np.testing.assert_array_equal(np.asarray(a["w"]), np.asarray(b["w"]))
+    assert a["w"].shape == b["w"].shape
+
+
+def test_empty_device_list_is_an_error():
+    with pytest.raises(ValueError, match="non-empty"):
+        compat.device_put_replicated({"a": 1.0}, [])
+
+
+def test_brax_bcast_works_with_the_replacement(jax_without_device_put_replicated):
+    from brax.training import pmap
+
+    compat.install()
+    out = pmap.bcast_local_devices({"x": jnp.ones(3)})
+    assert out["x"].shape == (jax.local_device_count(), 3)
+
+
+def test_pmap_without_recompile_restores_the_flag():
+    try:
+        before = jax.config.jax_pmap_shmap_merge
+    except AttributeError:
+        pytest.skip("this jax has no jax_pmap_shmap_merge switch")
+    with compat.pmap_without_recompile():
+        inside = jax.config.jax_pmap_shmap_merge
+    assert jax.config.jax_pmap_shmap_merge == before
+    assert inside is False

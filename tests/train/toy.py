@@ -1,0 +1,67 @@
+"""A tiny brax env (compiles in seconds) for exercising the PPO adapter without MJX."""
+
+from __future__ import annotations
+
+import jax
+import jax.numpy as jnp
+from brax.envs.base import Env, State
+
+from specloco.train.ppo import EnvBundle
+
+
+class ToyEnv(Env):
+    """A point in R^2 driven by the action; reward -|x|² (NaN every ``nan_every`` steps if set).
+
+    Observation (4,): position and velocity. Terminates when |x| > 3.
+    """
+
+    def __init__(self, nan_every: int = 0):
+        self.nan_every = nan_every
+
+    @property
+    def observation_size(self) -> int:
+        return 4
+
+    @property
+    def action_size(self) -> int:
+        return 2
+
+    @property
+    def backend(self) -> str:
+        return "toy"
+
+    def reset(self, rng):
+        x = jax.random.uniform(rng, (2,), minval=-1.0, maxval=1.0)
+        obs = jnp.concatenate([x, jnp.zeros(2)])
+        metrics = {"reward/dist": jnp.zeros(()), "stl/toy": jnp.zeros(())}
+        info = {"t": jnp.zeros((), jnp.int32), "total_steps": jnp.zeros((), jnp.int32)}
+        return State(pipeline_state=obs, obs=obs, reward=jnp.zeros(()), done=jnp.zeros(()), metrics=metrics, info=info)
+
+    def step(self, state, action):
+        x, v = state.pipeline_state[:2], state.pipeline_state[2:]
+        v = 0.8 * v + 0.1 * action
+        x = x + v
+        dist = jnp.sum(x**2)
+        reward = -dist
+        t = state.info["t"] + 1
+        if self.nan_every:
+            reward = jnp.where(t % self.nan_every == 0, jnp.nan, reward)
+        obs = jnp.concatenate([x, v])
+        metrics = dict(state.metrics)
+        metrics.update({"reward/dist": -dist, "stl/toy": jnp.where(t % 3 == 0, jnp.nan, 1.0)})
+        info = dict(state.info, t=t, total_steps=state.info["total_steps"] + 1)
+        done = (dist > 9.0).astype(jnp.float32)
+        return state.replace(pipeline_state=obs, obs=obs, reward=reward, done=done, metrics=metrics, info=info)
+
+
+def toy_factory(nan_every: int = 0, record: list | None = None):
+    """An ``env_factory`` for :func:`specloco.train.train`; ``record`` collects the offsets it was called with."""
+
+    def factory(cfg, step_offset):
+        if record is not None:
+            record.append(step_offset)
+        env = ToyEnv(nan_every)
+        return EnvBundle(env=env, total_steps_offset=step_offset // cfg.num_envs, env_config={"toy": True},
+                         reward_name="toy", metric_names=("reward/dist", "stl/toy"))
+
+    return factory
