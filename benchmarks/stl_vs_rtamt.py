@@ -4,10 +4,14 @@
 (b) online per-step cost: specloco at 4096 parallel streams vs RTAMT's ``update`` per sample;
 each for three formulas at H in {1, 10, 30}. Last line:
 ``RESULT offline_speedup=<min> online_speedup=<min> h30_over_h1=<max online cost ratio>``.
+
+Times are process CPU time by default (``--clock cpu``), which other load on a shared machine barely
+disturbs and which charges specloco for every thread XLA uses; ``--clock wall`` uses wall time.
 """
 
 from __future__ import annotations
 
+import argparse
 import os
 import time
 
@@ -33,13 +37,16 @@ HORIZONS = (1, 10, 30)
 T, N_OFFLINE, N_ONLINE, ONLINE_STEPS = 500, 256, 4096, 200
 
 
+CLOCK = time.process_time
+
+
 def best_time(fn, repeats=5):
     fn()  # warm-up / compile
     times = []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0 = CLOCK()
         fn()
-        times.append(time.perf_counter() - t0)
+        times.append(CLOCK() - t0)
     return min(times)
 
 
@@ -53,6 +60,10 @@ def rtamt_spec(text, h):
 
 
 def main() -> None:
+    global CLOCK
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--clock", choices=("cpu", "wall"), default="cpu")
+    CLOCK = time.process_time if parser.parse_args().clock == "cpu" else time.perf_counter
     rng = np.random.default_rng(0)
     data = {s: rng.normal(size=(N_OFFLINE, T)).astype(np.float32) for s in SIGNALS}
     online_data = jnp.asarray(rng.normal(size=(ONLINE_STEPS, N_ONLINE, len(SIGNALS))).astype(np.float32))
