@@ -15,7 +15,7 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/specloco run --preset smoke --setting mg --out runs/demo
+	$(BIN)/specloco run --preset smoke --setting mg --methods gpt55,qwen,oracle --out runs/demo
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q tests

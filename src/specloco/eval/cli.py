@@ -105,13 +105,13 @@ def resolve_actor(ref: str, *, obs_size: int, rollouts: int, stochastic: bool = 
 
         return oracle_actor(parse_oracle_experts(oracle_experts), obs_size=obs_size, rollouts=rollouts,
                             stochastic=stochastic)
+    if oracle_experts:
+        raise EvalError("--oracle-experts is only used with --policy oracle")
     if ref.startswith("expert:"):
         name = ref[len("expert:"):]
         if name != "scripted":
             raise EvalError(f"--policy {ref}: unknown expert {name!r}; use expert:scripted, oracle or a run directory")
         return ro.scripted_actor()
-    if oracle_experts:
-        raise EvalError("--oracle-experts is only used with --policy oracle")
     return ro.policy_actor(ref, obs_size=obs_size, rollouts=rollouts, stochastic=stochastic)
 
 

@@ -17,7 +17,7 @@ rollout of each speed under ``traces/``) and, optionally, training run directori
     videos/<method>_<vx>.mp4          the saved rollout rendered offscreen (if GL is available)
 
 Main tables hold the evaluations given as EVAL_DIR; the window tables hold ``ablation`` evaluations
-(or, when none are given, the main evaluations that carry a window H).
+(or, when none are given, the main evaluations of methods that were evaluated with several windows H).
 """
 
 from __future__ import annotations
@@ -167,8 +167,12 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
                f"Files: [{stem}.md](tables/{stem}.md), [{stem}.tex](tables/{stem}.tex), "
                f"[{stem}.csv](tables/{stem}.csv)", ""]
     for s in settings:
-        src = abl if abl else main
-        res = [x.result for x in src if x.result.setting == s and x.result.window is not None]
+        res = [x.result for x in (abl if abl else main) if x.result.setting == s and x.result.window is not None]
+        if not abl:  # from the main evaluations, only methods evaluated with several windows form an ablation
+            n_windows: dict[str, set] = {}
+            for r in res:
+                n_windows.setdefault(r.method, set()).add(r.window)
+            res = [r for r in res if len(n_windows[r.method]) > 1]
         if not res:
             continue
         stem = WINDOW_TABLES[s]

@@ -34,6 +34,7 @@ policies of one architecture share the compile; JAX's persistent compilation cac
 from __future__ import annotations
 
 import dataclasses
+import functools
 import hashlib
 import math
 import os
@@ -344,9 +345,14 @@ def policy_actor(run_dir: str | os.PathLike, *, obs_size: int, rollouts: int, st
 # The batched rollout
 
 
+@functools.lru_cache(maxsize=8)
 def make_env(setting: str, obs_noise: float | None = None):
     """The evaluation env: the setting's default config with the command fixed by the evaluator,
-    pushes off and (optionally) another observation noise level."""
+    pushes off and (optionally) another observation noise level.
+
+    Cached per (setting, obs_noise): compiled rollouts are keyed on the env, so reusing it lets every
+    evaluation in a process share them (the env holds no per-rollout state).
+    """
     from specloco.env import joystick
 
     cfg = joystick.default_config(setting)

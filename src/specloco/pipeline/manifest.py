@@ -1,0 +1,121 @@
+"""The run manifest: every stage's inputs by content hash, its outputs, status and time.
+
+``RUN/manifest.json`` maps a stage key (e.g. ``mg/fit/gpt55/H10``) to a record::
+
+    {"inputs": <sha256 of the stage's input description>, "status": "running" | "done" | "failed" | "skipped",
+     "outputs": {relative path: sha256}, "seconds": float, "reason": str | null, "finished": ISO time}
+
+A stage is *up to date* when its record is ``done``, the hash of its current inputs equals the
+recorded one, and every recorded output still exists with the recorded hash. The input description
+of a stage holds its parameters and the content hashes of the files it reads (which are upstream
+outputs), so a change anywhere upstream reaches every stage below it.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import hashlib
+import json
+import os
+import tempfile
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+FORMAT = "specloco-run-manifest/1"
+_SKIP_NAMES = ("tb",)  # TensorBoard events change on every write and are not results
+
+
+def sha256_file(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def content_hash(path: str | os.PathLike) -> str | None:
+    """sha256 of a file, or of a directory's files (relative names and contents, sorted); None if missing.
+
+    Hidden files (temp files of atomic writes) and TensorBoard folders are left out.
+    """
+    p = Path(path)
+    if p.is_file():
+        return sha256_file(p)
+    if not p.is_dir():
+        return None
+    h = hashlib.sha256()
+    for f in sorted(q for q in p.rglob("*") if q.is_file()):
+        rel = f.relative_to(p)
+        if any(part.startswith(".") or part in _SKIP_NAMES for part in rel.parts):
+            continue
+        h.update(str(rel).replace(os.sep, "/").encode())
+        h.update(b"\0")
+        h.update(sha256_file(f).encode())
+    return h.hexdigest()
+
+
+def hash_inputs(inputs: Mapping[str, Any]) -> str:
+    """sha256 of a JSON-serialisable description (keys sorted)."""
+    text = json.dumps(inputs, sort_keys=True, default=str, ensure_ascii=True)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def _now() -> str:
+    return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+
+
+class Manifest:
+    """The manifest of one run directory (loaded on creation, saved atomically on every change)."""
+
+    def __init__(self, root: str | os.PathLike):
+        self.root = Path(root)
+        self.path = self.root / "manifest.json"
+        self.stages: dict[str, dict[str, Any]] = {}
+        if self.path.is_file():
+            try:
+                data = json.loads(self.path.read_text(encoding="utf-8"))
+                if isinstance(data, dict) and data.get("format") == FORMAT and isinstance(data.get("stages"), dict):
+                    self.stages = data["stages"]
+            except (OSError, json.JSONDecodeError):
+                self.stages = {}  # a corrupt manifest means: nothing is known to be up to date
+
+    def get(self, key: str) -> dict[str, Any] | None:
+        return self.stages.get(key)
+
+    def up_to_date(self, key: str, inputs_hash: str) -> bool:
+        rec = self.stages.get(key)
+        if not rec or rec.get("status") != "done" or rec.get("inputs") != inputs_hash:
+            return False
+        for rel, h in (rec.get("outputs") or {}).items():
+            if content_hash(self.root / rel) != h:
+                return False
+        return True
+
+    def output_hashes(self, outputs) -> dict[str, str | None]:
+        out = {}
+        for p in outputs:
+            p = Path(p)
+            rel = os.path.relpath(p, self.root) if p.is_absolute() else str(p)
+            out[rel.replace(os.sep, "/")] = content_hash(self.root / rel)
+        return out
+
+    def record(self, key: str, **fields: Any) -> None:
+        rec = dict(self.stages.get(key) or {})
+        rec.update(fields)
+        rec["updated"] = _now()
+        self.stages[key] = rec
+        self.save()
+
+    def save(self) -> None:
+        self.root.mkdir(parents=True, exist_ok=True)
+        text = json.dumps({"format": FORMAT, "stages": self.stages}, indent=1, sort_keys=True)
+        fd, tmp = tempfile.mkstemp(prefix=".manifest.", suffix=".tmp", dir=self.root)
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as fh:
+                fh.write(text + "\n")
+            os.replace(tmp, self.path)
+        except BaseException:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+            raise

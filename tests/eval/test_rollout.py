@@ -1,0 +1,194 @@
+"""The MJX evaluation protocol on a tiny evaluation (scripted expert, 2 rollouts, 60 steps).
+
+References: the metrics are recomputed with NumPy loops from the recorded per-step signals, and a
+spec's robustness with a hand-written sliding minimum.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from specloco.eval import rollout as ro
+from specloco.eval.errors import EvalError
+from specloco.eval.metrics import GRAVITY
+
+SPEEDS = (0.5, 1.9)
+CFG = ro.EvalConfig(setting="mg", speeds=SPEEDS, rollouts=2, steps=60, warmup=10, seed=3)
+
+
+@pytest.fixture(scope="session")
+def env():
+    return ro.make_env("mg")
+
+
+@pytest.fixture(scope="session")
+def scripted_run(env):
+    return ro.evaluate(ro.scripted_actor(), CFG, env=env, progress=False)
+
+
+@pytest.fixture(scope="session")
+def records(env):
+    """Raw arrays of both speeds (the same compiled rollout as ``scripted_run``)."""
+    actor = ro.scripted_actor()
+    return {vx: ro.rollout_speed(env, actor, vx, CFG) for vx in SPEEDS}
+
+
+def test_record_shapes_and_frozen_after_done(records):
+    for vx, rec in records.items():
+        assert rec.qpos.shape == (60, 2, 19)
+        assert rec.done.shape == (60, 2)
+        assert rec.signals["joint_torque"].shape == (60, 2, 12)
+        assert rec.start_xy.shape == (2, 2)
+        # done marks at most the terminating step of each rollout
+        assert (rec.done.sum(axis=0) <= 1).all()
+        for b in range(2):
+            hit = np.flatnonzero(rec.done[:, b])
+            if hit.size:  # after termination the state is frozen
+                t = hit[0]
+                np.testing.assert_array_equal(rec.qpos[t:, b], np.broadcast_to(rec.qpos[t, b], rec.qpos[t:, b].shape))
+        np.testing.assert_allclose(rec.signals["vx_cmd"], vx, atol=1e-6)
+        np.testing.assert_allclose(rec.signals["vy_cmd"], 0.0, atol=1e-6)
+
+
+def test_rollouts_differ_by_seed_and_share_keys_across_speeds(records, env):
+    rec = records[0.5]
+    # initial joint-angle perturbation differs between rollouts (|U[-0.05, 0.05]| offsets)
+    assert not np.allclose(rec.qpos[0, 0, 7:], rec.qpos[0, 1, 7:])
+    # common random numbers: rollout i starts from the same perturbed pose at every speed, so the first
+    # step's joint torques only differ through the command; the reset positions are identical
+    np.testing.assert_array_equal(records[0.5].start_xy, records[1.9].start_xy)
+    # deterministic: the same config reproduces the same rollout
+    again = ro.rollout_speed(env, ro.scripted_actor(), 0.5, CFG)
+    np.testing.assert_array_equal(again.qpos, rec.qpos)
+
+
+def test_metrics_match_numpy_reference(scripted_run, records, env):
+    mass = float(np.sum(env.mj_model.body_mass[1:]))
+    for s, vx in zip(scripted_run.result.speeds, SPEEDS):
+        rec = records[vx]
+        tau = rec.signals["joint_torque"].astype(np.float64)
+        qd = rec.signals["joint_vel"].astype(np.float64)
+        xy = rec.qpos[:, :, :2].astype(np.float64)
+        assert s.n_rollouts == 2
+        cots, vxs, surv = [], [], []
+        for b in range(2):
+            hit = np.flatnonzero(rec.done[:, b])
+            n = hit[0] + 1 if hit.size else 60
+            e = 0.0
+            for t in range(n):
+                for j in range(12):
+                    e += abs(tau[t, b, j] * qd[t, b, j]) * 0.02
+            d, prev = 0.0, rec.start_xy[b].astype(np.float64)
+            for t in range(n):
+                d += math.hypot(*(xy[t, b] - prev))
+                prev = xy[t, b]
+            cots.append(e / (mass * GRAVITY * d))
+            vxs.append(float(np.mean(rec.signals["vx"][10:n, b])))
+            surv.append(not hit.size)
+            r = s.rollouts[b]
+            assert r.energy == pytest.approx(e, rel=1e-6)
+            assert r.distance == pytest.approx(d, rel=1e-6)
+            assert r.steps == n
+            assert r.success == (surv[-1] and abs(vxs[-1] - vx) <= 0.15 * vx + 1e-9)
+        assert s.cot_mean == pytest.approx(np.mean(cots), rel=1e-6)
+        assert s.cot_std == pytest.approx(np.std(cots), rel=1e-5, abs=1e-9)
+        assert s.vx_mean == pytest.approx(np.mean(vxs), rel=1e-6)
+        assert s.survival_rate == pytest.approx(np.mean(surv))
+        assert s.prescribed_gait == ("walking_trot" if vx <= 0.7 else "bound")
+
+
+def test_example_trace_is_rollout_zero(scripted_run, records):
+    for (trace, qpos, signals), vx in zip(scripted_run.examples, SPEEDS):
+        np.testing.assert_array_equal(qpos, records[vx].qpos[:, 0].astype(np.float32))
+        np.testing.assert_allclose(trace.vx_body, records[vx].signals["vx"][:, 0])
+        assert set(signals) == set(records[vx].signals)
+
+
+def test_oracle_with_scripted_experts_equals_the_scripted_expert(env, scripted_run):
+    from specloco.experts.oracle import oracle_actor
+
+    oracle = oracle_actor(None, obs_size=env.observation_size, rollouts=2)
+    res = ro.evaluate(oracle, CFG, env=env, progress=False).result
+    assert res.method == "Expert Oracle"
+    for a, b in zip(res.speeds, scripted_run.result.speeds):
+        assert a.cot_mean == b.cot_mean and a.survival_rate == b.survival_rate and a.vx_mean == b.vx_mean
+
+
+def test_write_and_reload_eval_dir(scripted_run, tmp_path):
+    from specloco.eval.metrics import EvalResult
+
+    ro.write_eval_dir(scripted_run, tmp_path / "ev")
+    back = EvalResult.read_json(tmp_path / "ev" / "metrics.json")
+    assert [s.cmd_vx for s in back.speeds] == list(SPEEDS)
+    assert back.protocol["rollouts"] == 2 and back.protocol["deterministic"] is True
+    trace, qpos = ro.load_example(tmp_path / "ev", 1.9)
+    assert qpos.shape == (60, 19) and trace.steps == 60
+    assert (tmp_path / "ev" / "metrics.csv").read_text().startswith("method,setting,window,cmd_vx")
+
+
+SPEC_SET = """\
+specloco_spec_set: 1
+name: tiny
+setting: mg
+horizon: 5
+specs:
+  - name: track
+    group: tracking
+    formula: "G[0,H](abs(vx - vx_cmd) <= eps)"
+    params: {eps: {value: 0.3}}
+  - name: bound_only
+    group: pattern
+    mode: bound
+    formula: "G[0,H](contact_count <= k)"
+    params: {k: {value: 3.0}}
+"""
+
+
+def test_spec_robustness_matches_sliding_minimum(records, tmp_path):
+    path = tmp_path / "tiny.yaml"
+    path.write_text(SPEC_SET)
+    sr = ro.SpecRobustness.load(path, "mg")
+    assert sr.horizon == 5
+    rob = sr.evaluate(records[0.5])
+    assert set(rob) == {"track"}  # the bound-mode spec is not judged at a walking-trot speed
+    assert set(sr.evaluate(records[1.9])) == {"track", "bound_only"}
+    sig = records[0.5].signals
+    z = 0.3 - np.abs(sig["vx"] - sig["vx_cmd"])  # [T, R]
+    ref = np.stack([z[max(0, t - 5): t + 1].min(axis=0) for t in range(60)])  # window [t-5, t]
+    np.testing.assert_allclose(rob["track"], ref, rtol=1e-5, atol=1e-6)
+
+
+def test_spec_robustness_errors(tmp_path):
+    with pytest.raises(EvalError, match="not fitted"):
+        ro.SpecRobustness.load("human-mg", "mg")
+    with pytest.raises(EvalError, match="setting 'mg'"):
+        path = tmp_path / "tiny.yaml"
+        path.write_text(SPEC_SET)
+        ro.SpecRobustness.load(path, "ga")
+
+
+@pytest.mark.parametrize("kw, match", [
+    ({"speeds": ()}, "no speeds"),
+    ({"rollouts": 0}, "rollouts"),
+    ({"steps": 40, "warmup": 50}, "warm-up"),
+    ({"setting": "xx"}, "setting"),
+    ({"init_noise": -1.0}, "init_noise"),
+    ({"speeds": (float("nan"),)}, "finite"),
+])
+def test_config_errors(kw, match):
+    with pytest.raises(EvalError, match=match):
+        ro.EvalConfig(**kw)
+
+
+def test_stochastic_scripted_is_an_error(env):
+    with pytest.raises(EvalError, match="stochastic"):
+        ro.evaluate(ro.scripted_actor(), ro.EvalConfig(setting="mg", speeds=(0.5,), rollouts=2, steps=60, warmup=10,
+                                                       stochastic=True), env=env, progress=False)
+
+
+def test_regime_of():
+    assert [ro.regime_of(v) for v in (0.0, 0.7, 0.71, 1.7, 1.71, -2.0)] == [
+        "walking_trot", "walking_trot", "trot", "trot", "bound", "bound"]

@@ -1,0 +1,217 @@
+"""``specloco run`` orchestration: manifest, up-to-date skipping, resume after a killed training stage,
+failure isolation, skipped methods, window selection, CLI errors.
+
+Collection, fitting, filtering and evaluation are replaced by fast fakes (they have their own tests);
+training runs as a real child process (``tests/pipeline/fake_worker.py`` speaks the worker's
+command line), so a crash is a real SIGKILL of the child.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from collections import Counter
+from pathlib import Path
+
+import pytest
+
+from specloco.errors import SpeclocoError
+from specloco.eval.metrics import EvalResult, RolloutMetrics, aggregate_speed
+from specloco.pipeline import RunConfig, Stages, run_pipeline
+from specloco.pipeline.run import PipelineError
+
+WORKER = (sys.executable, str(Path(__file__).with_name("fake_worker.py")))
+
+
+class FakeStages(Stages):
+    """Fast stand-ins; ``calls`` counts invocations per stage kind."""
+
+    def __init__(self, success=None, fail_fit=()):
+        super().__init__()
+        self.calls: Counter = Counter()
+        self.success = success or {}  # (method tag, seed kind) -> success rate
+        self.fail_fit = set(fail_fit)
+
+    def collect(self, setting, out, *, trajectories, steps, seed):
+        self.calls["collect"] += 1
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "meta.json").write_text(json.dumps({"n": trajectories, "steps": steps}))
+
+    def fit(self, spec, data, out, *, horizon, warmup):
+        self.calls["fit"] += 1
+        if spec.stem in self.fail_fit:
+            raise PipelineError(f"fake fit failure for {spec.stem}")
+        out.write_text(f"fitted {spec.name} H={horizon}\n")
+
+    def filter(self, fitted, data, out, report, *, horizon, warmup):
+        self.calls["filter"] += 1
+        out.write_text(f"filtered {fitted.name}\n")
+        report.write_text("report\n")
+        return 1
+
+    def evaluate(self, refs, setting, out, *, method, speeds, rollouts, steps, warmup, seed, spec_set, window):
+        self.calls["evaluate"] += 1
+        kind = "val" if seed >= 1000 else "test"
+        rate = self.success.get((method, window, kind), 0.5)
+        speeds_res = []
+        for vx in speeds:
+            n_ok = round(rate * rollouts)
+            rolls = [RolloutMetrics(energy=10.0, distance=2.0, cot=1.0 + 0.1 * (window or 0), cot_valid=True,
+                                    survived=True, steps=steps, mean_vx=vx, success=i < n_ok) for i in range(rollouts)]
+            speeds_res.append(aggregate_speed(vx, rolls, setting=setting))
+        out.mkdir(parents=True, exist_ok=True)
+        EvalResult(method=method, setting=setting, speeds=tuple(speeds_res), window=window,
+                   protocol={"rollouts": rollouts, "steps": steps, "warmup": warmup, "seed": seed},
+                   meta={"refs": [str(r) for r in refs]}).write_json(out / "metrics.json")
+
+
+def _cfg(tmp_path, **kw):
+    base = dict(out=str(tmp_path / "run"), preset="smoke", settings=("mg",), methods=("gpt55", "qwen", "oracle"),
+                train_steps=1000, video=False, train_command=WORKER)
+    base.update(kw)
+    return RunConfig(**base)
+
+
+def _calls(run: Path, setting="mg"):
+    p = run / setting / "train" / "calls.jsonl"
+    return [json.loads(x) for x in p.read_text().splitlines()] if p.exists() else []
+
+
+def _status(outcomes):
+    return {o.key: o.status for o in outcomes}
+
+
+def test_killed_training_resumes_and_finished_stages_are_not_redone(tmp_path):
+    cfg = _cfg(tmp_path)
+    run = Path(cfg.out)
+    (run / "mg" / "train").mkdir(parents=True)
+    (run / "mg" / "train" / "KILL_ONCE").write_text("")
+    st = FakeStages()
+    report, outcomes = run_pipeline(cfg, stages=st)
+    s = _status(outcomes)
+    assert s["mg/train/gpt55/H10/s0"] == "failed"
+    reason = next(o.reason for o in outcomes if o.key == "mg/train/gpt55/H10/s0")
+    assert "killed by signal 9" in reason
+    assert s["mg/eval/gpt55/H10"] == "skipped"
+    assert s["mg/specs/qwen"] == "skipped"
+    assert s["mg/eval/oracle"] == "done"  # the other methods went on
+    assert report is not None and report.is_file()
+    text = report.read_text()
+    assert "killed by signal 9" in text and "Qwen" in text and "Expert Oracle" in text
+    first = dict(st.calls)
+    assert first["collect"] == 1 and first["fit"] == 1 and first["filter"] == 1
+    manifest = json.loads((run / "manifest.json").read_text())["stages"]
+    assert manifest["mg/train/gpt55/H10/s0"]["status"] == "failed"
+
+    # second invocation: the same command resumes the killed training from its checkpoint
+    st2 = FakeStages()
+    report2, outcomes2 = run_pipeline(cfg, stages=st2)
+    s2 = _status(outcomes2)
+    assert s2["mg/collect"] == "cached" and s2["mg/fit/gpt55/H10"] == "cached" and s2["mg/filter/gpt55/H10"] == "cached"
+    assert s2["mg/train/gpt55/H10/s0"] == "done"
+    assert s2["mg/eval/oracle"] == "cached"
+    assert s2["mg/eval/gpt55/H10"] == "done"
+    assert st2.calls["collect"] == 0 and st2.calls["fit"] == 0 and st2.calls["filter"] == 0
+    assert st2.calls["evaluate"] == 1  # only GPT's evaluation; the oracle's is up to date
+    calls = _calls(run)
+    assert [c["resume"] for c in calls] == [False, True]  # resumed, not retrained
+    state = json.loads((run / "mg" / "train" / "gpt55-H10-s0" / "run.json").read_text())
+    assert state["status"] == "complete" and state["segments"][-1]["start_step"] == 500
+    assert "resumed from the checkpoint at step 500" in report2.read_text()
+    assert "GPT-MG" in (run / "report" / "tables" / "table2_mg.md").read_text()
+
+    # third invocation: everything is up to date, nothing runs
+    st3 = FakeStages()
+    _, outcomes3 = run_pipeline(cfg, stages=st3)
+    assert all(o.status in ("cached", "skipped") for o in outcomes3), _status(outcomes3)
+    assert sum(st3.calls.values()) == 0 and len(_calls(run)) == 2
+
+
+def test_changed_inputs_rerun_only_what_depends_on_them(tmp_path):
+    st = FakeStages()
+    run_pipeline(_cfg(tmp_path), stages=st)
+    st2 = FakeStages()
+    _, outcomes = run_pipeline(_cfg(tmp_path, train_steps=2000), stages=st2)
+    s = _status(outcomes)
+    assert s["mg/fit/gpt55/H10"] == "cached" and s["mg/train/gpt55/H10/s0"] == "done"
+    last = _calls(Path(_cfg(tmp_path).out))[-1]
+    assert (last["resume"], last["horizon"], last["steps"]) == (False, 10, 2000)  # retrained, not resumed
+    # an edited output is detected through its content hash
+    fitted = Path(_cfg(tmp_path).out) / "mg" / "specs" / "gpt55.H10.fitted.yaml"
+    fitted.write_text("edited by hand\n")
+    st3 = FakeStages()
+    _, outcomes3 = run_pipeline(_cfg(tmp_path, train_steps=2000), stages=st3)
+    assert _status(outcomes3)["mg/fit/gpt55/H10"] == "done" and st3.calls["fit"] == 1
+
+
+def test_failure_of_one_method_does_not_stop_the_others(tmp_path):
+    st = FakeStages(fail_fit={"human"})
+    report, outcomes = run_pipeline(_cfg(tmp_path, methods=("human", "gpt55", "heuristic")), stages=st)
+    s = _status(outcomes)
+    assert s["mg/fit/human/H10"] == "failed"
+    assert s["mg/filter/human/H10"] == "skipped" and s["mg/train/human/H10/s0"] == "skipped"
+    assert s["mg/eval/gpt55/H10"] == "done" and s["mg/eval/heuristic"] == "done"
+    text = report.read_text()
+    assert "fake fit failure for human" in text
+    table = (Path(_cfg(tmp_path).out) / "report" / "tables" / "table2_mg.md").read_text()
+    assert "GPT-MG" in table and "Heuristic" in table and "Human-MG" not in table
+    calls = _calls(Path(_cfg(tmp_path).out))
+    assert {c["reward"].split(":")[0] for c in calls} == {"stl", "heuristic"}
+
+
+def test_window_selection_on_validation_seeds(tmp_path):
+    success = {("GPT-MG", 1, "val"): 0.5, ("GPT-MG", 5, "val"): 1.0, ("GPT-MG", 10, "val"): 1.0,
+               ("GPT-MG", 1, "test"): 1.0, ("GPT-MG", 5, "test"): 0.25, ("GPT-MG", 10, "test"): 0.0}
+    st = FakeStages(success=success)
+    cfg = _cfg(tmp_path, methods=("gpt55",), windows=(1, 5, 10), seeds=2)
+    report, outcomes = run_pipeline(cfg, stages=st)
+    run = Path(cfg.out)
+    sel = json.loads((run / "mg" / "selection" / "gpt55.json").read_text())
+    # H=5 and H=10 tie on success and survival; H=5 has the lower CoT (fake CoT grows with H)
+    assert sel["chosen_window"] == 5 and sel["validation_seed"] == 1000
+    assert len(_calls(run)) == 6  # 3 windows x 2 seeds
+    main = (run / "report" / "tables" / "table2_mg.md").read_text()
+    assert "25%" in main  # the test result of the chosen H=5, not the better test result of H=1
+    windows = (run / "report" / "tables" / "table4_mg_windows.md").read_text()
+    assert "| GPT-MG | 1 |" in windows and "|  | 10 |" in windows
+    assert "H = 5 chosen on validation seeds" in report.read_text()
+
+
+def test_qwen_with_a_given_spec_source(tmp_path):
+    from specloco.stl import load_spec_set, save_spec_set
+
+    src = tmp_path / "qwen-mg.yaml"
+    ss = load_spec_set("human-mg")
+    save_spec_set(ss, src)
+    st = FakeStages()
+    _, outcomes = run_pipeline(_cfg(tmp_path, methods=("qwen",), specs={"qwen": str(src)}), stages=st)
+    assert _status(outcomes)["mg/eval/qwen/H10"] == "done"
+
+
+@pytest.mark.parametrize("kw, match", [
+    ({"methods": ("gpt55", "nope")}, "unknown method"),
+    ({"preset": "huge"}, "unknown preset"),
+    ({"windows": (0, 5)}, "windows"),
+    ({"settings": ("xx",)}, "setting"),
+    ({"seeds": 0}, "seeds"),
+    ({"specs": {"heuristic": "x.yaml"}}, "STL methods"),
+])
+def test_config_errors(tmp_path, kw, match):
+    with pytest.raises(PipelineError, match=match):
+        _cfg(tmp_path, **kw)
+
+
+def test_cli_errors_exit_2(tmp_path, capsys):
+    from specloco.cli import main
+
+    assert main(["run", "--methods", "gpt55,bogus", "--out", str(tmp_path / "r")]) == 2
+    assert "unknown method" in capsys.readouterr().err
+    assert main(["run", "--windows", "1,x", "--out", str(tmp_path / "r")]) == 2
+    assert "not an integer" in capsys.readouterr().err
+    assert main(["run", "--spec", "qwen", "--out", str(tmp_path / "r")]) == 2
+    assert "METHOD=FILE" in capsys.readouterr().err
+    assert not (tmp_path / "r").exists()
+
+
+def test_pipeline_error_is_a_specloco_error():
+    assert issubclass(PipelineError, SpeclocoError)
