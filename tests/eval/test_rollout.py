@@ -192,3 +192,81 @@ def test_stochastic_scripted_is_an_error(env):
 def test_regime_of():
     assert [ro.regime_of(v) for v in (0.0, 0.7, 0.71, 1.7, 1.71, -2.0)] == [
         "walking_trot", "walking_trot", "trot", "trot", "bound", "bound"]
+
+
+# --- trained-policy controllers (untrained networks written in the training stage's policy format)
+
+
+def _policy_dir(path, seed, setting="mg"):
+    from specloco.train import preset
+    from specloco.train.checkpoints import save_policy_file
+    from specloco.train.policy import network_meta
+    from specloco.train.ppo import initial_params
+
+    cfg = preset("smoke")
+    obs = 510 if setting == "mg" else 465
+    params = initial_params(cfg, obs, 12, seed)
+    meta = {"network": network_meta(obs, 12, cfg.policy_hidden_layer_sizes, cfg.value_hidden_layer_sizes,
+                                    cfg.normalize_observations), "setting": setting, "step": 0, "reward": "heuristic"}
+    path.mkdir(parents=True)
+    save_policy_file(path / "policy.msgpack", params, meta)
+    return path
+
+
+@pytest.fixture(scope="session")
+def policy_dirs(tmp_path_factory):
+    root = tmp_path_factory.mktemp("policies")
+    return [_policy_dir(root / f"p{k}", k) for k in range(2)]
+
+
+def test_hoisted_policy_matches_the_policy_and_shares_one_compile(policy_dirs, env):
+    import jax
+    import jax.numpy as jnp
+
+    from specloco.train import load_policy
+
+    a0 = ro.policy_actor(policy_dirs[0], obs_size=env.observation_size, rollouts=2)
+    a1 = ro.policy_actor(policy_dirs[1], obs_size=env.observation_size, rollouts=2)
+    assert a0.signature == a1.signature and a0.setting == "mg"
+    obs = jax.random.normal(jax.random.PRNGKey(0), (2, env.observation_size))
+    state = type("S", (), {"obs": obs})()
+    for actor, d in zip((a0, a1), policy_dirs):
+        _, act = actor.act(actor.consts, jnp.zeros(2), state, None)
+        np.testing.assert_allclose(np.asarray(act), np.asarray(load_policy(d)(obs)), rtol=1e-6, atol=1e-6)
+    cfg = ro.EvalConfig(setting="mg", speeds=(1.0,), rollouts=2, steps=60, warmup=10)
+    before = len(ro._RUNNERS)
+    run = ro.evaluate([a0, a1], cfg, method="pooled", env=env, progress=False)
+    assert len(ro._RUNNERS) == before + 1  # two policies, one compiled rollout
+    s = run.result.speeds[0]
+    assert s.n_rollouts == 4 and run.result.meta["controllers"][1]["name"] == "p1"
+
+
+def test_policy_of_the_other_setting_is_rejected(tmp_path, env):
+    d = _policy_dir(tmp_path / "ga", 0, setting="ga")
+    with pytest.raises(EvalError, match="does not accept observations"):
+        ro.policy_actor(d, obs_size=env.observation_size, rollouts=2)
+
+
+def test_oracle_switches_experts_by_commanded_regime(policy_dirs, env):
+    import jax.numpy as jnp
+
+    from specloco.experts.oracle import oracle_actor
+    from specloco.experts.scripted import ExpertError
+
+    o = oracle_actor({"trot": str(policy_dirs[0])}, obs_size=env.observation_size, rollouts=3)
+    assert o.resolve(0.5).kind == "scripted" and o.resolve(1.0).kind == "policy" and o.resolve(2.0).kind == "scripted"
+    assert o.meta["experts"]["walking_trot"] == "scripted"
+    # in-graph switching: each row gets the action of its command's regime's expert
+    cmds = jnp.array([[0.5, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]])
+    home = jnp.asarray(env.mj_model.key_qpos[0], jnp.float32)
+    pipeline = type("D", (), {"qpos": jnp.tile(home, (3, 1)), "qvel": jnp.zeros((3, 18))})()
+    state = type("S", (), {"obs": jnp.zeros((3, env.observation_size)), "pipeline_state": pipeline,
+                           "info": {"command": cmds}})()
+    carry = o.init(o.consts, None, cmds, state)
+    _, act = o.act(o.consts, carry, state, None)
+    scripted, policy = o.for_speed(0.5), o.for_speed(1.0)
+    _, a_s = scripted.act(scripted.consts, scripted.init(None, None, cmds, state), state, None)
+    _, a_p = policy.act(policy.consts, None, state, None)
+    np.testing.assert_allclose(np.asarray(act), np.asarray(jnp.stack([a_s[0], a_p[1], a_s[2]])), atol=1e-6)
+    with pytest.raises(ExpertError, match="unknown regime"):
+        oracle_actor({"gallop": "scripted"}, obs_size=env.observation_size, rollouts=3)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 from pathlib import Path
 
 from specloco.eval.errors import EvalError
@@ -117,18 +118,20 @@ def resolve_actor(ref: str, *, obs_size: int, rollouts: int, stochastic: bool = 
 
 def infer_setting(refs: list[str]) -> str | None:
     """The training setting recorded in the first run directory among ``refs`` (None if none)."""
-    from specloco.eval.rollout import _find_key, _run_config
+    from specloco.eval.rollout import _run_config
 
     for ref in refs:
         if ref == "oracle" or ref.startswith("expert:") or not Path(ref).is_dir():
             continue
-        s = _find_key(_run_config(Path(ref)), ("setting",))
+        train = _run_config(Path(ref)).get("train")
+        s = train.get("setting") if isinstance(train, dict) else None
         if s is not None:
             return {"gait_aware": "mg", "gait_agnostic": "ga"}.get(str(s), str(s))
     return None
 
 
 def _evaluate(args: argparse.Namespace) -> int:
+    os.environ.setdefault("TF_CPP_MIN_LOG_LEVEL", "2")  # XLA's C++ warnings about cached executables
     from rich.console import Console
 
     from specloco.eval import rollout as ro

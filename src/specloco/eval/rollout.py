@@ -251,19 +251,6 @@ def _run_config(run_dir: Path) -> dict[str, Any]:
     return {}
 
 
-def _find_key(tree: Any, names: Sequence[str]) -> Any:
-    """First value of any of ``names`` found in a nested dict (breadth first)."""
-    queue = [tree]
-    while queue:
-        node = queue.pop(0)
-        if isinstance(node, Mapping):
-            for n in names:
-                if n in node and not isinstance(node[n], Mapping):
-                    return node[n]
-            queue.extend(v for v in node.values() if isinstance(v, Mapping))
-    return None
-
-
 def policy_actor(run_dir: str | os.PathLike, *, obs_size: int, rollouts: int, stochastic: bool = False,
                  name: str | None = None) -> Actor:
     """A trained policy loaded with ``specloco.train.load_policy``.
@@ -330,15 +317,18 @@ def policy_actor(run_dir: str | os.PathLike, *, obs_size: int, rollouts: int, st
             return carry, jnp.asarray(apply(consts, state.obs), jnp.float32).reshape(state.obs.shape[0], -1)
 
     cfg = _run_config(rd)
-    window = _find_key(cfg, ("horizon", "window"))
-    setting = _find_key(cfg, ("setting",))
+    train_cfg = cfg.get("train") if isinstance(cfg.get("train"), Mapping) else {}
+    meta = getattr(fn, "meta", None)
+    window = train_cfg.get("horizon")
+    setting = getattr(meta, "setting", None) or train_cfg.get("setting")
     setting = {"gait_aware": "mg", "gait_agnostic": "ga", "mg": "mg", "ga": "ga"}.get(str(setting)) if setting else None
-    reward = _find_key(cfg, ("reward",))
+    reward = getattr(meta, "reward", None) or train_cfg.get("reward")
     return Actor(name=name or rd.name, kind="policy", init=init, act=act, consts=consts,
                  signature=("policy", apply.signature, stochastic), setting=setting,
                  window=int(window) if isinstance(window, (int, float)) and not isinstance(window, bool) else None,
                  meta={"policy": str(rd.resolve()), "deterministic": not stochastic,
-                       **({"reward": str(reward)} if reward is not None else {})})
+                       **({"reward": str(reward)} if reward is not None else {}),
+                       **({"policy_step": int(meta.step)} if getattr(meta, "step", None) is not None else {})})
 
 
 # ------------------------------------------------------------------------------------------
