@@ -209,3 +209,12 @@ def test_mjx_rollout_agrees_with_mujoco_c(model):
     mx = S.summarize(S.rollout_mjx(model, 1.0, steps=150, seed=0, n=2))
     assert mx["survival"] == mj["survival"] == 1.0
     assert abs(mx["mean_vx"] - mj["mean_vx"]) < 0.1
+
+
+def test_gait_classifier_labels_each_regime(rollouts):
+    """specloco's automatic gait classifier names the prescribed gait for each regime's rollouts."""
+    gc = pytest.importorskip("specloco.eval.gait_classifier")
+    for gait in ("walking_trot", "trot", "bound"):
+        c = rollouts[gait]["contacts"][:, 50:]
+        label, share, _ = gc.pool_gaits([gc.classify_gait(c[i], dt=0.02) for i in range(c.shape[0])])
+        assert label == gait and share >= 0.5, (gait, label, share)
