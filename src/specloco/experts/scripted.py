@@ -42,10 +42,13 @@ Parameters live per gait at a few tuned speeds (``scripted_params.json``, produc
 Parameters missing from a knot take ``DEFAULT_PARAMS[gait]``.
 
 Action range. The env's interface (targets within home +- 0.3 rad) is tight for this robot: the
-tuned controller drives 10-15 % of the action entries to +-1 when walking, about 30-35 % in the
-fast trot and about 50 % in the bound (mostly the hips at the forward end of the swing and the knees
-at full extension). It still meets its targets with the default ``action_scale`` 0.3, so no
-override is needed; ``action_scale`` exists for experiments and must then match the env's scale.
+tuned controller drives 11-22 % of the action entries to +-1 in the walking trot, 38-50 % in the
+trot and about 48 % in the bound (mostly the hips at the ends of the stroke and the knees at full
+extension). It still meets its targets with the default ``action_scale`` 0.3, so no override is
+needed; ``action_scale`` exists for experiments and must then match the env's scale.
+
+Known limits: the bound's speed saturates at about 1.74-1.76 m/s (commands 1.9-2.1); yaw-rate
+commands are tracked weakly (the table was tuned with vy = wz = 0).
 
 Usage in MJX (unbatched functions, vmapped by the caller)::
 
