@@ -354,7 +354,7 @@ class Runner:
         from rich.console import Console
 
         self.cfg = config
-        self.root = Path(config.out)
+        self.root = Path(config.out).resolve()  # absolute: orbax checkpoints refuse relative paths
         self.console = console or Console(highlight=False, stderr=False)
         self.stages = stages or Stages(self.console)
         self.manifest = Manifest(self.root)
