@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import contextlib
 
 import jax
 import jax.numpy as jnp
@@ -10,37 +9,7 @@ import numpy as np
 import pytest
 
 from specloco.train import compat
-
-
-@contextlib.contextmanager
-def without_device_put_replicated():
-    """Simulate jax >= 0.10, where ``jax.device_put_replicated`` no longer exists.
-
-    jax 0.9 serves the name through a deprecation ``__getattr__`` (cached), so both the module
-    attribute and the deprecation entry are removed, and everything is put back afterwards.
-    """
-    name = "device_put_replicated"
-    module_had = vars(jax).get(name, _MISSING)
-    deps = getattr(jax, "_deprecations", {})
-    dep_had = deps.get(name, _MISSING)
-    clear = getattr(getattr(jax, "__getattr__", None), "cache_clear", lambda: None)
-    if module_had is not _MISSING:
-        delattr(jax, name)
-    if dep_had is not _MISSING:
-        del deps[name]
-    clear()
-    try:
-        yield
-    finally:
-        vars(jax).pop(name, None)
-        if module_had is not _MISSING:
-            setattr(jax, name, module_had)
-        if dep_had is not _MISSING:
-            deps[name] = dep_had
-        clear()
-
-
-_MISSING = object()
+from train_toy import without_device_put_replicated
 
 
 @pytest.fixture

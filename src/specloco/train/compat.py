@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import contextlib
 import functools
+import warnings
 from collections.abc import Iterator, Sequence
 from typing import Any
 
@@ -73,6 +74,18 @@ def _patch_evaluator() -> bool:
     return True
 
 
+def _has_device_put_replicated() -> bool:
+    with warnings.catch_warnings():  # jax 0.9 serves the name with a DeprecationWarning
+        warnings.simplefilter("ignore", DeprecationWarning)
+        return hasattr(jax, "device_put_replicated")
+
+
+def _device_put_replicated_fn():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        return getattr(jax, "device_put_replicated", None)
+
+
 def install() -> list[str]:
     """Apply the fixes that this jax/brax pair needs (idempotent).
 
@@ -81,7 +94,7 @@ def install() -> list[str]:
       and ``"evaluator_commit"`` (once per process).
     """
     applied = []
-    if not hasattr(jax, "device_put_replicated"):
+    if not _has_device_put_replicated():
         jax.device_put_replicated = device_put_replicated
         applied.append("device_put_replicated")
     if _patch_evaluator():
@@ -89,10 +102,22 @@ def install() -> list[str]:
     return applied
 
 
+def active() -> list[str]:
+    """Names of the fixes in effect in this process (see :func:`install`)."""
+    from brax.training import acting
+
+    out = []
+    if getattr(_device_put_replicated_fn(), _MARK, False):
+        out.append("device_put_replicated")
+    if getattr(acting.Evaluator.__init__, _MARK, False):
+        out.append("evaluator_commit")
+    return out
+
+
 @contextlib.contextmanager
 def pmap_without_recompile() -> Iterator[None]:
     """Use the classic pmap while inside, when jax has the switch and its own ``device_put_replicated``."""
-    native = not getattr(getattr(jax, "device_put_replicated", None), _MARK, False)
+    native = not getattr(_device_put_replicated_fn(), _MARK, False)
     try:
         old = jax.config.jax_pmap_shmap_merge if native else None
     except AttributeError:
@@ -100,8 +125,14 @@ def pmap_without_recompile() -> Iterator[None]:
     if old is None or old is False:
         yield
         return
-    jax.config.update("jax_pmap_shmap_merge", False)
+    _set_shmap_merge(False)
     try:
         yield
     finally:
-        jax.config.update("jax_pmap_shmap_merge", old)
+        _set_shmap_merge(old)
+
+
+def _set_shmap_merge(value: bool) -> None:
+    with warnings.catch_warnings():  # the switch is deprecated in jax 0.9 (and gone in 0.10)
+        warnings.simplefilter("ignore", DeprecationWarning)
+        jax.config.update("jax_pmap_shmap_merge", value)

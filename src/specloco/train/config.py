@@ -75,7 +75,11 @@ class TrainConfig:
       deterministic_eval: evaluate with the policy's mean action instead of sampling.
       run_evals: run evaluation episodes (False: log the training episodes' metrics at each
         checkpoint instead; used by benchmarks).
-      log_training_metrics: stream training-episode metrics to the progress bar every PPO batch.
+      log_training_metrics: stream training-episode metrics to the progress bar after every PPO batch
+        (else it moves at evaluations only). The stream is a host callback inside the training
+        program, and JAX never stores programs with host callbacks in its persistent compilation
+        cache, so it is off for ``smoke`` (where compiling dominates and a resume would otherwise
+        recompile) and on for ``paper``.
       seed: PRNG seed (a resumed segment k uses ``seed + k``).
       horizon: robustness horizon H substituted into an STL spec set's symbolic windows (None: the
         spec set's own).
@@ -112,7 +116,7 @@ class TrainConfig:
     num_eval_envs: int = 16
     deterministic_eval: bool = False
     run_evals: bool = True
-    log_training_metrics: bool = True
+    log_training_metrics: bool = False
     seed: int = 0
     horizon: int | None = None
     curriculum_stage_steps: int | None = None

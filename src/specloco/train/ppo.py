@@ -119,13 +119,11 @@ def make_env(cfg: TrainConfig, step_offset: int = 0, reward=None) -> EnvBundle:
     offset = 0
     eval_cfg = env_cfg
     if cu.enabled:
-        stages = len(cu.vx_max_stages)
-        per_env_stage = max(1, resolved_stage_steps(cfg, stages) // cfg.num_envs)
-        per_env_done = int(step_offset) // cfg.num_envs
-        level = min(cu.start_level + per_env_done // per_env_stage, stages - 1)
-        offset = per_env_done % per_env_stage if level < stages - 1 else 0
-        env_cfg = dataclasses.replace(env_cfg, curriculum=dataclasses.replace(cu, steps_per_stage=per_env_stage,
-                                                                              start_level=level))
+        # The stage follows from each env's total_steps alone; a resumed segment starts that counter
+        # where the run stands (a reset-time constant), so the step program stays the same.
+        per_env_stage = max(1, resolved_stage_steps(cfg, len(cu.vx_max_stages)) // cfg.num_envs)
+        offset = int(step_offset) // cfg.num_envs
+        env_cfg = dataclasses.replace(env_cfg, curriculum=dataclasses.replace(cu, steps_per_stage=per_env_stage))
         eval_cfg = dataclasses.replace(
             env_cfg, curriculum=dataclasses.replace(env_cfg.curriculum, enabled=False),
             command=dataclasses.replace(env_cfg.command, vx_max=float(cu.vx_max_stages[-1])))
@@ -238,6 +236,19 @@ def realised_steps(cfg: TrainConfig, num_timesteps: int) -> int:
     return epochs * per_epoch * cfg.steps_per_batch
 
 
+def _fixed_key_randomization(randomization_fn, sys, rng, *, seed: int):
+    """``randomization_fn`` with keys from the run's seed instead of brax's per-call key.
+
+    Every segment of a run (and its evaluation envs) then sees the same randomised robots, as one
+    uninterrupted run would, and the compiled programs — which embed the randomised models as
+    constants — are identical across segments, so a resume is served from the compilation cache.
+    """
+    import jax
+
+    keys = jax.random.split(jax.random.fold_in(jax.random.PRNGKey(seed), 0x5EED), rng.shape[0])
+    return randomization_fn(sys, keys)
+
+
 def run_ppo(cfg: TrainConfig, bundle: EnvBundle, *, num_timesteps: int, seed: int, restore_params=None,
             progress_fn: Callable[[int, dict], None] = lambda *a: None,
             policy_params_fn: Callable[..., None] = lambda *a: None):
@@ -264,10 +275,16 @@ def run_ppo(cfg: TrainConfig, bundle: EnvBundle, *, num_timesteps: int, seed: in
         restore_params = initial_params(cfg, env.observation_size, env.action_size, seed)
     else:
         restore_params = to_device(restore_params)
-    wrap = functools.partial(wrap_for_training, total_steps_offset=bundle.total_steps_offset)
+    def wrap(e, episode_length, action_repeat, randomization_fn):
+        offset = bundle.total_steps_offset if e is env else 0  # the eval env restarts its episodes
+        return wrap_for_training(e, episode_length, action_repeat, randomization_fn, total_steps_offset=offset)
+
+    randomization_fn = None
+    if bundle.randomization_fn is not None:
+        randomization_fn = functools.partial(_fixed_key_randomization, bundle.randomization_fn, seed=cfg.seed)
     kwargs = dict(
         environment=env, eval_env=bundle.eval_env, num_timesteps=int(num_timesteps),
-        max_devices_per_host=cfg.max_devices_per_host, wrap_env_fn=wrap, randomization_fn=bundle.randomization_fn,
+        max_devices_per_host=cfg.max_devices_per_host, wrap_env_fn=wrap, randomization_fn=randomization_fn,
         num_envs=cfg.num_envs, episode_length=cfg.episode_length, action_repeat=1,
         learning_rate=cfg.learning_rate, entropy_cost=cfg.entropy_cost, discounting=cfg.discounting,
         unroll_length=cfg.unroll_length, batch_size=cfg.batch_size, num_minibatches=cfg.num_minibatches,
@@ -485,7 +502,12 @@ def _run_segment(cfg: TrainConfig, run_dir: Path, bundle: EnvBundle, *, offset: 
                 latest["metrics"] = vals
                 if not (int(step) == 0 and segment > 0):
                     log.add(g, segment, time.monotonic() - t_start, vals)
-                bar.update(g, eval=_fmt(vals.get("eval/episode_reward")))
+                fields = {"eval": _fmt(vals.get("eval/episode_reward"))}
+                if not cfg.log_training_metrics:  # no training-episode stream: show the evaluation's
+                    fields.update(reward=fields["eval"], length=_fmt(vals.get("eval/avg_episode_length"), 4))
+                    if vals.get("training/sps"):
+                        fields["sps"] = f"{vals['training/sps']:,.0f}"
+                bar.update(g, **fields)
             else:
                 bar.update(g, reward=_fmt(_float(metrics.get("episode/sum_reward"))),
                            length=_fmt(_float(metrics.get("episode/length")), 4))
@@ -556,8 +578,9 @@ def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Ca
     bundle = env_factory(cfg, 0) if env_factory is not None else make_env(cfg, 0, reward=reward)
     reward_info = {"ref": cfg.reward, "name": bundle.reward_name, "metrics": list(bundle.metric_names)}
     _write_config(run_dir, cfg, bundle.env_config, reward_info)
+    compat.install()
     state = {"format": "specloco-run", "version": 1, "status": "running", "steps": 0, "num_timesteps": cfg.num_timesteps,
-             "last_checkpoint": None, "segments": [], "compat": compat.install()}
+             "last_checkpoint": None, "segments": [], "compat": compat.active()}
     write_json(run_dir / RUN_FILE, state)
     return _run_segment(cfg, run_dir, bundle, offset=0, segment=0, restore=None, state=state, progress=progress)
 
@@ -601,6 +624,8 @@ def resume(run_dir: str | Path, *, num_timesteps: int | None = None, out: str | 
     atomic_write_text(run_dir / CONFIG_FILE, yaml.safe_dump(doc, sort_keys=False, width=100))
     state["num_timesteps"] = cfg.num_timesteps
     state["steps"] = ckpt.step
+    compat.install()
+    state["compat"] = compat.active()
     segment = len(state.get("segments", []))
     state.setdefault("segments", [])
     bundle = env_factory(cfg, ckpt.step) if env_factory is not None else make_env(cfg, ckpt.step, reward=reward)

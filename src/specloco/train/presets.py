@@ -40,6 +40,7 @@ PRESETS: dict[str, TrainConfig] = {
         value_hidden_layer_sizes=(256, 256, 256, 256, 256),
         eval_every=40_000_000,
         num_eval_envs=128,
+        log_training_metrics=True,
     ),
 }
 

@@ -1,0 +1,204 @@
+"""PPO training and env-step throughput with the STL reward vs the heuristic reward and vs physics.
+
+Three figures, each measured side by side in one process:
+
+1. **PPO training** steps/s of the same preset and run settings (``--preset``, default ``smoke``) with
+   the heuristic reward and with the STL reward of the full gait-aware human spec set at H = 30.
+   Each run trains ``--epochs`` epochs of ``--epoch-batches`` PPO batches through the same adapter as
+   ``specloco train`` (no evaluation episodes); the first epoch holds the compilation and is not
+   counted.
+2. **Env step** with the STL reward (H = 30) vs the physics-only step (the MJX substeps alone, as in
+   ``env_throughput.py``); the env step with a zero reward is printed too, so the reward's own share
+   is visible.
+3. **Env step** with the STL reward at H = 30 vs H = 1 (the online evaluator's ring buffers make the
+   cost flat in H).
+
+The spec set is the bundled ``human-mg-fitted`` when it exists, else ``human-mg`` with placeholder
+thresholds (values do not change the cost; the output says which was used). On the CPU backend the
+ratios use process CPU time, which other load on a shared machine barely disturbs (``--clock``).
+
+Last line: ``RESULT stl_over_heuristic=<x> stl_env_over_physics=<y> h30_over_h1=<z>``.
+
+Usage: python benchmarks/train_throughput.py [--preset smoke] [--envs N] [--epochs 3] [--epoch-batches 8]
+       [--env-steps 200] [--unroll 20] [--repeats 3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import os
+import time
+from pathlib import Path
+
+os.environ.setdefault("JAX_PLATFORMS", "cpu")
+os.environ.setdefault("JAX_COMPILATION_CACHE_DIR", str(Path(__file__).resolve().parents[1] / ".cache" / "jax"))
+
+import jax  # noqa: E402
+
+from specloco.env.joystick import BarkourJoystick, default_config, randomization_fn  # noqa: E402
+from specloco.rewards import HeuristicReward, ZeroReward  # noqa: E402
+from specloco.train import preset  # noqa: E402
+from specloco.train.ppo import EnvBundle, make_env, run_ppo  # noqa: E402
+
+
+def spec_set_ref(tmp: Path) -> tuple[str, str]:
+    """(reference, note): the fitted bundled human-mg set, else human-mg with placeholder thresholds."""
+    from specloco.stl.specset import SpecSetError, load_spec_set, resolve_spec_set_path, save_spec_set
+
+    try:
+        resolve_spec_set_path("human-mg-fitted")
+        return "human-mg-fitted", "bundled fitted human-mg-fitted"
+    except SpecSetError:
+        pass
+    ss = load_spec_set("human-mg")
+    specs = []
+    for s in ss.specs:
+        params = {n: (dataclasses.replace(r, value=0.2 if n.endswith("_min") or n.startswith(("z_min", "n_min")) else 0.5)
+                      if r.value is None else r) for n, r in s.params.items()}
+        specs.append(dataclasses.replace(s, params=params))
+    path = tmp / "human-mg-placeholder.yaml"
+    save_spec_set(dataclasses.replace(ss, name="human-mg-placeholder", specs=tuple(specs)), path)
+    return str(path), "human-mg with placeholder thresholds (timing only; no fitted set bundled yet)"
+
+
+def stl_reward(ref: str, horizon: int):
+    from specloco.rewards.registry import make_reward
+
+    return make_reward(f"stl:{ref}", "mg", horizon=horizon)
+
+
+# ------------------------------------------------------------------------------------------------
+# 1. PPO training
+
+
+def ppo_rate(cfg, reward, epochs: int) -> tuple[float, float, int]:
+    """(steps/s wall, steps/s CPU, spec count) over epochs 2..epochs of one training run."""
+    marks: list[tuple[int, float, float]] = []
+
+    def on_params(step, make_policy, params):
+        jax.block_until_ready(params)
+        marks.append((int(step), time.perf_counter(), time.process_time()))
+
+    bundle = make_env(cfg, 0, reward=reward)
+    run_ppo(cfg, bundle, num_timesteps=cfg.num_timesteps, seed=cfg.seed, policy_params_fn=on_params)
+    (s0, w0, c0), (s1, w1, c1) = marks[1], marks[-1]  # marks[0]: start, marks[1]: after the compiled epoch
+    return (s1 - s0) / (w1 - w0), (s1 - s0) / (c1 - c0), len(getattr(reward, "metric_names", ()))
+
+
+# ------------------------------------------------------------------------------------------------
+# 2./3. env step
+
+
+def env_runner(env: BarkourJoystick, num_envs: int, unroll: int, physics_only: bool):
+    sys_v, in_axes = randomization_fn(env.sys, jax.random.split(jax.random.PRNGKey(1), num_envs), env.config.dr)
+
+    def on_sys(fn):
+        def wrapped(sys, *args):
+            old = env.sys
+            env.sys = sys
+            try:
+                return fn(*args)
+            finally:
+                env.sys = old
+        return wrapped
+
+    v_reset = jax.vmap(on_sys(env.reset), in_axes=(in_axes, 0))
+    if physics_only:
+        v_step = jax.vmap(on_sys(lambda s, a: s.replace(pipeline_state=env.physics_step(
+            s.pipeline_state, env.action_to_targets(a)))), in_axes=(in_axes, 0, 0))
+    else:
+        v_step = jax.vmap(on_sys(env.step), in_axes=(in_axes, 0, 0))
+
+    @jax.jit
+    def run(state, key):
+        def body(s, k):
+            a = 0.2 * jax.random.uniform(k, (num_envs, env.action_size), minval=-1.0, maxval=1.0)
+            return v_step(sys_v, s, a), ()
+
+        return jax.lax.scan(body, state, jax.random.split(key, unroll))[0]
+
+    state = jax.jit(lambda k: v_reset(sys_v, jax.random.split(k, num_envs)))(jax.random.PRNGKey(0))
+    return run, jax.block_until_ready(run(state, jax.random.PRNGKey(2)))
+
+
+def env_rates(variants: dict, num_envs: int, steps: int, unroll: int, repeats: int) -> dict[str, tuple[float, float]]:
+    runners = {name: list(env_runner(env, num_envs, unroll, phys)) for name, (env, phys) in variants.items()}
+    calls = max(1, steps // unroll)
+    best = {name: (0.0, 0.0) for name in variants}
+    for r in range(repeats):  # interleaved rounds; the best counts
+        for name, rs in runners.items():
+            t0, c0 = time.perf_counter(), time.process_time()
+            for i in range(calls):
+                rs[1] = rs[0](rs[1], jax.random.fold_in(jax.random.PRNGKey(10 + r), i))
+            jax.block_until_ready(rs[1])
+            n = num_envs * unroll * calls
+            w, c = n / (time.perf_counter() - t0), n / max(time.process_time() - c0, 1e-9)
+            best[name] = (max(best[name][0], w), max(best[name][1], c))
+    return best
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--preset", default="smoke")
+    p.add_argument("--envs", type=int, default=None, help="training envs (default: the preset's)")
+    p.add_argument("--epochs", type=int, default=3, help="training epochs per run (the first is not counted)")
+    p.add_argument("--epoch-batches", type=int, default=8, help="PPO batches per epoch")
+    p.add_argument("--env-envs", type=int, default=128, help="envs of the env-step figures")
+    p.add_argument("--env-steps", type=int, default=200, help="control steps timed per env variant and round")
+    p.add_argument("--unroll", type=int, default=20)
+    p.add_argument("--repeats", type=int, default=3, help="interleaved env-step rounds (best counts)")
+    p.add_argument("--clock", choices=("auto", "wall", "cpu"), default="auto")
+    p.add_argument("--skip-ppo", action="store_true", help="only the env-step figures")
+    args = p.parse_args()
+    platform = jax.devices()[0].platform
+    clock = args.clock if args.clock != "auto" else ("cpu" if platform == "cpu" else "wall")
+    pick = (lambda wc: wc[1]) if clock == "cpu" else (lambda wc: wc[0])
+
+    import tempfile
+
+    tmp = Path(tempfile.mkdtemp(prefix="specloco-bench-"))
+    ref, note = spec_set_ref(tmp)
+    print(f"spec set: {note}")
+    stl30, stl1 = stl_reward(ref, 30), stl_reward(ref, 1)
+    print(f"stl specs={len(stl30.specs)} groups={','.join(stl30.groups)} device={platform} clock={clock}", flush=True)
+
+    ratio_train = float("nan")
+    if not args.skip_ppo:
+        over = {"setting": "mg"}
+        if args.envs:
+            over["num_envs"] = args.envs
+        base = preset(args.preset, **over)
+        epoch = base.steps_per_batch * args.epoch_batches
+        cfg = base.replace(eval_every=epoch, num_timesteps=epoch * args.epochs, run_evals=False,
+                           log_training_metrics=False)
+        rates = {}
+        for name, reward in (("heuristic", HeuristicReward()), ("stl_h30", stl30)):
+            w, c, _ = ppo_rate(cfg, reward, args.epochs)
+            rates[name] = (w, c)
+            print(f"ppo preset={args.preset} envs={cfg.num_envs} reward={name} steps_per_s={w:.0f} "
+                  f"steps_per_cpu_s={c:.0f} device={platform}", flush=True)
+        ratio_train = pick(rates["stl_h30"]) / pick(rates["heuristic"])
+        print(f"ratio stl_over_heuristic wall={rates['stl_h30'][0] / rates['heuristic'][0]:.3f} "
+              f"cpu={rates['stl_h30'][1] / rates['heuristic'][1]:.3f}")
+
+    cfg_env = default_config("mg")
+    variants = {
+        "physics": (BarkourJoystick(cfg_env, reward=ZeroReward()), True),
+        "env_zero_reward": (BarkourJoystick(cfg_env, reward=ZeroReward()), False),
+        "stl_h30": (BarkourJoystick(cfg_env, reward=stl30), False),
+        "stl_h1": (BarkourJoystick(cfg_env, reward=stl1), False),
+    }
+    best = env_rates(variants, args.env_envs, args.env_steps, args.unroll, args.repeats)
+    for name, (w, c) in best.items():
+        print(f"env envs={args.env_envs} variant={name} steps_per_s={w:.0f} steps_per_cpu_s={c:.0f} device={platform}")
+    r = {name: pick(v) for name, v in best.items()}
+    print(f"ratio stl_env_over_zero_reward_env={r['stl_h30'] / r['env_zero_reward']:.3f} "
+          f"zero_reward_env_over_physics={r['env_zero_reward'] / r['physics']:.3f}")
+    print(f"clock {clock}")
+    print(f"RESULT stl_over_heuristic={ratio_train:.3f} stl_env_over_physics={r['stl_h30'] / r['physics']:.3f} "
+          f"h30_over_h1={r['stl_h30'] / r['stl_h1']:.3f}")
+
+
+if __name__ == "__main__":
+    main()

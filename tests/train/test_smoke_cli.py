@@ -1,0 +1,150 @@
+"""`specloco train --preset smoke` on the Barkour env with each reward source, and --resume (slow).
+
+Each run compiles the MJX env step into brax's training and evaluation programs (minutes on a 2-core
+CPU when the persistent compilation cache is cold; a resume of the same run is served from it).
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from specloco.cli import main
+
+pytestmark = pytest.mark.slow
+
+RUN_FILES = ("config.yaml", "run.json", "metrics.csv", "policy.msgpack")
+
+
+def _rows(run: Path) -> list[dict[str, str]]:
+    with (run / "metrics.csv").open(newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def _check_run_dir(run: Path, steps: int) -> list[dict[str, str]]:
+    for name in RUN_FILES:
+        assert (run / name).is_file(), name
+    assert any((run / "tb").iterdir()), "no TensorBoard events"
+    state = json.loads((run / "run.json").read_text())
+    assert state["status"] == "complete" and state["steps"] == steps
+    assert (run / state["last_checkpoint"] / "meta.json").is_file()
+    rows = _rows(run)
+    assert int(rows[-1]["step"]) == steps
+    for r in rows:
+        for k, v in r.items():
+            if v:
+                assert np.isfinite(float(v)), (k, v)
+    return rows
+
+
+def fitted_spec_set(tmp: Path) -> str:
+    """The bundled fitted human-mg set if it exists, else human-mg with plausible thresholds filled in."""
+    from specloco.stl.specset import ParamRule, SpecSetError, load_spec_set, resolve_spec_set_path, save_spec_set
+
+    try:
+        resolve_spec_set_path("human-mg-fitted")
+        return "human-mg-fitted"
+    except SpecSetError:
+        pass
+    ss = load_spec_set("human-mg")
+    specs = []
+    for s in ss.specs:
+        params = {}
+        for n, r in s.params.items():
+            if r.value is None:
+                lower_bound = n.endswith("_min") or n.startswith("z_min") or n.startswith("n_min")
+                r = dataclasses.replace(r, value=(0.2 if lower_bound else 0.5))
+            params[n] = r
+        specs.append(dataclasses.replace(s, params=params))
+    path = tmp / "human-mg-test-fitted.yaml"
+    save_spec_set(dataclasses.replace(ss, name="human-mg-test-fitted", specs=tuple(specs)), path)
+    return str(path)
+
+
+def test_heuristic_smoke_then_resume(tmp_path, capsys):
+    run = tmp_path / "heur"
+    assert main(["train", "--reward", "heuristic", "--setting", "mg", "--preset", "smoke", "--steps", "20000",
+                 "--out", str(run), "--no-progress"]) == 0
+    rows = _check_run_dir(run, 20_480)
+    assert [int(r["step"]) for r in rows] == [0, 10_240, 20_480]
+    assert any(c.startswith("eval/episode_reward/") for c in rows[0])  # heuristic terms, reward/*
+    assert main(["train", "--resume", str(run), "--steps", "40000", "--no-progress"]) == 0
+    rows = _check_run_dir(run, 40_960)
+    assert [int(r["step"]) for r in rows] == [0, 10_240, 20_480, 30_720, 40_960]
+    state = json.loads((run / "run.json").read_text())
+    assert [(s["start_step"], s["end_step"]) for s in state["segments"]] == [(0, 20_480), (20_480, 40_960)]
+
+    import jax
+    from specloco.env.joystick import BarkourJoystick, default_config
+    from specloco.train import load_policy
+
+    act = jax.jit(load_policy(run))
+    env = BarkourJoystick(default_config("mg"))
+    obs = jax.jit(env.reset)(jax.random.PRNGKey(0)).obs
+    a = np.asarray(act(obs))
+    assert a.shape == (12,) and np.all(np.abs(a) <= 1.0)
+    np.testing.assert_array_equal(a, np.asarray(act(obs)))
+
+
+def test_stl_smoke(tmp_path):
+    ref = fitted_spec_set(tmp_path)
+    run = tmp_path / "stl"
+    assert main(["train", "--reward", f"stl:{ref}", "--setting", "mg", "--preset", "smoke", "--steps", "20000",
+                 "--horizon", "10", "--out", str(run), "--no-progress"]) == 0
+    rows = _check_run_dir(run, 20_480)
+    cols = rows[0].keys()
+    assert any(c.startswith("eval/episode_stl/") for c in cols)
+    assert {"eval/episode_stl_group/safety", "eval/episode_stl_group/tracking", "eval/episode_stl_group/pattern"} <= set(cols)
+
+
+def test_code_smoke(tmp_path):
+    from importlib import resources
+
+    example = Path(str(resources.files("specloco").joinpath("rewards", "examples", "t2r_example_mg.py")))
+    run = tmp_path / "code"
+    assert main(["train", "--reward", f"code:{example}", "--setting", "mg", "--preset", "smoke", "--steps", "20000",
+                 "--out", str(run), "--no-progress"]) == 0
+    rows = _check_run_dir(run, 20_480)
+    assert "eval/episode_t2r/reward" in rows[0]
+
+
+class _NaNReward:
+    """The heuristic reward, but NaN on every third step and +inf in a metric."""
+
+    def __init__(self):
+        from specloco.rewards import HeuristicReward
+
+        self.inner = HeuristicReward()
+        self.name = "nan-test"
+        self.metric_names = self.inner.metric_names + ("reward/broken",)
+
+    def init(self, signals):
+        return self.inner.init(signals)
+
+    def __call__(self, state, signals, info):
+        import jax.numpy as jnp
+
+        state, r, m = self.inner(state, signals, info)
+        r = jnp.where(info["step"] % 3 == 0, jnp.nan, r)
+        return state, r, {**m, "reward/broken": jnp.inf}
+
+
+def test_nan_reward_source_never_reaches_ppo(tmp_path):
+    import jax
+
+    from specloco.train import preset, train
+    from specloco.train.checkpoints import list_checkpoints, load_checkpoint_params
+
+    cfg = preset("smoke", num_envs=8, batch_size=8, num_minibatches=2, unroll_length=5, num_timesteps=160,
+                 eval_every=160, episode_length=20, num_eval_envs=4)
+    res = train(cfg, tmp_path / "nan", reward=_NaNReward(), progress=False)
+    assert res.status == "complete"
+    for ck in list_checkpoints(tmp_path / "nan"):
+        for leaf in jax.tree_util.tree_leaves(load_checkpoint_params(ck)):
+            assert np.all(np.isfinite(np.asarray(leaf, dtype=np.float64)))
+    assert np.isfinite(res.metrics["eval/episode_reward"]) and res.metrics["eval/episode_reward/broken"] == 0.0
