@@ -155,7 +155,7 @@ def test_online_reward_equals_offline_robustness(recorded_rollout):
         np.testing.assert_allclose(np.clip(offline, -1e3, 1e3), online, rtol=1e-5, atol=1e-5, err_msg=spec.name)
 
 
-@pytest.mark.parametrize("name", [n for n in bundled_spec_sets() if not n.endswith("-fitted")])
+@pytest.mark.parametrize("name", bundled_spec_sets())
 def test_every_bundled_spec_set_builds_and_steps(name):
     spec_set = filled(load_spec_set(name))
     from specloco.env.signals import SIGNALS

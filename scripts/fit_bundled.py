@@ -1,0 +1,59 @@
+"""Regenerate the bundled fitted spec sets (``<name>-fitted``) from scripted-expert data.
+
+    python scripts/fit_bundled.py [--trajectories 16] [--steps 500] [--seed 2026]
+
+For each setting it collects scripted-expert trajectories per regime, fits every bundled symbolic
+spec set of that setting (human-*, paper-gpt55-*) and filters it (median robustness >= 0), then writes
+``src/specloco/specs/<name>-fitted.yaml`` and the filter report beside it. The fitted files record the
+data hash, quantiles and sample counts in their provenance.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import tempfile
+from pathlib import Path
+
+from specloco.data import load_dataset
+from specloco.data.collect import CollectConfig, collect
+from specloco.fitting import FilterConfig, FitConfig, filter_spec_set, fit_spec_set, render_report
+from specloco.stl import bundled_spec_sets, load_spec_set, save_spec_set
+from specloco.stl.specset import atomic_write_text
+
+SPECS = Path(__file__).resolve().parents[1] / "src" / "specloco" / "specs"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--trajectories", type=int, default=16)
+    parser.add_argument("--steps", type=int, default=500)
+    parser.add_argument("--seed", type=int, default=2026)
+    args = parser.parse_args()
+    names = [n for n in bundled_spec_sets() if not n.endswith("-fitted")]
+    with tempfile.TemporaryDirectory() as tmp:
+        for setting in ("ga", "mg"):
+            todo = [n for n in names if load_spec_set(n).setting == setting]
+            if not todo:
+                continue
+            data_dir = Path(tmp) / f"data-{setting}"
+            collect(CollectConfig(setting=setting, trajectories=args.trajectories, steps=args.steps, seed=args.seed), data_dir)
+            dataset = load_dataset(data_dir)
+            for name in todo:
+                fitted = fit_spec_set(load_spec_set(name), dataset, FitConfig(skip_unfittable=True)).spec_set
+                result = filter_spec_set(fitted, dataset, FilterConfig())
+                out = dataclasses.replace(
+                    result.spec_set,
+                    name=f"{name}-fitted",
+                    description=f"{result.spec_set.description}\n\nFitted and filtered from scripted-expert data "
+                    f"({args.trajectories} trajectories x {args.steps} steps per regime, seed {args.seed}) by "
+                    "scripts/fit_bundled.py.",
+                )
+                save_spec_set(out, SPECS / f"{name}-fitted.yaml")
+                atomic_write_text(SPECS / f"{name}-fitted.filter-report.md", render_report(result, dataset))
+                kept = sum(s.active for s in out.specs)
+                print(f"{name}-fitted: {kept}/{len(out.specs)} specs kept")
+
+
+if __name__ == "__main__":
+    main()
