@@ -69,7 +69,7 @@ def main() -> None:
     online_data = jnp.asarray(rng.normal(size=(ONLINE_STEPS, N_ONLINE, len(SIGNALS))).astype(np.float32))
     offline_ratios, online_ratios, h_ratios = [], [], []
     for name, (ours_text, rtamt_text) in FORMULAS.items():
-        online_cost = {}
+        online_fns = {}
         for h in HORIZONS:
             compiled = compile_formula(ours_text, SIGNALS, horizon=h)
             offline = jax.jit(compiled.robustness)
@@ -77,29 +77,42 @@ def main() -> None:
             ours_rate = N_OFFLINE * T / t_ours
 
             traces = 2
+
             def run_rtamt():
                 for b in range(traces):
                     spec = rtamt_spec(rtamt_text, h)
                     spec.evaluate({"time": list(range(T)), **{s: data[s][b].tolist() for s in SIGNALS}})
-            t_rt = best_time(run_rtamt, repeats=1)
-            rt_rate = traces * T / t_rt
+
+            rt_rate = traces * T / best_time(run_rtamt, repeats=1)
             offline_ratios.append(ours_rate / rt_rate)
             print(f"offline {name:7s} H={h:2d}: specloco {ours_rate:12.0f} samples/s  rtamt {rt_rate:9.0f} samples/s  "
                   f"speedup {ours_rate / rt_rate:9.0f}x")
 
-            def step(state, x):
+            def step(state, x, compiled=compiled):
                 return compiled.update(state, {s: x[:, i] for i, s in enumerate(SIGNALS)})
-            scan = jax.jit(lambda st, xs: jax.lax.scan(step, st, xs)[1])
-            init = compiled.init((N_ONLINE,))
-            t_on = best_time(lambda: scan(init, online_data).block_until_ready()) / ONLINE_STEPS
-            online_cost[h] = t_on
 
+            scan = jax.jit(lambda st, xs, step=step: jax.lax.scan(step, st, xs)[1])
+            init = compiled.init((N_ONLINE,))
+            scan(init, online_data).block_until_ready()
+            online_fns[h] = (scan, init)
+
+        # Interleaved rounds, best per H: load on a shared machine hits every H alike.
+        online_cost = {h: float("inf") for h in HORIZONS}
+        for _ in range(5):
+            for h, (scan, init) in online_fns.items():
+                t0 = CLOCK()
+                scan(init, online_data).block_until_ready()
+                online_cost[h] = min(online_cost[h], (CLOCK() - t0) / ONLINE_STEPS)
+        for h in HORIZONS:
             xs = rng.normal(size=(1000, len(SIGNALS))).tolist()
+
             def run_online():
                 spec = rtamt_spec(rtamt_text, h)
                 for i, row in enumerate(xs):
                     spec.update(i, list(zip(SIGNALS, row)))
+
             t_rt_sample = best_time(run_online, repeats=1) / len(xs)
+            t_on = online_cost[h]
             ratio = t_rt_sample / (t_on / N_ONLINE)
             online_ratios.append(ratio)
             print(f"online  {name:7s} H={h:2d}: specloco {t_on * 1e6:9.1f} us/step at {N_ONLINE} envs "
