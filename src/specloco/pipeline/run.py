@@ -272,9 +272,16 @@ class Stages:
         with open(log, "a", encoding="utf-8") as fh:
             fh.write(f"\n$ {' '.join(argv)}\n")
             fh.flush()
-            proc = subprocess.Popen(argv, stdout=fh, stderr=subprocess.STDOUT, env=env)
+            proc = subprocess.Popen(argv, stdout=fh, stderr=subprocess.STDOUT, env=env, preexec_fn=_die_with_parent)
             try:
                 code = proc.wait()
+            except KeyboardInterrupt:
+                # Ctrl-C reached the child too (same process group): let it write its final checkpoint.
+                try:
+                    proc.wait(timeout=120)
+                except subprocess.TimeoutExpired:
+                    proc.kill()
+                raise
             except BaseException:
                 proc.terminate()
                 try:
@@ -310,6 +317,18 @@ class Stages:
         from specloco.eval.report import build_report
 
         return build_report(eval_dirs, out, runs=runs, ablation=ablation, config=config)
+
+
+def _die_with_parent() -> None:
+    """In the training child (Linux): get SIGTERM when ``specloco run`` dies, so no orphan keeps writing
+    into a run directory that the next invocation resumes."""
+    try:
+        import ctypes
+        import signal
+
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, int(signal.SIGTERM))  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
 
 
 def _log_tail(log: Path, n: int = 3) -> str:
