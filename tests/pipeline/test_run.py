@@ -215,3 +215,15 @@ def test_cli_errors_exit_2(tmp_path, capsys):
 
 def test_pipeline_error_is_a_specloco_error():
     assert issubclass(PipelineError, SpeclocoError)
+
+
+def test_worker_reports_bad_training_config(tmp_path):
+    import subprocess
+
+    cfg = tmp_path / "c.json"
+    cfg.write_text(json.dumps({"reward": "nonsense", "num_envs": 3}))
+    proc = subprocess.run([sys.executable, "-m", "specloco.pipeline.worker", "train", "--run-dir",
+                           str(tmp_path / "run"), "--config", str(cfg)], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2
+    assert "error:" in proc.stderr and "reward" in proc.stderr
+    assert not (tmp_path / "run").exists()

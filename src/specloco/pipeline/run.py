@@ -272,7 +272,7 @@ class Stages:
         with open(log, "a", encoding="utf-8") as fh:
             fh.write(f"\n$ {' '.join(argv)}\n")
             fh.flush()
-            proc = subprocess.Popen(argv, stdout=fh, stderr=subprocess.STDOUT, env=env, preexec_fn=_die_with_parent)
+            proc = subprocess.Popen(argv, stdout=fh, stderr=subprocess.STDOUT, env=env)
             try:
                 code = proc.wait()
             except KeyboardInterrupt:
@@ -317,18 +317,6 @@ class Stages:
         from specloco.eval.report import build_report
 
         return build_report(eval_dirs, out, runs=runs, ablation=ablation, config=config)
-
-
-def _die_with_parent() -> None:
-    """In the training child (Linux): get SIGTERM when ``specloco run`` dies, so no orphan keeps writing
-    into a run directory that the next invocation resumes."""
-    try:
-        import ctypes
-        import signal
-
-        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, int(signal.SIGTERM))  # PR_SET_PDEATHSIG
-    except (OSError, AttributeError):
-        pass
 
 
 def _log_tail(log: Path, n: int = 3) -> str:

@@ -17,7 +17,24 @@ import json
 import sys
 
 
+def _die_with_parent() -> None:
+    """Linux: get SIGTERM when the parent (``specloco run``) dies, so no orphan keeps writing into a run
+    directory that the next invocation resumes. (Done here, not in a preexec_fn: forking a
+    multithreaded JAX process to run Python code before exec can deadlock.)"""
+    try:
+        import ctypes
+        import os
+        import signal
+
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, int(signal.SIGTERM))  # PR_SET_PDEATHSIG
+        if os.getppid() == 1:  # the parent died before prctl took effect
+            sys.exit(3)
+    except (OSError, AttributeError):
+        pass
+
+
 def main(argv: list[str] | None = None) -> int:
+    _die_with_parent()
     ap = argparse.ArgumentParser(prog="python -m specloco.pipeline.worker")
     sub = ap.add_subparsers(dest="cmd", required=True)
     tr = sub.add_parser("train")
