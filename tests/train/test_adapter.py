@@ -65,7 +65,8 @@ def test_metrics_csv_has_every_eval_metric_and_no_nan(toy_run):
     rows = _rows(toy_run["run"] / "metrics.csv")
     assert [int(r["step"]) for r in rows] == [0, 240, 480, 640, 800]
     cols = rows[0].keys()
-    for c in ("eval/episode_reward", "eval/avg_episode_length", "eval/episode_reward/dist", "eval/episode_stl/toy"):
+    for c in ("eval/episode_reward", "eval/avg_episode_length", "eval/episode_reward/dist", "eval/episode_stl/toy",
+              "eval/episode_stl/huge"):
         assert c in cols
     assert "training/sps" in cols and "training/policy_loss" in cols
     for r in rows:
@@ -103,7 +104,10 @@ def test_guard_replaces_non_finite_reward_obs_and_metrics():
     state = jax.jit(env.reset)(jax.random.split(jax.random.PRNGKey(0), 3))
     state = jax.jit(env.step)(state, jnp.ones((3, 2)))
     assert np.all(np.asarray(state.reward) == 0.0)  # NaN -> 0
-    assert all(np.all(np.isfinite(np.asarray(v))) for v in state.metrics.values())
+    assert np.all(np.asarray(state.metrics["stl/toy"]) == 1.0)  # step 1
+    assert np.all(np.asarray(state.metrics["stl/huge"]) == ppo.METRIC_CLIP)  # 3e38 clipped
+    state = jax.jit(env.step)(state, jnp.ones((3, 2)))
+    assert np.all(np.asarray(state.metrics["stl/huge"]) == 0.0)  # +inf -> 0
 
 
 def test_curriculum_offset_wrapper_sets_total_steps():

@@ -35,7 +35,7 @@ class ToyEnv(Env):
     def reset(self, rng):
         x = jax.random.uniform(rng, (2,), minval=-1.0, maxval=1.0)
         obs = jnp.concatenate([x, jnp.zeros(2)])
-        metrics = {"reward/dist": jnp.zeros(()), "stl/toy": jnp.zeros(())}
+        metrics = {"reward/dist": jnp.zeros(()), "stl/toy": jnp.zeros(()), "stl/huge": jnp.zeros(())}
         info = {"t": jnp.zeros((), jnp.int32), "total_steps": jnp.zeros((), jnp.int32)}
         return State(pipeline_state=obs, obs=obs, reward=jnp.zeros(()), done=jnp.zeros(()), metrics=metrics, info=info)
 
@@ -50,7 +50,8 @@ class ToyEnv(Env):
             reward = jnp.where(t % self.nan_every == 0, jnp.nan, reward)
         obs = jnp.concatenate([x, v])
         metrics = dict(state.metrics)
-        metrics.update({"reward/dist": -dist, "stl/toy": jnp.where(t % 3 == 0, jnp.nan, 1.0)})
+        metrics.update({"reward/dist": -dist, "stl/toy": jnp.where(t % 3 == 0, jnp.nan, 1.0),
+                        "stl/huge": jnp.where(t % 2 == 0, jnp.inf, 3e38)})
         info = dict(state.info, t=t, total_steps=state.info["total_steps"] + 1)
         done = (dist > 9.0).astype(jnp.float32)
         return state.replace(pipeline_state=obs, obs=obs, reward=reward, done=done, metrics=metrics, info=info)
@@ -64,7 +65,7 @@ def toy_factory(nan_every: int = 0, record: list | None = None):
             record.append(step_offset)
         env = ToyEnv(nan_every)
         return EnvBundle(env=env, total_steps_offset=step_offset // cfg.num_envs, env_config={"toy": True},
-                         reward_name="toy", metric_names=("reward/dist", "stl/toy"))
+                         reward_name="toy", metric_names=("reward/dist", "stl/toy", "stl/huge"))
 
     return factory
 

@@ -19,7 +19,7 @@ How brax is driven (and why):
 
 * The env is wrapped like brax's default training wrapper (domain randomisation vmap, episode time
   limit, auto-reset) plus a guard that replaces non-finite rewards, observations and metrics by 0
-  before anything reaches PPO, and — on a resumed run with the curriculum on — a wrapper that starts
+  before anything reaches PPO (and clips logged metrics to ±1e9, so episode sums stay finite), and — on a resumed run with the curriculum on — a wrapper that starts
   every env's ``total_steps`` where the previous segment left it.
 * Brax counts env steps from 0 in every ``ppo.train`` call and only restores parameters, so a resumed
   segment is trained for the remaining budget and every step it reports is offset by the steps done
@@ -146,18 +146,23 @@ def _finite(x):
     return jnp.nan_to_num(x, nan=0.0, posinf=0.0, neginf=0.0)
 
 
+METRIC_CLIP = 1e9  # logged metrics are clipped so that their episode sums stay finite in float32
+
+
 def _guard(state):
     import jax
+    import jax.numpy as jnp
 
-    return state.replace(reward=_finite(state.reward), obs=jax.tree_util.tree_map(_finite, state.obs),
-                         metrics={k: _finite(v) for k, v in state.metrics.items()})
+    return state.replace(
+        reward=_finite(state.reward), obs=jax.tree_util.tree_map(_finite, state.obs),
+        metrics={k: jnp.clip(_finite(v), -METRIC_CLIP, METRIC_CLIP) for k, v in state.metrics.items()})
 
 
 def _wrappers():
     from brax.envs.base import Wrapper
 
     class FiniteGuard(Wrapper):
-        """Replaces non-finite rewards, observations and metrics by 0 (batched states)."""
+        """Replaces non-finite rewards, observations and metrics by 0 (batched states); clips metrics."""
 
         def reset(self, rng):
             return _guard(self.env.reset(rng))

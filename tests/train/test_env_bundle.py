@@ -1,0 +1,60 @@
+"""How a TrainConfig becomes the env brax trains on: curriculum from the budget, resume offsets, DR keys."""
+
+from __future__ import annotations
+
+import jax
+import numpy as np
+
+from specloco.rewards import ZeroReward
+from specloco.train import preset
+from specloco.train.ppo import _fixed_key_randomization, make_env
+
+
+def test_gait_agnostic_curriculum_follows_the_budget():
+    cfg = preset("smoke", setting="ga", num_timesteps=80_000, curriculum_stage_steps=10_000)
+    b = make_env(cfg, 0, reward=ZeroReward())
+    cu = b.env.config.curriculum
+    # 10 000 env steps per stage over 32 envs = 312 per-env steps per stage
+    assert cu.enabled and cu.steps_per_stage == 10_000 // 32 == 312 and cu.start_level == 0
+    assert b.total_steps_offset == 0
+    # evaluation: curriculum off, the last stage's top speed
+    assert not b.eval_env.config.curriculum.enabled
+    assert b.eval_env.config.command.vx_max == cu.vx_max_stages[-1] == 1.9
+
+
+def test_resume_places_the_curriculum_where_the_run_stands():
+    cfg = preset("smoke", setting="ga", num_timesteps=80_000, curriculum_stage_steps=10_000)
+    b = make_env(cfg, 25_600, reward=ZeroReward())
+    # 25 600 env steps / 32 envs = 800 per-env steps: level 800 // 312 = 2 once the envs step
+    assert b.total_steps_offset == 800 and b.env.config.curriculum.steps_per_stage == 312
+    assert b.env.config.curriculum.start_level == 0
+    assert int(b.env._level(np.int32(b.total_steps_offset + 1))) == 2
+
+
+def test_gait_aware_has_no_curriculum_and_no_offset():
+    b = make_env(preset("smoke", setting="mg"), 50_000, reward=ZeroReward())
+    assert not b.env.config.curriculum.enabled and b.total_steps_offset == 0 and b.eval_env is None
+    assert b.env.observation_size == 510 and b.randomization_fn is not None
+
+
+def test_env_overrides_and_dr_switch():
+    cfg = preset("smoke", env_overrides={"noise.obs": 0.001, "push.kick_vel": 0.001}, domain_randomization=False)
+    b = make_env(cfg, 0, reward=ZeroReward())
+    assert b.env.config.noise.obs == 0.001 and b.env.config.push.kick_vel == 0.001
+    assert b.randomization_fn is None
+
+
+def test_domain_randomisation_keys_come_from_the_run_seed():
+    seen = []
+
+    def fake(sys, rng):
+        seen.append(np.asarray(rng))
+        return sys, None
+
+    brax_keys_a = jax.random.split(jax.random.PRNGKey(1), 4)
+    brax_keys_b = jax.random.split(jax.random.PRNGKey(2), 4)
+    _fixed_key_randomization(fake, None, brax_keys_a, seed=7)
+    _fixed_key_randomization(fake, None, brax_keys_b, seed=7)
+    _fixed_key_randomization(fake, None, brax_keys_a, seed=8)
+    np.testing.assert_array_equal(seen[0], seen[1])  # brax's per-call key does not matter
+    assert seen[0].shape == (4, 2) and not np.array_equal(seen[0], seen[2])  # the run's seed does
