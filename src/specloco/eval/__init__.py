@@ -9,7 +9,12 @@ Typical use by an evaluation loop::
     result.write_json(out / "metrics.json"); result.write_csv(out / "metrics.csv")
     ev.write_speed_tables([result, ...], report_dir, "table2_mg")
 
-``plots`` (matplotlib) and ``video`` (mujoco, GL) are loaded on first use.
+``plots`` (matplotlib) and ``video`` (mujoco, GL) are loaded on first use, as are the MJX evaluation
+protocol (``rollout``: ``EvalConfig``, ``evaluate``, ``scripted_actor``, ``policy_actor``,
+``write_eval_dir``) and the report builder (``report``: ``build_report``, ``ReportConfig``)::
+
+    run = ev.evaluate(ev.scripted_actor(), ev.EvalConfig(setting="mg", speeds=(0.5, 1.0)))
+    ev.write_eval_dir(run, "runs/x/eval/scripted")
 """
 
 from __future__ import annotations
@@ -53,6 +58,17 @@ _LAZY = {
     "VideoResult": "specloco.eval.video",
     "render_video": "specloco.eval.video",
     "gl_backend": "specloco.eval.video",
+    "PAPER_SPEEDS": "specloco.eval.rollout",
+    "Actor": "specloco.eval.rollout",
+    "EvalConfig": "specloco.eval.rollout",
+    "EvalRun": "specloco.eval.rollout",
+    "evaluate": "specloco.eval.rollout",
+    "make_env": "specloco.eval.rollout",
+    "policy_actor": "specloco.eval.rollout",
+    "scripted_actor": "specloco.eval.rollout",
+    "write_eval_dir": "specloco.eval.rollout",
+    "ReportConfig": "specloco.eval.report",
+    "build_report": "specloco.eval.report",
 }
 
 __all__ = [

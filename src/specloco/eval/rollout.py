@@ -363,6 +363,8 @@ def _build_runner(env, actor: Actor, rollouts: int, chunk: int, dr: bool, init_n
 
     def per_env(fn, in_axes):
         def wrapped(sys, *args):
+            if sys is None:  # no domain randomisation: the env's own model
+                return fn(*args)
             old = env.sys
             env.sys = sys
             try:
@@ -387,21 +389,17 @@ def _build_runner(env, actor: Actor, rollouts: int, chunk: int, dr: bool, init_n
     def step_one(s, a):
         return env.step(s, a)
 
-    in_axes = None  # unbatched model without DR
-
-    def sys_for(keys):
-        if dr:
-            sys_v, axes = randomization_fn(env.sys, keys, env.config.dr)
-            return sys_v, axes
-        return env.sys, None
-
+    # With DR, a batched model (one friction and kp per rollout) travels in the carry; without, None.
+    in_axes = None
     if dr:
         _, in_axes = randomization_fn(env.sys, jax.random.split(jax.random.PRNGKey(0), rollouts), env.config.dr)
     v_reset = per_env(reset_one, in_axes)
     v_step = per_env(step_one, in_axes)
 
     def init(consts, keys, commands):
-        sys_v, _ = sys_for(jax.vmap(lambda k: jax.random.fold_in(k, 7))(keys))
+        sys_v = None
+        if dr:
+            sys_v = randomization_fn(env.sys, jax.vmap(lambda k: jax.random.fold_in(k, 7))(keys), env.config.dr)[0]
         state = v_reset(sys_v, keys, commands)
         carry = actor.init(consts, keys, commands, state)
         alive = jnp.ones((rollouts,), bool)
