@@ -144,6 +144,16 @@ def test_load_policy_is_deterministic_jittable_and_matches_numpy(toy_run):
     assert meta.policy_hidden_layer_sizes == (16, 16)
 
 
+def test_stochastic_policy_samples_around_the_mode(toy_run):
+    run = toy_run["run"]
+    sample = jax.jit(load_policy(run, deterministic=False))
+    obs = jnp.zeros((256, 4))
+    a1 = np.asarray(sample(obs, jax.random.PRNGKey(1)))
+    a2 = np.asarray(sample(obs, jax.random.PRNGKey(2)))
+    assert a1.shape == (256, 2) and np.all(np.abs(a1) <= 1.0) and not np.array_equal(a1, a2)
+    np.testing.assert_array_equal(a1, np.asarray(sample(obs, jax.random.PRNGKey(1))))
+
+
 def test_load_policy_from_a_checkpoint_folder(toy_run):
     run = toy_run["run"]
     ck = list_checkpoints(run)[2]
@@ -205,3 +215,35 @@ def test_runs_with_the_shim_when_jax_lacks_device_put_replicated(tmp_path):
         assert jax.device_put_replicated.__module__ == "specloco.train.compat"
     assert res.status == "complete" and res.steps == 160
     assert "device_put_replicated" in json.loads((tmp_path / "r" / "run.json").read_text())["compat"]
+
+
+def test_sigint_in_a_running_process_writes_a_final_checkpoint(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    run = tmp_path / "run"
+    script = Path(__file__).resolve().parent / "train_toy_main.py"
+    proc = subprocess.Popen([sys.executable, str(script), str(run)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True, env={**os.environ, "JAX_PLATFORMS": "cpu"})
+    try:
+        deadline = time.monotonic() + 300
+        while time.monotonic() < deadline and len(list_checkpoints(run)) < 3:
+            if proc.poll() is not None:
+                break
+            time.sleep(0.5)
+        assert proc.poll() is None, proc.stdout.read()
+        proc.send_signal(signal.SIGINT)
+        out, _ = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 130, out
+    state = json.loads((run / "run.json").read_text())
+    assert state["status"] == "interrupted" and 0 < state["steps"] < 80 * 400
+    last = list_checkpoints(run)[-1]
+    assert last.step == state["steps"] and last.meta["reason"] == "interrupt"
+    assert read_policy_meta(run).step == state["steps"]
+    assert f"RESULT status=interrupted steps={state['steps']}" in out

@@ -31,11 +31,11 @@ def resume(*args, **kwargs):
     return _resume(*args, **kwargs)
 
 
-def load_policy(path):
+def load_policy(path, deterministic: bool = True):
     """See :func:`specloco.train.policy.load_policy`."""
     from specloco.train.policy import load_policy as _load
 
-    return _load(path)
+    return _load(path, deterministic=deterministic)
 
 
 def read_policy_meta(path):

@@ -157,15 +157,18 @@ def read_policy_meta(path: str | Path) -> PolicyMeta:
         raise RunDirError(f"cannot read {p / 'meta.json'}: {err}") from None
 
 
-def load_policy(path: str | Path) -> Callable[[jax.Array], jax.Array]:
-    """Deterministic policy ``fn(obs) -> action`` of a run (pure; wrap it in ``jax.jit``).
+def load_policy(path: str | Path, deterministic: bool = True) -> Callable[..., jax.Array]:
+    """The policy of a run as a pure function (wrap it in ``jax.jit``).
 
     Args:
       path: a run directory (its ``policy.msgpack``: the latest parameters), a ``policy.msgpack`` file,
         or a checkpoint folder ``RUN_DIR/checkpoints/<step>/``.
+      deterministic: True (default): ``fn(obs) -> action``, the mode of brax's tanh-normal policy
+        (tanh of the mean). False: ``fn(obs, key) -> action``, a sample (what brax's default
+        inference, and so the paper's evaluators, used).
 
     Returns:
-      ``fn(obs)`` mapping (..., observation_size) float32 observations to (..., action_size) actions in
+      ``fn`` mapping (..., observation_size) float32 observations to (..., action_size) actions in
       [-1, 1]. It carries ``fn.meta`` (:class:`PolicyMeta`).
 
     Raises:
@@ -179,14 +182,22 @@ def load_policy(path: str | Path) -> Callable[[jax.Array], jax.Array]:
 
     net = _networks(meta)
     params = jax.tree_util.tree_map(jnp.asarray, params)
-    inference = ppo_networks.make_inference_fn(net)(params, deterministic=True)
-    key = jax.random.PRNGKey(0)  # unused by the deterministic policy
+    inference = ppo_networks.make_inference_fn(net)(params, deterministic=deterministic)
 
-    def policy(obs: jax.Array) -> jax.Array:
+    def check(obs):
         obs = jnp.asarray(obs, jnp.float32)
         if obs.shape[-1] != meta.observation_size:
             raise TrainError(f"policy expects observations of size {meta.observation_size}, got shape {obs.shape}")
-        return inference(obs, key)[0]
+        return obs
+
+    if deterministic:
+        key0 = jax.random.PRNGKey(0)  # unused by the deterministic policy
+
+        def policy(obs: jax.Array) -> jax.Array:
+            return inference(check(obs), key0)[0]
+    else:
+        def policy(obs: jax.Array, key: jax.Array) -> jax.Array:
+            return inference(check(obs), key)[0]
 
     policy.meta = meta  # type: ignore[attr-defined]
     return policy

@@ -1,0 +1,25 @@
+"""Run a long toy training in a child process (for the Ctrl-C test): python train_toy_main.py RUN_DIR."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from train_toy import toy_factory  # noqa: E402
+
+from specloco.train import preset, train  # noqa: E402
+
+
+def main() -> int:
+    cfg = preset("smoke", num_envs=8, batch_size=8, num_minibatches=2, unroll_length=5, num_timesteps=80 * 400,
+                 eval_every=80, episode_length=20, num_eval_envs=4, policy_hidden_layer_sizes=(16,),
+                 value_hidden_layer_sizes=(16,))
+    res = train(cfg, sys.argv[1], env_factory=toy_factory(), progress=False)
+    print(f"RESULT status={res.status} steps={res.steps}", flush=True)
+    return 130 if res.status == "interrupted" else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
