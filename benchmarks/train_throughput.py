@@ -6,7 +6,7 @@ Three figures, each measured side by side in one process:
    the heuristic reward and with the STL reward of the full gait-aware human spec set at H = 30.
    Each run trains ``--epochs`` epochs of ``--epoch-batches`` PPO batches through the same adapter as
    ``specloco train`` (no evaluation episodes); the first epoch holds the compilation and is not
-   counted.
+   counted. The two rewards alternate for ``--ppo-repeats`` rounds and the best round counts.
 2. **Env step** with the STL reward (H = 30) vs the physics-only step (the MJX substeps alone, as in
    ``env_throughput.py``); the env step with a zero reward is printed too, so the reward's own share
    is visible.
@@ -19,8 +19,8 @@ ratios use process CPU time, which other load on a shared machine barely disturb
 
 Last line: ``RESULT stl_over_heuristic=<x> stl_env_over_physics=<y> h30_over_h1=<z>``.
 
-Usage: python benchmarks/train_throughput.py [--preset smoke] [--envs N] [--epochs 3] [--epoch-batches 8]
-       [--env-steps 200] [--unroll 20] [--repeats 3]
+Usage: python benchmarks/train_throughput.py [--preset smoke] [--envs N] [--epochs 3] [--epoch-batches 16]
+       [--ppo-repeats 2] [--env-steps 200] [--unroll 20] [--repeats 3] [--skip-ppo]
 """
 
 from __future__ import annotations
@@ -143,7 +143,8 @@ def main() -> None:
     p.add_argument("--preset", default="smoke")
     p.add_argument("--envs", type=int, default=None, help="training envs (default: the preset's)")
     p.add_argument("--epochs", type=int, default=3, help="training epochs per run (the first is not counted)")
-    p.add_argument("--epoch-batches", type=int, default=8, help="PPO batches per epoch")
+    p.add_argument("--epoch-batches", type=int, default=16, help="PPO batches per epoch")
+    p.add_argument("--ppo-repeats", type=int, default=2, help="interleaved training runs per reward (best counts)")
     p.add_argument("--env-envs", type=int, default=128, help="envs of the env-step figures")
     p.add_argument("--env-steps", type=int, default=200, help="control steps timed per env variant and round")
     p.add_argument("--unroll", type=int, default=20)
@@ -172,11 +173,15 @@ def main() -> None:
         epoch = base.steps_per_batch * args.epoch_batches
         cfg = base.replace(eval_every=epoch, num_timesteps=epoch * args.epochs, run_evals=False,
                            log_training_metrics=False)
-        rates = {}
-        for name, reward in (("heuristic", HeuristicReward()), ("stl_h30", stl30)):
-            w, c, _ = ppo_rate(cfg, reward, args.epochs)
-            rates[name] = (w, c)
-            print(f"ppo preset={args.preset} envs={cfg.num_envs} reward={name} steps_per_s={w:.0f} "
+        rates = {"heuristic": (0.0, 0.0), "stl_h30": (0.0, 0.0)}
+        for r in range(args.ppo_repeats):  # interleaved runs (later ones load the compiled programs); best counts
+            for name, reward in (("heuristic", HeuristicReward()), ("stl_h30", stl30)):
+                w, c, _ = ppo_rate(cfg, reward, args.epochs)
+                rates[name] = (max(rates[name][0], w), max(rates[name][1], c))
+                print(f"ppo round={r} preset={args.preset} envs={cfg.num_envs} reward={name} steps_per_s={w:.0f} "
+                      f"steps_per_cpu_s={c:.0f}", flush=True)
+        for name, (w, c) in rates.items():
+            print(f"ppo preset={args.preset} envs={cfg.num_envs} reward={name} best steps_per_s={w:.0f} "
                   f"steps_per_cpu_s={c:.0f} device={platform}", flush=True)
         ratio_train = pick(rates["stl_h30"]) / pick(rates["heuristic"])
         print(f"ratio stl_over_heuristic wall={rates['stl_h30'][0] / rates['heuristic'][0]:.3f} "
