@@ -270,3 +270,18 @@ def test_oracle_switches_experts_by_commanded_regime(policy_dirs, env):
     np.testing.assert_allclose(np.asarray(act), np.asarray(jnp.stack([a_s[0], a_p[1], a_s[2]])), atol=1e-6)
     with pytest.raises(ExpertError, match="unknown regime"):
         oracle_actor({"gallop": "scripted"}, obs_size=env.observation_size, rollouts=3)
+
+
+def test_stochastic_policy_actor_samples_with_the_step_key(policy_dirs, env):
+    import jax
+    import jax.numpy as jnp
+
+    a = ro.policy_actor(policy_dirs[0], obs_size=env.observation_size, rollouts=2, stochastic=True)
+    det = ro.policy_actor(policy_dirs[0], obs_size=env.observation_size, rollouts=2)
+    assert a.signature != det.signature and a.meta["deterministic"] is False
+    state = type("S", (), {"obs": jnp.zeros((2, env.observation_size))})()
+    _, x = a.act(a.consts, jnp.zeros(2), state, jax.random.PRNGKey(1))
+    _, y = a.act(a.consts, jnp.zeros(2), state, jax.random.PRNGKey(2))
+    _, z = det.act(det.consts, jnp.zeros(2), state, None)
+    assert not np.allclose(np.asarray(x), np.asarray(y))
+    assert np.all(np.abs(np.asarray(x)) <= 1.0) and not np.allclose(np.asarray(x), np.asarray(z))
