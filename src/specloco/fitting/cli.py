@@ -6,6 +6,7 @@ import os
 import tempfile
 from pathlib import Path
 
+from specloco._io import default_mode
 from specloco.data.dataset import load_dataset
 from specloco.fitting.filtering import RULES, FilterConfig, filter_spec_set, render_report
 from specloco.fitting.thresholds import DEFAULT_WARMUP, FitConfig, FitError, fit_spec_set
@@ -94,6 +95,7 @@ def _filter(args) -> int:
     report.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=report.parent, prefix=f".{report.name}.", suffix=".tmp")
     try:
+        os.fchmod(fd, default_mode())
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
             fh.write(text)
         save_spec_set(result.spec_set, out)

@@ -11,9 +11,10 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import tempfile
 from pathlib import Path
 from typing import Any
+
+from specloco._io import atomic_write_text
 
 #: Bump when the meaning of a cached record changes; old entries then simply stop matching.
 CACHE_SCHEMA_VERSION = 1
@@ -40,23 +41,6 @@ def sha256_text(text: str) -> str:
 def request_key(payload: dict[str, Any]) -> str:
     """The cache key of a request payload (any JSON-able dict)."""
     return sha256_text(canonical_json({"cache_schema": CACHE_SCHEMA_VERSION, **payload}))
-
-
-def atomic_write_text(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` via a temporary file in the same folder and ``os.replace``."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
 
 
 class ResponseCache:

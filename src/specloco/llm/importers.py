@@ -1084,7 +1084,7 @@ def _load_source(source: Any) -> tuple[Any, str, str]:
 def write_import(result: ImportResult, out: str | Path) -> tuple[Path | None, Path, Path]:
     """Write the spec set (if any) to ``out`` and the report beside it (``<stem>.import-report.md``
     and ``.json``); returns the three paths (the first is ``None`` when nothing was imported)."""
-    from specloco.llm.cache import atomic_write_text
+    from specloco._io import atomic_write_text
     from specloco.stl import save_spec_set
 
     out = Path(out)

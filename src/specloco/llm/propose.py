@@ -28,7 +28,8 @@ from pathlib import Path
 from typing import Any, Callable, Collection
 
 from specloco.llm.aliases import lookup_alias
-from specloco.llm.cache import atomic_write_text, sha256_text
+from specloco._io import atomic_write_text
+from specloco.llm.cache import sha256_text
 from specloco.llm.client import ChatClient, ChatRequest, ChatResponse
 from specloco.llm.errors import LLMConfigError, LLMResponseError, SpecGenerationError
 from specloco.llm.extract import extract_json

@@ -14,7 +14,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from specloco.llm.cache import atomic_write_text, sha256_text
+from specloco._io import atomic_write_text
+from specloco.llm.cache import sha256_text
 from specloco.llm.client import ChatClient, ChatRequest
 from specloco.llm.errors import LLMConfigError, LLMError, LLMResponseError
 from specloco.llm.extract import extract_code

@@ -17,10 +17,11 @@ import datetime as _dt
 import hashlib
 import json
 import os
-import tempfile
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
+
+from specloco._io import atomic_write_text
 
 FORMAT = "specloco-run-manifest/1"
 _SKIP_NAMES = ("tb",)  # TensorBoard events change on every write and are not results
@@ -110,12 +111,4 @@ class Manifest:
     def save(self) -> None:
         self.root.mkdir(parents=True, exist_ok=True)
         text = json.dumps({"format": FORMAT, "stages": self.stages}, indent=1, sort_keys=True)
-        fd, tmp = tempfile.mkstemp(prefix=".manifest.", suffix=".tmp", dir=self.root)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as fh:
-                fh.write(text + "\n")
-            os.replace(tmp, self.path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
+        atomic_write_text(self.path, text + "\n")

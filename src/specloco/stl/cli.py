@@ -16,7 +16,8 @@ from specloco.stl.errors import SpecError, TraceError, UnboundParameterError
 from specloco.stl.parse import parse_formula
 from specloco.stl.printer import format_formula
 from specloco.stl.robustness import compile_formula
-from specloco.stl.specset import atomic_write_text, load_spec_set
+from specloco._io import atomic_write_text
+from specloco.stl.specset import load_spec_set
 
 
 def register(subparsers) -> None:

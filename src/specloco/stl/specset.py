@@ -31,7 +31,6 @@ import dataclasses
 import math
 import os
 import re
-import tempfile
 from collections.abc import Collection, Mapping
 from importlib import resources
 from pathlib import Path
@@ -39,6 +38,7 @@ from typing import Any
 
 import yaml
 
+from specloco._io import atomic_write_text
 from specloco.stl import ast
 from specloco.stl.errors import SpecError, SpecSetError, UnboundParameterError, UnknownSignalError
 from specloco.stl.parse import parse_formula
@@ -321,18 +321,6 @@ def save_spec_set(spec_set: SpecSet, path: str | os.PathLike) -> Path:
     text = yaml.safe_dump(spec_set.to_dict(), sort_keys=False, allow_unicode=True, width=100)
     atomic_write_text(path, text)
     return path
-
-
-def atomic_write_text(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 # ------------------------------------------------------------------------------------------
