@@ -59,6 +59,10 @@ def test_fresh_run_writes_the_run_directory(toy_run):
         assert (run / name).is_file(), name
     assert any((run / "tb").iterdir())
     assert toy_run["snapshot"]["checkpoints"] == [0, 240, 480]
+    from specloco._io import default_mode
+
+    for name in ("config.yaml", "run.json", "metrics.csv", "policy.msgpack", "checkpoints/000000000480/meta.json"):
+        assert (run / name).stat().st_mode & 0o777 == default_mode(), name  # not mkstemp's 0600
 
 
 def test_metrics_csv_has_every_eval_metric_and_no_nan(toy_run):

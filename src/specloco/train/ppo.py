@@ -49,9 +49,10 @@ from typing import Any, Callable
 import numpy as np
 import yaml
 
+from specloco._io import atomic_write_text
 from specloco.train import compat
 from specloco.train.checkpoints import (
-    POLICY_FILE, atomic_write_text, latest_checkpoint, load_checkpoint_params, save_checkpoint, save_policy_file,
+    POLICY_FILE, latest_checkpoint, load_checkpoint_params, save_checkpoint, save_policy_file,
     read_json, to_device, write_json,
 )
 from specloco.train.config import (
