@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed-test
 export JAX_COMPILATION_CACHE_DIR ?= $(CURDIR)/.cache/jax
 export JAX_PLATFORMS ?= cpu
 
-.PHONY: demo test bench clean
+.PHONY: demo test test-slow bench clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -17,8 +17,12 @@ $(STAMP): pyproject.toml
 demo: $(STAMP)
 	$(BIN)/specloco run --preset smoke --setting mg --methods gpt55,qwen,oracle --out runs/demo
 
+# The fast suite; `make test-slow` runs the few long tests (training, collection end to end).
 test: $(STAMP)
-	$(BIN)/python -m pytest -q tests
+	$(BIN)/python -m pytest -q -m "not slow" --durations=10 tests
+
+test-slow: $(STAMP)
+	$(BIN)/python -m pytest -q -m slow --durations=10 tests
 
 bench: $(STAMP)
 	@for b in benchmarks/*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
