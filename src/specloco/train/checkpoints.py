@@ -19,8 +19,11 @@ paper's code did at every curriculum stage).
 from __future__ import annotations
 
 import json
+import os
 import shutil
+import tempfile
 import time
+import uuid
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -93,6 +96,12 @@ class Checkpoint:
         return self.path / "params"
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def save_checkpoint(run_dir: Path, step: int, params: Any, meta: dict[str, Any]) -> Checkpoint:
     """Write ``params`` (brax's (normalizer, policy, value)) at global env step ``step``.
 
@@ -101,15 +110,29 @@ def save_checkpoint(run_dir: Path, step: int, params: Any, meta: dict[str, Any])
     from flax.training import orbax_utils
     from orbax import checkpoint as ocp
 
-    folder = Path(run_dir) / CHECKPOINT_DIR / f"{int(step):012d}"
-    if folder.exists():
-        shutil.rmtree(folder)
-    folder.mkdir(parents=True)
-    host = to_host(params)
-    ocp.PyTreeCheckpointer().save(folder / "params", host, save_args=orbax_utils.save_args_from_target(host))
-    meta = {"format": "specloco-checkpoint", "version": FORMAT_VERSION, **meta, "step": int(step),
-            "time": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
-    write_json(folder / "meta.json", meta)
+    root = Path(run_dir) / CHECKPOINT_DIR
+    root.mkdir(parents=True, exist_ok=True)
+    folder = root / f"{int(step):012d}"
+    # Written into a fresh hidden folder and renamed into place, so an interrupted save (Ctrl-C while
+    # orbax's writer threads run) never leaves a half checkpoint, nor collides with the next save.
+    tmp = Path(tempfile.mkdtemp(dir=root, prefix=f".{folder.name}.", suffix=".tmp"))
+    try:
+        os.chmod(tmp, 0o777 & ~_umask())
+        host = to_host(params)
+        ocp.PyTreeCheckpointer().save(tmp / "params", host, save_args=orbax_utils.save_args_from_target(host))
+        meta = {"format": "specloco-checkpoint", "version": FORMAT_VERSION, **meta, "step": int(step),
+                "time": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+        write_json(tmp / "meta.json", meta)
+        old = None
+        if folder.exists():
+            old = root / f".{folder.name}.old-{uuid.uuid4().hex[:8]}"
+            folder.rename(old)
+        tmp.rename(folder)
+        if old is not None:
+            shutil.rmtree(old, ignore_errors=True)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
     return Checkpoint(folder, int(step), meta)
 
 
