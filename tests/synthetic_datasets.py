@@ -1,4 +1,4 @@
-"""Synthetic expert datasets for the fitting/filtering tests (no env needed)."""
+"""Synthetic expert datasets shared by the data and fitting tests (no env needed); a pytest plugin."""
 
 from __future__ import annotations
 
