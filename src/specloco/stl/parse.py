@@ -7,7 +7,6 @@ The grammar (``grammar.lark``) accepts the spellings LLMs and STL tools use; see
 from __future__ import annotations
 
 import functools
-import math
 from importlib import resources
 
 import lark
@@ -229,6 +228,3 @@ def parse_formula(text: str) -> ast.Formula:
         )
     return node
 
-
-def is_finite_number(value: float) -> bool:
-    return isinstance(value, (int, float)) and math.isfinite(value)
