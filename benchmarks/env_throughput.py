@@ -26,7 +26,7 @@ os.environ.setdefault("JAX_COMPILATION_CACHE_DIR", str(Path(__file__).resolve().
 import jax  # noqa: E402
 import jax.numpy as jnp  # noqa: E402
 
-from specloco.env.joystick import BarkourJoystick, default_config, randomization_fn  # noqa: E402
+from specloco.env.joystick import BarkourJoystick, default_config, on_model, randomization_fn  # noqa: E402
 from specloco.rewards import HeuristicReward, ZeroReward  # noqa: E402
 
 
@@ -34,14 +34,7 @@ def _make_runner(env: BarkourJoystick, num_envs: int, unroll: int, physics_only:
     sys_v, in_axes = randomization_fn(env.sys, jax.random.split(jax.random.PRNGKey(1), num_envs), env.config.dr)
 
     def on_sys(fn):
-        def wrapped(sys, *args):
-            old = env.sys
-            env.sys = sys
-            try:
-                return fn(*args)
-            finally:
-                env.sys = old
-        return wrapped
+        return on_model(env, fn)
 
     v_reset = jax.vmap(on_sys(env.reset), in_axes=(in_axes, 0))
     if physics_only:

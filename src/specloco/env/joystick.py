@@ -678,6 +678,21 @@ class RolloutResult:
         }
 
 
+def on_model(env: "BarkourJoystick", fn: Callable[..., Any]) -> Callable[..., Any]:
+    """``fn(*args)`` run with ``env.sys`` swapped for a first argument ``sys`` (for vmapping over
+    domain-randomised models, as Brax's DR wrapper does)."""
+
+    def wrapped(sys, *args):
+        old = env.sys
+        env.sys = sys
+        try:
+            return fn(*args)
+        finally:
+            env.sys = old
+
+    return wrapped
+
+
 def rollout(
     env: BarkourJoystick,
     policy: str | Callable[[jax.Array, jax.Array], jax.Array] = "zero",
@@ -718,14 +733,7 @@ def rollout(
         sys_v, in_axes = env.sys, None
 
     def with_sys(fn):
-        def wrapped(sys, *args):
-            old = env.sys
-            env.sys = sys
-            try:
-                return fn(*args)
-            finally:
-                env.sys = old
-        return jax.vmap(wrapped, in_axes=(in_axes,) + (0,) * fn.__code__.co_argcount)
+        return jax.vmap(on_model(env, fn), in_axes=(in_axes,) + (0,) * fn.__code__.co_argcount)
 
     v_reset = with_sys(lambda k: env.reset(k))
     v_step = with_sys(lambda s, a: env.step(s, a))
