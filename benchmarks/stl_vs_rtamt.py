@@ -40,14 +40,29 @@ T, N_OFFLINE, N_ONLINE, ONLINE_STEPS = 500, 256, 4096, 200
 CLOCK = time.process_time
 
 
+MIN_BLOCK_S = 0.1
+
+
+def timed_block(fn, calls: int) -> float:
+    """Clock time per call of ``calls`` back-to-back calls."""
+    t0 = CLOCK()
+    for _ in range(calls):
+        fn()
+    return (CLOCK() - t0) / calls
+
+
+def calls_per_block(fn) -> int:
+    """Calls that fill MIN_BLOCK_S of wall time. Short blocks mislead the CPU clock: the kernel
+    charges a running XLA worker thread's time only at scheduler ticks."""
+    t0 = time.perf_counter()
+    fn()
+    return max(1, int(MIN_BLOCK_S / max(time.perf_counter() - t0, 1e-6)))
+
+
 def best_time(fn, repeats=5):
     fn()  # warm-up / compile
-    times = []
-    for _ in range(repeats):
-        t0 = CLOCK()
-        fn()
-        times.append(CLOCK() - t0)
-    return min(times)
+    calls = calls_per_block(fn)
+    return min(timed_block(fn, calls) for _ in range(repeats))
 
 
 def rtamt_spec(text, h):
@@ -66,6 +81,7 @@ def main() -> None:
     CLOCK = time.process_time if parser.parse_args().clock == "cpu" else time.perf_counter
     rng = np.random.default_rng(0)
     data = {s: rng.normal(size=(N_OFFLINE, T)).astype(np.float32) for s in SIGNALS}
+    device_data = {s: jnp.asarray(v) for s, v in data.items()}  # traces live on the device, as in fitting
     online_data = jnp.asarray(rng.normal(size=(ONLINE_STEPS, N_ONLINE, len(SIGNALS))).astype(np.float32))
     offline_ratios, online_ratios, h_ratios = [], [], []
     for name, (ours_text, rtamt_text) in FORMULAS.items():
@@ -73,17 +89,17 @@ def main() -> None:
         for h in HORIZONS:
             compiled = compile_formula(ours_text, SIGNALS, horizon=h)
             offline = jax.jit(compiled.robustness)
-            t_ours = best_time(lambda: offline(data).block_until_ready())
+            t_ours = best_time(lambda: offline(device_data).block_until_ready(), repeats=30)
             ours_rate = N_OFFLINE * T / t_ours
 
-            traces = 2
+            traces = 4
 
             def run_rtamt():
                 for b in range(traces):
                     spec = rtamt_spec(rtamt_text, h)
                     spec.evaluate({"time": list(range(T)), **{s: data[s][b].tolist() for s in SIGNALS}})
 
-            rt_rate = traces * T / best_time(run_rtamt, repeats=1)
+            rt_rate = traces * T / best_time(run_rtamt, repeats=3)
             offline_ratios.append(ours_rate / rt_rate)
             print(f"offline {name:7s} H={h:2d}: specloco {ours_rate:12.0f} samples/s  rtamt {rt_rate:9.0f} samples/s  "
                   f"speedup {ours_rate / rt_rate:9.0f}x")
@@ -93,16 +109,15 @@ def main() -> None:
 
             scan = jax.jit(lambda st, xs, step=step: jax.lax.scan(step, st, xs)[1])
             init = compiled.init((N_ONLINE,))
-            scan(init, online_data).block_until_ready()
-            online_fns[h] = (scan, init)
+            run = lambda scan=scan, init=init: scan(init, online_data).block_until_ready()  # noqa: E731
+            run()
+            online_fns[h] = (run, calls_per_block(run))
 
         # Interleaved rounds, best per H: load on a shared machine hits every H alike.
         online_cost = {h: float("inf") for h in HORIZONS}
         for _ in range(5):
-            for h, (scan, init) in online_fns.items():
-                t0 = CLOCK()
-                scan(init, online_data).block_until_ready()
-                online_cost[h] = min(online_cost[h], (CLOCK() - t0) / ONLINE_STEPS)
+            for h, (run, calls) in online_fns.items():
+                online_cost[h] = min(online_cost[h], timed_block(run, calls) / ONLINE_STEPS)
         for h in HORIZONS:
             xs = rng.normal(size=(1000, len(SIGNALS))).tolist()
 
@@ -111,7 +126,7 @@ def main() -> None:
                 for i, row in enumerate(xs):
                     spec.update(i, list(zip(SIGNALS, row)))
 
-            t_rt_sample = best_time(run_online, repeats=1) / len(xs)
+            t_rt_sample = best_time(run_online, repeats=3) / len(xs)
             t_on = online_cost[h]
             ratio = t_rt_sample / (t_on / N_ONLINE)
             online_ratios.append(ratio)

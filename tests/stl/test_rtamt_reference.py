@@ -143,3 +143,35 @@ def test_online_equals_offline_across_resets(semantics, formula, seed):
     np.testing.assert_array_equal(np.isfinite(online), finite)
     np.testing.assert_array_equal(online[~finite], offline[~finite])
     np.testing.assert_allclose(online[finite], offline[finite], rtol=rtol, atol=1e-12)
+
+
+@pytest.mark.parametrize("semantics", ["exact", "softmin:4"])
+@settings(max_examples=8, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(formula=formulas(3, max_window=9), seed=st.integers(0, 2**31 - 1), reset_rate=st.sampled_from([0.03, 0.2, 0.5]))
+def test_batched_and_per_stream_online_agree_with_offline(semantics, formula, seed, reset_rate):
+    """The batched update (one shared clock) and a vmapped per-stream update (a clock per stream, as
+    inside a vmapped env step) give the offline values, with resets at any block position."""
+    rng = np.random.default_rng(seed)
+    batch, steps = 4, 60
+    x = rng.normal(size=(batch, steps, len(SIGNALS)))
+    resets = rng.random((batch, steps)) < reset_rate
+    resets[:, 0] = False
+    compiled = compile_formula(formula, SIGNALS, semantics=semantics)
+    with jax.enable_x64(True):
+
+        def step(update, state, inputs):
+            values, reset = inputs
+            sig = {name: values[:, i] for i, name in enumerate(SIGNALS)}
+            return update(state, sig, {}, reset)
+
+        per_stream = jax.vmap(compiled.update, in_axes=(0, 0, None, 0))
+        streams = jax.vmap(lambda _: compiled.init(()))(np.arange(batch))
+        xs, rs = np.swapaxes(x, 0, 1), resets.T
+        run = jax.jit(lambda upd, s: jax.lax.scan(lambda c, i: step(upd, c, i), s, (xs, rs))[1], static_argnums=0)
+        batched = np.asarray(run(compiled.update, compiled.init((batch,)))).T
+        vmapped = np.asarray(run(per_stream, streams)).T
+        offline = _offline_per_episode(compiled, x, resets)
+    for online in (batched, vmapped):
+        np.testing.assert_array_equal(np.isfinite(online), np.isfinite(offline))
+        finite = np.isfinite(offline)
+        np.testing.assert_allclose(online[finite], offline[finite], rtol=1e-9, atol=1e-12)

@@ -12,7 +12,9 @@ Online, every temporal node keeps a delay line of ``a`` samples and a van Herk /
 structure over its ``b - a + 1`` samples: blocks of ``B = ⌊W/2⌋`` samples, a running prefix of the
 current block, the aggregate of the previous block and the suffix aggregates of the block before,
 computed one element per step while the next block fills. Each step therefore does a fixed amount of
-work, whatever the window length.
+work, whatever the window length. Block positions follow a clock shared by a batch of streams, so a
+batched step reads and writes whole buffer columns (dense slice updates, no per-stream scatter); a
+stream's reset only changes which stored samples count as part of its episode.
 """
 
 from __future__ import annotations
@@ -160,31 +162,33 @@ class MonitorState:
 
     Attributes:
         count: [*batch] int32, samples seen since the last reset.
-        nodes: per temporal node (pre-order), a dict of ring buffers and block aggregates.
+        clock: [] int32, samples seen since :meth:`CompiledFormula.init`, shared by the batch. Ring
+            buffer slots follow the clock, so every stream of a batch reads and writes the same slot
+            and a step is a dense slice update rather than a per-stream scatter.
+        nodes: per temporal node (pre-order), a dict of ring buffers [L, *batch] (ring axis first, so
+            a step touches contiguous rows) and block aggregates [*batch].
     """
 
     count: jax.Array
+    clock: jax.Array
     nodes: tuple
 
 
-def _layout(lo: int, width: int) -> tuple[int, int]:
-    """(block size B, buffer length) of a temporal node: raw/suffix rows of 2 blocks each + delay line."""
-    b = width // 2 if width >= 2 else 0
-    return b, 4 * b + lo
+def _block_size(width: int) -> int:
+    return width // 2 if width >= 2 else 0
 
 
 def _node_state(sem: Semantics, lo: int, width: int) -> dict:
-    """One flat buffer per monoid component (raw blocks, suffix blocks, delay line) + 3 aggregates.
-
-    A single buffer lets each step read with one gather and write with one scatter.
-    """
-    b, length = _layout(lo, width)
+    """Ring buffers (delay line of ``lo``, raw and suffix rows of two blocks each), the three block
+    aggregates, and the buffer values the next step reads (``next_*``, read ahead; see _window_step)."""
+    b = _block_size(width)
     ident = sem.identity((), _float())
     state: dict[str, Any] = {}
-    if length:
-        state["buf"] = sem.identity((length,), _float())
-    if width >= 2:
-        state.update(prefix=ident, block=ident, acc=ident)
+    if lo:
+        state.update(delay=sem.identity((lo,), _float()), next_delayed=ident)
+    if b:
+        state.update(raw=sem.identity((2 * b,), _float()), suffix=sem.identity((2 * b,), _float()))
+        state.update(prefix=ident, block=ident, acc=ident, next_raw=ident, next_suffix=ident)
     return state
 
 
@@ -192,51 +196,68 @@ def _where(cond, a: tuple, b: tuple):
     return tuple(jnp.where(cond, x, y) for x, y in zip(a, b))
 
 
-def _window_step(sem: Semantics, lo: int, width: int, state: dict, value, n):
-    """Push ``value`` (the operand at sample n) and return (state, aggregate of the window)."""
-    b, _ = _layout(lo, width)
+def _read(buf: tuple, slot) -> tuple:
+    return tuple(jax.lax.dynamic_index_in_dim(x, slot, axis=0, keepdims=False) for x in buf)
+
+
+def _write(buf: tuple, slot, elem: tuple) -> tuple:
+    return tuple(jax.lax.dynamic_update_index_in_dim(x, v, slot, axis=0) for x, v in zip(buf, elem))
+
+
+def _positions(width: int, t):
+    """Block index k, position p, mirrored position q and older-suffix start ps at clock t."""
+    b = _block_size(width)
+    k, p = t // b, t % b
+    return k, p, b - 1 - p, p + 1 - (width - 2 * b)
+
+
+def _window_step(sem: Semantics, lo: int, width: int, state: dict, value, t, n):
+    """Push ``value`` (the operand at clock ``t``) and return (state, aggregate of the window).
+
+    Blocks are aligned to the shared clock ``t``; ``n`` [*batch] (samples since each stream's reset)
+    decides which stored samples still belong to the stream's episode. A stored aggregate is used
+    only if all its samples are valid, or if it was computed after the reset with the invalid ones
+    masked out; everything else is replaced by the identity, so a reset costs nothing extra.
+
+    The three buffer reads a step needs are done at the end of the previous step, after its writes
+    (``next_*``): with no read before the writes, XLA updates the buffers in place instead of
+    copying them every step, which would make the cost grow with the window.
+    """
+    b = _block_size(width)
+    value = jnp.broadcast_to(value, jnp.shape(n))
     elem = sem.lift(value)
-    ident = sem.identity((), value.dtype)
     if width == 1 and lo == 0:
-        return {}, sem.lower(elem)
-    reads, writes, written = [], [], []
-    if lo > 0:
-        slot = 4 * b + n % lo
-        reads.append(slot)
-        writes.append(slot)
-        written.append(elem)
-    if b:
-        k, p = n // b, n % b
-        q = b - 1 - p
-        extra = width - 2 * b
-        ps = p + 1 - extra
-        reads += [((k - 1) % 2) * b + q, 2 * b + (k % 2) * b + jnp.minimum(ps, b - 1)]
-    buf = state["buf"]
-    gathered = tuple(x[jnp.stack(reads)] for x in buf)
-    got = [tuple(g[j] for g in gathered) for j in range(len(reads))]
+        return {}, value
+    ident = sem.identity((), value.dtype)
     new: dict[str, Any] = {}
     if lo > 0:
-        entering = _where(n >= lo, got.pop(0), ident)
+        new["delay"] = _write(state["delay"], t % lo, elem)
+        new["next_delayed"] = _read(new["delay"], (t + 1) % lo)  # pushed at clock t + 1 - lo
+        entering = _where(n >= lo, state["next_delayed"], ident)
     else:
         entering = elem
     if b:
-        raw_q, suffix_ps = got
+        k, p, q, ps = _positions(width, t)
+        raw_q, suffix_ps = state["next_raw"], state["next_suffix"]  # raw_q was pushed at clock t - (2p + 1)
         starts_block = p == 0
-        prev_prefix = state["prefix"]
-        block = _where(starts_block, _where(k >= 1, prev_prefix, ident), state["block"])
-        prefix = sem.combine(_where(starts_block, ident, prev_prefix), entering)
-        # One more suffix aggregate of the previous block, walking backwards from its end. Its
-        # raw value was written during the previous block, so this step's write cannot alias it.
-        acc = sem.combine(raw_q, _where(starts_block, ident, state["acc"]))
-        older = _where((ps < b) & (k >= 2), suffix_ps, ident)
+        fresh = n == 0
+        block = _where(fresh, ident, _where(starts_block, state["prefix"], state["block"]))
+        prefix = sem.combine(_where(starts_block | fresh, ident, state["prefix"]), entering)
+        # One more suffix aggregate of the previous block, walking backwards from its end.
+        acc = sem.combine(_where(n >= 2 * p + 1, raw_q, ident), _where(starts_block, ident, state["acc"]))
+        # Block k-2's suffixes were computed during block k-1: valid if block k-2 ends inside the episode.
+        older = _where((ps < b) & (n >= p + b + 1), suffix_ps, ident)
         total = sem.combine(sem.combine(older, block), prefix)
-        writes += [(k % 2) * b + p, 2 * b + ((k - 1) % 2) * b + q]
-        written += [entering, acc]
-        new.update(prefix=prefix, block=block, acc=acc)
+        raw = _write(state["raw"], (k % 2) * b + p, entering)
+        suffix = _write(state["suffix"], ((k - 1) % 2) * b + q, acc)
+        k1, _, q1, ps1 = _positions(width, t + 1)
+        new.update(
+            raw=raw, suffix=suffix, prefix=prefix, block=block, acc=acc,
+            next_raw=_read(raw, ((k1 - 1) % 2) * b + q1),
+            next_suffix=_read(suffix, (k1 % 2) * b + jnp.minimum(ps1, b - 1)),
+        )
     else:
         total = entering
-    idx = jnp.stack(writes)
-    new["buf"] = tuple(x.at[idx].set(jnp.stack([w[c] for w in written])) for c, x in enumerate(buf))
     return new, sem.lower(total)
 
 
@@ -317,8 +338,10 @@ class CompiledFormula:
             for f in ast.walk(self.formula)
             if isinstance(f, (ast.Always, ast.Eventually))
         )
-        state = MonitorState(jnp.zeros((), jnp.int32), nodes)
-        return jax.tree.map(lambda x: jnp.broadcast_to(x, tuple(batch_shape) + jnp.shape(x)), state)
+        # Ring axis first, batch after: a step then reads and writes contiguous rows.
+        batch, extra = tuple(batch_shape), (None,) * len(batch_shape)
+        nodes = jax.tree.map(lambda x: jnp.broadcast_to(x[(..., *extra)], jnp.shape(x) + batch), nodes)
+        return MonitorState(jnp.zeros(tuple(batch_shape), jnp.int32), jnp.zeros((), jnp.int32), nodes)
 
     def update(
         self,
@@ -341,18 +364,9 @@ class CompiledFormula:
         """
         params = self._check_params(params or {})
         signals = self._check_signals(signals)
-        batch_shape = state.count.shape
-        if reset is not None:
-            state = dataclasses.replace(state, count=jnp.where(reset, 0, state.count))
-        step = self._update_one
-        for _ in batch_shape:
-            step = jax.vmap(step, in_axes=(0, 0, None))
-        return step(state, signals, params)
-
-    def _update_one(self, state: MonitorState, signals, params):
+        n = state.count if reset is None else jnp.where(reset, 0, state.count)
         ev = _Evaluator(self, signals, params)
         sem = self.semantics
-        n = state.count
         new_nodes = []
         nodes = iter(state.nodes)
 
@@ -365,20 +379,20 @@ class CompiledFormula:
                 new_nodes.append(None)
                 child = go(f.operand)
                 sign = 1.0 if isinstance(f, ast.Always) else -1.0
-                ns, value = _window_step(sem, f.lo, f.hi - f.lo + 1, node_state, sign * child, n)
+                ns, value = _window_step(sem, f.lo, f.hi - f.lo + 1, node_state, sign * child, state.clock, n)
                 new_nodes[slot] = ns
                 return sign * value
             return ev.boolean(f, [go(c) for c in ast.children(f)], sem)
 
-        rho = go(self.formula)
-        return MonitorState(n + 1, tuple(new_nodes)), rho
+        rho = jnp.broadcast_to(go(self.formula), n.shape)
+        return MonitorState(n + 1, state.clock + 1, tuple(new_nodes)), rho
 
 
 def _sliding_min(sem: Semantics, x, lo: int, hi: int):
     """Semantic min over x[..., t-hi .. t-lo] (existing samples only) for every t. x: [..., T]."""
     t = x.shape[-1]
     width = hi - lo + 1
-    if sem.kind == "exact" and width > 32:
+    if sem.kind == "exact" and width > 8:
         return _sliding_min_doubling(x, lo, width)
     pad = jnp.full(x.shape[:-1] + (hi,), jnp.inf, x.dtype)
     padded = jnp.concatenate([pad, x], axis=-1)  # padded[..., hi + t] == x[..., t]
@@ -389,7 +403,7 @@ def _sliding_min(sem: Semantics, x, lo: int, hi: int):
 
 def _sliding_min_doubling(x, lo: int, width: int):
     """Exact sliding min in O(T log W): min is idempotent, so two overlapping power-of-two windows
-    cover any width. Used for long windows, where stacking W shifted copies costs O(T W)."""
+    cover any width. Used for windows longer than 8, where stacking W shifted copies costs O(T W)."""
     t = x.shape[-1]
 
     def shift(a, k):
