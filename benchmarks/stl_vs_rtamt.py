@@ -16,6 +16,7 @@ import os
 import time
 
 os.environ.setdefault("JAX_PLATFORMS", "cpu")
+os.environ.setdefault("TF_CPP_MIN_LOG_LEVEL", "3")  # see specloco/__init__.py
 
 import jax
 import jax.numpy as jnp

@@ -20,7 +20,7 @@ ratios use process CPU time, which other load on a shared machine barely disturb
 Last line: ``RESULT stl_over_heuristic=<x> stl_env_over_physics=<y> h30_over_h1=<z>``.
 
 Usage: python benchmarks/train_throughput.py [--preset smoke] [--envs N] [--epochs 3] [--epoch-batches 16]
-       [--ppo-repeats 2] [--env-steps 200] [--unroll 20] [--repeats 3] [--skip-ppo]
+       [--ppo-repeats 2] [--env-envs 128] [--env-calls 20] [--unroll 20] [--skip-ppo]
 """
 
 from __future__ import annotations
@@ -32,14 +32,16 @@ import time
 from pathlib import Path
 
 os.environ.setdefault("JAX_PLATFORMS", "cpu")
+os.environ.setdefault("TF_CPP_MIN_LOG_LEVEL", "3")  # see specloco/__init__.py
 os.environ.setdefault("JAX_COMPILATION_CACHE_DIR", str(Path(__file__).resolve().parents[1] / ".cache" / "jax"))
 
 import jax  # noqa: E402
+from _envbench import interleaved_rates, make_runner  # noqa: E402
 
-from specloco.env.joystick import BarkourJoystick, default_config, on_model, randomization_fn  # noqa: E402
+from specloco.env.joystick import BarkourJoystick, default_config  # noqa: E402
 from specloco.rewards import HeuristicReward, ZeroReward  # noqa: E402
 from specloco.train import preset  # noqa: E402
-from specloco.train.ppo import EnvBundle, make_env, run_ppo  # noqa: E402
+from specloco.train.ppo import make_env, run_ppo  # noqa: E402
 
 
 def spec_set_ref(tmp: Path) -> tuple[str, str]:
@@ -86,51 +88,6 @@ def ppo_rate(cfg, reward, epochs: int) -> tuple[float, float, int]:
     return (s1 - s0) / (w1 - w0), (s1 - s0) / (c1 - c0), len(getattr(reward, "metric_names", ()))
 
 
-# ------------------------------------------------------------------------------------------------
-# 2./3. env step
-
-
-def env_runner(env: BarkourJoystick, num_envs: int, unroll: int, physics_only: bool):
-    sys_v, in_axes = randomization_fn(env.sys, jax.random.split(jax.random.PRNGKey(1), num_envs), env.config.dr)
-
-    def on_sys(fn):
-        return on_model(env, fn)
-
-    v_reset = jax.vmap(on_sys(env.reset), in_axes=(in_axes, 0))
-    if physics_only:
-        v_step = jax.vmap(on_sys(lambda s, a: s.replace(pipeline_state=env.physics_step(
-            s.pipeline_state, env.action_to_targets(a)))), in_axes=(in_axes, 0, 0))
-    else:
-        v_step = jax.vmap(on_sys(env.step), in_axes=(in_axes, 0, 0))
-
-    @jax.jit
-    def run(state, key):
-        def body(s, k):
-            a = 0.2 * jax.random.uniform(k, (num_envs, env.action_size), minval=-1.0, maxval=1.0)
-            return v_step(sys_v, s, a), ()
-
-        return jax.lax.scan(body, state, jax.random.split(key, unroll))[0]
-
-    state = jax.jit(lambda k: v_reset(sys_v, jax.random.split(k, num_envs)))(jax.random.PRNGKey(0))
-    return run, jax.block_until_ready(run(state, jax.random.PRNGKey(2)))
-
-
-def env_rates(variants: dict, num_envs: int, steps: int, unroll: int, repeats: int) -> dict[str, tuple[float, float]]:
-    runners = {name: list(env_runner(env, num_envs, unroll, phys)) for name, (env, phys) in variants.items()}
-    calls = max(1, steps // unroll)
-    best = {name: (0.0, 0.0) for name in variants}
-    for r in range(repeats):  # interleaved rounds; the best counts
-        for name, rs in runners.items():
-            t0, c0 = time.perf_counter(), time.process_time()
-            for i in range(calls):
-                rs[1] = rs[0](rs[1], jax.random.fold_in(jax.random.PRNGKey(10 + r), i))
-            jax.block_until_ready(rs[1])
-            n = num_envs * unroll * calls
-            w, c = n / (time.perf_counter() - t0), n / max(time.process_time() - c0, 1e-9)
-            best[name] = (max(best[name][0], w), max(best[name][1], c))
-    return best
-
-
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--preset", default="smoke")
@@ -139,9 +96,8 @@ def main() -> None:
     p.add_argument("--epoch-batches", type=int, default=16, help="PPO batches per epoch")
     p.add_argument("--ppo-repeats", type=int, default=2, help="interleaved training runs per reward (best counts)")
     p.add_argument("--env-envs", type=int, default=128, help="envs of the env-step figures")
-    p.add_argument("--env-steps", type=int, default=200, help="control steps timed per env variant and round")
-    p.add_argument("--unroll", type=int, default=20)
-    p.add_argument("--repeats", type=int, default=3, help="interleaved env-step rounds (best counts)")
+    p.add_argument("--env-calls", type=int, default=20, help="timed calls per env variant (interleaved)")
+    p.add_argument("--unroll", type=int, default=20, help="control steps per env-step call")
     p.add_argument("--clock", choices=("auto", "wall", "cpu"), default="auto")
     p.add_argument("--skip-ppo", action="store_true", help="only the env-step figures")
     args = p.parse_args()
@@ -187,7 +143,8 @@ def main() -> None:
         "stl_h30": (BarkourJoystick(cfg_env, reward=stl30), False),
         "stl_h1": (BarkourJoystick(cfg_env, reward=stl1), False),
     }
-    best = env_rates(variants, args.env_envs, args.env_steps, args.unroll, args.repeats)
+    runners = {name: make_runner(env, args.env_envs, args.unroll, phys) for name, (env, phys) in variants.items()}
+    best = interleaved_rates(runners, args.env_envs * args.unroll, args.env_calls)
     for name, (w, c) in best.items():
         print(f"env envs={args.env_envs} variant={name} steps_per_s={w:.0f} steps_per_cpu_s={c:.0f} device={platform}")
     r = {name: pick(v) for name, v in best.items()}

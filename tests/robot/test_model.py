@@ -9,7 +9,8 @@ import pytest
 
 from specloco.robot import RobotModelError, constants as C, load_model, model_info
 
-MENAGERIE_SCENE = Path(os.environ.get("SPECLOCO_MENAGERIE_SCENE", "/work/shared/reference/barkour_vb/scene_mjx.xml"))
+_SHARED_SCENE = Path(__file__).resolve().parents[3] / "shared" / "reference" / "barkour_vb" / "scene_mjx.xml"
+MENAGERIE_SCENE = Path(os.environ.get("SPECLOCO_MENAGERIE_SCENE", _SHARED_SCENE))
 
 
 @pytest.fixture(scope="module")
@@ -69,6 +70,30 @@ def test_menagerie_scene_is_adapted():
     assert m.opt.timestep == 0.004
     np.testing.assert_allclose(m.actuator_gainprm[:, 0], 35.0)
     np.testing.assert_allclose(m.actuator_biasprm[:, :3], [[0, -35, 0]] * 12)
+
+
+def _settled_height(model: mujoco.MjModel, kp: float) -> float:
+    """Torso height after 2 s holding the home pose with position gain ``kp`` (bias matched); edits ``model``."""
+    m = model
+    m.actuator_gainprm[:, 0] = kp
+    m.actuator_biasprm[:, 1] = -kp
+    d = mujoco.MjData(m)
+    mujoco.mj_resetDataKeyframe(m, d, 0)
+    for _ in range(500):
+        mujoco.mj_step(m, d)
+    return float(d.qpos[2])
+
+
+@pytest.mark.skipif(not MENAGERIE_SCENE.exists(), reason="menagerie reference not present")
+@pytest.mark.parametrize("kp", [30.0, 35.0, 40.0])
+def test_standing_height_matches_menagerie_across_the_dr_gain_range(kp):
+    """Where the zero-action stance settles is physics of the reference robot, not of our model: with
+    the paper's gains (35 ± 5 under DR) menagerie's own model (meshes stripped) settles at 0.2056 /
+    0.2268 / 0.2367 m, so an env drawn at kp ≈ 30 stands below 0.22 m with either model."""
+    with pytest.warns(UserWarning, match="mesh"):
+        reference = load_model(MENAGERIE_SCENE)
+    ours = _settled_height(load_model(), kp)
+    assert ours == pytest.approx(_settled_height(reference, kp), abs=1e-3)
 
 
 def test_bad_path():

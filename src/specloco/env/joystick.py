@@ -439,7 +439,7 @@ class BarkourJoystick(Env):
         first = info["needs_reset"] > 0.5
         if "steps" in info:  # under Brax's EpisodeWrapper a time-limit reset zeroes its step counter
             first = first | ((info["steps"] == 0) & (info["step"] > 0))
-        fresh_info, fresh_obs = self._episode_start(state.pipeline_state, k_start, info)
+        fresh_info, fresh_obs = self._episode_start(state.pipeline_state, k_start, info, with_signals=False)
         for k in _EPISODE_KEYS:
             info[k] = jax.tree_util.tree_map(lambda a, b: jnp.where(first, a, b), fresh_info[k], info[k])
         obs_hist = jnp.where(first, fresh_obs, state.obs)
@@ -565,16 +565,26 @@ class BarkourJoystick(Env):
         g = self.config.gait
         return gaits.gait_mode(command[0], prev, g.thresholds, g.hysteresis)
 
-    def _episode_start(self, data: mjx.Data, key: jax.Array, info: dict[str, Any]) -> tuple[dict[str, Any], jax.Array]:
-        """Per-episode info and observation history for an episode starting at ``data``."""
+    def _episode_start(self, data: mjx.Data, key: jax.Array, info: dict[str, Any],
+                       with_signals: bool = True) -> tuple[dict[str, Any], jax.Array]:
+        """Per-episode info and observation history for an episode starting at ``data``.
+
+        ``step`` passes ``with_signals=False``: it overwrites the signals anyway, and under ``vmap`` the
+        fresh episode is built at every step (then selected), so skipping them saves a whole signal pass.
+        """
         fixed = info["command_fixed"] > 0.5
         cmd = jnp.where(fixed, info["command"], self._sample_command(key, info["curriculum_level"]))
         mode = self._mode(cmd, info["gait_mode"])
         zeros12 = jnp.zeros(12, jnp.float32)
-        inputs, window = sig.inputs_from_data(
-            data, torso_body=self._torso, foot_sites=self._foot_sites, foot_bodies=self._foot_bodies,
-            command=cmd, action=zeros12, last_action=zeros12, window=sig.ContactWindow.empty(self.config.window))
-        signals = _finite_tree(sig.compute_signals(inputs))
+        window = sig.ContactWindow.empty(self.config.window)
+        if with_signals:
+            inputs, window = sig.inputs_from_data(
+                data, torso_body=self._torso, foot_sites=self._foot_sites, foot_bodies=self._foot_bodies,
+                command=cmd, action=zeros12, last_action=zeros12, window=window)
+            signals = _finite_tree(sig.compute_signals(inputs))
+        else:
+            window = window.push(sig.foot_contact(data.site_xpos[self._foot_sites]))
+            signals = info["signals"]
         new = dict(info)
         new.update(
             command=cmd, gait_mode=mode, step=jnp.zeros((), jnp.int32), last_act=zeros12, window=window,
@@ -631,7 +641,7 @@ class BarkourJoystick(Env):
         }
 
 
-_EPISODE_KEYS = ("command", "gait_mode", "step", "last_act", "window", "signals", "reward_state", "needs_reset")
+_EPISODE_KEYS = ("command", "gait_mode", "step", "last_act", "window", "reward_state", "needs_reset")
 
 
 def _finite_tree(tree):

@@ -131,7 +131,6 @@ def infer_setting(refs: list[str]) -> str | None:
 
 
 def _evaluate(args: argparse.Namespace) -> int:
-    os.environ.setdefault("TF_CPP_MIN_LOG_LEVEL", "2")  # XLA's C++ warnings about cached executables
     from rich.console import Console
 
     from specloco.eval import rollout as ro

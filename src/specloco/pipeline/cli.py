@@ -58,7 +58,6 @@ def register(subparsers) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
-    os.environ.setdefault("TF_CPP_MIN_LOG_LEVEL", "2")  # XLA's C++ warnings about cached executables
     from rich.console import Console
 
     from specloco.eval.cli import parse_speeds

@@ -268,7 +268,6 @@ class Stages:
         argv = list(command or (sys.executable, "-m", "specloco.pipeline.worker"))
         argv += ["train", "--run-dir", str(run_dir), "--config", str(cfg_path)] + (["--resume"] if resume else [])
         env = dict(os.environ)
-        env.setdefault("TF_CPP_MIN_LOG_LEVEL", "2")
         with open(log, "a", encoding="utf-8") as fh:
             fh.write(f"\n$ {' '.join(argv)}\n")
             fh.flush()
