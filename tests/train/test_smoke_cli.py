@@ -90,6 +90,18 @@ def test_heuristic_smoke_then_resume(tmp_path, capsys):
     assert a.shape == (12,) and np.all(np.abs(a) <= 1.0)
     np.testing.assert_array_equal(a, np.asarray(act(obs)))
 
+    # the trained run as the expert of a data collection (the policy-checkpoint expert)
+    from specloco.data.dataset import load_dataset
+
+    data = tmp_path / "policy-data"
+    assert main(["collect", "--expert", f"policy:{run}", "--regime", "walking_trot", "--trajectories", "2",
+                 "--steps", "30", "--out", str(data)]) == 0
+    ds = load_dataset(data)
+    assert ds.meta["expert"]["id"] == f"policy:{run}"
+    walk = ds.regimes["walking_trot"]
+    assert walk.signals["vx"].shape == (2, 30) and walk.command.shape == (2, 30, 3)
+    assert np.all((walk.command[..., 0] >= 0.0) & (walk.command[..., 0] <= 0.7))
+
 
 def test_stl_smoke(tmp_path):
     ref = fitted_spec_set(tmp_path)
