@@ -13,7 +13,7 @@ structure over its ``b - a + 1`` samples: blocks of ``B = ⌊W/2⌋`` samples, a
 current block, the aggregate of the previous block and the suffix aggregates of the block before,
 computed one element per step while the next block fills. Each step therefore does a fixed amount of
 work, whatever the window length. Block positions follow a clock shared by a batch of streams, so a
-batched step reads and writes whole buffer columns (dense slice updates, no per-stream scatter); a
+batched step reads and writes whole buffer rows (dense slice updates, no per-stream scatter); a
 stream's reset only changes which stored samples count as part of its episode.
 """
 
@@ -161,7 +161,8 @@ class MonitorState:
     """Online monitor state for one formula.
 
     Attributes:
-        count: [*batch] int32, samples seen since the last reset.
+        start: [*batch] int32, the clock at each stream's last reset (``clock - start`` samples of
+            its episode have been seen).
         clock: [] int32, samples seen since :meth:`CompiledFormula.init`, shared by the batch. Ring
             buffer slots follow the clock, so every stream of a batch reads and writes the same slot
             and a step is a dense slice update rather than a per-stream scatter.
@@ -169,9 +170,14 @@ class MonitorState:
             a step touches contiguous rows) and block aggregates [*batch].
     """
 
-    count: jax.Array
+    start: jax.Array
     clock: jax.Array
     nodes: tuple
+
+    @property
+    def count(self) -> jax.Array:
+        """[*batch] int32, samples seen since each stream's last reset."""
+        return self.clock - self.start
 
 
 def _block_size(width: int) -> int:
@@ -364,7 +370,8 @@ class CompiledFormula:
         """
         params = self._check_params(params or {})
         signals = self._check_signals(signals)
-        n = state.count if reset is None else jnp.where(reset, 0, state.count)
+        start = state.start if reset is None else jnp.where(reset, state.clock, state.start)
+        n = state.clock - start
         ev = _Evaluator(self, signals, params)
         sem = self.semantics
         new_nodes = []
@@ -385,7 +392,7 @@ class CompiledFormula:
             return ev.boolean(f, [go(c) for c in ast.children(f)], sem)
 
         rho = jnp.broadcast_to(go(self.formula), n.shape)
-        return MonitorState(n + 1, state.clock + 1, tuple(new_nodes)), rho
+        return MonitorState(start, state.clock + 1, tuple(new_nodes)), rho
 
 
 def _sliding_min(sem: Semantics, x, lo: int, hi: int):
