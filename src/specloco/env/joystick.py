@@ -690,9 +690,11 @@ class RolloutResult:
 
 def on_model(env: "BarkourJoystick", fn: Callable[..., Any]) -> Callable[..., Any]:
     """``fn(*args)`` run with ``env.sys`` swapped for a first argument ``sys`` (for vmapping over
-    domain-randomised models, as Brax's DR wrapper does)."""
+    domain-randomised models, as Brax's DR wrapper does); ``sys=None`` keeps the env's own model."""
 
     def wrapped(sys, *args):
+        if sys is None:
+            return fn(*args)
         old = env.sys
         env.sys = sys
         try:

@@ -6,6 +6,7 @@ import argparse
 import os
 from pathlib import Path
 
+from specloco._cli import parse_number_list
 from specloco.eval.errors import EvalError
 
 
@@ -15,16 +16,8 @@ def parse_speeds(text: str, flag: str = "--speeds") -> tuple[float, ...]:
     Raises:
       EvalError: an empty list or an item that is not a number.
     """
-    items = [t.strip() for t in str(text).split(",") if t.strip()]
-    if not items:
-        raise EvalError(f"{flag}: give at least one speed, e.g. {flag} 0.5,1.0,1.9")
-    out = []
-    for t in items:
-        try:
-            out.append(float(t))
-        except ValueError:
-            raise EvalError(f"{flag}: {t!r} is not a number (in {text!r})") from None
-    return tuple(out)
+    return parse_number_list(text, flag, float, error=EvalError, kind="a number",
+                             empty=f"{flag}: give at least one speed, e.g. {flag} 0.5,1.0,1.9")
 
 
 def register(subparsers) -> None:

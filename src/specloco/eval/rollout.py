@@ -359,19 +359,10 @@ def _build_runner(env, actor: Actor, rollouts: int, chunk: int, dr: bool, init_n
     import jax
     import jax.numpy as jnp
 
-    from specloco.env.joystick import randomization_fn
+    from specloco.env.joystick import on_model, randomization_fn
 
-    def per_env(fn, in_axes):
-        def wrapped(sys, *args):
-            if sys is None:  # no domain randomisation: the env's own model
-                return fn(*args)
-            old = env.sys
-            env.sys = sys
-            try:
-                return fn(*args)
-            finally:
-                env.sys = old
-        return jax.vmap(wrapped, in_axes=(in_axes, 0, 0))
+    def per_env(fn, in_axes):  # sys None (no domain randomisation): the env's own model
+        return jax.vmap(on_model(env, fn), in_axes=(in_axes, 0, 0))
 
     def reset_one(key, cmd):
         k_reset, k_pert = jax.random.split(key)

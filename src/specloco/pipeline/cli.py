@@ -7,20 +7,11 @@ import os
 
 
 def _ints(text: str, flag: str) -> tuple[int, ...]:
+    from specloco._cli import parse_number_list
     from specloco.pipeline.run import PipelineError
 
-    out = []
-    for t in str(text).split(","):
-        t = t.strip()
-        if not t:
-            continue
-        try:
-            out.append(int(t))
-        except ValueError:
-            raise PipelineError(f"{flag}: {t!r} is not an integer (in {text!r})") from None
-    if not out:
-        raise PipelineError(f"{flag}: give at least one value, e.g. {flag} 1,5,10")
-    return tuple(out)
+    return parse_number_list(text, flag, int, error=PipelineError, kind="an integer",
+                             empty=f"{flag}: give at least one value, e.g. {flag} 1,5,10")
 
 
 def register(subparsers) -> None:
