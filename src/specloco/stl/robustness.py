@@ -167,7 +167,8 @@ class MonitorState:
             buffer slots follow the clock, so every stream of a batch reads and writes the same slot
             and a step is a dense slice update rather than a per-stream scatter.
         nodes: per temporal node (pre-order), a dict of ring buffers [L, *batch] (ring axis first, so
-            a step touches contiguous rows) and block aggregates [*batch].
+            a step touches contiguous rows), block aggregates [*batch] and the shared clock's phases
+            within the ring buffers, [] int32.
     """
 
     start: jax.Array
@@ -198,6 +199,15 @@ def _node_state(sem: Semantics, lo: int, width: int) -> dict:
     return state
 
 
+def _node_phases(lo: int, width: int) -> dict:
+    """The clock modulo the delay length and modulo two blocks, kept as scalars that advance by a
+    compare and select. Deriving them from the clock by integer division instead costs XLA a
+    separate small kernel per quotient on every step."""
+    b = _block_size(width)
+    zero = jnp.zeros((), jnp.int32)
+    return {**({"delay_phase": zero} if lo else {}), **({"phase": zero} if b else {})}
+
+
 def _where(cond, a: tuple, b: tuple):
     return tuple(jnp.where(cond, x, y) for x, y in zip(a, b))
 
@@ -210,17 +220,23 @@ def _write(buf: tuple, slot, elem: tuple) -> tuple:
     return tuple(jax.lax.dynamic_update_index_in_dim(x, v, slot, axis=0) for x, v in zip(buf, elem))
 
 
-def _positions(width: int, t):
-    """Block index k, position p, mirrored position q and older-suffix start ps at clock t."""
+def _advance(phase, period: int):
+    """(phase + 1) mod period, without an integer division (see _node_state)."""
+    return jnp.where(phase == period - 1, 0, phase + 1)
+
+
+def _positions(width: int, phase):
+    """Block parity, position p, mirrored position q and older-suffix start ps at ``phase``."""
     b = _block_size(width)
-    k, p = t // b, t % b
-    return k, p, b - 1 - p, p + 1 - (width - 2 * b)
+    odd = phase >= b
+    p = phase - jnp.where(odd, b, 0)
+    return odd.astype(jnp.int32), p, b - 1 - p, p + 1 - (width - 2 * b)
 
 
-def _window_step(sem: Semantics, lo: int, width: int, state: dict, value, t, n):
-    """Push ``value`` (the operand at clock ``t``) and return (state, aggregate of the window).
+def _window_step(sem: Semantics, lo: int, width: int, state: dict, value, n):
+    """Push ``value`` (the operand at the current clock) and return (state, aggregate of the window).
 
-    Blocks are aligned to the shared clock ``t``; ``n`` [*batch] (samples since each stream's reset)
+    Blocks are aligned to the clock shared by the batch (its phases are in ``state``); ``n`` [*batch] (samples since each stream's reset)
     decides which stored samples still belong to the stream's episode. A stored aggregate is used
     only if all its samples are valid, or if it was computed after the reset with the invalid ones
     masked out; everything else is replaced by the identity, so a reset costs nothing extra.
@@ -237,14 +253,16 @@ def _window_step(sem: Semantics, lo: int, width: int, state: dict, value, t, n):
     ident = sem.identity((), value.dtype)
     new: dict[str, Any] = {}
     if lo > 0:
-        new["delay"] = _write(state["delay"], t % lo, elem)
-        new["next_delayed"] = _read(new["delay"], (t + 1) % lo)  # pushed at clock t + 1 - lo
+        slot, next_slot = state["delay_phase"], _advance(state["delay_phase"], lo)
+        new["delay"] = _write(state["delay"], slot, elem)
+        new["next_delayed"] = _read(new["delay"], next_slot)  # pushed lo - 1 steps ago
+        new["delay_phase"] = next_slot
         entering = _where(n >= lo, state["next_delayed"], ident)
     else:
         entering = elem
     if b:
-        k, p, q, ps = _positions(width, t)
-        raw_q, suffix_ps = state["next_raw"], state["next_suffix"]  # raw_q was pushed at clock t - (2p + 1)
+        odd, p, q, ps = _positions(width, state["phase"])
+        raw_q, suffix_ps = state["next_raw"], state["next_suffix"]  # raw_q was pushed 2p + 1 steps ago
         starts_block = p == 0
         fresh = n == 0
         block = _where(fresh, ident, _where(starts_block, state["prefix"], state["block"]))
@@ -254,13 +272,14 @@ def _window_step(sem: Semantics, lo: int, width: int, state: dict, value, t, n):
         # Block k-2's suffixes were computed during block k-1: valid if block k-2 ends inside the episode.
         older = _where((ps < b) & (n >= p + b + 1), suffix_ps, ident)
         total = sem.combine(sem.combine(older, block), prefix)
-        raw = _write(state["raw"], (k % 2) * b + p, entering)
-        suffix = _write(state["suffix"], ((k - 1) % 2) * b + q, acc)
-        k1, _, q1, ps1 = _positions(width, t + 1)
+        raw = _write(state["raw"], odd * b + p, entering)
+        suffix = _write(state["suffix"], (1 - odd) * b + q, acc)
+        phase1 = _advance(state["phase"], 2 * b)
+        odd1, _, q1, ps1 = _positions(width, phase1)
         new.update(
-            raw=raw, suffix=suffix, prefix=prefix, block=block, acc=acc,
-            next_raw=_read(raw, ((k1 - 1) % 2) * b + q1),
-            next_suffix=_read(suffix, (k1 % 2) * b + jnp.minimum(ps1, b - 1)),
+            raw=raw, suffix=suffix, prefix=prefix, block=block, acc=acc, phase=phase1,
+            next_raw=_read(raw, (1 - odd1) * b + q1),
+            next_suffix=_read(suffix, odd1 * b + jnp.minimum(ps1, b - 1)),
         )
     else:
         total = entering
@@ -339,14 +358,12 @@ class CompiledFormula:
     # --- online -----------------------------------------------------------------------------
     def init(self, batch_shape: tuple[int, ...] = ()) -> MonitorState:
         """Fresh online state (no history) for a batch of independent streams."""
-        nodes = tuple(
-            _node_state(self.semantics, f.lo, f.hi - f.lo + 1)
-            for f in ast.walk(self.formula)
-            if isinstance(f, (ast.Always, ast.Eventually))
-        )
+        windows = [(f.lo, f.hi - f.lo + 1) for f in ast.walk(self.formula) if isinstance(f, (ast.Always, ast.Eventually))]
         # Ring axis first, batch after: a step then reads and writes contiguous rows.
         batch, extra = tuple(batch_shape), (None,) * len(batch_shape)
-        nodes = jax.tree.map(lambda x: jnp.broadcast_to(x[(..., *extra)], jnp.shape(x) + batch), nodes)
+        buffers = [_node_state(self.semantics, lo, w) for lo, w in windows]
+        buffers = jax.tree.map(lambda x: jnp.broadcast_to(x[(..., *extra)], jnp.shape(x) + batch), buffers)
+        nodes = tuple({**buf, **_node_phases(lo, w)} for buf, (lo, w) in zip(buffers, windows))
         return MonitorState(jnp.zeros(tuple(batch_shape), jnp.int32), jnp.zeros((), jnp.int32), nodes)
 
     def update(
@@ -386,7 +403,7 @@ class CompiledFormula:
                 new_nodes.append(None)
                 child = go(f.operand)
                 sign = 1.0 if isinstance(f, ast.Always) else -1.0
-                ns, value = _window_step(sem, f.lo, f.hi - f.lo + 1, node_state, sign * child, state.clock, n)
+                ns, value = _window_step(sem, f.lo, f.hi - f.lo + 1, node_state, sign * child, n)
                 new_nodes[slot] = ns
                 return sign * value
             return ev.boolean(f, [go(c) for c in ast.children(f)], sem)
