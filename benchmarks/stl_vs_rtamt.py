@@ -7,6 +7,9 @@ each for three formulas at H in {1, 10, 30}. Last line:
 
 Times are process CPU time by default (``--clock cpu``), which other load on a shared machine barely
 disturbs and which charges specloco for every thread XLA uses; ``--clock wall`` uses wall time.
+Both engines run on one core by default (``--cores one``): RTAMT is single-threaded, and on a small
+host XLA's hand-off of each ~0.1 ms kernel to a second thread costs more CPU time than it saves
+(2-3x on 2 cores). ``--cores all`` measures with every core XLA can use.
 """
 
 from __future__ import annotations
@@ -36,6 +39,7 @@ FORMULAS = {
 }
 HORIZONS = (1, 10, 30)
 T, N_OFFLINE, N_ONLINE, ONLINE_STEPS = 500, 256, 4096, 200
+ONLINE_ROUNDS = 15  # interleaved rounds of about 0.1 s per H; the best one counts
 
 
 CLOCK = time.process_time
@@ -79,7 +83,16 @@ def main() -> None:
     global CLOCK
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--clock", choices=("cpu", "wall"), default="cpu")
-    CLOCK = time.process_time if parser.parse_args().clock == "cpu" else time.perf_counter
+    parser.add_argument(
+        "--cores", choices=("one", "all"), default="one",
+        help="'one' (default) pins the process to one core, as RTAMT runs; 'all' lets XLA split kernels across cores",
+    )
+    args = parser.parse_args()
+    CLOCK = time.process_time if args.clock == "cpu" else time.perf_counter
+    if args.cores == "one":
+        # Before the first JAX computation, so that XLA sizes its thread pool to one core.
+        os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
+    print(f"clock: {args.clock} time; cores: {args.cores} ({len(os.sched_getaffinity(0))} usable)")
     rng = np.random.default_rng(0)
     data = {s: rng.normal(size=(N_OFFLINE, T)).astype(np.float32) for s in SIGNALS}
     device_data = {s: jnp.asarray(v) for s, v in data.items()}  # traces live on the device, as in fitting
@@ -116,7 +129,7 @@ def main() -> None:
 
         # Interleaved rounds, best per H: load on a shared machine hits every H alike.
         online_cost = {h: float("inf") for h in HORIZONS}
-        for _ in range(5):
+        for _ in range(ONLINE_ROUNDS):
             for h, (run, calls) in online_fns.items():
                 online_cost[h] = min(online_cost[h], timed_block(run, calls) / ONLINE_STEPS)
         for h in HORIZONS:

@@ -133,7 +133,7 @@ class _Evaluator:
             margins.append(rhs - lhs if op[0] == "<" else lhs - rhs)
         shape = jnp.broadcast_shapes(*(jnp.shape(m) for m in margins))
         margins = [jnp.broadcast_to(m, shape).astype(_float()) for m in margins]
-        value = margins[0] if len(margins) == 1 else sem.min(jnp.stack(margins, -1))
+        value = sem.min_of(margins)
         if rank:  # a predicate over vector signals is the conjunction over their components
             value = sem.min(value.reshape(value.shape[: value.ndim - rank] + (-1,)))
         return value
@@ -143,11 +143,11 @@ class _Evaluator:
         if isinstance(f, ast.Not):
             return -values[0]
         if isinstance(f, ast.And):
-            return sem.min(jnp.stack(values, -1))
+            return sem.min_of(values)
         if isinstance(f, ast.Or):
-            return sem.max(jnp.stack(values, -1))
+            return sem.max_of(values)
         if isinstance(f, ast.Implies):
-            return sem.max(jnp.stack([-values[0], values[1]], -1))
+            return sem.max_of([-values[0], values[1]])
         raise TypeError(f)
 
 
@@ -236,10 +236,11 @@ def _positions(width: int, phase):
 def _window_step(sem: Semantics, lo: int, width: int, state: dict, value, n):
     """Push ``value`` (the operand at the current clock) and return (state, aggregate of the window).
 
-    Blocks are aligned to the clock shared by the batch (its phases are in ``state``); ``n`` [*batch] (samples since each stream's reset)
-    decides which stored samples still belong to the stream's episode. A stored aggregate is used
-    only if all its samples are valid, or if it was computed after the reset with the invalid ones
-    masked out; everything else is replaced by the identity, so a reset costs nothing extra.
+    Blocks are aligned to the clock shared by the batch (its phases are in ``state``); ``n``
+    [*batch] (samples since each stream's reset) decides which stored samples still belong to the
+    stream's episode. A stored aggregate is used only if all its samples are valid, or if it was
+    computed after the reset with the invalid ones masked out; everything else is replaced by the
+    identity, so a reset costs nothing extra.
 
     The three buffer reads a step needs are done at the end of the previous step, after its writes
     (``next_*``): with no read before the writes, XLA updates the buffers in place instead of
@@ -358,7 +359,8 @@ class CompiledFormula:
     # --- online -----------------------------------------------------------------------------
     def init(self, batch_shape: tuple[int, ...] = ()) -> MonitorState:
         """Fresh online state (no history) for a batch of independent streams."""
-        windows = [(f.lo, f.hi - f.lo + 1) for f in ast.walk(self.formula) if isinstance(f, (ast.Always, ast.Eventually))]
+        temporal = (ast.Always, ast.Eventually)
+        windows = [(f.lo, f.hi - f.lo + 1) for f in ast.walk(self.formula) if isinstance(f, temporal)]
         # Ring axis first, batch after: a step then reads and writes contiguous rows.
         batch, extra = tuple(batch_shape), (None,) * len(batch_shape)
         buffers = [_node_state(self.semantics, lo, w) for lo, w in windows]
@@ -422,24 +424,29 @@ def _sliding_min(sem: Semantics, x, lo: int, hi: int):
     padded = jnp.concatenate([pad, x], axis=-1)  # padded[..., hi + t] == x[..., t]
     # window element j (0..width-1) at time t is x[t - lo - j]
     cols = [jax.lax.slice_in_dim(padded, hi - lo - j, hi - lo - j + t, axis=-1) for j in range(width)]
-    return sem.min(jnp.stack(cols, axis=-1))
+    return sem.min_of(cols)
 
 
 def _sliding_min_doubling(x, lo: int, width: int):
     """Exact sliding min in O(T log W): min is idempotent, so two overlapping power-of-two windows
-    cover any width. Used for windows longer than 8, where stacking W shifted copies costs O(T W)."""
+    cover any width. Used for windows longer than 8, where stacking W shifted copies costs O(T W).
+
+    The trace is padded once in front, so that every level takes plain slices (no per-element pad
+    test), and each level is kept as its own array: left to itself, XLA fuses the levels into one
+    kernel that recomputes every level from the input, 2^levels reads per output.
+    """
     t = x.shape[-1]
-
-    def shift(a, k):
-        if k >= t:
-            return jnp.full_like(a, jnp.inf)
-        return jnp.concatenate([jnp.full(a.shape[:-1] + (k,), jnp.inf, a.dtype), a[..., : t - k]], axis=-1)
-
-    m, span = shift(x, lo) if lo else x, 1
+    kept = x[..., : max(t - lo, 0)]
+    m = jnp.concatenate([jnp.full(x.shape[:-1] + (t - kept.shape[-1] + width - 1,), jnp.inf, x.dtype), kept], -1)
+    # m[..., i + width - 1] == x[..., i - lo]; the window at t is m[..., t : t + width].
+    span = 1
     while span * 2 <= width:
-        m = jnp.minimum(m, shift(m, span))
+        n = m.shape[-1] - span
+        m = jax.lax.optimization_barrier(jnp.minimum(m[..., :n], m[..., span : span + n]))
         span *= 2
-    return jnp.minimum(m, shift(m, width - span)) if width > span else m
+    if width > span:
+        return jnp.minimum(m[..., :t], m[..., width - span : width - span + t])
+    return m[..., :t]
 
 
 def _short(f: ast.Formula) -> str:

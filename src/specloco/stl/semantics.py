@@ -19,6 +19,7 @@ online evaluator folds windows with ``combine`` in O(1) per step; the offline on
 from __future__ import annotations
 
 import dataclasses
+import functools
 from typing import Literal
 
 import jax.numpy as jnp
@@ -139,6 +140,19 @@ class Semantics:
     def max(self, z, valid=None, axis: int = -1):
         """Semantic max of ``z`` along ``axis`` (mirror of :meth:`min`)."""
         return -self.min(-z, valid, axis)
+
+    def min_of(self, values):
+        """Semantic min of a sequence of same-shape arrays. Exact semantics folds them pairwise:
+        XLA turns a stack-then-reduce over a short trailing axis into a slow reduction kernel."""
+        if self.kind == "exact":
+            return functools.reduce(jnp.minimum, values)
+        return self.min(jnp.stack(values, -1))
+
+    def max_of(self, values):
+        """Semantic max of a sequence of same-shape arrays (mirror of :meth:`min_of`)."""
+        if self.kind == "exact":
+            return functools.reduce(jnp.maximum, values)
+        return self.max(jnp.stack(values, -1))
 
 
 EXACT = Semantics("exact")
