@@ -26,7 +26,6 @@ Usage: python benchmarks/train_throughput.py [--preset smoke] [--envs N] [--epoc
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import os
 import time
 from pathlib import Path
@@ -42,26 +41,6 @@ from specloco.env.joystick import BarkourJoystick, default_config  # noqa: E402
 from specloco.rewards import HeuristicReward, ZeroReward  # noqa: E402
 from specloco.train import preset  # noqa: E402
 from specloco.train.ppo import make_env, run_ppo  # noqa: E402
-
-
-def spec_set_ref(tmp: Path) -> tuple[str, str]:
-    """(reference, note): the fitted bundled human-mg set, else human-mg with placeholder thresholds."""
-    from specloco.stl.specset import SpecSetError, load_spec_set, resolve_spec_set_path, save_spec_set
-
-    try:
-        resolve_spec_set_path("human-mg-fitted")
-        return "human-mg-fitted", "bundled fitted human-mg-fitted"
-    except SpecSetError:
-        pass
-    ss = load_spec_set("human-mg")
-    specs = []
-    for s in ss.specs:
-        params = {n: (dataclasses.replace(r, value=0.2 if n.endswith("_min") or n.startswith(("z_min", "n_min")) else 0.5)
-                      if r.value is None else r) for n, r in s.params.items()}
-        specs.append(dataclasses.replace(s, params=params))
-    path = tmp / "human-mg-placeholder.yaml"
-    save_spec_set(dataclasses.replace(ss, name="human-mg-placeholder", specs=tuple(specs)), path)
-    return str(path), "human-mg with placeholder thresholds (timing only; no fitted set bundled yet)"
 
 
 def stl_reward(ref: str, horizon: int):
@@ -105,11 +84,8 @@ def main() -> None:
     clock = args.clock if args.clock != "auto" else ("cpu" if platform == "cpu" else "wall")
     pick = (lambda wc: wc[1]) if clock == "cpu" else (lambda wc: wc[0])
 
-    import tempfile
-
-    tmp = Path(tempfile.mkdtemp(prefix="specloco-bench-"))
-    ref, note = spec_set_ref(tmp)
-    print(f"spec set: {note}")
+    ref = "human-mg-fitted"
+    print(f"spec set: bundled {ref}")
     stl30, stl1 = stl_reward(ref, 30), stl_reward(ref, 1)
     print(f"stl specs={len(stl30.specs)} groups={','.join(stl30.groups)} device={platform} clock={clock}", flush=True)
 

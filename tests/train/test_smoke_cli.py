@@ -7,7 +7,6 @@ CPU when the persistent compilation cache is cold; a resume of the same run is s
 from __future__ import annotations
 
 import csv
-import dataclasses
 import json
 from pathlib import Path
 
@@ -40,30 +39,6 @@ def _check_run_dir(run: Path, steps: int) -> list[dict[str, str]]:
             if v:
                 assert np.isfinite(float(v)), (k, v)
     return rows
-
-
-def fitted_spec_set(tmp: Path) -> str:
-    """The bundled fitted human-mg set if it exists, else human-mg with plausible thresholds filled in."""
-    from specloco.stl.specset import ParamRule, SpecSetError, load_spec_set, resolve_spec_set_path, save_spec_set
-
-    try:
-        resolve_spec_set_path("human-mg-fitted")
-        return "human-mg-fitted"
-    except SpecSetError:
-        pass
-    ss = load_spec_set("human-mg")
-    specs = []
-    for s in ss.specs:
-        params = {}
-        for n, r in s.params.items():
-            if r.value is None:
-                lower_bound = n.endswith("_min") or n.startswith("z_min") or n.startswith("n_min")
-                r = dataclasses.replace(r, value=(0.2 if lower_bound else 0.5))
-            params[n] = r
-        specs.append(dataclasses.replace(s, params=params))
-    path = tmp / "human-mg-test-fitted.yaml"
-    save_spec_set(dataclasses.replace(ss, name="human-mg-test-fitted", specs=tuple(specs)), path)
-    return str(path)
 
 
 def test_heuristic_smoke_then_resume(tmp_path, capsys):
@@ -104,9 +79,8 @@ def test_heuristic_smoke_then_resume(tmp_path, capsys):
 
 
 def test_stl_smoke(tmp_path):
-    ref = fitted_spec_set(tmp_path)
     run = tmp_path / "stl"
-    assert main(["train", "--reward", f"stl:{ref}", "--setting", "mg", "--preset", "smoke", "--steps", "20000",
+    assert main(["train", "--reward", "stl:human-mg-fitted", "--setting", "mg", "--preset", "smoke", "--steps", "20000",
                  "--horizon", "10", "--out", str(run), "--no-progress"]) == 0
     rows = _check_run_dir(run, 20_480)
     cols = rows[0].keys()
