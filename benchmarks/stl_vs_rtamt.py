@@ -89,10 +89,13 @@ def main() -> None:
     )
     args = parser.parse_args()
     CLOCK = time.process_time if args.clock == "cpu" else time.perf_counter
-    if args.cores == "one":
-        # Before the first JAX computation, so that XLA sizes its thread pool to one core.
-        os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
-    print(f"clock: {args.clock} time; cores: {args.cores} ({len(os.sched_getaffinity(0))} usable)")
+    cores = "all (pinning needs Linux)"
+    if hasattr(os, "sched_setaffinity"):
+        if args.cores == "one":
+            # Before the first JAX computation, so that XLA sizes its thread pool to one core.
+            os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
+        cores = f"{args.cores} ({len(os.sched_getaffinity(0))} usable)"
+    print(f"clock: {args.clock} time; cores: {cores}")
     rng = np.random.default_rng(0)
     data = {s: rng.normal(size=(N_OFFLINE, T)).astype(np.float32) for s in SIGNALS}
     device_data = {s: jnp.asarray(v) for s, v in data.items()}  # traces live on the device, as in fitting
