@@ -90,10 +90,19 @@ def lookback(formula: ast.Formula) -> int:
 class _Evaluator:
     """Evaluates expressions and non-temporal formula nodes on arrays of shape [..., *components]."""
 
-    def __init__(self, compiled: "CompiledFormula", signals, params):
+    def __init__(self, compiled: "CompiledFormula", signals, params, pairwise: bool):
         self.c = compiled
         self.signals = signals
         self.params = params
+        # Offline, exact min/max of several operands fold pairwise (see Semantics.min_of). Online,
+        # inside a vmapped env step under PPO, stack-and-reduce measured faster.
+        self.pairwise = pairwise
+
+    def min_of(self, values, sem: Semantics):
+        return sem.min_of(values) if self.pairwise else sem.min(jnp.stack(values, -1))
+
+    def max_of(self, values, sem: Semantics):
+        return sem.max_of(values) if self.pairwise else sem.max(jnp.stack(values, -1))
 
     def rank(self, e: ast.Expr) -> int:
         if isinstance(e, ast.Var):
@@ -133,7 +142,7 @@ class _Evaluator:
             margins.append(rhs - lhs if op[0] == "<" else lhs - rhs)
         shape = jnp.broadcast_shapes(*(jnp.shape(m) for m in margins))
         margins = [jnp.broadcast_to(m, shape).astype(_float()) for m in margins]
-        value = sem.min_of(margins)
+        value = margins[0] if len(margins) == 1 else self.min_of(margins, sem)
         if rank:  # a predicate over vector signals is the conjunction over their components
             value = sem.min(value.reshape(value.shape[: value.ndim - rank] + (-1,)))
         return value
@@ -143,11 +152,11 @@ class _Evaluator:
         if isinstance(f, ast.Not):
             return -values[0]
         if isinstance(f, ast.And):
-            return sem.min_of(values)
+            return self.min_of(values, sem)
         if isinstance(f, ast.Or):
-            return sem.max_of(values)
+            return self.max_of(values, sem)
         if isinstance(f, ast.Implies):
-            return sem.max_of([-values[0], values[1]])
+            return self.max_of([-values[0], values[1]], sem)
         raise TypeError(f)
 
 
@@ -342,7 +351,7 @@ class CompiledFormula:
         """
         params = self._check_params(params or {})
         signals = self._check_signals(signals)
-        ev = _Evaluator(self, signals, params)
+        ev = _Evaluator(self, signals, params, pairwise=True)
         sem = self.semantics
 
         def go(f):
@@ -391,7 +400,7 @@ class CompiledFormula:
         signals = self._check_signals(signals)
         start = state.start if reset is None else jnp.where(reset, state.clock, state.start)
         n = state.clock - start
-        ev = _Evaluator(self, signals, params)
+        ev = _Evaluator(self, signals, params, pairwise=False)
         sem = self.semantics
         new_nodes = []
         nodes = iter(state.nodes)
