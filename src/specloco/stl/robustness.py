@@ -94,15 +94,9 @@ class _Evaluator:
         self.c = compiled
         self.signals = signals
         self.params = params
-        # Offline, exact min/max of several operands fold pairwise (see Semantics.min_of). Online,
-        # inside a vmapped env step under PPO, stack-and-reduce measured faster.
+        # Offline, exact min/max of several operands fold pairwise (see Semantics.min_of). The
+        # online step keeps stack-and-reduce: pairwise folding there measured slower under PPO.
         self.pairwise = pairwise
-
-    def min_of(self, values, sem: Semantics):
-        return sem.min_of(values) if self.pairwise else sem.min(jnp.stack(values, -1))
-
-    def max_of(self, values, sem: Semantics):
-        return sem.max_of(values) if self.pairwise else sem.max(jnp.stack(values, -1))
 
     def rank(self, e: ast.Expr) -> int:
         if isinstance(e, ast.Var):
@@ -142,7 +136,7 @@ class _Evaluator:
             margins.append(rhs - lhs if op[0] == "<" else lhs - rhs)
         shape = jnp.broadcast_shapes(*(jnp.shape(m) for m in margins))
         margins = [jnp.broadcast_to(m, shape).astype(_float()) for m in margins]
-        value = margins[0] if len(margins) == 1 else self.min_of(margins, sem)
+        value = margins[0] if len(margins) == 1 else sem.min_of(margins, pairwise=self.pairwise)
         if rank:  # a predicate over vector signals is the conjunction over their components
             value = sem.min(value.reshape(value.shape[: value.ndim - rank] + (-1,)))
         return value
@@ -152,11 +146,11 @@ class _Evaluator:
         if isinstance(f, ast.Not):
             return -values[0]
         if isinstance(f, ast.And):
-            return self.min_of(values, sem)
+            return sem.min_of(values, pairwise=self.pairwise)
         if isinstance(f, ast.Or):
-            return self.max_of(values, sem)
+            return sem.max_of(values, pairwise=self.pairwise)
         if isinstance(f, ast.Implies):
-            return self.max_of([-values[0], values[1]], sem)
+            return sem.max_of([-values[0], values[1]], pairwise=self.pairwise)
         raise TypeError(f)
 
 
@@ -173,8 +167,8 @@ class MonitorState:
         start: [*batch] int32, the clock at each stream's last reset (``clock - start`` samples of
             its episode have been seen).
         clock: [] int32, samples seen since :meth:`CompiledFormula.init`, shared by the batch. Ring
-            buffer slots follow the clock, so every stream of a batch reads and writes the same slot
-            and a step is a dense slice update rather than a per-stream scatter.
+            buffer slots follow the clock (through the nodes' phases), so every stream of a batch
+            reads and writes the same slot and a step is a dense slice update, not a scatter.
         nodes: per temporal node (pre-order), a dict of ring buffers [L, *batch] (ring axis first, so
             a step touches contiguous rows), block aggregates [*batch] and the shared clock's phases
             within the ring buffers, [] int32.

@@ -141,16 +141,17 @@ class Semantics:
         """Semantic max of ``z`` along ``axis`` (mirror of :meth:`min`)."""
         return -self.min(-z, valid, axis)
 
-    def min_of(self, values):
-        """Semantic min of a sequence of same-shape arrays. Exact semantics folds them pairwise:
-        XLA turns a stack-then-reduce over a short trailing axis into a slow reduction kernel."""
-        if self.kind == "exact":
+    def min_of(self, values, pairwise: bool = True):
+        """Semantic min of a sequence of same-shape arrays. Exact semantics folds them pairwise
+        unless ``pairwise`` is False: XLA turns a stack-then-reduce over a short trailing axis into
+        a slow reduction kernel of its own."""
+        if self.kind == "exact" and pairwise:
             return functools.reduce(jnp.minimum, values)
         return self.min(jnp.stack(values, -1))
 
-    def max_of(self, values):
+    def max_of(self, values, pairwise: bool = True):
         """Semantic max of a sequence of same-shape arrays (mirror of :meth:`min_of`)."""
-        if self.kind == "exact":
+        if self.kind == "exact" and pairwise:
             return functools.reduce(jnp.maximum, values)
         return self.max(jnp.stack(values, -1))
 
