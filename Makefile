@@ -1,17 +1,25 @@
+SHELL := /bin/bash
 # specloco: the two user commands are `make demo` and `make test`.
+# .venv is built from requirements/lock.txt (exact versions of everything, made by `make lock`), so a
+# fresh clone installs today what it installed the day the lock was made.
 PYTHON ?= python3
-VENV   := .venv
+VENV   ?= .venv
 BIN    := $(VENV)/bin
-STAMP  := $(VENV)/.installed-test
+LOCK   := requirements/lock.txt
+STAMP  := $(VENV)/.installed-$(notdir $(LOCK))
+UV_VERSION := 0.13.15
+TOOLS  := .venv-tools
 export JAX_COMPILATION_CACHE_DIR ?= $(CURDIR)/.cache/jax
 export JAX_PLATFORMS ?= cpu
 
-.PHONY: demo test test-slow bench clean
+.PHONY: demo test test-slow test-latest bench lock clean
 
-$(STAMP): pyproject.toml
+# --no-deps + `pip check`: the lock is the whole set; anything it lacks fails here, not at run time.
+$(STAMP): $(LOCK) pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test]'
+	$(BIN)/python -m pip install --quiet --no-deps -r $(LOCK)
+	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
+	$(BIN)/python -m pip check
 	touch $(STAMP)
 
 demo: $(STAMP)
@@ -27,5 +35,30 @@ test-slow: $(STAMP)
 bench: $(STAMP)
 	@for b in benchmarks/[!_]*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
 
+# Regenerate the lock from pyproject.toml's ranges. Versions already in the lock are kept where the
+# ranges still allow them, so an unchanged pyproject gives an unchanged lock; `make lock UPGRADE=1`
+# moves every package to the newest version the ranges allow.
+$(TOOLS)/bin/uv:
+	$(PYTHON) -m venv $(TOOLS)
+	$(TOOLS)/bin/python -m pip install --quiet uv==$(UV_VERSION)
+
+# requirements/lock-cuda12.txt is the same set plus the CUDA 12 jax plugin, for Linux GPU machines.
+LOCK_FLAGS = requirements/build.in --universal --python-version 3.11 --custom-compile-command "make lock" \
+	--quiet $(if $(UPGRADE),--upgrade)
+lock: $(TOOLS)/bin/uv
+	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test $(LOCK_FLAGS) -o requirements/lock.txt
+	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra cuda12 $(LOCK_FLAGS) -o requirements/lock-cuda12.txt
+
+# The upgrade path (not CI): a separate venv with the newest versions the ranges allow, no lock.
+test-latest:
+	rm -rf .venv-latest
+	$(PYTHON) -m venv .venv-latest
+	.venv-latest/bin/python -m pip install --quiet --upgrade pip
+	.venv-latest/bin/python -m pip install --quiet --upgrade -e '.[test]'
+	.venv-latest/bin/python -m pip freeze --exclude-editable > .venv-latest/installed.txt
+	@echo "installed (differences from $(LOCK)):"; diff <(grep -v '^ *#' $(LOCK) | sed 's/ ;.*//' | sort) \
+	  <(sort .venv-latest/installed.txt) | grep '^[<>]' || true
+	.venv-latest/bin/python -m pytest -q -m "not slow" tests
+
 clean:
-	rm -rf $(VENV) .cache runs
+	rm -rf $(VENV) .venv-latest $(TOOLS) .cache runs

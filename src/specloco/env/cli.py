@@ -44,8 +44,11 @@ def register(subparsers) -> None:
 
 def _info(args: argparse.Namespace) -> int:
     from specloco.robot import load_model, model_info
+    from specloco.versions import require_supported
 
+    versions = require_supported()
     info = model_info(load_model(args.model_path))
+    info["versions"] = {n: {"installed": v, "supported": versions.declared[n]} for n, v in versions.installed.items()}
     if args.json:
         print(json.dumps(info, indent=2))
         return 0
@@ -77,6 +80,12 @@ def _info(args: argparse.Namespace) -> int:
     for row in info["joints"]:
         j.add_row(row["name"], "[{:.5g}, {:.5g}]".format(*row["range"]), "[{:.5g}, {:.5g}]".format(*row["ctrlrange"]))
     con.print(j)
+    v = Table(title="physics / learning stack")
+    for c in ("package", "installed", "supported"):
+        v.add_column(c)
+    for name, row in info["versions"].items():
+        v.add_row(name, row["installed"] or "(missing)", row["supported"] or "(not declared: source tree)")
+    con.print(v)
     return 0
 
 

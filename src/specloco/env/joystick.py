@@ -44,6 +44,11 @@ import typing
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
+from specloco.versions import import_mjx_quietly, require_supported
+
+require_supported()  # before MJX and Brax load: a mismatched set fails deep inside mjx.put_model
+import_mjx_quietly()
+
 import jax
 import jax.numpy as jnp
 import mujoco
