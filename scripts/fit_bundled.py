@@ -1,11 +1,12 @@
 """Regenerate the bundled fitted spec sets (``<name>-fitted``) from scripted-expert data.
 
-    python scripts/fit_bundled.py [--trajectories 16] [--steps 500] [--seed 2026]
+    python scripts/fit_bundled.py [--trajectories 50] [--steps 500] [--seed 2026]
 
 For each setting it collects scripted-expert trajectories per regime, fits every bundled symbolic
 spec set of that setting (human-*, paper-gpt55-*) and filters it (median robustness >= 0), then writes
 ``src/specloco/specs/<name>-fitted.yaml`` and the filter report beside it. The fitted files record the
-data hash, quantiles and sample counts in their provenance.
+data hash, quantiles and sample counts in their provenance, and in place of the (temporary) data
+folder the command that reproduces them: the paper's 50 trajectories × 500 steps per regime.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ SPECS = Path(__file__).resolve().parents[1] / "src" / "specloco" / "specs"
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--trajectories", type=int, default=16)
+    parser.add_argument("--trajectories", type=int, default=50)
     parser.add_argument("--steps", type=int, default=500)
     parser.add_argument("--seed", type=int, default=2026)
     args = parser.parse_args()
@@ -39,9 +40,16 @@ def main() -> None:
             data_dir = Path(tmp) / f"data-{setting}"
             collect(CollectConfig(setting=setting, trajectories=args.trajectories, steps=args.steps, seed=args.seed), data_dir)
             dataset = load_dataset(data_dir)
+            command = (f"python scripts/fit_bundled.py --trajectories {args.trajectories} --steps {args.steps} "
+                       f"--seed {args.seed}")
+            source = f"scripted-expert data made by: {command}"
             for name in todo:
                 fitted = fit_spec_set(load_spec_set(name), dataset, FitConfig(skip_unfittable=True)).spec_set
                 result = filter_spec_set(fitted, dataset, FilterConfig())
+                meta = {k: ({**v, "data_path": source} if isinstance(v, dict) and "data_path" in v else v)
+                        for k, v in result.spec_set.metadata.items()}
+                result = dataclasses.replace(result, data_path=source,
+                                             spec_set=dataclasses.replace(result.spec_set, metadata=meta))
                 out = dataclasses.replace(
                     result.spec_set,
                     name=f"{name}-fitted",

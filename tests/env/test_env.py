@@ -34,7 +34,7 @@ def env_ga():
 def test_config_settings_and_overrides():
     assert default_config("mg") == default_config("gait_aware")
     assert default_config("ga").setting == "gait_agnostic" and default_config("ga").curriculum.enabled
-    assert not default_config("mg").curriculum.enabled
+    assert default_config("mg").curriculum.enabled  # 3 stages, see test_schedule.py
     cfg = override_config(default_config("ga"), {"command.vx_max": 1, "noise.obs": 0.0, "curriculum.vx_max_stages": [0.5, 1.0]})
     assert cfg.command.vx_max == 1.0 and isinstance(cfg.command.vx_max, float)
     assert cfg.curriculum.vx_max_stages == (0.5, 1.0)

@@ -57,13 +57,22 @@ def test_tracking_error_and_penalties():
     assert float(m["reward/orientation"]) == pytest.approx(DT * -5.0 * (1 - np.cos(0.1) ** 2), rel=1e-4)
     assert float(m["reward/torques"]) == pytest.approx(DT * -2e-4 * (5.0 + 7.0))  # ||tau||_2 + ||tau||_1
     assert float(m["reward/action_rate"]) == pytest.approx(DT * -0.01 * 2.0)
-    # termination before step 500 costs dt * 1; the total is clipped at 0
+    # a termination costs dt * 1; the total is clipped at 0
     _, rew, m = r(st, signals(), info(cmd=(0.0, 0.0, 0.0), done=1.0, step=10))
     assert float(m["reward/termination"]) == pytest.approx(-DT)
-    _, _, m = r(st, signals(), info(done=1.0, step=600))
-    assert float(m["reward/termination"]) == 0.0
     _, rew, _ = r(st, signals(vz=5.0), info(cmd=(0.0, 0.0, 0.0)))
     assert float(rew) == 0.0
+
+
+def test_termination_late_in_the_episode():
+    """A fall in the second half of a 1000-step episode costs as much as an early one."""
+    r = HeuristicReward()
+    st = r.init(zero_signals())
+    _, _, m = r(st, signals(), info(done=1.0, step=700))
+    # weighted term = dt * scale * done = 0.02 * -1.0 * 1 = -0.02
+    assert float(m["reward/termination"]) == pytest.approx(DT * -1.0 * 1.0)
+    _, _, m = r(st, signals(), info(done=0.0, step=700))
+    assert float(m["reward/termination"]) == 0.0
 
 
 def test_air_time_at_touchdown():

@@ -73,8 +73,10 @@ def test_mode_specific_spec_is_judged_on_its_regime_only(make_dataset):
     by = {s.name: s for s in res.stats}
     assert by["walk_only"].kept and by["walk_only"].regimes == ("walking_trot",)
     assert not by["trot_only"].kept
-    # shared: 10 values of +1 and 10 of -8 -> median (1 + -8) / 2 = -3.5; per regime medians 1 and -8
-    assert by["shared"].median == pytest.approx(-3.5) and not by["shared"].kept
+    # shared: 10 values of +1 and 10 of -8 -> pooled median (1 + -8) / 2 = -3.5; per regime medians 1 and -8:
+    # gait-aware, it stays active in walking_trot only
+    assert by["shared"].median == pytest.approx(-3.5)
+    assert by["shared"].kept and by["shared"].active_modes == ("walking_trot",)
     assert by["shared"].per_regime["walking_trot"].median == pytest.approx(1.0)
     assert by["shared"].per_regime["trot"].median == pytest.approx(-8.0)
 
@@ -100,13 +102,14 @@ def test_dropped_specs_stay_in_the_output_with_their_statistics(make_dataset, tm
 
 def test_report_lists_every_spec_decision_and_regime(make_dataset):
     ds = make_dataset({"walking_trot": {"x": _x([0.0] * 4)}, "trot": {"x": _x([9.0] * 4)}})
-    res = filter_spec_set(_set([_ceiling("walk_only", mode="walking_trot"), _ceiling("shared")]), ds,
-                          FilterConfig(warmup=0))
+    res = filter_spec_set(_set([_ceiling("walk_only", mode="walking_trot"), _ceiling("shared"),
+                                _ceiling("trot_only", mode="trot")]), ds, FilterConfig(warmup=0))
     md = render_report(res, ds)
     assert "| `walk_only` | safety | walking_trot | p=1 | 4 | 1 |" in md
     assert "**kept**" in md and "**dropped**" in md
-    assert "## Per regime" in md and "| `shared` | 1 (100 %) | -8 (0 %) |" in md
-    assert "dropped: `shared`" in md
+    assert "| `shared` | safety | walking_trot | p=1 |" in md  # active in walking_trot only
+    assert "## Per regime" in md and "| `shared` | 1 (100 %) | -8 (0 %) ✗ |" in md
+    assert "dropped: `trot_only`" in md
 
 
 def test_unfitted_spec_is_an_error(make_dataset):
@@ -142,7 +145,7 @@ def test_cli_fit_and_filter(make_dataset, tmp_path, capsys):
             {"name": "walk_x", "group": "pattern", "mode": "walking_trot", "formula": "G[0,H](x <= a)",
              "params": {"a": {"fit": "auto"}}},
             {"name": "shared_floor", "group": "safety", "formula": "G[0,H](x >= b)", "params": {"b": {"fit": "auto"}}},
-            {"name": "too_strict", "group": "safety", "formula": "G[0,H](x <= c)",
+            {"name": "too_strict", "group": "safety", "mode": "trot", "formula": "G[0,H](x <= c)",
              "params": {"c": {"fit": "auto", "quantile": 0.2}}},
         ],
     }))
@@ -243,3 +246,70 @@ def test_cli_corrupted_data_is_a_clear_error_without_outputs(make_dataset, tmp_p
     assert main(["filter", str(spec_file), "--data", str(ds.path), "--out", str(out), "--report", str(report)]) == 2
     assert expected in capsys.readouterr().err
     assert not out.exists() and not report.exists()
+
+
+# ------------------------------------------------------------------------------------------
+# gait-aware sets: shared specs are judged per regime (issue 13, item 1)
+
+
+def _floor_spec(name="support", value=2.0):
+    return {"name": name, "group": "safety", "mode": None, "formula": "G[0,H](n >= n_min)", "params": {"n_min": value}}
+
+
+def test_mg_shared_spec_is_inactive_where_its_regime_violates_it(make_dataset):
+    # walk and trot keep >= 2 feet down; the bound has flight phases: n = 0,0,2,2,0 -> median -2 at n_min = 2.
+    # Pooled (15 samples: ten 2s... ) the median is 0 >= 0 and the old filter kept it in every mode.
+    ds = make_dataset({
+        "walking_trot": {"n": _x([2, 3, 2, 4, 2])},
+        "trot": {"n": _x([2, 2, 2, 2, 2])},
+        "bound": {"n": _x([0, 0, 2, 2, 0])},
+    })
+    res = filter_spec_set(_set([_floor_spec()]), ds, FilterConfig(warmup=0))
+    (st,) = res.stats
+    assert st.median == 0.0  # pooled: would have kept it everywhere
+    assert st.kept and st.active_modes == ("walking_trot", "trot")
+    spec = res.spec_set.spec("support")
+    assert spec.status == "active" and spec.modes == ("walking_trot", "trot")
+    assert "inactive in bound" in st.reason and "median -2 < 0" in st.reason
+    report = render_report(res, ds)
+    assert "| `support` | safety | walking_trot, trot |" in report
+    assert "-2 (40 %) ✗" in report  # bound column: median -2, 2 of 5 steps satisfied
+
+
+def test_mg_shared_spec_dropped_only_when_no_regime_passes(make_dataset):
+    ds = make_dataset({"trot": {"n": _x([0, 1, 0])}, "bound": {"n": _x([0, 0, 1])}})
+    (st,) = filter_spec_set(_set([_floor_spec()]), ds, FilterConfig(warmup=0)).stats
+    assert not st.kept and st.active_modes is None
+    assert st.reason.startswith("dropped: inconsistent with every regime's expert")
+
+
+def test_ga_shared_spec_stays_pooled(make_dataset):
+    ds = make_dataset({"trot": {"n": _x([2, 2, 2, 2, 2])}, "bound": {"n": _x([0, 0, 2, 2, 0])}})
+    (st,) = filter_spec_set(_set([_floor_spec()], setting="ga"), ds, FilterConfig(warmup=0)).stats
+    assert st.kept and st.active_modes is None  # pooled median 2 - 2 = 0 >= 0, as the paper
+
+
+def test_active_modes_round_trip_and_are_validated(make_dataset, tmp_path):
+    from specloco.stl import save_spec_set
+    from specloco.stl.errors import SpecSetError
+
+    ds = make_dataset({"trot": {"n": _x([2, 2])}, "bound": {"n": _x([0, 0])}})
+    res = filter_spec_set(_set([_floor_spec()]), ds, FilterConfig(warmup=0))
+    save_spec_set(res.spec_set, tmp_path / "f.yaml")
+    assert load_spec_set(tmp_path / "f.yaml").spec("support").active_modes == ("trot",)
+    with pytest.raises(SpecSetError, match="active_modes"):
+        _set([{**_floor_spec(), "active_modes": ["trot"]}], setting="ga")
+    with pytest.raises(SpecSetError, match="active_modes"):
+        _set([{**_floor_spec(), "active_modes": ["gallop"]}])
+
+
+def test_degenerate_spec_is_flagged(make_dataset):
+    # the walk never flies: flight <= 0 has robustness exactly 0 at every step -> kept, but it can only penalise
+    ds = make_dataset({"walking_trot": {"flight": _x([0, 0, 0, 0])}})
+    spec = {"name": "no_flight", "group": "pattern", "mode": "walking_trot", "formula": "G[0,H](flight <= f_max)",
+            "params": {"f_max": 0.0}}
+    res = filter_spec_set(_set([spec]), ds, FilterConfig(warmup=0))
+    (st,) = res.stats
+    assert st.kept and st.flags == ("degenerate",)
+    assert res.spec_set.spec("no_flight").filter["flags"] == ["degenerate"]
+    assert "**kept** (degenerate)" in render_report(res, ds)

@@ -138,18 +138,25 @@ def test_valid_times_skip_lookback_warmup_and_after_done(make_dataset):
     assert res.rows[0].samples == 81 + 20 and res.spec_set.horizon == 20
 
 
-def test_vector_signal_components_are_pooled(make_dataset):
-    # tau[0, t, j] = (-1)^j * (3 t + j): |tau| takes every integer 0..299 once.
+def test_vector_signal_fits_the_worst_component(make_dataset):
+    # tau[0, t, j] = (-1)^j * (3 t + j): |tau| takes every integer 0..299 once. The predicate holds
+    # only when every joint does, so each step contributes its worst joint, max_j |tau| = 3 t + 2.
+    # (Pooling the components gave q95 = 284.05, which the worst joint exceeds at 5.3 % of steps
+    # at the component level but far more often per step on real data.)
     t = np.arange(100)[:, None]
     j = np.arange(3)[None, :]
     tau = ((-1.0) ** j * (3 * t + j))[None].astype(np.float32)  # [1, 100, 3]
     ds = make_dataset({"walking_trot": {"tau": tau, "x": _ramp(1, 100)}})
     specs = [{"name": "torque", "group": "safety", "formula": "G[0,H](abs(tau) <= tmax)",
-              "params": {"tmax": {"fit": "auto"}}}]
+              "params": {"tmax": {"fit": "auto"}}},
+             {"name": "torque_floor", "group": "safety", "formula": "G[0,H](abs(tau) >= tmin)",
+              "params": {"tmin": {"fit": "auto"}}}]
     res = fit_spec_set(_set(specs), ds, FitConfig(warmup=0))
-    (row,) = res.rows
-    # 300 samples 0..299: q95 = 0.95 * 299 = 284.05
-    assert row.samples == 300 and row.value == pytest.approx(284.05, rel=1e-6)
+    rows = {r.param: r for r in res.rows}
+    # 100 samples 2, 5, ..., 299: q95 at position 0.95 * 99 = 94.05 -> 3 * 94 + 2 + 0.05 * 3 = 284.15
+    assert rows["tmax"].samples == 100 and rows["tmax"].value == pytest.approx(284.15, rel=1e-6)
+    # floor: min_j |tau| = 3 t; q05 at position 4.95 -> 3 * 4.95 = 14.85
+    assert rows["tmin"].value == pytest.approx(14.85, rel=1e-6)
 
 
 def test_mode_specific_specs_use_their_regime_shared_specs_pool(make_dataset):
@@ -165,10 +172,24 @@ def test_mode_specific_specs_use_their_regime_shared_specs_pool(make_dataset):
     vals = {r.param: r for r in res.rows}
     assert vals["a"].value == pytest.approx(95.0) and vals["a"].regimes == ("walking_trot",)
     assert vals["b"].value == pytest.approx(1095.0) and vals["b"].regimes == ("trot",)
-    # pooled: 0..100 and 1000..1100 (202 values); position 0.95 * 201 = 190.95 between the sorted
-    # values #190 = 1089 and #191 = 1090 -> 1089.95
-    assert vals["c"].value == pytest.approx(1089.95) and vals["c"].samples == 202
+    # gait-aware: the shared ceiling is the loosest of the per-regime quantiles, max(95, 1095)
+    assert vals["c"].value == pytest.approx(1095.0) and vals["c"].samples == 202
     assert vals["c"].regimes == ("walking_trot", "trot")
+    prov = res.spec_set.spec("shared").params["c"].provenance
+    assert prov["per_regime"] == pytest.approx({"walking_trot": 95.0, "trot": 1095.0})
+    # gait-agnostic pools: 0..100 and 1000..1100 (202 values); position 0.95 * 201 = 190.95 between
+    # the sorted values #190 = 1089 and #191 = 1090 -> 1089.95
+    res = fit_spec_set(_set(specs[2:], setting="ga"), ds, FitConfig(warmup=0))
+    assert res.rows[0].value == pytest.approx(1089.95) and "per_regime" not in res.spec_set.specs[0].params["c"].provenance
+
+
+def test_mg_shared_floor_takes_the_smallest_regime_quantile(make_dataset):
+    # walk and trot keep 2..4 feet down, the bound flies (0 feet at 40 % of steps)
+    ds = make_dataset({"walking_trot": {"n": np.tile([[2, 3, 4, 2, 3]], (1, 20)).astype(np.float32)},
+                       "bound": {"n": np.tile([[0, 0, 2, 2, 2]], (1, 20)).astype(np.float32)}})
+    specs = [{"name": "support", "group": "safety", "formula": "G[0,H](n >= n_min)", "params": {"n_min": {"fit": "auto"}}}]
+    (row,) = fit_spec_set(_set(specs), ds, FitConfig(warmup=0)).rows
+    assert row.value == 0.0  # min(q05 walk = 2, q05 bound = 0): consistent with the bound expert
 
 
 def test_negated_and_scaled_parameters_fit_the_solved_expression(make_dataset):

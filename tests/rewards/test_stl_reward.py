@@ -43,7 +43,8 @@ def signals(roll=0.0, vx=0.0, vx_cmd=0.0, p_diag2=0.0, p_flight=0.0, tau=(0.0, 0
 
 def test_hand_computed_reward_exact_groups():
     cfg = STLRewardConfig(group_semantics="exact", weights={"safety": 1.0, "tracking": 2.0, "pattern": 0.5},
-                          alphas={"safety": 0.5, "tracking": 1.0, "pattern": 1.0}, termination_penalty=3.0)
+                          alphas={"safety": 0.5, "tracking": 1.0, "pattern": 1.0}, termination_penalty=3.0,
+                          step_scale=1.0)
     reward = STLReward(small_set(), cfg, signal_shapes=SHAPES)
     state = reward.init({})
     sig = signals(roll=0.1, vx=0.9, vx_cmd=1.0, p_diag2=0.8, p_flight=0.0, tau=(0.5, -0.7, 0.2))
@@ -61,6 +62,42 @@ def test_hand_computed_reward_exact_groups():
     # walking-trot mode: no pattern spec counts -> the group contributes 0
     _, _, m3 = reward(state, sig, {"gait_mode": 0, "done": 0.0})
     assert float(m3["stl_group/pattern"]) == 0.0
+
+
+def test_default_scale_penalty_and_clip_are_the_paper_codes():
+    # clip(0.02 * sum_g tanh(rho_g) - 1.6 * done, -100, 1000), alpha = w = 1
+    reward = STLReward(small_set(), STLRewardConfig(group_semantics="exact"), signal_shapes=SHAPES)
+    sig = signals(roll=0.1, vx=0.9, vx_cmd=1.0, p_diag2=0.8, tau=(0.5, -0.7, 0.2))
+    _, r, _ = reward(reward.init({}), sig, {"gait_mode": 1, "done": 1.0})
+    # safety min(0.2, 0.3) = 0.2, tracking 0.1, pattern 0.3
+    expected = 0.02 * (math.tanh(0.2) + math.tanh(0.1) + math.tanh(0.3)) - 1.6
+    assert float(r) == pytest.approx(expected, rel=1e-5)
+    assert reward.step_bounds() == pytest.approx((-0.06, 0.06))
+    clipped = STLReward(small_set(), STLRewardConfig(reward_clip=(-0.5, 0.5)), signal_shapes=SHAPES)
+    _, r, _ = clipped(clipped.init({}), sig, {"gait_mode": 1, "done": 1.0})
+    assert float(r) == -0.5
+
+
+def test_survival_margin():
+    from specloco.rewards.stl import survival_margin
+
+    # worst step -0.06 at gamma 0.955: staying alive forever is worth -0.06 / 0.045 = -1.333; falling costs 1.6
+    assert survival_margin(-0.06, 1.6, 0.955) == pytest.approx(1.6 - 1.3333333, rel=1e-6)
+    # at gamma 0.99 it is worth -6: a penalty of 1.6 lets the policy gain by falling
+    assert survival_margin(-0.06, 1.6, 0.99) == pytest.approx(-4.4, rel=1e-6)
+    assert survival_margin(-0.06, 0.0, 0.955) < 0  # no penalty: falling is the best answer to negative robustness
+
+
+def test_shared_spec_counts_only_in_its_active_modes():
+    raw = small_set().to_dict()
+    raw["specs"][0]["active_modes"] = ["walking_trot", "trot"]  # roll limit: inactive in bound
+    reward = STLReward(spec_set_from_dict(raw), STLRewardConfig(group_semantics="exact", step_scale=1.0),
+                       signal_shapes=SHAPES)
+    sig = signals(roll=0.25, tau=(0.0, 0.0, 0.0))  # roll margin 0.05, torque margin 1
+    _, _, m_trot = reward(reward.init({}), sig, {"gait_mode": 1, "done": 0.0})
+    _, _, m_bound = reward(reward.init({}), sig, {"gait_mode": 2, "done": 0.0})
+    assert float(m_trot["stl_group/safety"]) == pytest.approx(math.tanh(0.05), rel=1e-5)  # min(0.05, 1)
+    assert float(m_bound["stl_group/safety"]) == pytest.approx(math.tanh(1.0), rel=1e-5)  # torque only
 
 
 def test_group_softmin_matches_paper_formula():

@@ -95,9 +95,34 @@ def test_every_field_has_a_docstring_entry():
 def test_cli_dry_run_prints_resolved_config(capsys):
     assert main(["train", "--preset", "paper", "--steps", "1000000", "--setting", "gait_agnostic", "--horizon", "30",
                  "--set", "learning_rate=1e-4", "--env-set", "noise.obs=0.001", "--out", "unused", "--dry-run"]) == 0
-    cfg = json.loads(capsys.readouterr().out)
+    cfg = json.loads(capsys.readouterr().out)["train"]
     assert cfg["num_timesteps"] == 1_000_000 and cfg["setting"] == "ga" and cfg["horizon"] == 30
     assert cfg["learning_rate"] == 1e-4 and cfg["env_overrides"] == {"noise.obs": 0.001} and cfg["num_envs"] == 8192
+
+
+def test_cli_dry_run_prints_the_resolved_stl_reward_config(capsys):
+    assert main(["train", "--reward", "stl:human-mg-fitted", "--reward-set", "termination_penalty=2.5",
+                 "--reward-set", "weights.pattern=0.5", "--reward-set", "reward_clip=[-10, 10]", "--horizon", "20",
+                 "--out", "unused", "--dry-run"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["train"]["reward_overrides"] == {"termination_penalty": 2.5, "weights.pattern": 0.5,
+                                                "reward_clip": [-10, 10]}
+    rc = doc["reward"]["config"]
+    # the paper code's defaults where not overridden: step scale 0.02, weights/alphas 1
+    assert rc["step_scale"] == 0.02 and rc["termination_penalty"] == 2.5 and rc["reward_clip"] == [-10.0, 10.0]
+    assert rc["weights"] == {"safety": 1.0, "tracking": 1.0, "pattern": 0.5} and rc["horizon"] == 20
+    assert rc["group_semantics"] == "softmin:5"
+
+
+@pytest.mark.parametrize("option, message", [
+    ("weights.gait=1", "'gait' is not one of safety, tracking, pattern"),
+    ("beta=5", "unknown reward option 'beta'"),
+    ("step_scale=fast", "expects a number"),
+])
+def test_cli_bad_reward_options_are_typed_errors(option, message, capsys):
+    assert main(["train", "--reward", "stl:human-mg-fitted", "--reward-set", option, "--out", "unused",
+                 "--dry-run"]) == 2
+    assert message in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("argv, message", [

@@ -31,9 +31,14 @@ def test_resume_places_the_curriculum_where_the_run_stands():
     assert int(b.env._level(np.int32(b.total_steps_offset + 1))) == 2
 
 
-def test_gait_aware_has_no_curriculum_and_no_offset():
-    b = make_env(preset("smoke", setting="mg"), 50_000, reward=ZeroReward())
-    assert not b.env.config.curriculum.enabled and b.total_steps_offset == 0 and b.eval_env is None
+def test_gait_aware_curriculum_adds_one_regime_per_stage():
+    # as the paper's multi-gait code: easier gaits first (walking-trot, + trot, + bound)
+    b = make_env(preset("smoke", setting="mg", num_timesteps=96_000), 32_000, reward=ZeroReward())
+    cu = b.env.config.curriculum
+    assert cu.enabled and cu.vx_max_stages == (0.7, 1.7, 1.9)
+    # 96 000 / 3 stages = 32 000 env steps per stage / 32 envs = 1000 per-env steps; 32 000 steps in: 1000
+    assert cu.steps_per_stage == 1000 and b.total_steps_offset == 1000
+    assert not b.eval_env.config.curriculum.enabled and b.eval_env.config.command.vx_max == 1.9
     assert b.env.observation_size == 510 and b.randomization_fn is not None
 
 

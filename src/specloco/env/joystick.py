@@ -19,11 +19,17 @@ One control step (``ctrl_dt`` = 0.02 s, 5 physics substeps of 0.004 s):
 * **commands**: vy, wz ~ U[-0.2, 0.2]; vx from the regimes walking-trot [0, 0.7], trot (0.7, 1.7] and
   bound (1.7, vmax] with probabilities (0.25, 0.35, 0.40) renormalised over the regimes reachable
   under the current vmax; bound commands are straight (vy = wz = 0). Resampled at every episode start
-  and every ``command.resample_steps`` steps (500 = 10 s).
+  and every ``command.resample_steps`` steps (500 = 10 s). A mid-episode resample also restarts the
+  contact window and the reward state exactly as an episode start does
+  (``command.clear_windows_on_resample``, on by default), so window statistics and temporal rewards
+  judge the new command only; the step counter, observation history and last action carry on.
 * **curriculum**: ``vmax = curriculum.vx_max_stages[level]`` with ``level = start_level +
   total_steps // steps_per_stage``, where ``total_steps`` counts this env's steps since ``reset`` and
   survives auto-resets. Per-env steps are ``num_timesteps / num_envs`` of a PPO run, so a trainer sets
-  ``steps_per_stage = stage_budget / num_envs``. Disabled: ``vmax = command.vx_max``.
+  ``steps_per_stage = stage_budget / num_envs``. Disabled: ``vmax = command.vx_max``. Gait-agnostic:
+  8 stages 0.5 -> 1.9 m/s. Gait-aware: one stage per regime, easier gaits first, with the stage vmax at
+  the regime edges (0.7, 1.7, 1.9 m/s: walking-trot only, + trot, + bound); the regime stratification
+  above is what keeps each stage inside its regimes.
 
 State bookkeeping under ``AutoResetWrapper`` (which keeps ``info`` and swaps only
 ``pipeline_state``/``obs``): ``info["needs_reset"]`` is set on ``done``; the next ``step`` then starts a
@@ -87,6 +93,9 @@ class CommandConfig:
         up to vmax). A regime is reachable when its lower edge is below vmax.
       bound_straight: bound commands have vy = wz = 0.
       fixed: if set, (vx, vy, wz) used for every episode, never resampled.
+      clear_windows_on_resample: a mid-episode resample resets the contact window and re-initialises
+        the reward state as an episode start does (the paper's code zeroed its histories on a command
+        reset).
     """
 
     vx_max: float = 1.9
@@ -97,6 +106,7 @@ class CommandConfig:
     regime_edges: tuple[float, float, float] = (0.0, 0.7, 1.7)
     bound_straight: bool = True
     fixed: tuple[float, float, float] | None = None
+    clear_windows_on_resample: bool = True
 
 
 @dataclass(frozen=True)
@@ -109,12 +119,13 @@ class GaitConfig:
 
 @dataclass(frozen=True)
 class CurriculumConfig:
-    """Forward-speed curriculum (see the module docstring).
+    """Forward-speed curriculum (see the module docstring); the defaults are the gait-agnostic setting's.
 
     Attributes:
       enabled: use the stages (else vmax = command.vx_max).
       vx_max_stages: vmax of each stage, m/s.
-      steps_per_stage: per-env control steps per stage (50 M env steps / 8192 envs ≈ 6104 by default).
+      steps_per_stage: per-env control steps per stage (paper scale, 400 M env steps over 8192 envs:
+        50 M / 8192 ≈ 6104 for 8 stages; the gait-aware 3 stages use 133 M / 8192 ≈ 16276).
       start_level: stage of a fresh env (a trainer resuming at stage k sets k).
     """
 
@@ -209,13 +220,19 @@ def _normalise_setting(setting: str) -> str:
 def default_config(setting: str = "gait_aware") -> EnvConfig:
     """Default config of a setting: "gait_aware" (alias "mg") or "gait_agnostic" (alias "ga").
 
-    Gait-aware samples all reachable regimes from the start (curriculum off, as the paper's multi-gait
-    runs); gait-agnostic uses the 8-stage vmax curriculum (0.5 -> 1.9 m/s).
+    Gait-agnostic uses the 8-stage vmax curriculum (0.5 -> 1.9 m/s). Gait-aware trains easier gaits
+    first, as the paper's multi-gait code did: 3 stages with vmax at the upper regime edges and the top
+    speed (0.7, 1.7, 1.9 m/s), so stage 0 samples walking-trot only, stage 1 adds trot and stage 2
+    bound, each stage ``16276`` per-env steps (400 M env steps / 3 / 8192 envs). Both curricula are
+    switched off with ``curriculum.enabled=false`` (then every regime up to ``command.vx_max`` from the
+    start).
     """
     s = _normalise_setting(setting)
     cfg = EnvConfig(setting=s)
     if s == "gait_aware":
-        cfg = dataclasses.replace(cfg, curriculum=dataclasses.replace(cfg.curriculum, enabled=False))
+        c = cfg.command
+        cfg = dataclasses.replace(cfg, curriculum=dataclasses.replace(
+            cfg.curriculum, vx_max_stages=(c.regime_edges[1], c.regime_edges[2], c.vx_max), steps_per_stage=16276))
     validate_config(cfg)
     return cfg
 
@@ -446,7 +463,7 @@ class BarkourJoystick(Env):
             first = first | ((info["steps"] == 0) & (info["step"] > 0))
         fresh_info, fresh_obs = self._episode_start(state.pipeline_state, k_start, info, with_signals=False)
         for k in _EPISODE_KEYS:
-            info[k] = jax.tree_util.tree_map(lambda a, b: jnp.where(first, a, b), fresh_info[k], info[k])
+            info[k] = _where_tree(first, fresh_info[k], info[k])
         obs_hist = jnp.where(first, fresh_obs, state.obs)
 
         # Curriculum level and periodic command resampling.
@@ -457,6 +474,11 @@ class BarkourJoystick(Env):
         new_cmd = self._sample_command(k_cmd, info["curriculum_level"])
         info["command"] = jnp.where(resample, new_cmd, info["command"])
         info["gait_mode"] = jnp.where(resample, self._mode(info["command"], info["gait_mode"]), info["gait_mode"])
+        if cfg.command.clear_windows_on_resample:
+            # fresh_info's window and reward state are those of an episode starting at this state; they
+            # come from its contacts and signals, not from the command sampled with them.
+            for k in _RESAMPLE_KEYS:
+                info[k] = _where_tree(resample, fresh_info[k], info[k])
         info["step"] = step
 
         # Physics.
@@ -647,6 +669,12 @@ class BarkourJoystick(Env):
 
 
 _EPISODE_KEYS = ("command", "gait_mode", "step", "last_act", "window", "reward_state", "needs_reset")
+_RESAMPLE_KEYS = ("window", "reward_state")  # what a mid-episode command resample restarts
+
+
+def _where_tree(pred: jax.Array, a, b):
+    """``a`` where the scalar ``pred`` holds, else ``b``, leaf by leaf (same-structure pytrees)."""
+    return jax.tree_util.tree_map(lambda x, y: jnp.where(pred, x, y), a, b)
 
 
 def _finite_tree(tree):

@@ -488,13 +488,13 @@ class SpecRobustness:
 
     Attributes:
       name: the spec set's name (or path).
-      specs: (spec name, mode or None, compiled formula, parameter values) per active spec.
+      specs: (spec name, the gait modes it counts in, compiled formula, parameter values) per active spec.
       setting: the spec set's setting.
       horizon: the H used.
     """
 
     name: str
-    specs: tuple[tuple[str, str | None, Any, dict[str, float]], ...]
+    specs: tuple[tuple[str, tuple[str, ...], Any, dict[str, float]], ...]
     setting: str
     horizon: int
 
@@ -521,7 +521,7 @@ class SpecRobustness:
                 params = sp.param_values()
             except UnboundParameterError as err:
                 raise EvalError(f"--spec-set {ref}: {err} (evaluate robustness with a fitted spec set)") from None
-            specs.append((sp.name, sp.mode, compile_spec(sp, shapes, horizon=h, semantics="exact"), params))
+            specs.append((sp.name, sp.modes, compile_spec(sp, shapes, horizon=h, semantics="exact"), params))
         if not specs:
             raise EvalError(f"--spec-set {ref}: no active spec (all were dropped by the filter?)")
         return cls(name=str(ss.name or ref), specs=tuple(specs), setting=setting, horizon=h)
@@ -532,8 +532,8 @@ class SpecRobustness:
 
         regime = regime_of(record.cmd_vx)
         out = {}
-        for name, mode, compiled, params in self.specs:
-            if self.setting == "mg" and mode is not None and mode != regime:
+        for name, modes, compiled, params in self.specs:
+            if self.setting == "mg" and regime not in modes:
                 continue
             sig = {n: np.swapaxes(record.signals[n], 0, 1) for n in compiled.signals}  # [R, T, ...]
             rho = np.asarray(jax.device_get(compiled.robustness(sig, params)), np.float64)

@@ -8,6 +8,16 @@ valid times — alive steps (up to and including ``done``) with ``t >= max(warmu
 code's variants). Dropped specs stay in the output with ``status: dropped``; every spec gets a
 ``filter`` mapping with its statistics and the reason of the decision.
 
+In a gait-aware (mg) set a shared spec is judged per regime, as the paper's R_φ runs over one
+regime's trajectories: it is active in the modes whose regime passes the rule (recorded as the
+spec's ``active_modes``) and dropped only if none does. Gait-agnostic sets pool every regime.
+
+A kept spec whose robustness is ≤ 0 at 95 % of the expert's steps is flagged ``degenerate``: the
+expert meets it only at its threshold (e.g. a flight share ≤ 0 for a walk that never flies), so it
+gives tanh(0) = 0 at best and can only penalise. A kept spec with a fitted threshold equal to the
+most extreme value the expert showed is flagged ``at_extreme``: the quantile sits on the data's edge
+(e.g. a support-contact floor of 0 taken from a bound's flight phases), so it may never bind.
+
 Statistics per spec: sample count, median, 5 % quantile (NumPy linear), satisfaction rate (share of
 samples with ``ρ >= 0`` for rule ``ge0``, ``ρ > 0`` for ``gt0``), and the same per regime.
 """
@@ -81,6 +91,8 @@ class SpecStats:
         kept: the decision.
         reason: one line explaining it.
         params: the parameter values used.
+        active_modes: for a shared spec of a gait-aware set, the modes whose regime passed (else None).
+        flags: warnings about a kept spec (``degenerate``, see the module docstring).
     """
 
     name: str
@@ -95,6 +107,8 @@ class SpecStats:
     kept: bool
     reason: str
     params: Mapping[str, float]
+    active_modes: tuple[str, ...] | None = None
+    flags: tuple[str, ...] = ()
 
 
 @dataclasses.dataclass(frozen=True)
@@ -153,24 +167,60 @@ def spec_robustness(spec: Spec, dataset: Dataset, horizon: int, warmup: int) -> 
     return out
 
 
-def judge(spec: Spec, per_regime: Mapping[str, np.ndarray], rule: str) -> SpecStats:
-    """Decide on one spec from its robustness values per regime."""
+DEGENERATE = "degenerate"
+AT_EXTREME = "at_extreme"
+FLAG_TEXT = {
+    DEGENERATE: "robustness ≤ 0 at 95 % of the expert's steps: met only at the threshold, so it can only penalise",
+    AT_EXTREME: "a fitted threshold is the expert's most extreme value: it may never bind",
+}
+
+
+def _passes(median: float, rule: str) -> bool:
+    return median >= 0 if rule == "ge0" else median > 0
+
+
+def judge(spec: Spec, per_regime: Mapping[str, np.ndarray], rule: str, setting: str = "ga") -> SpecStats:
+    """Decide on one spec from its robustness values per regime.
+
+    ``setting`` ``mg``: a shared spec is decided per regime (module docstring); ``ga``: pooled.
+    """
     pooled = np.concatenate([v for v in per_regime.values()])
     total = _stats(pooled, rule)
     stats = {r: _stats(v, rule) for r, v in per_regime.items() if v.size}
-    kept = total.median >= 0 if rule == "ge0" else total.median > 0
-    sign = (">=" if rule == "ge0" else ">") if kept else ("<" if rule == "ge0" else "<=")
+    ok, bad = (">=", "<") if rule == "ge0" else (">", "<=")
     scope = ", ".join(per_regime)
-    if kept:
-        reason = f"kept: median robustness {total.median:.4g} {sign} 0 on {total.samples} expert samples ({scope})"
+    active_modes = None
+    if setting == "mg" and spec.mode is None and len(stats) > 1:
+        passing = [r for r, st in stats.items() if _passes(st.median, rule)]
+        failing = [r for r in stats if r not in passing]
+        kept = bool(passing)
+        active_modes = tuple(passing) if kept and failing else None  # None: every mode
+        why_not = "; ".join(
+            f"{r}: median {stats[r].median:.4g} {bad} 0, {100 * stats[r].satisfaction:.0f} % satisfied" for r in failing)
+        if kept and not failing:
+            reason = f"kept in every mode: median robustness {ok} 0 on each regime's expert data ({scope})"
+        elif kept:
+            reason = f"kept in {', '.join(passing)}; inactive in {', '.join(failing)} ({why_not})"
+        else:
+            reason = f"dropped: inconsistent with every regime's expert ({why_not})"
     else:
-        reason = (
-            f"dropped: median robustness {total.median:.4g} {sign} 0 on {total.samples} expert samples ({scope}); "
-            f"the expert satisfies it at only {100 * total.satisfaction:.1f} % of the valid steps"
-        )
+        kept = _passes(total.median, rule)
+        if kept:
+            reason = f"kept: median robustness {total.median:.4g} {ok} 0 on {total.samples} expert samples ({scope})"
+        else:
+            reason = (
+                f"dropped: median robustness {total.median:.4g} {bad} 0 on {total.samples} expert samples ({scope}); "
+                f"the expert satisfies it at only {100 * total.satisfaction:.1f} % of the valid steps"
+            )
+    judged = np.concatenate([per_regime[r] for r in (active_modes or per_regime)])
+    flags = ()
+    if kept and np.quantile(judged, 0.95) <= 0:
+        flags += (DEGENERATE,)
+    if kept and any(r.provenance.get("at_data_extreme") for r in spec.params.values()):
+        flags += (AT_EXTREME,)
     return SpecStats(
         spec.name, spec.group, spec.mode, tuple(per_regime), total.samples, total.median, total.q05,
-        total.satisfaction, stats, bool(kept), reason, spec.param_values(),
+        total.satisfaction, stats, kept, reason, spec.param_values(), active_modes, flags,
     )
 
 
@@ -205,7 +255,7 @@ def filter_spec_set(spec_set: SpecSet, dataset: Dataset, config: FilterConfig = 
                 f"dropped: not fitted, {skipped}", {},
             )
         else:
-            stats = judge(spec, spec_robustness(spec, dataset, horizon, config.warmup), config.rule)
+            stats = judge(spec, spec_robustness(spec, dataset, horizon, config.warmup), config.rule, spec_set.setting)
         all_stats.append(stats)
         record: dict[str, Any] = {
             "decision": "kept" if stats.kept else "dropped",
@@ -224,7 +274,10 @@ def filter_spec_set(spec_set: SpecSet, dataset: Dataset, config: FilterConfig = 
             "warmup": config.warmup,
             "date": date,
         }
-        specs.append(dataclasses.replace(spec, status="active" if stats.kept else "dropped", filter=record))
+        if stats.flags:
+            record["flags"] = list(stats.flags)
+        specs.append(dataclasses.replace(spec, status="active" if stats.kept else "dropped", filter=record,
+                                         active_modes=stats.active_modes))
     metadata = dict(spec_set.metadata)
     metadata["filter"] = {
         "rule": RULES[config.rule],
@@ -283,19 +336,29 @@ def render_report(result: FilterResult, dataset: Dataset | None = None) -> str:
     for s in result.stats:
         params = ", ".join(f"{k}={_num(v)}" for k, v in s.params.items()) or "—"
         decision = "**kept**" if s.kept else "**dropped**"
-        reason = s.reason.split(": ", 1)[1] if ": " in s.reason else s.reason
+        if s.flags:
+            decision += f" ({', '.join(s.flags)})"
+        reason = s.reason.split(": ", 1)[1] if s.reason.startswith(("kept: ", "dropped: ")) else s.reason
+        mode = s.mode or ("all" if s.active_modes is None else ", ".join(s.active_modes))
         lines.append(
-            f"| `{s.name}` | {s.group} | {s.mode or 'all'} | {params} | {s.samples} | {_num(s.median)} | "
+            f"| `{s.name}` | {s.group} | {mode} | {params} | {s.samples} | {_num(s.median)} | "
             f"{_num(s.q05)} | {_pct(s.satisfaction)} | {decision} | {reason} |"
         )
+    for flag, text in FLAG_TEXT.items():
+        names = [s.name for s in result.stats if flag in s.flags]
+        if names:
+            lines += ["", f"Flagged `{flag}` ({text}): {', '.join(f'`{n}`' for n in names)}."]
     regimes = [r for r in ("walking_trot", "trot", "bound") if any(r in s.per_regime for s in result.stats)]
-    lines += ["", "## Per regime", "", "Median robustness (satisfaction rate) on each regime's expert data.", ""]
+    lines += ["", "## Per regime", "", "Median robustness (satisfaction rate) on each regime's expert data"
+              + ("; a shared spec is active in the modes whose regime passes the rule (inactive: ✗)."
+                 if ss.setting == "mg" else "."), ""]
     lines.append("| Spec | " + " | ".join(regimes) + " |")
     lines.append("|---|" + "---:|" * len(regimes))
     for s in result.stats:
         cells = []
         for r in regimes:
             st = s.per_regime.get(r)
-            cells.append("—" if st is None else f"{_num(st.median)} ({100 * st.satisfaction:.0f} %)")
+            off = s.active_modes is not None and r not in s.active_modes
+            cells.append("—" if st is None else f"{_num(st.median)} ({100 * st.satisfaction:.0f} %)" + (" ✗" if off else ""))
         lines.append(f"| `{s.name}` | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"

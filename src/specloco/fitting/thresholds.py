@@ -13,9 +13,18 @@ For every free parameter ``p`` of a spec (``fit: auto | upper | lower``) the fit
    ``polarity·c > 0``: ``p`` is a *ceiling* (``e <= p``) and gets the upper quantile (default 0.95)
    of the bounded expression ``e = -g/c``; otherwise ``p`` is a *floor* and gets the lower quantile
    (default 0.05). A parameter used as a ceiling in one place and a floor in another is rejected;
-4. evaluates ``e`` on the expert data: only the regime of a mode-specific spec, all regimes pooled for
-   a shared spec; only alive steps (not after ``done``) with ``t >= max(warmup, lookback)``; all
-   components of vector signals pooled; all uses of the parameter pooled.
+4. evaluates ``e`` on the expert data: only the regime of a mode-specific spec, every regime for a
+   shared spec; only alive steps (not after ``done``) with ``t >= max(warmup, lookback)``; all uses
+   of the parameter pooled. A predicate on a vector signal holds only if every component satisfies
+   it, so each sample contributes its worst component: the largest for a ceiling, the smallest for
+   a floor (pooling the components would let the worst joint exceed a 95 % ceiling far more often
+   than 5 % of the steps).
+5. combines regimes for a shared spec. Gait-agnostic sets pool all regimes (the paper). Gait-aware
+   sets take the quantile per regime and keep the *loosest* (the largest ceiling, the smallest
+   floor; the paper's code did this for predicates shared across modes), so that a shared spec is
+   consistent with every regime's expert — pooling instead gave e.g. a support-contact floor of 2
+   that the bound expert, with its flight phases, violates at 87 % of its steps. The per-regime
+   values are kept in the provenance; the filter then decides per regime (``active_modes``).
 
 Quantiles are NumPy's default (linear interpolation). Each fitted value carries provenance: data
 hash, quantile level and side, regimes, sample count, bounded expression, horizon, warm-up and date.
@@ -440,13 +449,36 @@ def _today() -> str:
     return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
 
 
+def _bounded_samples(data: RegimeData, bounds: Sequence[Bound], start: int, known: Mapping[str, float],
+                     shapes: Mapping[str, tuple[int, ...]], side: str) -> np.ndarray:
+    """[K] values of the bounded expressions at one regime's valid steps, all uses pooled.
+
+    A vector expression is reduced to its worst component per sample (max for a ceiling, min for a
+    floor): the predicate holds only when every component does.
+    """
+    mask = data.valid(start)
+    worst = np.max if side == "upper" else np.min
+    out = []
+    for b in bounds:
+        names = {n.name for n in ast.walk(b.expr) if isinstance(n, ast.Var) and n.name in shapes}
+        v = eval_expr(b.expr, {n: data.signals[n] for n in names}, known, shapes)
+        components = np.shape(v)[mask.ndim:] if np.ndim(v) >= mask.ndim else ()
+        v = np.broadcast_to(v, mask.shape + components)[mask]
+        out.append(worst(v.reshape(v.shape[0], -1), axis=1) if components else v)
+    return np.concatenate(out)
+
+
 def fit_spec(
     spec: Spec,
     dataset: Dataset,
     config: FitConfig,
     horizon: int,
+    setting: str = "ga",
 ) -> tuple[Spec, list[FitRow], list[str]]:
-    """Fit the free parameters of one spec. Returns (fitted spec, rows, warnings)."""
+    """Fit the free parameters of one spec. Returns (fitted spec, rows, warnings).
+
+    ``setting`` (``ga`` | ``mg``) decides how a shared spec combines regimes (module docstring, step 5).
+    """
     where = f"spec {spec.name!r}"
     free = [n for n, r in spec.params.items() if r.fit != "fixed"]
     if not free:
@@ -487,25 +519,15 @@ def fit_spec(
                     f"but fit: {rule.fit} asks for the {rule.fit} quantile; using {rule.fit} as asked"
                 )
         q = rule.quantile if rule.quantile is not None else (config.upper_q if side == "upper" else config.lower_q)
-        values = []
         used = [r for r in regimes if dataset.regimes[r].valid(start).any()]
-        for r in used:
-            data: RegimeData = dataset.regimes[r]
-            mask = data.valid(start)
-            for b in bounds:
-                names = {n.name for n in ast.walk(b.expr) if isinstance(n, ast.Var) and n.name in shapes}
-                v = eval_expr(b.expr, {n: data.signals[n] for n in names}, known, shapes)
-                components = np.shape(v)[mask.ndim:] if np.ndim(v) >= mask.ndim else ()
-                v = np.broadcast_to(v, mask.shape + components)
-                values.append(v[mask].reshape(-1))
-        pooled = np.concatenate(values) if values else np.zeros(0)
+        per_regime = {r: _bounded_samples(dataset.regimes[r], bounds, start, known, shapes, side) for r in used}
+        pooled = np.concatenate(list(per_regime.values())) if per_regime else np.zeros(0)
         bad = ~np.isfinite(pooled)
         if bad.any():
             raise FitError(
                 f"{where}: the expression bounded by {p!r} ('{bounds[0].text}') is NaN/inf on {int(bad.sum())} "
                 "expert samples (division by a signal that is zero?)"
             )
-        value = float(np.quantile(pooled, q))
         exprs = sorted({b.text for b in bounds})
         provenance = {
             "data": dataset.data_hash,
@@ -519,6 +541,14 @@ def fit_spec(
             "from_step": start,
             "date": _today(),
         }
+        if setting == "mg" and spec.mode is None and len(used) > 1:
+            by_regime = {r: float(np.quantile(v, q)) for r, v in per_regime.items()}
+            value = max(by_regime.values()) if side == "upper" else min(by_regime.values())
+            provenance["per_regime"] = by_regime
+            provenance["combine"] = "loosest of the per-regime quantiles"
+        else:
+            value = float(np.quantile(pooled, q))
+        provenance["at_data_extreme"] = bool(value == (pooled.max() if side == "upper" else pooled.min()))
         params[p] = ParamRule(value=value, fit=rule.fit, quantile=rule.quantile, provenance=provenance)
         rows.append(FitRow(spec.name, p, side, float(q), value, int(pooled.size), tuple(used), ", ".join(exprs)))
     return dataclasses.replace(spec, params=params), rows, warnings
@@ -542,7 +572,7 @@ def fit_spec_set(spec_set: SpecSet, dataset: Dataset, config: FitConfig = FitCon
             raise FitError(f"spec {spec.name!r}: unknown mode {spec.mode!r}")
     specs, rows, warnings = [], [], []
     for spec in spec_set.specs:
-        fitted, r, w = fit_spec(spec, dataset, config, horizon)
+        fitted, r, w = fit_spec(spec, dataset, config, horizon, spec_set.setting)
         specs.append(fitted)
         rows += r
         warnings += w

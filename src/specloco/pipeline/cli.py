@@ -36,8 +36,10 @@ def register(subparsers) -> None:
     p.add_argument("--seeds", type=int, default=1, help="training seeds per method, pooled in evaluation (default 1)")
     p.add_argument("--seed", type=int, default=0, help="base seed (default 0)")
     p.add_argument("--spec", action="append", default=[], metavar="METHOD=FILE",
-                   help="spec source for an STL method: a spec-set YAML or a recorded LLM JSON output, e.g. "
-                   "qwen=qwen-mg.json (repeatable)")
+                   help="input for a method (repeatable): for an STL method a spec-set YAML or a recorded LLM JSON "
+                   "output, e.g. qwen=qwen-mg.json; for t2r generated Text2Reward code (specloco generate-reward), "
+                   "e.g. t2r=reward.py, used for every setting of the run. Without it t2r trains on the bundled "
+                   "example code, which we wrote by hand, labelled 'T2R-<S> (hand-written stand-in)'")
     p.add_argument("--train-steps", type=int, default=None, help="training budget per policy (default: the preset's)")
     p.add_argument("--train-envs", type=int, default=None, help="training envs (default: the preset's)")
     p.add_argument("--speeds", default=None, help="evaluation speeds (default: the preset's)")

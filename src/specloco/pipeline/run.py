@@ -7,8 +7,10 @@ Per setting (``ga``, ``mg``) and method, the chain is::
 
 Methods: ``heuristic`` (hand-written reward), ``human`` (bundled human spec set), ``gpt55`` (the
 paper's recorded GPT-5.5 output, bundled as ``paper-gpt55-<setting>``), ``qwen`` (no recorded output is
-bundled: skipped unless ``--spec qwen=FILE`` gives one), ``t2r`` (the bundled Text2Reward-style reward
-code), ``oracle`` (expert-switching oracle with the scripted experts; not trained).
+bundled: skipped unless ``--spec qwen=FILE`` gives one), ``t2r`` (Text2Reward code given with ``--spec
+t2r=FILE``, e.g. from ``specloco generate-reward``; without one, the bundled example code, which we wrote by
+hand and which is labelled "T2R-<S> (hand-written stand-in)"), ``oracle`` (expert-switching oracle with
+the scripted experts; not trained).
 
 Resumability: every stage records its inputs (parameters and content hashes of the files it reads)
 in ``RUN/manifest.json`` (:mod:`specloco.pipeline.manifest`); a stage whose inputs and outputs are
@@ -59,16 +61,23 @@ class PipelineError(SpeclocoError):
 
 ALL_METHODS: tuple[str, ...] = ("heuristic", "human", "gpt55", "qwen", "t2r", "oracle")
 STL_METHODS: tuple[str, ...] = ("human", "gpt55", "qwen")
+SOURCE_METHODS: tuple[str, ...] = STL_METHODS + ("t2r",)  # the methods ``--spec METHOD=FILE`` applies to
 BUNDLED_SPECS: dict[str, str] = {"human": "human-{s}", "gpt55": "paper-gpt55-{s}"}
 VALIDATION_SEED_OFFSET = 1000
 DEFAULT_HORIZON = 10
 
 
-def display_name(method: str, setting: str) -> str:
-    """The name of a method's block in the tables (the paper's naming)."""
+def display_name(method: str, setting: str, *, supplied: bool = False) -> str:
+    """The name of a method's block in the tables, plots and report (the paper's naming).
+
+    ``supplied``: the method's input was given with ``--spec METHOD=FILE``. Only ``t2r`` depends on it:
+    the bundled Text2Reward code was written by hand, not by an LLM, and the label must say so.
+    """
     s = setting.upper()
+    if method == "t2r":
+        return f"T2R-{s}" if supplied else f"T2R-{s} (hand-written stand-in)"
     return {"heuristic": "Heuristic", "human": f"Human-{s}", "gpt55": f"GPT-{s}", "qwen": f"Qwen-{s}",
-            "t2r": f"Text2Reward-{s}", "oracle": "Expert Oracle"}[method]
+            "oracle": "Expert Oracle"}[method]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -127,7 +136,8 @@ class RunConfig:
       windows: robustness horizons H to train each STL method with (None: the spec set's own H, else 10).
       seeds: training seeds per method (seeds ``seed`` .. ``seed + seeds − 1``), pooled in evaluation.
       seed: base seed (training seeds, evaluation seed; validation uses ``seed + 1000``).
-      specs: method -> spec source overriding the bundled one (a spec-set YAML or a recorded LLM JSON).
+      specs: method -> source overriding the bundled one: for an STL method a spec-set YAML or a recorded
+        LLM JSON, for ``t2r`` a Text2Reward code file (used for every setting of the run).
       train_steps, train_envs: override the preset's training budget / env count.
       speeds, rollouts, eval_steps: override the preset's test protocol.
       video: render videos in the report.
@@ -172,8 +182,11 @@ class RunConfig:
         if isinstance(self.seeds, bool) or not isinstance(self.seeds, int) or self.seeds < 1:
             raise PipelineError(f"--seeds must be an integer >= 1, got {self.seeds!r}")
         for m in self.specs:
-            if m not in STL_METHODS:
-                raise PipelineError(f"--spec {m}=...: only the STL methods take a spec source ({', '.join(STL_METHODS)})")
+            if m not in SOURCE_METHODS:
+                raise PipelineError(f"--spec {m}=...: only the STL methods ({', '.join(STL_METHODS)}) and t2r take "
+                                    "a source")
+        if "t2r" in self.specs and not Path(self.specs["t2r"]).is_file():
+            raise PipelineError(f"--spec t2r={self.specs['t2r']}: no such file (expected Text2Reward code, .py)")
         for name in ("train_steps", "train_envs", "rollouts", "eval_steps", "collect_trajectories", "collect_steps"):
             v = getattr(self, name)
             if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < 1):
@@ -487,7 +500,7 @@ class Runner:
                        label=f"{s}: collect expert data ({sc.collect_trajectories} x {sc.collect_steps} steps per regime)")
         main_evals, ablation, runs = [], [], []
         for m in cfg.methods:
-            name = display_name(m, s)
+            name = display_name(m, s, supplied=m in cfg.specs)
             try:
                 ev, abl, rs = self._method(s, m, name, data, collect_key)
             except KeyboardInterrupt:
@@ -509,8 +522,9 @@ class Runner:
         base = self.root / s
         if m == "oracle":
             out = base / "eval" / "oracle"
-            o = self.stage(f"{s}/eval/oracle", self._eval_inputs(s, ["oracle"], sc.eval_rollouts, cfg.seed, None, None),
-                           [out], lambda same: self.stages.evaluate(
+            o = self.stage(f"{s}/eval/oracle",
+                           self._eval_inputs(s, name, ["oracle"], sc.eval_rollouts, cfg.seed, None, None), [out],
+                           lambda same: self.stages.evaluate(
                                ["oracle"], s, out, method=name, speeds=sc.eval_speeds, rollouts=sc.eval_rollouts,
                                steps=sc.eval_steps, warmup=sc.eval_warmup, seed=cfg.seed, spec_set=None, window=None),
                            label=f"{name}: evaluate")
@@ -518,16 +532,29 @@ class Runner:
 
         # --- the reward (and, for STL methods, specs -> fit -> filter per H)
         rewards: dict[int | None, tuple[str, Mapping[str, Any], list[str], Path | None]] = {}
+        reward_code: dict[str, Any] | None = None  # provenance of t2r code, kept with each training stage
         if m == "heuristic":
             rewards[None] = ("heuristic", {"reward": "heuristic"}, [], None)
         elif m == "t2r":
-            import specloco.rewards as _rewards
+            given = cfg.specs.get(m)
+            if given is None:
+                import specloco.rewards as _rewards
 
-            code = Path(_rewards.__file__).parent / "examples" / f"t2r_example_{s}.py"
-            if not code.is_file():
-                self.skip(f"{s}/train/{m}", f"no Text2Reward code for setting {s} ({code} is missing)", label=name)
-                return None, [], []
-            rewards[None] = (f"code:{code}", {"reward": "code", "code": content_hash(code)}, [], None)
+                code = Path(_rewards.__file__).parent / "examples" / f"t2r_example_{s}.py"
+                if not code.is_file():
+                    self.skip(f"{s}/train/{m}", f"no Text2Reward code for setting {s} ({code} is missing)", label=name)
+                    return None, [], []
+                given = str(code)
+                self.notes.append(f"{name}: the bundled example code `rewards/examples/{code.name}` was written by "
+                                  "the specloco developers, not generated by an LLM; pass generated code "
+                                  "(`specloco generate-reward`) with `--spec t2r=FILE`")
+            else:
+                code = Path(given).resolve()
+                self.notes.append(f"{name}: reward code `{given}` given with `--spec t2r`")
+            sha = content_hash(code)
+            reward_code = {"path": given, "sha256": sha,
+                           "origin": "supplied" if m in cfg.specs else "bundled hand-written stand-in"}
+            rewards[None] = (f"code:{code}", {"reward": "code", "code": sha}, [], None)
         else:
             spec_yaml = base / "specs" / f"{m}.yaml"
             src = cfg.specs.get(m) or (BUNDLED_SPECS[m].format(s=s) if m in BUNDLED_SPECS else None)
@@ -579,6 +606,8 @@ class Runner:
                            lambda same, rd=rd, tcfg=tcfg, key=key: self._train(rd, tcfg, same, key),
                            needs=needs, label=f"{name}{'' if h is None else f' (H={h})'}: train seed {seed} "
                                              f"({tcfg['num_timesteps']} steps)")
+                if reward_code is not None:
+                    self.manifest.record(key, reward_code=reward_code)
                 run_dirs.append(rd)
                 train_keys.append(key)
                 all_runs.append(rd)
@@ -597,7 +626,7 @@ class Runner:
             if multi:
                 vd = base / "val" / tag
                 vk = f"{s}/val/{m}{hsfx}"
-                self.stage(vk, self._eval_inputs(s, ok_runs, sc.val_rollouts, cfg.seed + VALIDATION_SEED_OFFSET,
+                self.stage(vk, self._eval_inputs(s, name, ok_runs, sc.val_rollouts, cfg.seed + VALIDATION_SEED_OFFSET,
                                                  spec_set, h), [vd],
                            lambda same, vd=vd, ok_runs=ok_runs, h=h, spec_set=spec_set: self.stages.evaluate(
                                ok_runs, s, vd, method=name, speeds=sc.eval_speeds, rollouts=sc.val_rollouts,
@@ -608,7 +637,7 @@ class Runner:
                     vals[h] = vd
             ed = base / "eval" / tag
             ek = f"{s}/eval/{m}{hsfx}"
-            self.stage(ek, self._eval_inputs(s, ok_runs, sc.eval_rollouts, cfg.seed, spec_set, h), [ed],
+            self.stage(ek, self._eval_inputs(s, name, ok_runs, sc.eval_rollouts, cfg.seed, spec_set, h), [ed],
                        lambda same, ed=ed, ok_runs=ok_runs, h=h, spec_set=spec_set: self.stages.evaluate(
                            ok_runs, s, ed, method=name, speeds=sc.eval_speeds, rollouts=sc.eval_rollouts,
                            steps=sc.eval_steps, warmup=sc.eval_warmup, seed=cfg.seed, spec_set=spec_set, window=h),
@@ -658,7 +687,8 @@ class Runner:
             shutil.rmtree(run_dir)
         self.stages.train(run_dir, tcfg, resume=False, log=log, command=self.cfg.train_command)
 
-    def _eval_inputs(self, s: str, refs, rollouts: int, seed: int, spec_set: Path | None, h: int | None) -> dict:
+    def _eval_inputs(self, s: str, name: str, refs, rollouts: int, seed: int, spec_set: Path | None,
+                     h: int | None) -> dict:
         sc = self.cfg.scale
         pol = []
         for r in refs:
@@ -668,7 +698,8 @@ class Runner:
                 from specloco.experts import scripted
 
                 pol.append({"oracle": content_hash(scripted.PARAMS_PATH)})
-        return {"setting": s, "policies": pol, "speeds": list(sc.eval_speeds), "rollouts": rollouts,
+        # the display name is written into metrics.json, so a relabelled method is evaluated again
+        return {"setting": s, "method": name, "policies": pol, "speeds": list(sc.eval_speeds), "rollouts": rollouts,
                 "steps": sc.eval_steps, "warmup": sc.eval_warmup, "seed": seed, "window": h,
                 "spec_set": content_hash(spec_set) if spec_set else None, "version": _version()}
 

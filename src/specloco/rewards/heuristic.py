@@ -13,7 +13,7 @@ orientation        -5.0   squared horizontal part of the torso's up axis = 1 - (
 torques            -2e-4  ‖τ‖₂ + ‖τ‖₁
 action_rate        -0.01  Σ (a - a_prev)²
 stand_still        -0.5   Σ |q - q_home|, only when ‖cmd_xy‖ < 0.1
-termination        -1.0   1 when the episode terminated before step 500
+termination        -1.0   1 on a terminating step (fall, joint limit, ...; not the time limit)
 feet_air_time       0.2   Σ_feet (air_time - 0.1) at touchdown, only when ‖cmd_xy‖ > 0.05
 foot_slip          -0.1   Σ_feet horizontal foot speed² for feet near the ground (< 3 cm, or touching last step)
 =================  =====  ==========================================================================
@@ -56,7 +56,6 @@ class HeuristicConfig:
     tracking_sigma: float = 0.25
     air_time_target: float = 0.1
     slip_height: float = 0.03
-    termination_before_step: int = 500
     clip_max: float = 10000.0
 
     def __post_init__(self):
@@ -99,7 +98,7 @@ class HeuristicReward:
             "torques": jnp.sqrt(jnp.sum(jnp.square(tau))) + jnp.sum(jnp.abs(tau)),
             "action_rate": s["action_rate"],
             "stand_still": jnp.sum(jnp.abs(s["joint_pos_offset"])) * (cmd_xy < 0.1),
-            "termination": info["done"] * (info["step"] < cfg.termination_before_step),
+            "termination": info["done"],
             "feet_air_time": jnp.sum((air - cfg.air_time_target) * first_contact) * (cmd_xy > 0.05),
             "foot_slip": jnp.sum(jnp.square(s["foot_speed"]) * near),
         }

@@ -1,11 +1,103 @@
-"""Reward references used everywhere a reward is taken: ``heuristic``, ``stl:SPECSET``, ``code:FILE``."""
+"""Reward references used everywhere a reward is taken: ``heuristic``, ``stl:SPECSET``, ``code:FILE``.
+
+A reward's options (its config dataclass: :class:`~specloco.rewards.heuristic.HeuristicConfig` or
+:class:`~specloco.rewards.stl.STLRewardConfig`) are changed by dotted keys, e.g.
+``{"termination_penalty": 2.0, "weights.pattern": 0.5}`` — ``specloco train --reward-set KEY=VALUE``.
+"""
 
 from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from typing import Any
 
 from specloco.rewards.base import RewardError
 
 
-def make_reward(ref: str, setting: str, *, horizon: int | None = None, stl_config=None):
+def _kind(ref: str) -> tuple[str, str]:
+    text = str(ref).strip()
+    if text == "heuristic":
+        return "heuristic", ""
+    kind, sep, target = text.partition(":")
+    if sep and kind in ("stl", "code") and target:
+        return kind, target
+    raise RewardError(f"unknown reward {ref!r}; use 'heuristic', 'stl:<spec set name or path>' or 'code:<file.py>'")
+
+
+def _coerce(key: str, value: Any, default: Any) -> Any:
+    if isinstance(default, bool):
+        if not isinstance(value, bool):
+            raise RewardError(f"reward option {key}: expects true/false, got {value!r}")
+        return value
+    if isinstance(default, (int, float)) and not isinstance(default, bool):
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise RewardError(f"reward option {key}: expects a number, got {value!r}")
+        return type(default)(value) if isinstance(default, float) or float(value).is_integer() else value
+    if isinstance(default, tuple):
+        if not isinstance(value, (list, tuple)) or len(value) != len(default):
+            raise RewardError(f"reward option {key}: expects a list of {len(default)} values, got {value!r}")
+        return tuple(_coerce(key, v, d) for v, d in zip(value, default))
+    if isinstance(default, str) and not isinstance(value, str):
+        raise RewardError(f"reward option {key}: expects text, got {value!r}")
+    return value
+
+
+def apply_overrides(config: Any, overrides: Mapping[str, Any], where: str = "reward") -> Any:
+    """``config`` (a frozen dataclass) with dotted-key ``overrides`` applied and validated.
+
+    ``"a"`` replaces field ``a``; ``"a.b"`` replaces entry ``b`` of the mapping field ``a``.
+
+    Raises:
+        RewardError: an unknown key (naming the valid ones) or a value of the wrong type.
+    """
+    fields = {f.name for f in dataclasses.fields(config)}
+    changes: dict[str, Any] = {}
+    for key, value in overrides.items():
+        head, dot, sub = str(key).partition(".")
+        if head not in fields:
+            raise RewardError(f"{where}: unknown reward option {key!r}; valid: {', '.join(sorted(fields))}")
+        current = changes.get(head, getattr(config, head))
+        if dot:
+            if not isinstance(current, Mapping):
+                raise RewardError(f"{where}: reward option {head!r} is not a mapping, so {key!r} has no meaning")
+            if sub not in current:
+                raise RewardError(f"{where}: reward option {key!r}: {sub!r} is not one of {', '.join(current)}")
+            changes[head] = {**current, sub: _coerce(key, value, current[sub])}
+        else:
+            changes[head] = _coerce(key, value, current) if current is not None else value
+    return dataclasses.replace(config, **changes)
+
+
+def reward_config(ref: str, overrides: Mapping[str, Any] | None = None, *, horizon: int | None = None) -> Any:
+    """The resolved config dataclass of the reward ``ref`` (None for ``code:`` rewards), without building it."""
+    kind, _ = _kind(ref)
+    overrides = dict(overrides or {})
+    if kind == "heuristic":
+        from specloco.rewards.heuristic import HeuristicConfig
+
+        return apply_overrides(HeuristicConfig(), overrides, f"reward {ref!r}")
+    if kind == "stl":
+        from specloco.rewards.stl import STLRewardConfig
+
+        config = apply_overrides(STLRewardConfig(), overrides, f"reward {ref!r}")
+        return config if horizon is None else dataclasses.replace(config, horizon=horizon)
+    if overrides:
+        raise RewardError(f"reward {ref!r}: reward code takes no options (got {', '.join(overrides)})")
+    return None
+
+
+def config_dict(config: Any) -> dict[str, Any] | None:
+    """A reward config as plain YAML-ready values (tuples as lists); None stays None."""
+    if config is None:
+        return None
+    out = {}
+    for f in dataclasses.fields(config):
+        v = getattr(config, f.name)
+        out[f.name] = list(v) if isinstance(v, tuple) else (dict(v) if isinstance(v, Mapping) else v)
+    return out
+
+
+def make_reward(ref: str, setting: str, *, horizon: int | None = None, overrides: Mapping[str, Any] | None = None):
     """Build a reward source from its reference.
 
     Args:
@@ -13,30 +105,22 @@ def make_reward(ref: str, setting: str, *, horizon: int | None = None, stl_confi
             (Text2Reward-style code, checked in the sandbox before use).
         setting: training setting (``ga``/``mg``); an STL spec set must match it.
         horizon: robustness horizon H for STL rewards (overrides the spec set's).
-        stl_config: an :class:`~specloco.rewards.stl.STLRewardConfig` (its horizon is replaced
-            by ``horizon`` when given).
+        overrides: dotted-key options of the reward's config (module docstring).
 
     Raises:
-        RewardError and the STL engine's typed errors, naming the bad reference or spec.
+        RewardError and the STL engine's typed errors, naming the bad reference, option or spec.
     """
-    import dataclasses
-
-    text = str(ref).strip()
-    if text == "heuristic":
+    kind, target = _kind(ref)
+    config = reward_config(ref, overrides, horizon=horizon)
+    if kind == "heuristic":
         from specloco.rewards.heuristic import HeuristicReward
 
-        return HeuristicReward()
-    kind, sep, target = text.partition(":")
-    if sep and kind == "stl" and target:
-        from specloco.rewards.stl import STLReward, STLRewardConfig
+        return HeuristicReward(config)
+    if kind == "stl":
+        from specloco.rewards.stl import STLReward
         from specloco.stl import load_spec_set
 
-        config = stl_config or STLRewardConfig()
-        if horizon is not None:
-            config = dataclasses.replace(config, horizon=horizon)
         return STLReward(load_spec_set(target), config, setting=setting)
-    if sep and kind == "code" and target:
-        from specloco.rewards.code import load_code_reward
+    from specloco.rewards.code import load_code_reward
 
-        return load_code_reward(target)
-    raise RewardError(f"unknown reward {ref!r}; use 'heuristic', 'stl:<spec set name or path>' or 'code:<file.py>'")
+    return load_code_reward(target)

@@ -5,10 +5,21 @@ trailing window (ring buffers in the env state, re-initialised at each episode s
 g ∈ {safety, tracking, pattern}::
 
     ρ_g = smin_β(ρ_spec for the group's active specs)         (soft-min; exact available)
-    r   = Σ_g w_g · tanh(ρ_g / α_g)  −  termination_penalty · done
+    r   = clip(step_scale · Σ_g w_g · tanh(ρ_g / α_g)  −  termination_penalty · done,  reward_clip)
 
-In the gait-aware setting a spec with a gait mode counts only while the env's commanded gait mode
-is that mode; specs without a mode always count. A group with no counting spec at a step
+The defaults (:class:`STLRewardConfig`) come from the paper where its text says, from the paper's
+code where the text is silent (step scale 0.02, termination penalty 1.6 on a physical failure, clip
+[−100, 1000], α = w = 1), and are ours otherwise (soft-min β = 5); README "STL reward defaults" lists
+each with its source. The termination penalty is what makes staying alive worth more than falling:
+a step's STL term is at worst −step_scale·Σw, so with discount γ falling early gains nothing while
+``termination_penalty ≥ step_scale·Σw / (1 − γ)`` (1.33 at γ = 0.955 with three groups);
+:func:`survival_margin` computes that margin and training warns when it is negative. Without a
+penalty, PPO learns to fall at once wherever the robustness is negative (measured: mean episode
+length 156 → 9 steps in 256 k CPU steps).
+
+In the gait-aware setting a spec counts only while the env's commanded gait mode is one of its
+modes (:attr:`specloco.stl.specset.Spec.modes`: its own mode, or for a shared spec the
+``active_modes`` the filter found consistent, else all); in the gait-agnostic setting every spec counts. A group with no counting spec at a step
 contributes 0. Non-finite robustness never leaks into the reward: ``+inf`` (an empty past window
 at an episode's start) counts as satisfied (tanh → 1), ``-inf`` and NaN as violated (tanh → −1).
 
@@ -19,6 +30,7 @@ Metrics: ``stl/<spec>`` (robustness, clipped to ±1e3 for logging) and ``stl_gro
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Mapping
 from typing import Any
 
@@ -43,7 +55,9 @@ class STLRewardConfig:
         group_semantics: how a group aggregates its specs (the paper's soft-min by default).
         weights: w_g per group (default 1).
         alphas: α_g per group (default 1).
-        termination_penalty: subtracted on a terminating step (0 = off).
+        step_scale: multiplies the summed group terms (the paper's code: 0.02).
+        termination_penalty: subtracted (unscaled) on a terminating step (the paper's code: 1.6).
+        reward_clip: (low, high) bounds of the per-step reward (the paper's code: −100, 1000).
         max_window: reject specs that need more history than this many steps.
     """
 
@@ -52,10 +66,21 @@ class STLRewardConfig:
     group_semantics: str = "softmin:5"
     weights: Mapping[str, float] = dataclasses.field(default_factory=lambda: {g: 1.0 for g in GROUPS})
     alphas: Mapping[str, float] = dataclasses.field(default_factory=lambda: {g: 1.0 for g in GROUPS})
-    termination_penalty: float = 0.0
+    step_scale: float = 0.02
+    termination_penalty: float = 1.6
+    reward_clip: tuple[float, float] = (-100.0, 1000.0)
     max_window: int = 256
 
     def __post_init__(self):
+        object.__setattr__(self, "weights", {**{g: 1.0 for g in GROUPS}, **dict(self.weights)})
+        object.__setattr__(self, "alphas", {**{g: 1.0 for g in GROUPS}, **dict(self.alphas)})
+        object.__setattr__(self, "reward_clip", tuple(float(x) for x in self.reward_clip))
+        if len(self.reward_clip) != 2 or not self.reward_clip[0] < self.reward_clip[1]:
+            raise RewardError(f"STL reward reward_clip must be (low, high) with low < high, got {self.reward_clip}")
+        if not self.step_scale > 0:
+            raise RewardError(f"STL reward step_scale must be > 0, got {self.step_scale}")
+        if self.termination_penalty < 0:
+            raise RewardError(f"STL reward termination_penalty must be >= 0, got {self.termination_penalty}")
         for label, table in (("weights", self.weights), ("alphas", self.alphas)):
             bad = sorted(set(table) - set(GROUPS))
             if bad:
@@ -111,7 +136,8 @@ class STLReward:
         self.params = tuple({n: jnp.float32(v) for n, v in s.param_values().items()} for s in specs)
         self.group_semantics = Semantics.parse(config.group_semantics)
         self.groups = tuple(g for g in GROUPS if any(s.group == g for s in specs))
-        self.mode_index = tuple(-1 if s.mode is None else MODES.index(s.mode) for s in specs)
+        # [S, len(MODES)]: spec i counts while the commanded mode is m
+        self.mode_mask = jnp.asarray([[m in s.modes for m in MODES] for s in specs], bool)
         self.name = f"stl:{spec_set.name}"
         self.metric_names = tuple(f"stl/{s.name}" for s in specs) + tuple(f"stl_group/{g}" for g in self.groups)
 
@@ -126,7 +152,9 @@ class STLReward:
             new_state.append(st)
             rho.append(jnp.where(jnp.isnan(r), -jnp.inf, r))
         mode = jnp.asarray(info.get("gait_mode", -1), jnp.int32)
-        active = [jnp.asarray(True) if m < 0 else mode == m for m in self.mode_index]
+        # gait-agnostic envs pass no mode (-1): every spec counts
+        counts = jnp.where(mode < 0, True, self.mode_mask[:, jnp.clip(mode, 0, len(MODES) - 1)])
+        active = [counts[i] for i in range(len(self.specs))]
         metrics = {f"stl/{s.name}": jnp.clip(r, -_LOG_CLIP, _LOG_CLIP) for s, r in zip(self.specs, rho)}
         reward = jnp.zeros((), jnp.float32)
         for g in self.groups:
@@ -138,6 +166,25 @@ class STLReward:
             term = jnp.where(valid.any(), term, 0.0).astype(jnp.float32)
             metrics[f"stl_group/{g}"] = term
             reward = reward + term
+        reward = cfg.step_scale * reward
         if cfg.termination_penalty:
             reward = reward - cfg.termination_penalty * jnp.asarray(info.get("done", 0.0), jnp.float32)
+        reward = jnp.clip(reward, *cfg.reward_clip).astype(jnp.float32)
         return tuple(new_state), reward, metrics
+
+    def step_bounds(self) -> tuple[float, float]:
+        """(worst, best) per-step reward of a step that does not terminate."""
+        total = self.config.step_scale * sum(abs(self.config.weights[g]) for g in self.groups)
+        return -total, total
+
+
+def survival_margin(worst_step: float, termination_penalty: float, discounting: float) -> float:
+    """How much the termination penalty exceeds the worst discounted value of staying alive.
+
+    Staying alive forever at the worst per-step reward ``worst_step`` (≤ 0) is worth
+    ``worst_step / (1 − γ)``; falling now costs ``termination_penalty``. A negative margin means
+    PPO can gain by ending the episode.
+    """
+    if discounting >= 1.0:
+        return math.inf if worst_step >= 0 else -math.inf
+    return termination_penalty + min(worst_step, 0.0) / (1.0 - discounting)

@@ -7,33 +7,35 @@ description: 'Hand-written gait-agnostic spec set (the paper''s Human-STL baseli
   Thresholds are symbolic and fitted from expert data (`specloco fit`).
 
 
-  Fitted and filtered from scripted-expert data (16 trajectories x 500 steps per regime, seed 2026) by
+  Fitted and filtered from scripted-expert data (50 trajectories x 500 steps per regime, seed 2026) by
   scripts/fit_bundled.py.'
 horizon: 10
 metadata:
   source: human
   author: specloco
   fit:
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
-    data_path: /tmp/tmpy055p6bm/data-ga
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
+      500 --seed 2026'
     expert:
       id: scripted
       params_file: scripted_params.json
       params_sha256: 658c6f7dc7004b23910c1f7d3557d80143954d762439fdf450cd1bdfb8d15e6a
       gait: from |vx_cmd| (0.7 / 1.7 m/s)
     regimes:
-      walking_trot: 16
-      trot: 16
-      bound: 16
+      walking_trot: 50
+      trot: 50
+      bound: 50
     upper_q: 0.95
     lower_q: 0.05
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:41:43+00:00'
+    date: '2026-12-16T15:08:30+00:00'
   filter:
     rule: median >= 0
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
-    data_path: /tmp/tmpy055p6bm/data-ga
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
+      500 --seed 2026'
     horizon: 10
     warmup: 50
     kept:
@@ -45,7 +47,7 @@ metadata:
     - vx_tracking
     - vy_tracking
     dropped: []
-    date: '2026-12-12T18:41:43+00:00'
+    date: '2026-12-16T15:08:30+00:00'
 specs:
 - name: torque_limit
   group: safety
@@ -59,32 +61,32 @@ specs:
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
     median: 0.0
     q05: 0.0
     satisfaction: 1.0
-    samples: 21600
+    samples: 67500
     regimes:
       walking_trot:
-        median: 5.182952880859375
-        q05: 3.986707973480225
+        median: 4.9772491455078125
+        q05: 3.8744678497314453
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       trot:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       bound:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:41:43+00:00'
+    date: '2026-12-16T15:08:30+00:00'
 - name: roll_limit
   group: safety
   mode: null
@@ -92,10 +94,10 @@ specs:
   description: The torso stays level sideways.
   params:
     roll_max:
-      value: 0.11939155347645282
+      value: 0.09962406791746616
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: abs(roll)
@@ -103,40 +105,41 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:41:43+00:00'
+        date: '2026-12-16T15:08:30+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.07835 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.0658 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.07834948599338531
-    q05: -0.0433335080742836
-    satisfaction: 0.8674074074074074
-    samples: 21600
+    median: 0.06580261886119843
+    q05: -0.05201062560081482
+    satisfaction: 0.8761777777777778
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.01722722500562668
-        q05: -0.05210108309984207
-        satisfaction: 0.6126388888888888
-        samples: 7200
+        median: 0.044950127601623535
+        q05: -0.06857474148273468
+        satisfaction: 0.6715111111111111
+        samples: 22500
       trot:
-        median: 0.05823392979800701
-        q05: 0.01989094130694868
-        satisfaction: 0.9895833333333334
-        samples: 7200
+        median: 0.04224119335412979
+        q05: 0.0013465285301208496
+        satisfaction: 0.9570222222222222
+        samples: 22500
       bound:
-        median: 0.1092587485909462
-        q05: 0.08602816909551621
+        median: 0.09055159240961075
+        q05: 0.06919064372777939
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:41:43+00:00'
+    date: '2026-12-16T15:08:30+00:00'
 - name: pitch_limit
   group: safety
   mode: null
@@ -144,10 +147,10 @@ specs:
   description: The torso stays level front to back.
   params:
     pitch_max:
-      value: 0.11042063049972056
+      value: 0.11041866987943649
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -155,40 +158,41 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:41:43+00:00'
+        date: '2026-12-16T15:08:30+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.04841 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.05806 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.04841093719005585
-    q05: -0.016771897673606873
-    satisfaction: 0.7197222222222223
-    samples: 21600
+    median: 0.058064332231879234
+    q05: -0.016607962548732758
+    satisfaction: 0.719037037037037
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.05529266968369484
-        q05: 0.024720314145088195
+        median: 0.06900734454393387
+        q05: 0.02642282098531723
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       trot:
-        median: 0.0824054479598999
-        q05: 0.03905610740184784
-        satisfaction: 0.9983333333333333
-        samples: 7200
+        median: 0.08194679766893387
+        q05: 0.04642001539468765
+        satisfaction: 0.9973333333333333
+        samples: 22500
       bound:
-        median: -0.007483251392841339
-        q05: -0.029204070568084717
-        satisfaction: 0.16083333333333333
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: -0.007477637380361557
+        q05: -0.02827409654855728
+        satisfaction: 0.15977777777777777
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:41:43+00:00'
+    date: '2026-12-16T15:08:30+00:00'
 - name: com_height_min
   group: safety
   mode: null
@@ -196,10 +200,10 @@ specs:
   description: The centre of mass stays above a minimum height (no crouching or falling).
   params:
     z_min:
-      value: 0.2398352086544037
+      value: 0.2390960156917572
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: com_height
@@ -207,40 +211,41 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:41:43+00:00'
+        date: '2026-12-16T15:08:30+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.008798 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.009544 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.008798345923423767
-    q05: -0.0027249902486801147
-    satisfaction: 0.8661111111111112
-    samples: 21600
+    median: 0.009544312953948975
+    q05: -0.0021450072526931763
+    satisfaction: 0.877362962962963
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.022163212299346924
-        q05: 0.012568295001983643
+        median: 0.019087672233581543
+        q05: 0.013231377303600312
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       trot:
-        median: 0.0015177726745605469
-        q05: -0.0038986898958683004
-        satisfaction: 0.6265277777777778
-        samples: 7200
+        median: 0.002116277813911438
+        q05: -0.003730282187461853
+        satisfaction: 0.6593333333333333
+        samples: 22500
       bound:
-        median: 0.008701086044311523
-        q05: 0.004123866558074951
-        satisfaction: 0.9718055555555556
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.009435370564460754
+        q05: 0.004626139998435974
+        satisfaction: 0.9727555555555556
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:41:43+00:00'
+    date: '2026-12-16T15:08:30+00:00'
 - name: support_contacts
   group: safety
   mode: null
@@ -251,7 +256,7 @@ specs:
       value: 2.0
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: contact_count
@@ -259,40 +264,43 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:41:43+00:00'
+        date: '2026-12-16T15:08:30+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
     median: 0.0
     q05: -2.0
-    satisfaction: 0.675324074074074
-    samples: 21600
+    satisfaction: 0.6879851851851851
+    samples: 67500
     regimes:
       walking_trot:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       trot:
         median: 0.0
         q05: -1.0
-        satisfaction: 0.8944444444444445
-        samples: 7200
+        satisfaction: 0.9295111111111111
+        samples: 22500
       bound:
         median: -2.0
         q05: -2.0
-        satisfaction: 0.13152777777777777
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        satisfaction: 0.13444444444444445
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:41:43+00:00'
+    date: '2026-12-16T15:08:30+00:00'
+    flags:
+    - degenerate
 - name: vx_tracking
   group: tracking
   mode: null
@@ -300,10 +308,10 @@ specs:
   description: The forward velocity follows the command.
   params:
     eps_vx:
-      value: 0.24043538868427256
+      value: 0.25007268190383874
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: abs(vx - vx_cmd)
@@ -311,40 +319,41 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:41:43+00:00'
+        date: '2026-12-16T15:08:30+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1258 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.1357 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.12575110793113708
-    q05: -0.13430264592170715
-    satisfaction: 0.8801388888888889
-    samples: 21600
+    median: 0.1357307732105255
+    q05: -0.14188769459724426
+    satisfaction: 0.8980148148148148
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.17614540457725525
-        q05: 0.13147619366645813
+        median: 0.1935253143310547
+        q05: 0.1398737132549286
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       trot:
-        median: 0.12077096104621887
-        q05: -0.03359934687614441
-        satisfaction: 0.9205555555555556
-        samples: 7200
+        median: 0.1301155984401703
+        q05: -0.052024632692337036
+        satisfaction: 0.9167111111111111
+        samples: 22500
       bound:
-        median: 0.05751052498817444
-        q05: -0.6473437547683716
-        satisfaction: 0.7198611111111111
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.08601459860801697
+        q05: -0.6365630626678467
+        satisfaction: 0.7773333333333333
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:41:43+00:00'
+    date: '2026-12-16T15:08:30+00:00'
 - name: vy_tracking
   group: tracking
   mode: null
@@ -352,10 +361,10 @@ specs:
   description: The lateral velocity follows the command.
   params:
     eps_vy:
-      value: 0.15645988807082173
+      value: 0.16153506115078925
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: abs(vy - vy_cmd)
@@ -363,37 +372,38 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:41:43+00:00'
+        date: '2026-12-16T15:08:30+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1016 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.1144 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.10156000405550003
-    q05: -0.0280781090259552
-    satisfaction: 0.865
-    samples: 21600
+    median: 0.11441121995449066
+    q05: -0.035283878445625305
+    satisfaction: 0.8968592592592592
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.06032446771860123
-        q05: -0.011703014373779297
-        satisfaction: 0.8123611111111111
-        samples: 7200
+        median: 0.10491317510604858
+        q05: -0.0032825618982315063
+        satisfaction: 0.9254666666666667
+        samples: 22500
       trot:
-        median: 0.0633927434682846
-        q05: -0.07916806638240814
-        satisfaction: 0.7826388888888889
-        samples: 7200
+        median: 0.07080155611038208
+        q05: -0.08665646985173225
+        satisfaction: 0.7651111111111111
+        samples: 22500
       bound:
-        median: 0.1354193091392517
-        q05: 0.09754105284810068
+        median: 0.14333172887563705
+        q05: 0.10489888489246368
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:41:43+00:00'
+    date: '2026-12-16T15:08:30+00:00'

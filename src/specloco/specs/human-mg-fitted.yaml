@@ -9,33 +9,35 @@ description: 'Hand-written gait-aware (multi-gait) spec set (the paper''s Human-
   symbolic and fitted per regime from expert data (`specloco fit`).
 
 
-  Fitted and filtered from scripted-expert data (16 trajectories x 500 steps per regime, seed 2026) by
+  Fitted and filtered from scripted-expert data (50 trajectories x 500 steps per regime, seed 2026) by
   scripts/fit_bundled.py.'
 horizon: 10
 metadata:
   source: human
   author: specloco
   fit:
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
-    data_path: /tmp/tmpy055p6bm/data-mg
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
+      500 --seed 2026'
     expert:
       id: scripted
       params_file: scripted_params.json
       params_sha256: 658c6f7dc7004b23910c1f7d3557d80143954d762439fdf450cd1bdfb8d15e6a
       gait: from |vx_cmd| (0.7 / 1.7 m/s)
     regimes:
-      walking_trot: 16
-      trot: 16
-      bound: 16
+      walking_trot: 50
+      trot: 50
+      bound: 50
     upper_q: 0.95
     lower_q: 0.05
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
   filter:
     rule: median >= 0
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
-    data_path: /tmp/tmpy055p6bm/data-mg
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
+      500 --seed 2026'
     horizon: 10
     warmup: 50
     kept:
@@ -57,7 +59,7 @@ metadata:
     - bound_alternation
     - bound_flight
     dropped: []
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 specs:
 - name: torque_limit
   group: safety
@@ -71,32 +73,33 @@ specs:
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
     rule: median >= 0
     median: 0.0
     q05: 0.0
     satisfaction: 1.0
-    samples: 21600
+    samples: 67500
     regimes:
       walking_trot:
-        median: 5.182952880859375
-        q05: 3.986707973480225
+        median: 4.9772491455078125
+        q05: 3.8744678497314453
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       trot:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       bound:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: roll_limit
   group: safety
   mode: null
@@ -104,10 +107,10 @@ specs:
   description: The torso stays level sideways.
   params:
     roll_max:
-      value: 0.11939155347645282
+      value: 0.14106681048870082
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: abs(roll)
@@ -115,40 +118,47 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        per_regime:
+          walking_trot: 0.14106681048870082
+          trot: 0.07691849768161774
+          bound: 0.020527105778455724
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.07835 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
     rule: median >= 0
-    median: 0.07834948599338531
-    q05: -0.0433335080742836
-    satisfaction: 0.8674074074074074
-    samples: 21600
+    median: 0.10724535584449768
+    q05: -0.010567888617515564
+    satisfaction: 0.9379259259259259
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.01722722500562668
-        q05: -0.05210108309984207
-        satisfaction: 0.6126388888888888
-        samples: 7200
+        median: 0.08639286458492279
+        q05: -0.027132004499435425
+        satisfaction: 0.8148
+        samples: 22500
       trot:
-        median: 0.05823392979800701
-        q05: 0.01989094130694868
-        satisfaction: 0.9895833333333334
-        samples: 7200
+        median: 0.08368393033742905
+        q05: 0.042789265513420105
+        satisfaction: 0.9989777777777777
+        samples: 22500
       bound:
-        median: 0.1092587485909462
-        q05: 0.08602816909551621
+        median: 0.1319943219423294
+        q05: 0.11063338071107864
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: pitch_limit
   group: safety
   mode: null
@@ -156,10 +166,10 @@ specs:
   description: The torso stays level front to back.
   params:
     pitch_max:
-      value: 0.11042063049972056
+      value: 0.12154009491205216
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -167,40 +177,47 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        per_regime:
+          walking_trot: 0.07100162282586098
+          trot: 0.04617609623819589
+          bound: 0.12154009491205216
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.04841 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
     rule: median >= 0
-    median: 0.04841093719005585
-    q05: -0.016771897673606873
-    satisfaction: 0.7197222222222223
-    samples: 21600
+    median: 0.0691857561469078
+    q05: -0.005486540496349335
+    satisfaction: 0.8932296296296296
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.05529266968369484
-        q05: 0.024720314145088195
+        median: 0.08012876659631729
+        q05: 0.03754424303770065
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       trot:
-        median: 0.0824054479598999
-        q05: 0.03905610740184784
-        satisfaction: 0.9983333333333333
-        samples: 7200
+        median: 0.09306821972131729
+        q05: 0.057541437447071075
+        satisfaction: 0.9988888888888889
+        samples: 22500
       bound:
-        median: -0.007483251392841339
-        q05: -0.029204070568084717
-        satisfaction: 0.16083333333333333
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.003643784672021866
+        q05: -0.01715267449617386
+        satisfaction: 0.6808
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: com_height_min
   group: safety
   mode: null
@@ -208,10 +225,10 @@ specs:
   description: The centre of mass stays above a minimum height (no crouching or falling).
   params:
     z_min:
-      value: 0.2398352086544037
+      value: 0.23725688010454177
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: com_height
@@ -219,40 +236,47 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        per_regime:
+          walking_trot: 0.25363277494907377
+          trot: 0.23725688010454177
+          bound: 0.24714341387152672
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.008798 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
     rule: median >= 0
-    median: 0.008798345923423767
-    q05: -0.0027249902486801147
-    satisfaction: 0.8661111111111112
-    samples: 21600
+    median: 0.01138344407081604
+    q05: -0.00030587613582611084
+    satisfaction: 0.9416148148148148
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.022163212299346924
-        q05: 0.012568295001983643
+        median: 0.02092680335044861
+        q05: 0.015070508420467378
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       trot:
-        median: 0.0015177726745605469
-        q05: -0.0038986898958683004
-        satisfaction: 0.6265277777777778
-        samples: 7200
+        median: 0.003955408930778503
+        q05: -0.0018911510705947876
+        satisfaction: 0.8490222222222222
+        samples: 22500
       bound:
-        median: 0.008701086044311523
-        q05: 0.004123866558074951
-        satisfaction: 0.9718055555555556
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.01127450168132782
+        q05: 0.0064652711153030396
+        satisfaction: 0.9758222222222223
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: support_contacts
   group: safety
   mode: null
@@ -260,10 +284,10 @@ specs:
   description: At least a minimum number of feet support the body.
   params:
     n_min:
-      value: 2.0
+      value: 0.0
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: contact_count
@@ -271,40 +295,49 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        per_regime:
+          walking_trot: 2.0
+          trot: 2.0
+          bound: 0.0
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: true
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
     rule: median >= 0
-    median: 0.0
-    q05: -2.0
-    satisfaction: 0.675324074074074
-    samples: 21600
+    median: 2.0
+    q05: 0.0
+    satisfaction: 1.0
+    samples: 67500
     regimes:
       walking_trot:
+        median: 2.0
+        q05: 2.0
+        satisfaction: 1.0
+        samples: 22500
+      trot:
+        median: 2.0
+        q05: 1.0
+        satisfaction: 1.0
+        samples: 22500
+      bound:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
-      trot:
-        median: 0.0
-        q05: -1.0
-        satisfaction: 0.8944444444444445
-        samples: 7200
-      bound:
-        median: -2.0
-        q05: -2.0
-        satisfaction: 0.13152777777777777
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
+    flags:
+    - at_extreme
 - name: vx_tracking
   group: tracking
   mode: null
@@ -312,10 +345,10 @@ specs:
   description: The forward velocity follows the command.
   params:
     eps_vx:
-      value: 0.24043538868427256
+      value: 0.6930169999599456
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: abs(vx - vx_cmd)
@@ -323,40 +356,47 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        per_regime:
+          walking_trot: 0.08297589719295499
+          trot: 0.21734519600868224
+          bound: 0.6930169999599456
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1258 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
     rule: median >= 0
-    median: 0.12575110793113708
-    q05: -0.13430264592170715
-    satisfaction: 0.8801388888888889
-    samples: 21600
+    median: 0.5786750912666321
+    q05: 0.3010566234588623
+    satisfaction: 0.9741925925925926
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.17614540457725525
-        q05: 0.13147619366645813
+        median: 0.6364696025848389
+        q05: 0.5828180313110352
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       trot:
-        median: 0.12077096104621887
-        q05: -0.03359934687614441
-        satisfaction: 0.9205555555555556
-        samples: 7200
+        median: 0.5730599164962769
+        q05: 0.39091968536376953
+        satisfaction: 0.9976
+        samples: 22500
       bound:
-        median: 0.05751052498817444
-        q05: -0.6473437547683716
-        satisfaction: 0.7198611111111111
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.5289589166641235
+        q05: -0.1936187744140625
+        satisfaction: 0.9249777777777778
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: vy_tracking
   group: tracking
   mode: null
@@ -364,10 +404,10 @@ specs:
   description: The lateral velocity follows the command.
   params:
     eps_vy:
-      value: 0.15645988807082173
+      value: 0.20992786139249803
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: abs(vy - vy_cmd)
@@ -375,40 +415,47 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        per_regime:
+          walking_trot: 0.1402529381215572
+          trot: 0.20992786139249803
+          bound: 0.042393358796834944
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1016 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
     rule: median >= 0
-    median: 0.10156000405550003
-    q05: -0.0280781090259552
-    satisfaction: 0.865
-    samples: 21600
+    median: 0.1628040224313736
+    q05: 0.01310892403125763
+    satisfaction: 0.9608888888888889
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.06032446771860123
-        q05: -0.011703014373779297
-        satisfaction: 0.8123611111111111
-        samples: 7200
-      trot:
-        median: 0.0633927434682846
-        q05: -0.07916806638240814
-        satisfaction: 0.7826388888888889
-        samples: 7200
-      bound:
-        median: 0.1354193091392517
-        q05: 0.09754105284810068
+        median: 0.15330597758293152
+        q05: 0.04511024057865143
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+      trot:
+        median: 0.11919435858726501
+        q05: -0.03826366737484931
+        satisfaction: 0.8826666666666667
+        samples: 22500
+      bound:
+        median: 0.19172453135252
+        q05: 0.15329168736934662
+        satisfaction: 1.0
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: walk_duty
   group: pattern
   mode: walking_trot
@@ -419,51 +466,53 @@ specs:
       value: 0.6875
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: duty_factor
         regimes:
         - walking_trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
     duty_walk_max:
-      value: 0.8374999761581421
+      value: 0.8500000238418579
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: duty_factor
         regimes:
         - walking_trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 7200 expert samples (walking_trot)'
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (walking_trot)'
     rule: median >= 0
     median: 0.0
-    q05: -0.025000035762786865
-    satisfaction: 0.55
-    samples: 7200
+    q05: -0.02499997615814209
+    satisfaction: 0.6218666666666667
+    samples: 22500
     regimes:
       walking_trot:
         median: 0.0
-        q05: -0.025000035762786865
-        satisfaction: 0.55
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        q05: -0.02499997615814209
+        satisfaction: 0.6218666666666667
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: walk_support
   group: pattern
   mode: walking_trot
@@ -474,36 +523,37 @@ specs:
       value: 0.5
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: p_3plus
         regimes:
         - walking_trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 7200 expert samples (walking_trot)'
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (walking_trot)'
     rule: median >= 0
     median: 0.050000011920928955
     q05: 0.0
-    satisfaction: 0.9831944444444445
-    samples: 7200
+    satisfaction: 0.9888888888888889
+    samples: 22500
     regimes:
       walking_trot:
         median: 0.050000011920928955
         q05: 0.0
-        satisfaction: 0.9831944444444445
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        satisfaction: 0.9888888888888889
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: walk_no_flight
   group: pattern
   mode: walking_trot
@@ -514,36 +564,40 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: p_flight
         regimes:
         - walking_trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: true
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 7200 expert samples (walking_trot)'
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (walking_trot)'
     rule: median >= 0
     median: 0.0
     q05: 0.0
     satisfaction: 1.0
-    samples: 7200
+    samples: 22500
     regimes:
       walking_trot:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
+    flags:
+    - degenerate
+    - at_extreme
 - name: trot_diag_support
   group: pattern
   mode: trot
@@ -554,36 +608,37 @@ specs:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: p_diag2
         regimes:
         - trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 7200 expert samples (trot)'
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
     median: 0.04999995231628418
     q05: -0.050000011920928955
-    satisfaction: 0.9265277777777777
-    samples: 7200
+    satisfaction: 0.9408888888888889
+    samples: 22500
     regimes:
       trot:
         median: 0.04999995231628418
         q05: -0.050000011920928955
-        satisfaction: 0.9265277777777777
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        satisfaction: 0.9408888888888889
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: trot_diag_sync
   group: pattern
   mode: trot
@@ -591,39 +646,40 @@ specs:
   description: The feet of each diagonal pair land and lift together.
   params:
     diag_sync_trot_max:
-      value: 0.22624999433754056
+      value: 0.22499999403953552
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: diag_sync_error
         regimes:
         - trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05125 >= 0 on 7200 expert samples (trot)'
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
-    median: 0.051249995827674866
-    q05: -0.04875001311302185
-    satisfaction: 0.8480555555555556
-    samples: 7200
+    median: 0.04999999701976776
+    q05: -0.050000011920928955
+    satisfaction: 0.8485333333333334
+    samples: 22500
     regimes:
       trot:
-        median: 0.051249995827674866
-        q05: -0.04875001311302185
-        satisfaction: 0.8480555555555556
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.04999999701976776
+        q05: -0.050000011920928955
+        satisfaction: 0.8485333333333334
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: trot_duty
   group: pattern
   mode: trot
@@ -634,51 +690,53 @@ specs:
       value: 0.5375000238418579
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: duty_factor
         regimes:
         - trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
     duty_trot_max:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: duty_factor
         regimes:
         - trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.0125 >= 0 on 7200 expert samples (trot)'
+    reason: 'kept: median robustness 0.0125 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
     median: 0.012499988079071045
-    q05: -0.01250004768371582
-    satisfaction: 0.8579166666666667
-    samples: 7200
+    q05: -0.02499997615814209
+    satisfaction: 0.8368888888888889
+    samples: 22500
     regimes:
       trot:
         median: 0.012499988079071045
-        q05: -0.01250004768371582
-        satisfaction: 0.8579166666666667
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        q05: -0.02499997615814209
+        satisfaction: 0.8368888888888889
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: bound_front_sync
   group: pattern
   mode: bound
@@ -689,36 +747,37 @@ specs:
       value: 0.05000000074505806
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: front_sync_error
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 7200 expert samples (bound)'
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
     median: 0.05000000074505806
     q05: 0.0
-    satisfaction: 0.9630555555555556
-    samples: 7200
+    satisfaction: 0.9859111111111111
+    samples: 22500
     regimes:
       bound:
         median: 0.05000000074505806
         q05: 0.0
-        satisfaction: 0.9630555555555556
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        satisfaction: 0.9859111111111111
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: bound_hind_sync
   group: pattern
   mode: bound
@@ -729,36 +788,39 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: hind_sync_error
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 7200 expert samples (bound)'
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.9751388888888889
-    samples: 7200
+    satisfaction: 0.9856888888888888
+    samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: 0.0
-        satisfaction: 0.9751388888888889
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        satisfaction: 0.9856888888888888
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
+    flags:
+    - degenerate
 - name: bound_alternation
   group: pattern
   mode: bound
@@ -769,51 +831,55 @@ specs:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: p_front_pair
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
     hind_pair_bound_min:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: p_hind_pair
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 7200 expert samples (bound)'
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.9513888888888888
-    samples: 7200
+    satisfaction: 0.9610222222222222
+    samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: 0.0
-        satisfaction: 0.9513888888888888
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        satisfaction: 0.9610222222222222
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
+    flags:
+    - degenerate
 - name: bound_flight
   group: pattern
   mode: bound
@@ -824,33 +890,36 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: p_flight
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: true
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 7200 expert samples (bound)'
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
     median: 0.05000000074505806
     q05: 0.0
     satisfaction: 1.0
-    samples: 7200
+    samples: 22500
     regimes:
       bound:
         median: 0.05000000074505806
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:16+00:00'
+    date: '2026-12-16T15:08:52+00:00'
+    flags:
+    - at_extreme

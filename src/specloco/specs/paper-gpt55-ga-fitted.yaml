@@ -5,7 +5,7 @@ description: 'Imported from gpt55_gait_agnostic.json: 6 specs, 0 predicates not 
   report).
 
 
-  Fitted and filtered from scripted-expert data (16 trajectories x 500 steps per regime, seed 2026) by
+  Fitted and filtered from scripted-expert data (50 trajectories x 500 steps per regime, seed 2026) by
   scripts/fit_bundled.py.'
 horizon: 10
 metadata:
@@ -38,26 +38,28 @@ metadata:
     ga --name paper-gpt55-ga --out paper-gpt55-ga.yaml'
   importer: specloco 0.1.0 (specloco llm import)
   fit:
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
-    data_path: /tmp/tmpy055p6bm/data-ga
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
+      500 --seed 2026'
     expert:
       id: scripted
       params_file: scripted_params.json
       params_sha256: 658c6f7dc7004b23910c1f7d3557d80143954d762439fdf450cd1bdfb8d15e6a
       gait: from |vx_cmd| (0.7 / 1.7 m/s)
     regimes:
-      walking_trot: 16
-      trot: 16
-      bound: 16
+      walking_trot: 50
+      trot: 50
+      bound: 50
     upper_q: 0.95
     lower_q: 0.05
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:41:45+00:00'
+    date: '2026-12-16T15:08:31+00:00'
   filter:
     rule: median >= 0
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
-    data_path: /tmp/tmpy055p6bm/data-ga
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
+      500 --seed 2026'
     horizon: 10
     warmup: 50
     kept:
@@ -68,7 +70,7 @@ metadata:
     - body_tilt_bound
     - stance_contact_count_bounds
     dropped: []
-    date: '2026-12-12T18:41:45+00:00'
+    date: '2026-12-16T15:08:31+00:00'
 specs:
 - name: forward_velocity_tracking
   group: tracking
@@ -78,10 +80,10 @@ specs:
     from stl_specifications.specification_group_1.predicates[0]: e_vx <= eps_vx]'
   params:
     eps_vx:
-      value: 0.24043538868427256
+      value: 0.25007268190383874
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: vx_error
@@ -89,40 +91,41 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:41:45+00:00'
+        date: '2026-12-16T15:08:31+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1258 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.1357 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.12575110793113708
-    q05: -0.13430264592170715
-    satisfaction: 0.8801388888888889
-    samples: 21600
+    median: 0.1357307732105255
+    q05: -0.14188769459724426
+    satisfaction: 0.8980148148148148
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.17614540457725525
-        q05: 0.13147619366645813
+        median: 0.1935253143310547
+        q05: 0.1398737132549286
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       trot:
-        median: 0.12077096104621887
-        q05: -0.03359934687614441
-        satisfaction: 0.9205555555555556
-        samples: 7200
+        median: 0.1301155984401703
+        q05: -0.052024632692337036
+        satisfaction: 0.9167111111111111
+        samples: 22500
       bound:
-        median: 0.05751052498817444
-        q05: -0.6473437547683716
-        satisfaction: 0.7198611111111111
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.08601459860801697
+        q05: -0.6365630626678467
+        satisfaction: 0.7773333333333333
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:41:45+00:00'
+    date: '2026-12-16T15:08:31+00:00'
 - name: lateral_velocity_tracking
   group: tracking
   mode: null
@@ -131,10 +134,10 @@ specs:
     from stl_specifications.specification_group_1.predicates[1]: e_vy <= eps_vy]'
   params:
     eps_vy:
-      value: 0.15645988807082173
+      value: 0.16153506115078925
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: vy_error
@@ -142,40 +145,41 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:41:45+00:00'
+        date: '2026-12-16T15:08:31+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1016 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.1144 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.10156000405550003
-    q05: -0.0280781090259552
-    satisfaction: 0.865
-    samples: 21600
+    median: 0.11441121995449066
+    q05: -0.035283878445625305
+    satisfaction: 0.8968592592592592
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.06032446771860123
-        q05: -0.011703014373779297
-        satisfaction: 0.8123611111111111
-        samples: 7200
+        median: 0.10491317510604858
+        q05: -0.0032825618982315063
+        satisfaction: 0.9254666666666667
+        samples: 22500
       trot:
-        median: 0.0633927434682846
-        q05: -0.07916806638240814
-        satisfaction: 0.7826388888888889
-        samples: 7200
+        median: 0.07080155611038208
+        q05: -0.08665646985173225
+        satisfaction: 0.7651111111111111
+        samples: 22500
       bound:
-        median: 0.1354193091392517
-        q05: 0.09754105284810068
+        median: 0.14333172887563705
+        q05: 0.10489888489246368
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:41:45+00:00'
+    date: '2026-12-16T15:08:31+00:00'
 - name: yaw_rate_tracking
   group: tracking
   mode: null
@@ -184,10 +188,10 @@ specs:
     e_wz <= eps_wz]'
   params:
     eps_wz:
-      value: 0.7561339288949963
+      value: 0.6260726243257523
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: wz_error
@@ -195,40 +199,41 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:41:45+00:00'
+        date: '2026-12-16T15:08:31+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.517 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.4102 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.5169683694839478
-    q05: -0.1796664595603943
-    satisfaction: 0.8785185185185185
-    samples: 21600
+    median: 0.41017186641693115
+    q05: -0.2630620062351226
+    satisfaction: 0.9038074074074074
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.18815523386001587
-        q05: -0.27595532536506645
-        satisfaction: 0.6355555555555555
-        samples: 7200
+        median: 0.260466992855072
+        q05: -0.3568406105041504
+        satisfaction: 0.7152888888888889
+        samples: 22500
       trot:
-        median: 0.4692222476005554
-        q05: 0.3134193614125252
-        satisfaction: 1.0
-        samples: 7200
+        median: 0.34677964448928833
+        q05: 0.19438165426254272
+        satisfaction: 0.9961333333333333
+        samples: 22500
       bound:
-        median: 0.6872101426124573
-        q05: 0.5249175757169724
+        median: 0.5630225539207458
+        q05: 0.4197049140930176
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:41:45+00:00'
+    date: '2026-12-16T15:08:31+00:00'
 - name: base_height_bounds
   group: safety
   mode: null
@@ -238,10 +243,10 @@ specs:
     <= z_base <= z_max]'
   params:
     z_max:
-      value: 0.2797521635890007
+      value: 0.2775180503726005
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: base_height
@@ -249,16 +254,17 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:41:45+00:00'
+        date: '2026-12-16T15:08:31+00:00'
+        at_data_extreme: false
     z_min:
-      value: 0.2428960956633091
+      value: 0.24223761558532714
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: base_height
@@ -266,40 +272,41 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:41:45+00:00'
+        date: '2026-12-16T15:08:31+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.006351 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.006913 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.006350606679916382
-    q05: -0.004698395729064941
-    satisfaction: 0.7511574074074074
-    samples: 21600
+    median: 0.006912976503372192
+    q05: -0.0052566081285476685
+    satisfaction: 0.7779407407407407
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.00582239031791687
-        q05: -0.005110353231430054
-        satisfaction: 0.6963888888888888
-        samples: 7200
+        median: 0.00826600193977356
+        q05: -0.006723332405090332
+        satisfaction: 0.7753777777777778
+        samples: 22500
       trot:
-        median: 0.0012636631727218628
-        q05: -0.004942998290061951
-        satisfaction: 0.5913888888888889
-        samples: 7200
+        median: 0.001684814691543579
+        q05: -0.004549756646156311
+        satisfaction: 0.6028
+        samples: 22500
       bound:
-        median: 0.009214319288730621
-        q05: 0.003110051155090332
-        satisfaction: 0.9656944444444444
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.008347868919372559
+        q05: 0.0007262825965881348
+        satisfaction: 0.9556444444444444
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:41:45+00:00'
+    date: '2026-12-16T15:08:31+00:00'
 - name: body_tilt_bound
   group: safety
   mode: null
@@ -308,10 +315,10 @@ specs:
     from stl_specifications.specification_group_2.predicates[1]: body_tilt_angle <= theta_max]'
   params:
     theta_max:
-      value: 0.12702789455652236
+      value: 0.12049549221992492
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: tilt
@@ -319,40 +326,41 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:41:45+00:00'
+        date: '2026-12-16T15:08:31+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.02488 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.0349 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.02487543225288391
-    q05: -0.03787657096982002
-    satisfaction: 0.8258333333333333
-    samples: 21600
+    median: 0.03490043431520462
+    q05: -0.03668031617999077
+    satisfaction: 0.7913925925925926
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.02486357092857361
-        q05: -0.04446473717689514
-        satisfaction: 0.6365277777777778
-        samples: 7200
+        median: 0.0640430897474289
+        q05: -0.04770331829786301
+        satisfaction: 0.7473777777777778
+        samples: 22500
       trot:
-        median: 0.06417148932814598
-        q05: 0.02716502547264099
-        satisfaction: 0.9931944444444445
-        samples: 7200
+        median: 0.061800211668014526
+        q05: 0.02170567959547043
+        satisfaction: 0.9929333333333333
+        samples: 22500
       bound:
-        median: 0.009124018251895905
-        q05: -0.012596800923347473
-        satisfaction: 0.8477777777777777
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.0025991834700107574
+        q05: -0.018197275698184967
+        satisfaction: 0.6338666666666667
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:41:45+00:00'
+    date: '2026-12-16T15:08:31+00:00'
 - name: stance_contact_count_bounds
   group: safety
   mode: null
@@ -365,7 +373,7 @@ specs:
       value: 4.0
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: contact_count
@@ -373,16 +381,17 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:41:45+00:00'
+        date: '2026-12-16T15:08:31+00:00'
+        at_data_extreme: true
     n_contact_min:
       value: 2.0
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: contact_count
@@ -390,37 +399,41 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:41:45+00:00'
+        date: '2026-12-16T15:08:31+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
     median: 0.0
     q05: -2.0
-    satisfaction: 0.675324074074074
-    samples: 21600
+    satisfaction: 0.6879851851851851
+    samples: 67500
     regimes:
       walking_trot:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       trot:
         median: 0.0
         q05: -1.0
-        satisfaction: 0.8944444444444445
-        samples: 7200
+        satisfaction: 0.9295111111111111
+        samples: 22500
       bound:
         median: -2.0
         q05: -2.0
-        satisfaction: 0.13152777777777777
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        satisfaction: 0.13444444444444445
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:41:45+00:00'
+    date: '2026-12-16T15:08:31+00:00'
+    flags:
+    - degenerate
+    - at_extreme

@@ -4,7 +4,7 @@ setting: mg
 description: 'Imported from gpt55_multi_gait.json: 28 specs, 3 predicates not mapped (see the import report).
 
 
-  Fitted and filtered from scripted-expert data (16 trajectories x 500 steps per regime, seed 2026) by
+  Fitted and filtered from scripted-expert data (50 trajectories x 500 steps per regime, seed 2026) by
   scripts/fit_bundled.py.'
 horizon: 10
 metadata:
@@ -96,26 +96,28 @@ metadata:
     --name paper-gpt55-mg --out paper-gpt55-mg.yaml'
   importer: specloco 0.1.0 (specloco llm import)
   fit:
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
-    data_path: /tmp/tmpy055p6bm/data-mg
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
+      500 --seed 2026'
     expert:
       id: scripted
       params_file: scripted_params.json
       params_sha256: 658c6f7dc7004b23910c1f7d3557d80143954d762439fdf450cd1bdfb8d15e6a
       gait: from |vx_cmd| (0.7 / 1.7 m/s)
     regimes:
-      walking_trot: 16
-      trot: 16
-      bound: 16
+      walking_trot: 50
+      trot: 50
+      bound: 50
     upper_q: 0.95
     lower_q: 0.05
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
   filter:
     rule: median >= 0
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
-    data_path: /tmp/tmpy055p6bm/data-mg
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
+      500 --seed 2026'
     horizon: 10
     warmup: 50
     kept:
@@ -148,7 +150,7 @@ metadata:
     - bound_duty_factor_range
     - bound_swing_clearance
     dropped: []
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 specs:
 - name: bounded_roll
   group: safety
@@ -158,10 +160,10 @@ specs:
     Roll <= theta_roll_max]'
   params:
     theta_roll_max:
-      value: 0.11939155347645282
+      value: 0.14106681048870082
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: abs(roll)
@@ -169,40 +171,47 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        per_regime:
+          walking_trot: 0.14106681048870082
+          trot: 0.07691849768161774
+          bound: 0.020527105778455724
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.07835 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
     rule: median >= 0
-    median: 0.07834948599338531
-    q05: -0.0433335080742836
-    satisfaction: 0.8674074074074074
-    samples: 21600
+    median: 0.10724535584449768
+    q05: -0.010567888617515564
+    satisfaction: 0.9379259259259259
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.01722722500562668
-        q05: -0.05210108309984207
-        satisfaction: 0.6126388888888888
-        samples: 7200
+        median: 0.08639286458492279
+        q05: -0.027132004499435425
+        satisfaction: 0.8148
+        samples: 22500
       trot:
-        median: 0.05823392979800701
-        q05: 0.01989094130694868
-        satisfaction: 0.9895833333333334
-        samples: 7200
+        median: 0.08368393033742905
+        q05: 0.042789265513420105
+        satisfaction: 0.9989777777777777
+        samples: 22500
       bound:
-        median: 0.1092587485909462
-        q05: 0.08602816909551621
+        median: 0.1319943219423294
+        q05: 0.11063338071107864
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: bounded_pitch
   group: safety
   mode: null
@@ -211,10 +220,10 @@ specs:
     Pitch <= theta_pitch_max]'
   params:
     theta_pitch_max:
-      value: 0.11042063049972056
+      value: 0.12154009491205216
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -222,40 +231,47 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:16+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        per_regime:
+          walking_trot: 0.07100162282586098
+          trot: 0.04617609623819589
+          bound: 0.12154009491205216
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.04841 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
     rule: median >= 0
-    median: 0.04841093719005585
-    q05: -0.016771897673606873
-    satisfaction: 0.7197222222222223
-    samples: 21600
+    median: 0.0691857561469078
+    q05: -0.005486540496349335
+    satisfaction: 0.8932296296296296
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.05529266968369484
-        q05: 0.024720314145088195
+        median: 0.08012876659631729
+        q05: 0.03754424303770065
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       trot:
-        median: 0.0824054479598999
-        q05: 0.03905610740184784
-        satisfaction: 0.9983333333333333
-        samples: 7200
+        median: 0.09306821972131729
+        q05: 0.057541437447071075
+        satisfaction: 0.9988888888888889
+        samples: 22500
       bound:
-        median: -0.007483251392841339
-        q05: -0.029204070568084717
-        satisfaction: 0.16083333333333333
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.003643784672021866
+        q05: -0.01715267449617386
+        satisfaction: 0.6808
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: bounded_base_height
   group: safety
   mode: null
@@ -265,10 +281,10 @@ specs:
     <= h_base_max]'
   params:
     h_base_max:
-      value: 0.2797521635890007
+      value: 0.2815021201968193
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: base_height
@@ -276,16 +292,22 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        per_regime:
+          walking_trot: 0.2815021201968193
+          trot: 0.2556515172123909
+          bound: 0.2698481693863869
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
     h_base_min:
-      value: 0.2428960956633091
+      value: 0.24008456543087958
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: base_height
@@ -293,40 +315,47 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        per_regime:
+          walking_trot: 0.2590263783931732
+          trot: 0.24008456543087958
+          bound: 0.2512738943099976
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.006351 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
     rule: median >= 0
-    median: 0.006350606679916382
-    q05: -0.004698395729064941
-    satisfaction: 0.7511574074074074
-    samples: 21600
+    median: 0.009774908423423767
+    q05: -0.0021197497844696045
+    satisfaction: 0.8824
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.00582239031791687
-        q05: -0.005110353231430054
-        satisfaction: 0.6963888888888888
-        samples: 7200
+        median: 0.012247353792190552
+        q05: -0.0027392685413360593
+        satisfaction: 0.8627555555555556
+        samples: 22500
       trot:
-        median: 0.0012636631727218628
-        q05: -0.004942998290061951
-        satisfaction: 0.5913888888888889
-        samples: 7200
+        median: 0.003837868571281433
+        q05: -0.002396702766418457
+        satisfaction: 0.8113777777777778
+        samples: 22500
       bound:
-        median: 0.009214319288730621
-        q05: 0.003110051155090332
-        satisfaction: 0.9656944444444444
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.011631876230239868
+        q05: 0.004372537136077881
+        satisfaction: 0.9730666666666666
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: bounded_joint_torque
   group: safety
   mode: null
@@ -338,7 +367,7 @@ specs:
       value: 18.0
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: max_abs_torque
@@ -346,40 +375,49 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        per_regime:
+          walking_trot: 13.671698760986327
+          trot: 18.0
+          bound: 18.0
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: true
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
     rule: median >= 0
     median: 0.0
     q05: 0.0
     satisfaction: 1.0
-    samples: 21600
+    samples: 67500
     regimes:
       walking_trot:
-        median: 5.182952880859375
-        q05: 3.986707973480225
+        median: 4.9772491455078125
+        q05: 3.8744678497314453
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       trot:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       bound:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
+    flags:
+    - at_extreme
 - name: bounded_slip
   group: safety
   mode: null
@@ -388,10 +426,10 @@ specs:
     shared_specifications.safety_specification.predicates[4]: Slip <= slip_max]'
   params:
     slip_max:
-      value: 1.5246291279792776
+      value: 1.7363783299922944
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: foot_slip
@@ -399,52 +437,62 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        per_regime:
+          walking_trot: 1.0182986676692962
+          trot: 1.6355684161186206
+          bound: 1.7363783299922944
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1058 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
     rule: median >= 0
-    median: 0.10580945014953613
-    q05: -1.0324653983116148
-    satisfaction: 0.59
-    samples: 21600
+    median: 0.33689355850219727
+    q05: -0.9122189283370972
+    satisfaction: 0.7079111111111112
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.4360506534576416
-        q05: -1.2592383503913875
-        satisfaction: 0.7395833333333334
-        samples: 7200
+        median: 0.7255390882492065
+        q05: -0.7410732507705688
+        satisfaction: 0.8491111111111111
+        samples: 22500
       trot:
-        median: 0.2113790512084961
-        q05: -0.6614232063293457
-        satisfaction: 0.6511111111111111
-        samples: 7200
+        median: 0.3648841381072998
+        q05: -1.0308774709701538
+        satisfaction: 0.6865333333333333
+        samples: 22500
       bound:
-        median: -0.12933802604675293
-        q05: -1.3250758647918701
-        satisfaction: 0.37930555555555556
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.10116899013519287
+        q05: -0.9078367948532104
+        satisfaction: 0.5880888888888889
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: bounded_smoothness
   group: safety
   mode: null
+  active_modes:
+  - walking_trot
+  - trot
   formula: G[0,H](action_rate <= smoothness_max)
   description: 'Discourages abrupt actions or state changes that may destabilize locomotion. [imported
     from shared_specifications.safety_specification.predicates[5]: Smoothness <= smoothness_max]'
   params:
     smoothness_max:
-      value: 11.635752248764033
+      value: 14.887809371948242
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: action_rate
@@ -452,40 +500,46 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        per_regime:
+          walking_trot: 1.410875034332275
+          trot: 5.20516083240509
+          bound: 14.887809371948242
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 7.145 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept in walking_trot, trot; inactive in bound (bound: median -0.03271 < 0, 45 % satisfied)'
     rule: median >= 0
-    median: 7.144924163818359
-    q05: -3.441288948059082
-    satisfaction: 0.6826388888888889
-    samples: 21600
+    median: 10.301324844360352
+    q05: -0.15978431701660156
+    satisfaction: 0.8169037037037037
+    samples: 67500
     regimes:
       walking_trot:
-        median: 10.06994342803955
-        q05: 8.858771324157715
+        median: 13.67682933807373
+        q05: 12.203493118286133
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       trot:
-        median: 7.120181083679199
-        q05: 2.743771553039551
+        median: 10.294142246246338
+        q05: 6.11274528503418
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       bound:
-        median: -3.306168556213379
-        q05: -3.487990379333496
-        satisfaction: 0.04791666666666667
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: -0.03270721435546875
+        q05: -0.2201213836669922
+        satisfaction: 0.4507111111111111
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: bounded_velocity_tracking_error
   group: tracking
   mode: null
@@ -495,10 +549,10 @@ specs:
     <= e_vel_max]'
   params:
     e_vel_max:
-      value: 0.26241588443517677
+      value: 0.6930179774761199
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: vel_error_norm
@@ -506,40 +560,47 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 21600
+        samples: 67500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        per_regime:
+          walking_trot: 0.15348109900951384
+          trot: 0.2543255537748336
+          bound: 0.6930179774761199
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1066 >= 0 on 21600 expert samples (walking_trot, trot, bound)'
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
     rule: median >= 0
-    median: 0.10658829659223557
-    q05: -0.11771845817565918
-    satisfaction: 0.8893518518518518
-    samples: 21600
+    median: 0.5471331477165222
+    q05: 0.29800981730222703
+    satisfaction: 0.9739407407407408
+    samples: 67500
     regimes:
       walking_trot:
-        median: 0.15992064774036407
-        q05: 0.0880393534898758
+        median: 0.6113575100898743
+        q05: 0.5210025310516357
         satisfaction: 1.0
-        samples: 7200
+        samples: 22500
       trot:
-        median: 0.09363105893135071
-        q05: -0.045922815799713135
-        satisfaction: 0.8980555555555556
-        samples: 7200
+        median: 0.5194311738014221
+        q05: 0.38181158900260925
+        satisfaction: 0.9968444444444444
+        samples: 22500
       bound:
-        median: 0.07744796574115753
-        q05: -0.6253997087478638
-        satisfaction: 0.77
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.5272905230522156
+        q05: -0.1936178207397461
+        satisfaction: 0.9249777777777778
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: minimum_support_for_walk
   group: safety
   mode: walking_trot
@@ -551,36 +612,40 @@ specs:
       value: 2.0
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: contact_count
         regimes:
         - walking_trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: true
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 7200 expert samples (walking_trot)'
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (walking_trot)'
     rule: median >= 0
     median: 0.0
     q05: 0.0
     satisfaction: 1.0
-    samples: 7200
+    samples: 22500
     regimes:
       walking_trot:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
+    flags:
+    - degenerate
+    - at_extreme
 - name: limited_flight_for_walk
   group: safety
   mode: walking_trot
@@ -592,36 +657,40 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: p_flight
         regimes:
         - walking_trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: true
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 7200 expert samples (walking_trot)'
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (walking_trot)'
     rule: median >= 0
     median: 0.0
     q05: 0.0
     satisfaction: 1.0
-    samples: 7200
+    samples: 22500
     regimes:
       walking_trot:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
+    flags:
+    - degenerate
+    - at_extreme
 - name: high_three_or_more_contact_fraction
   group: pattern
   mode: walking_trot
@@ -633,36 +702,37 @@ specs:
       value: 0.5
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: p_3plus
         regimes:
         - walking_trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 7200 expert samples (walking_trot)'
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (walking_trot)'
     rule: median >= 0
     median: 0.050000011920928955
     q05: 0.0
-    satisfaction: 0.9831944444444445
-    samples: 7200
+    satisfaction: 0.9888888888888889
+    samples: 22500
     regimes:
       walking_trot:
         median: 0.050000011920928955
         q05: 0.0
-        satisfaction: 0.9831944444444445
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        satisfaction: 0.9888888888888889
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: walk_duty_factor_range
   group: pattern
   mode: walking_trot
@@ -671,54 +741,56 @@ specs:
     df_walk_min <= Duty_factor <= df_walk_max]'
   params:
     df_walk_max:
-      value: 0.8374999761581421
+      value: 0.8500000238418579
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: duty_factor
         regimes:
         - walking_trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
     df_walk_min:
       value: 0.6875
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: duty_factor
         regimes:
         - walking_trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 7200 expert samples (walking_trot)'
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (walking_trot)'
     rule: median >= 0
     median: 0.0
-    q05: -0.025000035762786865
-    satisfaction: 0.55
-    samples: 7200
+    q05: -0.02499997615814209
+    satisfaction: 0.6218666666666667
+    samples: 22500
     regimes:
       walking_trot:
         median: 0.0
-        q05: -0.025000035762786865
-        satisfaction: 0.55
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        q05: -0.02499997615814209
+        satisfaction: 0.6218666666666667
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: walk_swing_clearance
   group: pattern
   mode: walking_trot
@@ -730,36 +802,40 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: swing_clearance
         regimes:
         - walking_trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: true
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 7200 expert samples (walking_trot)'
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (walking_trot)'
     rule: median >= 0
     median: 0.0
     q05: 0.0
     satisfaction: 1.0
-    samples: 7200
+    samples: 22500
     regimes:
       walking_trot:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
+    flags:
+    - degenerate
+    - at_extreme
 - name: limited_flight_for_trot
   group: safety
   mode: trot
@@ -771,36 +847,40 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: p_flight
         regimes:
         - trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: true
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 7200 expert samples (trot)'
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
     median: 0.0
     q05: 0.0
     satisfaction: 1.0
-    samples: 7200
+    samples: 22500
     regimes:
       trot:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
+    flags:
+    - degenerate
+    - at_extreme
 - name: high_diagonal_two_contact_fraction
   group: pattern
   mode: trot
@@ -812,36 +892,37 @@ specs:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: p_diag2
         regimes:
         - trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 7200 expert samples (trot)'
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
     median: 0.04999995231628418
     q05: -0.050000011920928955
-    satisfaction: 0.9265277777777777
-    samples: 7200
+    satisfaction: 0.9408888888888889
+    samples: 22500
     regimes:
       trot:
         median: 0.04999995231628418
         q05: -0.050000011920928955
-        satisfaction: 0.9265277777777777
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        satisfaction: 0.9408888888888889
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: high_two_contact_fraction
   group: pattern
   mode: trot
@@ -853,36 +934,37 @@ specs:
       value: 0.6499999761581421
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: p_2contact
         regimes:
         - trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 7200 expert samples (trot)'
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
     median: 0.050000011920928955
     q05: -0.04999995231628418
-    satisfaction: 0.87875
-    samples: 7200
+    satisfaction: 0.8608888888888889
+    samples: 22500
     regimes:
       trot:
         median: 0.050000011920928955
         q05: -0.04999995231628418
-        satisfaction: 0.87875
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        satisfaction: 0.8608888888888889
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: low_diagonal_pair_sync_error
   group: pattern
   mode: trot
@@ -891,39 +973,40 @@ specs:
     Diagonal_pair_sync_error <= e_diag_sync_trot_max]'
   params:
     e_diag_sync_trot_max:
-      value: 0.22624999433754056
+      value: 0.22499999403953552
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: diag_sync_error
         regimes:
         - trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05125 >= 0 on 7200 expert samples (trot)'
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
-    median: 0.051249995827674866
-    q05: -0.04875001311302185
-    satisfaction: 0.8480555555555556
-    samples: 7200
+    median: 0.04999999701976776
+    q05: -0.050000011920928955
+    satisfaction: 0.8485333333333334
+    samples: 22500
     regimes:
       trot:
-        median: 0.051249995827674866
-        q05: -0.04875001311302185
-        satisfaction: 0.8480555555555556
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.04999999701976776
+        q05: -0.050000011920928955
+        satisfaction: 0.8485333333333334
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: trot_duty_factor_range
   group: pattern
   mode: trot
@@ -935,51 +1018,53 @@ specs:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: duty_factor
         regimes:
         - trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
     df_trot_min:
       value: 0.5375000238418579
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: duty_factor
         regimes:
         - trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.0125 >= 0 on 7200 expert samples (trot)'
+    reason: 'kept: median robustness 0.0125 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
     median: 0.012499988079071045
-    q05: -0.01250004768371582
-    satisfaction: 0.8579166666666667
-    samples: 7200
+    q05: -0.02499997615814209
+    satisfaction: 0.8368888888888889
+    samples: 22500
     regimes:
       trot:
         median: 0.012499988079071045
-        q05: -0.01250004768371582
-        satisfaction: 0.8579166666666667
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        q05: -0.02499997615814209
+        satisfaction: 0.8368888888888889
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: trot_swing_clearance
   group: pattern
   mode: trot
@@ -988,39 +1073,40 @@ specs:
     Swing_clearance >= clearance_trot_min]'
   params:
     clearance_trot_min:
-      value: 0.002759300544857979
+      value: 0.00235770083963871
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: swing_clearance
         regimes:
         - trot
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.000553 >= 0 on 7200 expert samples (trot)'
+    reason: 'kept: median robustness 0.0007773 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
-    median: 0.0005530021153390408
-    q05: -0.0027593006379902363
-    satisfaction: 0.555
-    samples: 7200
+    median: 0.0007772631943225861
+    q05: -0.00235770083963871
+    satisfaction: 0.5707555555555556
+    samples: 22500
     regimes:
       trot:
-        median: 0.0005530021153390408
-        q05: -0.0027593006379902363
-        satisfaction: 0.555
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.0007772631943225861
+        q05: -0.00235770083963871
+        satisfaction: 0.5707555555555556
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: bounded_bound_pitch
   group: safety
   mode: bound
@@ -1029,39 +1115,40 @@ specs:
     be useful. [imported from gait_templates[2].mode_specific_safety.predicates[0]: Pitch <= theta_pitch_bound_max]'
   params:
     theta_pitch_bound_max:
-      value: 0.1217465817928314
+      value: 0.12154009491205216
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: abs(pitch)
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.003843 >= 0 on 7200 expert samples (bound)'
+    reason: 'kept: median robustness 0.003644 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
-    median: 0.0038427039980888367
-    q05: -0.01787811517715454
-    satisfaction: 0.6765277777777777
-    samples: 7200
+    median: 0.003643784672021866
+    q05: -0.01715267449617386
+    satisfaction: 0.6808
+    samples: 22500
     regimes:
       bound:
-        median: 0.0038427039980888367
-        q05: -0.01787811517715454
-        satisfaction: 0.6765277777777777
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.003643784672021866
+        q05: -0.01715267449617386
+        satisfaction: 0.6808
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: bounded_bound_base_height
   group: safety
   mode: bound
@@ -1071,54 +1158,56 @@ specs:
     <= Base_height <= h_base_bound_max]'
   params:
     h_base_bound_max:
-      value: 0.26988792717456817
+      value: 0.2698481693863869
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: base_height
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
     h_base_bound_min:
-      value: 0.25134548395872114
+      value: 0.2512738943099976
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: base_height
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.0002341 >= 0 on 7200 expert samples (bound)'
+    reason: 'kept: median robustness 0.0001978 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
-    median: 0.00023409724235534668
-    q05: -0.006062835454940796
-    satisfaction: 0.5509722222222222
-    samples: 7200
+    median: 0.00019782781600952148
+    q05: -0.00723913311958313
+    satisfaction: 0.5436888888888889
+    samples: 22500
     regimes:
       bound:
-        median: 0.00023409724235534668
-        q05: -0.006062835454940796
-        satisfaction: 0.5509722222222222
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        median: 0.00019782781600952148
+        q05: -0.00723913311958313
+        satisfaction: 0.5436888888888889
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: front_pair_synchronization
   group: pattern
   mode: bound
@@ -1130,36 +1219,37 @@ specs:
       value: 0.05000000074505806
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: front_sync_error
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 7200 expert samples (bound)'
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
     median: 0.05000000074505806
     q05: 0.0
-    satisfaction: 0.9630555555555556
-    samples: 7200
+    satisfaction: 0.9859111111111111
+    samples: 22500
     regimes:
       bound:
         median: 0.05000000074505806
         q05: 0.0
-        satisfaction: 0.9630555555555556
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        satisfaction: 0.9859111111111111
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: hind_pair_synchronization
   group: pattern
   mode: bound
@@ -1171,36 +1261,39 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: hind_sync_error
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 7200 expert samples (bound)'
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.9751388888888889
-    samples: 7200
+    satisfaction: 0.9856888888888888
+    samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: 0.0
-        satisfaction: 0.9751388888888889
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        satisfaction: 0.9856888888888888
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
+    flags:
+    - degenerate
 - name: front_hind_phase_offset
   group: pattern
   mode: bound
@@ -1213,51 +1306,55 @@ specs:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: front_hind_phase
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
     phi_bound_min:
       value: 0.15000000596046448
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: front_hind_phase
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 7200 expert samples (bound)'
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
     median: 0.0
     q05: -0.40000003576278687
-    satisfaction: 0.875
-    samples: 7200
+    satisfaction: 0.8792
+    samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: -0.40000003576278687
-        satisfaction: 0.875
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        satisfaction: 0.8792
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
+    flags:
+    - degenerate
 - name: front_pair_contact_fraction
   group: pattern
   mode: bound
@@ -1269,36 +1366,37 @@ specs:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: p_front_pair
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 7200 expert samples (bound)'
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.9809722222222222
-    samples: 7200
+    satisfaction: 0.9822666666666666
+    samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: 0.0
-        satisfaction: 0.9809722222222222
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        satisfaction: 0.9822666666666666
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: hind_pair_contact_fraction
   group: pattern
   mode: bound
@@ -1310,36 +1408,37 @@ specs:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: p_hind_pair
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 7200 expert samples (bound)'
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.9680555555555556
-    samples: 7200
+    satisfaction: 0.978
+    samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: 0.0
-        satisfaction: 0.9680555555555556
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        satisfaction: 0.978
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
 - name: bound_flight_fraction
   group: pattern
   mode: bound
@@ -1352,36 +1451,39 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: p_flight
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: true
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 7200 expert samples (bound)'
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
     median: 0.05000000074505806
     q05: 0.0
     satisfaction: 1.0
-    samples: 7200
+    samples: 22500
     regimes:
       bound:
         median: 0.05000000074505806
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
+    flags:
+    - at_extreme
 - name: bound_duty_factor_range
   group: pattern
   mode: bound
@@ -1393,51 +1495,55 @@ specs:
       value: 0.637499988079071
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.95
         side: upper
         expression: duty_factor
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
     df_bound_min:
       value: 0.5249999761581421
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: duty_factor
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: false
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 7200 expert samples (bound)'
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
     median: 0.0
     q05: -0.03750002384185791
-    satisfaction: 0.8651388888888889
-    samples: 7200
+    satisfaction: 0.8723111111111111
+    samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: -0.03750002384185791
-        satisfaction: 0.8651388888888889
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        satisfaction: 0.8723111111111111
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
+    flags:
+    - degenerate
 - name: bound_swing_clearance
   group: pattern
   mode: bound
@@ -1449,33 +1555,37 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
         quantile: 0.05
         side: lower
         expression: swing_clearance
         regimes:
         - bound
-        samples: 7200
+        samples: 22500
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-12T18:43:17+00:00'
+        date: '2026-12-16T15:08:52+00:00'
+        at_data_extreme: true
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 7200 expert samples (bound)'
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
     median: 0.0
     q05: 0.0
     satisfaction: 1.0
-    samples: 7200
+    samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
-        samples: 7200
-    data: 4f93df906c7133bf480e8c702ac20f593722387e84973fa12625e3e7646d1474
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-12T18:43:17+00:00'
+    date: '2026-12-16T15:08:52+00:00'
+    flags:
+    - degenerate
+    - at_extreme

@@ -12,6 +12,7 @@ Schema (YAML, format version 1)::
       - name: roll_limit         # [A-Za-z_][A-Za-z0-9_]*, unique; used in metric names stl/<name>
         group: safety            # safety | tracking | pattern
         mode: null               # walking_trot | trot | bound (gait-aware sets only), or null
+        active_modes: [walking_trot, trot]   # mg sets, shared specs only: modes it counts in (filter)
         formula: G[0,H](abs(roll) <= roll_max)
         description: free text
         params:
@@ -23,6 +24,10 @@ Schema (YAML, format version 1)::
 A parameter rule has ``value`` (float or null), ``fit`` (auto | upper | lower | fixed), an
 optional ``quantile`` and ``provenance`` (a mapping written by the fitter). Window symbols other than
 ``H`` must be declared as fixed integer parameters.
+
+``active_modes`` exists only for shared specs (``mode: null``) of gait-aware sets: the filter judges
+such a spec on each regime's expert data separately and lists the modes where it is consistent; the
+reward counts it only while the commanded gait mode is one of them. Absent means every mode.
 """
 
 from __future__ import annotations
@@ -91,6 +96,7 @@ class Spec:
     description: str = ""
     status: str = "active"
     filter: Mapping[str, Any] = dataclasses.field(default_factory=dict)
+    active_modes: tuple[str, ...] | None = None
 
     @property
     def ast(self) -> ast.Formula:
@@ -100,6 +106,13 @@ class Spec:
     def active(self) -> bool:
         return self.status == "active"
 
+    @property
+    def modes(self) -> tuple[str, ...]:
+        """The gait modes in which the spec counts (its own mode, its ``active_modes``, or all)."""
+        if self.mode is not None:
+            return (self.mode,)
+        return self.active_modes if self.active_modes is not None else MODES
+
     def param_values(self) -> dict[str, float]:
         """Values of all parameters; raises UnboundParameterError naming the spec if any is unfitted."""
         missing = [n for n, r in self.params.items() if r.value is None]
@@ -108,7 +121,10 @@ class Spec:
         return {n: float(r.value) for n, r in self.params.items()}
 
     def to_dict(self) -> dict:
-        out: dict[str, Any] = {"name": self.name, "group": self.group, "mode": self.mode, "formula": self.formula}
+        out: dict[str, Any] = {"name": self.name, "group": self.group, "mode": self.mode}
+        if self.active_modes is not None:
+            out["active_modes"] = list(self.active_modes)
+        out["formula"] = self.formula
         if self.description:
             out["description"] = self.description
         out["params"] = {n: r.to_dict() for n, r in self.params.items()}
@@ -209,7 +225,8 @@ def spec_from_dict(raw: Any, setting: str, where: str) -> Spec:
     if not isinstance(name, str) or not _NAME.match(name):
         raise _err(f"{where}.name", f"{name!r} is not a valid spec name (letters, digits, underscores)")
     where = f"spec {name!r}"
-    unknown = set(raw) - {"name", "group", "mode", "formula", "description", "params", "status", "filter"}
+    unknown = set(raw) - {"name", "group", "mode", "active_modes", "formula", "description", "params", "status",
+                          "filter"}
     if unknown:
         raise _err(where, f"unknown field(s) {sorted(unknown)}")
     group = raw.get("group")
@@ -220,6 +237,16 @@ def spec_from_dict(raw: Any, setting: str, where: str) -> Spec:
         raise _err(f"{where}.mode", f"{mode!r} is not one of {', '.join(MODES)} (or null)")
     if mode is not None and setting == "ga":
         raise _err(f"{where}.mode", "a gait-agnostic (ga) spec set cannot have gait-specific specs")
+    active_modes = raw.get("active_modes")
+    if active_modes is not None:
+        if setting == "ga" or mode is not None:
+            raise _err(f"{where}.active_modes", "only shared specs (mode: null) of a gait-aware (mg) set have it")
+        if not isinstance(active_modes, (list, tuple)) or not active_modes:
+            raise _err(f"{where}.active_modes", f"must be a non-empty list of modes, got {active_modes!r}")
+        bad = [m for m in active_modes if m not in MODES]
+        if bad:
+            raise _err(f"{where}.active_modes", f"{bad} not in {', '.join(MODES)}")
+        active_modes = tuple(m for m in MODES if m in active_modes)
     formula = raw.get("formula")
     if not isinstance(formula, str):
         raise _err(f"{where}.formula", "missing or not text")
@@ -241,7 +268,8 @@ def spec_from_dict(raw: Any, setting: str, where: str) -> Spec:
     filt = raw.get("filter") or {}
     if not isinstance(filt, Mapping):
         raise _err(f"{where}.filter", "must be a mapping")
-    return Spec(name, group, formula, mode, params, str(raw.get("description") or ""), status, dict(filt))
+    return Spec(name, group, formula, mode, params, str(raw.get("description") or ""), status, dict(filt),
+                active_modes)
 
 
 def spec_set_from_dict(raw: Any, source: str = "spec set") -> SpecSet:

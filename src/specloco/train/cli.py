@@ -15,6 +15,7 @@ _EPILOG = """\
 examples:
   specloco train --reward heuristic --setting mg --preset smoke --steps 20000 --out runs/heur
   specloco train --reward stl:human-mg-fitted --setting mg --preset smoke --horizon 30 --out runs/stl
+  specloco train --reward stl:human-mg-fitted --reward-set termination_penalty=2 --reward-set weights.pattern=0.5 ...
   specloco train --reward code:my_reward.py --setting ga --preset paper --steps 100000000 --out runs/t2r
   specloco train --resume runs/heur --steps 40000          # continue to 40 000 env steps
   specloco train --preset paper --out runs/x --dry-run      # print the resolved config only
@@ -40,6 +41,10 @@ def register(subparsers) -> None:
     p.add_argument("--eval-every", type=int, default=None, help="env steps between evaluations/checkpoints")
     p.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
                    help="any training-config field, e.g. --set learning_rate=1e-4 (VALUE is YAML; repeatable)")
+    p.add_argument("--reward-set", action="append", default=[], metavar="KEY=VALUE",
+                   help="reward option by dotted key, e.g. --reward-set step_scale=0.02, weights.safety=2, "
+                        "reward_clip=[-100,1000], group_semantics=softmin:5 (STL); any HeuristicConfig field "
+                        "(heuristic); see --dry-run for the resolved values (repeatable)")
     p.add_argument("--env-set", action="append", default=[], metavar="KEY=VALUE",
                    help="env config override by dotted key, e.g. --env-set noise.obs=0.001 (repeatable)")
     p.add_argument("--resume", default=None, metavar="RUN_DIR", help="continue this run from its last checkpoint")
@@ -99,6 +104,9 @@ def _overrides(args: argparse.Namespace) -> dict[str, Any]:
     env = _parse_pairs(args.env_set, "--env-set")
     if env:
         ov["env_overrides"] = {**ov.get("env_overrides", {}), **env}
+    rew = _parse_pairs(args.reward_set, "--reward-set")
+    if rew:
+        ov["reward_overrides"] = {**ov.get("reward_overrides", {}), **rew}
     for k in ("policy_hidden_layer_sizes", "value_hidden_layer_sizes"):
         if isinstance(ov.get(k), list):
             ov[k] = tuple(ov[k])
@@ -123,7 +131,7 @@ def _train(args: argparse.Namespace) -> int:
                 raise TrainConfigError(f"cannot change {key} on --resume (run has {getattr(stored, key)!r}, "
                                        f"asked {value!r}); only --steps may change")
         if args.dry_run:
-            print(json.dumps(C.to_dict(stored if budget is None else stored.replace(num_timesteps=budget)), indent=2))
+            _print_resolved(stored if budget is None else stored.replace(num_timesteps=budget))
             return 0
         _use_compile_cache()
         result = resume(args.resume, num_timesteps=budget, out=args.out, progress=not args.no_progress)
@@ -132,7 +140,7 @@ def _train(args: argparse.Namespace) -> int:
             raise TrainConfigError("--out RUN_DIR is required (or --resume RUN_DIR to continue a run)")
         cfg = preset(args.preset or "smoke", **ov)
         if args.dry_run:
-            print(json.dumps(C.to_dict(cfg), indent=2))
+            _print_resolved(cfg)
             return 0
         from specloco.train.ppo import train
 
@@ -154,6 +162,14 @@ def _train(args: argparse.Namespace) -> int:
               f"specloco train --resume {result.run_dir}", file=sys.stderr)
         return 130
     return 0
+
+
+def _print_resolved(cfg) -> None:
+    """``--dry-run``: the training config and the reward's resolved config, as ``config.yaml`` records them."""
+    from specloco.train import config as C
+    from specloco.train.ppo import reward_record
+
+    print(json.dumps({"train": C.to_dict(cfg), "reward": reward_record(cfg)}, indent=2))
 
 
 def _fmt(v) -> str:

@@ -47,8 +47,13 @@ class TrainConfig:
     Attributes:
       reward: reward reference: ``heuristic``, ``stl:<bundled spec set name or path>`` (a fitted spec
         set) or ``code:<path to reward .py>`` (checked in the sandbox before use).
-      setting: ``mg`` (gait-aware: gait-mode one-hot in the observation, gait-gated pattern specs) or
-        ``ga`` (gait-agnostic, with the 8-stage forward-speed curriculum).
+      reward_overrides: dotted-key options of the reward's config, e.g. ``{"termination_penalty": 2.0,
+        "weights.pattern": 0.5}`` (STL: :class:`~specloco.rewards.stl.STLRewardConfig`; heuristic:
+        :class:`~specloco.rewards.heuristic.HeuristicConfig`). The resolved reward config is recorded
+        in ``config.yaml`` under ``reward.config``.
+      setting: ``mg`` (gait-aware: gait-mode one-hot in the observation, gait-gated pattern specs, a
+        3-stage curriculum adding one gait regime per stage) or ``ga`` (gait-agnostic, with the
+        8-stage forward-speed curriculum).
       preset: name of the preset this config started from (informational).
       num_timesteps: total env-step budget of the run (across resumes). Brax rounds it up to whole
         training epochs, so the realised count can be slightly higher.
@@ -93,6 +98,7 @@ class TrainConfig:
     """
 
     reward: str = "heuristic"
+    reward_overrides: Mapping[str, Any] = field(default_factory=dict)
     setting: str = "mg"
     preset: str = "smoke"
     num_timesteps: int = 20_000
@@ -175,6 +181,7 @@ def validate(cfg: TrainConfig) -> None:
     _check(cfg.curriculum_stage_steps is None or cfg.curriculum_stage_steps >= 1, "curriculum_stage_steps",
            cfg.curriculum_stage_steps, "must be >= 1 or null")
     _check(isinstance(cfg.env_overrides, Mapping), "env_overrides", cfg.env_overrides, "must be a mapping")
+    _check(isinstance(cfg.reward_overrides, Mapping), "reward_overrides", cfg.reward_overrides, "must be a mapping")
     _check(cfg.max_devices_per_host is None or cfg.max_devices_per_host >= 1, "max_devices_per_host",
            cfg.max_devices_per_host, "must be >= 1 or null")
 
@@ -232,9 +239,9 @@ def _coerce(name: str, value: Any, default: Any, where: str) -> Any:
         if not isinstance(value, (list, tuple)):
             raise TrainConfigError(f"{where}: field {name!r} expects a list of widths, got {value!r}")
         return tuple(value)
-    if name == "env_overrides":
+    if name in ("env_overrides", "reward_overrides"):
         if not isinstance(value, Mapping):
-            raise TrainConfigError(f"{where}: field 'env_overrides' expects a mapping, got {value!r}")
+            raise TrainConfigError(f"{where}: field {name!r} expects a mapping, got {value!r}")
         return dict(value)
     if isinstance(default, bool):
         if not isinstance(value, bool):

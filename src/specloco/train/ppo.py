@@ -41,6 +41,7 @@ import io
 import math
 import os
 import shutil
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -98,7 +99,37 @@ def build_reward(cfg: TrainConfig):
     """The reward source named by ``cfg.reward`` (typed errors for broken references, before any JAX)."""
     from specloco.rewards.registry import make_reward
 
-    return make_reward(cfg.reward, normalize_setting(cfg.setting), horizon=cfg.horizon)
+    return make_reward(cfg.reward, normalize_setting(cfg.setting), horizon=cfg.horizon,
+                       overrides=cfg.reward_overrides)
+
+
+def reward_record(cfg: TrainConfig, reward=None) -> dict[str, Any]:
+    """What ``config.yaml`` and ``--dry-run`` say of the reward: its reference and resolved config.
+
+    ``reward``: the reward object in use when it was not built from ``cfg`` (its own ``config``).
+    """
+    from specloco.rewards.registry import config_dict, reward_config
+
+    if reward is None:
+        config = reward_config(cfg.reward, cfg.reward_overrides, horizon=cfg.horizon)
+    else:
+        config = getattr(reward, "config", None)
+    return {"ref": cfg.reward, "config": config_dict(config) if dataclasses.is_dataclass(config) else None}
+
+
+def survival_warning(cfg: TrainConfig, reward) -> str | None:
+    """A warning when the STL reward lets PPO gain by falling (see :func:`~specloco.rewards.stl.survival_margin`)."""
+    from specloco.rewards.stl import STLReward, survival_margin
+
+    if not isinstance(reward, STLReward):
+        return None
+    worst, _ = reward.step_bounds()
+    margin = survival_margin(worst, reward.config.termination_penalty, cfg.discounting)
+    if margin >= 0:
+        return None
+    return (f"termination_penalty {reward.config.termination_penalty:g} is below the worst discounted value of staying "
+            f"alive ({-worst:g} / (1 - {cfg.discounting:g}) = {-worst / (1 - cfg.discounting):.3g}): the policy can gain "
+            "by falling; raise it with --reward-set termination_penalty=...")
 
 
 def make_env(cfg: TrainConfig, step_offset: int = 0, reward=None) -> EnvBundle:
@@ -573,8 +604,12 @@ def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Ca
     run_dir = Path(run_dir)
     if (run_dir / CONFIG_FILE).exists() or (run_dir / RUN_FILE).exists():
         raise RunDirError(f"{run_dir} already holds a run; continue it with --resume {run_dir} or choose another --out")
+    given = reward
     if reward is None and env_factory is None:
         reward = build_reward(cfg)  # typed errors for a broken reference, before creating anything
+    warning = survival_warning(cfg, reward)
+    if warning:
+        print(f"warning: {warning}", file=sys.stderr)
     from specloco.env.joystick import default_config
 
     if cfg.curriculum_stage_steps is None:
@@ -582,7 +617,7 @@ def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Ca
         cfg = cfg.replace(curriculum_stage_steps=resolved_stage_steps(cfg, stages))
     run_dir.mkdir(parents=True, exist_ok=True)
     bundle = env_factory(cfg, 0) if env_factory is not None else make_env(cfg, 0, reward=reward)
-    reward_info = {"ref": cfg.reward, "name": bundle.reward_name, "metrics": list(bundle.metric_names)}
+    reward_info = {**reward_record(cfg, given), "name": bundle.reward_name, "metrics": list(bundle.metric_names)}
     _write_config(run_dir, cfg, bundle.env_config, reward_info)
     compat.install()
     state = {"format": "specloco-run", "version": 1, "status": "running", "steps": 0, "num_timesteps": cfg.num_timesteps,
