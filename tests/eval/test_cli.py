@@ -77,6 +77,8 @@ def test_report_from_eval_dirs(tmp_path, capsys):
     run = tmp_path / "run"
     run.mkdir()
     (run / "metrics.csv").write_text("step,eval/episode_reward\n0,0.1\n100,0.4\n")
+    (run / "config.yaml").write_text("reward:\n  ref: stl:human-mg-fitted\n  config: {step_scale: 0.02, "
+                                     "termination_penalty: 1.6}\n")
     out = tmp_path / "rep"
     assert main(["report", str(a), str(b), str(c), "--runs", str(run), "--no-video", "--out", str(out)]) == 0
     text = (out / "report.md").read_text()
@@ -88,6 +90,7 @@ def test_report_from_eval_dirs(tmp_path, capsys):
     assert any(p.startswith("gait_mg-fake-mg") for p in pngs) and any(p.startswith("robustness_") for p in pngs)
     assert "plots/cot_vs_speed_mg.png" in text and "trot" in text  # the classified gait of the saved rollout
     assert "--no-video" in text
+    assert "Reward of `run`: `stl:human-mg-fitted` (step_scale = 0.02, termination_penalty = 1.6)" in text
     assert "plots" in capsys.readouterr().out
 
 

@@ -106,6 +106,18 @@ def _rel(path: Path, root: Path) -> str:
     return os.path.relpath(path, root).replace(os.sep, "/")
 
 
+def _reward_config_lines(run_dir: Path) -> list[str]:
+    """The reward and its resolved config, as the run's config.yaml records them (nothing if absent)."""
+    from specloco.eval.rollout import _run_config
+
+    reward = _run_config(run_dir).get("reward") or {}
+    if not reward.get("ref"):
+        return []
+    config = reward.get("config") or {}
+    shown = ", ".join(f"{k} = {v}" for k, v in config.items() if k != "max_window") or "no options"
+    return [f"Reward of `{run_dir.name}`: `{reward['ref']}` ({shown}).", ""]
+
+
 def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathLike, *,
                  runs: Sequence[str | os.PathLike] = (), ablation: Sequence[str | os.PathLike] = (),
                  config: ReportConfig = ReportConfig(), progress: bool = False) -> Path:
@@ -263,6 +275,7 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
                 problems.append(r.message)
         else:
             problems.append(f"training curves of {rd}: {r.message}")
+        md += _reward_config_lines(rd)
 
     # --- videos
     video_speeds = config.video_speeds if config.video_speeds is not None else gait_speeds
