@@ -1,11 +1,13 @@
-"""Atomic file writes shared by every stage: a temp file in the target folder, then ``os.replace``.
+"""File helpers shared by every stage: atomic writes and the one file hash.
 
-Readers never see a half-written dataset, checkpoint, spec set or report, and a crash leaves the old
-file (or none) in place. Files get the usual permissions (0666 minus the umask), not mkstemp's 0600.
+Writes go to a temp file in the target folder, then ``os.replace``: readers never see a half-written
+dataset, checkpoint, spec set or report, and a crash leaves the old file (or none) in place. Files get
+the usual permissions (0666 minus the umask), not mkstemp's 0600.
 """
 
 from __future__ import annotations
 
+import hashlib
 import os
 import tempfile
 from collections.abc import Callable
@@ -45,3 +47,12 @@ def atomic_write_text(path: str | os.PathLike, text: str) -> Path:
 def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> Path:
     """Write ``data`` to ``path`` atomically."""
     return atomic_write(path, lambda fh: fh.write(data), binary=True)
+
+
+def sha256_file(path: str | os.PathLike) -> str:
+    """Hex SHA-256 of a file's bytes (read in 1 MiB blocks, so large files are not held in memory)."""
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()

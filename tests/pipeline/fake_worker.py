@@ -1,10 +1,10 @@
 """A stand-in for ``python -m specloco.pipeline.worker`` (same arguments, no JAX).
 
 ``train --run-dir D --config C [--resume]``: a fresh run writes config.yaml, run.json and a checkpoint
-at step num_timesteps // 2; if the file ``D/../KILL_ONCE`` exists it is removed and the process kills
-itself with SIGKILL right there (a crash mid-training). Otherwise (and on ``--resume``) the run is
-completed: a checkpoint at num_timesteps, policy.msgpack, metrics.csv, run.json status complete. Every
-call is appended to ``D/../calls.jsonl``.
+(an empty params/ and meta.json) at step num_timesteps // 2; if the file ``D/../KILL_ONCE`` exists it
+is removed and the process kills itself with SIGKILL right there (a crash mid-training). Otherwise (and
+on ``--resume``) the run is completed: a checkpoint at num_timesteps, policy.msgpack, metrics.csv,
+run.json status complete. Every call is appended to ``D/../calls.jsonl``.
 """
 
 import argparse
@@ -38,7 +38,7 @@ def main() -> int:
         (rd / "config.yaml").write_text(json.dumps({"train": cfg}))
         half = budget // 2
         ck = rd / "checkpoints" / f"{half:012d}"
-        ck.mkdir(parents=True)
+        (ck / "params").mkdir(parents=True)
         (ck / "meta.json").write_text(json.dumps({"step": half}))
         (rd / "run.json").write_text(json.dumps({"status": "running", "steps": half, "segments": [{"start_step": 0}]}))
         kill = rd.parent / "KILL_ONCE"
@@ -47,7 +47,7 @@ def main() -> int:
             os.kill(os.getpid(), signal.SIGKILL)
         start = 0
     ck = rd / "checkpoints" / f"{budget:012d}"
-    ck.mkdir(parents=True, exist_ok=True)
+    (ck / "params").mkdir(parents=True, exist_ok=True)
     (ck / "meta.json").write_text(json.dumps({"step": budget}))
     (rd / "policy.msgpack").write_bytes(f"policy {cfg['reward']} {cfg.get('horizon')} {cfg['seed']}".encode())
     (rd / "metrics.csv").write_text(f"step,eval/episode_reward\n0,0.1\n{budget},0.5\n")

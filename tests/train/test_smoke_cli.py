@@ -81,8 +81,13 @@ def test_heuristic_smoke_then_resume(tmp_path, capsys):
 def test_stl_smoke(tmp_path):
     run = tmp_path / "stl"
     assert main(["train", "--reward", "stl:human-mg-fitted", "--setting", "mg", "--preset", "smoke", "--steps", "20000",
-                 "--horizon", "10", "--out", str(run), "--no-progress"]) == 0
+                 "--horizon", "10", "--reward-set", "termination_penalty=2.0", "--out", str(run), "--no-progress"]) == 0
     rows = _check_run_dir(run, 20_480)
+    import yaml
+
+    reward = yaml.safe_load((run / "config.yaml").read_text())["reward"]
+    assert reward["ref"] == "stl:human-mg-fitted" and reward["config"]["termination_penalty"] == 2.0
+    assert reward["config"]["step_scale"] == 0.02 and reward["config"]["horizon"] == 10
     cols = rows[0].keys()
     assert any(c.startswith("eval/episode_stl/") for c in cols)
     assert {"eval/episode_stl_group/safety", "eval/episode_stl_group/tracking", "eval/episode_stl_group/pattern"} <= set(cols)

@@ -37,7 +37,6 @@ whether it is deterministic).
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 import math
 import os
 from collections.abc import Callable, Mapping, Sequence
@@ -46,21 +45,17 @@ from typing import Any
 
 import numpy as np
 
+from specloco._io import sha256_file
 from specloco.data.dataset import REGIMES, DatasetError, RegimeData, SignalInfo, build_meta, write_dataset
+from specloco.vocab import REGIME_SPANS, REGIME_THRESHOLDS, SettingError, normalize_setting
 
+_LO, _HI = REGIME_THRESHOLDS
 DEFAULT_BANDS: dict[str, tuple[float, float]] = {
-    "walking_trot": (0.3, 0.7),
-    "trot": (0.7, 1.6),
-    "bound": (1.7, 1.9),
+    "walking_trot": (0.3, _LO),
+    "trot": (_LO, 1.6),
+    "bound": (_HI, 1.9),
 }
 """Commanded |vx| bands per regime (lower end open for trot and bound)."""
-
-REGIME_RANGES: dict[str, tuple[float, float]] = {
-    "walking_trot": (0.0, 0.7),
-    "trot": (0.7, 1.7),
-    "bound": (1.7, math.inf),
-}
-"""The paper's regimes: walking-trot |vx| <= 0.7 < trot <= 1.7 < bound."""
 
 _OPEN_LOW = {"walking_trot": False, "trot": True, "bound": True}
 CHUNK = 50
@@ -111,15 +106,17 @@ class CollectConfig:
                 raise CollectError(f"--{name} must be an integer >= {low}, got {value!r}")
         if self.batch is not None and (not isinstance(self.batch, int) or self.batch < 1):
             raise CollectError(f"--batch must be a positive integer, got {self.batch!r}")
-        if self.setting not in ("ga", "mg", "gait_agnostic", "gait_aware", "multi_gait"):
-            raise CollectError(f"unknown setting {self.setting!r}; use 'ga' (gait-agnostic) or 'mg' (gait-aware)")
+        try:
+            normalize_setting(self.setting)
+        except SettingError as err:
+            raise CollectError(str(err)) from None
         if not (self.expert == "scripted" or self.expert.startswith("policy:")):
             raise CollectError(f"unknown expert {self.expert!r}; use 'scripted' or 'policy:RUN_DIR'")
         for r, band in self.bands.items():
             if r not in REGIMES:
                 raise CollectError(f"--band: unknown regime {r!r}; use one of {', '.join(REGIMES)}")
             lo, hi = band
-            rlo, rhi = REGIME_RANGES[r]
+            rlo, rhi = REGIME_SPANS[r]
             if not (lo <= hi and lo >= rlo and hi <= rhi and hi > 0):
                 raise CollectError(
                     f"--band {r}={lo},{hi}: must be an interval inside the {r} regime's speed range "
@@ -161,7 +158,7 @@ def sample_commands(regime: str, n: int, seed: int, band: tuple[float, float]) -
 
 def _file_sha(path: Path) -> str | None:
     try:
-        return hashlib.sha256(path.read_bytes()).hexdigest()
+        return sha256_file(path)
     except OSError:
         return None
 
@@ -173,7 +170,7 @@ def make_expert(spec: str):
 
         expert = scripted.ScriptedExpert()
         meta = {"id": "scripted", "params_file": scripted.PARAMS_PATH.name,
-                "params_sha256": _file_sha(scripted.PARAMS_PATH), "gait": "from |vx_cmd| (0.7 / 1.7 m/s)"}
+                "params_sha256": _file_sha(scripted.PARAMS_PATH), "gait": f"from |vx_cmd| ({_LO:g} / {_HI:g} m/s)"}
         return "scripted", expert, meta
     run_dir = spec[len("policy:"):]
     if not run_dir:
@@ -378,7 +375,7 @@ def collect(config: CollectConfig, out: str | os.PathLike, *, overwrite: bool = 
         signal_infos(),
         regimes,
         expert=info["meta"],
-        setting="ga" if config.setting in ("ga", "gait_agnostic") else "mg",
+        setting=normalize_setting(config.setting),
         model={"sha256": model_hash(env.mj_model), "nq": int(env.mj_model.nq)},
         bands={r: config.band(r) for r in regimes},
         seeds={r: config.seed for r in regimes},

@@ -71,11 +71,12 @@ from typing import Any
 import numpy as np
 
 from specloco import __version__
+from specloco._io import sha256_file as file_sha256  # specloco.data's public name for it
 from specloco.errors import SpeclocoError
+from specloco.vocab import GAITS as REGIMES  # re-exported as specloco.data.REGIMES
 
 FORMAT = "specloco-expert-data"
 FORMAT_VERSION = 1
-REGIMES: tuple[str, ...] = ("walking_trot", "trot", "bound")
 SIGNAL_PREFIX = "signals/"
 _FIXED_KEYS = ("command", "regime", "contacts", "done", "seed")
 _MAX_LISTED = 5
@@ -188,14 +189,6 @@ class Dataset:
 
 # ------------------------------------------------------------------------------------------
 # Hashing and small helpers.
-
-
-def file_sha256(path: str | os.PathLike) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for block in iter(lambda: fh.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
 
 
 def content_sha256(arrays: Mapping[str, np.ndarray]) -> str:

@@ -12,9 +12,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from specloco.robot.constants import GAIT_MODES
-
-DEFAULT_THRESHOLDS: tuple[float, float] = (0.7, 1.7)
+from specloco.vocab import GAITS, REGIME_THRESHOLDS
 
 WALKING_TROT, TROT, BOUND = 0, 1, 2
 
@@ -23,15 +21,15 @@ def mode_index(name: str) -> int:
     from specloco.env import EnvConfigError
 
     try:
-        return GAIT_MODES.index(name)
+        return GAITS.index(name)
     except ValueError:
-        raise EnvConfigError(f"unknown gait mode {name!r}; valid: {', '.join(GAIT_MODES)}") from None
+        raise EnvConfigError(f"unknown gait mode {name!r}; valid: {', '.join(GAITS)}") from None
 
 
 def gait_mode(
     vx_cmd: jax.Array,
     prev_mode: jax.Array | None = None,
-    thresholds: tuple[float, float] = DEFAULT_THRESHOLDS,
+    thresholds: tuple[float, float] = REGIME_THRESHOLDS,
     hysteresis: float = 0.0,
 ) -> jax.Array:
     """Gait-mode index (int32) of a commanded forward speed.
@@ -58,7 +56,7 @@ def gait_mode(
 
 def one_hot(mode: jax.Array) -> jax.Array:
     """(…,) mode index -> (…, 3) float one-hot."""
-    return jax.nn.one_hot(mode, len(GAIT_MODES), dtype=jnp.float32)
+    return jax.nn.one_hot(mode, len(GAITS), dtype=jnp.float32)
 
 
 # Contact patterns of a single step, FEET order (FL, FR, HL, HR).

@@ -68,11 +68,7 @@ from specloco.env import signals as sig
 from specloco.rewards.base import RewardSource, check_reward_source
 from specloco.robot import constants as C
 from specloco.robot.model import foot_site_ids, home_key_id, load_model
-
-SETTINGS: dict[str, str] = {
-    "gait_aware": "gait_aware", "mg": "gait_aware", "multi_gait": "gait_aware",
-    "gait_agnostic": "gait_agnostic", "ga": "gait_agnostic",
-}
+from specloco.vocab import ENV_SETTING_NAMES, REGIME_THRESHOLDS, SettingError, normalize_setting
 
 
 # ------------------------------------------------------------------------------------------------
@@ -103,7 +99,7 @@ class CommandConfig:
     wz_max: float = 0.2
     resample_steps: int = 500
     regime_probs: tuple[float, float, float] = (0.25, 0.35, 0.40)
-    regime_edges: tuple[float, float, float] = (0.0, 0.7, 1.7)
+    regime_edges: tuple[float, float, float] = (0.0, *REGIME_THRESHOLDS)
     bound_straight: bool = True
     fixed: tuple[float, float, float] | None = None
     clear_windows_on_resample: bool = True
@@ -113,7 +109,7 @@ class CommandConfig:
 class GaitConfig:
     """Gait modes from |vx_cmd|: thresholds between walking-trot/trot and trot/bound, and hysteresis."""
 
-    thresholds: tuple[float, float] = gaits.DEFAULT_THRESHOLDS
+    thresholds: tuple[float, float] = REGIME_THRESHOLDS
     hysteresis: float = 0.0
 
 
@@ -212,9 +208,9 @@ class EnvConfig:
 
 def _normalise_setting(setting: str) -> str:
     try:
-        return SETTINGS[setting]
-    except KeyError:
-        raise EnvConfigError(f"unknown setting {setting!r}; valid: {', '.join(SETTINGS)}") from None
+        return ENV_SETTING_NAMES[normalize_setting(setting)]
+    except SettingError as err:
+        raise EnvConfigError(str(err)) from None
 
 
 def default_config(setting: str = "gait_aware") -> EnvConfig:

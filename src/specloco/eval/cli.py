@@ -8,6 +8,7 @@ from pathlib import Path
 
 from specloco._cli import parse_number_list
 from specloco.eval.errors import EvalError
+from specloco.vocab import SETTINGS, normalize_setting
 
 
 def parse_speeds(text: str, flag: str = "--speeds") -> tuple[float, ...]:
@@ -35,7 +36,7 @@ def register(subparsers) -> None:
     ev.add_argument("--policy", action="append", required=True, metavar="RUN_DIR|expert:scripted|oracle",
                     help="a training run directory, expert:scripted, or oracle; repeat --policy RUN_DIR to pool "
                     "several seeds of one method into one result")
-    ev.add_argument("--setting", choices=("ga", "mg"), default=None,
+    ev.add_argument("--setting", choices=SETTINGS, default=None,
                     help="ga (gait-agnostic) or mg (gait-aware); default: the policy's training setting")
     ev.add_argument("--speeds", default=",".join(f"{v:g}" for v in PAPER_SPEEDS),
                     help="commanded forward speeds in m/s, comma-separated (default: the paper's nine)")
@@ -111,15 +112,15 @@ def resolve_actor(ref: str, *, obs_size: int, rollouts: int, stochastic: bool = 
 
 def infer_setting(refs: list[str]) -> str | None:
     """The training setting recorded in the first run directory among ``refs`` (None if none)."""
-    from specloco.eval.rollout import _run_config
+    from specloco.train.rundir import read_config
 
     for ref in refs:
         if ref == "oracle" or ref.startswith("expert:") or not Path(ref).is_dir():
             continue
-        train = _run_config(Path(ref)).get("train")
+        train = read_config(ref, required=False).get("train")
         s = train.get("setting") if isinstance(train, dict) else None
         if s is not None:
-            return {"gait_aware": "mg", "gait_agnostic": "ga"}.get(str(s), str(s))
+            return normalize_setting(s, default=str(s))
     return None
 
 
@@ -130,7 +131,7 @@ def _evaluate(args: argparse.Namespace) -> int:
     from specloco.eval.tables import fmt_cot, fmt_dominant, fmt_pct, fmt_speed
 
     setting = args.setting or infer_setting(args.policy)
-    if setting not in ("ga", "mg"):
+    if setting not in SETTINGS:
         raise EvalError("--setting is needed (ga or mg): it could not be read from the policy's run directory")
     config = ro.EvalConfig(setting=setting, speeds=parse_speeds(args.speeds), rollouts=args.rollouts,
                            steps=args.steps, warmup=args.warmup, seed=args.seed, stochastic=args.stochastic,

@@ -75,6 +75,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from specloco.eval.errors import EvalError
+from specloco.vocab import REGIME_THRESHOLDS
 
 FOOT_NAMES: tuple[str, ...] = ("FL", "FR", "HL", "HR")
 WALK, WALKING_TROT, TROT, PACE, BOUND, PRONK, GALLOP = (
@@ -89,10 +90,6 @@ MATCH_LABELS: tuple[str, ...] = (MATCH_SUCCESS, MATCH_PARTIAL, MATCH_FAIL, MATCH
 # Half-width (cycles) of the trot and pace categories around h = 0.5 and h = 0 (Hildebrand: trot
 # 1/16 plus the diagonal-couplet band 1/8 on each side; the singlefoot walk lies between).
 SYMMETRIC_COUPLET_WIDTH = 0.1875
-
-# Gait bands of the gait-aware (multi-gait) setting, on the commanded |vx| in m/s.
-WALKING_TROT_MAX_SPEED = 0.7
-TROT_MAX_SPEED = 1.7
 
 
 @dataclasses.dataclass(frozen=True)
@@ -430,9 +427,10 @@ def prescribed_gait(cmd_vx: float, setting: str) -> str | None:
     if setting != "mg":
         raise EvalError(f"setting must be 'ga' or 'mg', got {setting!r}")
     v = abs(float(cmd_vx))
-    if v <= WALKING_TROT_MAX_SPEED + 1e-9:
+    lo, hi = REGIME_THRESHOLDS
+    if v <= lo + 1e-9:
         return WALKING_TROT
-    if v <= TROT_MAX_SPEED + 1e-9:
+    if v <= hi + 1e-9:
         return TROT
     return BOUND
 

@@ -40,6 +40,7 @@ import numpy as np
 from specloco.eval import gait_classifier as gc
 from specloco.eval._io import atomic_write, atomic_write_text, float_or_nan, json_float
 from specloco.eval.errors import EvalError
+from specloco.vocab import SETTINGS
 
 SCHEMA = "specloco.eval/1"
 GRAVITY = 9.81
@@ -490,7 +491,7 @@ class EvalResult:
     meta: Mapping[str, Any] = dataclasses.field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        if self.setting not in ("ga", "mg"):
+        if self.setting not in SETTINGS:
             raise EvalError(f"EvalResult.setting must be 'ga' or 'mg', got {self.setting!r} (method {self.method!r})")
         object.__setattr__(self, "speeds", tuple(self.speeds))
 

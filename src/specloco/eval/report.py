@@ -108,9 +108,9 @@ def _rel(path: Path, root: Path) -> str:
 
 def _reward_config_lines(run_dir: Path) -> list[str]:
     """The reward and its resolved config, as the run's config.yaml records them (nothing if absent)."""
-    from specloco.eval.rollout import _run_config
+    from specloco.train.rundir import read_config
 
-    reward = _run_config(run_dir).get("reward") or {}
+    reward = read_config(run_dir, required=False).get("reward") or {}
     if not reward.get("ref"):
         return []
     config = reward.get("config") or {}
@@ -132,6 +132,7 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
     from specloco.eval import plots
     from specloco.eval.gait_classifier import classify_gait
     from specloco.eval.rollout import load_example, speed_tag
+    from specloco.train.rundir import METRICS_FILE
 
     main = load_eval_dirs(eval_dirs)
     abl = load_eval_dirs(ablation)
@@ -267,7 +268,7 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
     for run in runs:
         rd = Path(run)
         stem = slug(rd.name if rd.name not in ("", ".") else str(rd))
-        r = plots.plot_training_curves(rd / "metrics.csv", out / "plots" / f"training_{stem}.png",
+        r = plots.plot_training_curves(rd / METRICS_FILE, out / "plots" / f"training_{stem}.png",
                                        title=f"training: {rd}")
         if r.ok:
             md += [f"![training {rd.name}](plots/training_{stem}.png)", ""]

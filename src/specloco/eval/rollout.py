@@ -44,23 +44,13 @@ from typing import Any
 
 import numpy as np
 
+from specloco._io import sha256_file
 from specloco.eval.errors import EvalError
 from specloco.eval.metrics import EvalResult, MetricsConfig, RolloutTrace, SpeedResult, evaluate_speed, robot_mass
+from specloco.vocab import REGIME_THRESHOLDS, SETTINGS, normalize_setting, regime_of  # regime_of: re-exported
 
 PAPER_SPEEDS: tuple[float, ...] = (0.3, 0.5, 0.7, 1.0, 1.3, 1.6, 1.9, 2.0, 2.1)
 """The paper's commanded forward speeds (m/s)."""
-
-REGIME_THRESHOLDS: tuple[float, float] = (0.7, 1.7)
-"""|vx| <= 0.7 walking_trot, <= 1.7 trot, above bound (the env's and the experts' regime bands)."""
-
-REGIMES: tuple[str, ...] = ("walking_trot", "trot", "bound")
-
-
-def regime_of(vx: float) -> str:
-    """The regime (walking_trot | trot | bound) of a commanded forward speed."""
-    s = abs(float(vx))
-    lo, hi = REGIME_THRESHOLDS
-    return REGIMES[0] if s <= lo else REGIMES[1] if s <= hi else REGIMES[2]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -98,7 +88,7 @@ class EvalConfig:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "speeds", tuple(float(v) for v in self.speeds))
-        if self.setting not in ("ga", "mg"):
+        if self.setting not in SETTINGS:
             raise EvalError(f"setting must be 'ga' (gait-agnostic) or 'mg' (gait-aware), got {self.setting!r}")
         if not self.speeds:
             raise EvalError("no speeds to evaluate (speeds is empty)")
@@ -193,13 +183,14 @@ def scripted_actor(name: str = "Scripted expert", gait: str | None = None, exper
     sha = _file_sha(scripted.PARAMS_PATH) if expert is None else None
     return Actor(name=name, kind="scripted", init=init, act=act, consts=None,
                  signature=("scripted", ex.gait, id(ex) if expert is not None else sha),
-                 meta={"expert": "scripted", "gait": ex.gait or "from |vx_cmd| (0.7 / 1.7 m/s)",
+                 meta={"expert": "scripted",
+                       "gait": ex.gait or "from |vx_cmd| ({:g} / {:g} m/s)".format(*REGIME_THRESHOLDS),
                        "params_sha256": sha})
 
 
 def _file_sha(path: Path) -> str | None:
     try:
-        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+        return sha256_file(path)
     except OSError:
         return None
 
@@ -229,26 +220,6 @@ def hoist_constants(fn: Callable, *example_args) -> tuple[Callable, list]:
     text = str(jaxpr) + "|" + ",".join(f"{np.shape(c)}:{np.asarray(c).dtype}" for c in consts)
     apply.signature = hashlib.sha256(text.encode()).hexdigest()  # type: ignore[attr-defined]
     return apply, consts
-
-
-def _run_config(run_dir: Path) -> dict[str, Any]:
-    """The training run's resolved config, if it has one (config.yaml / config.json)."""
-    for name in ("config.yaml", "config.yml", "config.json"):
-        p = run_dir / name
-        if p.is_file():
-            try:
-                if p.suffix == ".json":
-                    import json
-
-                    data = json.loads(p.read_text(encoding="utf-8"))
-                else:
-                    import yaml
-
-                    data = yaml.safe_load(p.read_text(encoding="utf-8"))
-                return data if isinstance(data, dict) else {}
-            except Exception:  # noqa: BLE001 - provenance only; a bad file must not stop an evaluation
-                return {}
-    return {}
 
 
 def policy_actor(run_dir: str | os.PathLike, *, obs_size: int, rollouts: int, stochastic: bool = False,
@@ -316,12 +287,14 @@ def policy_actor(run_dir: str | os.PathLike, *, obs_size: int, rollouts: int, st
         def act(consts, carry, state, key):
             return carry, jnp.asarray(apply(consts, state.obs), jnp.float32).reshape(state.obs.shape[0], -1)
 
-    cfg = _run_config(rd)
+    from specloco.train.rundir import read_config
+
+    cfg = read_config(rd, required=False)
     train_cfg = cfg.get("train") if isinstance(cfg.get("train"), Mapping) else {}
     meta = getattr(fn, "meta", None)
     window = train_cfg.get("horizon")
     setting = getattr(meta, "setting", None) or train_cfg.get("setting")
-    setting = {"gait_aware": "mg", "gait_agnostic": "ga", "mg": "mg", "ga": "ga"}.get(str(setting)) if setting else None
+    setting = normalize_setting(setting, default=None) if setting else None
     reward = getattr(meta, "reward", None) or train_cfg.get("reward")
     return Actor(name=name or rd.name, kind="policy", init=init, act=act, consts=consts,
                  signature=("policy", apply.signature, stochastic), setting=setting,

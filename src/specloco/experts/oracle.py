@@ -22,8 +22,8 @@ from collections.abc import Mapping
 from typing import Any
 
 from specloco.experts.scripted import ExpertError
+from specloco.vocab import GAITS, REGIME_THRESHOLDS, regime_of
 
-REGIMES: tuple[str, ...] = ("walking_trot", "trot", "bound")
 ORACLE_NAME = "Expert Oracle"
 SCRIPTED = "scripted"
 
@@ -34,7 +34,7 @@ def parse_oracle_experts(text: str | None) -> dict[str, str]:
     Raises:
       ExpertError: an unknown regime, a repeated regime or an item without ``=``.
     """
-    out = {r: SCRIPTED for r in REGIMES}
+    out = {r: SCRIPTED for r in GAITS}
     if not text:
         return out
     seen = set()
@@ -47,8 +47,8 @@ def parse_oracle_experts(text: str | None) -> dict[str, str]:
         if not sep or not expert:
             raise ExpertError(f"--oracle-experts item {item!r}: expected REGIME=scripted|RUN_DIR, "
                               "e.g. trot=runs/x/trot")
-        if regime not in REGIMES:
-            raise ExpertError(f"--oracle-experts: unknown regime {regime!r}; regimes are {', '.join(REGIMES)}")
+        if regime not in GAITS:
+            raise ExpertError(f"--oracle-experts: unknown regime {regime!r}; regimes are {', '.join(GAITS)}")
         if regime in seen:
             raise ExpertError(f"--oracle-experts: regime {regime!r} given twice")
         seen.add(regime)
@@ -72,12 +72,12 @@ def oracle_actor(experts: Mapping[str, str] | None = None, *, obs_size: int, rol
     """
     import jax.numpy as jnp
 
-    from specloco.eval.rollout import Actor, policy_actor, regime_of, scripted_actor
+    from specloco.eval.rollout import Actor, policy_actor, scripted_actor
 
     spec = dict(parse_oracle_experts(None))
     for r, e in (experts or {}).items():
-        if r not in REGIMES:
-            raise ExpertError(f"oracle experts: unknown regime {r!r}; regimes are {', '.join(REGIMES)}")
+        if r not in GAITS:
+            raise ExpertError(f"oracle experts: unknown regime {r!r}; regimes are {', '.join(GAITS)}")
         spec[r] = str(e)
     # One actor per distinct expert (all-scripted -> one scripted actor for every regime).
     built: dict[str, Any] = {}
@@ -90,15 +90,17 @@ def oracle_actor(experts: Mapping[str, str] | None = None, *, obs_size: int, rol
     if stochastic and all(e == SCRIPTED for e in spec.values()):
         stochastic = False  # nothing stochastic to sample; the scripted expert is deterministic
     order = list(built)
-    per_regime = [order.index(spec[r]) for r in REGIMES]
+    per_regime = [order.index(spec[r]) for r in GAITS]
 
     def init(consts, keys, commands, state):
         return tuple(built[e].init(c, keys, commands, state) for e, c in zip(order, consts))
 
+    lo, hi = REGIME_THRESHOLDS
+
     def act(consts, carry, state, key):
         outs = [built[e].act(c, cr, state, key) for e, c, cr in zip(order, consts, carry)]
         s = jnp.abs(state.info["command"][:, 0])
-        regime = jnp.where(s <= 0.7, 0, jnp.where(s <= 1.7, 1, 2))
+        regime = jnp.where(s <= lo, 0, jnp.where(s <= hi, 1, 2))
         idx = jnp.asarray(per_regime)[regime]  # [R] which expert acts
         actions = jnp.stack([o[1] for o in outs], 0)  # [E, R, 12]
         action = jnp.take_along_axis(actions, idx[None, :, None], axis=0)[0]
@@ -108,7 +110,7 @@ def oracle_actor(experts: Mapping[str, str] | None = None, *, obs_size: int, rol
         return built[spec[regime_of(cmd_vx)]]
 
     consts = tuple(built[e].consts for e in order)
-    meta = {"oracle": True, "selection": "regime of the commanded |vx| (0.7 / 1.7 m/s)",
+    meta = {"oracle": True, "selection": f"regime of the commanded |vx| ({lo:g} / {hi:g} m/s)",
             "experts": {r: (SCRIPTED if e == SCRIPTED else dict(built[e].meta)) for r, e in spec.items()}}
     settings = {built[e].setting for e in order} - {None}
     if len(settings) > 1:

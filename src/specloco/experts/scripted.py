@@ -72,6 +72,7 @@ import numpy as np
 
 from specloco.errors import SpeclocoError
 from specloco.robot import constants as C
+from specloco.vocab import GAITS, REGIME_THRESHOLDS
 
 
 class ExpertError(SpeclocoError):
@@ -104,11 +105,6 @@ _SHANK = float(np.hypot(*_SHANK_VEC))
 _SHANK_ANGLE0 = float(np.arctan2(_SHANK_VEC[1], _SHANK_VEC[0]))
 _MASS = C.TOTAL_MASS
 _G = 9.81
-
-GAITS: tuple[str, ...] = tuple(C.GAIT_MODES)
-"""Gait regimes in index order: walking_trot, trot, bound."""
-GAIT_THRESHOLDS: tuple[float, float] = (0.7, 1.7)
-"""|vx_cmd| <= 0.7 -> walking_trot, <= 1.7 -> trot, above -> bound."""
 
 _LR_OFFSET = {"walking_trot": 0.5, "trot": 0.5, "bound": 0.0}
 """Phase offset of the right legs relative to the left legs, per gait."""
@@ -343,7 +339,8 @@ def _default_speed(gait: str) -> float:
 def gait_index(speed) -> jax.Array:
     """Gait index from |vx_cmd| (0 walking_trot <= 0.7 < 1 trot <= 1.7 < 2 bound); traceable."""
     s = jnp.abs(speed)
-    return jnp.where(s <= GAIT_THRESHOLDS[0], 0, jnp.where(s <= GAIT_THRESHOLDS[1], 1, 2))
+    lo, hi = REGIME_THRESHOLDS
+    return jnp.where(s <= lo, 0, jnp.where(s <= hi, 1, 2))
 
 
 def gait_offsets(gait_id, fh_offset) -> jax.Array:

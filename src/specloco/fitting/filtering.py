@@ -42,6 +42,7 @@ from specloco.fitting.thresholds import (
 from specloco.stl import compile_spec
 from specloco.stl.errors import UnboundParameterError
 from specloco.stl.specset import Spec, SpecSet
+from specloco.vocab import GAITS
 
 RULES = {"ge0": "median >= 0", "gt0": "median > 0"}
 
@@ -348,7 +349,7 @@ def render_report(result: FilterResult, dataset: Dataset | None = None) -> str:
         names = [s.name for s in result.stats if flag in s.flags]
         if names:
             lines += ["", f"Flagged `{flag}` ({text}): {', '.join(f'`{n}`' for n in names)}."]
-    regimes = [r for r in ("walking_trot", "trot", "bound") if any(r in s.per_regime for s in result.stats)]
+    regimes = [r for r in GAITS if any(r in s.per_regime for s in result.stats)]
     lines += ["", "## Per regime", "", "Median robustness (satisfaction rate) on each regime's expert data"
               + ("; a shared spec is active in the modes whose regime passes the rule (inactive: ✗)."
                  if ss.setting == "mg" else "."), ""]

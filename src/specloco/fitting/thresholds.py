@@ -43,7 +43,8 @@ from specloco.data.dataset import Dataset, RegimeData
 from specloco.stl import ast
 from specloco.stl.errors import SpecError, UnknownSignalError
 from specloco.stl.printer import format_node
-from specloco.stl.specset import MODES, ParamRule, Spec, SpecSet, validate_spec_set
+from specloco.stl.specset import ParamRule, Spec, SpecSet, validate_spec_set
+from specloco.vocab import GAITS
 
 DEFAULT_HORIZON = 10
 DEFAULT_WARMUP = 50
@@ -568,7 +569,7 @@ def fit_spec_set(spec_set: SpecSet, dataset: Dataset, config: FitConfig = FitCon
     horizon = resolve_horizon(spec_set, config.horizon)
     check_against_data(spec_set, dataset)
     for spec in spec_set.specs:
-        if spec.mode is not None and spec.mode not in MODES:
+        if spec.mode is not None and spec.mode not in GAITS:
             raise FitError(f"spec {spec.name!r}: unknown mode {spec.mode!r}")
     specs, rows, warnings = [], [], []
     for spec in spec_set.specs:

@@ -18,6 +18,7 @@ import sys
 from pathlib import Path
 
 from specloco.llm.client import PROVIDERS, STRUCTURED_MODES
+from specloco.vocab import SETTINGS
 
 
 _PROVIDER_HELP = """\
@@ -37,7 +38,7 @@ examples:
 
 
 def _add_client_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--setting", required=True, choices=("ga", "mg"), help="ga: gait-agnostic, mg: gait-aware")
+    p.add_argument("--setting", required=True, choices=SETTINGS, help="ga: gait-agnostic, mg: gait-aware")
     p.add_argument("--model", required=True, help="model name as the server knows it (gpt-5.5, qwen3.6-plus, ...)")
     p.add_argument("--provider", choices=sorted(PROVIDERS), default=None,
                    help="connection defaults (default: guessed from the model name)")
@@ -60,14 +61,14 @@ def register(subparsers) -> None:
     sub = llm.add_subparsers(dest="llm_command", metavar="COMMAND")
 
     pr = sub.add_parser("prompt", help="print the prompt built from the grammar and the signal registry")
-    pr.add_argument("--setting", required=True, choices=("ga", "mg"))
+    pr.add_argument("--setting", required=True, choices=SETTINGS)
     pr.add_argument("--kind", choices=("specs", "reward"), default="specs", help="spec proposal or Text2Reward")
     pr.add_argument("--json", action="store_true", help="print messages and schema as JSON")
     pr.set_defaults(func=_prompt)
 
     im = sub.add_parser("import", help="import a recorded LLM output (the paper's JSON format) as a spec set")
     im.add_argument("file", help="JSON file (code fences and prose around the JSON are tolerated)")
-    im.add_argument("--setting", required=True, choices=("ga", "mg"))
+    im.add_argument("--setting", required=True, choices=SETTINGS)
     im.add_argument("--out", required=True, help="spec-set YAML to write (report written beside it)")
     im.add_argument("--name", default=None, help="spec-set name (default: from the file name)")
     im.add_argument("--model", default=None, help="model that wrote the file (recorded as provenance)")

@@ -753,12 +753,13 @@ def import_llm_output(
     Raises:
         ImportFormatError: not JSON, or no predicate/formula anywhere in it.
     """
-    from specloco.stl import SpecSet, format_formula, normalize_setting, parse_formula
+    from specloco.stl import SpecSet, format_formula, parse_formula
     from specloco.stl.errors import SpecError
+    from specloco.vocab import SettingError, normalize_setting
 
     try:
         setting = normalize_setting(setting)
-    except SpecError as err:
+    except SettingError as err:
         raise LLMConfigError(str(err)) from None
     data, label, digest = _load_source(source)
     if signals is None:

@@ -9,19 +9,18 @@ to 0.7 m/s, trot up to 1.7 m/s, bound above, from Froude numbers 0.15 and 0.74 w
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any, Mapping
 
 from specloco.llm.cache import canonical_json, sha256_text
 from specloco.llm.errors import LLMConfigError
-from specloco.llm.schema import GAIT_MODES, GROUPS, SCHEMA_VERSION, SETTINGS, response_schema
+from specloco.llm.schema import SCHEMA_VERSION, response_schema
+from specloco.vocab import GAITS, GROUPS, REGIME_SPANS, SettingError, normalize_setting
 
-#: Gait regimes of the gait-aware setting: (mode, lower |vx_cmd| bound, upper bound) in m/s.
-GAIT_REGIMES: tuple[tuple[str, float, float | None], ...] = (
-    ("walking_trot", 0.0, 0.7),
-    ("trot", 0.7, 1.7),
-    ("bound", 1.7, None),
-)
+#: Gait regimes of the gait-aware setting: (mode, lower |vx_cmd| bound, upper bound or None) in m/s.
+GAIT_REGIMES: tuple[tuple[str, float, float | None], ...] = tuple(
+    (mode, lo, hi if math.isfinite(hi) else None) for mode, (lo, hi) in REGIME_SPANS.items())
 
 REWARD_FUNCTION = "compute_dense_reward"
 
@@ -56,13 +55,10 @@ _REGIME_TEXT = {
 
 
 def _check_setting(setting: str) -> str:
-    s = str(setting).strip().lower()
-    aliases = {"gait_agnostic": "ga", "gait-agnostic": "ga", "gait_aware": "mg", "gait-aware": "mg",
-               "multi_gait": "mg", "multi-gait": "mg"}
-    s = aliases.get(s, s)
-    if s not in SETTINGS:
-        raise LLMConfigError(f"unknown setting {setting!r}; use 'ga' (gait-agnostic) or 'mg' (gait-aware)")
-    return s
+    try:
+        return normalize_setting(setting)
+    except SettingError as err:
+        raise LLMConfigError(str(err)) from None
 
 
 def regimes_text() -> str:
@@ -138,7 +134,7 @@ with one JSON object and nothing else."""
 
 
 def _spec_rules(setting: str) -> str:
-    modes = ", ".join(GAIT_MODES)
+    modes = ", ".join(GAITS)
     mode_rule = (
         f'- "mode": one of {modes} for a spec that applies only in that gait, or null for a spec that applies '
         "in every mode. Every pattern spec needs a mode."

@@ -35,6 +35,7 @@ from specloco.llm.errors import LLMConfigError, LLMResponseError, SpecGeneration
 from specloco.llm.extract import extract_json
 from specloco.llm.prompts import Prompt, spec_prompt, spec_repair_message
 from specloco.llm.schema import SCHEMA_VERSION, Candidate, read_candidates, spec_list
+from specloco.vocab import SETTINGS
 
 MAX_SAMPLES = 64
 MAX_REPAIRS = 10
@@ -64,7 +65,7 @@ class ProposeConfig:
     name: str | None = None
 
     def __post_init__(self) -> None:
-        if self.setting not in ("ga", "mg"):
+        if self.setting not in SETTINGS:
             raise LLMConfigError(f"setting {self.setting!r} is not 'ga' or 'mg'")
         if not 1 <= self.samples <= MAX_SAMPLES:
             raise LLMConfigError(f"samples must be in 1..{MAX_SAMPLES}, got {self.samples}")

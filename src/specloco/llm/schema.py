@@ -27,10 +27,9 @@ import re
 from dataclasses import dataclass, field
 from typing import Any
 
+from specloco.vocab import GAITS, GROUPS
+
 SCHEMA_VERSION = "specloco-spec-proposal/1"
-GROUPS = ("safety", "tracking", "pattern")
-GAIT_MODES = ("walking_trot", "trot", "bound")
-SETTINGS = ("ga", "mg")
 
 _GROUP_SYNONYMS = {
     "safety": "safety",
@@ -126,7 +125,7 @@ def response_schema(setting: str) -> dict[str, Any]:
     if setting == "mg":
         mode: dict[str, Any] = {
             "type": ["string", "null"],
-            "enum": [*GAIT_MODES, None],
+            "enum": [*GAITS, None],
             "description": "gait mode the spec applies in; null = every mode",
         }
     else:
@@ -168,8 +167,8 @@ class Candidate:
     Attributes:
         index: position in the answer's spec list.
         name: snake_case name (made up from the index when missing).
-        group: a member of :data:`GROUPS`, or ``None`` when missing/unknown (``raw_group`` says what).
-        mode: a member of :data:`GAIT_MODES` or ``None`` (all modes).
+        group: a member of :data:`specloco.vocab.GROUPS`, or ``None`` when missing/unknown (``raw_group`` says what).
+        mode: a member of :data:`specloco.vocab.GAITS` or ``None`` (all modes).
         formula: the formula text, unchanged.
         parameters: parameter name → meaning, as declared by the model.
         rationale: the model's reason.
@@ -247,7 +246,7 @@ def read_candidates(items: list[Any], setting: str) -> list[Candidate]:
         raw_mode = _get(item, "mode", "gait_mode", "gait", "regime")
         ok, mode = normalize_mode(raw_mode)
         if not ok:
-            problems.append(f"mode {raw_mode!r} is not one of {', '.join(GAIT_MODES)} or null")
+            problems.append(f"mode {raw_mode!r} is not one of {', '.join(GAITS)} or null")
         if setting == "ga" and mode is not None:
             problems.append(f"mode {raw_mode!r} given, but the gait-agnostic setting has no gait modes; use null")
         if setting == "mg" and group == "pattern" and mode is None and ok:

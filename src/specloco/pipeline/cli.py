@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import os
 
+from specloco.vocab import SETTINGS
+
 
 def _ints(text: str, flag: str) -> tuple[int, ...]:
     from specloco._cli import parse_number_list
@@ -27,7 +29,7 @@ def register(subparsers) -> None:
     )
     p.add_argument("--preset", default="smoke", choices=sorted(PRESETS),
                    help="smoke: CPU, minutes, checks the pipeline; paper: GPU, the paper's scale (default smoke)")
-    p.add_argument("--setting", default="mg", choices=("ga", "mg", "both"), help="ga, mg or both (default mg)")
+    p.add_argument("--setting", default="mg", choices=(*SETTINGS, "both"), help="ga, mg or both (default mg)")
     p.add_argument("--methods", default=",".join(ALL_METHODS),
                    help=f"comma-separated subset of {','.join(ALL_METHODS)} (default: all)")
     p.add_argument("--windows", default=None, metavar="H,H,...",
@@ -63,7 +65,7 @@ def _run(args: argparse.Namespace) -> int:
             raise PipelineError(f"--spec {item!r}: expected METHOD=FILE, e.g. qwen=qwen-mg.json")
         specs[m.strip()] = path.strip()
     cfg = RunConfig(
-        out=args.out, preset=args.preset, settings=("ga", "mg") if args.setting == "both" else (args.setting,),
+        out=args.out, preset=args.preset, settings=SETTINGS if args.setting == "both" else (args.setting,),
         methods=tuple(m.strip() for m in args.methods.split(",") if m.strip()),
         windows=_ints(args.windows, "--windows") if args.windows else None, seeds=args.seeds, seed=args.seed,
         specs=specs, train_steps=args.train_steps, train_envs=args.train_envs,

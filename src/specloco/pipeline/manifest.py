@@ -21,18 +21,11 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from specloco._io import atomic_write_text
+from specloco._io import atomic_write_text, sha256_file
+from specloco.train.rundir import TB_DIR
 
 FORMAT = "specloco-run-manifest/1"
-_SKIP_NAMES = ("tb",)  # TensorBoard events change on every write and are not results
-
-
-def sha256_file(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for block in iter(lambda: fh.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
+_SKIP_NAMES = (TB_DIR,)  # TensorBoard events change on every write and are not results
 
 
 def content_hash(path: str | os.PathLike) -> str | None:

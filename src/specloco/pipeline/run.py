@@ -53,6 +53,7 @@ from typing import Any
 
 from specloco.errors import SpeclocoError
 from specloco.pipeline.manifest import Manifest, content_hash, hash_inputs
+from specloco.train import rundir
 
 
 class PipelineError(SpeclocoError):
@@ -602,7 +603,7 @@ class Runner:
                 key = f"{s}/train/{m}" + ("" if h is None else f"/H{h}") + f"/s{seed}"
                 tcfg = self._train_config(ref, s, seed, h)
                 inputs = {**rinputs, "train": {k2: v for k2, v in tcfg.items() if k2 != "reward"}, "version": _version()}
-                self.stage(key, inputs, [rd / "policy.msgpack"],
+                self.stage(key, inputs, [rundir.policy_path(rd)],
                            lambda same, rd=rd, tcfg=tcfg, key=key: self._train(rd, tcfg, same, key),
                            needs=needs, label=f"{name}{'' if h is None else f' (H={h})'}: train seed {seed} "
                                              f"({tcfg['num_timesteps']} steps)")
@@ -672,13 +673,16 @@ class Runner:
 
     def _train(self, run_dir: Path, tcfg: Mapping[str, Any], same_inputs: bool, key: str) -> None:
         log = self.root / "logs" / (key.replace("/", "_") + ".log")
-        state = _read_json(run_dir / "run.json")
-        if same_inputs and state and state.get("status") == "complete" and (run_dir / "policy.msgpack").is_file() \
+        try:
+            state = rundir.read_run_state(run_dir)
+        except rundir.RunDirError:
+            state = None
+        if same_inputs and state and state.get("status") == "complete" and rundir.policy_path(run_dir).is_file() \
                 and int(state.get("steps", 0)) >= int(tcfg["num_timesteps"]):
             return  # finished before the previous invocation could record it
-        has_ckpt = any((run_dir / "checkpoints").glob("*/meta.json")) if (run_dir / "checkpoints").is_dir() else False
-        if same_inputs and has_ckpt and state is not None:
-            step = _last_checkpoint_step(run_dir)
+        checkpoints = rundir.list_checkpoints(run_dir)
+        if same_inputs and checkpoints and state is not None:
+            step = checkpoints[-1].step
             self.manifest.record(key, resumed_from=step)  # kept with the stage, so the report can say so
             self.stages.train(run_dir, tcfg, resume=True, log=log, command=self.cfg.train_command)
             return
@@ -693,7 +697,7 @@ class Runner:
         pol = []
         for r in refs:
             if isinstance(r, Path):
-                pol.append(content_hash(r / "policy.msgpack"))
+                pol.append(content_hash(rundir.policy_path(r)))
             else:
                 from specloco.experts import scripted
 
@@ -738,7 +742,7 @@ class Runner:
 
         sc = self.cfg.scale
         out = self.root / "report"
-        existing_runs = [r for r in runs if (r / "metrics.csv").is_file()]
+        existing_runs = [r for r in runs if (r / rundir.METRICS_FILE).is_file()]
         notes = list(self.notes)
         for o in self.outcomes.values():
             rec = self.manifest.get(o.key) or {}
@@ -758,7 +762,7 @@ class Runner:
                             video_speeds=tuple(sc.video_speeds), video=self.cfg.video, notes=tuple(notes),
                             preset_note=preset_note)
         inputs = {"main": [content_hash(p) for p in main], "ablation": [content_hash(p) for p in ablation],
-                  "runs": [content_hash(r / "metrics.csv") for r in existing_runs], "notes": notes,
+                  "runs": [content_hash(r / rundir.METRICS_FILE) for r in existing_runs], "notes": notes,
                   "video": self.cfg.video, "version": _version()}
         result: dict[str, Path] = {}
 
@@ -786,24 +790,6 @@ def _version() -> str:
     from specloco import __version__
 
     return __version__
-
-
-def _read_json(path: Path) -> dict | None:
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-        return data if isinstance(data, dict) else None
-    except (OSError, ValueError):
-        return None
-
-
-def _last_checkpoint_step(run_dir: Path) -> int | None:
-    steps = []
-    for p in (run_dir / "checkpoints").glob("*/meta.json"):
-        try:
-            steps.append(int(p.parent.name))
-        except ValueError:
-            continue
-    return max(steps) if steps else None
 
 
 def _source_hash(src: str) -> str | None:

@@ -38,7 +38,7 @@ import jax.numpy as jnp
 
 from specloco.rewards.base import RewardError
 from specloco.stl import Semantics, SpecSet, compile_spec, validate_spec_set
-from specloco.stl.specset import GROUPS, MODES
+from specloco.vocab import GAITS, GROUPS
 
 _LOG_CLIP = 1e3
 
@@ -136,8 +136,8 @@ class STLReward:
         self.params = tuple({n: jnp.float32(v) for n, v in s.param_values().items()} for s in specs)
         self.group_semantics = Semantics.parse(config.group_semantics)
         self.groups = tuple(g for g in GROUPS if any(s.group == g for s in specs))
-        # [S, len(MODES)]: spec i counts while the commanded mode is m
-        self.mode_mask = jnp.asarray([[m in s.modes for m in MODES] for s in specs], bool)
+        # [S, len(GAITS)]: spec i counts while the commanded mode is m
+        self.mode_mask = jnp.asarray([[m in s.modes for m in GAITS] for s in specs], bool)
         self.name = f"stl:{spec_set.name}"
         self.metric_names = tuple(f"stl/{s.name}" for s in specs) + tuple(f"stl_group/{g}" for g in self.groups)
 
@@ -153,7 +153,7 @@ class STLReward:
             rho.append(jnp.where(jnp.isnan(r), -jnp.inf, r))
         mode = jnp.asarray(info.get("gait_mode", -1), jnp.int32)
         # gait-agnostic envs pass no mode (-1): every spec counts
-        counts = jnp.where(mode < 0, True, self.mode_mask[:, jnp.clip(mode, 0, len(MODES) - 1)])
+        counts = jnp.where(mode < 0, True, self.mode_mask[:, jnp.clip(mode, 0, len(GAITS) - 1)])
         active = [counts[i] for i in range(len(self.specs))]
         metrics = {f"stl/{s.name}": jnp.clip(r, -_LOG_CLIP, _LOG_CLIP) for s, r in zip(self.specs, rho)}
         reward = jnp.zeros((), jnp.float32)

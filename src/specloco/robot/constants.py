@@ -100,6 +100,3 @@ LEG_LENGTH_HOME: float = 0.27179
 """Hip anchor to foot centre in the ``home`` pose."""
 LEG_LENGTH_MAX: float = 0.41754
 """Hip anchor to foot centre at the knee's joint limit (most extended reachable pose)."""
-
-GAIT_MODES: tuple[str, ...] = ("walking_trot", "trot", "bound")
-"""Gait-mode index order used by ``state.info["gait_mode"]``."""

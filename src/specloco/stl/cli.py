@@ -18,6 +18,7 @@ from specloco.stl.printer import format_formula
 from specloco.stl.robustness import compile_formula
 from specloco._io import atomic_write_text
 from specloco.stl.specset import load_spec_set
+from specloco.vocab import GROUPS
 
 
 def register(subparsers) -> None:
@@ -58,7 +59,7 @@ def _check(args) -> int:
         from specloco.stl.specset import validate_spec_set
 
         validate_spec_set(spec_set, SIGNALS)
-    groups = {g: sum(s.group == g for s in spec_set.specs) for g in ("safety", "tracking", "pattern")}
+    groups = {g: sum(s.group == g for s in spec_set.specs) for g in GROUPS}
     fitted = sum(all(r.value is not None for r in s.params.values()) for s in spec_set.specs)
     print(
         f"ok: spec set {spec_set.name!r} ({spec_set.setting}): {len(spec_set.specs)} specs "

@@ -43,27 +43,26 @@ from typing import Any
 
 import yaml
 
+from specloco import vocab
 from specloco._io import atomic_write_text
 from specloco.stl import ast
 from specloco.stl.errors import SpecError, SpecSetError, UnboundParameterError, UnknownSignalError
 from specloco.stl.parse import parse_formula
+from specloco.vocab import GAITS as MODES  # re-exported as specloco.stl.MODES
+from specloco.vocab import GROUPS, SettingError
 
 FORMAT_VERSION = 1
-GROUPS = ("safety", "tracking", "pattern")
-MODES = ("walking_trot", "trot", "bound")
-SETTINGS = ("ga", "mg")
 FIT_RULES = ("auto", "upper", "lower", "fixed")
 STATUSES = ("active", "dropped")
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
-_SETTING_ALIASES = {"ga": "ga", "gait_agnostic": "ga", "mg": "mg", "gait_aware": "mg", "multi_gait": "mg"}
 
 
 def normalize_setting(value: str) -> str:
-    """``ga``/``gait_agnostic`` -> ``ga``; ``mg``/``gait_aware``/``multi_gait`` -> ``mg``."""
-    key = str(value).strip().lower().replace("-", "_")
-    if key not in _SETTING_ALIASES:
-        raise SpecSetError(f"unknown setting {value!r}; use 'ga' (gait-agnostic) or 'mg' (gait-aware)")
-    return _SETTING_ALIASES[key]
+    """:func:`specloco.vocab.normalize_setting` (``ga`` or ``mg``), raising :class:`SpecSetError`."""
+    try:
+        return vocab.normalize_setting(value)
+    except SettingError as err:
+        raise SpecSetError(str(err)) from None
 
 
 @dataclasses.dataclass(frozen=True)

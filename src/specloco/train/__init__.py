@@ -6,7 +6,8 @@ Public API:
 * :func:`train` (fresh run into a run directory) and :func:`resume` (continue from the last checkpoint);
 * :func:`load_policy` (``run_dir -> fn(obs) -> action``, deterministic, jittable) and
   :func:`read_policy_meta`;
-* :func:`specloco.train.compat.install` (the jax/brax compatibility fixes, applied automatically).
+* :func:`specloco.train.compat.install` (the jax/brax compatibility fixes, applied automatically);
+* :mod:`specloco.train.rundir`: the run directory's file names, config, state and checkpoints (no JAX).
 
 Submodules import JAX and brax lazily, so ``import specloco.train`` stays cheap.
 """

@@ -8,7 +8,8 @@ A checkpoint is ``checkpoints/<step:012d>/`` with
   the network description. It is written last (atomically), so a checkpoint without it is incomplete
   and is ignored.
 
-The policy file ``policy.msgpack`` holds the normaliser and policy parameters plus the same meta in one
+The folder names and the listing of checkpoints are :mod:`specloco.train.rundir`'s. The policy file
+``policy.msgpack`` holds the normaliser and policy parameters plus the same meta in one
 msgpack document, written atomically; :func:`specloco.train.policy.load_policy` reads it.
 
 Brax's ``ppo.train`` does not expose its optimiser state, so checkpoints hold parameters, the
@@ -24,7 +25,6 @@ import shutil
 import tempfile
 import time
 import uuid
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -34,23 +34,16 @@ import numpy as np
 
 from specloco._io import atomic_write_bytes, atomic_write_text
 from specloco.train.config import RunDirError
+from specloco.train.rundir import (  # noqa: F401  (list_checkpoints, latest_checkpoint re-exported)
+    CHECKPOINT_META, CHECKPOINT_PARAMS, Checkpoint, checkpoint_path, latest_checkpoint, list_checkpoints,
+)
 
-CHECKPOINT_DIR = "checkpoints"
-POLICY_FILE = "policy.msgpack"
 POLICY_FORMAT = "specloco-policy"
 FORMAT_VERSION = 1
 
 
 def write_json(path: Path, obj: Any) -> None:
     atomic_write_text(path, json.dumps(obj, indent=2, sort_keys=False, default=_json_default) + "\n")
-
-
-def read_json(path: Path) -> Any:
-    """Parse a JSON file (RunDirError if unreadable)."""
-    try:
-        return json.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError) as err:
-        raise RunDirError(f"cannot read {path}: {err}") from None
 
 
 def _json_default(o: Any) -> Any:
@@ -83,19 +76,6 @@ def to_device(params: Any) -> Any:
 # checkpoints
 
 
-@dataclass(frozen=True)
-class Checkpoint:
-    """A complete checkpoint on disk: its folder, global env step and meta."""
-
-    path: Path
-    step: int
-    meta: dict[str, Any]
-
-    @property
-    def params_path(self) -> Path:
-        return self.path / "params"
-
-
 def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
@@ -110,19 +90,19 @@ def save_checkpoint(run_dir: Path, step: int, params: Any, meta: dict[str, Any])
     from flax.training import orbax_utils
     from orbax import checkpoint as ocp
 
-    root = Path(run_dir) / CHECKPOINT_DIR
+    folder = checkpoint_path(run_dir, step)
+    root = folder.parent
     root.mkdir(parents=True, exist_ok=True)
-    folder = root / f"{int(step):012d}"
     # Written into a fresh hidden folder and renamed into place, so an interrupted save (Ctrl-C while
     # orbax's writer threads run) never leaves a half checkpoint, nor collides with the next save.
     tmp = Path(tempfile.mkdtemp(dir=root, prefix=f".{folder.name}.", suffix=".tmp"))
     try:
         os.chmod(tmp, 0o777 & ~_umask())
         host = to_host(params)
-        ocp.PyTreeCheckpointer().save(tmp / "params", host, save_args=orbax_utils.save_args_from_target(host))
+        ocp.PyTreeCheckpointer().save(tmp / CHECKPOINT_PARAMS, host, save_args=orbax_utils.save_args_from_target(host))
         meta = {"format": "specloco-checkpoint", "version": FORMAT_VERSION, **meta, "step": int(step),
                 "time": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
-        write_json(tmp / "meta.json", meta)
+        write_json(tmp / CHECKPOINT_META, meta)
         old = None
         if folder.exists():
             old = root / f".{folder.name}.old-{uuid.uuid4().hex[:8]}"
@@ -134,37 +114,6 @@ def save_checkpoint(run_dir: Path, step: int, params: Any, meta: dict[str, Any])
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     return Checkpoint(folder, int(step), meta)
-
-
-def list_checkpoints(run_dir: Path) -> list[Checkpoint]:
-    """Complete checkpoints of a run, oldest first (folders without ``meta.json`` are skipped)."""
-    root = Path(run_dir) / CHECKPOINT_DIR
-    out = []
-    if not root.is_dir():
-        return out
-    for d in sorted(root.iterdir()):
-        meta_path = d / "meta.json"
-        if not (d.is_dir() and d.name.isdigit() and meta_path.is_file() and (d / "params").is_dir()):
-            continue
-        try:
-            meta = json.loads(meta_path.read_text(encoding="utf-8"))
-        except (OSError, json.JSONDecodeError):
-            continue
-        out.append(Checkpoint(d, int(meta.get("step", int(d.name))), meta))
-    out.sort(key=lambda c: c.step)
-    return out
-
-
-def latest_checkpoint(run_dir: Path) -> Checkpoint:
-    """The newest complete checkpoint.
-
-    Raises:
-      RunDirError: the run has none.
-    """
-    found = list_checkpoints(run_dir)
-    if not found:
-        raise RunDirError(f"{run_dir}: no complete checkpoint under {CHECKPOINT_DIR}/ (nothing to resume from)")
-    return found[-1]
 
 
 def load_checkpoint_params(ckpt: Checkpoint | Path) -> Any:

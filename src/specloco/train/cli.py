@@ -119,7 +119,8 @@ def _train(args: argparse.Namespace) -> int:
 
     ov = _overrides(args)
     if args.resume:
-        from specloco.train.ppo import read_run_config, resume
+        from specloco.train.ppo import resume
+        from specloco.train.rundir import read_run_config
 
         stored = read_run_config(args.resume)
         if args.preset is not None and args.preset != stored.preset:

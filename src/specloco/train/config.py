@@ -14,6 +14,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from specloco import vocab
 from specloco.errors import SpeclocoError
 
 
@@ -29,15 +30,12 @@ class RunDirError(TrainError):
     """A run directory is missing, incomplete, or does not match what was asked for."""
 
 
-SETTINGS = {"mg": "mg", "gait_aware": "mg", "multi_gait": "mg", "ga": "ga", "gait_agnostic": "ga"}
-
-
 def normalize_setting(value: str) -> str:
-    """``mg``/``gait_aware``/``multi_gait`` -> ``mg``; ``ga``/``gait_agnostic`` -> ``ga``."""
-    key = str(value).strip().lower().replace("-", "_")
-    if key not in SETTINGS:
-        raise TrainConfigError(f"unknown setting {value!r}; use 'mg' (gait-aware) or 'ga' (gait-agnostic)")
-    return SETTINGS[key]
+    """:func:`specloco.vocab.normalize_setting` (``ga`` or ``mg``), raising :class:`TrainConfigError`."""
+    try:
+        return vocab.normalize_setting(value)
+    except vocab.SettingError as err:
+        raise TrainConfigError(str(err)) from None
 
 
 @dataclass(frozen=True)

@@ -11,7 +11,6 @@ The action is the mode of brax's tanh-normal policy (tanh of the mean), in [-1, 
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
@@ -19,10 +18,9 @@ from typing import Any, Callable
 import jax
 import jax.numpy as jnp
 
-from specloco.train.checkpoints import (
-    POLICY_FILE, Checkpoint, load_checkpoint_params, read_policy_file,
-)
+from specloco.train.checkpoints import load_checkpoint_params, read_policy_file
 from specloco.train.config import RunDirError, TrainError
+from specloco.train.rundir import CHECKPOINT_META, POLICY_FILE, Checkpoint, is_checkpoint, policy_path, read_json
 
 
 @dataclass(frozen=True)
@@ -103,9 +101,9 @@ def _resolve(path: str | Path) -> tuple[str, Path]:
     p = Path(path)
     if p.is_file():
         return "file", p
-    if (p / POLICY_FILE).is_file():
-        return "file", p / POLICY_FILE
-    if (p / "meta.json").is_file() and (p / "params").is_dir():
+    if policy_path(p).is_file():
+        return "file", policy_path(p)
+    if is_checkpoint(p):
         return "checkpoint", p
     if not p.exists():
         raise RunDirError(f"no policy at {p}: the path does not exist")
@@ -129,10 +127,7 @@ def load_policy_params(path: str | Path) -> tuple[PolicyMeta, tuple[Any, Any]]:
             raise RunDirError(f"{p}: parameters do not match the stored network ({err})") from None
         _check_shapes(templates, params, p)
     else:
-        try:
-            raw_meta = json.loads((p / "meta.json").read_text(encoding="utf-8"))
-        except (OSError, json.JSONDecodeError) as err:
-            raise RunDirError(f"cannot read {p / 'meta.json'}: {err}") from None
+        raw_meta = read_json(p / CHECKPOINT_META)
         meta = _meta(raw_meta, p)
         full = load_checkpoint_params(Checkpoint(p, meta.step, raw_meta))
         params = (full[0], full[1])
@@ -151,10 +146,7 @@ def read_policy_meta(path: str | Path) -> PolicyMeta:
     kind, p = _resolve(path)
     if kind == "file":
         return _meta(read_policy_file(p)[0], p)
-    try:
-        return _meta(json.loads((p / "meta.json").read_text(encoding="utf-8")), p)
-    except (OSError, json.JSONDecodeError) as err:
-        raise RunDirError(f"cannot read {p / 'meta.json'}: {err}") from None
+    return _meta(read_json(p / CHECKPOINT_META), p)
 
 
 def load_policy(path: str | Path, deterministic: bool = True) -> Callable[..., jax.Array]:

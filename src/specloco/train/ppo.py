@@ -3,17 +3,8 @@
 :func:`train` starts a run in a run directory, :func:`resume` continues one from its last checkpoint
 with the env-step counter intact. Both go through :func:`run_ppo`, the only place that calls brax.
 
-Run directory::
-
-    RUN_DIR/
-      config.yaml        resolved config: {train: TrainConfig fields, env: env config, reward: {...}}
-      run.json           status (running | complete | interrupted), steps reached, budget, segments
-      metrics.csv        one row per evaluation: step, segment, wall_s, every eval/* and training/*
-                         metric brax reports (reward terms as eval/episode_reward/*, eval/episode_stl/*,
-                         eval/episode_stl_group/*, eval/episode_t2r/*)
-      tb/                TensorBoard events of the same metrics (tensorboardX)
-      checkpoints/<step:012d>/{params/, meta.json}    at every evaluation and at the end
-      policy.msgpack     the latest policy (normaliser + policy parameters + meta), for load_policy
+The run directory it writes (config.yaml, run.json, metrics.csv, tb/, checkpoints/, policy.msgpack) is
+described, named and read by :mod:`specloco.train.rundir`.
 
 How brax is driven (and why):
 
@@ -48,24 +39,18 @@ from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
-import yaml
 
 from specloco._io import atomic_write_text
 from specloco.train import compat
-from specloco.train.checkpoints import (
-    POLICY_FILE, latest_checkpoint, load_checkpoint_params, save_checkpoint, save_policy_file,
-    read_json, to_device, write_json,
-)
+from specloco.train.checkpoints import load_checkpoint_params, save_checkpoint, save_policy_file, to_device, write_json
 from specloco.train.config import (
-    RunDirError, TrainConfig, TrainConfigError, TrainError, from_dict, normalize_setting, resolved_stage_steps, to_dict,
-    validate,
+    RunDirError, TrainConfig, TrainConfigError, TrainError, normalize_setting, resolved_stage_steps, to_dict, validate,
 )
 from specloco.train.policy import network_meta
-
-CONFIG_FILE = "config.yaml"
-RUN_FILE = "run.json"
-METRICS_FILE = "metrics.csv"
-TB_DIR = "tb"
+from specloco.train.rundir import (  # noqa: F401  (names re-exported for callers of ppo)
+    CHECKPOINT_META, CONFIG_FILE, METRICS_FILE, RUN_FILE, TB_DIR, latest_checkpoint, policy_path, read_config,
+    read_json, read_run_config, read_run_state, write_config,
+)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -374,32 +359,6 @@ def _versions() -> dict[str, str]:
     return out
 
 
-def read_run_config(run_dir: str | Path) -> TrainConfig:
-    """The :class:`TrainConfig` stored in ``RUN_DIR/config.yaml``."""
-    path = Path(run_dir) / CONFIG_FILE
-    try:
-        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise RunDirError(f"{run_dir} is not a run directory: {CONFIG_FILE} is missing") from None
-    except (OSError, yaml.YAMLError) as err:
-        raise RunDirError(f"cannot read {path}: {err}") from None
-    if not isinstance(raw, dict) or "train" not in raw:
-        raise RunDirError(f"{path}: expected a mapping with a 'train' section")
-    return from_dict(raw["train"], where=str(path))
-
-
-def read_run_state(run_dir: str | Path) -> dict[str, Any]:
-    import json
-
-    path = Path(run_dir) / RUN_FILE
-    try:
-        return json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise RunDirError(f"{run_dir} is not a run directory: {RUN_FILE} is missing") from None
-    except (OSError, ValueError) as err:
-        raise RunDirError(f"cannot read {path}: {err}") from None
-
-
 def _float(v: Any) -> float | None:
     try:
         a = np.asarray(v, dtype=np.float64)
@@ -519,7 +478,7 @@ def _run_segment(cfg: TrainConfig, run_dir: Path, bundle: EnvBundle, *, offset: 
 
     def write_checkpoint(step: int, params, reason: str) -> None:
         ck = save_checkpoint(run_dir, step, params, {**common_meta, "reason": reason})
-        save_policy_file(run_dir / POLICY_FILE, params, ck.meta)
+        save_policy_file(policy_path(run_dir), params, ck.meta)
         latest.update(ckpt=ck.path)
 
     def on_params(step, make_policy, params):
@@ -559,9 +518,10 @@ def _run_segment(cfg: TrainConfig, run_dir: Path, bundle: EnvBundle, *, offset: 
         if latest["ckpt"] is None or int(latest["ckpt"].name) != latest["step"]:
             write_checkpoint(latest["step"], params, "final")
         else:  # the last epoch's checkpoint is the end of the run
-            meta = {**read_json(latest["ckpt"] / "meta.json"), "reason": "final"}
-            write_json(latest["ckpt"] / "meta.json", meta)
-            save_policy_file(run_dir / POLICY_FILE, params, meta)
+            meta_path = latest["ckpt"] / CHECKPOINT_META
+            meta = {**read_json(meta_path), "reason": "final"}
+            write_json(meta_path, meta)
+            save_policy_file(policy_path(run_dir), params, meta)
         save_state("complete")
     except KeyboardInterrupt:
         status = "interrupted"
@@ -579,8 +539,8 @@ def _run_segment(cfg: TrainConfig, run_dir: Path, bundle: EnvBundle, *, offset: 
 
 
 def _write_config(run_dir: Path, cfg: TrainConfig, bundle_env_config: dict | None, reward_info: dict) -> None:
-    doc = {"train": to_dict(cfg), "env": bundle_env_config, "reward": reward_info, "versions": _versions()}
-    atomic_write_text(run_dir / CONFIG_FILE, yaml.safe_dump(doc, sort_keys=False, width=100))
+    write_config(run_dir, {"train": to_dict(cfg), "env": bundle_env_config, "reward": reward_info,
+                           "versions": _versions()})
 
 
 def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Callable | None = None,
@@ -660,9 +620,7 @@ def resume(run_dir: str | Path, *, num_timesteps: int | None = None, out: str | 
     if reward is None and env_factory is None:
         reward = build_reward(cfg)
     params = load_checkpoint_params(ckpt)
-    doc = yaml.safe_load((run_dir / CONFIG_FILE).read_text(encoding="utf-8"))
-    doc["train"] = to_dict(cfg)
-    atomic_write_text(run_dir / CONFIG_FILE, yaml.safe_dump(doc, sort_keys=False, width=100))
+    write_config(run_dir, {**read_config(run_dir), "train": to_dict(cfg)})
     state["num_timesteps"] = cfg.num_timesteps
     state["steps"] = ckpt.step
     compat.install()

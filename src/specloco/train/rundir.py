@@ -1,0 +1,192 @@
+"""The run directory of a training run: its file names, its config and state, its checkpoints.
+
+``specloco train`` (:mod:`specloco.train.ppo`) writes::
+
+    RUN_DIR/
+      config.yaml        resolved config: {train: TrainConfig fields, env: env config, reward: {...},
+                         versions: {package: version}}
+      run.json           status (running | complete | interrupted | failed), steps reached, budget, segments
+      metrics.csv        one row per evaluation: step, segment, wall_s, every eval/* and training/*
+                         metric brax reports (reward terms as eval/episode_reward/*, eval/episode_stl/*,
+                         eval/episode_stl_group/*, eval/episode_t2r/*)
+      tb/                TensorBoard events of the same metrics (tensorboardX)
+      checkpoints/<step:012d>/{params/, meta.json}    at every evaluation and at the end
+      policy.msgpack     the latest policy (normaliser + policy parameters + meta), for load_policy
+
+This module names those files and reads them; it imports no JAX, so the pipeline, the evaluator and the
+report can look at a run cheaply. Parameters (checkpoint ``params/``, the policy file) are read and
+written by :mod:`specloco.train.checkpoints`.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from specloco._io import atomic_write_text
+from specloco.train.config import RunDirError, TrainConfig, from_dict
+
+CONFIG_FILE = "config.yaml"
+RUN_FILE = "run.json"
+METRICS_FILE = "metrics.csv"
+TB_DIR = "tb"
+CHECKPOINT_DIR = "checkpoints"
+CHECKPOINT_META = "meta.json"
+CHECKPOINT_PARAMS = "params"
+POLICY_FILE = "policy.msgpack"
+
+
+def policy_path(run_dir: str | os.PathLike) -> Path:
+    """``RUN_DIR/policy.msgpack``."""
+    return Path(run_dir) / POLICY_FILE
+
+
+def checkpoint_path(run_dir: str | os.PathLike, step: int) -> Path:
+    """The folder of the checkpoint at global env step ``step``, ``RUN_DIR/checkpoints/<step:012d>``."""
+    return Path(run_dir) / CHECKPOINT_DIR / f"{int(step):012d}"
+
+
+def read_json(path: str | os.PathLike) -> Any:
+    """Parse a JSON file (RunDirError if unreadable)."""
+    try:
+        return json.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, ValueError) as err:  # ValueError: bad JSON or bad UTF-8
+        raise RunDirError(f"cannot read {path}: {err}") from None
+
+
+# ------------------------------------------------------------------------------------------------
+# config.yaml and run.json
+
+
+def read_config(run_dir: str | os.PathLike, *, required: bool = True) -> dict[str, Any]:
+    """The ``config.yaml`` document (sections ``train``, ``env``, ``reward``, ``versions``).
+
+    Args:
+      run_dir: the run directory.
+      required: False: ``{}`` when the file is missing, unreadable or not a mapping (evaluation and
+        reports read it for provenance only, and must not fail on it).
+
+    Raises:
+      RunDirError: (``required``) the file is missing, unreadable or not a mapping.
+    """
+    path = Path(run_dir) / CONFIG_FILE
+    try:
+        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        if not required:
+            return {}
+        raise RunDirError(f"{run_dir} is not a run directory: {CONFIG_FILE} is missing") from None
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as err:
+        if not required:
+            return {}
+        raise RunDirError(f"cannot read {path}: {err}") from None
+    if not isinstance(doc, dict):
+        if not required:
+            return {}
+        raise RunDirError(f"{path}: expected a mapping with 'train', 'env', 'reward' and 'versions' sections")
+    return doc
+
+
+def write_config(run_dir: str | os.PathLike, doc: dict[str, Any]) -> Path:
+    """Write the ``config.yaml`` document atomically (keys in the given order)."""
+    return atomic_write_text(Path(run_dir) / CONFIG_FILE, yaml.safe_dump(doc, sort_keys=False, width=100))
+
+
+def read_run_config(run_dir: str | os.PathLike) -> TrainConfig:
+    """The :class:`TrainConfig` stored in ``RUN_DIR/config.yaml`` (its ``train`` section).
+
+    Raises:
+      RunDirError: no readable config, or one without a ``train`` section.
+      TrainConfigError: the section holds an invalid value.
+    """
+    doc = read_config(run_dir)
+    path = Path(run_dir) / CONFIG_FILE
+    if "train" not in doc:
+        raise RunDirError(f"{path}: expected a mapping with a 'train' section")
+    return from_dict(doc["train"], where=str(path))
+
+
+def read_run_state(run_dir: str | os.PathLike) -> dict[str, Any]:
+    """The ``run.json`` document (status, steps, budget, segments, ...).
+
+    Raises:
+      RunDirError: the file is missing, unreadable or not a JSON object.
+    """
+    path = Path(run_dir) / RUN_FILE
+    if not path.exists():
+        raise RunDirError(f"{run_dir} is not a run directory: {RUN_FILE} is missing")
+    state = read_json(path)
+    if not isinstance(state, dict):
+        raise RunDirError(f"{path}: expected a JSON object")
+    return state
+
+
+# ------------------------------------------------------------------------------------------------
+# checkpoints
+
+
+@dataclass(frozen=True)
+class Checkpoint:
+    """A complete checkpoint on disk: its folder, global env step and meta."""
+
+    path: Path
+    step: int
+    meta: dict[str, Any]
+
+    @property
+    def params_path(self) -> Path:
+        return self.path / CHECKPOINT_PARAMS
+
+    @property
+    def meta_path(self) -> Path:
+        return self.path / CHECKPOINT_META
+
+
+def is_checkpoint(folder: str | os.PathLike) -> bool:
+    """Whether ``folder`` holds a complete checkpoint (``params/``, and ``meta.json``, which is written last)."""
+    folder = Path(folder)
+    return (folder / CHECKPOINT_META).is_file() and (folder / CHECKPOINT_PARAMS).is_dir()
+
+
+def list_checkpoints(run_dir: str | os.PathLike) -> list[Checkpoint]:
+    """Complete checkpoints of a run, oldest (lowest step) first; incomplete or unreadable ones are skipped."""
+    root = Path(run_dir) / CHECKPOINT_DIR
+    out = []
+    if not root.is_dir():
+        return out
+    for d in sorted(root.iterdir()):
+        # hidden folders are saves in progress or replaced checkpoints being deleted
+        if not (d.is_dir() and d.name.isdigit() and is_checkpoint(d)):
+            continue
+        try:
+            meta = json.loads((d / CHECKPOINT_META).read_text(encoding="utf-8"))
+        except (OSError, json.JSONDecodeError):
+            continue
+        out.append(Checkpoint(d, int(meta.get("step", int(d.name))), meta))
+    out.sort(key=lambda c: c.step)
+    return out
+
+
+def latest_checkpoint(run_dir: str | os.PathLike) -> Checkpoint:
+    """The newest complete checkpoint.
+
+    Raises:
+      RunDirError: the run has none.
+    """
+    found = list_checkpoints(run_dir)
+    if not found:
+        raise RunDirError(f"{run_dir}: no complete checkpoint under {CHECKPOINT_DIR}/ (nothing to resume from)")
+    return found[-1]
+
+
+__all__ = [
+    "CHECKPOINT_DIR", "CHECKPOINT_META", "CHECKPOINT_PARAMS", "CONFIG_FILE", "METRICS_FILE", "POLICY_FILE",
+    "RUN_FILE", "TB_DIR", "Checkpoint", "RunDirError", "checkpoint_path", "is_checkpoint", "latest_checkpoint",
+    "list_checkpoints", "policy_path", "read_config", "read_json", "read_run_config", "read_run_state",
+    "write_config",
+]

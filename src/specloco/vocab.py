@@ -1,0 +1,83 @@
+"""specloco's domain vocabulary, defined once: gaits, regime thresholds, spec groups and settings.
+
+The bottom layer of the package: it imports nothing from specloco but :mod:`specloco.errors` (and no
+JAX or numpy), so every area (env, experts, STL, LLM, data, fitting, evaluation, training) can name
+these terms without importing each other.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from specloco.errors import SpeclocoError
+
+GAITS: tuple[str, ...] = ("walking_trot", "trot", "bound")
+"""The gait modes of the gait-aware setting, slowest first. Their index is the gait-mode index
+(``state.info["gait_mode"]``, the observation's one-hot); a dataset has one regime per gait."""
+
+REGIME_THRESHOLDS: tuple[float, float] = (0.7, 1.7)
+"""Commanded forward speeds |vx| (m/s) of the walking_trot/trot and trot/bound transitions.
+
+They come from the paper's Froude numbers Fr = v² / (g·h): walking-trot to trot at Fr = 0.15 and trot
+to bound at Fr = 0.74, with the leg length h = 0.41 m (√(Fr·g·h) is 0.78 and 1.73 m/s; the paper uses
+0.7 and 1.7 m/s). Each threshold belongs to the slower regime, see :func:`regime_of`.
+"""
+
+REGIME_SPANS: dict[str, tuple[float, float]] = {
+    GAITS[0]: (0.0, REGIME_THRESHOLDS[0]),
+    GAITS[1]: REGIME_THRESHOLDS,
+    GAITS[2]: (REGIME_THRESHOLDS[1], math.inf),
+}
+"""|vx| range of each regime: walking_trot [0, 0.7], trot (0.7, 1.7], bound (1.7, inf)."""
+
+GROUPS: tuple[str, ...] = ("safety", "tracking", "pattern")
+"""The groups of a spec: safety envelope, command tracking, contact pattern (gait)."""
+
+SETTINGS: tuple[str, ...] = ("ga", "mg")
+"""The two training settings, canonical spelling: ``ga`` gait-agnostic, ``mg`` gait-aware (multi-gait)."""
+
+ENV_SETTING_NAMES: dict[str, str] = {"ga": "gait_agnostic", "mg": "gait_aware"}
+"""Canonical setting -> the env's name for it (:attr:`specloco.env.joystick.EnvConfig.setting`)."""
+
+_SETTING_ALIASES: dict[str, str] = {
+    "ga": "ga", "gait_agnostic": "ga",
+    "mg": "mg", "gait_aware": "mg", "multi_gait": "mg",
+}
+_RAISE: Any = object()
+
+
+class SettingError(SpeclocoError):
+    """An unknown setting name; the message names the value and the valid spellings."""
+
+
+def regime_of(vx: float) -> str:
+    """The regime of a commanded forward speed: |vx| <= 0.7 walking_trot, <= 1.7 trot, above bound.
+
+    A speed exactly at a threshold belongs to the slower regime (a zero command is walking_trot), as
+    in the env's gait modes and the scripted expert's gait choice.
+    """
+    s = abs(float(vx))
+    lo, hi = REGIME_THRESHOLDS
+    return GAITS[0] if s <= lo else GAITS[1] if s <= hi else GAITS[2]
+
+
+def normalize_setting(value: object, default: Any = _RAISE) -> str:
+    """The canonical spelling (``ga`` or ``mg``) of a setting name.
+
+    Accepts ``ga``/``gait_agnostic`` and ``mg``/``gait_aware``/``multi_gait``, in any case and with
+    ``-`` for ``_``.
+
+    Args:
+      value: the setting as given (config value, CLI option, spec-set field).
+      default: returned for an unknown name instead of raising.
+
+    Raises:
+      SettingError: an unknown name (and no ``default``).
+    """
+    key = str(value).strip().lower().replace("-", "_")
+    if key in _SETTING_ALIASES:
+        return _SETTING_ALIASES[key]
+    if default is not _RAISE:
+        return default
+    raise SettingError(f"unknown setting {value!r}; use 'ga' (gait-agnostic) or 'mg' (gait-aware)")
