@@ -12,6 +12,7 @@ import pytest
 
 from specloco import vocab
 from specloco.errors import SpeclocoError
+from specloco.vocab import SettingError
 
 _PACKAGE = Path(vocab.__file__).resolve().parent
 _VOCAB = Path(vocab.__file__).resolve()
@@ -119,3 +120,18 @@ def test_terms_are_defined_only_in_vocab():
     copies = {str(p.relative_to(_PACKAGE)): c for p in sources if (c := _copies(p))}
     assert not copies, f"import these from specloco.vocab instead: {copies}"
     assert _copies(_VOCAB)  # the scan does see the real definitions
+
+
+def test_signal_window_choices():
+    from specloco.vocab import DEFAULT_SIGNAL_WINDOW, resolve_signal_window
+
+    assert resolve_signal_window("fixed", 30) == DEFAULT_SIGNAL_WINDOW == 20
+    assert resolve_signal_window(None, None) == 20
+    assert resolve_signal_window("tied", 10) == 11  # G[0,10] reads t-10 .. t: 11 steps
+    assert resolve_signal_window("tied", 0) == 1
+    assert resolve_signal_window(8, None) == 8 and resolve_signal_window("8", None) == 8
+    for bad in ("loose", 0, -3, True, 2.5):
+        with pytest.raises(SettingError, match="signal window"):
+            resolve_signal_window(bad, 10)
+    with pytest.raises(SettingError, match="needs a robustness horizon"):
+        resolve_signal_window("tied", None)

@@ -81,3 +81,36 @@ def normalize_setting(value: object, default: Any = _RAISE) -> str:
     if default is not _RAISE:
         return default
     raise SettingError(f"unknown setting {value!r}; use 'ga' (gait-agnostic) or 'mg' (gait-aware)")
+
+
+DEFAULT_HORIZON: int = 10
+"""The robustness horizon H (control steps) of a spec set that names none."""
+
+DEFAULT_SIGNAL_WINDOW: int = 20
+"""W, control steps (0.4 s) of the contact window behind the window statistics (duty factor, flight
+share, sync errors, ...), unless the signal window is tied to the robustness horizon."""
+
+
+def resolve_signal_window(choice: object, horizon: int | None) -> int:
+    """The contact-window length W for a signal-window choice.
+
+    Args:
+      choice: ``"fixed"`` (or None): :data:`DEFAULT_SIGNAL_WINDOW`; ``"tied"``: ``H + 1``, the steps
+        ``t − H .. t`` that ``G[0,H]`` reads (the paper's code sized its window statistics by H too);
+        an integer N >= 1: N.
+      horizon: the robustness horizon H (needed for ``"tied"``).
+
+    Raises:
+      SettingError: an unknown choice, N < 1, or ``"tied"`` without a horizon.
+    """
+    if choice is None or choice == "fixed":
+        return DEFAULT_SIGNAL_WINDOW
+    if choice == "tied":
+        if horizon is None or int(horizon) < 0:
+            raise SettingError(f"signal window 'tied' needs a robustness horizon H >= 0, got {horizon!r}")
+        return int(horizon) + 1
+    if isinstance(choice, int) and not isinstance(choice, bool) and choice >= 1:
+        return choice
+    if isinstance(choice, str) and choice.isdigit() and int(choice) >= 1:
+        return int(choice)
+    raise SettingError(f"signal window must be 'fixed', 'tied' or an integer >= 1, got {choice!r}")

@@ -243,3 +243,14 @@ def test_bundled_human_sets_are_monotone_in_every_parameter():
             known = {p: r.value for p, r in spec.params.items() if r.fit == "fixed"}
             uses = infer_bounds(spec.ast, free, known, where=spec.name)
             assert all(uses[p] for p in free), spec.name
+
+
+def test_fit_records_the_signal_window_of_its_data(make_dataset):
+    import dataclasses
+
+    ds = make_dataset({"trot": {"x": _ramp(1, 101)}})
+    specs = [{"name": "c", "group": "safety", "formula": "G[0,H](x <= hi)", "params": {"hi": {"fit": "auto"}}}]
+    assert ds.signal_window is None  # synthetic data records none
+    assert fit_spec_set(_set(specs), ds, FitConfig(warmup=0)).spec_set.metadata["fit"]["signal_window"] is None
+    ds7 = dataclasses.replace(ds, meta={**ds.meta, "collection": {"signal_window": 7}})
+    assert fit_spec_set(_set(specs), ds7, FitConfig(warmup=0)).spec_set.metadata["fit"]["signal_window"] == 7

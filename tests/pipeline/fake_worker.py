@@ -27,7 +27,8 @@ def main() -> int:
     budget = int(cfg["num_timesteps"])
     with open(rd.parent / "calls.jsonl", "a") as fh:
         fh.write(json.dumps({"run_dir": rd.name, "resume": a.resume, "reward": cfg["reward"],
-                             "horizon": cfg.get("horizon"), "steps": budget}) + "\n")
+                             "horizon": cfg.get("horizon"), "signal_window": cfg.get("signal_window"),
+                             "steps": budget}) + "\n")
     if a.resume:
         state = json.loads((rd / "run.json").read_text())
         assert state["status"] == "running", state

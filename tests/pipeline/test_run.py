@@ -32,10 +32,11 @@ class FakeStages(Stages):
         self.success = success or {}  # (method tag, seed kind) -> success rate
         self.fail_fit = set(fail_fit)
 
-    def collect(self, setting, out, *, trajectories, steps, seed):
+    def collect(self, setting, out, *, trajectories, steps, seed, window=20):
         self.calls["collect"] += 1
+        self.windows_collected = getattr(self, "windows_collected", []) + [window]
         out.mkdir(parents=True, exist_ok=True)
-        (out / "meta.json").write_text(json.dumps({"n": trajectories, "steps": steps}))
+        (out / "meta.json").write_text(json.dumps({"n": trajectories, "steps": steps, "window": window}))
 
     def fit(self, spec, data, out, *, horizon, warmup):
         self.calls["fit"] += 1
@@ -175,6 +176,22 @@ def test_window_selection_on_validation_seeds(tmp_path):
     windows = (run / "report" / "tables" / "table4_mg_windows.md").read_text()
     assert "| GPT-MG | 1 |" in windows and "|  | 10 |" in windows
     assert "H = 5 chosen on validation seeds" in report.read_text()
+
+
+def test_tied_signal_windows_collect_fit_and_train_with_w_equal_h_plus_1(tmp_path):
+    st = FakeStages()
+    cfg = _cfg(tmp_path, methods=("gpt55", "heuristic"), windows=(1, 5), signal_window="tied")
+    report, outcomes = run_pipeline(cfg, stages=st)
+    run = Path(cfg.out)
+    assert sorted(st.windows_collected) == [2, 6]  # one dataset per W = H + 1
+    assert {"mg/collect/W2", "mg/collect/W6"} <= set(_status(outcomes))
+    assert json.loads((run / "mg" / "data-W6" / "meta.json").read_text())["window"] == 6
+    calls = {(c["reward"].split(":")[0], c["horizon"]): c["signal_window"] for c in _calls(run)}
+    assert calls[("stl", 1)] == calls[("stl", 5)] == "tied"
+    assert calls[("heuristic", None)] == "fixed"  # the baseline reads no window statistics of ours
+    assert "tied to the robustness horizon, W = H + 1" in report.read_text()
+    with pytest.raises(PipelineError, match="signal window"):
+        _cfg(tmp_path, signal_window="loose")
 
 
 def test_qwen_with_a_given_spec_source(tmp_path):

@@ -114,6 +114,24 @@ def test_cli_dry_run_prints_the_resolved_stl_reward_config(capsys):
     assert rc["group_semantics"] == "softmin:5"
 
 
+@pytest.mark.parametrize("overrides, message", [
+    ({"signal_window": "loose"}, "signal_window='loose'"),
+    ({"signal_window": 0}, "signal_window=0"),
+    ({"signal_window": "tied", "env_overrides": {"window": 5}}, "conflicts with env_overrides"),
+])
+def test_bad_signal_window_is_a_typed_error(overrides, message):
+
+    with pytest.raises(TrainConfigError, match=message):
+        preset("smoke", **overrides)
+
+
+def test_cli_signal_window_reaches_the_config(capsys):
+    assert main(["train", "--signal-window", "tied", "--horizon", "5", "--out", "unused", "--dry-run"]) == 0
+    assert json.loads(capsys.readouterr().out)["train"]["signal_window"] == "tied"
+    assert main(["train", "--signal-window", "14", "--out", "unused", "--dry-run"]) == 0
+    assert json.loads(capsys.readouterr().out)["train"]["signal_window"] == 14
+
+
 @pytest.mark.parametrize("option, message", [
     ("weights.gait=1", "'gait' is not one of safety, tracking, pattern"),
     ("beta=5", "unknown reward option 'beta'"),

@@ -63,3 +63,23 @@ def test_domain_randomisation_keys_come_from_the_run_seed():
     _fixed_key_randomization(fake, None, brax_keys_a, seed=8)
     np.testing.assert_array_equal(seen[0], seen[1])  # brax's per-call key does not matter
     assert seen[0].shape == (4, 2) and not np.array_equal(seen[0], seen[2])  # the run's seed does
+
+
+def test_signal_window_tied_to_the_horizon_or_given():
+    tied = make_env(preset("smoke", horizon=7, signal_window="tied"), 0, reward=ZeroReward())
+    assert tied.env.config.window == 8  # H + 1
+    fixed = make_env(preset("smoke", horizon=7), 0, reward=ZeroReward())
+    assert fixed.env.config.window == 20
+    given = make_env(preset("smoke", signal_window=12), 0, reward=ZeroReward())
+    assert given.env.config.window == given.eval_env.config.window == 12
+
+
+def test_window_warning_when_the_spec_set_was_fitted_with_another_window():
+    from specloco.rewards.registry import make_reward
+    from specloco.train.ppo import window_warning
+
+    reward = make_reward("stl:human-mg-fitted", "mg", horizon=10)
+    assert reward.spec_set.metadata["fit"]["signal_window"] == 20
+    assert window_warning(reward, 20) is None
+    msg = window_warning(reward, 11)
+    assert "W = 20" in msg and "W = 11" in msg and "duty_factor" in msg and "--signal-window 11" in msg

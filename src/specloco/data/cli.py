@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from specloco.data.dataset import load_dataset, summarize_dataset
+from specloco.vocab import DEFAULT_SIGNAL_WINDOW
 
 
 def register(subparsers) -> None:
@@ -23,6 +24,9 @@ def register(subparsers) -> None:
                      help="override a regime's commanded-vx band, e.g. trot=0.8,1.4 (repeatable)")
     col.add_argument("--batch", type=int, default=None,
                      help="trajectories simulated in parallel (default: all of a regime at once)")
+    col.add_argument("--signal-window", type=int, default=DEFAULT_SIGNAL_WINDOW, metavar="W",
+                     help=f"control steps behind the window statistics (duty factor, flight share, sync errors); "
+                          f"train with the same W (default {DEFAULT_SIGNAL_WINDOW})")
     col.add_argument("--out", required=True, metavar="DATA_DIR", help="output folder (must not exist)")
     col.add_argument("--force", action="store_true", help="replace DATA_DIR if it exists")
     col.set_defaults(func=_collect)
@@ -61,7 +65,7 @@ def _collect(args) -> int:
 
     config = CollectConfig(
         expert=args.expert, setting=args.setting, regime=args.regime, trajectories=args.trajectories,
-        steps=args.steps, seed=args.seed, bands=parse_bands(args.band), batch=args.batch,
+        steps=args.steps, seed=args.seed, bands=parse_bands(args.band), batch=args.batch, window=args.signal_window,
     )
     path = collect(config, args.out, overwrite=args.force, progress=True)
     ds = load_dataset(path)

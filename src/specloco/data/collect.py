@@ -47,7 +47,7 @@ import numpy as np
 
 from specloco._io import sha256_file
 from specloco.data.dataset import REGIMES, DatasetError, RegimeData, SignalInfo, build_meta, write_dataset
-from specloco.vocab import REGIME_SPANS, REGIME_THRESHOLDS, SettingError, normalize_setting
+from specloco.vocab import DEFAULT_SIGNAL_WINDOW, REGIME_SPANS, REGIME_THRESHOLDS, SettingError, normalize_setting
 
 _LO, _HI = REGIME_THRESHOLDS
 DEFAULT_BANDS: dict[str, tuple[float, float]] = {
@@ -78,6 +78,8 @@ class CollectConfig:
         seed: base seed.
         bands: per-regime overrides of :data:`DEFAULT_BANDS`.
         batch: trajectories simulated in parallel (None: all at once).
+        window: W, control steps of the contact window behind the window statistics (duty factor,
+            flight share, sync errors); training must use the same W for fitted thresholds to apply.
     """
 
     expert: str = "scripted"
@@ -88,6 +90,7 @@ class CollectConfig:
     seed: int = 0
     bands: Mapping[str, tuple[float, float]] = dataclasses.field(default_factory=dict)
     batch: int | None = None
+    window: int = DEFAULT_SIGNAL_WINDOW
 
     def regimes(self) -> tuple[str, ...]:
         if self.regime == "all":
@@ -106,6 +109,8 @@ class CollectConfig:
                 raise CollectError(f"--{name} must be an integer >= {low}, got {value!r}")
         if self.batch is not None and (not isinstance(self.batch, int) or self.batch < 1):
             raise CollectError(f"--batch must be a positive integer, got {self.batch!r}")
+        if isinstance(self.window, bool) or not isinstance(self.window, int) or self.window < 1:
+            raise CollectError(f"--signal-window must be an integer >= 1, got {self.window!r}")
         try:
             normalize_setting(self.setting)
         except SettingError as err:
@@ -191,11 +196,12 @@ def make_expert(spec: str):
 # The batched rollout.
 
 
-def _env_config(setting: str):
+def _env_config(setting: str, window: int = DEFAULT_SIGNAL_WINDOW):
     from specloco.env import joystick
 
     cfg = joystick.default_config(setting)
-    return joystick.override_config(cfg, {"noise.obs": 0.0, "push.enabled": False, "dr.enabled": False})
+    return joystick.override_config(cfg, {"noise.obs": 0.0, "push.enabled": False, "dr.enabled": False,
+                                          "window": window})
 
 
 def _build_runner(env, kind: str, expert, batch: int, chunk: int) -> tuple[Callable, Callable]:
@@ -289,7 +295,7 @@ def collect_arrays(
 
     kind, expert_obj, expert_meta = make_expert(config.expert) if expert is None else expert
     if env is None:
-        env = BarkourJoystick(_env_config(config.setting))
+        env = BarkourJoystick(_env_config(config.setting, config.window))
     regimes = config.regimes()
     n = config.trajectories
     cmds, seeds, labels = [], [], []
@@ -387,6 +393,7 @@ def collect(config: CollectConfig, out: str | os.PathLike, *, overwrite: bool = 
             "domain_randomization": False,
             "pushes": False,
             "obs_noise": 0.0,
+            "signal_window": int(env.config.window),
             "frozen_after_done": True,
             "env_config": _jsonable(config_dict(env.config)),
         },

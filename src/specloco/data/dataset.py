@@ -180,6 +180,13 @@ class Dataset:
     def signal_shapes(self) -> dict[str, tuple[int, ...]]:
         return {n: s.shape for n, s in self.signal_info.items()}
 
+    @property
+    def signal_window(self) -> int | None:
+        """W of the window statistics at collection (``meta.collection``), None if not recorded."""
+        collection = self.meta.get("collection") or {}
+        w = collection.get("signal_window", (collection.get("env_config") or {}).get("window"))
+        return int(w) if w is not None else None
+
     def regime(self, name: str) -> RegimeData:
         if name not in self.regimes:
             have = ", ".join(self.regimes) or "none"

@@ -37,11 +37,12 @@ import numpy as np
 
 from specloco.env import SignalError
 from specloco.robot import constants as C
+from specloco.vocab import DEFAULT_SIGNAL_WINDOW
 
 CONTACT_THRESHOLD: float = 1e-3
 """A foot is in contact when its sphere bottom is below this height (m)."""
 
-DEFAULT_WINDOW: int = 20
+DEFAULT_WINDOW: int = DEFAULT_SIGNAL_WINDOW
 """Default window length W in control steps (0.4 s)."""
 
 Kind = Literal["step", "window"]

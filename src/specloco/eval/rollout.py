@@ -47,7 +47,7 @@ import numpy as np
 from specloco._io import sha256_file
 from specloco.eval.errors import EvalError
 from specloco.eval.metrics import EvalResult, MetricsConfig, RolloutTrace, SpeedResult, evaluate_speed, robot_mass
-from specloco.vocab import REGIME_THRESHOLDS, SETTINGS, normalize_setting, regime_of  # regime_of: re-exported
+from specloco.vocab import DEFAULT_HORIZON, REGIME_THRESHOLDS, SETTINGS, normalize_setting, regime_of  # regime_of: re-exported
 
 PAPER_SPEEDS: tuple[float, ...] = (0.3, 0.5, 0.7, 1.0, 1.3, 1.6, 1.9, 2.0, 2.1)
 """The paper's commanded forward speeds (m/s)."""
@@ -487,7 +487,7 @@ class SpecRobustness:
             raise EvalError(f"--spec-set {ref}: a spec set for setting {ss.setting!r}, but the evaluation is {setting!r}")
         shapes = {n: tuple(s.shape) for n, s in SIGNALS.items()}
         validate_spec_set(ss, shapes)
-        h = int(horizon) if horizon is not None else (int(ss.horizon) if ss.horizon is not None else 10)
+        h = int(horizon) if horizon is not None else (int(ss.horizon) if ss.horizon is not None else DEFAULT_HORIZON)
         specs = []
         for sp in ss.active_specs:
             try:

@@ -44,9 +44,8 @@ from specloco.stl import ast
 from specloco.stl.errors import SpecError, UnknownSignalError
 from specloco.stl.printer import format_node
 from specloco.stl.specset import ParamRule, Spec, SpecSet, validate_spec_set
-from specloco.vocab import GAITS
+from specloco.vocab import DEFAULT_HORIZON, GAITS
 
-DEFAULT_HORIZON = 10
 DEFAULT_WARMUP = 50
 """Control steps dropped at the start of every trajectory (the paper drops the first 50 of 500)."""
 
@@ -583,6 +582,7 @@ def fit_spec_set(spec_set: SpecSet, dataset: Dataset, config: FitConfig = FitCon
         "data_path": str(dataset.path),
         "expert": dict(dataset.meta.get("expert") or {}),
         "regimes": {r: d.num_trajectories for r, d in dataset.regimes.items()},
+        "signal_window": dataset.signal_window,
         "upper_q": config.upper_q,
         "lower_q": config.lower_q,
         "horizon": horizon,

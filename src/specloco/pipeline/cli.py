@@ -35,6 +35,10 @@ def register(subparsers) -> None:
     p.add_argument("--windows", default=None, metavar="H,H,...",
                    help="train each STL method per robustness horizon H (e.g. 1,5,10,20,30) and report the H chosen "
                    "on validation seeds; default: each spec set's own H")
+    p.add_argument("--signal-window", default="fixed", metavar="fixed|tied|N",
+                   help="window of the window statistics (duty factor, flight share, sync errors) for the STL "
+                   "methods: fixed (20 steps, default), tied (H + 1 per window H: expert data collected, fitted "
+                   "and trained with it, as the paper's code sized them by H) or N steps")
     p.add_argument("--seeds", type=int, default=1, help="training seeds per method, pooled in evaluation (default 1)")
     p.add_argument("--seed", type=int, default=0, help="base seed (default 0)")
     p.add_argument("--spec", action="append", default=[], metavar="METHOD=FILE",
@@ -68,6 +72,7 @@ def _run(args: argparse.Namespace) -> int:
         out=args.out, preset=args.preset, settings=SETTINGS if args.setting == "both" else (args.setting,),
         methods=tuple(m.strip() for m in args.methods.split(",") if m.strip()),
         windows=_ints(args.windows, "--windows") if args.windows else None, seeds=args.seeds, seed=args.seed,
+        signal_window=int(args.signal_window) if args.signal_window.isdigit() else args.signal_window,
         specs=specs, train_steps=args.train_steps, train_envs=args.train_envs,
         speeds=parse_speeds(args.speeds) if args.speeds else None, rollouts=args.rollouts, eval_steps=args.eval_steps,
         video=not args.no_video)

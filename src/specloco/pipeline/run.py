@@ -54,6 +54,7 @@ from typing import Any
 from specloco.errors import SpeclocoError
 from specloco.pipeline.manifest import Manifest, content_hash, hash_inputs
 from specloco.train import rundir
+from specloco.vocab import DEFAULT_HORIZON, DEFAULT_SIGNAL_WINDOW, SettingError, resolve_signal_window
 
 
 class PipelineError(SpeclocoError):
@@ -65,7 +66,6 @@ STL_METHODS: tuple[str, ...] = ("human", "gpt55", "qwen")
 SOURCE_METHODS: tuple[str, ...] = STL_METHODS + ("t2r",)  # the methods ``--spec METHOD=FILE`` applies to
 BUNDLED_SPECS: dict[str, str] = {"human": "human-{s}", "gpt55": "paper-gpt55-{s}"}
 VALIDATION_SEED_OFFSET = 1000
-DEFAULT_HORIZON = 10
 
 
 def display_name(method: str, setting: str, *, supplied: bool = False) -> str:
@@ -135,6 +135,8 @@ class RunConfig:
       settings: ``ga`` and/or ``mg``.
       methods: subset of :data:`ALL_METHODS`, in table order.
       windows: robustness horizons H to train each STL method with (None: the spec set's own H, else 10).
+      signal_window: W of the window statistics for the STL methods: ``fixed`` (20), ``tied`` (H + 1 for
+        each H: the expert data is collected, fitted and trained with that W) or an integer N.
       seeds: training seeds per method (seeds ``seed`` .. ``seed + seeds − 1``), pooled in evaluation.
       seed: base seed (training seeds, evaluation seed; validation uses ``seed + 1000``).
       specs: method -> source overriding the bundled one: for an STL method a spec-set YAML or a recorded
@@ -152,6 +154,7 @@ class RunConfig:
     settings: tuple[str, ...] = ("mg",)
     methods: tuple[str, ...] = ALL_METHODS
     windows: tuple[int, ...] | None = None
+    signal_window: str | int = "fixed"
     seeds: int = 1
     seed: int = 0
     specs: Mapping[str, str] = dataclasses.field(default_factory=dict)
@@ -168,6 +171,10 @@ class RunConfig:
     def __post_init__(self) -> None:
         if self.preset not in PRESETS:
             raise PipelineError(f"unknown preset {self.preset!r}; use one of {', '.join(PRESETS)}")
+        try:
+            resolve_signal_window(self.signal_window, 0)
+        except SettingError as err:
+            raise PipelineError(f"--signal-window: {err}") from None
         if not self.settings or any(s not in ("ga", "mg") for s in self.settings):
             raise PipelineError(f"--setting must be ga, mg or both, got {','.join(self.settings) or 'nothing'}")
         bad = [m for m in self.methods if m not in ALL_METHODS]
@@ -241,11 +248,12 @@ class Stages:
             raise PipelineError(f"spec source {source}: a spec set for setting {ss.setting!r}, not {setting!r}")
         save_spec_set(ss, out)
 
-    def collect(self, setting: str, out: Path, *, trajectories: int, steps: int, seed: int) -> None:
+    def collect(self, setting: str, out: Path, *, trajectories: int, steps: int, seed: int,
+                window: int = DEFAULT_SIGNAL_WINDOW) -> None:
         from specloco.data.collect import CollectConfig, collect
 
-        collect(CollectConfig(expert="scripted", setting=setting, trajectories=trajectories, steps=steps, seed=seed),
-                out, overwrite=True, progress=True)
+        collect(CollectConfig(expert="scripted", setting=setting, trajectories=trajectories, steps=steps, seed=seed,
+                              window=window), out, overwrite=True, progress=True)
 
     def fit(self, spec: Path, data: Path, out: Path, *, horizon: int, warmup: int) -> None:
         from specloco.data.dataset import load_dataset
@@ -484,26 +492,33 @@ class Runner:
         self._write_summary()
         return report, list(self.outcomes.values())
 
-    def _setting(self, s: str) -> tuple[list[Path], list[Path], list[Path]]:
+    def _collect(self, s: str, window: int) -> tuple[Path, str]:
+        """The expert data of setting ``s`` with signal window ``window`` (collected once): (folder, stage key)."""
         cfg, sc = self.cfg, self.cfg.scale
-        base = self.root / s
-        data = base / "data"
-        need_data = any(m in STL_METHODS for m in cfg.methods)
-        collect_key = f"{s}/collect"
-        if need_data:
+        default = window == DEFAULT_SIGNAL_WINDOW
+        data = self.root / s / ("data" if default else f"data-W{window}")
+        key = f"{s}/collect" + ("" if default else f"/W{window}")
+        if key not in self.outcomes:
             from specloco.experts import scripted
 
-            self.stage(collect_key, {"setting": s, "trajectories": sc.collect_trajectories, "steps": sc.collect_steps,
-                                     "seed": cfg.seed, "expert": "scripted",
-                                     "expert_params": content_hash(scripted.PARAMS_PATH), "version": _version()},
-                       [data], lambda same: self.stages.collect(s, data, trajectories=sc.collect_trajectories,
-                                                                steps=sc.collect_steps, seed=cfg.seed),
-                       label=f"{s}: collect expert data ({sc.collect_trajectories} x {sc.collect_steps} steps per regime)")
+            inputs = {"setting": s, "trajectories": sc.collect_trajectories, "steps": sc.collect_steps,
+                      "seed": cfg.seed, "expert": "scripted", "expert_params": content_hash(scripted.PARAMS_PATH),
+                      "version": _version()}
+            if not default:
+                inputs["signal_window"] = window
+            self.stage(key, inputs, [data], lambda same: self.stages.collect(
+                s, data, trajectories=sc.collect_trajectories, steps=sc.collect_steps, seed=cfg.seed, window=window),
+                label=f"{s}: collect expert data ({sc.collect_trajectories} x {sc.collect_steps} steps per regime"
+                      + ("" if default else f", signal window {window}") + ")")
+        return data, key
+
+    def _setting(self, s: str) -> tuple[list[Path], list[Path], list[Path]]:
+        cfg = self.cfg
         main_evals, ablation, runs = [], [], []
         for m in cfg.methods:
             name = display_name(m, s, supplied=m in cfg.specs)
             try:
-                ev, abl, rs = self._method(s, m, name, data, collect_key)
+                ev, abl, rs = self._method(s, m, name)
             except KeyboardInterrupt:
                 raise
             except Exception as err:  # noqa: BLE001 - a bug in one method's chain must not stop the others
@@ -517,7 +532,7 @@ class Runner:
             runs += rs
         return main_evals, ablation, runs
 
-    def _method(self, s: str, m: str, name: str, data: Path, collect_key: str):
+    def _method(self, s: str, m: str, name: str):
         """Run one method's chain; returns (main eval dir or None, ablation eval dirs, training run dirs)."""
         cfg, sc = self.cfg, self.cfg.scale
         base = self.root / s
@@ -574,6 +589,7 @@ class Runner:
                 return None, [], []
             windows = list(cfg.windows) if cfg.windows else [_spec_horizon(spec_yaml)]
             for h in windows:
+                data, collect_key = self._collect(s, resolve_signal_window(cfg.signal_window, h))
                 fitted = base / "specs" / f"{m}.H{h}.fitted.yaml"
                 filtered = base / "specs" / f"{m}.H{h}.filtered.yaml"
                 report = base / "specs" / f"{m}.H{h}.filtered.md"
@@ -668,6 +684,8 @@ class Runner:
                 over["eval_every"] = max(1, min(int(over["eval_every"]), self.cfg.train_steps))
         if self.cfg.train_envs:
             over["num_envs"] = self.cfg.train_envs
+        if horizon is not None:  # STL methods: window statistics follow --signal-window (fit data matches)
+            over["signal_window"] = self.cfg.signal_window
         cfg = preset(sc.train_preset, reward=reward, setting=setting, seed=seed, horizon=horizon, **over)
         return tconfig.to_dict(cfg)
 
@@ -743,7 +761,12 @@ class Runner:
         sc = self.cfg.scale
         out = self.root / "report"
         existing_runs = [r for r in runs if (r / rundir.METRICS_FILE).is_file()]
-        notes = list(self.notes)
+        sw = self.cfg.signal_window
+        notes = list(self.notes) + [
+            "Signal windows of the STL methods: " + (
+                f"fixed, W = {DEFAULT_SIGNAL_WINDOW} steps" if sw == "fixed" else
+                "tied to the robustness horizon, W = H + 1 (expert data collected with each W)" if sw == "tied" else
+                f"W = {sw} steps") + " (window statistics: duty factor, flight share, sync errors)"]
         for o in self.outcomes.values():
             rec = self.manifest.get(o.key) or {}
             if o.ok and rec.get("resumed_from") is not None:

@@ -38,7 +38,7 @@ import jax.numpy as jnp
 
 from specloco.rewards.base import RewardError
 from specloco.stl import Semantics, SpecSet, compile_spec, validate_spec_set
-from specloco.vocab import GAITS, GROUPS
+from specloco.vocab import DEFAULT_HORIZON, GAITS, GROUPS
 
 _LOG_CLIP = 1e3
 
@@ -125,7 +125,7 @@ class STLReward:
         specs = spec_set.active_specs
         if not specs:
             raise RewardError(f"spec set {spec_set.name!r} has no active specs (all were dropped by the filter)")
-        horizon = config.horizon if config.horizon is not None else (spec_set.horizon if spec_set.horizon is not None else 10)
+        horizon = config.horizon if config.horizon is not None else (spec_set.horizon if spec_set.horizon is not None else DEFAULT_HORIZON)
         self.horizon = horizon
         self.spec_set = spec_set
         self.specs = specs

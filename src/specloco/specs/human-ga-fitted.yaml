@@ -26,11 +26,12 @@ metadata:
       walking_trot: 50
       trot: 50
       bound: 50
+    signal_window: 20
     upper_q: 0.95
     lower_q: 0.05
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:30+00:00'
+    date: '2026-12-16T15:52:46+00:00'
   filter:
     rule: median >= 0
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
@@ -47,7 +48,7 @@ metadata:
     - vx_tracking
     - vy_tracking
     dropped: []
-    date: '2026-12-16T15:08:30+00:00'
+    date: '2026-12-16T15:52:46+00:00'
 specs:
 - name: torque_limit
   group: safety
@@ -86,7 +87,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:30+00:00'
+    date: '2026-12-16T15:52:46+00:00'
 - name: roll_limit
   group: safety
   mode: null
@@ -109,7 +110,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:30+00:00'
+        date: '2026-12-16T15:52:46+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -139,7 +140,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:30+00:00'
+    date: '2026-12-16T15:52:46+00:00'
 - name: pitch_limit
   group: safety
   mode: null
@@ -162,7 +163,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:30+00:00'
+        date: '2026-12-16T15:52:46+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -192,7 +193,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:30+00:00'
+    date: '2026-12-16T15:52:46+00:00'
 - name: com_height_min
   group: safety
   mode: null
@@ -215,7 +216,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:30+00:00'
+        date: '2026-12-16T15:52:46+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -245,7 +246,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:30+00:00'
+    date: '2026-12-16T15:52:46+00:00'
 - name: support_contacts
   group: safety
   mode: null
@@ -268,7 +269,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:30+00:00'
+        date: '2026-12-16T15:52:46+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -298,7 +299,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:30+00:00'
+    date: '2026-12-16T15:52:46+00:00'
     flags:
     - degenerate
 - name: vx_tracking
@@ -323,7 +324,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:30+00:00'
+        date: '2026-12-16T15:52:46+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -353,7 +354,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:30+00:00'
+    date: '2026-12-16T15:52:46+00:00'
 - name: vy_tracking
   group: tracking
   mode: null
@@ -376,7 +377,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:30+00:00'
+        date: '2026-12-16T15:52:46+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -406,4 +407,4 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:30+00:00'
+    date: '2026-12-16T15:52:46+00:00'

@@ -28,11 +28,12 @@ metadata:
       walking_trot: 50
       trot: 50
       bound: 50
+    signal_window: 20
     upper_q: 0.95
     lower_q: 0.05
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
   filter:
     rule: median >= 0
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
@@ -59,7 +60,7 @@ metadata:
     - bound_alternation
     - bound_flight
     dropped: []
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 specs:
 - name: torque_limit
   group: safety
@@ -99,7 +100,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: roll_limit
   group: safety
   mode: null
@@ -122,7 +123,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         per_regime:
           walking_trot: 0.14106681048870082
           trot: 0.07691849768161774
@@ -158,7 +159,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: pitch_limit
   group: safety
   mode: null
@@ -181,7 +182,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         per_regime:
           walking_trot: 0.07100162282586098
           trot: 0.04617609623819589
@@ -217,7 +218,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: com_height_min
   group: safety
   mode: null
@@ -240,7 +241,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         per_regime:
           walking_trot: 0.25363277494907377
           trot: 0.23725688010454177
@@ -276,7 +277,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: support_contacts
   group: safety
   mode: null
@@ -299,7 +300,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         per_regime:
           walking_trot: 2.0
           trot: 2.0
@@ -335,7 +336,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
     flags:
     - at_extreme
 - name: vx_tracking
@@ -360,7 +361,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         per_regime:
           walking_trot: 0.08297589719295499
           trot: 0.21734519600868224
@@ -396,7 +397,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: vy_tracking
   group: tracking
   mode: null
@@ -419,7 +420,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         per_regime:
           walking_trot: 0.1402529381215572
           trot: 0.20992786139249803
@@ -455,7 +456,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: walk_duty
   group: pattern
   mode: walking_trot
@@ -476,7 +477,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
     duty_walk_max:
       value: 0.8500000238418579
@@ -492,7 +493,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -512,7 +513,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: walk_support
   group: pattern
   mode: walking_trot
@@ -533,7 +534,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -553,7 +554,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: walk_no_flight
   group: pattern
   mode: walking_trot
@@ -574,7 +575,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: true
   status: active
   filter:
@@ -594,7 +595,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -618,7 +619,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -638,7 +639,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: trot_diag_sync
   group: pattern
   mode: trot
@@ -659,7 +660,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -679,7 +680,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: trot_duty
   group: pattern
   mode: trot
@@ -700,7 +701,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
     duty_trot_max:
       value: 0.6000000238418579
@@ -716,7 +717,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -736,7 +737,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: bound_front_sync
   group: pattern
   mode: bound
@@ -757,7 +758,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -777,7 +778,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: bound_hind_sync
   group: pattern
   mode: bound
@@ -798,7 +799,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -818,7 +819,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
     flags:
     - degenerate
 - name: bound_alternation
@@ -841,7 +842,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
     hind_pair_bound_min:
       value: 0.20000000298023224
@@ -857,7 +858,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -877,7 +878,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
     flags:
     - degenerate
 - name: bound_flight
@@ -900,7 +901,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: true
   status: active
   filter:
@@ -920,6 +921,6 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
     flags:
     - at_extreme

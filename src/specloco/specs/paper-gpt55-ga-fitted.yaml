@@ -50,11 +50,12 @@ metadata:
       walking_trot: 50
       trot: 50
       bound: 50
+    signal_window: 20
     upper_q: 0.95
     lower_q: 0.05
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:31+00:00'
+    date: '2026-12-16T15:52:47+00:00'
   filter:
     rule: median >= 0
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
@@ -70,7 +71,7 @@ metadata:
     - body_tilt_bound
     - stance_contact_count_bounds
     dropped: []
-    date: '2026-12-16T15:08:31+00:00'
+    date: '2026-12-16T15:52:47+00:00'
 specs:
 - name: forward_velocity_tracking
   group: tracking
@@ -95,7 +96,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:31+00:00'
+        date: '2026-12-16T15:52:47+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -125,7 +126,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:31+00:00'
+    date: '2026-12-16T15:52:47+00:00'
 - name: lateral_velocity_tracking
   group: tracking
   mode: null
@@ -149,7 +150,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:31+00:00'
+        date: '2026-12-16T15:52:47+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -179,7 +180,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:31+00:00'
+    date: '2026-12-16T15:52:47+00:00'
 - name: yaw_rate_tracking
   group: tracking
   mode: null
@@ -203,7 +204,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:31+00:00'
+        date: '2026-12-16T15:52:47+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -233,7 +234,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:31+00:00'
+    date: '2026-12-16T15:52:47+00:00'
 - name: base_height_bounds
   group: safety
   mode: null
@@ -258,7 +259,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:31+00:00'
+        date: '2026-12-16T15:52:47+00:00'
         at_data_extreme: false
     z_min:
       value: 0.24223761558532714
@@ -276,7 +277,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:31+00:00'
+        date: '2026-12-16T15:52:47+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -306,7 +307,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:31+00:00'
+    date: '2026-12-16T15:52:47+00:00'
 - name: body_tilt_bound
   group: safety
   mode: null
@@ -330,7 +331,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:31+00:00'
+        date: '2026-12-16T15:52:47+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -360,7 +361,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:31+00:00'
+    date: '2026-12-16T15:52:47+00:00'
 - name: stance_contact_count_bounds
   group: safety
   mode: null
@@ -385,7 +386,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:31+00:00'
+        date: '2026-12-16T15:52:47+00:00'
         at_data_extreme: true
     n_contact_min:
       value: 2.0
@@ -403,7 +404,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:31+00:00'
+        date: '2026-12-16T15:52:47+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -433,7 +434,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:31+00:00'
+    date: '2026-12-16T15:52:47+00:00'
     flags:
     - degenerate
     - at_extreme

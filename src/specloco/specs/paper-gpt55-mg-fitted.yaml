@@ -108,11 +108,12 @@ metadata:
       walking_trot: 50
       trot: 50
       bound: 50
+    signal_window: 20
     upper_q: 0.95
     lower_q: 0.05
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
   filter:
     rule: median >= 0
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
@@ -150,7 +151,7 @@ metadata:
     - bound_duty_factor_range
     - bound_swing_clearance
     dropped: []
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 specs:
 - name: bounded_roll
   group: safety
@@ -175,7 +176,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         per_regime:
           walking_trot: 0.14106681048870082
           trot: 0.07691849768161774
@@ -211,7 +212,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: bounded_pitch
   group: safety
   mode: null
@@ -235,7 +236,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         per_regime:
           walking_trot: 0.07100162282586098
           trot: 0.04617609623819589
@@ -271,7 +272,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: bounded_base_height
   group: safety
   mode: null
@@ -296,7 +297,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         per_regime:
           walking_trot: 0.2815021201968193
           trot: 0.2556515172123909
@@ -319,7 +320,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         per_regime:
           walking_trot: 0.2590263783931732
           trot: 0.24008456543087958
@@ -355,7 +356,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: bounded_joint_torque
   group: safety
   mode: null
@@ -379,7 +380,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         per_regime:
           walking_trot: 13.671698760986327
           trot: 18.0
@@ -415,7 +416,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
     flags:
     - at_extreme
 - name: bounded_slip
@@ -441,7 +442,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         per_regime:
           walking_trot: 1.0182986676692962
           trot: 1.6355684161186206
@@ -477,7 +478,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: bounded_smoothness
   group: safety
   mode: null
@@ -504,7 +505,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         per_regime:
           walking_trot: 1.410875034332275
           trot: 5.20516083240509
@@ -539,7 +540,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: bounded_velocity_tracking_error
   group: tracking
   mode: null
@@ -564,7 +565,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         per_regime:
           walking_trot: 0.15348109900951384
           trot: 0.2543255537748336
@@ -600,7 +601,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: minimum_support_for_walk
   group: safety
   mode: walking_trot
@@ -622,7 +623,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: true
   status: active
   filter:
@@ -642,7 +643,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -667,7 +668,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: true
   status: active
   filter:
@@ -687,7 +688,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -712,7 +713,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -732,7 +733,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: walk_duty_factor_range
   group: pattern
   mode: walking_trot
@@ -754,7 +755,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
     df_walk_min:
       value: 0.6875
@@ -770,7 +771,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -790,7 +791,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: walk_swing_clearance
   group: pattern
   mode: walking_trot
@@ -812,7 +813,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: true
   status: active
   filter:
@@ -832,7 +833,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -857,7 +858,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: true
   status: active
   filter:
@@ -877,7 +878,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -902,7 +903,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -922,7 +923,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: high_two_contact_fraction
   group: pattern
   mode: trot
@@ -944,7 +945,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -964,7 +965,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: low_diagonal_pair_sync_error
   group: pattern
   mode: trot
@@ -986,7 +987,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -1006,7 +1007,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: trot_duty_factor_range
   group: pattern
   mode: trot
@@ -1028,7 +1029,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
     df_trot_min:
       value: 0.5375000238418579
@@ -1044,7 +1045,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -1064,7 +1065,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: trot_swing_clearance
   group: pattern
   mode: trot
@@ -1086,7 +1087,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -1106,7 +1107,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: bounded_bound_pitch
   group: safety
   mode: bound
@@ -1128,7 +1129,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -1148,7 +1149,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: bounded_bound_base_height
   group: safety
   mode: bound
@@ -1171,7 +1172,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
     h_base_bound_min:
       value: 0.2512738943099976
@@ -1187,7 +1188,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -1207,7 +1208,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: front_pair_synchronization
   group: pattern
   mode: bound
@@ -1229,7 +1230,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -1249,7 +1250,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: hind_pair_synchronization
   group: pattern
   mode: bound
@@ -1271,7 +1272,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -1291,7 +1292,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
     flags:
     - degenerate
 - name: front_hind_phase_offset
@@ -1316,7 +1317,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
     phi_bound_min:
       value: 0.15000000596046448
@@ -1332,7 +1333,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -1352,7 +1353,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
     flags:
     - degenerate
 - name: front_pair_contact_fraction
@@ -1376,7 +1377,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -1396,7 +1397,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: hind_pair_contact_fraction
   group: pattern
   mode: bound
@@ -1418,7 +1419,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -1438,7 +1439,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
 - name: bound_flight_fraction
   group: pattern
   mode: bound
@@ -1461,7 +1462,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: true
   status: active
   filter:
@@ -1481,7 +1482,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
     flags:
     - at_extreme
 - name: bound_duty_factor_range
@@ -1505,7 +1506,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
     df_bound_min:
       value: 0.5249999761581421
@@ -1521,7 +1522,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: false
   status: active
   filter:
@@ -1541,7 +1542,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
     flags:
     - degenerate
 - name: bound_swing_clearance
@@ -1565,7 +1566,7 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:08:52+00:00'
+        date: '2026-12-16T15:53:08+00:00'
         at_data_extreme: true
   status: active
   filter:
@@ -1585,7 +1586,7 @@ specs:
     data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:08:52+00:00'
+    date: '2026-12-16T15:53:08+00:00'
     flags:
     - degenerate
     - at_extreme

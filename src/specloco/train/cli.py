@@ -39,6 +39,9 @@ def register(subparsers) -> None:
     p.add_argument("--seed", type=int, default=None, help="PRNG seed (default 0)")
     p.add_argument("--horizon", type=int, default=None, help="STL robustness horizon H (default: the spec set's)")
     p.add_argument("--eval-every", type=int, default=None, help="env steps between evaluations/checkpoints")
+    p.add_argument("--signal-window", default=None, metavar="fixed|tied|N",
+                   help="W of the window statistics (duty factor, flight share, sync errors): fixed (20, default), "
+                        "tied (H + 1, follows --horizon) or N steps; fit the spec set on data collected with the same W")
     p.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
                    help="any training-config field, e.g. --set learning_rate=1e-4 (VALUE is YAML; repeatable)")
     p.add_argument("--reward-set", action="append", default=[], metavar="KEY=VALUE",
@@ -100,6 +103,8 @@ def _overrides(args: argparse.Namespace) -> dict[str, Any]:
         ov["horizon"] = args.horizon
     if args.eval_every is not None:
         ov["eval_every"] = args.eval_every
+    if args.signal_window is not None:
+        ov["signal_window"] = int(args.signal_window) if args.signal_window.isdigit() else args.signal_window
     ov.update(_parse_pairs(args.set, "--set"))
     env = _parse_pairs(args.env_set, "--env-set")
     if env:

@@ -86,6 +86,11 @@ class TrainConfig:
       seed: PRNG seed (a resumed segment k uses ``seed + k``).
       horizon: robustness horizon H substituted into an STL spec set's symbolic windows (None: the
         spec set's own).
+      signal_window: W of the window statistics (duty factor, flight share, sync errors): ``fixed``
+        (the env's, 20 steps unless ``env_overrides`` sets ``window``), ``tied`` (H + 1, following the
+        robustness horizon, as the paper's code did) or an integer N. Fitted thresholds hold for the W
+        their expert data was collected with (``specloco collect --signal-window``); training warns
+        when they differ.
       curriculum_stage_steps: env steps (all envs together) per curriculum stage when the env's
         curriculum is on; None: the budget split evenly over the stages (resolved when a run starts
         and kept on resume, so the curriculum follows training progress).
@@ -123,6 +128,7 @@ class TrainConfig:
     log_training_metrics: bool = False
     seed: int = 0
     horizon: int | None = None
+    signal_window: str | int = "fixed"
     curriculum_stage_steps: int | None = None
     domain_randomization: bool = True
     env_overrides: Mapping[str, Any] = field(default_factory=dict)
@@ -176,6 +182,12 @@ def validate(cfg: TrainConfig) -> None:
                "must be a non-empty list of positive layer widths")
     _check(cfg.horizon is None or (isinstance(cfg.horizon, int) and cfg.horizon >= 1), "horizon", cfg.horizon,
            "must be an integer >= 1 or null")
+    try:
+        vocab.resolve_signal_window(cfg.signal_window, 0)
+    except vocab.SettingError as err:
+        raise TrainConfigError(f"training config signal_window={cfg.signal_window!r}: {err}") from None
+    _check(cfg.signal_window == "fixed" or "window" not in cfg.env_overrides, "signal_window", cfg.signal_window,
+           "conflicts with env_overrides' 'window'; set one of them")
     _check(cfg.curriculum_stage_steps is None or cfg.curriculum_stage_steps >= 1, "curriculum_stage_steps",
            cfg.curriculum_stage_steps, "must be >= 1 or null")
     _check(isinstance(cfg.env_overrides, Mapping), "env_overrides", cfg.env_overrides, "must be a mapping")
@@ -233,6 +245,10 @@ def _coerce(name: str, value: Any, default: Any, where: str) -> Any:
         if name in _OPTIONAL:
             return None
         raise TrainConfigError(f"{where}: field {name!r} may not be null")
+    if name == "signal_window":
+        if isinstance(value, bool) or not isinstance(value, (str, int)):
+            raise TrainConfigError(f"{where}: field 'signal_window' expects 'fixed', 'tied' or an integer, got {value!r}")
+        return int(value) if isinstance(value, str) and value.isdigit() else value
     if name in ("policy_hidden_layer_sizes", "value_hidden_layer_sizes"):
         if not isinstance(value, (list, tuple)):
             raise TrainConfigError(f"{where}: field {name!r} expects a list of widths, got {value!r}")

@@ -40,6 +40,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from specloco import vocab
 from specloco._io import atomic_write_text
 from specloco.train import compat
 from specloco.train.checkpoints import load_checkpoint_params, save_checkpoint, save_policy_file, to_device, write_json
@@ -102,6 +103,22 @@ def reward_record(cfg: TrainConfig, reward=None) -> dict[str, Any]:
     return {"ref": cfg.reward, "config": config_dict(config) if dataclasses.is_dataclass(config) else None}
 
 
+def window_warning(reward, window: int) -> str | None:
+    """A warning when an STL spec set's window statistics were fitted with another W than training uses."""
+    from specloco.env.signals import SIGNALS
+    from specloco.rewards.stl import STLReward
+
+    if not isinstance(reward, STLReward):
+        return None
+    fitted = (reward.spec_set.metadata.get("fit") or {}).get("signal_window")
+    uses = sorted({n for c in reward.compiled for n in c.signals if n in SIGNALS and SIGNALS[n].kind == "window"})
+    if fitted is None or int(fitted) == int(window) or not uses:
+        return None
+    return (f"spec set {reward.spec_set.name!r} was fitted on window statistics over W = {fitted} steps "
+            f"({', '.join(uses)}), but training computes them over W = {window}: their thresholds may not "
+            f"hold; collect the expert data with --signal-window {window} and fit again")
+
+
 def survival_warning(cfg: TrainConfig, reward) -> str | None:
     """A warning when the STL reward lets PPO gain by falling (see :func:`~specloco.rewards.stl.survival_margin`)."""
     from specloco.rewards.stl import STLReward, survival_margin
@@ -132,6 +149,9 @@ def make_env(cfg: TrainConfig, step_offset: int = 0, reward=None) -> EnvBundle:
         env_cfg = override_config(env_cfg, dict(cfg.env_overrides))
     if not cfg.domain_randomization:
         env_cfg = dataclasses.replace(env_cfg, dr=dataclasses.replace(env_cfg.dr, enabled=False))
+    if cfg.signal_window != "fixed":
+        horizon = getattr(reward, "horizon", None) or cfg.horizon or vocab.DEFAULT_HORIZON
+        env_cfg = dataclasses.replace(env_cfg, window=vocab.resolve_signal_window(cfg.signal_window, horizon))
     cu = env_cfg.curriculum
     offset = 0
     eval_cfg = env_cfg
@@ -577,6 +597,9 @@ def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Ca
         cfg = cfg.replace(curriculum_stage_steps=resolved_stage_steps(cfg, stages))
     run_dir.mkdir(parents=True, exist_ok=True)
     bundle = env_factory(cfg, 0) if env_factory is not None else make_env(cfg, 0, reward=reward)
+    mismatch = window_warning(reward, bundle.env.config.window) if env_factory is None else None
+    if mismatch:
+        print(f"warning: {mismatch}", file=sys.stderr)
     reward_info = {**reward_record(cfg, given), "name": bundle.reward_name, "metrics": list(bundle.metric_names)}
     _write_config(run_dir, cfg, bundle.env_config, reward_info)
     compat.install()
