@@ -46,8 +46,8 @@ $(TOOLS)/bin/uv:
 LOCK_FLAGS = requirements/build.in --universal --python-version 3.11 --custom-compile-command "make lock" \
 	--quiet $(if $(UPGRADE),--upgrade)
 lock: $(TOOLS)/bin/uv
-	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test $(LOCK_FLAGS) -o requirements/lock.txt
-	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra cuda12 $(LOCK_FLAGS) -o requirements/lock-cuda12.txt
+	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra bench $(LOCK_FLAGS) -o requirements/lock.txt
+	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra bench --extra cuda12 $(LOCK_FLAGS) -o requirements/lock-cuda12.txt
 
 # The upgrade path (not CI): a separate venv with the newest versions the ranges allow, no lock.
 test-latest:
