@@ -115,7 +115,9 @@ def _reward_config_lines(run_dir: Path) -> list[str]:
         return []
     config = reward.get("config") or {}
     shown = ", ".join(f"{k} = {v}" for k, v in config.items() if k != "max_window") or "no options"
-    return [f"Reward of `{run_dir.name}`: `{reward['ref']}` ({shown}).", ""]
+    kind, sep, target = str(reward["ref"]).partition(":")
+    ref = f"{kind}:{Path(target).name}" if sep and ("/" in target or "\\" in target) else reward["ref"]
+    return [f"Reward of `{run_dir.name}`: `{ref}` ({shown}).", ""]
 
 
 def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathLike, *,
