@@ -234,9 +234,11 @@ def test_hoisted_policy_matches_the_policy_and_shares_one_compile(policy_dirs, e
         _, act = actor.act(actor.consts, jnp.zeros(2), state, None)
         np.testing.assert_allclose(np.asarray(act), np.asarray(load_policy(d)(obs)), rtol=1e-6, atol=1e-6)
     cfg = ro.EvalConfig(setting="mg", speeds=(1.0,), rollouts=2, steps=60, warmup=10)
-    before = len(ro._RUNNERS)
+    from specloco.env import rollout as engine
+
+    before = len(engine._cache(env))
     run = ro.evaluate([a0, a1], cfg, method="pooled", env=env, progress=False)
-    assert len(ro._RUNNERS) == before + 1  # two policies, one compiled rollout
+    assert len(engine._cache(env)) == before + 1  # two policies, one compiled rollout
     s = run.result.speeds[0]
     assert s.n_rollouts == 4 and run.result.meta["controllers"][1]["name"] == "p1"
 

@@ -19,8 +19,9 @@ Protocol (``specloco collect``):
   expert's and the env's gait mode (both chosen from |vx_cmd|) agree with the regime label.
 * Domain randomisation, pushes and observation noise are off; every env starts from the home pose.
 * All trajectories of all requested regimes run as one batch (``--batch`` splits them into fixed-size
-  chunks): ``jax.vmap`` over trajectories, a jitted ``lax.scan`` over chunks of steps (so a progress
-  bar can advance between chunks without recompiling).
+  chunks) on the rollout engine (:mod:`specloco.env.rollout`): ``jax.vmap`` over trajectories, a
+  jitted ``lax.scan`` over chunks of steps (so a progress bar can advance between chunks without
+  recompiling).
 * Each step records ``state.info["signals"]`` (every registry signal), the command, the foot contacts
   and the termination flag. A terminated trajectory is frozen at its terminal state (its later steps
   repeat it and are marked not alive by the dataset's ``done`` convention).
@@ -39,7 +40,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -204,76 +205,38 @@ def _env_config(setting: str, window: int = DEFAULT_SIGNAL_WINDOW):
                                           "window": window})
 
 
-def _build_runner(env, kind: str, expert, batch: int, chunk: int) -> tuple[Callable, Callable]:
-    """(init(keys, commands) -> carry, run_chunk(carry) -> (carry, outputs)), both jitted."""
-    import jax
+def _actor(kind: str, expert, batch: int):
+    """The expert as a rollout-engine actor (cache signature: the expert object)."""
     import jax.numpy as jnp
 
-    def init(keys, commands):
-        state = jax.vmap(env.reset)(keys)
-        state = jax.vmap(env.with_command)(state, commands)
-        if kind == "scripted":
-            ctrl = jax.vmap(expert.init)(keys, commands)
-        else:
-            ctrl = jnp.zeros((batch,), jnp.float32)
-        return state, ctrl, jnp.ones((batch,), bool)
+    from specloco.env import rollout as engine
 
-    def act(state, ctrl):
-        if kind == "scripted":
-            data = state.pipeline_state
-            return jax.vmap(expert.act)(ctrl, data.qpos, data.qvel, state.info["command"])
-        return ctrl, jnp.asarray(expert(state.obs), jnp.float32).reshape(batch, -1)
+    if kind == "scripted":
+        from specloco.experts import scripted
 
-    def one(carry, _):
-        state, ctrl, alive = carry
-        ctrl2, action = act(state, ctrl)
-        state2 = jax.vmap(env.step)(state, action)
-        done = state2.done > 0.5
-        keep = lambda new, old: jax.tree_util.tree_map(  # noqa: E731
-            lambda a, b: jnp.where(alive.reshape((-1,) + (1,) * (a.ndim - 1)), a, b), new, old
-        )
-        state3, ctrl3 = keep(state2, state), keep(ctrl2, ctrl)
-        out = (state3.info["signals"], state3.info["command"], done & alive)
-        return (state3, ctrl3, alive & ~done), out
-
-    def run_chunk(carry):
-        return jax.lax.scan(one, carry, None, length=chunk)
-
-    return jax.jit(init), jax.jit(run_chunk)
+        return scripted.controller(expert)
+    return engine.observation_actor(lambda obs, key: jnp.asarray(expert(obs), jnp.float32).reshape(batch, -1),
+                                    ("policy", expert))
 
 
 def rollout_batch(
     env, kind: str, expert, commands: np.ndarray, seeds: np.ndarray, steps: int, progress=None, task=None,
 ) -> dict[str, np.ndarray]:
-    """Run one batch. Returns arrays [B, T, ...]: signals/<name>, command, done."""
+    """Run one batch (frozen after a termination). Returns arrays [B, T, ...]: signals/<name>, command, done."""
     import jax
 
+    from specloco.env import rollout as engine
+
     batch = commands.shape[0]
-    chunk = min(CHUNK, steps)
-    n_chunks = -(-steps // chunk)
-    init, run_chunk = _runner_cache(env, kind, expert, batch, chunk)
+    runner = engine.runner(env, _actor(kind, expert, batch), batch, min(CHUNK, steps),
+                           record=engine.record_fields(("signals", "command")))
     keys = jax.vmap(jax.random.PRNGKey)(np.asarray(seeds, np.uint32))
-    carry = init(keys, np.asarray(commands, np.float32))
-    outs = []
-    for _ in range(n_chunks):
-        carry, out = run_chunk(carry)
-        outs.append(jax.device_get(out))
-        if progress is not None:
-            progress.advance(task, chunk * batch)
-    signals = {k: np.concatenate([o[0][k] for o in outs], 0)[:steps].swapaxes(0, 1) for k in outs[0][0]}
-    command = np.concatenate([o[1] for o in outs], 0)[:steps].swapaxes(0, 1)
-    done = np.concatenate([o[2] for o in outs], 0)[:steps].swapaxes(0, 1)
-    return {"signals": signals, "command": command, "done": done}
-
-
-_RUNNERS: dict[tuple, tuple[Callable, Callable]] = {}
-
-
-def _runner_cache(env, kind, expert, batch, chunk):
-    key = (id(env), kind, id(expert), batch, chunk)
-    if key not in _RUNNERS:
-        _RUNNERS[key] = _build_runner(env, kind, expert, batch, chunk)
-    return _RUNNERS[key]
+    carry = runner.init(None, keys, np.asarray(commands, np.float32), None)
+    on_chunk = None if progress is None else (lambda n: progress.advance(task, n * batch))
+    _, out = engine.run(runner, carry, steps, on_chunk=on_chunk)
+    swap = lambda x: x.swapaxes(0, 1)  # noqa: E731
+    return {"signals": {k: swap(v) for k, v in out.record["signals"].items()},
+            "command": swap(out.record["command"]), "done": swap(out.done)}
 
 
 def collect_arrays(
@@ -321,7 +284,7 @@ def collect_arrays(
         bar = Progress(TextColumn("collect {task.description}"), BarColumn(), MofNCompleteColumn(),
                        TextColumn("env-steps"), TimeElapsedColumn(), transient=False)
     task = None
-    steps_total = (total + pad) * (-(-config.steps // min(CHUNK, config.steps))) * min(CHUNK, config.steps)
+    steps_total = (total + pad) * config.steps
     ctx = bar if bar is not None else _Null()
     with ctx:
         if bar is not None:

@@ -2,7 +2,8 @@
 
 Submodules: :mod:`specloco.env.signals` (the registry every formula, prompt and dataset column comes
 from), :mod:`specloco.env.gaits` (gait modes and contact-pattern shares), :mod:`specloco.env.joystick`
-(the env, its config, domain randomisation and rollouts). This module only holds the typed errors,
+(the env, its config, domain randomisation and rollouts), :mod:`specloco.env.rollout` (the batched
+rollout engine every caller runs on). This module only holds the typed errors,
 so importing a submodule stays cheap.
 """
 

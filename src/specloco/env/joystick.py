@@ -756,51 +756,29 @@ def rollout(
       A :class:`RolloutResult`.
     """
     from specloco.env import EnvError
+    from specloco.env import rollout as engine
 
     if num_envs < 1 or steps < 1:
         raise EnvError(f"rollout needs num_envs >= 1 and steps >= 1, got {num_envs} and {steps}")
     if isinstance(policy, str):
         if policy not in ("zero", "random"):
             raise EnvError(f"unknown policy {policy!r}; use 'zero', 'random' or a callable")
-        kind = policy
-        policy = ((lambda obs, key: jnp.zeros((obs.shape[0], env.action_size))) if kind == "zero" else
-                  (lambda obs, key: jax.random.uniform(key, (obs.shape[0], env.action_size), minval=-1.0, maxval=1.0)))
+        actor = engine.zero_actor(env.action_size) if policy == "zero" else engine.random_actor(env.action_size)
+    else:
+        actor = engine.observation_actor(policy)
     key = jax.random.PRNGKey(seed)
     k_dr, k_reset, k_run = jax.random.split(key, 3)
-
-    if dr:
-        sys_v, in_axes = randomization_fn(env.sys, jax.random.split(k_dr, num_envs), env.config.dr)
-    else:
-        sys_v, in_axes = env.sys, None
-
-    def with_sys(fn):
-        return jax.vmap(on_model(env, fn), in_axes=(in_axes,) + (0,) * fn.__code__.co_argcount)
-
-    v_reset = with_sys(lambda k: env.reset(k))
-    v_step = with_sys(lambda s, a: env.step(s, a))
-    v_cmd = jax.vmap(env.with_command)
-
-    @jax.jit
-    def run(k_reset, k_run):
-        state = v_reset(sys_v, jax.random.split(k_reset, num_envs))
-        if command is not None:
-            state = v_cmd(state, jnp.broadcast_to(jnp.asarray(command, jnp.float32), (num_envs, 3)))
-
-        def body(carry, key):
-            state, alive = carry
-            act = policy(state.obs, key)
-            state = v_step(sys_v, state, act)
-            out = (state.info["signals"], state.pipeline_state.qpos, state.done, alive, state.info["command"],
-                   state.info["gait_mode"], state.reward)
-            alive = alive & (state.done < 0.5)
-            return (state, alive), out
-
-        _, outs = jax.lax.scan(body, (state, jnp.ones(num_envs, bool)), jax.random.split(k_run, steps))
-        return outs
-
-    signals, qpos, done, alive, cmd, mode, reward = jax.device_get(run(k_reset, k_run))
+    # freeze=False: an env that terminates is stepped on from its terminal state (``alive`` marks the
+    # steps up to its first termination), as this rollout has always done.
+    runner = engine.make_runner(env, actor, num_envs, steps, dr=dr, freeze=False, record=engine.record_fields(
+        ("signals", "qpos", "env_done", "command", "gait_mode", "reward")))
+    cmds = None if command is None else jnp.broadcast_to(jnp.asarray(command, jnp.float32), (num_envs, 3))
+    carry = runner.init(None, jax.random.split(k_reset, num_envs), cmds,
+                        jax.random.split(k_dr, num_envs) if dr else None)
+    _, out = engine.run(runner, carry, steps, step_keys=lambda c: jax.random.split(k_run, steps))
+    rec = out.record
     t = lambda x: np.swapaxes(np.asarray(x), 0, 1)  # (N, K, ...) -> (K, N, ...)
     return RolloutResult(
-        signals={k: t(v) for k, v in signals.items()}, qpos=t(qpos), done=t(done), alive=t(alive), command=t(cmd),
-        gait_mode=t(mode), reward=t(reward),
+        signals={k: t(v) for k, v in rec["signals"].items()}, qpos=t(rec["qpos"]), done=t(rec["env_done"]),
+        alive=t(out.alive), command=t(rec["command"]), gait_mode=t(rec["gait_mode"]), reward=t(rec["reward"]),
     )

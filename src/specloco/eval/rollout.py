@@ -24,10 +24,11 @@ Protocol (``specloco evaluate``; defaults in brackets):
   mode-specific spec of a gait-aware set is judged only at speeds whose regime is its mode
   (elsewhere it is reported as undefined).
 
-Compilation: one jitted ``lax.scan`` over a chunk of ``chunk`` steps (vmap over the rollouts) is
-compiled per (env, controller structure, rollouts, chunk) and reused for every speed (the command is
-an argument). A policy's parameters are arguments too (its closure constants are hoisted), so
-policies of one architecture share the compile; JAX's persistent compilation cache
+Compilation: the rollouts run on :mod:`specloco.env.rollout` (one jitted ``lax.scan`` over a chunk of
+``chunk`` steps, vmap over the rollouts), compiled per (env, controller structure, rollouts, chunk,
+dr, init_noise), cached on the env and reused for every speed (the command is an argument). A
+policy's parameters are arguments too (its closure constants are hoisted), so policies of one
+architecture share the compile; JAX's persistent compilation cache
 (``JAX_COMPILATION_CACHE_DIR``) carries it across processes.
 """
 
@@ -125,7 +126,8 @@ class EvalConfig:
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class Actor:
-    """A controller the protocol can evaluate (batched over rollouts, pure JAX).
+    """A controller the protocol can evaluate: an actor of :mod:`specloco.env.rollout` (batched over
+    rollouts, pure JAX) with a display name and provenance.
 
     Attributes:
       name: display name (the method's block in the tables).
@@ -167,22 +169,14 @@ def scripted_actor(name: str = "Scripted expert", gait: str | None = None, exper
       gait: force one gait; None picks it from |vx_cmd| (0.7 / 1.7 m/s).
       expert: a ScriptedExpert to use instead of the bundled parameter table.
     """
-    import jax
-
     from specloco.experts import scripted
 
     ex = expert if expert is not None else scripted.ScriptedExpert(gait=gait)
-
-    def init(consts, keys, commands, state):
-        return jax.vmap(ex.init)(keys, commands)
-
-    def act(consts, carry, state, key):
-        d = state.pipeline_state
-        return jax.vmap(ex.act)(carry, d.qpos, d.qvel, state.info["command"])
-
     sha = _file_sha(scripted.PARAMS_PATH) if expert is None else None
-    return Actor(name=name, kind="scripted", init=init, act=act, consts=None,
-                 signature=("scripted", ex.gait, id(ex) if expert is not None else sha),
+    # The bundled table is baked into the trace: instances of it (same gait) share a compile.
+    signature = ("scripted", ex.gait, ex if expert is not None else sha)
+    ctl = scripted.controller(ex, signature)
+    return Actor(name=name, kind="scripted", init=ctl.init, act=ctl.act, consts=None, signature=signature,
                  meta={"expert": "scripted",
                        "gait": ex.gait or "from |vx_cmd| ({:g} / {:g} m/s)".format(*REGIME_THRESHOLDS),
                        "params_sha256": sha})
@@ -325,78 +319,6 @@ def make_env(setting: str, obs_noise: float | None = None):
     return joystick.BarkourJoystick(joystick.override_config(cfg, over))
 
 
-_RUNNERS: dict[tuple, tuple[Callable, Callable]] = {}
-
-
-def _build_runner(env, actor: Actor, rollouts: int, chunk: int, dr: bool, init_noise: float):
-    import jax
-    import jax.numpy as jnp
-
-    from specloco.env.joystick import on_model, randomization_fn
-
-    def per_env(fn, in_axes):  # sys None (no domain randomisation): the env's own model
-        return jax.vmap(on_model(env, fn), in_axes=(in_axes, 0, 0))
-
-    def reset_one(key, cmd):
-        k_reset, k_pert = jax.random.split(key)
-        s = env.reset(k_reset)
-        d = s.pipeline_state
-        dq = jax.random.uniform(k_pert, (12,), minval=-init_noise, maxval=init_noise)
-        # No mjx.forward here: the first env.step recomputes all kinematics from qpos, and the
-        # controllers read only qpos/qvel/obs (saves a second forward pass in the compiled init).
-        d = d.replace(qpos=d.qpos.at[7:19].add(dq))
-        # The newest observation frame holds joint angles − home at [7:19] (env observation layout:
-        # yaw rate (1), gravity (3), command (3), joints (12), ...); keep it consistent with the pose.
-        s = s.replace(pipeline_state=d, obs=s.obs.at[7:19].add(dq))
-        return env.with_command(s, cmd)
-
-    def step_one(s, a):
-        return env.step(s, a)
-
-    # With DR, a batched model (one friction and kp per rollout) travels in the carry; without, None.
-    in_axes = None
-    if dr:
-        _, in_axes = randomization_fn(env.sys, jax.random.split(jax.random.PRNGKey(0), rollouts), env.config.dr)
-    v_reset = per_env(reset_one, in_axes)
-    v_step = per_env(step_one, in_axes)
-
-    def init(consts, keys, commands):
-        sys_v = None
-        if dr:
-            sys_v = randomization_fn(env.sys, jax.vmap(lambda k: jax.random.fold_in(k, 7))(keys), env.config.dr)[0]
-        state = v_reset(sys_v, keys, commands)
-        carry = actor.init(consts, keys, commands, state)
-        alive = jnp.ones((rollouts,), bool)
-        return (state, carry, alive, sys_v), state.pipeline_state.qpos[:, :2]
-
-    def one(consts, sys_v, c, key):
-        state, carry, alive = c
-        carry2, action = actor.act(consts, carry, state, key)
-        state2 = v_step(sys_v, state, action)
-        done = state2.done > 0.5
-        keep = lambda new, old: jax.tree_util.tree_map(  # noqa: E731
-            lambda a, b: jnp.where(alive.reshape((-1,) + (1,) * (a.ndim - 1)), a, b), new, old)
-        state3, carry3 = keep(state2, state), keep(carry2, carry)
-        out = (state3.info["signals"], state3.pipeline_state.qpos, done & alive)
-        return (state3, carry3, alive & ~done), out
-
-    def run_chunk(consts, c, keys):
-        state, carry, alive, sys_v = c
-        (state, carry, alive), out = jax.lax.scan(lambda cc, k: one(consts, sys_v, cc, k),
-                                                  (state, carry, alive), keys)
-        return (state, carry, alive, sys_v), out
-
-    return jax.jit(init), jax.jit(run_chunk)
-
-
-def _runner(env, actor: Actor, rollouts: int, chunk: int, dr: bool, init_noise: float):
-    sig = actor.signature if actor.signature is not None else ("id", id(actor))
-    key = (id(env), sig, rollouts, chunk, dr, float(init_noise))
-    if key not in _RUNNERS:
-        _RUNNERS[key] = _build_runner(env, actor, rollouts, chunk, dr, init_noise)
-    return _RUNNERS[key]
-
-
 @dataclasses.dataclass(frozen=True, eq=False)
 class SpeedRecord:
     """Raw arrays of one speed's rollouts (host NumPy, time-major).
@@ -428,27 +350,22 @@ def rollout_speed(env, actor: Actor, cmd_vx: float, config: EvalConfig, *, on_ch
     import jax
     import jax.numpy as jnp
 
+    from specloco.env import rollout as engine
+
     actor = actor.resolve(cmd_vx)
     chunk = min(config.chunk, config.steps)
-    n_chunks = -(-config.steps // chunk)
-    init, run_chunk = _runner(env, actor, config.rollouts, chunk, config.dr, config.init_noise)
+    runner = engine.runner(env, actor, config.rollouts, chunk, dr=config.dr, init_noise=float(config.init_noise),
+                           record=engine.record_fields(("signals", "qpos")))
     base = jax.random.PRNGKey(config.seed)
     keys = jax.vmap(lambda i: jax.random.fold_in(base, i))(jnp.arange(config.rollouts))
     cmds = jnp.zeros((config.rollouts, 3), jnp.float32).at[:, 0].set(float(cmd_vx))
-    carry, start_xy = init(actor.consts, keys, cmds)
+    dr_keys = jax.vmap(lambda k: jax.random.fold_in(k, 7))(keys) if config.dr else None
+    carry = runner.init(actor.consts, keys, cmds, dr_keys)
+    start_xy = np.asarray(carry.state.pipeline_state.qpos[:, :2])
     step_base = jax.random.fold_in(base, 1_000_003)
-    outs = []
-    for c in range(n_chunks):
-        ks = jax.random.split(jax.random.fold_in(step_base, c), chunk)
-        carry, out = run_chunk(actor.consts, carry, ks)
-        outs.append(jax.device_get(out))
-        if on_chunk is not None:
-            on_chunk(min(chunk, config.steps - c * chunk))
-    T = config.steps
-    signals = {k: np.concatenate([o[0][k] for o in outs], 0)[:T] for k in outs[0][0]}
-    qpos = np.concatenate([o[1] for o in outs], 0)[:T]
-    done = np.concatenate([o[2] for o in outs], 0)[:T]
-    return SpeedRecord(float(cmd_vx), signals, qpos, done, np.asarray(start_xy))
+    _, out = engine.run(runner, carry, config.steps, consts=actor.consts, on_chunk=on_chunk,
+                        step_keys=lambda c: jax.random.split(jax.random.fold_in(step_base, c), chunk))
+    return SpeedRecord(float(cmd_vx), out.record["signals"], out.record["qpos"], out.done, start_xy)
 
 
 # ------------------------------------------------------------------------------------------

@@ -852,6 +852,86 @@ def summarize(out: Mapping[str, np.ndarray], warmup: int = 50, tol: float = 0.15
 # ---------------------------------------------------------------------------------------------
 # MJX rollouts (validation of the controller in the engine that collection uses)
 # ---------------------------------------------------------------------------------------------
+def controller(expert: ScriptedExpert, signature: Any = None):
+    """The expert as an actor of the rollout engine (:mod:`specloco.env.rollout`): batched over
+    envs, acting on the simulator state (qpos, qvel, ``info["command"]``), not on observations.
+
+    Args:
+      expert: the controller.
+      signature: the actor's cache signature (default: the expert object, whose table is baked in).
+    """
+    from specloco.env.rollout import Controller
+
+    def init(consts, keys, commands, state):
+        return jax.vmap(expert.init)(keys, commands)
+
+    def act(consts, carry, state, key):
+        d = state.pipeline_state
+        return jax.vmap(expert.act)(carry, d.qpos, d.qvel, state.info["command"])
+
+    return Controller(init, act, signature=signature if signature is not None else ("scripted", expert))
+
+
+class _PhysicsLoop:
+    """The closed loop of :func:`rollout_mujoco` in MJX, as an env of the rollout engine: raw
+    physics of ``model``, joint targets ``home + action_scale * action`` clipped to the joint window
+    (actions themselves unclipped), :func:`termination`'s rule, and the planar path length in
+    ``info["path"]``. ``reset`` takes the initial joint offsets (12,) where an env takes a key."""
+
+    def __init__(self, model, action_scale: float):
+        import mujoco
+        from mujoco import mjx
+
+        self.sys = mjx.put_model(model)
+        key_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, C.HOME_KEY)
+        self._home_qpos = jnp.asarray(model.key_qpos[key_id] if key_id >= 0 else C.HOME_QPOS, jnp.float32)
+        self._substeps = max(1, int(round(C.CTRL_DT / model.opt.timestep)))
+        self.torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, C.TORSO_BODY)
+        self.foot_ids = jnp.asarray([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, g) for g in C.FOOT_GEOMS])
+        self._lower, self._upper = jnp.asarray(C.ENV_JOINT_LOWER), jnp.asarray(C.ENV_JOINT_UPPER)
+        self._home_j = jnp.asarray(C.HOME_JOINTS, jnp.float32)
+        self._scale = action_scale
+
+    def reset(self, dq):
+        from brax.envs.base import State
+        from mujoco import mjx
+
+        d = mjx.make_data(self.sys)
+        d = mjx.forward(self.sys, d.replace(qpos=self._home_qpos.at[7:].add(dq), ctrl=self._home_j))
+        zero = jnp.zeros((), jnp.float32)
+        return State(pipeline_state=d, obs=jnp.zeros((0,), jnp.float32), reward=zero, done=zero, metrics={},
+                     info={"command": jnp.zeros(3, jnp.float32), "path": zero})
+
+    def with_command(self, state, command):
+        return state.replace(info={**state.info, "command": command})
+
+    def step(self, state, action):
+        from mujoco import mjx
+
+        d = state.pipeline_state
+        ctrl = jnp.clip(self._home_j + self._scale * action, self._lower, self._upper)
+        d2 = jax.lax.fori_loop(0, self._substeps, lambda _, dd: mjx.step(self.sys, dd), d.replace(ctrl=ctrl))
+        rm = d2.xmat[self.torso]
+        joints = d2.qpos[7:]
+        done = ((rm[2, 2] < 0.0) | jnp.any(joints < self._lower) | jnp.any(joints > self._upper)
+                | (d2.qpos[2] < 0.18) | ~jnp.all(jnp.isfinite(d2.qpos)))
+        path = state.info["path"] + jnp.linalg.norm(d2.qpos[:2] - d.qpos[:2])
+        return state.replace(pipeline_state=d2, done=done.astype(jnp.float32), info={**state.info, "path": path})
+
+    def record(self, state):
+        d = state.pipeline_state
+        rm = d.xmat[self.torso]
+        return {
+            "vx_body": rm[:, 0] @ d.qvel[:3],
+            "vy_body": rm[:, 1] @ d.qvel[:3],
+            "wz": d.qvel[5],
+            "contacts": d.geom_xpos[self.foot_ids, 2] - C.FOOT_RADIUS <= FOOT_CONTACT_TOL,
+            "height": d.qpos[2],
+            "pitch": jnp.arcsin(jnp.clip(-rm[2, 0], -1.0, 1.0)),
+            "power": jnp.sum(jnp.abs(d.actuator_force * d.qvel[6:])),
+        }
+
+
 def rollout_mjx(
     model,
     vx: float | Sequence[float],
@@ -861,7 +941,7 @@ def rollout_mjx(
     n: int = 1,
     expert: ScriptedExpert | None = None,
 ) -> dict[str, np.ndarray]:
-    """The same closed loop as :func:`rollout_mujoco`, stepped in MJX (jit + vmap + scan).
+    """The same closed loop as :func:`rollout_mujoco`, stepped in MJX (the rollout engine).
 
     A terminated rollout is frozen at its last state. Initial perturbations are drawn with
     ``jax.random`` (so they differ from the MuJoCo C rollouts of the same seed).
@@ -869,67 +949,18 @@ def rollout_mjx(
     Returns:
         the same keys as :func:`rollout_mujoco` (``actions`` omitted).
     """
-    import mujoco
-    from mujoco import mjx
+    from specloco.env import rollout as engine
 
     expert = expert or ScriptedExpert()
-    mx = mjx.put_model(model)
-    key_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, C.HOME_KEY)
-    home_qpos = jnp.asarray(model.key_qpos[key_id] if key_id >= 0 else C.HOME_QPOS, jnp.float32)
-    substeps = max(1, int(round(C.CTRL_DT / model.opt.timestep)))
-    torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, C.TORSO_BODY)
-    foot_ids = jnp.asarray([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, g) for g in C.FOOT_GEOMS])
+    loop = _PhysicsLoop(model, expert.action_scale)
     vx_arr = jnp.broadcast_to(jnp.asarray(vx, jnp.float32), (n,))
     cmd = jnp.stack([vx_arr, jnp.zeros(n), jnp.zeros(n)], -1)
     noise = jax.random.uniform(jax.random.PRNGKey(seed), (n, 12), minval=-perturb, maxval=perturb)
-    lower, upper = jnp.asarray(C.ENV_JOINT_LOWER), jnp.asarray(C.ENV_JOINT_UPPER)
-    home_j = jnp.asarray(C.HOME_JOINTS, jnp.float32)
-
-    def init_one(dq):
-        d = mjx.make_data(mx)
-        d = d.replace(qpos=home_qpos.at[7:].add(dq), ctrl=home_j)
-        return mjx.forward(mx, d)
-
-    def one_step(c, carry):
-        d, st, alive, path = carry
-        st2, a = expert.act(st, d.qpos, d.qvel, c)
-        ctrl = jnp.clip(home_j + expert.action_scale * a, lower, upper)
-        d2 = jax.lax.fori_loop(0, substeps, lambda _, dd: mjx.step(mx, dd), d.replace(ctrl=ctrl))
-        rm = d2.xmat[torso]
-        joints = d2.qpos[7:]
-        done = (
-            (rm[2, 2] < 0.0)
-            | jnp.any(joints < lower)
-            | jnp.any(joints > upper)
-            | (d2.qpos[2] < 0.18)
-            | ~jnp.all(jnp.isfinite(d2.qpos))
-        )
-        keep = lambda new, old: jax.tree_util.tree_map(lambda x, y: jnp.where(alive, x, y), new, old)  # noqa: E731
-        d_next = keep(d2, d)
-        st_next = keep(st2, st)
-        path_next = path + jnp.where(alive, jnp.linalg.norm(d2.qpos[:2] - d.qpos[:2]), 0.0)
-        alive_next = alive & ~done
-        rm = d_next.xmat[torso]
-        rec = {
-            "vx_body": rm[:, 0] @ d_next.qvel[:3],
-            "vy_body": rm[:, 1] @ d_next.qvel[:3],
-            "wz": d_next.qvel[5],
-            "alive": alive_next,
-            "contacts": d_next.geom_xpos[foot_ids, 2] - C.FOOT_RADIUS <= FOOT_CONTACT_TOL,
-            "height": d_next.qpos[2],
-            "pitch": jnp.arcsin(jnp.clip(-rm[2, 0], -1.0, 1.0)),
-            "power": jnp.sum(jnp.abs(d_next.actuator_force * d_next.qvel[6:])),
-        }
-        return (d_next, st_next, alive_next, path_next), rec
-
-    def run_one(dq, c):
-        carry = (init_one(dq), expert.init(None, c), jnp.array(True), jnp.array(0.0))
-        carry, recs = jax.lax.scan(lambda cr, _: one_step(c, cr), carry, None, length=steps)
-        return recs, carry[3]
-
-    recs, path = jax.jit(jax.vmap(run_one))(noise, cmd)
-    out = {k: np.asarray(v) for k, v in recs.items()}
-    out["path"] = np.asarray(path)
+    r = engine.make_runner(loop, controller(expert), n, steps, record=loop.record)
+    carry, steps_out = engine.run(r, r.init(None, noise, cmd, None), steps)
+    out = {k: np.swapaxes(v, 0, 1) for k, v in steps_out.record.items()}
+    out["alive"] = np.swapaxes(steps_out.alive & ~steps_out.done, 0, 1)
+    out["path"] = np.asarray(carry.state.info["path"])
     out["cmd"] = np.asarray(vx_arr, np.float64)
     out["saturation"] = np.full(n, np.nan)
     return out

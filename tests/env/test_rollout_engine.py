@@ -1,0 +1,243 @@
+"""Numbers of every rollout caller on fixed seeds, pinned across the move to one rollout engine.
+
+The reference values were recorded from the code before the refactor (commit 8f736cd, four separate
+jitted loops: ``env.joystick.rollout``, ``data.collect``, ``eval.rollout`` and
+``experts.scripted.rollout_mjx``); any change of these numbers is a change of behaviour.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+RTOL = 1e-5
+ATOL = 1e-6
+# env.joystick.rollout and experts.scripted.rollout_mjx used to trace reset and steps as one program
+# (vmap of a scan); on the engine XLA rounds some float32 operations differently from the first step
+# on (~1 ulp, grown by the contact dynamics to ~2e-6 per value over 40 steps), so their sums of
+# ~100 signed per-step values get an absolute tolerance that covers that. Collection and evaluation
+# are bit-identical.
+ATOL_SUMS = {"joystick": 1e-4, "scripted_mjx": 1e-4}
+# Termination heights above the defaults (0.18 m), so that some rollouts terminate and the freezing
+# (or, for env.joystick.rollout, the stepping on) after a termination is pinned as well.
+EARLY_END = {"termination.min_height": 0.25}
+
+NAN = float("nan")  # a speed where no rollout survived has no mean speed
+# Recorded from commit 8f736cd (before the rollout engine) with this module's __main__.
+REF: dict[str, dict[str, float]] = {'collect': {'bound.base_height_mean': 0.24397515455881755,
+             'bound.command_sum': 110.00674724578857,
+             'bound.contacts_sum': 224.0,
+             'bound.done_sum': 2.0,
+             'bound.joint_torque_abs_sum': 1693.624071482569,
+             'bound.vx_sum': 12.965876556932926,
+             'trot.base_height_mean': 0.2477151910463969,
+             'trot.command_sum': 62.38697648048401,
+             'trot.contacts_sum': 116.0,
+             'trot.done_sum': 2.0,
+             'trot.joint_torque_abs_sum': 3441.5897815823555,
+             'trot.vx_sum': 0.4765513848979026,
+             'walking_trot.base_height_mean': 0.2759832362333933,
+             'walking_trot.command_sum': 37.35532522201538,
+             'walking_trot.contacts_sum': 184.0,
+             'walking_trot.done_sum': 0.0,
+             'walking_trot.joint_torque_abs_sum': 3359.0399423912168,
+             'walking_trot.vx_sum': 5.718969330191612},
+ 'evaluate': {'dr.vx1.cot_mean': 22.654334904754307,
+              'dr.vx1.distance_sum': 0.01367785869409424,
+              'dr.vx1.energy_sum': 39.03922077326595,
+              'dr.vx1.qpos0_sum': 330.44198284129834,
+              'dr.vx1.survival': 0.0,
+              'dr.vx1.vx_mean': NAN,
+              'nodr.vx0.5.cot_mean': 2.225459093496347,
+              'nodr.vx0.5.distance_sum': 0.7940948673171696,
+              'nodr.vx0.5.energy_sum': 251.28638164355914,
+              'nodr.vx0.5.qpos0_sum': 432.186038439424,
+              'nodr.vx0.5.survival': 1.0,
+              'nodr.vx0.5.vx_mean': 0.3106802903255448,
+              'nodr.vx1.9.cot_mean': 3.274268466169245,
+              'nodr.vx1.9.distance_sum': 0.02631548859539174,
+              'nodr.vx1.9.energy_sum': 11.876132206770457,
+              'nodr.vx1.9.qpos0_sum': 350.189100716736,
+              'nodr.vx1.9.survival': 0.0,
+              'nodr.vx1.9.vx_mean': NAN},
+ 'evaluate_policy': {'energy_sum': 31.476918665205304,
+                     'qpos0_sum': 416.2417733790953,
+                     'steps_sum': 11.0,
+                     'survival': 0.0,
+                     'vx_mean': NAN},
+ 'joystick': {'random.alive_sum': 59.0,
+              'random.command_sum': 120.0,
+              'random.done_sum': 29.0,
+              'random.gait_mode_sum': 120.0,
+              'random.mean_base_height': 0.24306027591228485,
+              'random.mean_reward': 0.0014679485466331244,
+              'random.mean_vx': -0.2135007530450821,
+              'random.mean_vx_cmd': 1.0,
+              'random.min_base_height': 0.21558649837970734,
+              'random.qpos_sum': 758.3041442262224,
+              'random.reward_sum': 0.11976024249452166,
+              'random.survival_rate': 0.0,
+              'random.vx_sum': -28.295539510785602,
+              'zero.alive_sum': 71.0,
+              'zero.command_sum': 35.3948730295524,
+              'zero.done_sum': 37.0,
+              'zero.gait_mode_sum': 0.0,
+              'zero.mean_base_height': 0.23676206171512604,
+              'zero.mean_reward': 0.024197878316044807,
+              'zero.mean_vx': -0.1684870719909668,
+              'zero.mean_vx_cmd': 0.2979075312614441,
+              'zero.min_base_height': 0.21841727197170258,
+              'zero.qpos_sum': 759.0028039329261,
+              'zero.reward_sum': 2.5983009284100262,
+              'zero.survival_rate': 0.0,
+              'zero.vx_sum': -11.947407620376907},
+ 'scripted_mjx': {'alive_sum': 82.0,
+                  'contacts_sum': 248.0,
+                  'cot': 5.917013645172119,
+                  'height_sum': 32.006672501564026,
+                  'mean_vx': 0.20603719353675842,
+                  'path_sum': 0.38203969970345497,
+                  'pitch_sum': 5.5939110980252735,
+                  'power_sum': 72413.81741333008,
+                  'survival': 0.6666666666666666,
+                  'vx_body_sum': 6.735071852308465,
+                  'vy_body_sum': 6.828725463361479,
+                  'wz_sum': -14.970996960997581}}
+
+
+def _check(name: str, got: dict[str, float]) -> None:
+    ref = REF[name]
+    assert set(got) == set(ref)
+    for k, v in ref.items():
+        assert got[k] == pytest.approx(v, rel=RTOL, abs=ATOL_SUMS.get(name, ATOL), nan_ok=True), (name, k, got[k], v)
+
+
+def collect_values() -> dict[str, float]:
+    from specloco.data.collect import CollectConfig, _env_config, collect_arrays
+    from specloco.env.joystick import BarkourJoystick, override_config
+
+    env = BarkourJoystick(override_config(_env_config("mg"), EARLY_END))
+    regimes, _ = collect_arrays(CollectConfig(trajectories=2, steps=30, seed=5), env=env)
+    out = {}
+    for r, d in regimes.items():
+        out[f"{r}.vx_sum"] = float(d.signals["vx"].astype(np.float64).sum())
+        out[f"{r}.base_height_mean"] = float(d.signals["base_height"].astype(np.float64).mean())
+        out[f"{r}.joint_torque_abs_sum"] = float(np.abs(d.signals["joint_torque"].astype(np.float64)).sum())
+        out[f"{r}.contacts_sum"] = float(d.contacts.sum())
+        out[f"{r}.command_sum"] = float(d.command.astype(np.float64).sum())
+        out[f"{r}.done_sum"] = float(d.done.sum())
+    return out
+
+
+def _eval_env():
+    from specloco.env.joystick import BarkourJoystick, default_config, override_config
+
+    return BarkourJoystick(override_config(default_config("mg"), {"push.enabled": False, **EARLY_END}))
+
+
+def eval_values() -> dict[str, float]:
+    from specloco.eval import rollout as ro
+
+    env = _eval_env()
+    out = {}
+    for tag, cfg in (
+        ("nodr", ro.EvalConfig(setting="mg", speeds=(0.5, 1.9), rollouts=2, steps=60, warmup=10, seed=3)),
+        ("dr", ro.EvalConfig(setting="mg", speeds=(1.0,), rollouts=2, steps=60, warmup=10, seed=4, dr=True)),
+    ):
+        run = ro.evaluate(ro.scripted_actor(), cfg, env=env, progress=False)
+        for s in run.result.speeds:
+            p = f"{tag}.vx{s.cmd_vx:g}"
+            out[f"{p}.survival"] = float(s.survival_rate)
+            out[f"{p}.vx_mean"] = float(s.vx_mean)
+            out[f"{p}.cot_mean"] = float(s.cot_mean)
+            out[f"{p}.energy_sum"] = float(sum(r.energy for r in s.rollouts))
+            out[f"{p}.distance_sum"] = float(sum(r.distance for r in s.rollouts))
+        for (trace, qpos, _), s in zip(run.examples, run.result.speeds):
+            out[f"{tag}.vx{s.cmd_vx:g}.qpos0_sum"] = float(qpos.astype(np.float64).sum())
+    return out
+
+
+def policy_eval_values(tmp_dir) -> dict[str, float]:
+    """A trained-policy actor (an untrained network in the training stage's format), sampled actions."""
+    from specloco.eval import rollout as ro
+    from specloco.train import preset
+    from specloco.train.checkpoints import save_policy_file
+    from specloco.train.policy import network_meta
+    from specloco.train.ppo import initial_params
+
+    cfg = preset("smoke")
+    meta = {"network": network_meta(510, 12, cfg.policy_hidden_layer_sizes, cfg.value_hidden_layer_sizes,
+                                    cfg.normalize_observations), "setting": "mg", "step": 0, "reward": "heuristic"}
+    save_policy_file(tmp_dir / "policy.msgpack", initial_params(cfg, 510, 12, 0), meta)
+    env = _eval_env()
+    actor = ro.policy_actor(tmp_dir, obs_size=env.observation_size, rollouts=2, stochastic=True)
+    cfg = ro.EvalConfig(setting="mg", speeds=(1.0,), rollouts=2, steps=60, warmup=10, seed=6, stochastic=True)
+    run = ro.evaluate(actor, cfg, env=env, progress=False)
+    s = run.result.speeds[0]
+    qpos = run.examples[0][1]
+    return {"survival": float(s.survival_rate), "vx_mean": float(s.vx_mean),
+            "energy_sum": float(sum(r.energy for r in s.rollouts)),
+            "steps_sum": float(sum(r.steps for r in s.rollouts)), "qpos0_sum": float(qpos.astype(np.float64).sum())}
+
+
+def joystick_values() -> dict[str, float]:
+    from specloco.env.joystick import BarkourJoystick, default_config, override_config, rollout
+
+    env = BarkourJoystick(override_config(default_config("mg"), {"termination.min_height": 0.22}))
+    out = {}
+    for policy, kw in (("zero", {}), ("random", {"command": (1.0, 0.0, 0.0)})):
+        res = rollout(env, policy, num_envs=3, steps=40, seed=2, dr=True, **kw)
+        s = res.summary()
+        for k in ("survival_rate", "mean_base_height", "min_base_height", "mean_vx", "mean_vx_cmd", "mean_reward"):
+            out[f"{policy}.{k}"] = float(s[k])
+        # the raw arrays too, including the steps after a termination (--out writes them)
+        out[f"{policy}.qpos_sum"] = float(res.qpos.astype(np.float64).sum())
+        out[f"{policy}.done_sum"] = float(res.done.sum())
+        out[f"{policy}.alive_sum"] = float(res.alive.sum())
+        out[f"{policy}.reward_sum"] = float(res.reward.astype(np.float64).sum())
+        out[f"{policy}.command_sum"] = float(res.command.astype(np.float64).sum())
+        out[f"{policy}.gait_mode_sum"] = float(res.gait_mode.sum())
+        out[f"{policy}.vx_sum"] = float(res.signals["vx"].astype(np.float64).sum())
+    return out
+
+
+def scripted_mjx_values() -> dict[str, float]:
+    from specloco.experts import scripted as S
+
+    out = S.rollout_mjx(S.load_model(), [2.5, 3.0, 0.2], steps=40, seed=1, n=3, perturb=0.5)
+    res = {f"{k}_sum": float(np.asarray(out[k], np.float64).sum())
+           for k in ("vx_body", "vy_body", "wz", "alive", "contacts", "height", "pitch", "power", "path")}
+    s = S.summarize(out, warmup=10)
+    res.update(survival=s["survival"], mean_vx=s["mean_vx"], cot=s["cot"])
+    return res
+
+
+def test_collect_numbers():
+    _check("collect", collect_values())
+
+
+def test_evaluate_numbers():
+    _check("evaluate", eval_values())
+
+
+def test_policy_evaluate_numbers(tmp_path):
+    _check("evaluate_policy", policy_eval_values(tmp_path))
+
+
+def test_joystick_rollout_numbers():
+    _check("joystick", joystick_values())
+
+
+def test_scripted_rollout_mjx_numbers():
+    _check("scripted_mjx", scripted_mjx_values())
+
+
+if __name__ == "__main__":  # print the values (how REF was recorded)
+    import pprint
+    import tempfile
+    from pathlib import Path
+
+    with tempfile.TemporaryDirectory() as tmp:
+        pprint.pprint({"collect": collect_values(), "evaluate": eval_values(),
+                       "evaluate_policy": policy_eval_values(Path(tmp)), "joystick": joystick_values(),
+                       "scripted_mjx": scripted_mjx_values()}, width=120)
