@@ -212,18 +212,25 @@ def scripted_mjx_values() -> dict[str, float]:
     return res
 
 
+# The evaluation and joystick cases compile for 30-50 s each on 2 cores: they run in `make test-slow`
+# (CI runs both), which keeps `make test` under 10 minutes.
+
+
 def test_collect_numbers():
     _check("collect", collect_values())
 
 
+@pytest.mark.slow
 def test_evaluate_numbers():
     _check("evaluate", eval_values())
 
 
+@pytest.mark.slow
 def test_policy_evaluate_numbers(tmp_path):
     _check("evaluate_policy", policy_eval_values(tmp_path))
 
 
+@pytest.mark.slow
 def test_joystick_rollout_numbers():
     _check("joystick", joystick_values())
 
