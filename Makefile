@@ -54,10 +54,10 @@ test-latest:
 	rm -rf .venv-latest
 	$(PYTHON) -m venv .venv-latest
 	.venv-latest/bin/python -m pip install --quiet --upgrade pip
-	.venv-latest/bin/python -m pip install --quiet --upgrade -e '.[test]'
-	.venv-latest/bin/python -m pip freeze --exclude-editable > .venv-latest/installed.txt
-	@echo "installed (differences from $(LOCK)):"; diff <(grep -v '^ *#' $(LOCK) | sed 's/ ;.*//' | sort) \
-	  <(sort .venv-latest/installed.txt) | grep '^[<>]' || true
+	.venv-latest/bin/python -m pip install --quiet --upgrade -r requirements/build.in -e '.[test,bench]'
+	@echo "differences from $(LOCK):"
+	@.venv-latest/bin/python -c "from specloco.versions import lock_differences as d; \
+	  print('\n'.join(d('$(LOCK)')) or '  none')"
 	.venv-latest/bin/python -m pytest -q -m "not slow" tests
 
 clean:

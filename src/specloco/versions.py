@@ -142,6 +142,43 @@ def require_supported() -> VersionReport:
     return report
 
 
+def read_lock(path: str | os.PathLike, environment: dict[str, str] | None = None) -> dict[str, str]:
+    """Canonical name -> pinned version of a ``uv pip compile --universal`` lock, for one environment.
+
+    Args:
+      path: the lock (``requirements/lock.txt``).
+      environment: PEP 508 marker values (default: the running interpreter's), so that of the lines a
+        universal lock holds per Python version only the ones that apply are kept.
+    """
+    from packaging.utils import canonicalize_name
+
+    out: dict[str, str] = {}
+    for line in open(path, encoding="utf-8").read().splitlines():
+        if not line or line.startswith((" ", "#", "-")):
+            continue
+        req = Requirement(line)
+        if req.marker is None or req.marker.evaluate(environment):
+            (pin,) = req.specifier
+            out[canonicalize_name(req.name)] = pin.version
+    return out
+
+
+def lock_differences(path: str | os.PathLike) -> list[str]:
+    """How the running environment differs from the lock: one line per package that differs."""
+    from packaging.utils import canonicalize_name
+
+    locked = read_lock(path)
+    have = {canonicalize_name(d.metadata["Name"]): d.version for d in metadata.distributions()}
+    for own in ("specloco", "pip"):  # the project itself and the installer are not locked
+        have.pop(own, None)
+    lines = []
+    for name in sorted(set(locked) | set(have)):
+        a, b = locked.get(name), have.get(name)
+        if a != b:
+            lines.append(f"{name}: locked {a or '-'}, installed {b or '-'}")
+    return lines
+
+
 _WARP_NOTICES = ("Failed to import warp:", "Failed to import mujoco_warp:")
 
 
@@ -170,5 +207,7 @@ __all__ = [
     "declared_ranges",
     "import_mjx_quietly",
     "installed_versions",
+    "lock_differences",
+    "read_lock",
     "require_supported",
 ]

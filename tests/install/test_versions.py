@@ -109,16 +109,19 @@ def _pyproject() -> dict:
 
 def _locked(lock: Path) -> dict[str, str]:
     """name -> version of the lines that apply to Python 3.11 on Linux (the lock is universal)."""
-    out = {}
-    for line in lock.read_text().splitlines():
-        if not line or line.startswith((" ", "#")):
-            continue
-        req = Requirement(line)
-        if req.marker is None or req.marker.evaluate({"python_full_version": "3.11.7", "python_version": "3.11",
-                                                      "sys_platform": "linux", "platform_system": "Linux"}):
-            (pin,) = req.specifier
-            out[canonicalize_name(req.name)] = pin.version
-    return out
+    return versions.read_lock(lock, {"python_full_version": "3.11.7", "python_version": "3.11",
+                                     "sys_platform": "linux", "platform_system": "Linux"})
+
+
+def test_lock_differences_lists_what_the_environment_does_not_match(tmp_path):
+    lock = tmp_path / "lock.txt"
+    installed = versions.installed_versions(("jax", "numpy"))
+    lock.write_text(f"jax=={installed['jax']}\n    # via specloco\nnumpy==0.0.1 ; python_full_version >= '3.0'\n"
+                    "numpy==0.0.2 ; python_full_version < '3.0'\nno-such-package==1.0\n")
+    diff = versions.lock_differences(lock)
+    assert f"numpy: locked 0.0.1, installed {installed['numpy']}" in diff
+    assert "no-such-package: locked 1.0, installed -" in diff
+    assert not [line for line in diff if line.startswith("jax:")]
 
 
 def test_the_lock_satisfies_pyproject_and_the_lockstep_rules():
