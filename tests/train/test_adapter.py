@@ -237,7 +237,7 @@ def test_sigint_in_a_running_process_writes_a_final_checkpoint(tmp_path):
         while time.monotonic() < deadline and len(list_checkpoints(run)) < 3:
             if proc.poll() is not None:
                 break
-            time.sleep(0.5)
+            time.sleep(0.05)
         assert proc.poll() is None, proc.stdout.read()
         proc.send_signal(signal.SIGINT)
         out, _ = proc.communicate(timeout=120)
@@ -246,7 +246,7 @@ def test_sigint_in_a_running_process_writes_a_final_checkpoint(tmp_path):
             proc.kill()
     assert proc.returncode == 130, out
     state = json.loads((run / "run.json").read_text())
-    assert state["status"] == "interrupted" and 0 < state["steps"] < 80 * 400
+    assert state["status"] == "interrupted" and 0 < state["steps"] < 80 * 40_000  # train_toy_main.BUDGET
     last = list_checkpoints(run)[-1]
     assert last.step == state["steps"] and last.meta["reason"] == "interrupt"
     assert read_policy_meta(run).step == state["steps"]

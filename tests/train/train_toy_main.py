@@ -11,9 +11,13 @@ from train_toy import toy_factory  # noqa: E402
 
 from specloco.train import preset, train  # noqa: E402
 
+BUDGET = 80 * 40_000
+"""Env steps: far more than the test waits for, so its Ctrl-C always lands mid-run (a cached toy epoch
+takes milliseconds, and 400 of them once finished before the signal arrived)."""
+
 
 def main() -> int:
-    cfg = preset("smoke", num_envs=8, batch_size=8, num_minibatches=2, unroll_length=5, num_timesteps=80 * 400,
+    cfg = preset("smoke", num_envs=8, batch_size=8, num_minibatches=2, unroll_length=5, num_timesteps=BUDGET,
                  eval_every=80, episode_length=20, num_eval_envs=4, policy_hidden_layer_sizes=(16,),
                  value_hidden_layer_sizes=(16,))
     res = train(cfg, sys.argv[1], env_factory=toy_factory(), progress=False)
