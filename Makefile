@@ -1,11 +1,11 @@
 SHELL := /bin/bash
 # specloco: the two user commands are `make demo` and `make test`.
-# .venv is built from requirements/lock.txt (exact versions of everything, made by `make lock`), so a
+# .venv is built from requirements.txt (exact versions of everything, made by `make lock`), so a
 # fresh clone installs today what it installed the day the lock was made.
 PYTHON ?= python3
 VENV   ?= .venv
 BIN    := $(VENV)/bin
-LOCK   := requirements/lock.txt
+LOCK   := requirements.txt
 STAMP  := $(VENV)/.installed-$(notdir $(LOCK))
 UV_VERSION := 0.13.15
 TOOLS  := .venv-tools
@@ -46,7 +46,7 @@ $(TOOLS)/bin/uv:
 LOCK_FLAGS = requirements/build.in --universal --python-version 3.11 --custom-compile-command "make lock" \
 	--quiet $(if $(UPGRADE),--upgrade)
 lock: $(TOOLS)/bin/uv
-	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra bench $(LOCK_FLAGS) -o requirements/lock.txt
+	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra bench $(LOCK_FLAGS) -o requirements.txt
 	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra bench --extra cuda12 $(LOCK_FLAGS) -o requirements/lock-cuda12.txt
 
 # The upgrade path (not CI): a separate venv with the newest versions the ranges allow, no lock.

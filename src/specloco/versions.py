@@ -35,7 +35,7 @@ LOCKSTEP = (("mujoco", "mujoco-mjx"), ("jax", "jaxlib"))
 """Pairs released together: both members must share ``major.minor``."""
 
 ALLOW_ENV = "SPECLOCO_ALLOW_UNSUPPORTED"
-LOCK_FILE = "requirements/lock.txt"
+LOCK_FILE = "requirements.txt"
 FIX = (
     f"Fix: install the locked set — `rm -rf .venv && make test` in a checkout, or "
     f"`pip install -r {LOCK_FILE} && pip install --no-deps -e .`; or pip install the supported "
@@ -146,7 +146,7 @@ def read_lock(path: str | os.PathLike, environment: dict[str, str] | None = None
     """Canonical name -> pinned version of a ``uv pip compile --universal`` lock, for one environment.
 
     Args:
-      path: the lock (``requirements/lock.txt``).
+      path: the lock (``requirements.txt``).
       environment: PEP 508 marker values (default: the running interpreter's), so that of the lines a
         universal lock holds per Python version only the ones that apply are kept.
     """

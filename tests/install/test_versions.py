@@ -32,7 +32,7 @@ def test_the_pair_that_broke_fresh_clones_is_named_with_both_versions():
     msg = report.message()
     assert "mujoco 4.1.0" in msg and "mujoco-mjx 3.17.0" in msg
     assert "must share major.minor" in msg
-    assert "make test" in msg and "requirements/lock.txt" in msg
+    assert "make test" in msg and "requirements.txt" in msg
 
 
 def test_outside_declared_range_is_reported():
@@ -127,7 +127,7 @@ def test_lock_differences_lists_what_the_environment_does_not_match(tmp_path):
 def test_the_lock_satisfies_pyproject_and_the_lockstep_rules():
     deps = [Requirement(d) for d in _pyproject()["project"]["dependencies"]]
     declared = {d.name: str(d.specifier) for d in deps if d.name in versions.CHECKED}
-    locked = _locked(_REPO / "requirements" / "lock.txt")
+    locked = _locked(_REPO / "requirements.txt")
     report = check({n: locked.get(n) for n in versions.CHECKED}, declared)
     assert report.ok, report.message()
     for d in deps:  # every runtime dependency is locked, inside its range
@@ -139,7 +139,7 @@ def test_build_requirements_are_locked_as_declared():
                 if line.strip() and not line.startswith("#")]
     declared = [Requirement(r) for r in _pyproject()["build-system"]["requires"]]
     assert sorted(map(str, build_in)) == sorted(map(str, declared))
-    locked = _locked(_REPO / "requirements" / "lock.txt")
+    locked = _locked(_REPO / "requirements.txt")
     assert all(r.specifier.contains(locked[canonicalize_name(r.name)]) for r in declared)
 
 
