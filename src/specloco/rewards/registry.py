@@ -29,10 +29,12 @@ def _coerce(key: str, value: Any, default: Any) -> Any:
         if not isinstance(value, bool):
             raise RewardError(f"reward option {key}: expects true/false, got {value!r}")
         return value
-    if isinstance(default, (int, float)) and not isinstance(default, bool):
+    if isinstance(default, (int, float)):
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise RewardError(f"reward option {key}: expects a number, got {value!r}")
-        return type(default)(value) if isinstance(default, float) or float(value).is_integer() else value
+        if isinstance(default, int) and not float(value).is_integer():
+            raise RewardError(f"reward option {key}: expects an integer, got {value!r}")
+        return type(default)(value)
     if isinstance(default, tuple):
         if not isinstance(value, (list, tuple)) or len(value) != len(default):
             raise RewardError(f"reward option {key}: expects a list of {len(default)} values, got {value!r}")

@@ -154,13 +154,12 @@ class STLReward:
         mode = jnp.asarray(info.get("gait_mode", -1), jnp.int32)
         # gait-agnostic envs pass no mode (-1): every spec counts
         counts = jnp.where(mode < 0, True, self.mode_mask[:, jnp.clip(mode, 0, len(GAITS) - 1)])
-        active = [counts[i] for i in range(len(self.specs))]
         metrics = {f"stl/{s.name}": jnp.clip(r, -_LOG_CLIP, _LOG_CLIP) for s, r in zip(self.specs, rho)}
         reward = jnp.zeros((), jnp.float32)
         for g in self.groups:
             idx = [i for i, s in enumerate(self.specs) if s.group == g]
             values = jnp.stack([rho[i] for i in idx])
-            valid = jnp.stack([active[i] for i in idx])
+            valid = counts[jnp.asarray(idx)]
             rho_g = self.group_semantics.min(values, valid)
             term = cfg.weights.get(g, 1.0) * jnp.tanh(rho_g / cfg.alphas.get(g, 1.0))
             term = jnp.where(valid.any(), term, 0.0).astype(jnp.float32)
