@@ -38,6 +38,7 @@ os.environ.setdefault("TF_CPP_MIN_LOG_LEVEL", "3")  # see specloco/__init__.py
 os.environ.setdefault("JAX_COMPILATION_CACHE_DIR", str(Path(__file__).resolve().parents[1] / ".cache" / "jax"))
 
 from specloco.eval import rollout as ro  # noqa: E402
+from specloco.experts.actors import policy_actor  # noqa: E402
 from specloco.train import preset  # noqa: E402
 from specloco.train.ppo import METRICS_FILE, train  # noqa: E402
 
@@ -69,7 +70,7 @@ def checkpoint_dirs(run_dir: Path) -> tuple[Path, Path]:
 def protocol_figures(checkpoint: Path, setting: str, rollouts: int, steps: int, env) -> dict[str, dict[str, float]]:
     """speed -> survival, termination share and mean vx of one checkpoint under the eval protocol."""
     cfg = ro.EvalConfig(setting=setting, speeds=SPEEDS, rollouts=rollouts, steps=steps, warmup=50, seed=777)
-    actor = ro.policy_actor(checkpoint, obs_size=env.observation_size, rollouts=rollouts, name=checkpoint.name)
+    actor = policy_actor(checkpoint, obs_size=env.observation_size, rollouts=rollouts, name=checkpoint.name)
     result = ro.evaluate(actor, cfg, env=env, progress=False).result
     return {f"{s.cmd_vx:g}": {"survival": s.survival_rate, "terminated": 1.0 - s.survival_rate, "vx": s.vx_mean}
             for s in result.speeds}

@@ -16,11 +16,11 @@ import dataclasses
 import tempfile
 from pathlib import Path
 
+from specloco._io import atomic_write_text
 from specloco.data import load_dataset
 from specloco.data.collect import CollectConfig, collect
 from specloco.fitting import FilterConfig, FitConfig, filter_spec_set, fit_spec_set, render_report
 from specloco.stl import bundled_spec_sets, load_spec_set, save_spec_set
-from specloco._io import atomic_write_text
 
 SPECS = Path(__file__).resolve().parents[1] / "src" / "specloco" / "specs"
 

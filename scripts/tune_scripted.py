@@ -23,28 +23,33 @@ Examples::
     python scripts/tune_scripted.py --gait trot --speed 1.0 --gens 40
     python scripts/tune_scripted.py --gait walking_trot --speed 0.3 --gens 30 --rollouts 4 --steps 300
 
-The CMA-ES here is a small self-contained implementation of Hansen's (mu/mu_w, lambda)-CMA-ES
-with rank-one and rank-mu updates and cumulative step-size adaptation, in normalised [0, 1]
-coordinates of the search box.
+The search is the ``cma`` package's CMA-ES (``pip install 'specloco[tune]'``) in normalised [0, 1]
+coordinates of the search box: a candidate outside the box is evaluated at its clipped point and
+penalised by its squared distance to the box. The rollouts are :mod:`specloco.experts.tuning`'s.
 """
 
 from __future__ import annotations
 
 import argparse
+import csv
 import datetime as _dt
 import json
-import math
 import os
 import sys
-import tempfile
 import time
 from pathlib import Path
 
 os.environ.setdefault("JAX_PLATFORMS", "cpu")
 
+import cma  # noqa: E402
 import numpy as np  # noqa: E402
 
+from specloco._io import atomic_write, atomic_write_text  # noqa: E402
+from specloco.eval import gait_classifier as gc  # noqa: E402
 from specloco.experts import scripted as S  # noqa: E402
+from specloco.experts import tuning  # noqa: E402
+from specloco.robot import load_model  # noqa: E402
+from specloco.vocab import GAITS  # noqa: E402
 
 SEARCH_SPACE: dict[str, dict[str, tuple[float, float]]] = {
     "walking_trot": {
@@ -75,61 +80,6 @@ SEARCH_SPACE: dict[str, dict[str, tuple[float, float]]] = {
 }
 
 
-class CMAES:
-    """Minimal (mu/mu_w, lambda)-CMA-ES (Hansen 2016 tutorial defaults)."""
-
-    def __init__(self, x0: np.ndarray, sigma0: float, seed: int = 0, popsize: int | None = None):
-        self.n = n = len(x0)
-        self.mean = np.array(x0, float)
-        self.sigma = float(sigma0)
-        self.lam = popsize or 4 + int(3 * math.log(n))
-        self.mu = self.lam // 2
-        w = math.log(self.mu + 0.5) - np.log(np.arange(1, self.mu + 1))
-        self.w = w / w.sum()
-        self.mueff = 1.0 / np.sum(self.w**2)
-        self.cc = (4 + self.mueff / n) / (n + 4 + 2 * self.mueff / n)
-        self.cs = (self.mueff + 2) / (n + self.mueff + 5)
-        self.c1 = 2 / ((n + 1.3) ** 2 + self.mueff)
-        self.cmu = min(1 - self.c1, 2 * (self.mueff - 2 + 1 / self.mueff) / ((n + 2) ** 2 + self.mueff))
-        self.damps = 1 + 2 * max(0.0, math.sqrt((self.mueff - 1) / (n + 1)) - 1) + self.cs
-        self.chin = math.sqrt(n) * (1 - 1 / (4 * n) + 1 / (21 * n * n))
-        self.pc = np.zeros(n)
-        self.ps = np.zeros(n)
-        self.C = np.eye(n)
-        self.B = np.eye(n)
-        self.D = np.ones(n)
-        self.gen = 0
-        self.rng = np.random.default_rng(seed)
-
-    def ask(self) -> np.ndarray:
-        z = self.rng.standard_normal((self.lam, self.n))
-        return self.mean + self.sigma * (z * self.D) @ self.B.T
-
-    def tell(self, xs: np.ndarray, costs: np.ndarray) -> None:
-        order = np.argsort(costs)
-        sel = xs[order[: self.mu]]
-        old = self.mean
-        self.mean = self.w @ sel
-        y = (self.mean - old) / self.sigma
-        invsqrt = self.B @ np.diag(1 / self.D) @ self.B.T
-        self.ps = (1 - self.cs) * self.ps + math.sqrt(self.cs * (2 - self.cs) * self.mueff) * invsqrt @ y
-        self.gen += 1
-        hsig = np.linalg.norm(self.ps) / math.sqrt(1 - (1 - self.cs) ** (2 * self.gen)) / self.chin < 1.4 + 2 / (self.n + 1)
-        self.pc = (1 - self.cc) * self.pc + hsig * math.sqrt(self.cc * (2 - self.cc) * self.mueff) * y
-        ys = (sel - old) / self.sigma
-        rank_mu = (ys.T * self.w) @ ys
-        self.C = (
-            (1 - self.c1 - self.cmu) * self.C
-            + self.c1 * (np.outer(self.pc, self.pc) + (not hsig) * self.cc * (2 - self.cc) * self.C)
-            + self.cmu * rank_mu
-        )
-        self.sigma *= math.exp((self.cs / self.damps) * (np.linalg.norm(self.ps) / self.chin - 1))
-        self.sigma = min(self.sigma, 1.0)
-        self.C = (self.C + self.C.T) / 2
-        d2, self.B = np.linalg.eigh(self.C)
-        self.D = np.sqrt(np.maximum(d2, 1e-20))
-
-
 def pattern_penalty(gait: str, shares: dict[str, float]) -> float:
     """Deviation of a rollout's contact shares from the gait's pattern (0 when it matches)."""
     if gait == "bound":
@@ -141,11 +91,7 @@ def pattern_penalty(gait: str, shares: dict[str, float]) -> float:
 
 
 def classifier_share(gait: str, contacts: np.ndarray) -> float:
-    """Share of strides that specloco's gait classifier labels as ``gait`` (1.0 if unavailable)."""
-    try:
-        from specloco.eval import gait_classifier as gc
-    except ImportError:
-        return 1.0
+    """Share of strides that specloco's gait classifier labels as ``gait``."""
     return float(gc.classify_gait(contacts, dt=0.02).shares.get(gait, 0.0))
 
 
@@ -164,7 +110,7 @@ def rollout_costs(out: dict, gait: str, speed: float, warmup: int = 50, w_pat: f
             e = abs(vx - speed) / max(abs(speed), 0.1)
             valid = np.zeros(T, bool)
             valid[warmup:end] = True
-            pat = pattern_penalty(gait, S.contact_shares(out["contacts"][i], valid))
+            pat = pattern_penalty(gait, tuning.contact_shares(out["contacts"][i], valid))
             if w_cls:
                 pat += (w_cls / w_pat) * (1.0 - classifier_share(gait, out["contacts"][i, warmup:end]))
         else:
@@ -177,9 +123,8 @@ def evaluate(model, pvecs, gait, speed, rollouts, steps, seed, action_scale):
     """Cost of each parameter vector (rows of pvecs) over ``rollouts`` seeded rollouts."""
     k = len(pvecs)
     rep = np.repeat(pvecs, rollouts, axis=0)
-    out = S.rollout_mujoco_params(
-        model, rep, S.GAITS.index(gait), speed, steps=steps, seed=seed, action_scale=action_scale
-    )
+    out = tuning.rollout_params(model, rep, GAITS.index(gait), speed, steps=steps, seed=seed,
+                                action_scale=action_scale)
     c, f = rollout_costs(out, gait, speed)
     c = c.reshape(k, rollouts)
     f = f.reshape(k, rollouts)
@@ -205,11 +150,7 @@ def save_knot(path: Path, gait: str, speed: float, params: dict, meta: dict) -> 
     knots[:] = [k for k in knots if abs(float(k["speed"]) - speed) > 1e-9]
     knots.append({"speed": speed, "params": {k: round(float(v), 6) for k, v in params.items()}, "tuning": meta})
     knots.sort(key=lambda k: float(k["speed"]))
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".scripted_params.", suffix=".json")
-    with os.fdopen(fd, "w") as f:
-        json.dump(data, f, indent=1)
-        f.write("\n")
-    os.replace(tmp, path)
+    atomic_write_text(path, json.dumps(data, indent=1) + "\n")
 
 
 REPORT_COLUMNS = (
@@ -221,10 +162,6 @@ REPORT_COLUMNS = (
 
 def classified_gait(out: dict, warmup: int) -> tuple[str, float]:
     """Pooled label of specloco's gait classifier over the rollouts (post-warm-up, alive steps)."""
-    try:
-        from specloco.eval import gait_classifier as gc
-    except ImportError:
-        return "n/a", float("nan")
     analyses = []
     for i in range(out["contacts"].shape[0]):
         end = int(out["alive"][i].sum())
@@ -236,27 +173,27 @@ def classified_gait(out: dict, warmup: int) -> tuple[str, float]:
 
 def report(args) -> int:
     """Protocol table of the bundled (or --table) expert: one row per engine and speed -> metrics.csv."""
-    import csv
-
-    model = S.load_model()
+    model = load_model()
     expert = S.ScriptedExpert(params=args.table if args.table.exists() else None)
     speeds = [float(v) for v in args.speeds.split(",")]
-    engines = ["c", "mjx"] if args.engine == "both" else [args.engine]
+    engines = list(tuning.ENGINES) if args.engine == "both" else [args.engine]
     rows = []
     for engine in engines:
         t0 = time.time()
         if engine == "c":
-            outs = {v: S.rollout_mujoco(model, v, steps=args.steps, seed=args.seed, n=args.rollouts, expert=expert) for v in speeds}
+            outs = {v: tuning.rollout(model, v, steps=args.steps, seed=args.seed, n=args.rollouts, expert=expert)
+                    for v in speeds}
         else:
             n = args.mjx_rollouts or args.rollouts
-            big = S.rollout_mjx(model, np.repeat(speeds, n), steps=args.steps, seed=args.seed, n=n * len(speeds), expert=expert)
+            big = tuning.rollout(model, np.repeat(speeds, n), steps=args.steps, seed=args.seed, n=n * len(speeds),
+                                 expert=expert, engine="mjx")
             outs = {v: {k: (a[i * n:(i + 1) * n] if np.ndim(a) else a) for k, a in big.items()} for i, v in enumerate(speeds)}
         for v in speeds:
             o = outs[v]
-            sm = S.summarize(o, warmup=args.warmup)
+            sm = tuning.summarize(o, warmup=args.warmup)
             vx_mean = o["vx_body"][:, args.warmup:].mean(1)
             rows.append({
-                "engine": engine, "cmd_vx": v, "gait": S.GAITS[int(S.gait_index(v))], "rollouts": len(o["cmd"]),
+                "engine": engine, "cmd_vx": v, "gait": GAITS[int(S.gait_index(v))], "rollouts": len(o["cmd"]),
                 "steps": args.steps, "survival": sm["survival"], "success": sm["success"], "mean_vx": sm["mean_vx"],
                 "std_vx": float(vx_mean.std()), "cot": sm["cot"], **{k: sm["shares"][k] for k in
                 ("front_only", "hind_only", "diagonal_only", "three_plus", "flight")},
@@ -271,14 +208,13 @@ def report(args) -> int:
                   flush=True)
         print(f"{engine}: {time.time() - t0:.0f}s", flush=True)
     if args.out:
-        args.out.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=args.out, prefix=".metrics.", suffix=".csv")
-        with os.fdopen(fd, "w", newline="") as f:
+        def write(f):
             w = csv.DictWriter(f, fieldnames=REPORT_COLUMNS)
             w.writeheader()
             for r in rows:
                 w.writerow({k: (round(x, 4) if isinstance(x, float) else x) for k, x in r.items()})
-        os.replace(tmp, args.out / "metrics.csv")
+
+        atomic_write(args.out / "metrics.csv", write)
         print(f"wrote {args.out / 'metrics.csv'}")
     return 0
 
@@ -288,11 +224,11 @@ def main(argv=None) -> int:
     ap.add_argument("--report", action="store_true",
                     help="instead of tuning, measure the protocol table (--speeds, --rollouts, --steps, --engine)")
     ap.add_argument("--speeds", default="0.3,0.5,0.7,1.0,1.3,1.6,1.9,2.0,2.1")
-    ap.add_argument("--engine", choices=("c", "mjx", "both"), default="c")
+    ap.add_argument("--engine", choices=(*tuning.ENGINES, "both"), default="c")
     ap.add_argument("--mjx-rollouts", type=int, default=None, help="rollouts per speed in MJX (default --rollouts)")
     ap.add_argument("--warmup", type=int, default=50)
     ap.add_argument("--out", type=Path, default=None, help="report: folder for metrics.csv")
-    ap.add_argument("--gait", choices=S.GAITS)
+    ap.add_argument("--gait", choices=GAITS)
     ap.add_argument("--speed", type=float, help="knot speed |vx|, m/s")
     ap.add_argument("--gens", type=int, default=40)
     ap.add_argument("--time-budget", type=float, default=600.0, help="seconds; stop after this")
@@ -314,7 +250,7 @@ def main(argv=None) -> int:
     if args.gait is None or args.speed is None:
         ap.error("--gait and --speed are required unless --report is given")
 
-    model = S.load_model()
+    model = load_model()
     gait, speed = args.gait, args.speed
     space = dict(SEARCH_SPACE[gait])
     if args.only:
@@ -325,7 +261,7 @@ def main(argv=None) -> int:
     if args.start == "table" and args.table.exists():
         table = S.ParamTable.load(args.table)
         at = speed if args.start_at is None else args.start_at
-        base = np.asarray(table.params_at(S.GAITS.index(gait), at), dtype=np.float64)
+        base = np.asarray(table.params_at(GAITS.index(gait), at), dtype=np.float64)
     else:
         base = np.array([S.DEFAULT_PARAMS[gait][k] for k in S.PARAM_NAMES], dtype=np.float64)
     idx = [S.PARAM_NAMES.index(k) for k in names]
@@ -336,20 +272,24 @@ def main(argv=None) -> int:
         return p
 
     u0 = np.clip((base[idx] - lo) / (hi - lo), 0, 1)
-    es = CMAES(u0, args.sigma, seed=args.seed, popsize=args.popsize)
+    # cma's seed 0 would mean "from the clock"; maxstd keeps the search within the box's scale
+    opts = {"seed": args.seed + 1, "maxstd": 1.0, "verbose": -9}
+    if args.popsize:
+        opts["popsize"] = args.popsize
+    es = cma.CMAEvolutionStrategy(u0, args.sigma, opts)
     t0 = time.time()
     eval_seed = 10_000 * (args.seed + 1)
     best_u = u0
     best_cost = float(evaluate(model, to_pvec(u0[None]), gait, speed, 2 * args.rollouts, args.steps, eval_seed, args.action_scale)[0])
-    print(f"start cost {best_cost:.3f} ({gait} @ {speed} m/s, {len(names)} params, lambda={es.lam})", flush=True)
+    print(f"start cost {best_cost:.3f} ({gait} @ {speed} m/s, {len(names)} params, lambda={es.popsize})", flush=True)
     for gen in range(args.gens):
         if time.time() - t0 > args.time_budget:
             print("time budget reached", flush=True)
             break
-        u = es.ask()
+        u = np.asarray(es.ask())
         pen = np.sum((u - np.clip(u, 0, 1)) ** 2, axis=1)  # keep the mean inside the box
         costs = evaluate(model, to_pvec(u), gait, speed, args.rollouts, args.steps, args.seed * 1000 + gen, args.action_scale)
-        es.tell(u, costs + 10 * pen)
+        es.tell(list(u), list(costs + 10 * pen))
         cand = np.clip(u[int(np.argmin(costs))], 0, 1)
         both = np.stack([cand, np.clip(es.mean, 0, 1)])
         recheck = evaluate(model, to_pvec(both), gait, speed, 2 * args.rollouts, args.steps, eval_seed + gen + 1, args.action_scale)

@@ -1,17 +1,175 @@
-"""Small parsing helpers shared by the stage CLIs."""
+"""Command-line plumbing shared by the stage CLIs: flags built from a config dataclass, KEY=VALUE
+pairs, comma-separated lists and command groups.
+
+A stage's ``cli`` module names the config fields it exposes once (:class:`ConfigFlags`): a flag's
+type comes from the field's annotation and the default that ``--help`` shows from the dataclass (or
+its presets), so every default is written in one place, the config.
+
+Why argparse and not tyro: the CLIs keep their flag names (``--steps`` for ``num_timesteps``,
+``--no-video`` for ``video``), their subcommand layout across stage modules, argparse's usage
+errors, and their own typed errors (exit 2 with the message) for list and ``KEY=VALUE`` values,
+which are converted after parsing.
+"""
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import argparse
+import dataclasses
+import inspect
+import types
+import typing
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from typing import Any, Literal, Union, get_args, get_origin
+
+import yaml
+
+from specloco.errors import SpeclocoError
+
+_MISSING = dataclasses.MISSING
 
 
-def parse_number_list(text: str, flag: str, convert: Callable[[str], float], *, error: type[Exception],
-                      kind: str, empty: str) -> tuple:
-    """``"0.3,0.5"`` -> (0.3, 0.5) with ``convert`` per item.
+@dataclasses.dataclass(frozen=True)
+class Flag:
+    """How one config field appears on the command line.
+
+    Attributes:
+      help: the help text; ``--help`` appends the field's default.
+      flag: the option (default: ``--`` and the field name in kebab case; ``--no-...`` for a bool
+        field that defaults to true).
+      metavar: the value's name in ``--help`` (default: the option's, upper case).
+      choices: the values argparse accepts.
+      parse: converts the given text (the list of texts with ``repeat``) after parsing, raising the
+        stage's typed error; needed for a field that is not a bool, number, text, ``Literal`` or
+        tuple of numbers or text. Tuples are read from comma-separated text by default.
+      repeat: the flag may be given several times (``tuple[str, ...]`` fields get the tuple of them).
+    """
+
+    help: str = ""
+    flag: str | None = None
+    metavar: str | None = None
+    choices: Sequence[str] | None = None
+    parse: Callable[[Any], Any] | None = None
+    repeat: bool = False
+
+
+@dataclasses.dataclass(frozen=True)
+class ConfigFlags:
+    """The command-line flags of some fields of a config dataclass.
+
+    Every flag's argparse default is None (not given); :meth:`values` returns the given fields only,
+    so the config's own default (or the preset's) applies to the others.
+
+    Attributes:
+      config: the config dataclass.
+      flags: field name -> its :class:`Flag` (or only its help text), in ``--help`` order.
+      error: the stage's typed error, raised for a bad comma-separated list.
+      presets: label -> config instance whose values ``--help`` shows as the defaults (e.g. the
+        training presets); None: the dataclass's own defaults.
+    """
+
+    config: type
+    flags: Mapping[str, Flag | str]
+    error: type[Exception] = SpeclocoError
+    presets: Mapping[str, Any] | None = None
+
+    def add_to(self, parser: argparse.ArgumentParser, *names: str) -> None:
+        """Add the flags of ``names`` (default: all) to ``parser``, under their field names."""
+        hints = typing.get_type_hints(self.config)
+        for name in names or tuple(self.flags):
+            spec, kind, default = self._flag(name), _optional_of(hints[name]), self._default(name)
+            if kind is bool:
+                const = default is not True
+                option = spec.flag or ("--" if const else "--no-") + name.replace("_", "-")
+                parser.add_argument(option, dest=name, action="store_const", const=const, default=None,
+                                    help=spec.help)
+                continue
+            option = self._option(name)
+            choices = spec.choices or (get_args(kind) if get_origin(kind) is Literal else None)
+            shown = self._shown_default(name)
+            kw: dict[str, Any] = {
+                "dest": name, "default": None, "required": default is _MISSING, "choices": choices,
+                "help": f"{spec.help} ({shown})" if spec.help and shown else spec.help or shown or None,
+                "metavar": spec.metavar or (None if choices else option[2:].replace("-", "_").upper())}
+            if spec.repeat:
+                kw["action"] = "append"
+            elif spec.parse is None and kind in (int, float):
+                kw["type"] = kind
+            elif spec.parse is None and kind is not str and not choices and _item_of(kind) is None:
+                raise TypeError(f"{self.config.__name__}.{name}: a {kind} field needs Flag(parse=...)")
+            parser.add_argument(option, **kw)
+
+    def values(self, args: argparse.Namespace) -> dict[str, Any]:
+        """The fields given on the command line (field name -> value, converted); a flag this command
+        does not have counts as not given."""
+        hints = typing.get_type_hints(self.config)
+        out: dict[str, Any] = {}
+        for name in self.flags:
+            raw = getattr(args, name, None)
+            if raw is None:
+                continue
+            spec, item = self._flag(name), _item_of(_optional_of(hints[name]))
+            if spec.parse is not None:
+                out[name] = spec.parse(raw)
+            elif spec.repeat:
+                out[name] = tuple(raw)
+            elif item is not None:
+                out[name] = _parse_list(raw, self._option(name), item, error=self.error)
+            else:
+                out[name] = raw
+        return out
+
+    def _flag(self, name: str) -> Flag:
+        spec = self.flags[name]
+        return spec if isinstance(spec, Flag) else Flag(spec)
+
+    def _option(self, name: str) -> str:
+        return self._flag(name).flag or "--" + name.replace("_", "-")
+
+    def _default(self, name: str) -> Any:
+        field = next(f for f in dataclasses.fields(self.config) if f.name == name)
+        return field.default_factory() if field.default_factory is not _MISSING else field.default
+
+    def _shown_default(self, name: str) -> str:
+        """``default X`` (``default: smoke X, paper Y`` where the presets differ); "" for no default."""
+        if self.presets is None:
+            text = _text(self._default(name))
+            return f"default {text}" if text else ""
+        shown = {label: _text(getattr(p, name)) for label, p in self.presets.items()}
+        if len(set(shown.values())) == 1:
+            text = next(iter(shown.values()))
+            return f"default {text}" if text else ""
+        return "default: " + ", ".join(f"{label} {text or '-'}" for label, text in shown.items())
+
+
+def _optional_of(kind: Any) -> Any:
+    """``X`` for ``X | None``, else ``kind``."""
+    members = [k for k in get_args(kind) if k is not type(None)]
+    return members[0] if get_origin(kind) in (Union, types.UnionType) and len(members) == 1 else kind
+
+
+def _item_of(kind: Any) -> Any:
+    """``X`` for ``tuple[X, ...]`` with X a number or text, else None."""
+    args = get_args(kind)
+    ok = get_origin(kind) is tuple and len(args) == 2 and args[1] is Ellipsis and args[0] in (int, float, str)
+    return args[0] if ok else None
+
+
+def _text(value: Any) -> str:
+    """A default as ``--help`` shows it ("" for none); ``%`` doubled for argparse."""
+    if value is _MISSING or value is None or isinstance(value, Mapping):
+        return ""
+    if isinstance(value, (tuple, list)):
+        return ",".join(_text(v) for v in value)
+    return (f"{value:g}" if isinstance(value, float) else str(value)).replace("%", "%%")
+
+
+def _parse_list(text: str, flag: str, convert: Callable[[str], Any], *, error: type[Exception]) -> tuple:
+    """``"0.3,0.5"`` -> (0.3, 0.5) with ``convert`` per item (``int``, ``float`` or ``str``).
 
     Raises:
-      error: "``flag``: ``item`` is not ``kind``" for a bad item; ``empty`` for an empty list.
+      error: "``flag``: ``item`` is not a number" (or an integer) for a bad item, or an empty list.
     """
+    kind = {int: "an integer", float: "a number"}.get(convert, "valid")
     out = []
     for t in (t.strip() for t in str(text).split(",")):
         if not t:
@@ -21,5 +179,57 @@ def parse_number_list(text: str, flag: str, convert: Callable[[str], float], *, 
         except ValueError:
             raise error(f"{flag}: {t!r} is not {kind} (in {text!r})") from None
     if not out:
-        raise error(empty)
+        raise error(f"{flag}: give at least one value, comma-separated")
     return tuple(out)
+
+
+def parse_pairs(items: Iterable[str], flag: str, *, error: type[Exception], what: str = "KEY=VALUE",
+                value: Callable[[str], Any] = str) -> dict[str, Any]:
+    """``["a=1", "b.c=x"]`` -> ``{"a": value("1"), "b.c": value("x")}`` (keys stripped; a later key wins).
+
+    Raises:
+      error: "``flag`` expects ``what``, got ``item``" for an item without ``=`` or key, or whose
+        value ``value`` rejects with a ValueError.
+    """
+    out: dict[str, Any] = {}
+    for item in items:
+        key, sep, text = item.partition("=")
+        try:
+            if not sep or not key.strip():
+                raise ValueError(item)
+            out[key.strip()] = value(text)
+        except ValueError:
+            raise error(f"{flag} expects {what}, got {item!r}") from None
+    return out
+
+
+def yaml_value(text: str) -> Any:
+    """A value written in YAML (number, true/false, null, list, mapping, text); text that is not
+    valid YAML stays text, and ``1e-4`` is a number (YAML 1.1 reads it as text)."""
+    try:
+        value = yaml.safe_load(text)
+    except yaml.YAMLError:
+        return text
+    if isinstance(value, str):
+        try:
+            return float(value)
+        except ValueError:
+            pass
+    return value
+
+
+def add_command(subparsers, name: str, func: Callable[[argparse.Namespace], int], help: str,
+                **options: Any) -> argparse.ArgumentParser:
+    """Subcommand ``name`` that runs ``func(args)``; its ``--help`` description is ``func``'s docstring
+    (as one paragraph)."""
+    doc = inspect.getdoc(func)
+    parser = subparsers.add_parser(name, help=help, description=doc and " ".join(doc.split()), **options)
+    parser.set_defaults(func=func)
+    return parser
+
+
+def command_group(subparsers, name: str, help: str, dest: str, metavar: str = "COMMAND"):
+    """A command of subcommands (add them to the returned subparsers); alone it prints its help, exit 2."""
+    parser = subparsers.add_parser(name, help=help)
+    parser.set_defaults(func=lambda args: (parser.print_help(), 2)[1])
+    return parser.add_subparsers(dest=dest, metavar=metavar)

@@ -15,11 +15,12 @@ from pathlib import Path
 from typing import IO, Any
 
 
-def default_mode() -> int:
-    """0o666 minus the process umask (what ``open(path, "w")`` would give)."""
+def default_mode(directory: bool = False) -> int:
+    """0o666 minus the process umask (what ``open(path, "w")`` would give); 0o777 minus it for a
+    ``directory`` (what ``mkdir`` would give)."""
     umask = os.umask(0)
     os.umask(umask)
-    return 0o666 & ~umask
+    return (0o777 if directory else 0o666) & ~umask
 
 
 def atomic_write(path: str | os.PathLike, writer: Callable[[IO[Any]], Any], *, binary: bool = False) -> Path:

@@ -1,29 +1,17 @@
 """The ``specloco`` command: one subcommand per pipeline stage.
 
 Each stage package contributes its subcommands through a ``register(subparsers)`` function in its
-``cli`` module; stages that are not installed are simply absent.
+``cli`` module, listed here in the order ``--help`` shows them.
 """
 
 from __future__ import annotations
 
 import argparse
-import importlib
 import sys
 
 from specloco import __version__
 from specloco.errors import SpeclocoError
-
-_STAGE_MODULES = (
-    "specloco.stl.cli",
-    "specloco.env.cli",
-    "specloco.llm.cli",
-    "specloco.experts.cli",
-    "specloco.data.cli",
-    "specloco.fitting.cli",
-    "specloco.train.cli",
-    "specloco.eval.cli",
-    "specloco.pipeline.cli",
-)
+from specloco.versions import require_supported
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -33,25 +21,35 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"specloco {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for name in _STAGE_MODULES:
-        try:
-            module = importlib.import_module(name)
-        except ModuleNotFoundError as err:
-            if err.name and (name == err.name or name.startswith(err.name + ".")):
-                # the stage does not exist (yet); a broken import inside it must surface
-                continue
-            raise
-        module.register(subparsers)
+    for stage in _stages():
+        stage.register(subparsers)
     return parser
 
 
+def _stages():
+    """The stage CLI modules, in ``--help`` order. They load JAX and MJX, so they are imported after the
+    version check, which then reports a mismatched install as an error instead of a traceback."""
+    require_supported()
+    from specloco.data import cli as data_cli
+    from specloco.distill import cli as distill_cli
+    from specloco.env import cli as env_cli
+    from specloco.eval import cli as eval_cli
+    from specloco.fitting import cli as fitting_cli
+    from specloco.llm import cli as llm_cli
+    from specloco.pipeline import cli as pipeline_cli
+    from specloco.stl import cli as stl_cli
+    from specloco.train import cli as train_cli
+
+    return (stl_cli, env_cli, llm_cli, data_cli, fitting_cli, train_cli, distill_cli, eval_cli, pipeline_cli)
+
+
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    if not getattr(args, "func", None):
-        parser.print_help()
-        return 2
     try:
+        parser = build_parser()
+        args = parser.parse_args(argv)
+        if not getattr(args, "func", None):
+            parser.print_help()
+            return 2
         code = args.func(args)
     except SpeclocoError as err:
         print(f"error: {err}", file=sys.stderr)

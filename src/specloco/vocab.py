@@ -38,7 +38,7 @@ SETTINGS: tuple[str, ...] = ("ga", "mg")
 """The two training settings, canonical spelling: ``ga`` gait-agnostic, ``mg`` gait-aware (multi-gait)."""
 
 ENV_SETTING_NAMES: dict[str, str] = {"ga": "gait_agnostic", "mg": "gait_aware"}
-"""Canonical setting -> the env's name for it (:attr:`specloco.env.joystick.EnvConfig.setting`)."""
+"""Canonical setting -> the env's name for it (:attr:`specloco.env.config.EnvConfig.setting`)."""
 
 _SETTING_ALIASES: dict[str, str] = {
     "ga": "ga", "gait_agnostic": "ga",
@@ -89,6 +89,12 @@ DEFAULT_HORIZON: int = 10
 DEFAULT_SIGNAL_WINDOW: int = 20
 """W, control steps (0.4 s) of the contact window behind the window statistics (duty factor, flight
 share, sync errors, ...), unless the signal window is tied to the robustness horizon."""
+
+
+def parse_signal_window(text: str) -> str | int:
+    """A signal-window choice as written on a command line: digits are the integer N, other text
+    (``fixed``, ``tied``, or a mistake :func:`resolve_signal_window` reports) stays text."""
+    return int(text) if text.isdigit() else text
 
 
 def resolve_signal_window(choice: object, horizon: int | None) -> int:

@@ -7,16 +7,22 @@ import time
 import numpy as np
 import pytest
 
+from specloco.catalog import SIGNALS
 from specloco.cli import main
 from specloco.data.collect import (
     DEFAULT_BANDS,
     CollectConfig,
     CollectError,
+    _env_config,
     collect_arrays,
-    make_expert,
+    expert_meta,
     parse_bands,
     sample_commands,
 )
+from specloco.env.joystick import BarkourJoystick
+from specloco.experts import parse_actor_ref, scripted_actor
+from specloco.experts.scripted import PARAMS_PATH
+from specloco.stl import load_spec_set
 
 # --------------------------------------------------------------------------------------------
 # No simulation
@@ -51,16 +57,16 @@ def test_settings_are_checked():
         CollectConfig(trajectories=0).check()
     with pytest.raises(CollectError, match="unknown expert 'ppo'"):
         CollectConfig(expert="ppo").check()
-
-
-def test_policy_expert_needs_the_training_stage(tmp_path):
-    try:
-        import specloco.train  # noqa: F401
-    except ImportError:
-        with pytest.raises(CollectError, match="specloco.train.load_policy"):
-            make_expert(f"policy:{tmp_path}")
     with pytest.raises(CollectError, match="needs a training run directory"):
-        make_expert("policy:")
+        CollectConfig(expert="policy:").check()
+    for ref in ("scripted", "scripted:trot", "oracle", "policy:runs/x"):
+        CollectConfig(expert=ref).check()
+
+
+def test_expert_meta_of_the_scripted_expert():
+    meta = expert_meta(parse_actor_ref("scripted"), scripted_actor())
+    assert meta["id"] == "scripted" and meta["params_file"] == PARAMS_PATH.name
+    assert meta["gait"] == "from |vx_cmd| (0.7 / 1.7 m/s)" and len(meta["params_sha256"]) == 64
 
 
 def test_cli_rejects_an_existing_folder(tmp_path, capsys):
@@ -77,20 +83,14 @@ def test_cli_rejects_an_existing_folder(tmp_path, capsys):
 
 @pytest.fixture(scope="module")
 def short_collection():
-    from specloco.data.collect import _env_config
-    from specloco.env.joystick import BarkourJoystick
-
     env = BarkourJoystick(_env_config("mg"))
-    expert = make_expert("scripted")
     config = CollectConfig(trajectories=8, steps=50, seed=1)
-    regimes, info = collect_arrays(config, env=env, expert=expert)
-    again, _ = collect_arrays(config, env=env, expert=expert)
+    regimes, info = collect_arrays(config, env=env)
+    again, _ = collect_arrays(config, env=env, actor=info["actor"])
     return config, regimes, again, env
 
 
 def test_short_collection_content(short_collection):
-    from specloco.env.signals import SIGNALS
-
     config, regimes, again, _ = short_collection
     assert list(regimes) == ["walking_trot", "trot", "bound"]
     for r, d in regimes.items():
@@ -126,8 +126,6 @@ def test_short_collection_content(short_collection):
 @pytest.mark.slow
 def test_end_to_end_collect_fit_filter(tmp_path, capsys):
     """8 trajectories per regime x 500 steps with the scripted expert, fit and filter human-mg (< 3 min)."""
-    from specloco.stl import load_spec_set
-
     start = time.perf_counter()
     data, fitted, filtered, report = (tmp_path / n for n in ("data", "fitted.yaml", "filtered.yaml", "report.md"))
     assert main(["collect", "--expert", "scripted", "--setting", "mg", "--regime", "all", "--trajectories", "8",

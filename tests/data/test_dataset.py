@@ -7,6 +7,7 @@ import json
 import numpy as np
 import pytest
 
+from specloco._io import sha256_file
 from specloco.cli import main
 from specloco.data import (
     DatasetError,
@@ -14,7 +15,6 @@ from specloco.data import (
     SignalInfo,
     build_meta,
     content_sha256,
-    file_sha256,
     load_dataset,
     validate_dataset,
     write_dataset,
@@ -66,7 +66,7 @@ def _rewrite_npz(path, regime, edit, fix_hash=True):
         np.savez_compressed(fh, **arrays)
     if fix_hash:
         meta = json.loads((path / "meta.json").read_text())
-        meta["regimes"][regime]["sha256"] = file_sha256(file)
+        meta["regimes"][regime]["sha256"] = sha256_file(file)
         meta["regimes"][regime]["content_sha256"] = content_sha256(arrays)
         (path / "meta.json").write_text(json.dumps(meta))
 

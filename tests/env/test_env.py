@@ -11,19 +11,15 @@ import pytest
 from brax.envs.wrappers import training as brax_training
 
 from specloco.env import EnvConfigError, gaits
-from specloco.env.joystick import (
-    BarkourJoystick,
-    default_config,
-    make_randomization_fn,
-    override_config,
-    rollout,
-)
+from specloco.env.config import default_config, override_config
+from specloco.env.joystick import BarkourJoystick, rollout
+from specloco.env.randomize import make_randomization_fn
 from specloco.rewards import HeuristicReward
 
 
 @pytest.fixture(scope="module")
 def env_mg():
-    return BarkourJoystick(default_config("mg"))
+    return BarkourJoystick(default_config("mg"), reward=HeuristicReward())
 
 
 @pytest.fixture(scope="module")

@@ -6,8 +6,9 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
+from specloco.env.reward import ZeroReward, check_reward_source
 from specloco.env.signals import zero_signals
-from specloco.rewards import HeuristicReward, RewardError, ZeroReward, check_reward_source
+from specloco.rewards import HeuristicReward, RewardError
 from specloco.rewards.heuristic import with_overrides
 
 DT = 0.02

@@ -2,7 +2,8 @@
 
 The reference values were recorded from the code before the refactor (commit 8f736cd, four separate
 jitted loops: ``env.joystick.rollout``, ``data.collect``, ``eval.rollout`` and
-``experts.scripted.rollout_mjx``); any change of these numbers is a change of behaviour.
+``experts.scripted.rollout_mjx``, now ``experts.tuning.rollout(engine="mjx")``); any change of these
+numbers is a change of behaviour.
 """
 
 from __future__ import annotations
@@ -103,6 +104,42 @@ REF: dict[str, dict[str, float]] = {'collect': {'bound.base_height_mean': 0.2439
                   'vx_body_sum': 6.735071852308465,
                   'vy_body_sum': 6.828725463361479,
                   'wz_sum': -14.970996960997581}}
+# Recorded at commit ade07eb (before the actors moved from eval/ to experts/ and the expert's tuning
+# loops out of experts/scripted.py) with this module's __main__.
+REF.update({
+    'collect_policy': {'contacts_sum': 240.0,
+                       'done_sum': 2.0,
+                       'joint_torque_abs_sum': 1516.4370068246499,
+                       'vx_sum': -5.758650250732899},
+    'oracle_eval': {'vx0.5.energy_sum': 244.72632312106057,
+                    'vx0.5.qpos0_sum': 433.77591446001406,
+                    'vx0.5.steps_sum': 120.0,
+                    'vx0.5.survival': 1.0,
+                    'vx1.energy_sum': 4.8565543271737255,
+                    'vx1.qpos0_sum': 383.44473959429524,
+                    'vx1.steps_sum': 11.0,
+                    'vx1.survival': 0.0},
+    'scripted_mujoco': {'actions_sum': -60.0787006412599,
+                        'alive_sum': 120.0,
+                        'contacts_sum': 336.0,
+                        'cot': 3.688442715799308,
+                        'height_sum': 30.631325128467374,
+                        'mean_vx': 0.18894758624215344,
+                        'params.actions_sum': -187.03644422096033,
+                        'params.alive_sum': 80.0,
+                        'params.contacts_sum': 197.0,
+                        'params.power_sum': 7861.293163015516,
+                        'params.vx_body_sum': 9.448361506446634,
+                        'path_sum': 0.5085805191801874,
+                        'pitch_sum': -0.10369253521367575,
+                        'power_sum': 12941.341575108658,
+                        'saturation_sum': 0.8270833333333334,
+                        'survival': 1.0,
+                        'tune.cost0': 0.2171106186191053,
+                        'tune.cost1': 0.6760974740992947,
+                        'vx_body_sum': 15.737901120863398,
+                        'vy_body_sum': 4.67968836388903,
+                        'wz_sum': -2.301453442842402}})
 
 
 def _check(name: str, got: dict[str, float]) -> None:
@@ -114,7 +151,8 @@ def _check(name: str, got: dict[str, float]) -> None:
 
 def collect_values() -> dict[str, float]:
     from specloco.data.collect import CollectConfig, _env_config, collect_arrays
-    from specloco.env.joystick import BarkourJoystick, override_config
+    from specloco.env.config import override_config
+    from specloco.env.joystick import BarkourJoystick
 
     env = BarkourJoystick(override_config(_env_config("mg"), EARLY_END))
     regimes, _ = collect_arrays(CollectConfig(trajectories=2, steps=30, seed=5), env=env)
@@ -130,13 +168,15 @@ def collect_values() -> dict[str, float]:
 
 
 def _eval_env():
-    from specloco.env.joystick import BarkourJoystick, default_config, override_config
+    from specloco.env.config import default_config, override_config
+    from specloco.env.joystick import BarkourJoystick
 
     return BarkourJoystick(override_config(default_config("mg"), {"push.enabled": False, **EARLY_END}))
 
 
 def eval_values() -> dict[str, float]:
     from specloco.eval import rollout as ro
+    from specloco.experts.actors import scripted_actor
 
     env = _eval_env()
     out = {}
@@ -144,7 +184,7 @@ def eval_values() -> dict[str, float]:
         ("nodr", ro.EvalConfig(setting="mg", speeds=(0.5, 1.9), rollouts=2, steps=60, warmup=10, seed=3)),
         ("dr", ro.EvalConfig(setting="mg", speeds=(1.0,), rollouts=2, steps=60, warmup=10, seed=4, dr=True)),
     ):
-        run = ro.evaluate(ro.scripted_actor(), cfg, env=env, progress=False)
+        run = ro.evaluate(scripted_actor(), cfg, env=env, progress=False)
         for s in run.result.speeds:
             p = f"{tag}.vx{s.cmd_vx:g}"
             out[f"{p}.survival"] = float(s.survival_rate)
@@ -157,9 +197,8 @@ def eval_values() -> dict[str, float]:
     return out
 
 
-def policy_eval_values(tmp_dir) -> dict[str, float]:
-    """A trained-policy actor (an untrained network in the training stage's format), sampled actions."""
-    from specloco.eval import rollout as ro
+def _policy_dir(tmp_dir):
+    """An untrained network of the smoke preset written in the training stage's policy format."""
     from specloco.train import preset
     from specloco.train.checkpoints import save_policy_file
     from specloco.train.policy import network_meta
@@ -169,8 +208,17 @@ def policy_eval_values(tmp_dir) -> dict[str, float]:
     meta = {"network": network_meta(510, 12, cfg.policy_hidden_layer_sizes, cfg.value_hidden_layer_sizes,
                                     cfg.normalize_observations), "setting": "mg", "step": 0, "reward": "heuristic"}
     save_policy_file(tmp_dir / "policy.msgpack", initial_params(cfg, 510, 12, 0), meta)
+    return tmp_dir
+
+
+def policy_eval_values(tmp_dir) -> dict[str, float]:
+    """A trained-policy actor (an untrained network in the training stage's format), sampled actions."""
+    from specloco.eval import rollout as ro
+    from specloco.experts.actors import policy_actor
+
+    _policy_dir(tmp_dir)
     env = _eval_env()
-    actor = ro.policy_actor(tmp_dir, obs_size=env.observation_size, rollouts=2, stochastic=True)
+    actor = policy_actor(tmp_dir, obs_size=env.observation_size, rollouts=2, stochastic=True)
     cfg = ro.EvalConfig(setting="mg", speeds=(1.0,), rollouts=2, steps=60, warmup=10, seed=6, stochastic=True)
     run = ro.evaluate(actor, cfg, env=env, progress=False)
     s = run.result.speeds[0]
@@ -180,16 +228,83 @@ def policy_eval_values(tmp_dir) -> dict[str, float]:
             "steps_sum": float(sum(r.steps for r in s.rollouts)), "qpos0_sum": float(qpos.astype(np.float64).sum())}
 
 
-def joystick_values() -> dict[str, float]:
-    from specloco.env.joystick import BarkourJoystick, default_config, override_config, rollout
+def oracle_eval_values(tmp_dir) -> dict[str, float]:
+    """The oracle with a policy expert for the trot regime and the scripted expert elsewhere."""
+    from specloco.eval import rollout as ro
+    from specloco.experts.oracle import oracle_actor
 
-    env = BarkourJoystick(override_config(default_config("mg"), {"termination.min_height": 0.22}))
+    env = _eval_env()
+    actor = oracle_actor({"trot": str(_policy_dir(tmp_dir))}, obs_size=env.observation_size, rollouts=2)
+    cfg = ro.EvalConfig(setting="mg", speeds=(0.5, 1.0), rollouts=2, steps=60, warmup=10, seed=7)
+    run = ro.evaluate(actor, cfg, env=env, progress=False)
+    out = {}
+    for s, (_, qpos, _) in zip(run.result.speeds, run.examples):
+        p = f"vx{s.cmd_vx:g}"
+        out[f"{p}.survival"] = float(s.survival_rate)
+        out[f"{p}.energy_sum"] = float(sum(r.energy for r in s.rollouts))
+        out[f"{p}.steps_sum"] = float(sum(r.steps for r in s.rollouts))
+        out[f"{p}.qpos0_sum"] = float(qpos.astype(np.float64).sum())
+    return out
+
+
+def collect_policy_values(tmp_dir) -> dict[str, float]:
+    """Collection with a policy expert (``policy:RUN_DIR``, the untrained network of ``_policy_dir``)."""
+    from specloco.data.collect import CollectConfig, _env_config, collect_arrays
+    from specloco.env.config import override_config
+    from specloco.env.joystick import BarkourJoystick
+
+    env = BarkourJoystick(override_config(_env_config("mg"), EARLY_END))
+    config = CollectConfig(expert=f"policy:{_policy_dir(tmp_dir)}", regime="trot", trajectories=2, steps=30, seed=5)
+    d = collect_arrays(config, env=env)[0]["trot"]
+    return {"vx_sum": float(d.signals["vx"].astype(np.float64).sum()),
+            "joint_torque_abs_sum": float(np.abs(d.signals["joint_torque"].astype(np.float64)).sum()),
+            "contacts_sum": float(d.contacts.sum()), "done_sum": float(d.done.sum())}
+
+
+def scripted_mujoco_values() -> dict[str, float]:
+    """The MuJoCo C loops of the expert tools: the scripted expert, one explicit parameter vector
+    per rollout (the tuner's path) and the tuner's cost of it."""
+    import importlib.util
+    from pathlib import Path
+
+    from specloco.experts import scripted as S
+    from specloco.experts import tuning as T
+    from specloco.robot import load_model
+
+    model = load_model()
+    out = T.rollout(model, [0.5, 1.2, 1.9], steps=40, seed=1, n=3, perturb=0.2)
+    res = {f"{k}_sum": float(np.asarray(out[k], np.float64).sum())
+           for k in ("vx_body", "vy_body", "wz", "alive", "contacts", "height", "pitch", "power", "path",
+                     "actions", "saturation")}
+    s = T.summarize(out, warmup=10)
+    res.update(survival=s["survival"], mean_vx=s["mean_vx"], cot=s["cot"])
+    table = S.ParamTable.load()
+    pvecs = np.stack([np.asarray(table.params_at(1, 1.0)), np.asarray(table.params_at(1, 1.4))])
+    par = T.rollout_params(model, pvecs, 1, 1.0, steps=40, seed=2)
+    res.update({f"params.{k}_sum": float(np.asarray(par[k], np.float64).sum())
+                for k in ("vx_body", "alive", "contacts", "power", "actions")})
+    path = Path(__file__).parents[2] / "scripts" / "tune_scripted.py"
+    spec = importlib.util.spec_from_file_location("tune_scripted", path)
+    tune = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tune)
+    cost = tune.evaluate(model, pvecs, "trot", 1.0, 2, 120, 3, 0.3)
+    res.update({"tune.cost0": float(cost[0]), "tune.cost1": float(cost[1])})
+    return res
+
+
+def joystick_values() -> dict[str, float]:
+    from specloco.env.config import default_config, override_config
+    from specloco.env.joystick import BarkourJoystick, rollout
+    from specloco.rewards import HeuristicReward
+
+    env = BarkourJoystick(override_config(default_config("mg"), {"termination.min_height": 0.22}), HeuristicReward())
     out = {}
     for policy, kw in (("zero", {}), ("random", {"command": (1.0, 0.0, 0.0)})):
         res = rollout(env, policy, num_envs=3, steps=40, seed=2, dr=True, **kw)
         s = res.summary()
-        for k in ("survival_rate", "mean_base_height", "min_base_height", "mean_vx", "mean_vx_cmd", "mean_reward"):
+        for k in ("survival_rate", "mean_base_height", "min_base_height", "mean_vx", "mean_vx_cmd"):
             out[f"{policy}.{k}"] = float(s[k])
+        out[f"{policy}.mean_reward"] = float(res.reward[res.alive].mean())
         # the raw arrays too, including the steps after a termination (--out writes them)
         out[f"{policy}.qpos_sum"] = float(res.qpos.astype(np.float64).sum())
         out[f"{policy}.done_sum"] = float(res.done.sum())
@@ -202,41 +317,35 @@ def joystick_values() -> dict[str, float]:
 
 
 def scripted_mjx_values() -> dict[str, float]:
-    from specloco.experts import scripted as S
+    from specloco.experts import tuning as T
+    from specloco.robot import load_model
 
-    out = S.rollout_mjx(S.load_model(), [2.5, 3.0, 0.2], steps=40, seed=1, n=3, perturb=0.5)
+    out = T.rollout(load_model(), [2.5, 3.0, 0.2], steps=40, seed=1, n=3, perturb=0.5, engine="mjx")
     res = {f"{k}_sum": float(np.asarray(out[k], np.float64).sum())
            for k in ("vx_body", "vy_body", "wz", "alive", "contacts", "height", "pitch", "power", "path")}
-    s = S.summarize(out, warmup=10)
+    s = T.summarize(out, warmup=10)
     res.update(survival=s["survival"], mean_vx=s["mean_vx"], cot=s["cot"])
     return res
 
 
-# The evaluation and joystick cases compile for 30-50 s each on 2 cores: they run in `make test-slow`
-# (CI runs both), which keeps `make test` under 10 minutes.
+# The evaluation, joystick and policy cases compile for 30-50 s each on 2 cores: they run in
+# `make test-slow` (CI runs both), which keeps `make test` under 10 minutes.
+_NEEDS_DIR = (policy_eval_values, oracle_eval_values, collect_policy_values)  # they write a policy folder
+_SLOW = pytest.mark.slow
 
 
-def test_collect_numbers():
-    _check("collect", collect_values())
-
-
-@pytest.mark.slow
-def test_evaluate_numbers():
-    _check("evaluate", eval_values())
-
-
-@pytest.mark.slow
-def test_policy_evaluate_numbers(tmp_path):
-    _check("evaluate_policy", policy_eval_values(tmp_path))
-
-
-@pytest.mark.slow
-def test_joystick_rollout_numbers():
-    _check("joystick", joystick_values())
-
-
-def test_scripted_rollout_mjx_numbers():
-    _check("scripted_mjx", scripted_mjx_values())
+@pytest.mark.parametrize("name, values", [
+    ("collect", collect_values),
+    pytest.param("evaluate", eval_values, marks=_SLOW),
+    pytest.param("evaluate_policy", policy_eval_values, marks=_SLOW),
+    pytest.param("joystick", joystick_values, marks=_SLOW),
+    ("scripted_mjx", scripted_mjx_values),
+    ("scripted_mujoco", scripted_mujoco_values),
+    pytest.param("oracle_eval", oracle_eval_values, marks=_SLOW),
+    pytest.param("collect_policy", collect_policy_values, marks=_SLOW),
+])
+def test_numbers(name, values, tmp_path):
+    _check(name, values(tmp_path) if values in _NEEDS_DIR else values())
 
 
 if __name__ == "__main__":  # print the values (how REF was recorded)
@@ -245,6 +354,11 @@ if __name__ == "__main__":  # print the values (how REF was recorded)
     from pathlib import Path
 
     with tempfile.TemporaryDirectory() as tmp:
+        dirs = [Path(tmp) / n for n in ("policy", "oracle", "collect")]
+        for d in dirs:
+            d.mkdir()
         pprint.pprint({"collect": collect_values(), "evaluate": eval_values(),
-                       "evaluate_policy": policy_eval_values(Path(tmp)), "joystick": joystick_values(),
-                       "scripted_mjx": scripted_mjx_values()}, width=120)
+                       "evaluate_policy": policy_eval_values(dirs[0]), "joystick": joystick_values(),
+                       "scripted_mjx": scripted_mjx_values(), "scripted_mujoco": scripted_mujoco_values(),
+                       "oracle_eval": oracle_eval_values(dirs[1]), "collect_policy": collect_policy_values(dirs[2])},
+                      width=120)

@@ -10,8 +10,9 @@ import numpy as np
 import pytest
 
 from specloco.env import gaits
-from specloco.env.joystick import BarkourJoystick, default_config, override_config
-from specloco.rewards.base import ZeroReward
+from specloco.env.config import default_config, override_config
+from specloco.env.joystick import BarkourJoystick
+from specloco.env.reward import ZeroReward
 
 
 def _reset_batch(cfg, n=512, seed=0):

@@ -1,4 +1,4 @@
-"""Each registry signal on constructed inputs, with the expected value written out."""
+"""Each catalogued signal on constructed inputs, with the expected value written out."""
 
 from __future__ import annotations
 
@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 from mujoco import mjx
 
-from specloco.env import SignalError
+from specloco import catalog
+from specloco.catalog import SignalError
 from specloco.env import signals as sig
 from specloco.robot import constants as C
 from specloco.robot import foot_site_ids, load_model
@@ -69,30 +70,31 @@ def compute():
     return jax.jit(sig.compute_signals)
 
 
-def test_registry_contract():
-    assert set(CONTRACT_STEP) <= set(sig.signal_names("step"))
-    assert set(CONTRACT_WINDOW) <= set(sig.signal_names("window"))
-    assert sig.signal_names() == tuple(sig.SIGNALS)
-    assert sig.signal_names("window")[: len(CONTRACT_WINDOW)] == tuple(CONTRACT_WINDOW)
-    for s in sig.SIGNALS.values():
+def test_catalogue_contract():
+    assert tuple(sig.SIGNAL_FNS) == tuple(catalog.SIGNALS)  # one compute function per catalogued name
+    assert set(CONTRACT_STEP) <= set(catalog.signal_names("step"))
+    assert set(CONTRACT_WINDOW) <= set(catalog.signal_names("window"))
+    assert catalog.signal_names() == tuple(catalog.SIGNALS)
+    assert catalog.signal_names("window")[: len(CONTRACT_WINDOW)] == tuple(CONTRACT_WINDOW)
+    for s in catalog.SIGNALS.values():
         assert s.kind in ("step", "window") and s.unit and len(s.description) > 20
         assert isinstance(s.shape, tuple)
-    assert sig.SIGNALS["joint_torque"].shape == (12,) and sig.SIGNALS["joint_vel"].shape == (12,)
-    assert "joint_torque" not in sig.scalar_signal_names()
-    md = sig.signals_markdown()
-    for n in sig.SIGNALS:
+    assert catalog.SIGNALS["joint_torque"].shape == (12,) and catalog.SIGNALS["joint_vel"].shape == (12,)
+    assert "joint_torque" not in catalog.scalar_signal_names()
+    md = catalog.signals_markdown()
+    for n in catalog.SIGNALS:
         assert f"`{n}`" in md
     with pytest.raises(SignalError, match="valid signals"):
-        sig.get_signal("speed")
+        catalog.get_signal_info("speed")
     with pytest.raises(SignalError):
-        sig.signal_names("often")
+        catalog.signal_names("often")
 
 
 def test_shapes_and_dtypes(compute):
     out = compute(make_inputs())
-    assert set(out) == set(sig.SIGNALS)  # jit returns dicts with sorted keys
+    assert set(out) == set(catalog.SIGNALS)  # jit returns dicts with sorted keys
     for n, v in out.items():
-        assert v.shape == sig.SIGNALS[n].shape and v.dtype == jnp.float32, n
+        assert v.shape == catalog.SIGNALS[n].shape and v.dtype == jnp.float32, n
     z = sig.zero_signals()
     assert jax.tree_util.tree_structure(z) == jax.tree_util.tree_structure(out)
 

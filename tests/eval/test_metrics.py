@@ -8,6 +8,7 @@ import math
 import numpy as np
 import pytest
 
+import specloco.eval as ev
 from specloco.eval import gait_classifier as gc
 from specloco.eval.errors import EvalError
 from specloco.eval.metrics import (
@@ -309,8 +310,6 @@ def test_eval_result_csv(tmp_path):
 
 
 def test_public_api_names_resolve():
-    import specloco.eval as ev
-
     for name in ev.__all__:
         assert getattr(ev, name) is not None, name
     with pytest.raises(AttributeError):

@@ -8,12 +8,20 @@ from __future__ import annotations
 
 import math
 
+import jax
+import jax.numpy as jnp
 import numpy as np
 import pytest
 
+from specloco.env import rollout as engine
 from specloco.eval import rollout as ro
 from specloco.eval.errors import EvalError
-from specloco.eval.metrics import GRAVITY
+from specloco.eval.metrics import GRAVITY, EvalResult
+from specloco.experts import ExpertError, oracle_actor, policy_actor, resolve_actor, scripted_actor
+from specloco.train import load_policy, preset
+from specloco.train.checkpoints import save_policy_file
+from specloco.train.policy import network_meta
+from specloco.train.ppo import initial_params
 
 SPEEDS = (0.5, 1.9)
 CFG = ro.EvalConfig(setting="mg", speeds=SPEEDS, rollouts=2, steps=60, warmup=10, seed=3)
@@ -26,13 +34,13 @@ def env():
 
 @pytest.fixture(scope="session")
 def scripted_run(env):
-    return ro.evaluate(ro.scripted_actor(), CFG, env=env, progress=False)
+    return ro.evaluate(scripted_actor(), CFG, env=env, progress=False)
 
 
 @pytest.fixture(scope="session")
 def records(env):
     """Raw arrays of both speeds (the same compiled rollout as ``scripted_run``)."""
-    actor = ro.scripted_actor()
+    actor = scripted_actor()
     return {vx: ro.rollout_speed(env, actor, vx, CFG) for vx in SPEEDS}
 
 
@@ -61,7 +69,7 @@ def test_rollouts_differ_by_seed_and_share_keys_across_speeds(records, env):
     # step's joint torques only differ through the command; the reset positions are identical
     np.testing.assert_array_equal(records[0.5].start_xy, records[1.9].start_xy)
     # deterministic: the same config reproduces the same rollout
-    again = ro.rollout_speed(env, ro.scripted_actor(), 0.5, CFG)
+    again = ro.rollout_speed(env, scripted_actor(), 0.5, CFG)
     np.testing.assert_array_equal(again.qpos, rec.qpos)
 
 
@@ -108,8 +116,6 @@ def test_example_trace_is_rollout_zero(scripted_run, records):
 
 
 def test_oracle_with_scripted_experts_equals_the_scripted_expert(env, scripted_run):
-    from specloco.experts.oracle import oracle_actor
-
     oracle = oracle_actor(None, obs_size=env.observation_size, rollouts=2)
     res = ro.evaluate(oracle, CFG, env=env, progress=False).result
     assert res.method == "Expert Oracle"
@@ -118,8 +124,6 @@ def test_oracle_with_scripted_experts_equals_the_scripted_expert(env, scripted_r
 
 
 def test_write_and_reload_eval_dir(scripted_run, tmp_path):
-    from specloco.eval.metrics import EvalResult
-
     ro.write_eval_dir(scripted_run, tmp_path / "ev")
     back = EvalResult.read_json(tmp_path / "ev" / "metrics.json")
     assert [s.cmd_vx for s in back.speeds] == list(SPEEDS)
@@ -185,7 +189,7 @@ def test_config_errors(kw, match):
 
 def test_stochastic_scripted_is_an_error(env):
     with pytest.raises(EvalError, match="stochastic"):
-        ro.evaluate(ro.scripted_actor(), ro.EvalConfig(setting="mg", speeds=(0.5,), rollouts=2, steps=60, warmup=10,
+        ro.evaluate(scripted_actor(), ro.EvalConfig(setting="mg", speeds=(0.5,), rollouts=2, steps=60, warmup=10,
                                                        stochastic=True), env=env, progress=False)
 
 
@@ -198,11 +202,6 @@ def test_regime_of():
 
 
 def _policy_dir(path, seed, setting="mg"):
-    from specloco.train import preset
-    from specloco.train.checkpoints import save_policy_file
-    from specloco.train.policy import network_meta
-    from specloco.train.ppo import initial_params
-
     cfg = preset("smoke")
     obs = 510 if setting == "mg" else 465
     params = initial_params(cfg, obs, 12, seed)
@@ -220,13 +219,8 @@ def policy_dirs(tmp_path_factory):
 
 
 def test_hoisted_policy_matches_the_policy_and_shares_one_compile(policy_dirs, env):
-    import jax
-    import jax.numpy as jnp
-
-    from specloco.train import load_policy
-
-    a0 = ro.policy_actor(policy_dirs[0], obs_size=env.observation_size, rollouts=2)
-    a1 = ro.policy_actor(policy_dirs[1], obs_size=env.observation_size, rollouts=2)
+    a0 = policy_actor(policy_dirs[0], obs_size=env.observation_size, rollouts=2)
+    a1 = policy_actor(policy_dirs[1], obs_size=env.observation_size, rollouts=2)
     assert a0.signature == a1.signature and a0.setting == "mg"
     obs = jax.random.normal(jax.random.PRNGKey(0), (2, env.observation_size))
     state = type("S", (), {"obs": obs})()
@@ -234,8 +228,6 @@ def test_hoisted_policy_matches_the_policy_and_shares_one_compile(policy_dirs, e
         _, act = actor.act(actor.consts, jnp.zeros(2), state, None)
         np.testing.assert_allclose(np.asarray(act), np.asarray(load_policy(d)(obs)), rtol=1e-6, atol=1e-6)
     cfg = ro.EvalConfig(setting="mg", speeds=(1.0,), rollouts=2, steps=60, warmup=10)
-    from specloco.env import rollout as engine
-
     before = len(engine._cache(env))
     run = ro.evaluate([a0, a1], cfg, method="pooled", env=env, progress=False)
     assert len(engine._cache(env)) == before + 1  # two policies, one compiled rollout
@@ -245,16 +237,11 @@ def test_hoisted_policy_matches_the_policy_and_shares_one_compile(policy_dirs, e
 
 def test_policy_of_the_other_setting_is_rejected(tmp_path, env):
     d = _policy_dir(tmp_path / "ga", 0, setting="ga")
-    with pytest.raises(EvalError, match="does not accept observations"):
-        ro.policy_actor(d, obs_size=env.observation_size, rollouts=2)
+    with pytest.raises(ExpertError, match="does not accept observations"):
+        policy_actor(d, obs_size=env.observation_size, rollouts=2)
 
 
 def test_oracle_switches_experts_by_commanded_regime(policy_dirs, env):
-    import jax.numpy as jnp
-
-    from specloco.experts.oracle import oracle_actor
-    from specloco.experts.scripted import ExpertError
-
     o = oracle_actor({"trot": str(policy_dirs[0])}, obs_size=env.observation_size, rollouts=3)
     assert o.resolve(0.5).kind == "scripted" and o.resolve(1.0).kind == "policy" and o.resolve(2.0).kind == "scripted"
     assert o.meta["experts"]["walking_trot"] == "scripted"
@@ -275,11 +262,8 @@ def test_oracle_switches_experts_by_commanded_regime(policy_dirs, env):
 
 
 def test_stochastic_policy_actor_samples_with_the_step_key(policy_dirs, env):
-    import jax
-    import jax.numpy as jnp
-
-    a = ro.policy_actor(policy_dirs[0], obs_size=env.observation_size, rollouts=2, stochastic=True)
-    det = ro.policy_actor(policy_dirs[0], obs_size=env.observation_size, rollouts=2)
+    a = policy_actor(policy_dirs[0], obs_size=env.observation_size, rollouts=2, stochastic=True)
+    det = policy_actor(policy_dirs[0], obs_size=env.observation_size, rollouts=2)
     assert a.signature != det.signature and a.meta["deterministic"] is False
     state = type("S", (), {"obs": jnp.zeros((2, env.observation_size))})()
     _, x = a.act(a.consts, jnp.zeros(2), state, jax.random.PRNGKey(1))
@@ -287,3 +271,16 @@ def test_stochastic_policy_actor_samples_with_the_step_key(policy_dirs, env):
     _, z = det.act(det.consts, jnp.zeros(2), state, None)
     assert not np.allclose(np.asarray(x), np.asarray(y))
     assert np.all(np.abs(np.asarray(x)) <= 1.0) and not np.allclose(np.asarray(x), np.asarray(z))
+
+
+def test_references_resolve_to_the_same_actors(policy_dirs, env):
+    """``policy:RUN_DIR`` and a bare run directory name one policy; ``oracle:`` items set its experts."""
+    a = resolve_actor(f"policy:{policy_dirs[0]}", obs_size=env.observation_size, rollouts=2)
+    b = resolve_actor(str(policy_dirs[0]), obs_size=env.observation_size, rollouts=2)
+    assert a.kind == b.kind == "policy" and a.signature == b.signature and a.name == policy_dirs[0].name
+    o = resolve_actor(f"oracle:trot={policy_dirs[1]}", obs_size=env.observation_size, rollouts=2)
+    assert o.kind == "oracle" and o.resolve(1.0).meta["policy"] == str(policy_dirs[1].resolve())
+    s = resolve_actor("expert:scripted", obs_size=env.observation_size, rollouts=2)
+    assert s.kind == "scripted" and s.signature == scripted_actor().signature
+    with pytest.raises(ExpertError, match="not a directory"):
+        policy_actor(policy_dirs[0] / "missing", obs_size=env.observation_size, rollouts=2)

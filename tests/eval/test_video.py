@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
+import mujoco
 import numpy as np
 import pytest
 
-mujoco = pytest.importorskip("mujoco")
-
-from specloco.eval.errors import EvalError  # noqa: E402
-from specloco.eval.video import candidate_backends, gl_backend, render_video  # noqa: E402
+from specloco.eval.errors import EvalError
+from specloco.eval.video import candidate_backends, gl_backend, render_video
 
 XML = """<mujoco><worldbody><light pos="0 0 3"/><geom type="plane" size="3 3 .1" rgba=".8 .8 .8 1"/>
 <body name="torso" pos="0 0 .3"><freejoint/><geom type="box" size=".2 .1 .05" rgba="1 0 0 1"/></body>

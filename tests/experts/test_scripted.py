@@ -1,63 +1,33 @@
-"""Tests of the scripted gait expert: kinematics, parameter table, jit/vmap on MJX data, and the
-contact pattern of each regime on short MuJoCo C rollouts."""
+"""Tests of the scripted gait expert: parameter table, jit/vmap on MJX data, the contact pattern of
+each regime on short MuJoCo C rollouts (:mod:`specloco.experts.tuning`), and its engines."""
 
 from __future__ import annotations
 
-import os
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+from mujoco import mjx
 
-os.environ.setdefault("JAX_PLATFORMS", "cpu")
-
-import jax  # noqa: E402
-import jax.numpy as jnp  # noqa: E402
-import mujoco  # noqa: E402
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
-
-from specloco.experts import scripted as S  # noqa: E402
-from specloco.robot import constants as C  # noqa: E402
+from specloco.eval import gait_classifier as gc
+from specloco.experts import ExpertError
+from specloco.experts import scripted as S
+from specloco.experts import tuning as T
+from specloco.robot import constants as C
+from specloco.robot import load_model
 
 FL, FR, HL, HR = range(4)  # contact columns follow C.FEET = (FL, FR, HL, HR)
 
 
 @pytest.fixture(scope="session")
 def model():
-    return S.load_model()
+    return load_model()
 
 
 def _corr(a, b):
     a = a.astype(float) - a.mean()
     b = b.astype(float) - b.mean()
     return float((a * b).sum() / np.sqrt((a * a).sum() * (b * b).sum() + 1e-12))
-
-
-# ------------------------------------------------------------------------------- kinematics
-def test_fk_matches_mujoco_sites(model):
-    data = mujoco.MjData(model)
-    rng = np.random.default_rng(0)
-    for _ in range(5):
-        q = rng.uniform(np.tile([-0.4, 0.0, 0.4], 4), np.tile([0.4, 1.5, 2.0], 4))
-        data.qpos[:] = 0.0
-        data.qpos[3] = 1.0
-        data.qpos[7:] = q
-        mujoco.mj_kinematics(model, data)
-        ref = np.stack([data.site_xpos[model.site(f"foot_{leg}").id] for leg in C.LEGS])
-        fk = np.asarray(S.foot_positions_body(jnp.asarray(q.reshape(4, 3))))
-        np.testing.assert_allclose(fk, ref, atol=1e-6)
-
-
-def test_ik_inverts_fk():
-    rng = np.random.default_rng(1)
-    q = rng.uniform([-0.3, 0.1, 0.5], [0.3, 1.4, 1.9], size=(4, 3)).astype(np.float32)
-    p = S.leg_fk(jnp.asarray(q))
-    np.testing.assert_allclose(np.asarray(S.leg_ik(p)), q, atol=1e-4)
-
-
-def test_home_pose_foot_below_hip():
-    # home (0, 0.5, 1.0): foot 0.26225 m below the abduction axis, 0.0161 m behind the hip axis
-    # (numbers from MuJoCo's site positions at home, tests/experts FK check above).
-    p = np.asarray(S.leg_fk(jnp.tile(jnp.asarray([0.0, 0.5, 1.0]), (4, 1))))
-    np.testing.assert_allclose(p[:, 2], -0.26225, atol=1e-4)
-    np.testing.assert_allclose(p[0, 0] - 0.065, 0.22057 - 0.23667, atol=1e-4)
 
 
 # ------------------------------------------------------------------------------- gait and table
@@ -98,24 +68,22 @@ def test_bundled_table_loads_and_covers_all_gaits():
     ],
 )
 def test_bad_tables_raise_expert_error(bad, match):
-    with pytest.raises(S.ExpertError, match=match):
+    with pytest.raises(ExpertError, match=match):
         S.ParamTable.from_dict(bad)
 
 
 def test_bad_arguments_raise_expert_error(tmp_path):
-    with pytest.raises(S.ExpertError, match="unknown gait"):
+    with pytest.raises(ExpertError, match="unknown gait"):
         S.ScriptedExpert(gait="pace")
-    with pytest.raises(S.ExpertError, match="not found"):
+    with pytest.raises(ExpertError, match="not found"):
         S.ScriptedExpert(params=tmp_path / "missing.json")
     (tmp_path / "broken.json").write_text("{")
-    with pytest.raises(S.ExpertError, match="cannot read"):
+    with pytest.raises(ExpertError, match="cannot read"):
         S.ScriptedExpert(params=tmp_path / "broken.json")
 
 
 # ------------------------------------------------------------------------------- jit / vmap
 def test_act_jits_and_vmaps_on_mjx_data(model):
-    from mujoco import mjx
-
     expert = S.ScriptedExpert()
     mx = mjx.put_model(model)
     cmds = jnp.asarray([[0.5, 0.0, 0.0], [1.2, 0.1, -0.1], [1.9, 0.0, 0.0]])
@@ -143,7 +111,7 @@ def rollouts(model):
     """Short rollouts (200 steps, 2 each) per regime at a speed inside its band."""
     # one batch of six rollouts (two per regime, the gait chosen from |vx|): one jit compile
     vx = np.repeat([0.5, 1.2, 1.9], 2)
-    res = S.rollout_mujoco(model, vx, steps=200, seed=3, n=6, expert=S.ScriptedExpert())
+    res = T.rollout(model, vx, steps=200, seed=3, n=6, expert=S.ScriptedExpert())
     out = {}
     for k, gait in enumerate(("walking_trot", "trot", "bound")):
         sl = slice(2 * k, 2 * k + 2)
@@ -169,7 +137,7 @@ def test_trotting_gaits_alternate_diagonal_pairs(rollouts, gait):
         seq = [1 if a else 2 for a, b in zip(a_only, b_only) if a or b]
         phases = [k for j, k in enumerate(seq) if j == 0 or k != seq[j - 1]]
         assert len(phases) >= 6, "too few diagonal-pair support phases"
-    shares = S.contact_shares(_post(out))
+    shares = T.contact_shares(_post(out))
     assert shares["front_only"] + shares["hind_only"] + shares["lateral_only"] < 0.1
     assert shares["diagonal_only"] > 0.25
 
@@ -181,7 +149,7 @@ def test_bound_alternates_front_and_hind_pairs(rollouts):
         c = out["contacts"][i, 50:]
         assert _corr(c[:, FL], c[:, FR]) > 0.3 and _corr(c[:, HL], c[:, HR]) > 0.3
         assert _corr(c[:, FL], c[:, HL]) < -0.2
-    shares = S.contact_shares(_post(out))
+    shares = T.contact_shares(_post(out))
     assert shares["front_only"] + shares["hind_only"] >= 0.4
     assert shares["diagonal_only"] <= 0.05
 
@@ -189,14 +157,14 @@ def test_bound_alternates_front_and_hind_pairs(rollouts):
 def test_tracking_on_short_rollouts(rollouts):
     # mean body vx after warm-up within 15 % for the trotting regimes
     for gait, vx in (("walking_trot", 0.5), ("trot", 1.2)):
-        s = S.summarize(rollouts[gait])
+        s = T.summarize(rollouts[gait])
         assert s["success"] == 1.0, (gait, s["mean_vx"], vx)
 
 
 def test_contact_shares_hand_computed():
     # rows FL FR HL HR: front pair, hind pair, diagonal FL+HR, flight, three feet
     c = np.array([[1, 1, 0, 0], [0, 0, 1, 1], [1, 0, 0, 1], [0, 0, 0, 0], [1, 1, 1, 0]], bool)
-    s = S.contact_shares(c)
+    s = T.contact_shares(c)
     assert s["front_only"] == pytest.approx(0.2) and s["hind_only"] == pytest.approx(0.2)
     assert s["diagonal_only"] == pytest.approx(0.2) and s["flight"] == pytest.approx(0.2)
     assert s["three_plus"] == pytest.approx(0.2) and s["lateral_only"] == 0.0
@@ -205,16 +173,22 @@ def test_contact_shares_hand_computed():
 @pytest.mark.slow
 def test_mjx_rollout_agrees_with_mujoco_c(model):
     """MJX and MuJoCo C rollouts of the same controller: same survival and close mean speed."""
-    mj = S.summarize(S.rollout_mujoco(model, 1.0, steps=150, seed=0, n=2))
-    mx = S.summarize(S.rollout_mjx(model, 1.0, steps=150, seed=0, n=2))
+    mj = T.summarize(T.rollout(model, 1.0, steps=150, seed=0, n=2))
+    mx = T.summarize(T.rollout(model, 1.0, steps=150, seed=0, n=2, engine="mjx"))
     assert mx["survival"] == mj["survival"] == 1.0
     assert abs(mx["mean_vx"] - mj["mean_vx"]) < 0.1
 
 
 def test_gait_classifier_labels_each_regime(rollouts):
     """specloco's automatic gait classifier names the prescribed gait for each regime's rollouts."""
-    gc = pytest.importorskip("specloco.eval.gait_classifier")
     for gait in ("walking_trot", "trot", "bound"):
         c = rollouts[gait]["contacts"][:, 50:]
         label, share, _ = gc.pool_gaits([gc.classify_gait(c[i], dt=0.02) for i in range(c.shape[0])])
         assert label == gait and share >= 0.5, (gait, label, share)
+
+
+def test_rollout_rejects_an_unknown_engine_and_mjx_without_freezing(model):
+    with pytest.raises(ExpertError, match="unknown rollout engine 'gpu'"):
+        T.rollout(model, 1.0, engine="gpu")
+    with pytest.raises(ExpertError, match="always freezes"):
+        T.rollout(model, 1.0, engine="mjx", stop_on_done=False)

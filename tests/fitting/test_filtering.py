@@ -2,12 +2,18 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 import yaml
 
+from specloco._io import sha256_file
 from specloco.cli import main
-from specloco.fitting import FilterConfig, FitError, filter_spec_set, render_report
+from specloco.data import content_sha256
+from specloco.fitting import FilterConfig, FitConfig, FitError, filter_spec_set, fit_spec_set, render_report
+from specloco.stl import save_spec_set
+from specloco.stl.errors import SpecSetError
 from specloco.stl.specset import load_spec_set, spec_set_from_dict
 
 
@@ -93,8 +99,6 @@ def test_dropped_specs_stay_in_the_output_with_their_statistics(make_dataset, tm
     assert out.spec("good").status == "active"
     assert out.metadata["filter"]["dropped"] == ["bad"]
     # the round trip through YAML keeps the decisions
-    from specloco.stl import save_spec_set
-
     save_spec_set(out, tmp_path / "f.yaml")
     again = load_spec_set(tmp_path / "f.yaml")
     assert again.spec("bad").status == "dropped" and [s.name for s in again.active_specs] == ["good"]
@@ -185,8 +189,6 @@ def test_cli_errors_leave_no_output(make_dataset, tmp_path, capsys):
 
 
 def test_skipped_specs_are_dropped_with_the_fitters_reason(make_dataset):
-    from specloco.fitting import FitConfig, fit_spec_set
-
     x = _x([0.0] * 60)
     done = np.zeros(x.shape, bool)
     done[0, 20] = True  # the only bound trajectory dies before the warm-up ends
@@ -215,10 +217,6 @@ def test_skipped_specs_are_dropped_with_the_fitters_reason(make_dataset):
 
 @pytest.mark.parametrize("corruption", ["truncate", "nan"])
 def test_cli_corrupted_data_is_a_clear_error_without_outputs(make_dataset, tmp_path, capsys, corruption):
-    import json
-
-    from specloco.data import content_sha256, file_sha256
-
     ds = make_dataset({"trot": {"x": _x([0.0] * 60)}})
     file = ds.path / "trot.npz"
     if corruption == "truncate":
@@ -232,7 +230,7 @@ def test_cli_corrupted_data_is_a_clear_error_without_outputs(make_dataset, tmp_p
         with open(file, "wb") as fh:
             np.savez_compressed(fh, **arrays)
         meta = json.loads((ds.path / "meta.json").read_text())
-        meta["regimes"]["trot"].update(sha256=file_sha256(file), content_sha256=content_sha256(arrays))
+        meta["regimes"]["trot"].update(sha256=sha256_file(file), content_sha256=content_sha256(arrays))
         (ds.path / "meta.json").write_text(json.dumps(meta))
         expected = "signal 'x' has 1 NaN/inf value(s), first at trajectory 0, step 7"
     spec_file = tmp_path / "s.yaml"
@@ -290,9 +288,6 @@ def test_ga_shared_spec_stays_pooled(make_dataset):
 
 
 def test_active_modes_round_trip_and_are_validated(make_dataset, tmp_path):
-    from specloco.stl import save_spec_set
-    from specloco.stl.errors import SpecSetError
-
     ds = make_dataset({"trot": {"n": _x([2, 2])}, "bound": {"n": _x([0, 0])}})
     res = filter_spec_set(_set([_floor_spec()]), ds, FilterConfig(warmup=0))
     save_spec_set(res.spec_set, tmp_path / "f.yaml")

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -246,8 +248,6 @@ def test_bundled_human_sets_are_monotone_in_every_parameter():
 
 
 def test_fit_records_the_signal_window_of_its_data(make_dataset):
-    import dataclasses
-
     ds = make_dataset({"trot": {"x": _ramp(1, 101)}})
     specs = [{"name": "c", "group": "safety", "formula": "G[0,H](x <= hi)", "params": {"hi": {"fit": "auto"}}}]
     assert ds.signal_window is None  # synthetic data records none

@@ -7,6 +7,9 @@ from typing import Any
 import pytest
 from llm_testkit import FakeOpenAIServer
 
+from specloco.llm.cache import ResponseCache
+from specloco.llm.client import ChatClient, ClientConfig
+
 
 @pytest.fixture
 def fake_server():
@@ -19,21 +22,11 @@ def fake_server():
 
 @pytest.fixture
 def client_factory(tmp_path, fake_server):
-    """``make(**config overrides) -> ChatClient`` pointed at the fake server with fast retries."""
-    from specloco.llm.cache import ResponseCache
-    from specloco.llm.client import ChatClient, ClientConfig
-
-    sleeps: list[float] = []
+    """``make(**config overrides) -> ChatClient`` pointed at the fake server."""
 
     def make(cache: bool = True, offline: bool = False, **kw: Any) -> ChatClient:
-        cfg = dict(model="test-model", base_url=fake_server.base_url, timeout_s=2.0, max_retries=2, backoff_s=0.01)
+        cfg = dict(model="test-model", base_url=fake_server.base_url, timeout_s=2.0, max_retries=2)
         cfg.update(kw)
-        return ChatClient(
-            ClientConfig(**cfg),
-            ResponseCache(tmp_path / "cache") if cache else None,
-            offline=offline,
-            sleep=lambda s: sleeps.append(s),
-        )
+        return ChatClient(ClientConfig(**cfg), ResponseCache(tmp_path / "cache") if cache else None, offline=offline)
 
-    make.sleeps = sleeps  # type: ignore[attr-defined]
     return make

@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 from llm_testkit import Planned
 
+from specloco.catalog import SIGNALS
 from specloco.cli import main
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "src" / "specloco" / "rewards" / "examples"
@@ -28,8 +29,6 @@ def _client_args(fake_server, tmp_path, *extra):
 
 @pytest.mark.parametrize("setting", ["ga", "mg"])
 def test_prompt_lists_every_registry_signal(setting, capsys):
-    from specloco.env.signals import SIGNALS
-
     assert main(["llm", "prompt", "--setting", setting]) == 0
     out = capsys.readouterr().out
     table = out.split("Signals a formula may use")[1].split("Rules:")[0]

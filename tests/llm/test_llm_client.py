@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import time
 
 import pytest
@@ -54,23 +55,23 @@ def test_structured_output_sent_and_fallback(client_factory, fake_server):
     assert "response_format" not in fake_server.chat_requests[-1]
 
 
-def test_429_then_success_backs_off(client_factory, fake_server):
-    fake_server.push(Planned(status=429, content="slow down", headers={"retry-after": "0"}), "ok")
+def test_429_then_success_waits_as_told(client_factory, fake_server, caplog):
+    fake_server.push(Planned(status=429, content="slow down", headers={"retry-after-ms": "20"}), "ok")
     client = client_factory()
-    r = client.complete(ChatRequest(MSG))
-    assert r.text == "ok" and r.tries == 2
-    assert client_factory.sleeps == [0.01]
+    with caplog.at_level(logging.INFO, logger="specloco.llm.client"):
+        r = client.complete(ChatRequest(MSG))
+    assert r.text == "ok" and r.tries == 2 and client.network_calls == 2
+    assert "try 1: HTTP 429; retrying in 0.02 s" in caplog.text  # the server's Retry-After is honoured
 
 
 def test_500s_exhaust_retries(client_factory, fake_server):
-    fake_server.default = Planned(status=500, content="boom")
+    fake_server.default = Planned(status=500, content="boom", headers={"retry-after-ms": "10"})
     client = client_factory(max_retries=2)
     with pytest.raises(LLMServerError) as err:
         client.complete(ChatRequest(MSG))
-    assert len(fake_server.chat_requests) == 3
-    assert "3 tries" in str(err.value) and "HTTP 500" in str(err.value)
+    assert len(fake_server.chat_requests) == 3 and client.network_calls == 3
+    assert "3 tries" in str(err.value) and "try 1: HTTP 500; try 2: HTTP 500; try 3: HTTP 500: boom" in str(err.value)
     assert err.value.status == 500
-    assert client_factory.sleeps == [0.01, 0.02]  # exponential backoff
 
 
 def test_hanging_server_times_out(client_factory, fake_server):
@@ -111,11 +112,8 @@ def test_unreachable_server(tmp_path):
     s.bind(("127.0.0.1", 0))
     port = s.getsockname()[1]
     s.close()  # nothing listens there now
-    client = ChatClient(
-        ClientConfig(model="m", base_url=f"http://127.0.0.1:{port}/v1", timeout_s=1.0, max_retries=1, backoff_s=0.01),
-        sleep=lambda _: None,
-    )
-    with pytest.raises(LLMConnectionError, match="cannot reach"):
+    client = ChatClient(ClientConfig(model="m", base_url=f"http://127.0.0.1:{port}/v1", timeout_s=1.0, max_retries=1))
+    with pytest.raises(LLMConnectionError, match="cannot reach .* after 2 tries"):
         client.complete(ChatRequest(MSG))
 
 

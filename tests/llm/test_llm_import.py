@@ -7,10 +7,11 @@ from pathlib import Path
 
 import pytest
 
+from specloco.catalog import SIGNALS, signal_names
 from specloco.llm.errors import ImportFormatError
 from specloco.llm.importers import import_llm_output, write_import
 from specloco.llm.lenient import LenientParseError, parse_lenient
-from specloco.stl import format_formula, load_spec_set, parse_formula, validate_spec_set
+from specloco.stl import ast, format_formula, load_spec_set, parse_formula, validate_spec_set
 
 SHARED = Path(__file__).resolve().parents[2] / ".." / "shared" / "reference" / "llm-outputs"
 PAPER = {"ga": SHARED / "gpt55_gait_agnostic.json", "mg": SHARED / "gpt55_multi_gait.json"}
@@ -19,8 +20,6 @@ needs_shared = pytest.mark.skipif(not SHARED.is_dir(), reason="../shared (paper 
 
 @pytest.fixture(scope="module")
 def signals():
-    from specloco.env.signals import signal_names
-
     return signal_names()
 
 
@@ -106,7 +105,6 @@ def test_bundled_spec_sets_fit_and_filter(setting, tmp_path):
     import numpy as np
 
     from specloco.data import RegimeData, SignalInfo, build_meta, load_dataset, write_dataset
-    from specloco.env.signals import SIGNALS
     from specloco.fitting.filtering import FilterConfig, filter_spec_set
     from specloco.fitting.thresholds import FitConfig, fit_spec_set
     from specloco.stl import variables_in
@@ -304,7 +302,7 @@ def test_lenient_parser_errors_are_typed(text):
 
 
 def test_lenient_parser_never_crashes_on_garbage():
-    hypothesis = pytest.importorskip("hypothesis")
+    pytest.importorskip("hypothesis")
     from hypothesis import given, settings
     from hypothesis import strategies as st
 
@@ -314,12 +312,13 @@ def test_lenient_parser_never_crashes_on_garbage():
     @given(st.lists(alphabet, max_size=30).map("".join))
     def run(s):
         try:
-            parse_lenient(s)
+            parsed = parse_lenient(s)
         except LenientParseError:
-            pass
+            return
+        assert isinstance(parsed.node, (*ast.FORMULA_TYPES, *ast.EXPR_TYPES))
+        assert all(isinstance(n, str) and n for n in parsed.notes)
 
     run()
-    assert hypothesis is not None
 
 
 def test_import_never_crashes_on_odd_json():

@@ -8,17 +8,21 @@ command line), so a crash is a real SIGKILL of the child.
 
 from __future__ import annotations
 
+import hashlib
 import json
+import subprocess
 import sys
 from collections import Counter
 from pathlib import Path
 
 import pytest
 
+from specloco.cli import main
 from specloco.errors import SpeclocoError
 from specloco.eval.metrics import EvalResult, RolloutMetrics, aggregate_speed
-from specloco.pipeline import RunConfig, Stages, run_pipeline
+from specloco.pipeline import RunConfig, Stages, display_name, run_pipeline
 from specloco.pipeline.run import PipelineError
+from specloco.stl import load_spec_set, save_spec_set
 
 WORKER = (sys.executable, str(Path(__file__).with_name("fake_worker.py")))
 
@@ -195,8 +199,6 @@ def test_tied_signal_windows_collect_fit_and_train_with_w_equal_h_plus_1(tmp_pat
 
 
 def test_qwen_with_a_given_spec_source(tmp_path):
-    from specloco.stl import load_spec_set, save_spec_set
-
     src = tmp_path / "qwen-mg.yaml"
     ss = load_spec_set("human-mg")
     save_spec_set(ss, src)
@@ -206,8 +208,6 @@ def test_qwen_with_a_given_spec_source(tmp_path):
 
 
 def test_t2r_label_says_when_the_code_is_the_hand_written_stand_in():
-    from specloco.pipeline import display_name
-
     assert display_name("t2r", "mg") == "T2R-MG (hand-written stand-in)"
     assert display_name("t2r", "ga", supplied=True) == "T2R-GA"
     assert display_name("qwen", "mg", supplied=True) == display_name("qwen", "mg") == "Qwen-MG"
@@ -227,8 +227,6 @@ def test_t2r_bundled_stand_in_is_labelled_in_table_and_report(tmp_path):
 
 
 def test_t2r_with_supplied_code(tmp_path, monkeypatch):
-    import hashlib
-
     src = tmp_path / "gen" / "reward.py"
     src.parent.mkdir()
     src.write_text("def compute_dense_reward(ctx):\n    return -ctx.done\n")
@@ -261,8 +259,6 @@ def test_config_errors(tmp_path, kw, match):
 
 
 def test_cli_errors_exit_2(tmp_path, capsys):
-    from specloco.cli import main
-
     assert main(["run", "--methods", "gpt55,bogus", "--out", str(tmp_path / "r")]) == 2
     assert "unknown method" in capsys.readouterr().err
     assert main(["run", "--windows", "1,x", "--out", str(tmp_path / "r")]) == 2
@@ -277,8 +273,6 @@ def test_pipeline_error_is_a_specloco_error():
 
 
 def test_worker_reports_bad_training_config(tmp_path):
-    import subprocess
-
     cfg = tmp_path / "c.json"
     cfg.write_text(json.dumps({"reward": "nonsense", "num_envs": 3}))
     proc = subprocess.run([sys.executable, "-m", "specloco.pipeline.worker", "train", "--run-dir",

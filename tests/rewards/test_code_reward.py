@@ -132,7 +132,7 @@ def test_examples_accepted_in_process_and_run_as_reward_source(setting):
     import jax.numpy as jnp
 
     from specloco.env.signals import zero_signals
-    from specloco.rewards.base import check_reward_source
+    from specloco.env.reward import check_reward_source
 
     source = (EXAMPLES / f"t2r_example_{setting}.py").read_text()
     assert "HAND-WRITTEN EXAMPLE" in source.splitlines()[0]
@@ -180,7 +180,8 @@ def test_restricted_namespace():
 @pytest.mark.slow
 def test_code_reward_in_the_joystick_env():
     """The example reward drives the MJX env (a few steps, 2 envs): finite rewards, t2r/* metrics."""
-    from specloco.env.joystick import BarkourJoystick, default_config, rollout
+    from specloco.env.config import default_config
+    from specloco.env.joystick import BarkourJoystick, rollout
 
     reward = load_code_reward(EXAMPLES / "t2r_example_mg.py", check=False)
     env = BarkourJoystick(default_config("gait_aware"), reward=reward)

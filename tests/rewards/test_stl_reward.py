@@ -159,7 +159,8 @@ def filled(spec_set: SpecSet, value: float = 0.3) -> SpecSet:
 @pytest.fixture(scope="module")
 def recorded_rollout():
     """A short jitted rollout of the gait-aware env (2 envs, 30 steps) with the STL reward of human-mg."""
-    from specloco.env.joystick import BarkourJoystick, default_config, override_config
+    from specloco.env.config import default_config, override_config
+    from specloco.env.joystick import BarkourJoystick
 
     cfg = override_config(default_config("mg"), {"dr.enabled": False})
     reward = STLReward(filled(load_spec_set("human-mg")), STLRewardConfig(horizon=5))
@@ -195,7 +196,7 @@ def test_online_reward_equals_offline_robustness(recorded_rollout):
 @pytest.mark.parametrize("name", bundled_spec_sets())
 def test_every_bundled_spec_set_builds_and_steps(name):
     spec_set = filled(load_spec_set(name))
-    from specloco.env.signals import SIGNALS
+    from specloco.catalog import SIGNALS
 
     reward = STLReward(spec_set)
     sig = {n: jnp.zeros(s.shape, jnp.float32) + 0.1 for n, s in SIGNALS.items()}

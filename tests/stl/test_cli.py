@@ -66,7 +66,7 @@ def test_robustness_to_file_with_spec_set(tmp_path, trace, capsys):
         (["--formula", "vx <= 1"], "vx\nabc\n", "'abc' is not a number"),
         (["--formula", "G[0,H](vx <= 1)"], None, "window bound: no value for parameter(s) 'H'"),
         (["--formula", "vx <= 1", "--semantics", "fuzzy"], None, "unknown semantics"),
-        (["--formula", "vx <= 1", "--param", "eps"], None, "expected NAME=VALUE"),
+        (["--formula", "vx <= 1", "--param", "eps"], None, "--param expects NAME=NUMBER"),
     ],
 )
 def test_robustness_errors_exit_2(tmp_path, trace, capsys, extra, content, fragment):

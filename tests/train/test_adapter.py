@@ -187,7 +187,7 @@ def test_run_dir_errors(toy_run, tmp_path):
 
 def test_ctrl_c_writes_a_final_checkpoint_and_resume_continues(tmp_path, monkeypatch):
     run = tmp_path / "run"
-    real_add = ppo._MetricsLog.add
+    real_add = ppo.MetricsLog.add
     calls = {"n": 0}
 
     def interrupting_add(self, step, *a, **k):
@@ -196,7 +196,7 @@ def test_ctrl_c_writes_a_final_checkpoint_and_resume_continues(tmp_path, monkeyp
         if calls["n"] == 2:  # after the first epoch's evaluation (step 240)
             raise KeyboardInterrupt
 
-    monkeypatch.setattr(ppo._MetricsLog, "add", interrupting_add)
+    monkeypatch.setattr(ppo.MetricsLog, "add", interrupting_add)
     res = train(tiny_config(), run, env_factory=toy_factory(), progress=False)
     assert res.status == "interrupted" and res.steps == 240
     meta = json.loads((res.checkpoint / "meta.json").read_text())
@@ -204,7 +204,7 @@ def test_ctrl_c_writes_a_final_checkpoint_and_resume_continues(tmp_path, monkeyp
     state = json.loads((run / "run.json").read_text())
     assert state["status"] == "interrupted" and state["steps"] == 240
     assert read_policy_meta(run).step == 240
-    monkeypatch.setattr(ppo._MetricsLog, "add", real_add)
+    monkeypatch.setattr(ppo.MetricsLog, "add", real_add)
     # continue into a copy: the original stays as it was
     again = resume(run, out=tmp_path / "copy", env_factory=toy_factory(), progress=False)
     assert again.status == "complete" and again.steps == 240 + 160  # 160 remain: 2 epochs of 1 batch

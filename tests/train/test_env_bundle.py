@@ -5,7 +5,7 @@ from __future__ import annotations
 import jax
 import numpy as np
 
-from specloco.rewards import ZeroReward
+from specloco.env.reward import ZeroReward
 from specloco.train import preset
 from specloco.train.ppo import _fixed_key_randomization, make_env
 

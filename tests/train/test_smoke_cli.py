@@ -55,7 +55,8 @@ def test_heuristic_smoke_then_resume(tmp_path, capsys):
     assert [(s["start_step"], s["end_step"]) for s in state["segments"]] == [(0, 20_480), (20_480, 40_960)]
 
     import jax
-    from specloco.env.joystick import BarkourJoystick, default_config
+    from specloco.env.config import default_config
+    from specloco.env.joystick import BarkourJoystick
     from specloco.train import load_policy
 
     act = jax.jit(load_policy(run))

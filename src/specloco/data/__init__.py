@@ -20,7 +20,6 @@ from specloco.data.dataset import (
     build_meta,
     content_sha256,
     data_hash_of,
-    file_sha256,
     load_dataset,
     summarize_dataset,
     validate_dataset,
@@ -29,6 +28,6 @@ from specloco.data.dataset import (
 
 __all__ = [
     "FORMAT", "FORMAT_VERSION", "REGIMES", "Dataset", "DatasetError", "RegimeData", "SignalInfo", "build_meta",
-    "content_sha256", "data_hash_of", "file_sha256", "load_dataset", "summarize_dataset", "validate_dataset",
+    "content_sha256", "data_hash_of", "load_dataset", "summarize_dataset", "validate_dataset",
     "write_dataset",
 ]

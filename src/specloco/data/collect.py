@@ -29,14 +29,15 @@ Protocol (``specloco collect``):
   regime *r* uses the PRNG key ``PRNGKey(seed_ri)`` with ``seed_ri`` from
   ``SeedSequence([seed, r]).generate_state``, recorded per trajectory.
 
-Experts: ``scripted`` (:class:`specloco.experts.scripted.ScriptedExpert`, acting on raw qpos/qvel), or
-``policy:RUN_DIR`` (``specloco.train.load_policy(run_dir) -> fn(obs) -> action``, called inside the
-jitted scan on the batch of env observations ``[B, obs_size] -> [B, 12]``; the training stage decides
-whether it is deterministic).
+Experts: any actor reference of :mod:`specloco.experts.reference` (``scripted`` and ``scripted:GAIT``,
+the scripted expert acting on raw qpos/qvel; ``policy:RUN_DIR``, a trained policy's deterministic action
+on the batch of env observations ``[B, obs_size] -> [B, 12]``; ``oracle[:REGIME=EXPERT,...]``),
+resolved by :func:`specloco.experts.reference.resolve_actor` and driven inside the jitted scan.
 """
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import os
@@ -44,10 +45,20 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+import jax
 import numpy as np
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-from specloco._io import sha256_file
+from specloco.catalog import SIGNALS
 from specloco.data.dataset import REGIMES, DatasetError, RegimeData, SignalInfo, build_meta, write_dataset
+from specloco.env import rollout as engine
+from specloco.env.config import config_dict, default_config, override_config
+from specloco.env.joystick import BarkourJoystick
+from specloco.experts.actors import Actor
+from specloco.experts.errors import ExpertError
+from specloco.experts.reference import ActorRef, parse_actor_ref, resolve_actor
+from specloco.experts.scripted import PARAMS_PATH
+from specloco.robot.model import model_hash
 from specloco.vocab import DEFAULT_SIGNAL_WINDOW, REGIME_SPANS, REGIME_THRESHOLDS, SettingError, normalize_setting
 
 _LO, _HI = REGIME_THRESHOLDS
@@ -71,7 +82,8 @@ class CollectConfig:
     """Settings of ``specloco collect``.
 
     Attributes:
-        expert: ``scripted`` or ``policy:RUN_DIR``.
+        expert: the expert's actor reference (``scripted``, ``policy:RUN_DIR``, ...; see
+            :mod:`specloco.experts.reference`).
         setting: ``ga`` or ``mg`` (selects the env's observation layout; recorded in meta).
         regime: ``walking_trot`` | ``trot`` | ``bound`` | ``all``.
         trajectories: per regime.
@@ -100,6 +112,13 @@ class CollectConfig:
             raise CollectError(f"unknown regime {self.regime!r}; use one of {', '.join(REGIMES)} or all")
         return (self.regime,)
 
+    def expert_ref(self) -> ActorRef:
+        """The parsed :attr:`expert` (CollectError if it names nothing)."""
+        try:
+            return parse_actor_ref(self.expert)
+        except ExpertError as err:
+            raise CollectError(f"--expert: {err}") from None
+
     def band(self, regime: str) -> tuple[float, float]:
         return tuple(self.bands.get(regime, DEFAULT_BANDS[regime]))  # type: ignore[return-value]
 
@@ -116,8 +135,7 @@ class CollectConfig:
             normalize_setting(self.setting)
         except SettingError as err:
             raise CollectError(str(err)) from None
-        if not (self.expert == "scripted" or self.expert.startswith("policy:")):
-            raise CollectError(f"unknown expert {self.expert!r}; use 'scripted' or 'policy:RUN_DIR'")
+        self.expert_ref()
         for r, band in self.bands.items():
             if r not in REGIMES:
                 raise CollectError(f"--band: unknown regime {r!r}; use one of {', '.join(REGIMES)}")
@@ -159,104 +177,58 @@ def sample_commands(regime: str, n: int, seed: int, band: tuple[float, float]) -
 
 
 # ------------------------------------------------------------------------------------------
-# Experts.
-
-
-def _file_sha(path: Path) -> str | None:
-    try:
-        return sha256_file(path)
-    except OSError:
-        return None
-
-
-def make_expert(spec: str):
-    """(kind, expert object or policy fn, meta dict) for ``scripted`` or ``policy:RUN_DIR``."""
-    if spec == "scripted":
-        from specloco.experts import scripted
-
-        expert = scripted.ScriptedExpert()
-        meta = {"id": "scripted", "params_file": scripted.PARAMS_PATH.name,
-                "params_sha256": _file_sha(scripted.PARAMS_PATH), "gait": f"from |vx_cmd| ({_LO:g} / {_HI:g} m/s)"}
-        return "scripted", expert, meta
-    run_dir = spec[len("policy:"):]
-    if not run_dir:
-        raise CollectError("--expert policy:RUN_DIR needs a training run directory after 'policy:'")
-    try:
-        from specloco.train import load_policy  # written by the training stage
-    except ImportError as exc:
-        raise CollectError(
-            f"--expert {spec}: policy experts need specloco.train.load_policy, which is not available ({exc})"
-        ) from None
-    if not Path(run_dir).is_dir():
-        raise CollectError(f"--expert {spec}: {run_dir} is not a directory")
-    fn = load_policy(run_dir)
-    return "policy", fn, {"id": f"policy:{run_dir}", "run_dir": str(Path(run_dir).resolve())}
-
-
-# ------------------------------------------------------------------------------------------
 # The batched rollout.
 
 
+def expert_meta(ref: ActorRef, actor: Actor) -> dict[str, Any]:
+    """The dataset's ``expert`` entry: the canonical reference (``id``) and the actor's provenance."""
+    if actor.kind == "scripted":
+        return {"id": str(ref), "params_file": PARAMS_PATH.name, "params_sha256": actor.meta["params_sha256"],
+                "gait": actor.meta["gait"]}
+    if actor.kind == "policy":
+        return {"id": str(ref), "run_dir": actor.meta["policy"]}
+    return {"id": str(ref), **actor.meta}
+
+
 def _env_config(setting: str, window: int = DEFAULT_SIGNAL_WINDOW):
-    from specloco.env import joystick
-
-    cfg = joystick.default_config(setting)
-    return joystick.override_config(cfg, {"noise.obs": 0.0, "push.enabled": False, "dr.enabled": False,
-                                          "window": window})
-
-
-def _actor(kind: str, expert, batch: int):
-    """The expert as a rollout-engine actor (cache signature: the expert object)."""
-    import jax.numpy as jnp
-
-    from specloco.env import rollout as engine
-
-    if kind == "scripted":
-        from specloco.experts import scripted
-
-        return scripted.controller(expert)
-    return engine.observation_actor(lambda obs, key: jnp.asarray(expert(obs), jnp.float32).reshape(batch, -1),
-                                    ("policy", expert))
+    return override_config(default_config(setting), {"noise.obs": 0.0, "push.enabled": False, "dr.enabled": False,
+                                                     "window": window})
 
 
 def rollout_batch(
-    env, kind: str, expert, commands: np.ndarray, seeds: np.ndarray, steps: int, progress=None, task=None,
+    env, actor: Actor, commands: np.ndarray, seeds: np.ndarray, steps: int, progress=None, task=None,
 ) -> dict[str, np.ndarray]:
     """Run one batch (frozen after a termination). Returns arrays [B, T, ...]: signals/<name>, command, done."""
-    import jax
-
-    from specloco.env import rollout as engine
-
     batch = commands.shape[0]
-    runner = engine.runner(env, _actor(kind, expert, batch), batch, min(CHUNK, steps),
-                           record=engine.record_fields(("signals", "command")))
+    runner = engine.runner(env, actor, batch, min(CHUNK, steps), record=engine.record_fields(("signals", "command")))
     keys = jax.vmap(jax.random.PRNGKey)(np.asarray(seeds, np.uint32))
-    carry = runner.init(None, keys, np.asarray(commands, np.float32), None)
+    carry = runner.init(actor.consts, keys, np.asarray(commands, np.float32), None)
     on_chunk = None if progress is None else (lambda n: progress.advance(task, n * batch))
-    _, out = engine.run(runner, carry, steps, on_chunk=on_chunk)
+    _, out = engine.run(runner, carry, steps, consts=actor.consts, on_chunk=on_chunk)
     swap = lambda x: x.swapaxes(0, 1)  # noqa: E731
     return {"signals": {k: swap(v) for k, v in out.record["signals"].items()},
             "command": swap(out.record["command"]), "done": swap(out.done)}
 
 
 def collect_arrays(
-    config: CollectConfig, env=None, expert=None, progress: bool = False
+    config: CollectConfig, env=None, actor: Actor | None = None, progress: bool = False
 ) -> tuple[dict[str, RegimeData], dict]:
     """Roll out the expert and return (regime -> RegimeData, info) without writing anything.
 
     Args:
         config: the settings.
         env: a ``BarkourJoystick`` to reuse (default: built from ``config.setting``, DR/noise/pushes off).
-        expert: a ``(kind, expert, meta)`` triple from :func:`make_expert` to reuse.
+        actor: the actor of ``config.expert`` to reuse (default: resolved for this env and batch).
         progress: show a rich progress bar.
 
     Returns:
-        (regime -> :class:`RegimeData`, {"kind", "meta" (expert description), "env"}).
+        (regime -> :class:`RegimeData`, {"actor", "meta" (the dataset's expert entry), "env"}).
+
+    Raises:
+        CollectError: bad settings; ExpertError: an expert that cannot be loaded.
     """
     config.check()
-    from specloco.env.joystick import BarkourJoystick
-
-    kind, expert_obj, expert_meta = make_expert(config.expert) if expert is None else expert
+    ref = config.expert_ref()
     if env is None:
         env = BarkourJoystick(_env_config(config.setting, config.window))
     regimes = config.regimes()
@@ -275,23 +247,22 @@ def collect_arrays(
     if pad:
         commands = np.concatenate([commands, np.repeat(commands[-1:], pad, 0)])
         traj_seeds = np.concatenate([traj_seeds, np.repeat(traj_seeds[-1:], pad, 0)])
+    if actor is None:
+        actor = resolve_actor(ref, obs_size=env.observation_size, rollouts=batch)
 
     results = []
     bar = None
     if progress:
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-
         bar = Progress(TextColumn("collect {task.description}"), BarColumn(), MofNCompleteColumn(),
                        TextColumn("env-steps"), TimeElapsedColumn(), transient=False)
     task = None
     steps_total = (total + pad) * config.steps
-    ctx = bar if bar is not None else _Null()
-    with ctx:
+    with bar if bar is not None else contextlib.nullcontext():
         if bar is not None:
             task = bar.add_task(f"{config.expert} {'+'.join(regimes)}", total=steps_total)
         for start in range(0, total + pad, batch):
             sl = slice(start, start + batch)
-            results.append(rollout_batch(env, kind, expert_obj, commands[sl], traj_seeds[sl], config.steps, bar, task))
+            results.append(rollout_batch(env, actor, commands[sl], traj_seeds[sl], config.steps, bar, task))
     signals = {k: np.concatenate([r["signals"][k] for r in results])[:total] for k in results[0]["signals"]}
     command = np.concatenate([r["command"] for r in results])[:total]
     done = np.concatenate([r["done"] for r in results])[:total]
@@ -306,21 +277,11 @@ def collect_arrays(
             regime=r, signals=sig, command=command[idx].astype(np.float32), contacts=contacts,
             done=done[idx].astype(bool), seed=traj_seeds[idx],
         )
-    return out, {"kind": kind, "meta": expert_meta, "env": env}
-
-
-class _Null:
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        return False
+    return out, {"actor": actor, "meta": expert_meta(ref, actor), "env": env}
 
 
 def signal_infos() -> dict[str, SignalInfo]:
-    """The env's signal registry as dataset column descriptions."""
-    from specloco.env.signals import SIGNALS
-
+    """The signal catalogue as dataset column descriptions."""
     return {n: SignalInfo(n, s.unit, tuple(s.shape), s.kind, s.description) for n, s in SIGNALS.items()}
 
 
@@ -328,8 +289,8 @@ def collect(config: CollectConfig, out: str | os.PathLike, *, overwrite: bool = 
     """Collect and write a dataset folder atomically; returns its path.
 
     Raises:
-        CollectError / DatasetError: bad settings, an expert that cannot be loaded, or data that
-            fails validation (nothing is written then).
+        CollectError / DatasetError / ExpertError: bad settings, an expert that cannot be loaded, or
+            data that fails validation (nothing is written then).
     """
     config.check()
     out = Path(out)
@@ -337,9 +298,6 @@ def collect(config: CollectConfig, out: str | os.PathLike, *, overwrite: bool = 
         raise CollectError(f"{out}: already exists; choose another --out or pass --force to replace it")
     regimes, info = collect_arrays(config, progress=progress)
     env = info["env"]
-    from specloco.env.joystick import config_dict
-    from specloco.robot.model import model_hash
-
     meta = build_meta(
         signal_infos(),
         regimes,

@@ -71,7 +71,7 @@ from typing import Any
 import numpy as np
 
 from specloco import __version__
-from specloco._io import sha256_file as file_sha256  # specloco.data's public name for it
+from specloco._io import sha256_file
 from specloco.errors import SpeclocoError
 from specloco.vocab import GAITS as REGIMES  # re-exported as specloco.data.REGIMES
 
@@ -444,7 +444,7 @@ def _load(path: str | os.PathLike, signals: Sequence[str] | None) -> tuple[Datas
         if not file.is_file():
             problems.append(f"{flabel}: file is missing (listed in meta.json for regime {regime!r})")
             continue
-        digest = file_sha256(file)
+        digest = sha256_file(file)
         if rmeta.get("sha256") != digest:
             problems.append(
                 f"{flabel}: sha256 {digest[:12]}… differs from meta.json's {str(rmeta.get('sha256'))[:12]}… "
@@ -628,7 +628,7 @@ def write_dataset(
                 np.savez_compressed(fh, **_arrays_of(d))
             entry = meta.setdefault("regimes", {}).setdefault(r, {})
             entry["file"] = file.name
-            entry["sha256"] = file_sha256(file)
+            entry["sha256"] = sha256_file(file)
             entry["content_sha256"] = content_sha256(_arrays_of(d))
         (tmp / "meta.json").write_text(json.dumps(meta, indent=1, allow_nan=False) + "\n", encoding="utf-8")
         load_dataset(tmp)  # verify before publishing

@@ -1,14 +1,17 @@
-"""The Barkour vB joystick environment (MJX), its signal registry and gait modes.
+"""The Barkour vB joystick environment (MJX), its signal functions and gait modes.
 
-Submodules: :mod:`specloco.env.signals` (the registry every formula, prompt and dataset column comes
-from), :mod:`specloco.env.gaits` (gait modes and contact-pattern shares), :mod:`specloco.env.joystick`
-(the env, its config, domain randomisation and rollouts), :mod:`specloco.env.rollout` (the batched
-rollout engine every caller runs on). This module only holds the typed errors,
-so importing a submodule stays cheap.
+Submodules: :mod:`specloco.env.signals` (one compute function per signal of
+:mod:`specloco.catalog`), :mod:`specloco.env.gaits` (gait modes and contact-pattern shares),
+:mod:`specloco.env.config` (the env config and its defaults), :mod:`specloco.env.randomize` (domain
+randomisation), :mod:`specloco.env.reward` (the reward interface the env calls),
+:mod:`specloco.env.joystick` (the env and its rollouts), :mod:`specloco.env.rollout` (the batched
+rollout engine every caller runs on). This module only holds the typed errors, so importing a
+submodule stays cheap.
 """
 
 from __future__ import annotations
 
+from specloco.catalog import SignalError
 from specloco.errors import SpeclocoError
 
 
@@ -18,10 +21,6 @@ class EnvError(SpeclocoError):
 
 class EnvConfigError(EnvError):
     """An env config key or value is invalid (the message names the key and the valid choices)."""
-
-
-class SignalError(EnvError):
-    """An unknown signal name or a malformed signal request."""
 
 
 __all__ = ["EnvConfigError", "EnvError", "SignalError"]

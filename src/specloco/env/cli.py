@@ -8,12 +8,13 @@ import os
 import tempfile
 from pathlib import Path
 
+from specloco._cli import command_group, parse_pairs
 from specloco.env import EnvConfigError
+from specloco.env.config import default_config, override_config
 
 
 def register(subparsers) -> None:
-    p = subparsers.add_parser("env", help="the Barkour vB model and joystick env")
-    sub = p.add_subparsers(dest="env_command", metavar="SUBCOMMAND")
+    sub = command_group(subparsers, "env", "the Barkour vB model and joystick env", "env_command", "SUBCOMMAND")
 
     info = sub.add_parser("info", help="print the robot model's numbers (mass, joints, actuators, feet, timing)")
     info.add_argument("--json", action="store_true", help="print JSON instead of a table")
@@ -38,8 +39,6 @@ def register(subparsers) -> None:
     ro.add_argument("--out", default=None, help="write the trajectories to this .npz")
     ro.add_argument("--json", action="store_true", help="print the summary as JSON")
     ro.set_defaults(func=_rollout)
-
-    p.set_defaults(func=lambda args: (p.print_help(), 2)[1])
 
 
 def _info(args: argparse.Namespace) -> int:
@@ -90,7 +89,7 @@ def _info(args: argparse.Namespace) -> int:
 
 
 def _signals(args: argparse.Namespace) -> int:
-    from specloco.env.signals import SIGNALS, signals_markdown
+    from specloco.catalog import SIGNALS, signals_markdown
 
     if args.format == "markdown":
         print(signals_markdown(), end="")
@@ -110,17 +109,11 @@ def _signals(args: argparse.Namespace) -> int:
     return 0
 
 
-def _parse_overrides(items: list[str]) -> dict:
-    out = {}
-    for item in items:
-        if "=" not in item:
-            raise EnvConfigError(f"--set expects KEY=VALUE, got {item!r}")
-        k, v = item.split("=", 1)
-        try:
-            out[k.strip()] = json.loads(v)
-        except json.JSONDecodeError:
-            out[k.strip()] = v
-    return out
+def _json_or_text(text: str):
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError:
+        return text
 
 
 def _rollout(args: argparse.Namespace) -> int:
@@ -132,9 +125,10 @@ def _rollout(args: argparse.Namespace) -> int:
     out_path = Path(args.out) if args.out else None
     if out_path is not None and out_path.suffix != ".npz":
         raise EnvConfigError(f"--out must end in .npz, got {out_path}")
-    from specloco.env.joystick import BarkourJoystick, default_config, override_config, rollout
+    from specloco.env.joystick import BarkourJoystick, rollout
 
-    cfg = override_config(default_config(args.setting), _parse_overrides(args.set))
+    overrides = parse_pairs(args.set, "--set", error=EnvConfigError, value=_json_or_text)
+    cfg = override_config(default_config(args.setting), overrides)
     env = BarkourJoystick(cfg, model_path=args.model_path)
     command = None if args.vx is None else (args.vx, 0.0, 0.0)
     with con.status(f"compiling and running {args.envs} envs x {args.steps} steps ({cfg.setting}, policy {args.policy})"):

@@ -12,14 +12,13 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from specloco.env import EnvConfigError
 from specloco.vocab import GAITS, REGIME_THRESHOLDS
 
 WALKING_TROT, TROT, BOUND = 0, 1, 2
 
 
 def mode_index(name: str) -> int:
-    from specloco.env import EnvConfigError
-
     try:
         return GAITS.index(name)
     except ValueError:

@@ -2,7 +2,7 @@
 
 ``BarkourJoystick`` implements Brax's ``Env`` interface directly on ``mujoco.mjx`` (``env.sys`` is the
 ``mjx.Model``), so Brax's training wrappers work unchanged: ``DomainRandomizationVmapWrapper`` swaps
-``env.sys`` (see :func:`randomization_fn`), ``EpisodeWrapper`` adds the time limit and
+``env.sys`` (see :func:`specloco.env.randomize.randomization_fn`), ``EpisodeWrapper`` adds the time limit and
 ``AutoResetWrapper`` swaps in the first state on ``done``.
 
 One control step (``ctrl_dt`` = 0.02 s, 5 physics substeps of 0.004 s):
@@ -40,14 +40,15 @@ reward state) before stepping the physics. The same code path builds the first e
 ``step`` () int32 (transitions in this episode), ``total_steps`` () int32, ``curriculum_level`` ()
 int32, ``last_act`` (12,), ``window`` (:class:`~specloco.env.signals.ContactWindow`),
 ``reward_state``, ``signals`` (dict name -> array), ``needs_reset`` () float32.
+
+The config lives in :mod:`specloco.env.config` (:func:`default_config` per setting), domain
+randomisation in :mod:`specloco.env.randomize`, the reward interface the env calls in
+:mod:`specloco.env.reward`.
 """
 
 from __future__ import annotations
 
-import dataclasses
-import functools
-import typing
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Callable
 
 from specloco.versions import import_mjx_quietly, require_supported
@@ -62,304 +63,13 @@ import numpy as np
 from brax.envs.base import Env, State
 from mujoco import mjx
 
-from specloco.env import EnvConfigError
-from specloco.env import gaits
+from specloco.env import EnvError, gaits
+from specloco.env import rollout as engine
 from specloco.env import signals as sig
-from specloco.rewards.base import RewardSource, check_reward_source
+from specloco.env.config import EnvConfig, default_config, validate_config
+from specloco.env.reward import RewardSource, ZeroReward, check_reward_source
 from specloco.robot import constants as C
 from specloco.robot.model import foot_site_ids, home_key_id, load_model
-from specloco.vocab import ENV_SETTING_NAMES, REGIME_THRESHOLDS, SettingError, normalize_setting
-
-
-# ------------------------------------------------------------------------------------------------
-# config
-
-
-@dataclass(frozen=True)
-class CommandConfig:
-    """Joystick command sampling.
-
-    Attributes:
-      vx_max: top forward speed when the curriculum is off, m/s.
-      vy_max: lateral commands are U[-vy_max, vy_max], m/s.
-      wz_max: yaw-rate commands are U[-wz_max, wz_max], rad/s.
-      resample_steps: a new command every this many control steps (and at each episode start).
-      regime_probs: probabilities of walking-trot, trot and bound commands.
-      regime_edges: lower vx edges of the three regimes; a regime spans up to the next edge (the last
-        up to vmax). A regime is reachable when its lower edge is below vmax.
-      bound_straight: bound commands have vy = wz = 0.
-      fixed: if set, (vx, vy, wz) used for every episode, never resampled.
-      clear_windows_on_resample: a mid-episode resample resets the contact window and re-initialises
-        the reward state as an episode start does (the paper's code zeroed its histories on a command
-        reset).
-    """
-
-    vx_max: float = 1.9
-    vy_max: float = 0.2
-    wz_max: float = 0.2
-    resample_steps: int = 500
-    regime_probs: tuple[float, float, float] = (0.25, 0.35, 0.40)
-    regime_edges: tuple[float, float, float] = (0.0, *REGIME_THRESHOLDS)
-    bound_straight: bool = True
-    fixed: tuple[float, float, float] | None = None
-    clear_windows_on_resample: bool = True
-
-
-@dataclass(frozen=True)
-class GaitConfig:
-    """Gait modes from |vx_cmd|: thresholds between walking-trot/trot and trot/bound, and hysteresis."""
-
-    thresholds: tuple[float, float] = REGIME_THRESHOLDS
-    hysteresis: float = 0.0
-
-
-@dataclass(frozen=True)
-class CurriculumConfig:
-    """Forward-speed curriculum (see the module docstring); the defaults are the gait-agnostic setting's.
-
-    Attributes:
-      enabled: use the stages (else vmax = command.vx_max).
-      vx_max_stages: vmax of each stage, m/s.
-      steps_per_stage: per-env control steps per stage (paper scale, 400 M env steps over 8192 envs:
-        50 M / 8192 ≈ 6104 for 8 stages; the gait-aware 3 stages use 133 M / 8192 ≈ 16276).
-      start_level: stage of a fresh env (a trainer resuming at stage k sets k).
-    """
-
-    enabled: bool = True
-    vx_max_stages: tuple[float, ...] = (0.5, 0.75, 1.0, 1.2, 1.4, 1.6, 1.8, 1.9)
-    steps_per_stage: int = 6104
-    start_level: int = 0
-
-
-@dataclass(frozen=True)
-class NoiseConfig:
-    """Uniform observation noise U[-obs, obs] added after the clip (0 disables)."""
-
-    obs: float = 0.05
-
-
-@dataclass(frozen=True)
-class PushConfig:
-    """Random pushes: every ``interval`` steps the torso's xy velocity gets ``kick_vel`` in a random direction."""
-
-    enabled: bool = False
-    interval: int = 10
-    kick_vel: float = 0.05
-
-
-@dataclass(frozen=True)
-class DRConfig:
-    """Domain randomisation applied through :func:`randomization_fn` (per env, per training run).
-
-    Attributes:
-      enabled: ``make_randomization_fn`` returns None when False.
-      friction: range of the sliding friction of every geom (so of every foot-floor contact).
-      kp_delta: range of the offset added to kp 35 (the bias is matched: biasprm[1] = -kp).
-    """
-
-    enabled: bool = True
-    friction: tuple[float, float] = (0.6, 1.4)
-    kp_delta: tuple[float, float] = (-5.0, 5.0)
-
-
-@dataclass(frozen=True)
-class TerminationConfig:
-    """Termination: torso height below ``min_height`` (``min_height_bound`` in bound mode if set)."""
-
-    min_height: float = 0.18
-    min_height_bound: float | None = None
-
-
-@dataclass(frozen=True)
-class EnvConfig:
-    """The joystick env's configuration (one per setting, see :func:`default_config`).
-
-    Attributes:
-      setting: "gait_aware" (gait-mode one-hot in the observation) or "gait_agnostic".
-      ctrl_dt: control period, s.
-      sim_dt: physics step, s (overrides the model's timestep).
-      action_scale: joint-target offset per unit action, rad.
-      history: observation frames stacked.
-      window: W, length of the window statistics' contact buffer, control steps.
-      sensors: keep MuJoCo's sensors on (off by default: the env computes everything from the state and
-        MJX sensors cost about a third of the physics time).
-      command, gait, curriculum, noise, push, dr, termination: sub-configs.
-    """
-
-    setting: str = "gait_aware"
-    ctrl_dt: float = C.CTRL_DT
-    sim_dt: float = C.SIM_DT
-    action_scale: float = 0.3
-    history: int = 15
-    window: int = sig.DEFAULT_WINDOW
-    sensors: bool = False
-    command: CommandConfig = field(default_factory=CommandConfig)
-    gait: GaitConfig = field(default_factory=GaitConfig)
-    curriculum: CurriculumConfig = field(default_factory=CurriculumConfig)
-    noise: NoiseConfig = field(default_factory=NoiseConfig)
-    push: PushConfig = field(default_factory=PushConfig)
-    dr: DRConfig = field(default_factory=DRConfig)
-    termination: TerminationConfig = field(default_factory=TerminationConfig)
-
-    @property
-    def gait_aware(self) -> bool:
-        return self.setting == "gait_aware"
-
-
-def _normalise_setting(setting: str) -> str:
-    try:
-        return ENV_SETTING_NAMES[normalize_setting(setting)]
-    except SettingError as err:
-        raise EnvConfigError(str(err)) from None
-
-
-def default_config(setting: str = "gait_aware") -> EnvConfig:
-    """Default config of a setting: "gait_aware" (alias "mg") or "gait_agnostic" (alias "ga").
-
-    Gait-agnostic uses the 8-stage vmax curriculum (0.5 -> 1.9 m/s). Gait-aware trains easier gaits
-    first, as the paper's multi-gait code did: 3 stages with vmax at the upper regime edges and the top
-    speed (0.7, 1.7, 1.9 m/s), so stage 0 samples walking-trot only, stage 1 adds trot and stage 2
-    bound, each stage ``16276`` per-env steps (400 M env steps / 3 / 8192 envs). Both curricula are
-    switched off with ``curriculum.enabled=false`` (then every regime up to ``command.vx_max`` from the
-    start).
-    """
-    s = _normalise_setting(setting)
-    cfg = EnvConfig(setting=s)
-    if s == "gait_aware":
-        c = cfg.command
-        cfg = dataclasses.replace(cfg, curriculum=dataclasses.replace(
-            cfg.curriculum, vx_max_stages=(c.regime_edges[1], c.regime_edges[2], c.vx_max), steps_per_stage=16276))
-    validate_config(cfg)
-    return cfg
-
-
-def _coerce(value: Any, target: Any, key: str) -> Any:
-    """Coerce an override value to the type of the current value (lists -> tuples, ints -> floats)."""
-    if dataclasses.is_dataclass(target):
-        raise EnvConfigError(f"config key {key!r} is a section; override its fields, e.g. {key}.<field>")
-    if isinstance(value, list):
-        value = tuple(value)
-    if target is None or value is None:
-        return value
-    if isinstance(target, bool):
-        if not isinstance(value, bool):
-            raise EnvConfigError(f"config key {key!r} expects true/false, got {value!r}")
-        return value
-    if isinstance(target, float) and isinstance(value, (int, float)) and not isinstance(value, bool):
-        return float(value)
-    if isinstance(target, int) and isinstance(value, int) and not isinstance(value, bool):
-        return value
-    if isinstance(target, str) and isinstance(value, str):
-        return value
-    if isinstance(target, tuple) and isinstance(value, tuple):
-        return tuple(float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) and
-                     (not target or isinstance(target[0], float)) else v for v in value)
-    raise EnvConfigError(f"config key {key!r} expects {type(target).__name__}, got {value!r}")
-
-
-def override_config(cfg: EnvConfig, overrides: dict[str, Any]) -> EnvConfig:
-    """Return ``cfg`` with dotted-key overrides applied, e.g. ``{"command.vx_max": 1.0}``.
-
-    Raises:
-      EnvConfigError: unknown key (the message lists the valid keys of that section) or bad type.
-    """
-    for key, value in overrides.items():
-        parts = key.split(".")
-        chain = [cfg]
-        for i, p in enumerate(parts):
-            node = chain[-1]
-            names = [f.name for f in dataclasses.fields(node)]
-            if p not in names:
-                where = ".".join(parts[:i]) or "env config"
-                raise EnvConfigError(f"unknown config key {key!r}: {where} has no {p!r}; valid: {', '.join(names)}")
-            if i < len(parts) - 1:
-                child = getattr(node, p)
-                if not dataclasses.is_dataclass(child):
-                    raise EnvConfigError(f"unknown config key {key!r}: {'.'.join(parts[: i + 1])} is not a section")
-                chain.append(child)
-        new = _coerce(value, getattr(chain[-1], parts[-1]), key)
-        if parts[-1] == "setting":
-            new = _normalise_setting(new)
-        for node, p in zip(reversed(chain), reversed(parts)):
-            new = dataclasses.replace(node, **{p: new})
-        cfg = new
-    validate_config(cfg)
-    return cfg
-
-
-def validate_config(cfg: EnvConfig) -> None:
-    """Raise :class:`EnvConfigError` for values that cannot work."""
-    _normalise_setting(cfg.setting)
-    n = cfg.ctrl_dt / cfg.sim_dt
-    if cfg.sim_dt <= 0 or abs(n - round(n)) > 1e-6 or round(n) < 1:
-        raise EnvConfigError(f"ctrl_dt ({cfg.ctrl_dt}) must be a positive multiple of sim_dt ({cfg.sim_dt})")
-    if cfg.history < 1 or cfg.window < 1:
-        raise EnvConfigError(f"history ({cfg.history}) and window ({cfg.window}) must be >= 1")
-    c = cfg.command
-    if len(c.regime_probs) != 3 or min(c.regime_probs) < 0 or sum(c.regime_probs) <= 0:
-        raise EnvConfigError(f"command.regime_probs must be 3 non-negative numbers, got {c.regime_probs}")
-    if len(c.regime_edges) != 3 or list(c.regime_edges) != sorted(c.regime_edges) or c.regime_edges[0] < 0:
-        raise EnvConfigError(f"command.regime_edges must be 3 increasing speeds >= 0, got {c.regime_edges}")
-    if c.fixed is not None and len(c.fixed) != 3:
-        raise EnvConfigError(f"command.fixed must be (vx, vy, wz), got {c.fixed}")
-    if c.resample_steps < 1:
-        raise EnvConfigError(f"command.resample_steps must be >= 1, got {c.resample_steps}")
-    cu = cfg.curriculum
-    if not cu.vx_max_stages or cu.steps_per_stage < 1 or not 0 <= cu.start_level < len(cu.vx_max_stages):
-        raise EnvConfigError(
-            f"curriculum needs stages, steps_per_stage >= 1 and 0 <= start_level < {len(cu.vx_max_stages)}; "
-            f"got stages={cu.vx_max_stages}, steps_per_stage={cu.steps_per_stage}, start_level={cu.start_level}")
-    if len(cfg.gait.thresholds) != 2 or cfg.gait.thresholds[0] >= cfg.gait.thresholds[1]:
-        raise EnvConfigError(f"gait.thresholds must be two increasing speeds, got {cfg.gait.thresholds}")
-    if cfg.dr.friction[0] <= 0 or cfg.dr.friction[0] > cfg.dr.friction[1]:
-        raise EnvConfigError(f"dr.friction must be an increasing positive range, got {cfg.dr.friction}")
-
-
-def config_dict(cfg: EnvConfig) -> dict[str, Any]:
-    """The config as a plain (JSON-ready) nested dict."""
-    return dataclasses.asdict(cfg)
-
-
-# ------------------------------------------------------------------------------------------------
-# domain randomisation
-
-
-def randomization_fn(sys: mjx.Model, rng: jax.Array, config: DRConfig | None = None) -> tuple[mjx.Model, Any]:
-    """Brax-style domain randomisation: one friction and one kp per env.
-
-    Args:
-      sys: the env's ``mjx.Model``.
-      rng: (N, 2) keys, one per env (Brax's PPO passes ``num_envs // devices`` of them).
-      config: ranges (default :class:`DRConfig`).
-
-    Returns:
-      (batched model, in_axes): ``geom_friction[:, 0]`` (all geoms, so the foot-floor contact) ~
-      U[0.6, 1.4]; ``actuator_gainprm[:, 0] = 35 + U[-5, 5]`` and ``actuator_biasprm[:, 1] = -gain``.
-    """
-    cfg = config or DRConfig()
-
-    @jax.vmap
-    def one(key):
-        k1, k2 = jax.random.split(key)
-        friction = jax.random.uniform(k1, (), minval=cfg.friction[0], maxval=cfg.friction[1])
-        geom_friction = sys.geom_friction.at[:, 0].set(friction)
-        gain = sys.actuator_gainprm[:, 0] + jax.random.uniform(k2, (), minval=cfg.kp_delta[0], maxval=cfg.kp_delta[1])
-        gainprm = sys.actuator_gainprm.at[:, 0].set(gain)
-        biasprm = sys.actuator_biasprm.at[:, 1].set(-gain)
-        return geom_friction, gainprm, biasprm
-
-    friction, gainprm, biasprm = one(rng)
-    in_axes = jax.tree_util.tree_map(lambda x: None, sys)
-    in_axes = in_axes.tree_replace({"geom_friction": 0, "actuator_gainprm": 0, "actuator_biasprm": 0})
-    sys_v = sys.tree_replace({"geom_friction": friction, "actuator_gainprm": gainprm, "actuator_biasprm": biasprm})
-    return sys_v, in_axes
-
-
-def make_randomization_fn(cfg: EnvConfig) -> Callable[..., tuple[mjx.Model, Any]] | None:
-    """``randomization_fn`` bound to ``cfg.dr`` for ``ppo.train(randomization_fn=...)``; None if DR is off."""
-    if not cfg.dr.enabled:
-        return None
-    return functools.partial(randomization_fn, config=cfg.dr)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -370,8 +80,10 @@ class BarkourJoystick(Env):
     """Barkour vB joystick env (Brax ``Env`` on MJX; unbatched reset/step, vmapped by Brax).
 
     Args:
-      config: an :class:`EnvConfig` (default: ``default_config("gait_aware")``).
-      reward: a reward source (default: :class:`~specloco.rewards.heuristic.HeuristicReward`).
+      config: an :class:`~specloco.env.config.EnvConfig` (default: ``default_config("gait_aware")``).
+      reward: the reward source the env calls each step (:mod:`specloco.env.reward`); None: no reward
+        term (:class:`~specloco.env.reward.ZeroReward`, reward 0 and no metrics). Trainers pass theirs,
+        e.g. :class:`~specloco.rewards.heuristic.HeuristicReward`.
       model_path: MJCF to load instead of the bundled model (see :func:`specloco.robot.load_model`).
     """
 
@@ -379,10 +91,7 @@ class BarkourJoystick(Env):
                  model_path: str | None = None):
         self.config = config if config is not None else default_config("gait_aware")
         validate_config(self.config)
-        if reward is None:
-            from specloco.rewards.heuristic import HeuristicReward
-
-            reward = HeuristicReward()
+        reward = ZeroReward() if reward is None else reward
         check_reward_source(reward)
         self.reward = reward
         cfg = self.config
@@ -712,26 +421,8 @@ class RolloutResult:
             "min_base_height": float(self.signals["base_height"][a].min()),
             "mean_vx": float(self.signals["vx"][a].mean()),
             "mean_vx_cmd": float(self.signals["vx_cmd"][a].mean()),
-            "mean_reward": float(self.reward[a].mean()),
             "contact_pattern_share": gaits.pattern_shares(contacts, a),
         }
-
-
-def on_model(env: "BarkourJoystick", fn: Callable[..., Any]) -> Callable[..., Any]:
-    """``fn(*args)`` run with ``env.sys`` swapped for a first argument ``sys`` (for vmapping over
-    domain-randomised models, as Brax's DR wrapper does); ``sys=None`` keeps the env's own model."""
-
-    def wrapped(sys, *args):
-        if sys is None:
-            return fn(*args)
-        old = env.sys
-        env.sys = sys
-        try:
-            return fn(*args)
-        finally:
-            env.sys = old
-
-    return wrapped
 
 
 def rollout(
@@ -749,15 +440,12 @@ def rollout(
       env: the env.
       policy: "zero", "random" (uniform actions in [-1, 1]) or ``fn(obs (K, obs_size), key) -> (K, 12)``.
       num_envs: K. steps: N. seed: PRNG seed.
-      dr: apply :func:`randomization_fn` (with ``env.config.dr``) per env.
+      dr: apply :func:`~specloco.env.randomize.randomization_fn` (with ``env.config.dr``) per env.
       command: fix (vx, vy, wz) for all envs (default: the env's sampling).
 
     Returns:
       A :class:`RolloutResult`.
     """
-    from specloco.env import EnvError
-    from specloco.env import rollout as engine
-
     if num_envs < 1 or steps < 1:
         raise EnvError(f"rollout needs num_envs >= 1 and steps >= 1, got {num_envs} and {steps}")
     if isinstance(policy, str):

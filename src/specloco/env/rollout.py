@@ -33,7 +33,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from specloco.env.joystick import on_model, randomization_fn
+from specloco.env.randomize import randomization_fn
 
 
 class Actor(Protocol):
@@ -180,6 +180,23 @@ class Runner:
     chunk: int
 
 
+def on_model(env, fn: Callable[..., Any]) -> Callable[..., Any]:
+    """``fn(*args)`` run with ``env.sys`` swapped for a first argument ``sys`` (for vmapping over
+    domain-randomised models, as Brax's DR wrapper does); ``sys=None`` keeps the env's own model."""
+
+    def wrapped(sys, *args):
+        if sys is None:
+            return fn(*args)
+        old = env.sys
+        env.sys = sys
+        try:
+            return fn(*args)
+        finally:
+            env.sys = old
+
+    return wrapped
+
+
 def make_runner(env, actor: Actor, batch: int, chunk: int, *, dr: bool = False,
                 record: Callable[[Any], Any] | None = None, freeze: bool = True,
                 init_noise: float | None = None) -> Runner:
@@ -190,7 +207,7 @@ def make_runner(env, actor: Actor, batch: int, chunk: int, *, dr: bool = False,
       actor: the actor; its ``init``/``act`` code is baked in, its ``consts`` are arguments.
       batch: B, envs per rollout batch.
       chunk: control steps per ``run_chunk``.
-      dr: one randomised model per env (:func:`~specloco.env.joystick.randomization_fn` with
+      dr: one randomised model per env (:func:`~specloco.env.randomize.randomization_fn` with
         ``env.config.dr``).
       record: unbatched ``state -> pytree`` stored per step (default: nothing).
       freeze: hold a terminated env at its terminal state (False: step it on).

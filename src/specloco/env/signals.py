@@ -1,51 +1,25 @@
-"""The signal registry: every quantity a formula, prompt, reward or dataset may name.
+"""The signals' compute functions: one pure function of :class:`SignalInputs` per catalogued name.
 
-Each :class:`Signal` has a name, a unit, a shape, a self-contained description (it goes verbatim into
-LLM prompts) and a pure function of :class:`SignalInputs`. The env builds one ``SignalInputs`` per
-control step (0.02 s) from the MJX state, computes every registered signal and stores the dict in
-``state.info["signals"]``.
-
-Conventions (used in every formula below):
-
-* Body frame: x forward, y left, z up, attached to the torso. ``R`` is the torso's body-to-world
-  rotation, ``v_b = Rᵀ v_world`` the torso-origin linear velocity and ``ω_b`` the angular velocity,
-  both in the body frame.
-* Joint 12-vectors follow the model's order (abduction, hip, knee) × (front_left, hind_left,
-  front_right, hind_right). Per-foot 4-vectors follow ``FEET = (FL, FR, HL, HR)``.
-* A foot is in contact when the bottom of its sphere is less than 1 mm above the floor:
-  ``c_f = [z_f − r < 0.001]`` with ``z_f`` the foot-centre height and ``r = 0.0175`` m.
-* Window statistics use the contacts of the last ``W`` control steps including the current one
-  (``W`` = env config ``window``, default 20 steps = 0.4 s). At the start of an episode the window
-  holds only the ``n ≤ W`` steps that exist (RTAMT's rule); every mean is over those ``n`` rows. The
-  window is a right-aligned shift buffer kept in the env state and cleared at each episode start.
-
-Signals added beyond the contract list (used by the heuristic reward, also available to formulas):
-``vz``, ``wx``, ``wy``, ``joint_pos_offset``, ``foot_height``, ``foot_speed``.
+Names, units, shapes, kinds and descriptions live in :mod:`specloco.catalog` (JAX-free); this module
+maps each of those names to its function (:data:`SIGNAL_FNS`, checked against the catalogue at import).
+The env builds one ``SignalInputs`` per control step (0.02 s) from the MJX state, computes every
+signal and stores the dict in ``state.info["signals"]``. The conventions (frames, orders, contact
+rule, window) are the catalogue's.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import types
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import Literal
 
 import jax
 import jax.numpy as jnp
 import numpy as np
 
-from specloco.env import SignalError
+from specloco.catalog import CONTACT_THRESHOLD, SIGNALS, SignalError, get_signal_info
 from specloco.robot import constants as C
 from specloco.vocab import DEFAULT_SIGNAL_WINDOW
-
-CONTACT_THRESHOLD: float = 1e-3
-"""A foot is in contact when its sphere bottom is below this height (m)."""
-
-DEFAULT_WINDOW: int = DEFAULT_SIGNAL_WINDOW
-"""Default window length W in control steps (0.4 s)."""
-
-Kind = Literal["step", "window"]
 
 
 @jax.tree_util.register_dataclass
@@ -62,7 +36,7 @@ class ContactWindow:
     count: jax.Array
 
     @staticmethod
-    def empty(window: int = DEFAULT_WINDOW) -> "ContactWindow":
+    def empty(window: int = DEFAULT_SIGNAL_WINDOW) -> "ContactWindow":
         if window < 1:
             raise SignalError(f"window length must be >= 1, got {window}")
         return ContactWindow(jnp.zeros((window, 4), jnp.float32), jnp.zeros((), jnp.int32))
@@ -117,27 +91,6 @@ class SignalInputs:
     action: jax.Array
     last_action: jax.Array
     window: ContactWindow
-
-
-@dataclass(frozen=True)
-class Signal:
-    """One registered signal.
-
-    Attributes:
-      name: identifier used in formulas, prompts and dataset columns.
-      unit: SI unit ("1" for dimensionless ratios and indicators).
-      shape: shape of one value (``()`` for scalars).
-      description: self-contained meaning and formula (goes verbatim into LLM prompts).
-      kind: "step" (a value of the current control step) or "window" (a statistic over the last W steps).
-      fn: pure function ``SignalInputs -> jax.Array`` of ``shape``.
-    """
-
-    name: str
-    unit: str
-    shape: tuple[int, ...]
-    description: str
-    kind: Kind
-    fn: Callable[[SignalInputs], jax.Array] = dataclasses.field(repr=False, compare=False)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -206,191 +159,64 @@ def _front_hind_phase(s: SignalInputs) -> jax.Array:
 
 
 # ----------------------------------------------------------------------------------------------
-# registry
+# compute functions, keyed by the catalogue's names
 
-_W = "the last W control steps (W = env config `window`, default 20 steps = 0.4 s; at episode start only the steps so far)"
+_SignalFn = Callable[["SignalInputs"], jax.Array]
 
-_DEFS: list[tuple[str, str, tuple[int, ...], Kind, str, Callable[[SignalInputs], jax.Array]]] = [
-    ("vx", "m/s", (), "step",
-     "Forward velocity of the torso in the body frame (x axis points forward).",
-     lambda s: s.lin_vel_body[0]),
-    ("vy", "m/s", (), "step",
-     "Lateral velocity of the torso in the body frame (positive to the robot's left).",
-     lambda s: s.lin_vel_body[1]),
-    ("wz", "rad/s", (), "step",
-     "Yaw rate: angular velocity of the torso about its body z (up) axis, positive turning left.",
-     lambda s: s.ang_vel_body[2]),
-    ("vx_cmd", "m/s", (), "step",
-     "Commanded forward velocity (the joystick command the robot must track), body frame.",
-     lambda s: s.command[0]),
-    ("vy_cmd", "m/s", (), "step",
-     "Commanded lateral velocity (the joystick command the robot must track), body frame, positive to the left.",
-     lambda s: s.command[1]),
-    ("wz_cmd", "rad/s", (), "step",
-     "Commanded yaw rate (the joystick command the robot must track), positive turning left.",
-     lambda s: s.command[2]),
-    ("vx_error", "m/s", (), "step",
-     "Forward-velocity tracking error |vx_cmd - vx| (absolute, body frame).",
-     lambda s: jnp.abs(s.command[0] - s.lin_vel_body[0])),
-    ("vy_error", "m/s", (), "step",
-     "Lateral-velocity tracking error |vy_cmd - vy| (absolute, body frame).",
-     lambda s: jnp.abs(s.command[1] - s.lin_vel_body[1])),
-    ("wz_error", "rad/s", (), "step",
-     "Yaw-rate tracking error |wz_cmd - wz| (absolute).",
-     lambda s: jnp.abs(s.command[2] - s.ang_vel_body[2])),
-    ("vel_error_norm", "m/s", (), "step",
-     "Planar velocity tracking error: sqrt((vx_cmd - vx)^2 + (vy_cmd - vy)^2), body frame.",
-     lambda s: jnp.linalg.norm(s.command[:2] - s.lin_vel_body[:2])),
-    ("roll", "rad", (), "step",
-     "Torso roll angle (signed; positive = left side up), ZYX Euler angle from the torso orientation.",
-     lambda s: roll_pitch(s.base_rot)[0]),
-    ("pitch", "rad", (), "step",
-     "Torso pitch angle (signed; positive = nose down), ZYX Euler angle from the torso orientation.",
-     lambda s: roll_pitch(s.base_rot)[1]),
-    ("tilt", "rad", (), "step",
-     "Torso tilt: max(|roll|, |pitch|).",
-     lambda s: jnp.maximum(*map(jnp.abs, roll_pitch(s.base_rot)))),
-    ("base_height", "m", (), "step",
-     "Height of the torso origin above the floor (the standing pose starts at 0.28 m and settles near 0.23 m).",
-     lambda s: s.base_pos[2]),
-    ("com_height", "m", (), "step",
-     "Height of the whole robot's centre of mass above the floor.",
-     lambda s: s.com_pos[2]),
-    ("joint_torque", "N·m", (12,), "step",
-     "Torque of each of the 12 joint motors (order: abduction, hip, knee of front-left, hind-left, "
-     "front-right, hind-right), limited to ±18 N·m.",
-     lambda s: s.joint_torque),
-    ("max_abs_torque", "N·m", (), "step",
-     "Largest absolute joint torque over the 12 motors at this step (the motor limit is 18 N·m).",
-     lambda s: jnp.max(jnp.abs(s.joint_torque))),
-    ("joint_vel", "rad/s", (12,), "step",
-     "Angular velocity of each of the 12 joints (same order as joint_torque).",
-     lambda s: s.joint_vel),
-    ("power", "W", (), "step",
-     "Mechanical power of the motors: sum over the 12 joints of |torque * joint velocity|.",
-     lambda s: jnp.sum(jnp.abs(s.joint_torque * s.joint_vel))),
-    ("contact_fl", "1", (), "step",
-     "1 if the front-left foot touches the ground (foot bottom less than 1 mm above the floor), else 0.",
-     lambda s: s.contact[0]),
-    ("contact_fr", "1", (), "step",
-     "1 if the front-right foot touches the ground (foot bottom less than 1 mm above the floor), else 0.",
-     lambda s: s.contact[1]),
-    ("contact_hl", "1", (), "step",
-     "1 if the hind-left foot touches the ground (foot bottom less than 1 mm above the floor), else 0.",
-     lambda s: s.contact[2]),
-    ("contact_hr", "1", (), "step",
-     "1 if the hind-right foot touches the ground (foot bottom less than 1 mm above the floor), else 0.",
-     lambda s: s.contact[3]),
-    ("contact_count", "1", (), "step",
-     "Number of feet touching the ground at this step (0 to 4).",
-     lambda s: jnp.sum(s.contact)),
-    ("foot_slip", "m/s", (), "step",
-     "Foot slip: the largest horizontal speed among the feet that touch the ground (0 if none touches).",
-     lambda s: jnp.max(jnp.linalg.norm(s.foot_vel[:, :2], axis=1) * s.contact)),
-    ("swing_clearance", "m", (), "step",
-     "Swing-foot clearance: the largest height of a foot bottom above the floor, max over the 4 feet of "
-     "max(foot height - foot radius, 0); 0 when all feet are down.",
-     lambda s: jnp.max(jnp.maximum(s.foot_pos[:, 2] - C.FOOT_RADIUS, 0.0))),
-    ("action_rate", "1", (), "step",
-     "Action change: sum over the 12 normalised actions of (action - previous action)^2 (actions are in [-1, 1]).",
-     lambda s: jnp.sum(jnp.square(s.action - s.last_action))),
+SIGNAL_FNS: Mapping[str, _SignalFn] = types.MappingProxyType({
+    "vx": lambda s: s.lin_vel_body[0],
+    "vy": lambda s: s.lin_vel_body[1],
+    "wz": lambda s: s.ang_vel_body[2],
+    "vx_cmd": lambda s: s.command[0],
+    "vy_cmd": lambda s: s.command[1],
+    "wz_cmd": lambda s: s.command[2],
+    "vx_error": lambda s: jnp.abs(s.command[0] - s.lin_vel_body[0]),
+    "vy_error": lambda s: jnp.abs(s.command[1] - s.lin_vel_body[1]),
+    "wz_error": lambda s: jnp.abs(s.command[2] - s.ang_vel_body[2]),
+    "vel_error_norm": lambda s: jnp.linalg.norm(s.command[:2] - s.lin_vel_body[:2]),
+    "roll": lambda s: roll_pitch(s.base_rot)[0],
+    "pitch": lambda s: roll_pitch(s.base_rot)[1],
+    "tilt": lambda s: jnp.maximum(*map(jnp.abs, roll_pitch(s.base_rot))),
+    "base_height": lambda s: s.base_pos[2],
+    "com_height": lambda s: s.com_pos[2],
+    "joint_torque": lambda s: s.joint_torque,
+    "max_abs_torque": lambda s: jnp.max(jnp.abs(s.joint_torque)),
+    "joint_vel": lambda s: s.joint_vel,
+    "power": lambda s: jnp.sum(jnp.abs(s.joint_torque * s.joint_vel)),
+    "contact_fl": lambda s: s.contact[0],
+    "contact_fr": lambda s: s.contact[1],
+    "contact_hl": lambda s: s.contact[2],
+    "contact_hr": lambda s: s.contact[3],
+    "contact_count": lambda s: jnp.sum(s.contact),
+    "foot_slip": lambda s: jnp.max(jnp.linalg.norm(s.foot_vel[:, :2], axis=1) * s.contact),
+    "swing_clearance": lambda s: jnp.max(jnp.maximum(s.foot_pos[:, 2] - C.FOOT_RADIUS, 0.0)),
+    "action_rate": lambda s: jnp.sum(jnp.square(s.action - s.last_action)),
     # extras (beyond the contract list)
-    ("vz", "m/s", (), "step",
-     "Vertical velocity of the torso in the body frame (positive up).",
-     lambda s: s.lin_vel_body[2]),
-    ("wx", "rad/s", (), "step",
-     "Roll rate: angular velocity of the torso about its body x (forward) axis.",
-     lambda s: s.ang_vel_body[0]),
-    ("wy", "rad/s", (), "step",
-     "Pitch rate: angular velocity of the torso about its body y (left) axis.",
-     lambda s: s.ang_vel_body[1]),
-    ("joint_pos_offset", "rad", (12,), "step",
-     "Each joint angle minus its standing-pose angle (abduction 0, hip 0.5, knee 1.0 rad), same order as joint_torque.",
-     lambda s: s.joint_pos - jnp.asarray(C.HOME_JOINTS, s.joint_pos.dtype)),
-    ("foot_height", "m", (4,), "step",
-     "Height of each foot bottom above the floor (foot-centre height minus the 0.0175 m radius), "
-     "order front-left, front-right, hind-left, hind-right.",
-     lambda s: s.foot_pos[:, 2] - C.FOOT_RADIUS),
-    ("foot_speed", "m/s", (4,), "step",
-     "Horizontal speed of each foot (order front-left, front-right, hind-left, hind-right), in or out of contact.",
-     lambda s: jnp.linalg.norm(s.foot_vel[:, :2], axis=1)),
+    "vz": lambda s: s.lin_vel_body[2],
+    "wx": lambda s: s.ang_vel_body[0],
+    "wy": lambda s: s.ang_vel_body[1],
+    "joint_pos_offset": lambda s: s.joint_pos - jnp.asarray(C.HOME_JOINTS, s.joint_pos.dtype),
+    "foot_height": lambda s: s.foot_pos[:, 2] - C.FOOT_RADIUS,
+    "foot_speed": lambda s: jnp.linalg.norm(s.foot_vel[:, :2], axis=1),
     # window statistics
-    ("p_flight", "1", (), "window",
-     f"Share of {_W} in which no foot touches the ground.",
-     lambda s: _wmean((_rows(s)[4] == 0).astype(jnp.float32), s.window)),
-    ("p_1contact", "1", (), "window",
-     f"Share of {_W} in which exactly one foot touches the ground.",
-     lambda s: _wmean((_rows(s)[4] == 1).astype(jnp.float32), s.window)),
-    ("p_2contact", "1", (), "window",
-     f"Share of {_W} in which exactly two feet touch the ground.",
-     lambda s: _wmean((_rows(s)[4] == 2).astype(jnp.float32), s.window)),
-    ("p_3plus", "1", (), "window",
-     f"Share of {_W} in which three or four feet touch the ground.",
-     lambda s: _wmean((_rows(s)[4] >= 3).astype(jnp.float32), s.window)),
-    ("p_diag2", "1", (), "window",
-     f"Share of {_W} in which exactly one diagonal pair is down and the other two feet are up "
-     "(front-left + hind-right, or front-right + hind-left): the trot support pattern.",
-     lambda s: _wmean(_exactly(s, (1, 0, 0, 1)) + _exactly(s, (0, 1, 1, 0)), s.window)),
-    ("p_front_pair", "1", (), "window",
-     f"Share of {_W} in which exactly the two front feet are down and both hind feet are up.",
-     lambda s: _wmean(_exactly(s, (1, 1, 0, 0)), s.window)),
-    ("p_hind_pair", "1", (), "window",
-     f"Share of {_W} in which exactly the two hind feet are down and both front feet are up.",
-     lambda s: _wmean(_exactly(s, (0, 0, 1, 1)), s.window)),
-    ("duty_factor", "1", (), "window",
-     f"Duty factor: mean over the 4 feet and {_W} of the contact indicator (the stance fraction).",
-     lambda s: _wmean(_rows(s)[4] / 4.0, s.window)),
-    ("diag_sync_error", "1", (), "window",
-     f"Diagonal-pair desynchronisation over {_W}: mean of ([FL != HR] + [FR != HL]) / 2, where [a != b] is 1 "
-     "when exactly one of the two feet is down; 0 for a perfect trot.",
-     lambda s: _wmean(0.5 * (jnp.abs(_rows(s)[0] - _rows(s)[3]) + jnp.abs(_rows(s)[1] - _rows(s)[2])), s.window)),
-    ("front_sync_error", "1", (), "window",
-     f"Front-pair desynchronisation over {_W}: share of steps in which exactly one of the two front feet is down "
-     "(0 when the front feet always land and lift together, as in a bound).",
-     lambda s: _wmean(jnp.abs(_rows(s)[0] - _rows(s)[1]), s.window)),
-    ("hind_sync_error", "1", (), "window",
-     f"Hind-pair desynchronisation over {_W}: share of steps in which exactly one of the two hind feet is down.",
-     lambda s: _wmean(jnp.abs(_rows(s)[2] - _rows(s)[3]), s.window)),
-    ("front_hind_phase", "1", (), "window",
-     f"Front-to-hind phase offset over {_W}, as a fraction of the window in [0, 1): with f and h the mean "
-     "contact of the front and of the hind pair per step (each minus its window mean), the circular lag k "
-     "(0 <= k < n, n = steps in the window) that maximises sum_i f[i] * h[(i + k) mod n], divided by n. "
-     "It is the delay of the hind pattern behind the front pattern; 0 when either pair's contact never changes.",
-     _front_hind_phase),
-]
+    "p_flight": lambda s: _wmean((_rows(s)[4] == 0).astype(jnp.float32), s.window),
+    "p_1contact": lambda s: _wmean((_rows(s)[4] == 1).astype(jnp.float32), s.window),
+    "p_2contact": lambda s: _wmean((_rows(s)[4] == 2).astype(jnp.float32), s.window),
+    "p_3plus": lambda s: _wmean((_rows(s)[4] >= 3).astype(jnp.float32), s.window),
+    "p_diag2": lambda s: _wmean(_exactly(s, (1, 0, 0, 1)) + _exactly(s, (0, 1, 1, 0)), s.window),
+    "p_front_pair": lambda s: _wmean(_exactly(s, (1, 1, 0, 0)), s.window),
+    "p_hind_pair": lambda s: _wmean(_exactly(s, (0, 0, 1, 1)), s.window),
+    "duty_factor": lambda s: _wmean(_rows(s)[4] / 4.0, s.window),
+    "diag_sync_error": lambda s: _wmean(
+        0.5 * (jnp.abs(_rows(s)[0] - _rows(s)[3]) + jnp.abs(_rows(s)[1] - _rows(s)[2])), s.window),
+    "front_sync_error": lambda s: _wmean(jnp.abs(_rows(s)[0] - _rows(s)[1]), s.window),
+    "hind_sync_error": lambda s: _wmean(jnp.abs(_rows(s)[2] - _rows(s)[3]), s.window),
+    "front_hind_phase": _front_hind_phase,
+})
+"""Catalogued signal name -> pure function ``SignalInputs -> jax.Array`` of the signal's shape."""
 
-
-def _build() -> Mapping[str, Signal]:
-    out: dict[str, Signal] = {}
-    for name, unit, shape, kind, desc, fn in _DEFS:
-        if name in out:
-            raise AssertionError(f"duplicate signal {name}")
-        out[name] = Signal(name=name, unit=unit, shape=tuple(shape), description=desc, kind=kind, fn=fn)
-    return types.MappingProxyType(out)
-
-
-SIGNALS: Mapping[str, Signal] = _build()
-"""All signals, in a fixed order (per-step first, then window statistics)."""
-
-
-def signal_names(kind: Kind | None = None) -> tuple[str, ...]:
-    """Names of the registered signals, optionally only one kind ("step" or "window")."""
-    if kind not in (None, "step", "window"):
-        raise SignalError(f"unknown signal kind {kind!r}; use 'step', 'window' or None")
-    return tuple(n for n, s in SIGNALS.items() if kind is None or s.kind == kind)
-
-
-def get_signal(name: str) -> Signal:
-    """The signal called ``name``; raises :class:`SignalError` listing the valid names otherwise."""
-    try:
-        return SIGNALS[name]
-    except KeyError:
-        raise SignalError(f"unknown signal {name!r}; valid signals: {', '.join(SIGNALS)}") from None
-
-
-def scalar_signal_names(kind: Kind | None = None) -> tuple[str, ...]:
-    """Names of the scalar (shape ``()``) signals, the ones a predicate can compare directly."""
-    return tuple(n for n in signal_names(kind) if SIGNALS[n].shape == ())
+if tuple(SIGNAL_FNS) != tuple(SIGNALS):  # a catalogue entry without a function, or the reverse
+    raise AssertionError(f"env.signals and the catalogue disagree: {sorted(set(SIGNAL_FNS) ^ set(SIGNALS))}")
 
 
 def compute_signals(inputs: SignalInputs, names: tuple[str, ...] | None = None) -> dict[str, jax.Array]:
@@ -398,13 +224,13 @@ def compute_signals(inputs: SignalInputs, names: tuple[str, ...] | None = None) 
 
     Args:
       inputs: the step's :class:`SignalInputs`.
-      names: subset to compute (default: all, in registry order).
+      names: subset to compute (default: all, in catalogue order).
 
     Returns:
       dict name -> float32 array of the signal's shape.
     """
     names = tuple(SIGNALS) if names is None else names
-    return {n: jnp.asarray(get_signal(n).fn(inputs), jnp.float32).reshape(SIGNALS[n].shape) for n in names}
+    return {n: jnp.asarray(SIGNAL_FNS[n](inputs), jnp.float32).reshape(get_signal_info(n).shape) for n in names}
 
 
 def zero_signals() -> dict[str, jax.Array]:
@@ -466,16 +292,3 @@ def inputs_from_data(
         window=window,
     )
     return inputs, window
-
-
-def signals_markdown() -> str:
-    """The registry as a Markdown table (name, kind, unit, shape, description)."""
-    lines = [
-        "| Signal | Kind | Unit | Shape | Meaning |",
-        "|---|---|---|---|---|",
-    ]
-    for s in SIGNALS.values():
-        shape = "scalar" if s.shape == () else "×".join(map(str, s.shape))
-        desc = s.description.replace("|", "\\|")
-        lines.append(f"| `{s.name}` | {s.kind} | {s.unit} | {shape} | {desc} |")
-    return "\n".join(lines) + "\n"

@@ -10,10 +10,14 @@ Typical use by an evaluation loop::
     ev.write_speed_tables([result, ...], report_dir, "table2_mg")
 
 ``plots`` (matplotlib) and ``video`` (mujoco, GL) are loaded on first use, as are the MJX evaluation
-protocol (``rollout``: ``EvalConfig``, ``evaluate``, ``scripted_actor``, ``policy_actor``,
-``write_eval_dir``) and the report builder (``report``: ``build_report``, ``ReportConfig``)::
+protocol (``rollout``: ``EvalConfig``, ``evaluate``, ``write_eval_dir``) and the report builder
+(``report``: ``build_report``, ``ReportConfig``). The controllers are actors of
+:mod:`specloco.experts`::
 
-    run = ev.evaluate(ev.scripted_actor(), ev.EvalConfig(setting="mg", speeds=(0.5, 1.0)))
+    from specloco.experts import resolve_actor
+    env = ev.make_env("mg")
+    actor = resolve_actor("scripted", obs_size=env.observation_size, rollouts=20)
+    run = ev.evaluate(actor, ev.EvalConfig(setting="mg", speeds=(0.5, 1.0)), env=env)
     ev.write_eval_dir(run, "runs/x/eval/scripted")
 """
 
@@ -59,13 +63,10 @@ _LAZY = {
     "render_video": "specloco.eval.video",
     "gl_backend": "specloco.eval.video",
     "PAPER_SPEEDS": "specloco.eval.rollout",
-    "Actor": "specloco.eval.rollout",
     "EvalConfig": "specloco.eval.rollout",
     "EvalRun": "specloco.eval.rollout",
     "evaluate": "specloco.eval.rollout",
     "make_env": "specloco.eval.rollout",
-    "policy_actor": "specloco.eval.rollout",
-    "scripted_actor": "specloco.eval.rollout",
     "write_eval_dir": "specloco.eval.rollout",
     "ReportConfig": "specloco.eval.report",
     "build_report": "specloco.eval.report",

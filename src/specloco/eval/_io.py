@@ -1,11 +1,9 @@
-"""Small helpers shared by the eval modules: atomic file writes and JSON-safe floats."""
+"""JSON-safe floats, shared by the eval modules."""
 
 from __future__ import annotations
 
 import math
 from typing import Any
-
-from specloco._io import atomic_write, atomic_write_text  # noqa: F401  (re-exported for eval modules)
 
 
 def json_float(x: float | None) -> float | None:

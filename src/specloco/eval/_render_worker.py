@@ -14,11 +14,14 @@ from __future__ import annotations
 import argparse
 import sys
 
+import mujoco
+import numpy as np
+
 _PROBE_XML = """<mujoco><worldbody><light pos="0 0 3"/><geom type="plane" size="1 1 .1"/>
 <body pos="0 0 .2"><freejoint/><geom type="box" size=".05 .05 .05" rgba="1 0 0 1"/></body></worldbody></mujoco>"""
 
 
-def _camera(mujoco, model, args):
+def _camera(model, args):
     if args.camera is not None:
         return int(args.camera) if args.camera.lstrip("-").isdigit() else args.camera
     cam = mujoco.MjvCamera()
@@ -45,10 +48,6 @@ def main(argv: list[str]) -> int:
     p.add_argument("--azimuth", type=float, default=135.0)
     p.add_argument("--elevation", type=float, default=-20.0)
     args = p.parse_args(argv)
-
-    import mujoco
-    import numpy as np
-
     if args.probe:
         model = mujoco.MjModel.from_xml_string(_PROBE_XML)
         data = mujoco.MjData(model)
@@ -61,14 +60,14 @@ def main(argv: list[str]) -> int:
             return 3
         return 0
 
-    import imageio
+    import imageio  # ffmpeg's writer, needed for a video only (the probe runs without it)
 
     model = mujoco.MjModel.from_binary_path(args.model)
     model.vis.global_.offwidth = max(int(model.vis.global_.offwidth), args.width)
     model.vis.global_.offheight = max(int(model.vis.global_.offheight), args.height)
     qpos = np.load(args.frames)["qpos"]
     data = mujoco.MjData(model)
-    cam = _camera(mujoco, model, args)
+    cam = _camera(model, args)
     writer = imageio.get_writer(args.out, format="FFMPEG", mode="I", fps=args.fps, codec="libx264",
                                 pixelformat="yuv420p", macro_block_size=16, ffmpeg_log_level="error")
     try:

@@ -37,13 +37,14 @@ from typing import Any
 
 import numpy as np
 
+from specloco._io import atomic_write, atomic_write_text
 from specloco.eval import gait_classifier as gc
-from specloco.eval._io import atomic_write, atomic_write_text, float_or_nan, json_float
+from specloco.eval._io import float_or_nan, json_float
 from specloco.eval.errors import EvalError
+from specloco.robot.constants import GRAVITY
 from specloco.vocab import SETTINGS
 
 SCHEMA = "specloco.eval/1"
-GRAVITY = 9.81
 N_JOINTS = 12
 CONTACT_SIGNALS: tuple[str, ...] = ("contact_fl", "contact_fr", "contact_hl", "contact_hr")
 

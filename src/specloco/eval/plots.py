@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from specloco.eval._io import atomic_write
+from specloco._io import atomic_write
 from specloco.eval.gait_classifier import FOOT_NAMES, smooth_contacts
 from specloco.eval.metrics import EvalResult
 from specloco.eval.tables import block_names
@@ -147,14 +147,8 @@ def plot_robustness(robustness: Mapping[str, np.ndarray], path: str | os.PathLik
     if not names:
         return PlotResult(None, "no robustness signals to plot" if not robustness
                           else f"no spec matches {list(specs or [])}")
-    note = None
-    if len(names) > MAX_PANELS:
-        note = f"drew {MAX_PANELS} of {len(names)} specs"
-        names = names[:MAX_PANELS]
-    ncols = min(3, len(names))
-    nrows = math.ceil(len(names) / ncols)
-    fig = Figure(figsize=(4.0 * ncols, 2.4 * nrows))
-    axs = np.atleast_1d(fig.subplots(nrows, ncols, squeeze=False)).ravel()
+    names, note = _at_most_panels(names, "specs")
+    fig, axs = _panels(len(names), 2.4)
     for ax, name in zip(axs, names):
         r = np.asarray(robustness[name], dtype=np.float64).reshape(-1)
         t = np.arange(r.size) * dt
@@ -165,11 +159,28 @@ def plot_robustness(robustness: Mapping[str, np.ndarray], path: str | os.PathLik
         ax.set_title(name, fontsize=9)
         ax.set_xlabel("time (s)", fontsize=8)
         ax.grid(alpha=0.3)
-    for ax in axs[len(names):]:
-        ax.set_visible(False)
     if title:
         fig.suptitle(title)
     return PlotResult(_save(fig, path), note)
+
+
+def _at_most_panels(names: list[str], what: str) -> tuple[list[str], str | None]:
+    """The first :data:`MAX_PANELS` names, and a note when some were left out."""
+    if len(names) <= MAX_PANELS:
+        return names, None
+    return names[:MAX_PANELS], f"drew {MAX_PANELS} of {len(names)} {what}"
+
+
+def _panels(n: int, height: float) -> tuple[Figure, np.ndarray]:
+    """A figure of ``n`` panels, 4 in wide and ``height`` in tall, in up to 3 columns; its first ``n``
+    axes, flat (the grid's spare axes are hidden)."""
+    ncols = min(3, n)
+    nrows = math.ceil(n / ncols)
+    fig = Figure(figsize=(4.0 * ncols, height * nrows))
+    axs = np.atleast_1d(fig.subplots(nrows, ncols, squeeze=False)).ravel()
+    for ax in axs[n:]:
+        ax.set_visible(False)
+    return fig, axs[:n]
 
 
 def _select(names: list[str], patterns: Sequence[str] | None) -> list[str]:
@@ -238,13 +249,9 @@ def plot_training_curves(metrics_csv: str | os.PathLike, path: str | os.PathLike
     if not names:
         return PlotResult(None, f"no numeric metric columns to plot in {metrics_csv}"
                           + (f" matching {list(metrics)}" if metrics else ""))
-    if len(names) > MAX_PANELS:
-        notes.append(f"drew {MAX_PANELS} of {len(names)} metrics")
-        names = names[:MAX_PANELS]
-    ncols = min(3, len(names))
-    nrows = math.ceil(len(names) / ncols)
-    fig = Figure(figsize=(4.0 * ncols, 2.6 * nrows))
-    axs = np.atleast_1d(fig.subplots(nrows, ncols, squeeze=False)).ravel()
+    names, note = _at_most_panels(names, "metrics")
+    notes += [note] if note else []
+    fig, axs = _panels(len(names), 2.6)
     for ax, name in zip(axs, names):
         y = cols[name]
         ok = np.isfinite(y) & np.isfinite(step)
@@ -252,8 +259,6 @@ def plot_training_curves(metrics_csv: str | os.PathLike, path: str | os.PathLike
         ax.set_title(name, fontsize=9)
         ax.set_xlabel(xlabel, fontsize=8)
         ax.grid(alpha=0.3)
-    for ax in axs[len(names):]:
-        ax.set_visible(False)
     if title:
         fig.suptitle(title)
     return PlotResult(_save(fig, path), "; ".join(notes) or None)

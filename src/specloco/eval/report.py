@@ -30,10 +30,14 @@ from pathlib import Path
 
 import numpy as np
 
-from specloco.eval._io import atomic_write_text
+from specloco._io import atomic_write_text
 from specloco.eval.errors import EvalError
+from specloco.eval.gait_classifier import classify_gait
 from specloco.eval.metrics import EvalResult
+from specloco.eval.rollout import load_example, speed_tag
 from specloco.eval.tables import fmt_speed, speed_table, window_table, write_speed_tables, write_window_tables
+from specloco.robot.model import load_model
+from specloco.train.rundir import METRICS_FILE, read_config
 
 SETTING_TITLES = {"ga": "gait-agnostic", "mg": "gait-aware (multi-gait)"}
 MAIN_TABLES = {"ga": "table1_ga", "mg": "table2_mg"}
@@ -108,8 +112,6 @@ def _rel(path: Path, root: Path) -> str:
 
 def _reward_config_lines(run_dir: Path) -> list[str]:
     """The reward and its resolved config, as the run's config.yaml records them (nothing if absent)."""
-    from specloco.train.rundir import read_config
-
     reward = read_config(run_dir, required=False).get("reward") or {}
     if not reward.get("ref"):
         return []
@@ -131,10 +133,7 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
     Raises:
       EvalError: no evaluation directory given, or one that cannot be read.
     """
-    from specloco.eval import plots
-    from specloco.eval.gait_classifier import classify_gait
-    from specloco.eval.rollout import load_example, speed_tag
-    from specloco.train.rundir import METRICS_FILE
+    from specloco.eval import plots  # matplotlib, loaded only when a report is built
 
     main = load_eval_dirs(eval_dirs)
     abl = load_eval_dirs(ablation)
@@ -284,15 +283,13 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
     video_speeds = config.video_speeds if config.video_speeds is not None else gait_speeds
     video_lines = []
     if config.video and video_speeds:
-        from specloco.eval import video
+        from specloco.eval import video  # the GL rendering stack, loaded only for videos
 
         backend, why = video.gl_backend()
         if backend is None:
             md += ["## Videos", "", f"No videos: {why}. Install EGL (libegl1 libegl-mesa0) or OSMesa (libosmesa6) "
                    "and PyOpenGL, then run `specloco report` again.", ""]
         else:
-            from specloco.robot.model import load_model
-
             model = load_model()
             (out / "videos").mkdir(exist_ok=True)
             for x in main:

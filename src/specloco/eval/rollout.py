@@ -24,6 +24,9 @@ Protocol (``specloco evaluate``; defaults in brackets):
   mode-specific spec of a gait-aware set is judged only at speeds whose regime is its mode
   (elsewhere it is reported as undefined).
 
+Controllers are :class:`specloco.experts.actors.Actor` objects (built from a reference such as
+``scripted``, ``policy:RUN_DIR`` or ``oracle`` by :func:`specloco.experts.reference.resolve_actor`).
+
 Compilation: the rollouts run on :mod:`specloco.env.rollout` (one jitted ``lax.scan`` over a chunk of
 ``chunk`` steps, vmap over the rollouts), compiled per (env, controller structure, rollouts, chunk,
 dr, init_noise), cached on the env and reused for every speed (the command is an argument). A
@@ -34,21 +37,34 @@ architecture share the compile; JAX's persistent compilation cache
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import functools
-import hashlib
 import math
 import os
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+import jax
+import jax.numpy as jnp
 import numpy as np
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-from specloco._io import sha256_file
+from specloco import __version__
+from specloco._io import atomic_write
+from specloco.catalog import SIGNALS
+from specloco.env import rollout as engine
+from specloco.env.config import default_config, override_config
+from specloco.env.joystick import BarkourJoystick
 from specloco.eval.errors import EvalError
-from specloco.eval.metrics import EvalResult, MetricsConfig, RolloutTrace, SpeedResult, evaluate_speed, robot_mass
-from specloco.vocab import DEFAULT_HORIZON, REGIME_THRESHOLDS, SETTINGS, normalize_setting, regime_of  # regime_of: re-exported
+from specloco.eval.metrics import (
+    EvalResult, MetricsConfig, RolloutTrace, SpeedResult, evaluate_speed, robot_mass, traces_from_batch,
+)
+from specloco.experts.actors import Actor
+from specloco.stl import compile_spec, load_spec_set, validate_spec_set
+from specloco.stl.errors import UnboundParameterError
+from specloco.vocab import DEFAULT_HORIZON, SETTINGS, regime_of
 
 PAPER_SPEEDS: tuple[float, ...] = (0.3, 0.5, 0.7, 1.0, 1.3, 1.6, 1.9, 2.0, 2.1)
 """The paper's commanded forward speeds (m/s)."""
@@ -121,184 +137,6 @@ class EvalConfig:
 
 
 # ------------------------------------------------------------------------------------------
-# Controllers
-
-
-@dataclasses.dataclass(frozen=True, eq=False)
-class Actor:
-    """A controller the protocol can evaluate: an actor of :mod:`specloco.env.rollout` (batched over
-    rollouts, pure JAX) with a display name and provenance.
-
-    Attributes:
-      name: display name (the method's block in the tables).
-      kind: ``scripted`` | ``policy`` | ``oracle``.
-      init: ``(consts, keys [R, 2], commands [R, 3], state) -> carry`` (any pytree).
-      act: ``(consts, carry, state, key) -> (carry, actions [R, 12])``; ``state`` is the batched env
-        state (``state.obs`` [R, obs], ``state.pipeline_state.qpos`` [R, 19], ...).
-      consts: pytree of arrays passed to ``init``/``act`` as jit arguments (e.g. policy parameters).
-      signature: hashable description of the code of ``init``/``act``: actors with equal signatures
-        share a compiled rollout (their consts may differ).
-      meta: provenance recorded in ``metrics.json``.
-      window: robustness horizon H the controller was trained with, if any.
-      setting: the observation layout it needs (``ga``/``mg``), None if any.
-      for_speed: optional ``cmd_vx -> Actor``: the controller to run at a commanded speed (the oracle
-        picks its regime's expert this way, on the host, since evaluation commands are fixed).
-    """
-
-    name: str
-    kind: str
-    init: Callable[..., Any]
-    act: Callable[..., Any]
-    consts: Any = None
-    signature: Any = None
-    meta: Mapping[str, Any] = dataclasses.field(default_factory=dict)
-    window: int | None = None
-    setting: str | None = None
-    for_speed: Callable[[float], Actor] | None = None
-
-    def resolve(self, cmd_vx: float) -> Actor:
-        """The actor that runs at ``cmd_vx`` (itself unless ``for_speed`` picks another)."""
-        return self if self.for_speed is None else self.for_speed(cmd_vx).resolve(cmd_vx)
-
-
-def scripted_actor(name: str = "Scripted expert", gait: str | None = None, expert=None) -> Actor:
-    """The scripted gait controller (:class:`specloco.experts.scripted.ScriptedExpert`).
-
-    Args:
-      name: display name.
-      gait: force one gait; None picks it from |vx_cmd| (0.7 / 1.7 m/s).
-      expert: a ScriptedExpert to use instead of the bundled parameter table.
-    """
-    from specloco.experts import scripted
-
-    ex = expert if expert is not None else scripted.ScriptedExpert(gait=gait)
-    sha = _file_sha(scripted.PARAMS_PATH) if expert is None else None
-    # The bundled table is baked into the trace: instances of it (same gait) share a compile.
-    signature = ("scripted", ex.gait, ex if expert is not None else sha)
-    ctl = scripted.controller(ex, signature)
-    return Actor(name=name, kind="scripted", init=ctl.init, act=ctl.act, consts=None, signature=signature,
-                 meta={"expert": "scripted",
-                       "gait": ex.gait or "from |vx_cmd| ({:g} / {:g} m/s)".format(*REGIME_THRESHOLDS),
-                       "params_sha256": sha})
-
-
-def _file_sha(path: Path) -> str | None:
-    try:
-        return sha256_file(path)
-    except OSError:
-        return None
-
-
-def hoist_constants(fn: Callable, *example_args) -> tuple[Callable, list]:
-    """Turn the arrays a function closes over into explicit arguments.
-
-    ``fn(*args)`` is traced once; the returned ``apply(consts, *args)`` evaluates the traced program
-    with ``consts`` (the closed-over arrays, e.g. network weights) as inputs, so jitting ``apply``
-    compiles a program that does not depend on the weights' values.
-
-    Returns:
-      (apply, consts) plus, as ``apply.signature``, a hash of the traced program (equal for functions
-      of the same structure).
-    """
-    import jax
-
-    closed = jax.make_jaxpr(fn)(*example_args)
-    jaxpr, consts = closed.jaxpr, list(closed.consts)
-    out_tree = jax.tree_util.tree_structure(jax.eval_shape(fn, *example_args))
-
-    def apply(consts, *args):
-        flat = jax.tree_util.tree_leaves(args)
-        out = jax.core.eval_jaxpr(jaxpr, consts, *flat)
-        return jax.tree_util.tree_unflatten(out_tree, out)
-
-    text = str(jaxpr) + "|" + ",".join(f"{np.shape(c)}:{np.asarray(c).dtype}" for c in consts)
-    apply.signature = hashlib.sha256(text.encode()).hexdigest()  # type: ignore[attr-defined]
-    return apply, consts
-
-
-def policy_actor(run_dir: str | os.PathLike, *, obs_size: int, rollouts: int, stochastic: bool = False,
-                 name: str | None = None) -> Actor:
-    """A trained policy loaded with ``specloco.train.load_policy``.
-
-    Args:
-      run_dir: the training run directory.
-      obs_size: the env's observation size (to trace the policy on a batch of the right shape).
-      rollouts: R, the batch the policy is applied to.
-      stochastic: sample actions (needs ``load_policy(run_dir, deterministic=False)`` returning
-        ``fn(obs, key) -> action``).
-      name: display name (default: the run directory's name).
-
-    Raises:
-      EvalError: no such directory, the training stage is not installed, or the policy cannot be loaded.
-    """
-    import inspect
-
-    import jax
-    import jax.numpy as jnp
-
-    rd = Path(run_dir)
-    if not rd.is_dir():
-        raise EvalError(f"--policy {run_dir}: not a directory (expected a training run directory)")
-    try:
-        from specloco.train import load_policy
-    except ImportError as err:
-        raise EvalError(f"--policy {run_dir}: policies need specloco.train.load_policy, which is not "
-                        f"available ({err})") from None
-    try:
-        if stochastic:
-            params = inspect.signature(load_policy).parameters
-            if "deterministic" not in params:
-                raise EvalError(f"--stochastic: this version of specloco.train.load_policy has no "
-                                f"'deterministic' argument; evaluate {run_dir} deterministically")
-            fn = load_policy(rd, deterministic=False)
-        else:
-            fn = load_policy(rd)
-    except EvalError:
-        raise
-    except Exception as err:  # the train stage's typed errors are SpeclocoErrors; others are wrapped
-        from specloco.errors import SpeclocoError
-
-        if isinstance(err, SpeclocoError):
-            raise
-        raise EvalError(f"--policy {run_dir}: cannot load the policy: {err}") from err
-    obs = jnp.zeros((rollouts, obs_size), jnp.float32)
-    try:
-        if stochastic:
-            apply, consts = hoist_constants(lambda o, k: fn(o, k), obs, jax.random.PRNGKey(0))
-        else:
-            apply, consts = hoist_constants(lambda o: fn(o), obs)
-    except Exception as err:  # noqa: BLE001 - wrong observation size, policy of another setting, ...
-        raise EvalError(f"--policy {run_dir}: the policy does not accept observations of shape "
-                        f"({rollouts}, {obs_size}) (trained for another setting?): {err}") from err
-
-    def init(consts, keys, commands, state):
-        return jnp.zeros((commands.shape[0],), jnp.float32)
-
-    if stochastic:
-        def act(consts, carry, state, key):
-            return carry, jnp.asarray(apply(consts, state.obs, key), jnp.float32).reshape(state.obs.shape[0], -1)
-    else:
-        def act(consts, carry, state, key):
-            return carry, jnp.asarray(apply(consts, state.obs), jnp.float32).reshape(state.obs.shape[0], -1)
-
-    from specloco.train.rundir import read_config
-
-    cfg = read_config(rd, required=False)
-    train_cfg = cfg.get("train") if isinstance(cfg.get("train"), Mapping) else {}
-    meta = getattr(fn, "meta", None)
-    window = train_cfg.get("horizon")
-    setting = getattr(meta, "setting", None) or train_cfg.get("setting")
-    setting = normalize_setting(setting, default=None) if setting else None
-    reward = getattr(meta, "reward", None) or train_cfg.get("reward")
-    return Actor(name=name or rd.name, kind="policy", init=init, act=act, consts=consts,
-                 signature=("policy", apply.signature, stochastic), setting=setting,
-                 window=int(window) if isinstance(window, (int, float)) and not isinstance(window, bool) else None,
-                 meta={"policy": str(rd.resolve()), "deterministic": not stochastic,
-                       **({"reward": str(reward)} if reward is not None else {}),
-                       **({"policy_step": int(meta.step)} if getattr(meta, "step", None) is not None else {})})
-
-
-# ------------------------------------------------------------------------------------------
 # The batched rollout
 
 
@@ -310,13 +148,10 @@ def make_env(setting: str, obs_noise: float | None = None):
     Cached per (setting, obs_noise): compiled rollouts are keyed on the env, so reusing it lets every
     evaluation in a process share them (the env holds no per-rollout state).
     """
-    from specloco.env import joystick
-
-    cfg = joystick.default_config(setting)
     over: dict[str, Any] = {"push.enabled": False}
     if obs_noise is not None:
         over["noise.obs"] = float(obs_noise)
-    return joystick.BarkourJoystick(joystick.override_config(cfg, over))
+    return BarkourJoystick(override_config(default_config(setting), over))
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -347,11 +182,6 @@ def rollout_speed(env, actor: Actor, cmd_vx: float, config: EvalConfig, *, on_ch
       config: protocol settings.
       on_chunk: called with the number of steps done after each chunk (progress bars).
     """
-    import jax
-    import jax.numpy as jnp
-
-    from specloco.env import rollout as engine
-
     actor = actor.resolve(cmd_vx)
     chunk = min(config.chunk, config.steps)
     runner = engine.runner(env, actor, config.rollouts, chunk, dr=config.dr, init_noise=float(config.init_noise),
@@ -395,10 +225,6 @@ class SpecRobustness:
         Raises:
           EvalError: a spec set of the other setting, or one with unfitted parameters.
         """
-        from specloco.env.signals import SIGNALS
-        from specloco.stl import compile_spec, load_spec_set, validate_spec_set
-        from specloco.stl.errors import UnboundParameterError
-
         ss = load_spec_set(ref)
         if ss.setting != setting:
             raise EvalError(f"--spec-set {ref}: a spec set for setting {ss.setting!r}, but the evaluation is {setting!r}")
@@ -418,8 +244,6 @@ class SpecRobustness:
 
     def evaluate(self, record: SpeedRecord) -> dict[str, np.ndarray]:
         """spec -> [T, R] robustness for the specs that apply at the record's speed."""
-        import jax
-
         regime = regime_of(record.cmd_vx)
         out = {}
         for name, modes, compiled, params in self.specs:
@@ -449,8 +273,6 @@ class EvalRun:
 
 
 def _traces(record: SpeedRecord, rob: Mapping[str, np.ndarray], dt: float) -> list[RolloutTrace]:
-    from specloco.eval.metrics import traces_from_batch
-
     return traces_from_batch(record.signals, record.qpos[:, :, :2], record.done, robustness=rob or None,
                              start_xy=record.start_xy, dt=dt)
 
@@ -494,14 +316,12 @@ def evaluate(actors: Actor | Sequence[Actor], config: EvalConfig, *, method: str
 
     bar = task = None
     if progress:
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-
         bar = Progress(TextColumn("evaluate {task.description}"), BarColumn(), MofNCompleteColumn(),
                        TextColumn("steps"), TimeElapsedColumn(), transient=False)
     speeds: list[SpeedResult] = []
     examples = []
     name = method or actors[0].name
-    with bar if bar is not None else _Null():
+    with bar if bar is not None else contextlib.nullcontext():
         if bar is not None:
             task = bar.add_task(f"{name} (compiling)", total=steps_total)
         for vx in config.speeds:
@@ -523,10 +343,7 @@ def evaluate(actors: Actor | Sequence[Actor], config: EvalConfig, *, method: str
     windows = {a.window for a in actors}
     win = window if window is not None else (windows.pop() if len(windows) == 1 else None)
     info = {"controllers": [dict(a.meta, name=a.name, kind=a.kind) for a in actors], "robot_mass_kg": mass,
-            **(dict(meta) if meta else {})}
-    from specloco import __version__
-
-    info["specloco_version"] = __version__
+            **(dict(meta) if meta else {}), "specloco_version": __version__}
     protocol = dict(config.protocol(), speeds=list(config.speeds), pooled_controllers=len(actors))
     if rob_eval is not None:
         protocol["robustness"] = {"semantics": "exact", "horizon": rob_eval.horizon,
@@ -534,14 +351,6 @@ def evaluate(actors: Actor | Sequence[Actor], config: EvalConfig, *, method: str
     result = EvalResult(method=name, setting=config.setting, speeds=tuple(speeds), window=win, protocol=protocol,
                         spec_set=None if rob_eval is None else str(spec_set), meta=info)
     return EvalRun(result, tuple(examples))
-
-
-class _Null:
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        return False
 
 
 def speed_tag(vx: float) -> str:
@@ -563,8 +372,6 @@ def write_eval_dir(run: EvalRun, out_dir: str | os.PathLike) -> dict[str, Path]:
     Returns:
       name -> path of the main files.
     """
-    from specloco.eval._io import atomic_write
-
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     paths = {"json": run.result.write_json(out / "metrics.json"), "csv": run.result.write_csv(out / "metrics.csv")}

@@ -20,7 +20,7 @@ import os
 from collections.abc import Sequence
 from pathlib import Path
 
-from specloco.eval._io import atomic_write_text
+from specloco._io import atomic_write_text
 from specloco.eval.errors import EvalError
 from specloco.eval.metrics import EvalResult, SpeedResult
 

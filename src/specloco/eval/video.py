@@ -21,6 +21,7 @@ import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
+import mujoco
 import numpy as np
 
 from specloco.eval.errors import EvalError
@@ -138,8 +139,6 @@ def render_video(model, qpos, out_path: str | os.PathLike, *, fps: float = 50.0,
     Raises:
       EvalError: for bad input (unreadable model, qpos of the wrong shape).
     """
-    import mujoco
-
     if isinstance(model, (str, os.PathLike)):
         mpath = Path(model)
         try:

@@ -13,15 +13,18 @@ rollout, so the expert is picked on the host per speed (:attr:`Actor.for_speed`)
 kind share a compiled rollout; the oracle actor's own ``init``/``act`` also switch inside the graph
 (every expert steps, the command's regime selects the action), for command streams that change.
 
+Reference (:mod:`specloco.experts.reference`): ``oracle`` or ``oracle:walking_trot=RUN,trot=RUN,bound=RUN``;
 CLI: ``specloco evaluate --policy oracle [--oracle-experts walking_trot=RUN,trot=RUN,bound=RUN]``.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any
+import jax.numpy as jnp
 
-from specloco.experts.scripted import ExpertError
+from specloco.experts.actors import Actor, policy_actor, scripted_actor
+from specloco.experts.errors import ExpertError
+from specloco.experts.scripted import gait_index
 from specloco.vocab import GAITS, REGIME_THRESHOLDS, regime_of
 
 ORACLE_NAME = "Expert Oracle"
@@ -29,7 +32,8 @@ SCRIPTED = "scripted"
 
 
 def parse_oracle_experts(text: str | None) -> dict[str, str]:
-    """``"walking_trot=RUN_A,trot=RUN_B"`` -> {regime: expert}; missing regimes get ``scripted``.
+    """``"walking_trot=RUN_A,trot=RUN_B"`` -> {regime: expert} for every regime; missing regimes get
+    ``scripted``.
 
     Raises:
       ExpertError: an unknown regime, a repeated regime or an item without ``=``.
@@ -45,20 +49,20 @@ def parse_oracle_experts(text: str | None) -> dict[str, str]:
         regime, sep, expert = item.partition("=")
         regime, expert = regime.strip(), expert.strip()
         if not sep or not expert:
-            raise ExpertError(f"--oracle-experts item {item!r}: expected REGIME=scripted|RUN_DIR, "
+            raise ExpertError(f"oracle experts item {item!r}: expected REGIME=scripted|RUN_DIR, "
                               "e.g. trot=runs/x/trot")
         if regime not in GAITS:
-            raise ExpertError(f"--oracle-experts: unknown regime {regime!r}; regimes are {', '.join(GAITS)}")
+            raise ExpertError(f"oracle experts: unknown regime {regime!r}; regimes are {', '.join(GAITS)}")
         if regime in seen:
-            raise ExpertError(f"--oracle-experts: regime {regime!r} given twice")
+            raise ExpertError(f"oracle experts: regime {regime!r} given twice")
         seen.add(regime)
         out[regime] = expert
     return out
 
 
 def oracle_actor(experts: Mapping[str, str] | None = None, *, obs_size: int, rollouts: int,
-                 stochastic: bool = False, name: str = ORACLE_NAME):
-    """The oracle as an evaluation :class:`~specloco.eval.rollout.Actor`.
+                 stochastic: bool = False, name: str = ORACLE_NAME) -> Actor:
+    """The oracle as an :class:`~specloco.experts.actors.Actor`.
 
     Args:
       experts: regime -> ``scripted`` or a training run directory (default: all scripted).
@@ -68,40 +72,30 @@ def oracle_actor(experts: Mapping[str, str] | None = None, *, obs_size: int, rol
       name: display name.
 
     Raises:
-      ExpertError: unknown regimes; EvalError: a policy expert that cannot be loaded.
+      ExpertError: unknown regimes, a policy expert that cannot be loaded, experts of different settings.
     """
-    import jax.numpy as jnp
-
-    from specloco.eval.rollout import Actor, policy_actor, scripted_actor
-
     spec = dict(parse_oracle_experts(None))
     for r, e in (experts or {}).items():
         if r not in GAITS:
             raise ExpertError(f"oracle experts: unknown regime {r!r}; regimes are {', '.join(GAITS)}")
         spec[r] = str(e)
     # One actor per distinct expert (all-scripted -> one scripted actor for every regime).
-    built: dict[str, Any] = {}
+    built: dict[str, Actor] = {}
     for e in dict.fromkeys(spec.values()):
         if e == SCRIPTED:
             built[e] = scripted_actor(name=f"{name}: scripted")
         else:
             built[e] = policy_actor(e, obs_size=obs_size, rollouts=rollouts, stochastic=stochastic,
                                     name=f"{name}: {e}")
-    if stochastic and all(e == SCRIPTED for e in spec.values()):
-        stochastic = False  # nothing stochastic to sample; the scripted expert is deterministic
     order = list(built)
     per_regime = [order.index(spec[r]) for r in GAITS]
 
     def init(consts, keys, commands, state):
         return tuple(built[e].init(c, keys, commands, state) for e, c in zip(order, consts))
 
-    lo, hi = REGIME_THRESHOLDS
-
     def act(consts, carry, state, key):
         outs = [built[e].act(c, cr, state, key) for e, c, cr in zip(order, consts, carry)]
-        s = jnp.abs(state.info["command"][:, 0])
-        regime = jnp.where(s <= lo, 0, jnp.where(s <= hi, 1, 2))
-        idx = jnp.asarray(per_regime)[regime]  # [R] which expert acts
+        idx = jnp.asarray(per_regime)[gait_index(state.info["command"][:, 0])]  # [R] which expert acts
         actions = jnp.stack([o[1] for o in outs], 0)  # [E, R, 12]
         action = jnp.take_along_axis(actions, idx[None, :, None], axis=0)[0]
         return tuple(o[0] for o in outs), action
@@ -110,6 +104,7 @@ def oracle_actor(experts: Mapping[str, str] | None = None, *, obs_size: int, rol
         return built[spec[regime_of(cmd_vx)]]
 
     consts = tuple(built[e].consts for e in order)
+    lo, hi = REGIME_THRESHOLDS
     meta = {"oracle": True, "selection": f"regime of the commanded |vx| ({lo:g} / {hi:g} m/s)",
             "experts": {r: (SCRIPTED if e == SCRIPTED else dict(built[e].meta)) for r, e in spec.items()}}
     settings = {built[e].setting for e in order} - {None}

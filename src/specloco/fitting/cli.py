@@ -6,50 +6,51 @@ import os
 import tempfile
 from pathlib import Path
 
+from specloco._cli import ConfigFlags, Flag, add_command
 from specloco._io import default_mode
 from specloco.data.dataset import load_dataset
 from specloco.fitting.filtering import RULES, FilterConfig, filter_spec_set, render_report
-from specloco.fitting.thresholds import DEFAULT_WARMUP, FitConfig, FitError, fit_spec_set
+from specloco.fitting.thresholds import FitConfig, FitError, fit_spec_set
 from specloco.stl.specset import load_spec_set, save_spec_set
 
 
-def register(subparsers) -> None:
-    fit = subparsers.add_parser(
-        "fit",
-        help="fit a spec set's thresholds to expert data (upper quantile for ceilings, lower for floors)",
-        description="Set every free parameter of SPECSET to a quantile of the expression it bounds on the "
-        "expert data: upper for ceilings (e <= p), lower for floors (e >= p); per regime for "
-        "mode-specific specs, pooled for shared ones.",
-    )
-    fit.add_argument("spec_set", metavar="SPECSET", help="spec-set YAML path or bundled name (e.g. human-mg)")
-    fit.add_argument("--data", required=True, metavar="DATA_DIR", help="expert dataset folder (specloco collect)")
-    fit.add_argument("--out", required=True, metavar="FITTED.yaml", help="output spec set")
-    fit.add_argument("--upper-q", type=float, default=0.95, help="quantile for ceilings (default 0.95)")
-    fit.add_argument("--lower-q", type=float, default=0.05, help="quantile for floors (default 0.05)")
-    fit.add_argument("--horizon", type=int, default=None, help="robustness horizon H (default: the spec set's, or 10)")
-    fit.add_argument("--warmup", type=int, default=DEFAULT_WARMUP,
-                     help=f"steps dropped at the start of each trajectory (default {DEFAULT_WARMUP})")
-    fit.add_argument("--skip-unfittable", action="store_true",
-                     help="leave specs whose regime has no valid expert samples unfitted (the filter then drops "
-                     "them, with the reason) instead of failing")
-    fit.set_defaults(func=_fit)
+_H = "robustness horizon H (default: the spec set's, or 10)"
+_WARMUP = "steps dropped at the start of each trajectory"
 
-    flt = subparsers.add_parser(
-        "filter",
-        help="expert-consistency filter: drop specs whose median robustness on expert data is negative",
-        description="Evaluate each spec's exact robustness on the expert data at valid times and keep it iff "
-        "the median is >= 0 (--rule ge0, the paper) or > 0 (--rule gt0). Dropped specs stay in the "
-        "output, marked status: dropped.",
-    )
-    flt.add_argument("spec_set", metavar="FITTED.yaml", help="fitted spec set (path or bundled name)")
-    flt.add_argument("--data", required=True, metavar="DATA_DIR", help="expert dataset folder")
-    flt.add_argument("--out", required=True, metavar="FILTERED.yaml", help="output spec set")
+_FIT = ConfigFlags(FitConfig, {
+    "upper_q": "quantile for ceilings",
+    "lower_q": "quantile for floors",
+    "horizon": _H,
+    "warmup": _WARMUP,
+    "skip_unfittable": "leave specs whose regime has no valid expert samples unfitted (the filter then drops "
+                       "them, with the reason) instead of failing",
+}, error=FitError)
+
+_FILTER = ConfigFlags(FilterConfig, {
+    "rule": Flag("ge0: median >= 0; gt0: > 0", choices=sorted(RULES)),
+    "horizon": _H,
+    "warmup": _WARMUP,
+}, error=FitError)
+
+
+def register(subparsers) -> None:
+    fit = _stage(subparsers, "fit", _fit, "SPECSET", "spec-set YAML path or bundled name (e.g. human-mg)",
+                 "FITTED.yaml", "fit a spec set's thresholds to expert data (upper quantile for ceilings, lower for floors)")
+    _FIT.add_to(fit)
+    flt = _stage(subparsers, "filter", _filter, "FITTED.yaml", "fitted spec set (path or bundled name)",
+                 "FILTERED.yaml", "expert-consistency filter: drop specs whose median robustness on expert data is "
+                 "negative")
     flt.add_argument("--report", metavar="REPORT.md", help="Markdown report (default: next to --out)")
-    flt.add_argument("--rule", choices=sorted(RULES), default="ge0", help="ge0: median >= 0 (default); gt0: > 0")
-    flt.add_argument("--horizon", type=int, default=None, help="robustness horizon H (default: the spec set's, or 10)")
-    flt.add_argument("--warmup", type=int, default=DEFAULT_WARMUP,
-                     help=f"steps dropped at the start of each trajectory (default {DEFAULT_WARMUP})")
-    flt.set_defaults(func=_filter)
+    _FILTER.add_to(flt)
+
+
+def _stage(subparsers, name: str, func, spec_metavar: str, spec_help: str, out_metavar: str, help: str):
+    """A subcommand reading a spec set and an expert dataset and writing a spec set."""
+    p = add_command(subparsers, name, func, help)
+    p.add_argument("spec_set", metavar=spec_metavar, help=spec_help)
+    p.add_argument("--data", required=True, metavar="DATA_DIR", help="expert dataset folder (specloco collect)")
+    p.add_argument("--out", required=True, metavar=out_metavar, help="output spec set")
+    return p
 
 
 def _console():
@@ -59,8 +60,10 @@ def _console():
 
 
 def _fit(args) -> int:
-    config = FitConfig(upper_q=args.upper_q, lower_q=args.lower_q, horizon=args.horizon, warmup=args.warmup,
-                       skip_unfittable=args.skip_unfittable)
+    """Set every free parameter of SPECSET to a quantile of the expression it bounds on the expert data:
+    upper for ceilings (e <= p), lower for floors (e >= p); per regime for mode-specific specs, pooled
+    for shared ones."""
+    config = FitConfig(**_FIT.values(args))
     spec_set = load_spec_set(args.spec_set)
     dataset = load_dataset(args.data)
     result = fit_spec_set(spec_set, dataset, config)
@@ -82,7 +85,10 @@ def _fit(args) -> int:
 
 
 def _filter(args) -> int:
-    config = FilterConfig(rule=args.rule, horizon=args.horizon, warmup=args.warmup)
+    """Evaluate each spec's exact robustness on the expert data at valid times and keep it iff the
+    median is >= 0 (--rule ge0, the paper) or > 0 (--rule gt0). Dropped specs stay in the output,
+    marked status: dropped."""
+    config = FilterConfig(**_FILTER.values(args))
     out = Path(args.out)
     report = Path(args.report) if args.report else out.with_suffix(".md")
     if report.resolve() == out.resolve():

@@ -40,8 +40,9 @@ from typing import Any
 import numpy as np
 
 from specloco.data.dataset import Dataset, RegimeData
-from specloco.stl import ast
+from specloco.stl import ast, compile_spec
 from specloco.stl.errors import SpecError, UnknownSignalError
+from specloco.stl.parse import parse_formula
 from specloco.stl.printer import format_node
 from specloco.stl.specset import ParamRule, Spec, SpecSet, validate_spec_set
 from specloco.vocab import DEFAULT_HORIZON, GAITS
@@ -269,8 +270,6 @@ def infer_bounds(
             out, or is a ceiling in one place and a floor in another.
     """
     if isinstance(formula, str):
-        from specloco.stl.parse import parse_formula
-
         formula = parse_formula(formula)
     known = dict(known or {})
     wanted = set(params)
@@ -419,8 +418,6 @@ def resolve_horizon(spec_set: SpecSet, horizon: int | None) -> int:
 
 
 def _lookback(spec: Spec, horizon: int, shapes) -> int:
-    from specloco.stl import compile_spec
-
     return compile_spec(spec, shapes, horizon=horizon).lookback
 
 

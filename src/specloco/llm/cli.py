@@ -17,7 +17,16 @@ import json
 import sys
 from pathlib import Path
 
-from specloco.llm.client import PROVIDERS, STRUCTURED_MODES
+from specloco._cli import ConfigFlags, Flag, add_command, command_group
+from specloco.llm.aliases import alias_table_markdown
+from specloco.llm.cache import ResponseCache
+from specloco.llm.client import PROVIDERS, STRUCTURED_MODES, ChatClient, ClientConfig
+from specloco.llm.errors import ImportFormatError
+from specloco.llm.importers import import_llm_output, write_import
+from specloco.llm.prompts import reward_prompt, spec_prompt
+from specloco.llm.propose import ProposeConfig, propose_spec_set, write_proposal
+from specloco.llm.reward_gen import generate_reward_code, write_reward_code
+from specloco.rewards.code import RewardCodeError, TrialLimits, check_reward_code
 from specloco.vocab import SETTINGS
 
 
@@ -37,28 +46,37 @@ examples:
 """
 
 
-def _add_client_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--setting", required=True, choices=SETTINGS, help="ga: gait-agnostic, mg: gait-aware")
-    p.add_argument("--model", required=True, help="model name as the server knows it (gpt-5.5, qwen3.6-plus, ...)")
-    p.add_argument("--provider", choices=sorted(PROVIDERS), default=None,
-                   help="connection defaults (default: guessed from the model name)")
-    p.add_argument("--base-url", default=None, help="OpenAI-compatible /v1 URL (overrides the provider's)")
-    p.add_argument("--api-key-env", default=None, help="environment variable holding the API key")
-    p.add_argument("--temperature", type=float, default=None, help="sampling temperature (server default if unset)")
-    p.add_argument("--seed", type=int, default=None, help="sampling seed (sample i uses seed + i)")
-    p.add_argument("--max-repairs", type=int, default=2, help="re-asks after an invalid answer (default 2)")
-    p.add_argument("--cache-dir", default=None, help="response cache folder (default ~/.cache/specloco/llm)")
-    p.add_argument("--offline", action="store_true", help="use only cached answers; fail on a cache miss")
-    p.add_argument("--timeout", type=float, default=180.0, help="seconds to wait for one answer (default 180)")
-    p.add_argument("--retries", type=int, default=4, help="retries on 429/5xx/timeouts (default 4)")
-    p.add_argument("--structured", choices=STRUCTURED_MODES, default="auto",
-                   help="structured-output mode (default auto: JSON schema, falling back to plain JSON)")
-    p.add_argument("--max-tokens", type=int, default=None, help="completion token cap sent to the server")
+_CLIENT = ConfigFlags(ClientConfig, {
+    "model": "model name as the server knows it (gpt-5.5, qwen3.6-plus, ...)",
+    "provider": Flag("connection defaults (default: guessed from the model name)", choices=sorted(PROVIDERS)),
+    "base_url": "OpenAI-compatible /v1 URL (overrides the provider's)",
+    "api_key_env": "environment variable holding the API key",
+    "timeout_s": Flag("seconds to wait for one answer", flag="--timeout"),
+    "max_retries": Flag("retries on 429/5xx/timeouts", flag="--retries"),
+    "structured": Flag("structured-output mode (auto: JSON schema, falling back to plain JSON)",
+                       choices=STRUCTURED_MODES),
+    "max_tokens": "completion token cap sent to the server",
+})
+
+_PROPOSE = ConfigFlags(ProposeConfig, {
+    "setting": Flag("ga: gait-agnostic, mg: gait-aware", choices=SETTINGS),
+    "temperature": "sampling temperature (server default if unset)",
+    "seed": "sampling seed (sample i uses seed + i)",
+    "max_repairs": "re-asks after an invalid answer",
+    "samples": "independent answers to merge",
+    "strict": "fail if any spec is still invalid after the repairs",
+    "name": "spec-set name (default: the --out file's name)",
+})
+
+_TRIAL = ConfigFlags(TrialLimits, {
+    "memory_mib": "trial memory limit",
+    "wall_s": Flag("trial wall-clock limit in s", flag="--timeout"),
+    "cpu_s": "trial CPU-time limit in s",
+})
 
 
 def register(subparsers) -> None:
-    llm = subparsers.add_parser("llm", help="LLM prompts, recorded-output import, alias table")
-    sub = llm.add_subparsers(dest="llm_command", metavar="COMMAND")
+    sub = command_group(subparsers, "llm", "LLM prompts, recorded-output import, alias table", "llm_command")
 
     pr = sub.add_parser("prompt", help="print the prompt built from the grammar and the signal registry")
     pr.add_argument("--setting", required=True, choices=SETTINGS)
@@ -76,56 +94,43 @@ def register(subparsers) -> None:
     im.set_defaults(func=_import)
 
     al = sub.add_parser("aliases", help="print the alias table (LLM names -> registry signals) as Markdown")
-    al.set_defaults(func=lambda args: (print(__import__("specloco.llm.aliases", fromlist=["x"]).alias_table_markdown()), 0)[1])
-    llm.set_defaults(func=lambda args: (llm.print_help(), 2)[1])
+    al.set_defaults(func=_aliases)
 
-    gen = subparsers.add_parser(
-        "generate", help="ask an LLM for a spec set (validated, repaired, cached)",
-        description="Ask a model for PSTL specs (structure only), validate every formula against the grammar "
-        "and the signal registry, re-ask with the errors, and write a spec set with provenance.",
-        epilog=_PROVIDER_HELP, formatter_class=argparse.RawDescriptionHelpFormatter,
-    )
-    _add_client_args(gen)
-    gen.add_argument("--samples", type=int, default=1, help="independent answers to merge (default 1)")
-    gen.add_argument("--strict", action="store_true", help="fail if any spec is still invalid after the repairs")
-    gen.add_argument("--name", default=None, help="spec-set name")
+    gen = _generator(subparsers, "generate", _generate, "ask an LLM for a spec set (validated, repaired, cached)")
+    _PROPOSE.add_to(gen, "samples", "strict", "name")
     gen.add_argument("--out", required=True, help="spec-set YAML to write (attempt log written beside it)")
-    gen.set_defaults(func=_generate)
 
-    gr = subparsers.add_parser(
-        "generate-reward", help="Text2Reward: ask an LLM for reward code, check it, repair",
-        description="Ask a model for compute_dense_reward(ctx); accept it only after the AST allow-list, a "
-        "sandboxed jit+vmap trial and finite outputs; rejected code goes back with the reason.",
-        epilog=_PROVIDER_HELP, formatter_class=argparse.RawDescriptionHelpFormatter,
-    )
-    _add_client_args(gr)
+    gr = _generator(subparsers, "generate-reward", _generate_reward,
+                    "Text2Reward: ask an LLM for reward code, check it, repair")
     gr.add_argument("--out", required=True, help="Python file to write (attempt log written beside it)")
-    gr.set_defaults(func=_generate_reward)
 
-    if "reward" in getattr(subparsers, "choices", {}):
-        rw = subparsers.choices["reward"]
-        rsub = next(a for a in rw._actions if isinstance(a, argparse._SubParsersAction))  # noqa: SLF001
-    else:
-        rw = subparsers.add_parser("reward", help="reward utilities")
-        rsub = rw.add_subparsers(dest="reward_command", metavar="COMMAND")
-        rw.set_defaults(func=lambda args: (rw.print_help(), 2)[1])
-    ck = rsub.add_parser("check", help="run the Text2Reward code checks (AST allow-list, sandboxed trial)")
+    ck = command_group(subparsers, "reward", "reward utilities", "reward_command").add_parser(
+        "check", help="run the Text2Reward code checks (AST allow-list, sandboxed trial)")
     ck.add_argument("file", help="Python file defining compute_dense_reward(ctx)")
-    ck.add_argument("--memory-mib", type=int, default=3072, help="trial memory limit (default 3072)")
-    ck.add_argument("--timeout", type=float, default=90.0, help="trial wall-clock limit in s (default 90)")
-    ck.add_argument("--cpu-s", type=int, default=60, help="trial CPU-time limit in s (default 60)")
+    _TRIAL.add_to(ck)
     ck.set_defaults(func=_reward_check)
 
 
-def _client(args):
-    from specloco.llm.cache import ResponseCache
-    from specloco.llm.client import ChatClient, ClientConfig
+def _generator(subparsers, name: str, func, help: str) -> argparse.ArgumentParser:
+    """A command that asks a model: the setting, the connection, sampling and repairs, the cache."""
+    p = add_command(subparsers, name, func, help, epilog=_PROVIDER_HELP,
+                    formatter_class=argparse.RawDescriptionHelpFormatter)
+    _PROPOSE.add_to(p, "setting")
+    _CLIENT.add_to(p, "model", "provider", "base_url", "api_key_env")
+    _PROPOSE.add_to(p, "temperature", "seed", "max_repairs")
+    p.add_argument("--cache-dir", default=None, help="response cache folder (default ~/.cache/specloco/llm)")
+    p.add_argument("--offline", action="store_true", help="use only cached answers; fail on a cache miss")
+    _CLIENT.add_to(p, "timeout_s", "max_retries", "structured", "max_tokens")
+    return p
 
-    cfg = ClientConfig(
-        model=args.model, provider=args.provider, base_url=args.base_url, api_key_env=args.api_key_env,
-        timeout_s=args.timeout, max_retries=args.retries, structured=args.structured, max_tokens=args.max_tokens,
-    )
-    return ChatClient(cfg, ResponseCache(args.cache_dir), offline=args.offline)
+
+def _aliases(args) -> int:
+    print(alias_table_markdown())
+    return 0
+
+
+def _client(args):
+    return ChatClient(ClientConfig(**_CLIENT.values(args)), ResponseCache(args.cache_dir), offline=args.offline)
 
 
 class _status:
@@ -151,8 +156,6 @@ class _status:
 
 
 def _prompt(args) -> int:
-    from specloco.llm.prompts import reward_prompt, spec_prompt
-
     p = spec_prompt(args.setting) if args.kind == "specs" else reward_prompt(args.setting)
     if args.json:
         print(json.dumps({"messages": list(p.messages), "schema": p.schema, "sha256": p.sha256}, indent=1,
@@ -163,9 +166,6 @@ def _prompt(args) -> int:
 
 
 def _import(args) -> int:
-    from specloco.llm.errors import ImportFormatError
-    from specloco.llm.importers import import_llm_output, write_import
-
     meta = {}
     if args.model:
         meta["model"] = args.model
@@ -186,12 +186,9 @@ def _import(args) -> int:
 
 
 def _generate(args) -> int:
-    from specloco.llm.propose import ProposeConfig, propose_spec_set, write_proposal
-
-    cfg = ProposeConfig(
-        setting=args.setting, samples=args.samples, temperature=args.temperature, seed=args.seed,
-        max_repairs=args.max_repairs, strict=args.strict, name=args.name or Path(args.out).stem,
-    )
+    """Ask a model for PSTL specs (structure only), validate every formula against the grammar and the
+    signal registry, re-ask with the errors, and write a spec set with provenance."""
+    cfg = ProposeConfig(**{"name": Path(args.out).stem, **_PROPOSE.values(args)})
     client = _client(args)
     with _status() as status:
         result = propose_spec_set(cfg, client, progress=status)
@@ -206,14 +203,12 @@ def _generate(args) -> int:
 
 
 def _generate_reward(args) -> int:
-    from specloco.llm.reward_gen import generate_reward_code, write_reward_code
-
+    """Ask a model for compute_dense_reward(ctx); accept it only after the AST allow-list, a sandboxed
+    jit+vmap trial and finite outputs; rejected code goes back with the reason."""
+    options = _PROPOSE.values(args)
     client = _client(args)
     with _status() as status:
-        result = generate_reward_code(
-            args.setting, client, max_repairs=args.max_repairs, temperature=args.temperature, seed=args.seed,
-            progress=status,
-        )
+        result = generate_reward_code(options.pop("setting"), client, **options, progress=status)
     out, log = write_reward_code(result, args.out)
     print(f"accepted after {len(result.attempts)} attempt(s); terms: {', '.join(result.summary.get('terms', [])) or 'none'}")
     print(f"wrote {out} and {log}")
@@ -221,15 +216,12 @@ def _generate_reward(args) -> int:
 
 
 def _reward_check(args) -> int:
-    from specloco.rewards.code import RewardCodeError, TrialLimits, check_reward_code
-
     path = Path(args.file)
     try:
         source = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as err:
         raise RewardCodeError(f"cannot read {path}: {err}") from None
-    limits = TrialLimits(memory_mib=args.memory_mib, cpu_s=args.cpu_s, wall_s=args.timeout)
-    check = check_reward_code(source, limits=limits)
+    check = check_reward_code(source, limits=TrialLimits(**_TRIAL.values(args)))
     if not check.accepted:
         raise RewardCodeError(f"{path}: rejected ({check.stage} check): {check.reason}")
     s = check.summary

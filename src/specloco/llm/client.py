@@ -16,33 +16,35 @@ openrouter     https://openrouter.ai/api/v1                                     
 Without ``--base-url`` the provider is guessed from the model name (``gpt-*``, ``o1``/``o3``/``o4``
 → openai, ``qwen*`` → dashscope, a name with a ``/`` → openrouter). A server on localhost needs no key.
 
-Retries are ours, not the SDK's (its own are switched off), so that every try is bounded, logged and
-testable: 429 and 5xx answers, timeouts and refused connections are retried up to ``max_retries``
-times with exponential backoff (honouring a short ``Retry-After``); 401/403 fail at once with an
-auth error. Structured output is asked for as a JSON schema; a server that rejects that (HTTP 400/422)
-is asked again for a plain JSON object, then for free text, and the mode that worked is remembered.
+Retries are the SDK's: 408/409/429/5xx answers, timeouts and refused connections are retried up to
+``max_retries`` times, waiting as the server's ``Retry-After`` says or with the SDK's exponential
+backoff. Each retry is logged (logger ``specloco.llm.client``) and every failed try is listed in the
+error raised when the retries run out; 401/403 fail at once with an auth error. Structured output is
+asked for as a JSON schema; a server that rejects that (HTTP 400/422) is asked again for a plain JSON
+object, then for free text, and the mode that worked is remembered.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import datetime as _dt
+import logging
 import os
 import time
 from dataclasses import dataclass
-from typing import Any, Callable, Sequence
+from typing import TYPE_CHECKING, Any
 from urllib.parse import urlparse
 
 from specloco.llm.cache import ResponseCache, request_key
 from specloco.llm.errors import (
-    LLMAuthError,
-    LLMCacheMissError,
-    LLMConfigError,
-    LLMConnectionError,
-    LLMResponseError,
-    LLMServerError,
+    LLMAuthError, LLMCacheMissError, LLMConfigError, LLMConnectionError, LLMError, LLMResponseError, LLMServerError,
     LLMTimeoutError,
 )
+
+if TYPE_CHECKING:  # the SDK is imported when a request first reaches the network
+    import openai
+
+_LOG = logging.getLogger(__name__)
 
 STRUCTURED_MODES = ("auto", "json_schema", "json_object", "none")
 
@@ -100,9 +102,8 @@ class ClientConfig:
         base_url: the server's ``/v1`` URL; ``None`` takes the provider's.
         api_key_env: environment variable holding the key; ``None`` takes the provider's.
         timeout_s: seconds to wait for one HTTP answer.
-        max_retries: extra tries after a 429/5xx/timeout/connection failure (total tries = 1 + this).
-        backoff_s: wait before the first retry; doubles each retry, capped at ``backoff_max_s``.
-        backoff_max_s: the longest single wait (also the cap on a server's ``Retry-After``).
+        max_retries: extra tries after a 408/409/429/5xx/timeout/connection failure (total tries =
+            1 + this), made by the SDK.
         structured: ``auto`` (JSON schema, falling back to JSON object, then free text, when the
             server rejects the format), or one mode forced: ``json_schema``, ``json_object``, ``none``.
         max_tokens: optional completion-token cap sent to the server.
@@ -114,8 +115,6 @@ class ClientConfig:
     api_key_env: str | None = None
     timeout_s: float = 180.0
     max_retries: int = 4
-    backoff_s: float = 2.0
-    backoff_max_s: float = 60.0
     structured: str = "auto"
     max_tokens: int | None = None
 
@@ -231,18 +230,6 @@ def _response_format(mode: str, request: ChatRequest) -> dict[str, Any] | None:
     return None
 
 
-def _retry_after(err: Any) -> float | None:
-    response = getattr(err, "response", None)
-    headers = getattr(response, "headers", None)
-    if not headers:
-        return None
-    value = headers.get("retry-after")
-    try:
-        return max(0.0, float(value)) if value is not None else None
-    except (TypeError, ValueError):
-        return None
-
-
 def _error_text(err: Any) -> str:
     body = getattr(err, "body", None)
     if isinstance(body, dict):
@@ -260,23 +247,18 @@ class ChatClient:
         config: connection settings.
         cache: where answers are stored and replayed from; ``None`` disables caching.
         offline: never touch the network; a cache miss raises :class:`LLMCacheMissError`.
-        sleep: the function used to wait between retries (tests pass a fast one).
+
+    ``network_calls`` counts the HTTP tries made so far (retries included).
     """
 
-    def __init__(
-        self,
-        config: ClientConfig,
-        cache: ResponseCache | None = None,
-        *,
-        offline: bool = False,
-        sleep: Callable[[float], None] = time.sleep,
-    ):
+    def __init__(self, config: ClientConfig, cache: ResponseCache | None = None, *, offline: bool = False):
         self.config = config
         self.cache = cache
         self.offline = offline
-        self._sleep = sleep
         self._sdk: Any = None
         self._mode: str | None = None  # structured mode that worked, remembered across calls
+        self._history: list[str] = []  # the failed tries of the request in flight, one line each
+        self._tries_before = 0  # tries of that request made before the SDK call in flight
         self.network_calls = 0
 
     # -- public -------------------------------------------------------------------------------------
@@ -334,15 +316,23 @@ class ChatClient:
 
     def _client(self) -> Any:
         if self._sdk is None:
-            import openai  # imported lazily: offline replay and prompts need no HTTP stack
+            import openai  # heavy HTTP stack, imported lazily: offline replay and prompts need none
 
             self._sdk = openai.OpenAI(
                 api_key=self._api_key(),
                 base_url=self.config.resolved_base_url,
                 timeout=self.config.timeout_s,
-                max_retries=0,
+                max_retries=self.config.max_retries,
+                on_retry=self._on_retry,
             )
         return self._sdk
+
+    def _on_retry(self, event: openai.RetryEvent) -> None:
+        """The SDK is about to retry: record the failed try and log the wait."""
+        what = {"http": f"HTTP {event.status_code}", "timeout": f"no answer within {self.config.timeout_s:g} s"}
+        line = f"try {self._tries_before + event.attempt}: {what.get(event.reason, 'connection failed')}"
+        self._history.append(line)
+        _LOG.info("%s: %s; retrying in %.2f s", self.config.resolved_base_url, line, event.planned_delay)
 
     def _modes(self, request: ChatRequest) -> list[str]:
         if request.schema is None:
@@ -353,106 +343,96 @@ class ChatClient:
             return ["json_schema", "json_object", "none"]
         return [self.config.structured]
 
-    def _call_network(self, request: ChatRequest, key: str) -> ChatResponse:
-        import openai
-
+    def _arguments(self, request: ChatRequest, mode: str) -> dict[str, Any]:
         cfg = self.config
-        url = cfg.resolved_base_url
+        kwargs: dict[str, Any] = {"model": cfg.model, "messages": [dict(m) for m in request.messages]}
+        if request.temperature is not None:
+            kwargs["temperature"] = request.temperature
+        if request.seed is not None:
+            kwargs["seed"] = request.seed
+        if cfg.max_tokens is not None:
+            kwargs["max_tokens"] = cfg.max_tokens
+        fmt = _response_format(mode, request)
+        if fmt is not None:
+            kwargs["response_format"] = fmt
+        return kwargs
+
+    def _call_network(self, request: ChatRequest, key: str) -> ChatResponse:
+        import openai  # heavy HTTP stack, imported lazily (see _client)
+
         client = self._client()
         modes = self._modes(request)
-        mode_i = 0
+        self._history = []
         tries = 0
-        failed = 0  # retryable failures so far (format fallbacks do not count)
-        failures: list[str] = []
         t0 = time.monotonic()
+        i = 0
         while True:
-            mode = modes[mode_i]
-            kwargs: dict[str, Any] = {"model": cfg.model, "messages": [dict(m) for m in request.messages]}
-            if request.temperature is not None:
-                kwargs["temperature"] = request.temperature
-            if request.seed is not None:
-                kwargs["seed"] = request.seed
-            if cfg.max_tokens is not None:
-                kwargs["max_tokens"] = cfg.max_tokens
-            fmt = _response_format(mode, request)
-            if fmt is not None:
-                kwargs["response_format"] = fmt
-            tries += 1
-            self.network_calls += 1
-            retryable: str | None = None
-            wait_hint: float | None = None
+            mode = modes[i]
+            self._tries_before = tries
+            logged = len(self._history)
+            kwargs = self._arguments(request, mode)
             try:
                 completion = client.chat.completions.create(**kwargs)
-            except (openai.AuthenticationError, openai.PermissionDeniedError) as err:
-                raise LLMAuthError(
-                    f"{url} rejected the API key (HTTP {err.status_code}) from "
-                    f"${cfg.resolved_api_key_env or '(none)'}: {_error_text(err)}"
-                ) from None
-            except openai.NotFoundError as err:
-                raise LLMServerError(
-                    f"{url} answered 404 for model {cfg.model!r}: {_error_text(err)} "
-                    "(check the model name and that the base URL ends in /v1)",
-                    status=404,
-                ) from None
-            except (openai.BadRequestError, openai.UnprocessableEntityError) as err:
-                if fmt is not None and mode_i + 1 < len(modes):
-                    mode_i += 1  # the server does not take this output format: ask again without it
-                    failures.append(f"try {tries}: HTTP {err.status_code} with response_format={mode}; falling back")
-                    continue
-                raise LLMServerError(
-                    f"{url} refused the request (HTTP {err.status_code}): {_error_text(err)}",
-                    status=err.status_code,
-                ) from None
-            except openai.RateLimitError as err:
-                retryable = f"HTTP 429 (rate limited): {_error_text(err)}"
-                wait_hint = _retry_after(err)
-            except openai.APITimeoutError:
-                retryable = f"no answer within {cfg.timeout_s:g} s"
-            except openai.APIConnectionError as err:
-                cause = err.__cause__ or err
-                retryable = f"connection failed: {type(cause).__name__}: {cause}"
-            except openai.APIStatusError as err:
-                if err.status_code >= 500 or err.status_code in (408, 409):
-                    retryable = f"HTTP {err.status_code}: {_error_text(err)}"
-                    wait_hint = _retry_after(err)
-                else:
-                    raise LLMServerError(
-                        f"{url} refused the request (HTTP {err.status_code}): {_error_text(err)}",
-                        status=err.status_code,
-                    ) from None
-            except openai.APIError as err:  # malformed answer body and the like
-                raise LLMResponseError(f"{url} sent an answer that is not a chat completion: {err}") from None
-            else:
-                self._mode = mode
-                return self._to_response(completion, mode, key, tries, time.monotonic() - t0)
+            except openai.APIError as err:
+                tries += self._made(logged)
+                rejected_format = isinstance(err, (openai.BadRequestError, openai.UnprocessableEntityError))
+                if not (rejected_format and "response_format" in kwargs and i + 1 < len(modes)):
+                    raise self._error(err, tries) from None
+                # the server does not take this output format: ask again without it
+                self._history.append(f"try {tries}: HTTP {err.status_code} with response_format={mode}; falling back")
+                i += 1
+                continue
+            self._mode = mode
+            return self._to_response(completion, mode, key, tries + self._made(logged), time.monotonic() - t0)
 
-            failures.append(f"try {tries}: {retryable}")
-            failed += 1
-            if failed > cfg.max_retries:
-                self._raise_exhausted(failures, retryable)
-            delay = min(cfg.backoff_max_s, cfg.backoff_s * (2 ** (failed - 1)))
-            if wait_hint is not None:
-                delay = max(delay, min(wait_hint, cfg.backoff_max_s))
-            self._sleep(delay)
+    def _made(self, logged: int) -> int:
+        """HTTP tries of the SDK call that began with ``logged`` lines in the history: one per retry
+        it logged since, plus its last."""
+        n = len(self._history) - logged + 1
+        self.network_calls += n
+        return n
 
-    def _raise_exhausted(self, failures: Sequence[str], last: str | None) -> None:
+    def _error(self, err: openai.APIError, tries: int) -> LLMError:
+        """The typed error for the SDK's last exception; the failed tries are listed in its message."""
+        import openai  # heavy HTTP stack, imported lazily (see _client)
+
         cfg = self.config
         url = cfg.resolved_base_url
-        n = sum(1 for f in failures if "falling back" not in f)
-        history = "; ".join(failures[-6:])
-        if last and last.startswith("no answer within"):
-            raise LLMTimeoutError(f"{url} did not answer within {cfg.timeout_s:g} s on any of {n} tries ({history})")
-        if last and last.startswith("connection failed"):
-            raise LLMConnectionError(
+        if isinstance(err, (openai.AuthenticationError, openai.PermissionDeniedError)):
+            return LLMAuthError(
+                f"{url} rejected the API key (HTTP {err.status_code}) from "
+                f"${cfg.resolved_api_key_env or '(none)'}: {_error_text(err)}"
+            )
+        if isinstance(err, openai.NotFoundError):
+            return LLMServerError(
+                f"{url} answered 404 for model {cfg.model!r}: {_error_text(err)} "
+                "(check the model name and that the base URL ends in /v1)",
+                status=404,
+            )
+        if isinstance(err, openai.APIStatusError) and not (err.status_code >= 500 or err.status_code in (408, 409, 429)):
+            return LLMServerError(
+                f"{url} refused the request (HTTP {err.status_code}): {_error_text(err)}", status=err.status_code
+            )
+        if isinstance(err, openai.APITimeoutError):
+            last = f"no answer within {cfg.timeout_s:g} s"
+        elif isinstance(err, openai.APIConnectionError):
+            cause = err.__cause__ or err
+            last = f"connection failed: {type(cause).__name__}: {cause}"
+        elif isinstance(err, openai.APIStatusError):
+            limited = " (rate limited)" if err.status_code == 429 else ""
+            last = f"HTTP {err.status_code}{limited}: {_error_text(err)}"
+        else:  # malformed answer body and the like
+            return LLMResponseError(f"{url} sent an answer that is not a chat completion: {err}")
+        self._history.append(f"try {tries}: {last}")
+        n = sum(1 for f in self._history if "falling back" not in f)
+        history = "; ".join(self._history[-6:])
+        if isinstance(err, openai.APITimeoutError):
+            return LLMTimeoutError(f"{url} did not answer within {cfg.timeout_s:g} s on any of {n} tries ({history})")
+        if isinstance(err, openai.APIConnectionError):
+            return LLMConnectionError(
                 f"cannot reach {url} after {n} tries ({history}); is the server running and the URL right?"
             )
-        status = None
-        if last and last.startswith("HTTP "):
-            try:
-                status = int(last.split()[1].rstrip(":"))
-            except ValueError:
-                status = None
-        raise LLMServerError(f"{url} kept failing, gave up after {n} tries ({history})", status=status)
+        return LLMServerError(f"{url} kept failing, gave up after {n} tries ({history})", status=err.status_code)
 
     def _to_response(self, completion: Any, mode: str, key: str, tries: int, latency: float) -> ChatResponse:
         choices = getattr(completion, "choices", None) or []

@@ -1,18 +1,20 @@
 """Pull the JSON object (or the Python code) out of a model's free-form answer.
 
 Models wrap JSON in code fences, add prose before and after, put reasoning in ``<think>`` blocks,
-leave trailing commas and ``//`` comments, or answer with a Python dict literal. The extraction tries,
-in order: the whole text; each fenced block; every balanced ``{...}``/``[...]`` span; each of those
-again after a lenient clean-up (comments and trailing commas removed, smart quotes straightened) and
-finally as a Python literal (``ast.literal_eval``, which evaluates nothing).
+leave trailing commas and ``//`` comments, use smart quotes, or answer with a Python dict literal. The
+extraction tries, in order: the whole text; each fenced block; every balanced ``{...}``/``[...]``
+span (longest first); each as it is, then repaired by ``json_repair`` (comments, trailing commas,
+quotes, Python literals).
 """
 
 from __future__ import annotations
 
-import ast
 import json
 import re
+from collections.abc import Iterator
 from typing import Any
+
+import json_repair
 
 from specloco.llm.errors import LLMResponseError
 
@@ -28,40 +30,6 @@ def strip_reasoning(text: str) -> str:
     if m and "</think>" not in text.lower():
         return ""
     return text
-
-
-def _strip_comments_and_commas(text: str) -> str:
-    """Drop // and /* */ comments and trailing commas outside JSON strings."""
-    out: list[str] = []
-    i, n = 0, len(text)
-    in_str = False
-    while i < n:
-        c = text[i]
-        if in_str:
-            out.append(c)
-            if c == "\\" and i + 1 < n:
-                out.append(text[i + 1])
-                i += 2
-                continue
-            if c == '"':
-                in_str = False
-            i += 1
-            continue
-        if c == '"':
-            in_str = True
-            out.append(c)
-            i += 1
-        elif text.startswith("//", i) or c == "#":
-            j = text.find("\n", i)
-            i = n if j < 0 else j
-        elif text.startswith("/*", i):
-            j = text.find("*/", i + 2)
-            i = n if j < 0 else j + 2
-        else:
-            out.append(c)
-            i += 1
-    cleaned = "".join(out)
-    return re.sub(r",\s*([}\]])", r"\1", cleaned)
 
 
 def _balanced_spans(text: str) -> list[str]:
@@ -100,21 +68,41 @@ def _balanced_spans(text: str) -> list[str]:
 
 
 def _try_parse(candidate: str) -> Any:
-    candidate = candidate.strip()
-    if not candidate:
+    """The JSON value of one candidate: as it is, else with smart quotes straightened and repaired by
+    ``json_repair`` when the candidate is one bracketed value, the repair gives one value of that
+    bracket's type, and every string of it was quoted in the candidate (so that prose such as
+    ``{not: json}`` is not taken for an object)."""
+    text = candidate.strip()
+    if not text:
         raise ValueError("empty")
-    for attempt in (candidate, _strip_comments_and_commas(candidate.translate(_SMART))):
-        try:
-            return json.loads(attempt)
-        except ValueError:
-            pass
     try:
-        value = ast.literal_eval(candidate.translate(_SMART))
-    except (ValueError, SyntaxError, MemoryError, RecursionError, TypeError):
-        raise ValueError("not JSON") from None
-    if isinstance(value, (dict, list)):
-        return json.loads(json.dumps(value))  # normalise tuples etc.
-    raise ValueError("not a JSON container")
+        return json.loads(text)
+    except ValueError:
+        pass
+    if (text[0], text[-1]) not in (("{", "}"), ("[", "]")):
+        raise ValueError("not one JSON value")
+    text = text.translate(_SMART)
+    value = json_repair.loads(text, skip_json_loads=True)
+    if not isinstance(value, dict if text[0] == "{" else list) or not all(_quoted(s, text) for s in _strings(value)):
+        raise ValueError("not JSON")
+    return value
+
+
+def _strings(value: Any) -> Iterator[str]:
+    """Every key and string value in a decoded JSON value."""
+    if isinstance(value, str):
+        yield value
+    elif isinstance(value, dict):
+        for k, v in value.items():
+            yield k
+            yield from _strings(v)
+    elif isinstance(value, list):
+        for v in value:
+            yield from _strings(v)
+
+
+def _quoted(s: str, text: str) -> bool:
+    return json.dumps(s) in text or f'"{s}"' in text or f"'{s}'" in text
 
 
 def extract_json(text: str, *, want: type = dict) -> Any:

@@ -1,18 +1,21 @@
-"""A forgiving parser for the math and temporal logic that language models write.
+"""A forgiving reader for the math and temporal logic that language models write.
 
-It reads what the canonical STL grammar would reject and turns it into :mod:`specloco.stl.ast`
-nodes (then printed canonically by :func:`specloco.stl.format_formula`):
+It reads what the canonical STL grammar would reject and returns :mod:`specloco.stl.ast` nodes (then
+printed canonically by :func:`specloco.stl.format_formula`). Two stages, one precedence table:
 
-* absolute-value bars ``|v_x - v_x_cmd|`` and ``‖x‖``, unicode operators ``≤ ≥ ∧ ∨ ¬ → ⇒ − × ·``,
-  word operators ``leq geq lt gt and or not implies``, LaTeX (``\\leq``, ``\\land``, ``\\theta_{max}``,
-  ``v_x^{cmd}``, ``\\mathbf{G}_{[0,H]}``), greek letters as names (``θ_max`` → ``theta_max``);
-* temporal operators ``G F always eventually globally historically once □ ◇`` with windows written
-  ``[a,b]``, ``_[a,b]``, ``_{[a,b]}``, ``{a,b}``, ``[a:b]``, the paper's trailing ``[t-H, t]``, or none;
-* two-sided and range forms: ``a <= x <= b``, ``x between a and b``, ``x in [a, b]``, ``x ∈ (a, b)``,
-  ``between(x, a, b)``, ``range(x, a, b)``, ``leq(x, a)``;
-* approximate forms as bounded ranges: ``x ≈ c ± d`` → ``c - d <= x <= c + d`` and ``x ≈ c`` /
-  ``x == c`` → ``abs(x - c) <= c_tol`` (a new tolerance parameter);
-* ``sum(a, b, ...)`` and ``mean(...)`` as arithmetic, ``x^2`` as ``x*x``.
+1. A front end rewrites the text into the canonical syntax, token by token: LaTeX and unicode
+   (``\\leq``, ``≤``, ``∧``, ``θ_max`` → ``theta_max``, ``v_x^{cmd}`` → ``v_x_cmd``), word operators
+   (``leq geq lt gt and or not implies``), every temporal spelling (``G F always eventually globally
+   historically once □ ◇`` with windows ``[a,b]``, ``_[a,b]``, ``_{[a,b]}``, ``{a,b}``, ``[a:b]``,
+   ``(a,b)``, the paper's trailing ``[t-H, t]``, a symbol ``G_H``, or none) into ``G[a,b]``/``F[a,b]``,
+   absolute-value bars ``|x|`` and ``‖x‖`` into ``abs(x)``, a comma between conditions into ``and``,
+   and a small power ``x^2`` into ``x*x``.
+2. ``lenient.lark`` (the canonical grammar imported whole, plus four alternatives) parses the result:
+   ``a <-> b``; ``x between a and b``; ``x in [a, b]`` (``∈``, open bounds read as closed); and
+   ``x ≈ c ± d`` → ``c - d <= x <= c + d``. The tree is then turned into nodes, where ``x ≈ c`` and
+   ``x == c`` become ``abs(x - c) <= c_tol`` (a new tolerance parameter), strict comparisons become
+   non-strict, ``between(x, a, b)``/``range(...)``/``leq(x, a)`` become comparisons and
+   ``sum``/``mean``/``norm`` of one vector become arithmetic.
 
 A bare name in a boolean position (a predicate name used as an atom) becomes :class:`PredRef`, which
 the caller resolves. Anything it cannot express raises :class:`LenientParseError` with the reason.
@@ -20,11 +23,21 @@ the caller resolves. Anything it cannot express raises :class:`LenientParseError
 
 from __future__ import annotations
 
+import bisect
+import functools
+import itertools
 import re
 from dataclasses import dataclass
 
+import lark
+from lark.load_grammar import FromPackageLoader
+
 from specloco.llm.errors import LLMError
 from specloco.stl import ast
+from specloco.stl.printer import format_node
+
+MAX_TEXT_CHARS = 20_000
+MAX_REWRITTEN_TOKENS = 200_000  # powers copy their base: ((x^4)^4)^4 ... must not grow without bound
 
 
 class LenientParseError(LLMError):
@@ -104,7 +117,6 @@ _WORD_OPS = {
     "ge": ">=", "lt": "<", "gt": ">", "eq": "==", "neq": "!=", "between": "between", "BETWEEN": "between",
     "within": "in", "in": "in", "approx": "≈",
 }
-_CMP = {"<=", ">=", "<", ">", "==", "≈"}
 _ALWAYS_WORDS = {"always", "globally", "historically", "alw"}
 _TEMPORAL_NAME = re.compile(
     r"(G|F|(?i:always|globally|historically|alw|eventually|once|finally|ev))(_([A-Za-z][A-Za-z0-9]*))?_?"
@@ -116,198 +128,248 @@ class _Tok:
     kind: str  # NUMBER NAME OP END
     text: str
     pos: int
-    space_before: bool = False
 
 
 def tokenize(text: str) -> list[_Tok]:
+    """The text's tokens, operators in their canonical spelling, ending with an ``END`` token."""
     toks: list[_Tok] = []
     pos = 0
-    space = False
     while pos < len(text):
         m = _TOKEN_RE.match(text, pos)
         if not m:
             raise LenientParseError(f"unexpected character {text[pos]!r} at position {pos + 1} in {text!r}")
         kind = m.lastgroup or ""
         value = m.group()
-        if kind == "WS":
-            space = True
-        elif kind == "OP":
-            toks.append(_Tok("OP", _OP_CANON.get(value, value), m.start(), space))
-            space = False
+        if kind == "OP":
+            toks.append(_Tok("OP", _OP_CANON.get(value, value), m.start()))
         elif kind == "NAME" and value in _WORD_OPS and not (
             value.lower() not in ("and", "or", "not") and text[m.end():].lstrip().startswith("(")
         ):  # ``between(x, a, b)`` / ``leq(x, a)`` are function calls
-            toks.append(_Tok("OP", _WORD_OPS[value], m.start(), space))
-            space = False
-        else:
-            toks.append(_Tok(kind, value.replace("'", "_prime"), m.start(), space))
-            space = False
+            toks.append(_Tok("OP", _WORD_OPS[value], m.start()))
+        elif kind != "WS":
+            toks.append(_Tok(kind, value.replace("'", "_prime"), m.start()))
         pos = m.end()
-    toks.append(_Tok("END", "", len(text), space))
+    toks.append(_Tok("END", "", len(text)))
     return toks
 
 
 # --------------------------------------------------------------------------------------------------
-# Parser
+# Front end: LLM tokens -> canonical formula text
+
+_GROUP_CLOSERS = {"(": ")", "[": "]"}
+_WINDOW_CLOSERS = {"{": ("}",), "[": ("]", ")"), "(": (")",)}
+_FRAME_CLOSERS = {"call": ")", "abs": "|", "norm": "‖"}
+_COMPARISONS = {"<=": "<=", ">=": ">=", "<": "<", ">": ">", "==": "==", "=": "==", "≈": "≈", "!=": "!="}
+_PASSED_ON = {"and", "or", "not", "->", "<->", "+", "-", "*", "/", "±"}
+# names the canonical grammar reads as a temporal operator before a bracket, although we do not
+_CANONICAL_TEMPORAL = re.compile(r"(?i)(G|F|always|eventually|historically|once|alw|ev)_?")
+_KEYWORDS = {"and", "or", "not", "implies"}
 
 
-class _Parser:
-    def __init__(self, text: str, default_window: tuple[ast.Bound, ast.Bound] = (0, "H")):
-        self.source = text
-        self.toks = tokenize(preprocess(text))
-        self.i = 0
+@dataclass(frozen=True)
+class _Piece:
+    """One output token: its canonical text, the source position it came from, whether it ends an operand."""
+
+    text: str
+    pos: int
+    ends: bool = False
+
+
+@dataclass
+class _Frame:
+    """An open bracket: ``kind`` is top, group, call, abs (``|``), norm (``‖``) or interval."""
+
+    kind: str
+    start: int  # output index where the operand this bracket builds begins (the call name, or ``abs``)
+    closer: str = ""
+    opener: str = ""
+    between: bool = False  # a ``between`` at this level still waits for its ``and``
+
+
+class _FrontEnd:
+    """Rewrites the token list into canonical text, keeping track of brackets (not of precedence).
+
+    ``out`` are the output tokens; ``notes`` the rewrites, keyed by the output index they belong to.
+    """
+
+    def __init__(self, source: str, default_window: tuple[ast.Bound, ast.Bound]):
+        self.source = source
+        self.toks = tokenize(preprocess(source))
         self.default_window = default_window
-        self.notes: list[str] = []
-        self.tol_count = 0
-        self.ctx: list[str] = ["top"]  # "call" while reading function arguments (commas separate them)
+        self.out: list[_Piece] = []
+        self.notes: list[tuple[int, str]] = []
+        self.stack = [_Frame("top", 0)]
+        self.want_operand = True
+        self.operand_start: int | None = None  # output index where the last complete operand begins
+        self.after_power = False
 
-    # helpers
-    @property
-    def tok(self) -> _Tok:
-        return self.toks[self.i]
+    def tok(self, i: int) -> _Tok:
+        return self.toks[min(i, len(self.toks) - 1)]
 
-    def peek(self, k: int = 1) -> _Tok:
-        return self.toks[min(self.i + k, len(self.toks) - 1)]
+    def is_op(self, i: int, *ops: str) -> bool:
+        t = self.tok(i)
+        return t.kind == "OP" and t.text in ops
 
-    def at(self, *ops: str) -> bool:
-        return self.tok.kind == "OP" and self.tok.text in ops
-
-    def take(self) -> _Tok:
-        t = self.tok
-        self.i += 1
-        return t
-
-    def expect(self, *ops: str) -> str:
-        if not self.at(*ops):
-            self.fail(f"expected {' or '.join(repr(o) for o in ops)}")
-        return self.take().text
-
-    def fail(self, why: str):
-        t = self.tok
+    def fail(self, why: str, i: int):
+        t = self.tok(i)
         got = "the end" if t.kind == "END" else repr(t.text)
         raise LenientParseError(f"{why} but found {got} at position {t.pos + 1} in {self.source!r}")
 
-    # formulas
-    def formula(self):
-        left = self.disjunction()
-        if self.at("->"):
-            self.take()
-            right = self.formula()
-            return ast.Implies(self._need_formula(left), self._need_formula(right))
-        if self.at("<->"):
-            self.take()
-            right = self.formula()
-            a, b = self._need_formula(left), self._need_formula(right)
-            return ast.And((ast.Implies(a, b), ast.Implies(b, a)))
-        return left
+    def run(self) -> list[_Piece]:
+        i = 0
+        while self.tok(i).kind != "END":
+            power = self.is_op(i, "^")
+            i = self.power(i) if power else self.step(i)
+            self.after_power = power
+            if len(self.out) > MAX_REWRITTEN_TOKENS:
+                raise LenientParseError(f"formula {self.source[:60]!r} grows too large when its powers are expanded")
+        return self.out
 
-    def disjunction(self):
-        items = [self.conjunction()]
-        while self.at("or", "|"):
-            self.take()
-            items.append(self.conjunction())
-        if len(items) == 1:
-            return items[0]
-        flat: list = []
-        for x in items:
-            x = self._need_formula(x)
-            flat.extend(x.operands if isinstance(x, ast.Or) else (x,))
-        return ast.Or(tuple(flat))
+    def emit(self, text: str, i: int, *, operand: bool = False, start: int | None = None) -> None:
+        """Append ``text`` (from token ``i``); an operand (or a bracket closing one begun at ``start``)
+        is followed by an operator, anything else by an operand."""
+        self.out.append(_Piece(text, self.tok(i).pos, operand))
+        if operand:
+            self.operand_start = len(self.out) - 1 if start is None else start
+        self.want_operand = not operand
 
-    def conjunction(self):
-        items = [self.unary()]
-        # a comma between predicates reads as a conjunction, except between function arguments
-        while self.at("and") or (self.at(",") and self.ctx[-1] != "call"):
-            self.take()
-            items.append(self.unary())
-        if len(items) == 1:
-            return items[0]
-        flat: list = []
-        for x in items:
-            x = self._need_formula(x)
-            flat.extend(x.operands if isinstance(x, ast.And) else (x,))
-        return ast.And(tuple(flat))
+    def step(self, i: int) -> int:
+        """Emit the canonical form of the token at ``i``; returns the index of the next token."""
+        t = self.tok(i)
+        top = self.stack[-1]
+        if t.kind == "NUMBER":
+            self.emit(t.text, i, operand=True)
+            return i + 1
+        if t.kind == "NAME":
+            return self.name(i)
+        op = t.text
+        if op in ("G", "F"):  # □ and ◇
+            return self.temporal(i + 1, op, None)
+        bar_closes = not self.want_operand and (op == "‖" or (op == "|" and top.kind == "abs"))
+        if op in _GROUP_CLOSERS:
+            if not self.want_operand:
+                self.fail("expected an operator", i)
+            self.stack.append(_Frame("group", len(self.out), closer=_GROUP_CLOSERS[op]))
+            self.emit("(", i)
+        elif op in (")", "]", "}") or bar_closes:
+            self.close(i)
+        elif op in ("|", "‖") and self.want_operand:
+            self.stack.append(_Frame("abs" if op == "|" else "norm", len(self.out)))
+            self.emit("abs", i)
+            self.emit("(", i)
+        elif op == "|":
+            self.emit("or", i)
+        elif op == "," or (op == ";" and top.kind == "interval"):
+            # a comma between conditions is a conjunction, except between function arguments
+            if top.kind == "interval":
+                self.emit(",", i)
+            else:
+                self.emit("," if top.kind == "call" and not top.between else "and", i)
+                top.between = False
+        elif op in ("in", "∈", "between") and self.want_operand:
+            self.fail("expected a number, a name or '('", i)
+        elif op in ("in", "∈"):
+            if not self.is_op(i + 1, "[", "("):
+                self.fail("expected an interval [a, b] after 'in'", i + 1)
+            self.emit("in", i)
+            self.stack.append(_Frame("interval", len(self.out), opener=self.tok(i + 1).text))
+            self.emit("[", i + 1)
+            return i + 2
+        elif op in _COMPARISONS or op in _PASSED_ON or op == "between":
+            if op in ("between", "and"):
+                top.between = op == "between"
+            self.emit(_COMPARISONS.get(op, op), i)
+        else:
+            self.fail("expected a formula", i)
+        return i + 1
 
-    def unary(self):
-        if self.at("not"):
-            self.take()
-            return ast.Not(self._need_formula(self.unary()))
-        temporal = self._temporal_keyword()
-        if temporal is not None:
-            kind, symbol = temporal
-            lo, hi = self._window(symbol)
-            body = self._need_formula(self.unary())
-            return (ast.Always if kind == "G" else ast.Eventually)(lo, hi, body)
-        return self.comparison()
-
-    def _temporal_keyword(self) -> tuple[str, str | None] | None:
-        t = self.tok
-        if t.kind == "OP" and t.text in ("G", "F"):
-            self.take()
-            return t.text, None
-        if t.kind != "NAME":
-            return None
+    def name(self, i: int) -> int:
+        t = self.tok(i)
+        if not self.want_operand:
+            self.fail("expected an operator", i)
         m = _TEMPORAL_NAME.fullmatch(t.text)
-        if not m:
-            return None
-        nxt = self.peek()
-        if not (nxt.kind == "OP" and nxt.text in ("[", "(", "{")):
-            return None
-        self.take()
-        word = m.group(1)
-        kind = "G" if word == "G" or word.lower() in _ALWAYS_WORDS else "F"
-        return kind, m.group(3)
+        bracket = self.is_op(i + 1, "[", "(", "{")
+        if m and bracket:
+            word = m.group(1)
+            kind = "G" if word == "G" or word.lower() in _ALWAYS_WORDS else "F"
+            return self.temporal(i + 1, kind, m.group(3))
+        if t.text.lower() in _KEYWORDS or (bracket and _CANONICAL_TEMPORAL.fullmatch(t.text)):
+            self.fail("expected a name, a function call or a temporal operator", i)
+        if not self.is_op(i + 1, "("):
+            self.emit(t.text, i, operand=True)
+            return i + 1
+        self.stack.append(_Frame("call", len(self.out)))
+        self.emit(t.text, i)
+        self.emit("(", i + 1)
+        return i + 2
 
-    def _window(self, symbol: str | None) -> tuple[ast.Bound, ast.Bound]:
-        if symbol is not None:  # G_W(...), G_H(...)
-            return 0, symbol
+    def close(self, i: int) -> None:
+        text = self.tok(i).text
+        frame = self.stack[-1]
+        if frame.kind == "interval" and text in ("]", ")"):
+            if frame.opener == "(" or text == ")":
+                self.notes.append((len(self.out), "open interval bounds read as closed (<=)"))
+            self.stack.pop()
+            self.emit("]", i)
+            self.want_operand = False
+            return
+        expected = frame.closer or _FRAME_CLOSERS.get(frame.kind)
+        if text != expected:
+            self.fail(f"expected {expected!r}" if expected else "expected the end of the formula", i)
+        self.stack.pop()
+        self.emit(")", i, operand=True, start=frame.start)
+
+    # temporal operators ------------------------------------------------------------------------
+
+    def temporal(self, j: int, kind: str, symbol: str | None) -> int:
+        """Emit ``G[lo,hi]``/``F[lo,hi]`` for a keyword whose window starts at token ``j``."""
+        key = len(self.out)
+        lo, hi, after = (0, symbol, j) if symbol is not None else self.window(j, key)  # G_W(...), G_H(...)
+        for text in (kind, "[", str(lo), ",", str(hi), "]"):
+            self.emit(text, j - 1)
+        return after
+
+    def window(self, j: int, key: int) -> tuple[ast.Bound, ast.Bound, int]:
         opened: list[str] = []
-        if self.at("{"):
-            opened.append(self.take().text)
-            if self.at("["):
-                opened.append(self.take().text)
-        elif self.at("["):
-            opened.append(self.take().text)
-        elif self.at("(") and self._paren_is_window():
-            opened.append(self.take().text)
+        if self.is_op(j, "{"):
+            opened = ["{", "["] if self.is_op(j + 1, "[") else ["{"]
+        elif self.is_op(j, "[") or (self.is_op(j, "(") and self.paren_is_window(j)):
+            opened = [self.tok(j).text]
+        j += len(opened)
         if not opened:
-            self.notes.append("temporal operator without a window read as [0, H]")
-            return self.default_window
-        lo = self._bound_tokens()
-        if self.at(",", ":", ";"):
-            self.take()
-            result = self._bounds(lo, self._bound_tokens())
+            self.notes.append((key, "temporal operator without a window read as [0, H]"))
+            return (*self.default_window, j)
+        lo, j = self.bound_tokens(j)
+        if self.is_op(j, ",", ":", ";"):
+            hi, j = self.bound_tokens(j + 1)
+            bounds = self.bounds(lo, hi, key)
         else:  # a single symbol: G_[H](...) or G_{W}(...): the whole trailing window
             text = "".join(lo)
             if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", text):
                 raise LenientParseError(f"window {text!r} in {self.source!r} is neither [a, b] nor a symbol")
-            result = (0, text)
+            bounds = (0, text)
         for o in reversed(opened):
-            self.expect({"{": "}", "[": "]", "(": ")"}[o], *((")",) if o == "[" else ()))
-        return result
+            if not self.is_op(j, *_WINDOW_CLOSERS[o]):
+                self.fail(f"expected {' or '.join(repr(c) for c in _WINDOW_CLOSERS[o])}", j)
+            j += 1
+        return (*bounds, j)
 
-    def _bound_tokens(self) -> list[str]:
+    def bound_tokens(self, j: int) -> tuple[list[str], int]:
         parts: list[str] = []
-        while not (self.at(",", ":", ";", "]", "}", ")") or self.tok.kind == "END"):
-            parts.append(self.take().text)
-        return parts
+        while not (self.is_op(j, ",", ":", ";", "]", "}", ")") or self.tok(j).kind == "END"):
+            parts.append(self.tok(j).text)
+            j += 1
+        return parts, j
 
-    def _paren_is_window(self) -> bool:
+    def paren_is_window(self, j: int) -> bool:
         # G(phi) is common, G(0, H)(phi) rare: a paren is a window only for "(a, b)" followed by "("
-        j = self.i + 1
-        toks = self.toks
-        if j + 4 >= len(toks):
-            return False
-        a, comma, b, close, nxt = toks[j : j + 5]
+        a, comma, b, close, nxt = (self.tok(j + k) for k in range(1, 6))
         return (
-            a.kind in ("NUMBER", "NAME")
-            and comma.text == ","
-            and b.kind in ("NUMBER", "NAME")
-            and close.text == ")"
-            and nxt.text == "("
+            a.kind in ("NUMBER", "NAME") and comma.text == "," and b.kind in ("NUMBER", "NAME")
+            and close.text == ")" and nxt.text == "("
         )
 
-    def _bounds(self, lo: list[str], hi: list[str]) -> tuple[ast.Bound, ast.Bound]:
+    def bounds(self, lo: list[str], hi: list[str], key: int) -> tuple[ast.Bound, ast.Bound]:
         def one(parts: list[str]) -> ast.Bound | None:
             if len(parts) == 1:
                 p = parts[0]
@@ -320,7 +382,7 @@ class _Parser:
         text_lo, text_hi = "".join(lo), "".join(hi)
         m = re.fullmatch(r"t-([A-Za-z_][A-Za-z0-9_]*|\d+)", text_lo)
         if m and text_hi == "t":  # the paper's trailing window W_t = {t-H, ..., t}
-            self.notes.append(f"window [{text_lo}, {text_hi}] read as [0, {m.group(1)}]")
+            self.notes.append((key, f"window [{text_lo}, {text_hi}] read as [0, {m.group(1)}]"))
             return 0, one([m.group(1)])  # type: ignore[return-value]
         a, b = one(lo), one(hi)
         if a is None or b is None:
@@ -329,216 +391,209 @@ class _Parser:
             )
         return a, b
 
-    def comparison(self):
-        first = self.sum()
-        if self.at("between"):
-            self.take()
-            lo = self.sum()
-            if not self.at("and", ","):
-                self.fail("expected 'and' in 'x between a and b'")
-            self.take()
-            hi = self.sum()
-            return ast.Compare((lo, first, hi), ("<=", "<="))
-        if self.at("in", "∈"):
-            self.take()
-            if not self.at("[", "("):
-                self.fail("expected an interval [a, b] after 'in'")
-            opener = self.take().text
-            lo = self.sum()
-            if not self.at(",", ";"):
-                self.fail("expected ',' in the interval")
-            self.take()
-            hi = self.sum()
-            if not self.at("]", ")"):
-                self.fail("expected ']' or ')' closing the interval")
-            closer = self.take().text
-            if opener == "(" or closer == ")":
-                self.notes.append("open interval bounds read as closed (<=)")
-            return ast.Compare((lo, first, hi), ("<=", "<="))
-        terms = [first]
-        ops: list[str] = []
-        while self.at(*_CMP) or self.at("="):
-            op = self.take().text
-            if op == "=":
-                op = "=="
-            term = self.sum()
-            if op == "≈" and self.at("±"):
-                self.take()
-                tol = self.sum()
-                self.notes.append("approximate form 'x ≈ c ± d' written as c - d <= x <= c + d")
-                return ast.Compare((ast.BinOp("-", term, tol), first, ast.BinOp("+", term, tol)), ("<=", "<="))
-            ops.append(op)
-            terms.append(term)
-        if not ops:
-            return first
-        if any(o in ("==", "≈") for o in ops):
-            if len(ops) != 1:
-                self.fail("an equality or '≈' cannot be chained")
-            left, right = terms
-            tol = ast.Var(self._tol_name(right if isinstance(right, ast.Var) else left))
-            self.notes.append(
-                f"{'equality' if ops[0] == '==' else 'approximate equality'} written as a bounded range "
-                f"|a - b| <= {tol.name} (new tolerance parameter)"
-            )
-            return ast.Compare((ast.Call("abs", (ast.BinOp("-", left, right),)), tol), ("<=",))
-        ups = {o in ("<", "<=") for o in ops}
-        if len(ups) > 1:
-            raise LenientParseError(f"comparison chain mixes < and > directions in {self.source!r}")
-        if any(o in ("<", ">") for o in ops):
-            self.notes.append("strict comparison read as non-strict (same robustness)")
-        canon = tuple("<=" if o in ("<", "<=") else ">=" for o in ops)
-        return ast.Compare(tuple(terms), canon)
+    # powers ------------------------------------------------------------------------------------
 
-    def _tol_name(self, node) -> str:
-        self.tol_count += 1
-        base = node.name if isinstance(node, ast.Var) else "eq"
-        return f"{base}_tol" if self.tol_count == 1 else f"{base}_tol{self.tol_count}"
+    def power(self, i: int) -> int:
+        """``b^n`` (n an integer in 1..4, or its negative) → ``((b)*(b)...)``; the base ``b`` is the last
+        operand with the unary signs written before it (``-x^2`` is ``(-x)*(-x)``)."""
+        if self.want_operand or self.operand_start is None or self.after_power:
+            self.fail("expected a number, a name or '('", i)
+        negative = self.is_op(i + 1, "-")
+        j = i + 1 + int(negative)
+        if self.tok(j).kind != "NUMBER":
+            self.fail("a power needs a small integer exponent", j)
+        exp = float(self.tok(j).text)
+        if not exp.is_integer() or not 1 <= exp <= 4:
+            raise LenientParseError(f"power {exp:g} is not expressible (grammar has + - * / abs min max)")
+        start = self.operand_start
+        while start >= 1 and self.out[start - 1].text in ("-", "+") and (start < 2 or not self.out[start - 2].ends):
+            start -= 1
+        base = self.out[start:]
+        del self.out[start:]
+        pos = self.tok(i).pos
+        product = [_Piece("(", pos)]
+        for k in range(int(exp)):
+            product += ([_Piece("*", pos)] if k else []) + [_Piece("(", pos), *base, _Piece(")", pos, True)]
+        product.append(_Piece(")", pos, True))
+        if negative:
+            product = [_Piece("(", pos), _Piece("1", pos, True), _Piece("/", pos), *product, _Piece(")", pos, True)]
+        self.out += product
+        self.operand_start = start
+        self.want_operand = False
+        return j + 1
 
-    # arithmetic
-    def sum(self):
-        left = self.product()
-        while self.at("+", "-"):
-            op = self.take().text
-            right = self.product()
-            left = ast.BinOp(op, self._need_expr(left), self._need_expr(right))
-        return left
 
-    def product(self):
-        left = self.power()
-        while self.at("*", "/"):
-            op = self.take().text
-            right = self.power()
-            left = ast.BinOp(op, self._need_expr(left), self._need_expr(right))
-        return left
+# --------------------------------------------------------------------------------------------------
+# Parse tree -> AST
 
-    def power(self):
-        base = self.signed()
-        if self.at("^"):
-            self.take()
-            neg = False
-            if self.at("-"):
-                self.take()
-                neg = True
-            if self.tok.kind != "NUMBER":
-                self.fail("a power needs a small integer exponent")
-            exp = float(self.take().text)
-            if not exp.is_integer() or not 1 <= exp <= 4:
-                raise LenientParseError(f"power {exp:g} is not expressible (grammar has + - * / abs min max)")
-            node = base
-            for _ in range(int(exp) - 1):
-                node = ast.BinOp("*", node, base)
-            return ast.BinOp("/", ast.Num(1.0), node) if neg else node
-        return base
+_CMP_FUNCTIONS = {"leq": "<=", "le": "<=", "lt": "<=", "lte": "<=", "geq": ">=", "ge": ">=", "gt": ">=", "gte": ">="}
+_RANGE_FUNCTIONS = {"between", "range", "in_range", "inrange", "within", "bounded", "clamp_range"}
 
-    def signed(self):
-        if self.at("-"):
-            self.take()
-            operand = self._need_expr(self.signed())
-            return ast.Num(-operand.value) if isinstance(operand, ast.Num) else ast.Neg(operand)
-        if self.at("+"):
-            self.take()
-            return self.signed()
-        return self.atom()
 
-    def atom(self):
-        t = self.tok
-        if t.kind == "NUMBER":
-            self.take()
-            return ast.Num(float(t.text))
-        if t.kind == "OP" and t.text in ("|", "‖"):
-            self.take()
-            inner = self._need_expr(self.sum())
-            self.expect(t.text)
-            return ast.Call("abs", (inner,))
-        if t.kind == "OP" and t.text in ("(", "["):
-            self.take()
-            self.ctx.append("group")
-            inner = self.formula()
-            self.ctx.pop()
-            self.expect(")" if t.text == "(" else "]")
-            return inner
-        if t.kind == "OP" and t.text in ("G", "F"):
-            return self.unary()
-        if t.kind == "NAME":
-            self.take()
-            if self.at("("):
-                return self.call(t.text)
-            return ast.Var(t.text)
-        self.fail("expected a number, a name or '('")
+@functools.lru_cache(maxsize=1)
+def _parser() -> lark.Lark:
+    return lark.Lark.open_from_package(
+        "specloco.llm", "lenient.lark", parser="lalr", lexer="contextual",
+        import_paths=[FromPackageLoader("specloco.stl")],
+    )
 
-    def call(self, name: str):
-        self.expect("(")
-        self.ctx.append("call")
-        args = []
-        if not self.at(")"):
-            args.append(self.formula())
-            while self.at(","):
-                self.take()
-                args.append(self.formula())
-        self.expect(")")
-        self.ctx.pop()
-        fn = name.lower()
-        if fn in ("abs", "fabs", "magnitude"):
-            if len(args) != 1:
-                raise LenientParseError(f"abs takes one argument, got {len(args)} in {self.source!r}")
-            return ast.Call("abs", (self._need_expr(args[0]),))
-        if fn in ("norm", "l2", "length"):
-            if len(args) == 1:
-                return ast.Call("abs", (self._need_expr(args[0]),))
-            raise LenientParseError(f"norm of {len(args)} components is not expressible (no sqrt in the grammar)")
-        if fn in ("min", "max", "minimum", "maximum"):
-            exprs = tuple(self._need_expr(a) for a in args)
-            if len(exprs) == 1:
-                return exprs[0]
-            return ast.Call("min" if fn.startswith("min") else "max", exprs)
-        if fn in ("sum", "add", "total"):
-            exprs = [self._need_expr(a) for a in args]
-            if not exprs:
-                raise LenientParseError("sum() of nothing")
-            node = exprs[0]
-            for e in exprs[1:]:
-                node = ast.BinOp("+", node, e)
-            return node
-        if fn in ("mean", "avg", "average"):
-            exprs = [self._need_expr(a) for a in args]
-            node = exprs[0]
-            for e in exprs[1:]:
-                node = ast.BinOp("+", node, e)
-            return ast.BinOp("/", node, ast.Num(float(len(exprs)))) if len(exprs) > 1 else node
-        if fn in ("between", "range", "in_range", "inrange", "within", "bounded", "clamp_range") and len(args) == 3:
-            x, lo, hi = (self._need_expr(a) for a in args)
-            return ast.Compare((lo, x, hi), ("<=", "<="))
-        cmp_fns = {"leq": "<=", "le": "<=", "lt": "<", "geq": ">=", "ge": ">=", "gt": ">", "lte": "<=", "gte": ">="}
-        if fn in cmp_fns and len(args) == 2:
-            a, b = (self._need_expr(x) for x in args)
-            op = cmp_fns[fn]
-            return ast.Compare((a, b), ("<=" if op in ("<", "<=") else ">=",))
-        if fn in ("and", "all", "conj"):
-            return ast.And(tuple(self._need_formula(a) for a in args))
-        if fn in ("or", "any", "disj"):
-            return ast.Or(tuple(self._need_formula(a) for a in args))
-        if fn in ("not",) and len(args) == 1:
-            return ast.Not(self._need_formula(args[0]))
-        raise LenientParseError(
-            f"function {name!r} is not expressible in the grammar (only abs, min, max; sum/mean are rewritten)"
-        )
 
-    # kind checks
-    def _need_formula(self, node):
+def _chain(op: str, items) -> ast.Expr:
+    node = items[0]
+    for item in items[1:]:
+        node = ast.BinOp(op, node, item)
+    return node
+
+
+class _ToAst(lark.Transformer):
+    """Lenient tree → AST. Rules imported from the canonical grammar arrive as ``grammar__<alias>``;
+    every rule is dispatched to the method ``_<alias>``. ``notes`` holds ``(text offset, note)``."""
+
+    def __init__(self, source: str):
+        super().__init__()
+        self.source = source
+        self.notes: list[tuple[int, str]] = []
+        self.tol_count = 0
+
+    def __default__(self, data, children, meta):
+        return getattr(self, "_" + str(data).rsplit("__", 1)[-1])(*children)
+
+    # kinds
+    def need_formula(self, node):
         if isinstance(node, ast.Var):
             return PredRef(node.name)
         if isinstance(node, ast.EXPR_TYPES):
-            from specloco.stl.printer import format_node
-
             raise LenientParseError(
                 f"the expression {format_node(node)!r} is used as a formula (it compares nothing) in {self.source!r}"
             )
         return node
 
-    def _need_expr(self, node):
+    def need_expr(self, node):
         if isinstance(node, (ast.FORMULA_TYPES, PredRef)):
             raise LenientParseError(f"a formula is used inside arithmetic in {self.source!r}")
         return node
+
+    def flatten(self, cls, items):
+        flat: list = []
+        for x in items[0::2]:  # operands, between their operator tokens
+            x = self.need_formula(x)
+            flat.extend(x.operands if isinstance(x, cls) else (x,))
+        return cls(tuple(flat))
+
+    # expressions
+    def _number(self, tok):
+        return ast.Num(float(tok))
+
+    def _var(self, tok):
+        return ast.Var(str(tok))
+
+    def _neg(self, _minus, operand):
+        operand = self.need_expr(operand)
+        return ast.Num(-operand.value) if isinstance(operand, ast.Num) else ast.Neg(operand)
+
+    def _pos(self, _plus, operand):
+        return self.need_expr(operand)
+
+    def _binop(self, left, op, right):
+        return ast.BinOp(str(op), self.need_expr(left), self.need_expr(right))
+
+    def _call(self, name, *args):
+        fn = str(name).lower()
+        if fn in ("abs", "fabs", "magnitude", "norm", "l2", "length"):
+            if len(args) != 1:
+                raise LenientParseError(
+                    f"{fn}() of {len(args)} arguments is not expressible (no sqrt in the grammar) in {self.source!r}"
+                )
+            return ast.Call("abs", (self.need_expr(args[0]),))
+        if fn in ("min", "max", "minimum", "maximum"):
+            exprs = tuple(self.need_expr(a) for a in args)
+            return exprs[0] if len(exprs) == 1 else ast.Call(fn[:3], exprs)
+        if fn in ("sum", "add", "total"):
+            return _chain("+", [self.need_expr(a) for a in args])
+        if fn in ("mean", "avg", "average"):
+            node = _chain("+", [self.need_expr(a) for a in args])
+            return ast.BinOp("/", node, ast.Num(float(len(args)))) if len(args) > 1 else node
+        if fn in _RANGE_FUNCTIONS and len(args) == 3:
+            x, lo, hi = (self.need_expr(a) for a in args)
+            return ast.Compare((lo, x, hi), ("<=", "<="))
+        if fn in _CMP_FUNCTIONS and len(args) == 2:
+            return ast.Compare(tuple(self.need_expr(a) for a in args), (_CMP_FUNCTIONS[fn],))
+        if fn in ("all", "conj"):
+            return ast.And(tuple(self.need_formula(a) for a in args))
+        if fn in ("any", "disj"):
+            return ast.Or(tuple(self.need_formula(a) for a in args))
+        raise LenientParseError(
+            f"function {str(name)!r} is not expressible in the grammar (only abs, min, max; sum/mean are rewritten)"
+        )
+
+    # comparisons
+    def _compare(self, first, *rest):
+        ops = [str(o) for o in rest[0::2]]
+        terms = [self.need_expr(t) for t in (first, *rest[1::2])]
+        if "!=" in ops:
+            raise LenientParseError(f"'!=' has no robustness; write a range instead in {self.source!r}")
+        if "==" in ops or "≈" in ops:
+            if len(ops) != 1:
+                raise LenientParseError(f"an equality or '≈' cannot be chained in {self.source!r}")
+            left, right = terms
+            tol = ast.Var(self.tol_name(right if isinstance(right, ast.Var) else left))
+            kind = "equality" if ops[0] == "==" else "approximate equality"
+            self.notes.append((rest[0].start_pos, f"{kind} written as a bounded range |a - b| <= {tol.name} "
+                                                  "(new tolerance parameter)"))
+            return ast.Compare((ast.Call("abs", (ast.BinOp("-", left, right),)), tol), ("<=",))
+        if len({o in ("<", "<=") for o in ops}) > 1:
+            raise LenientParseError(f"comparison chain mixes < and > directions in {self.source!r}")
+        if "<" in ops or ">" in ops:
+            self.notes.append((rest[0].start_pos, "strict comparison read as non-strict (same robustness)"))
+        return ast.Compare(tuple(terms), tuple("<=" if o in ("<", "<=") else ">=" for o in ops))
+
+    def tol_name(self, node) -> str:
+        self.tol_count += 1
+        base = node.name if isinstance(node, ast.Var) else "eq"
+        return f"{base}_tol" if self.tol_count == 1 else f"{base}_tol{self.tol_count}"
+
+    def _between(self, x, _kw, lo, _and, hi):
+        return ast.Compare((self.need_expr(lo), self.need_expr(x), self.need_expr(hi)), ("<=", "<="))
+
+    def _in_range(self, x, _kw, lo, hi):
+        return self._between(x, _kw, lo, None, hi)
+
+    def _approx_pm(self, x, op, centre, _pm, tol):
+        if str(op) != "≈":
+            raise LenientParseError(f"'±' follows {str(op)!r}; only 'x ≈ c ± d' is read, in {self.source!r}")
+        self.notes.append((op.start_pos, "approximate form 'x ≈ c ± d' written as c - d <= x <= c + d"))
+        centre, tol = self.need_expr(centre), self.need_expr(tol)
+        return ast.Compare((ast.BinOp("-", centre, tol), self.need_expr(x), ast.BinOp("+", centre, tol)), ("<=", "<="))
+
+    # formulas
+    def _not_(self, _tok, operand):
+        return ast.Not(self.need_formula(operand))
+
+    def _and_(self, *items):
+        return self.flatten(ast.And, items)
+
+    def _or_(self, *items):
+        return self.flatten(ast.Or, items)
+
+    def _implies(self, left, _tok, right):
+        return ast.Implies(self.need_formula(left), self.need_formula(right))
+
+    def _iff(self, left, _tok, right):
+        a, b = self.need_formula(left), self.need_formula(right)
+        return ast.And((ast.Implies(a, b), ast.Implies(b, a)))
+
+    def _bound(self, tok):
+        return int(tok) if str(tok).isdigit() else str(tok)
+
+    def _interval(self, lo, _sep, hi):
+        return lo, hi
+
+    def _temporal(self, tok, window, operand):
+        return (ast.Always if str(tok) == "G" else ast.Eventually)(*window, self.need_formula(operand))
+
+
+# --------------------------------------------------------------------------------------------------
+# API
 
 
 @dataclass(frozen=True)
@@ -549,28 +604,50 @@ class Parsed:
     notes: tuple[str, ...]
 
 
+def _lark_error(err: lark.exceptions.UnexpectedInput, pieces: list[_Piece], starts: list[int], source: str):
+    """The parser's complaint about the rewritten text, pointing into the source."""
+    if isinstance(err, lark.exceptions.UnexpectedEOF) or getattr(getattr(err, "token", None), "type", "") == "$END":
+        return LenientParseError(f"the formula ends too early in {source!r}")
+    at = err.token.start_pos if isinstance(err, lark.exceptions.UnexpectedToken) else err.pos_in_stream
+    piece = pieces[max(0, bisect.bisect_right(starts, at) - 1)]
+    return LenientParseError(f"unexpected {piece.text!r} at position {piece.pos + 1} in {source!r}")
+
+
 def parse_lenient(text: str, *, default_window: tuple[ast.Bound, ast.Bound] = (0, "H")) -> Parsed:
     """Parse LLM-written formula or expression text (see module docstring).
 
     Returns:
-        ``Parsed(node, notes)``; ``node`` is an STL AST formula, an expression, or :class:`PredRef`
-        for a lone name in a boolean position at the top.
+        ``Parsed(node, notes)``; ``node`` is an STL AST formula or expression; :class:`PredRef` leaves
+        stand for names used as conditions.
 
     Raises:
         LenientParseError: with the reason.
     """
     if not isinstance(text, str) or not text.strip():
         raise LenientParseError("empty formula text")
-    if len(text) > 20_000:
+    if len(text) > MAX_TEXT_CHARS:
         raise LenientParseError(f"formula text of {len(text)} characters is too long")
-    p = _Parser(text.strip(), default_window)
+    source = text.strip()
+    front = _FrontEnd(source, default_window)
+    pieces = front.run()
+    starts = list(itertools.accumulate((len(p.text) + 1 for p in pieces[:-1]), initial=0))
+    to_ast = _ToAst(source)
     try:
-        node = p.formula()
+        node = to_ast.transform(_parser().parse(" ".join(p.text for p in pieces)))
+    except lark.exceptions.UnexpectedInput as err:
+        raise _lark_error(err, pieces, starts, source) from None
+    except lark.exceptions.VisitError as err:
+        if isinstance(err.orig_exc, LenientParseError):
+            raise err.orig_exc from None
+        if isinstance(err.orig_exc, RecursionError):
+            raise LenientParseError(f"formula nested too deeply: {text[:60]!r}...") from None
+        raise
     except RecursionError:
         raise LenientParseError(f"formula nested too deeply: {text[:60]!r}...") from None
-    if p.tok.kind != "END":
-        p.fail("expected the end of the formula")
-    return Parsed(node, tuple(dict.fromkeys(p.notes)))
+    # notes in the order of the text: the front end's by output token, the tree's by text offset
+    notes = [(starts[min(k, len(starts) - 1)], n) for k, n in front.notes]
+    ordered = sorted(notes + to_ast.notes, key=lambda kn: kn[0])
+    return Parsed(node, tuple(dict.fromkeys(n for _, n in ordered)))
 
 
 def split_definition(text: str) -> tuple[str, str] | None:

@@ -1,8 +1,8 @@
 """Prompts for spec proposal and for Text2Reward code, generated from the grammar and the signal registry.
 
-Nothing here lists signals or grammar rules by hand: the signal table comes from
-:data:`specloco.env.signals.SIGNALS` and the grammar from :data:`specloco.stl.GRAMMAR_DOC`, so a
-signal added to the registry appears in every prompt. The objectives restate the paper's two settings
+Nothing here lists signals or grammar rules by hand: the signal table comes from the catalogue
+(:data:`specloco.catalog.SIGNALS`) and the grammar from :data:`specloco.stl.GRAMMAR_DOC`, so a
+signal added to the catalogue appears in every prompt. The objectives restate the paper's two settings
 in our own words: gait-agnostic (track the command safely, any gait) and gait-aware (walking-trot up
 to 0.7 m/s, trot up to 1.7 m/s, bound above, from Froude numbers 0.15 and 0.74 with a 0.41 m leg).
 """
@@ -13,9 +13,11 @@ import math
 from dataclasses import dataclass
 from typing import Any, Mapping
 
+from specloco.catalog import SIGNALS, SignalInfo
 from specloco.llm.cache import canonical_json, sha256_text
 from specloco.llm.errors import LLMConfigError
 from specloco.llm.schema import SCHEMA_VERSION, response_schema
+from specloco.stl import GRAMMAR_DOC
 from specloco.vocab import GAITS, GROUPS, REGIME_SPANS, SettingError, normalize_setting
 
 #: Gait regimes of the gait-aware setting: (mode, lower |vx_cmd| bound, upper bound or None) in m/s.
@@ -70,19 +72,13 @@ def regimes_text() -> str:
     return "\n".join(lines)
 
 
-def _registry() -> Mapping[str, Any]:
-    from specloco.env.signals import SIGNALS  # lazy: imports jax
-
-    return SIGNALS
-
-
 def _shape_text(shape: tuple[int, ...]) -> str:
     return "scalar" if shape == () else " x ".join(str(d) for d in shape) + " values"
 
 
-def signal_table(signals: Mapping[str, Any] | None = None) -> str:
-    """One line per registry signal: ``name | unit | shape | kind | meaning``."""
-    sigs = _registry() if signals is None else signals
+def signal_table(signals: Mapping[str, SignalInfo] | None = None) -> str:
+    """One line per catalogued signal: ``name | unit | shape | kind | meaning``."""
+    sigs = SIGNALS if signals is None else signals
     lines = ["name | unit | shape | kind | meaning"]
     for s in sigs.values():
         lines.append(f"{s.name} | {s.unit} | {_shape_text(tuple(s.shape))} | {s.kind} | {s.description}")
@@ -90,8 +86,6 @@ def signal_table(signals: Mapping[str, Any] | None = None) -> str:
 
 
 def grammar_text() -> str:
-    from specloco.stl import GRAMMAR_DOC
-
     return GRAMMAR_DOC.rstrip()
 
 
@@ -182,7 +176,7 @@ Answer format (JSON schema "{SCHEMA_VERSION}"): one JSON object, no text before 
 The example only shows the format; choose your own specs."""
 
 
-def spec_prompt(setting: str, *, signals: Mapping[str, Any] | None = None) -> Prompt:
+def spec_prompt(setting: str, *, signals: Mapping[str, SignalInfo] | None = None) -> Prompt:
     """The spec-proposal prompt of ``setting`` (``ga``/``mg``), built from the grammar and registry."""
     setting = _check_setting(setting)
     objective = _OBJECTIVE_GA if setting == "ga" else _OBJECTIVE_MG.format(regimes=regimes_text())
@@ -248,8 +242,8 @@ _JNP_HINT = (
 )
 
 
-def reward_context_table(signals: Mapping[str, Any] | None = None) -> str:
-    sigs = _registry() if signals is None else signals
+def reward_context_table(signals: Mapping[str, SignalInfo] | None = None) -> str:
+    sigs = SIGNALS if signals is None else signals
     lines = ["field | unit | shape | meaning"]
     for s in sigs.values():
         lines.append(f"ctx.{s.name} | {s.unit} | {_shape_text(tuple(s.shape))} | {s.description}")
@@ -258,7 +252,7 @@ def reward_context_table(signals: Mapping[str, Any] | None = None) -> str:
     return "\n".join(lines)
 
 
-def reward_prompt(setting: str, *, signals: Mapping[str, Any] | None = None) -> Prompt:
+def reward_prompt(setting: str, *, signals: Mapping[str, SignalInfo] | None = None) -> Prompt:
     """The Text2Reward prompt: write ``compute_dense_reward(ctx)`` for ``setting``."""
     setting = _check_setting(setting)
     objective = _REWARD_OBJECTIVE_GA if setting == "ga" else _REWARD_OBJECTIVE_MG.format(regimes=regimes_text())

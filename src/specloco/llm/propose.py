@@ -23,18 +23,33 @@ import dataclasses
 import datetime as _dt
 import difflib
 import json
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Collection
 
-from specloco.llm.aliases import lookup_alias
+from specloco import __version__
 from specloco._io import atomic_write_text
+from specloco.catalog import signal_names
+from specloco.llm.aliases import lookup_alias
 from specloco.llm.cache import sha256_text
 from specloco.llm.client import ChatClient, ChatRequest, ChatResponse
 from specloco.llm.errors import LLMConfigError, LLMResponseError, SpecGenerationError
 from specloco.llm.extract import extract_json
 from specloco.llm.prompts import Prompt, spec_prompt, spec_repair_message
 from specloco.llm.schema import SCHEMA_VERSION, Candidate, read_candidates, spec_list
+from specloco.stl import (
+    ParamRule,
+    Spec,
+    SpecError,
+    SpecSet,
+    ast,
+    format_formula,
+    format_node,
+    parse_formula,
+    save_spec_set,
+    validate_spec_set,
+)
 from specloco.vocab import SETTINGS
 
 MAX_SAMPLES = 64
@@ -128,8 +143,6 @@ def _looks_like_signal(name: str, signals: Collection[str]) -> str | None:
 
 def validate_candidate(c: Candidate, setting: str, signals: Collection[str]) -> tuple[Any, list[str]]:
     """``(Spec or None, errors)`` for one proposed spec. Errors name the spec."""
-    from specloco.stl import ParamRule, Spec, SpecError, ast, format_formula, parse_formula
-
     where = f"spec {c.name!r}"
     errors = [f"{where}: {p}" for p in c.problems]
     if not c.formula:
@@ -152,8 +165,6 @@ def validate_candidate(c: Candidate, setting: str, signals: Collection[str]) -> 
         if isinstance(node, ast.Compare):
             used = {n.name for n in ast.walk(node) if isinstance(n, ast.Var)}
             if not used & sigs:
-                from specloco.stl.printer import format_node
-
                 errors.append(f"{where}: predicate '{format_node(node)}' compares no signal of the table")
             for term in node.terms:
                 if isinstance(term, ast.Num) and term.value != 0:
@@ -220,8 +231,6 @@ def validate_answer(text: str, setting: str, signals: Collection[str], finish_re
 
 
 def _engine_check(specs: list[Any], setting: str, signals: Collection[str]) -> list[str]:
-    from specloco.stl import SpecError, SpecSet, validate_spec_set
-
     try:
         validate_spec_set(SpecSet("candidate", setting, tuple(specs)), signals)
     except SpecError as err:
@@ -231,12 +240,6 @@ def _engine_check(specs: list[Any], setting: str, signals: Collection[str]) -> l
 
 # --------------------------------------------------------------------------------------------------
 # The loop
-
-
-def _default_signals() -> tuple[str, ...]:
-    from specloco.env.signals import signal_names
-
-    return signal_names()
 
 
 def propose_spec_set(
@@ -256,10 +259,7 @@ def propose_spec_set(
 
     ``progress(message)`` is called before every request (the CLI shows it in a status line).
     """
-    from specloco import __version__
-    from specloco.stl import SpecSet
-
-    sigs = tuple(signals) if signals is not None else _default_signals()
+    sigs = tuple(signals) if signals is not None else signal_names()
     prompt = prompt or spec_prompt(config.setting)
     attempts: list[Attempt] = []
     all_errors: list[str] = []
@@ -370,8 +370,6 @@ def propose_spec_set(
 
 
 def _slug(text: str) -> str:
-    import re
-
     return re.sub(r"[^A-Za-z0-9.]+", "-", text).strip("-").lower() or "model"
 
 
@@ -383,8 +381,6 @@ def log_path_for(out: str | Path) -> Path:
 
 def write_proposal(result: ProposalResult, out: str | Path) -> tuple[Path, Path]:
     """Write the spec set YAML and the attempt log beside it; returns both paths."""
-    from specloco.stl import save_spec_set
-
     out = Path(out)
     log = log_path_for(out)
     meta = dict(result.spec_set.metadata)

@@ -20,6 +20,7 @@ from specloco.llm.client import ChatClient, ChatRequest
 from specloco.llm.errors import LLMConfigError, LLMError, LLMResponseError
 from specloco.llm.extract import extract_code
 from specloco.llm.prompts import Prompt, reward_prompt, reward_repair_message
+from specloco.rewards.code import TrialLimits, check_reward_code
 
 
 class RewardGenerationError(LLMError):
@@ -66,8 +67,6 @@ def generate_reward_code(
     progress: Any = None,
 ) -> RewardGenResult:
     """Generate, check and repair reward code (see module docstring)."""
-    from specloco.rewards.code import TrialLimits, check_reward_code
-
     if not 0 <= max_repairs <= 10:
         raise LLMConfigError(f"max_repairs must be in 0..10, got {max_repairs}")
     limits = limits or TrialLimits()

@@ -3,79 +3,64 @@
 from __future__ import annotations
 
 import argparse
-import os
 
-from specloco.vocab import SETTINGS
+from specloco._cli import ConfigFlags, Flag, add_command, parse_pairs
+from specloco.pipeline.config import ALL_METHODS, PRESETS, PipelineError, RunConfig
+from specloco.vocab import SETTINGS, parse_signal_window
 
 
-def _ints(text: str, flag: str) -> tuple[int, ...]:
-    from specloco._cli import parse_number_list
-    from specloco.pipeline.run import PipelineError
+def _spec_file(text: str) -> str:
+    if not text.strip():
+        raise ValueError("no file")
+    return text.strip()
 
-    return parse_number_list(text, flag, int, error=PipelineError, kind="an integer",
-                             empty=f"{flag}: give at least one value, e.g. {flag} 1,5,10")
+
+_FLAGS = ConfigFlags(RunConfig, {
+    "preset": Flag("smoke: CPU, minutes, checks the pipeline; paper: GPU, the paper's scale", choices=sorted(PRESETS)),
+    "settings": Flag("ga, mg or both", flag="--setting", choices=(*SETTINGS, "both"),
+                     parse=lambda text: SETTINGS if text == "both" else (text,)),
+    "methods": f"comma-separated subset of {','.join(ALL_METHODS)}",
+    "windows": Flag("train each STL method per robustness horizon H (e.g. 1,5,10,20,30) and report the H chosen "
+                    "on validation seeds; default: each spec set's own H", metavar="H,H,..."),
+    "signal_window": Flag("window of the window statistics (duty factor, flight share, sync errors) for the STL "
+                          "methods: fixed (20 steps), tied (H + 1 per window H: expert data collected, fitted "
+                          "and trained with it, as the paper's code sized them by H) or N steps",
+                          metavar="fixed|tied|N", parse=parse_signal_window),
+    "seeds": "training seeds per method, pooled in evaluation",
+    "seed": "base seed",
+    "specs": Flag("input for a method (repeatable): for an STL method a spec-set YAML or a recorded LLM JSON "
+                  "output, e.g. qwen=qwen-mg.json; for t2r generated Text2Reward code (specloco generate-reward), "
+                  "e.g. t2r=reward.py, used for every setting of the run. Without it t2r trains on the bundled "
+                  "example code, which we wrote by hand, labelled 'T2R-<S> (hand-written stand-in)'",
+                  flag="--spec", metavar="METHOD=FILE", repeat=True,
+                  parse=lambda items: parse_pairs(items, "--spec", error=PipelineError, value=_spec_file,
+                                                  what="METHOD=FILE (e.g. qwen=qwen-mg.json)")),
+    "train_steps": "training budget per policy (default: the preset's)",
+    "train_envs": "training envs (default: the preset's)",
+    "speeds": "evaluation speeds (default: the preset's)",
+    "rollouts": "evaluation rollouts per speed (default: the preset's)",
+    "eval_steps": "evaluation steps per rollout (default: the preset's)",
+    "video": "no videos in the report",
+    "out": Flag("run directory (reused to resume)", metavar="RUN"),
+}, error=PipelineError)
 
 
 def register(subparsers) -> None:
-    from specloco.pipeline.run import ALL_METHODS, PRESETS
-
-    p = subparsers.add_parser(
-        "run",
-        help="run a whole experiment: specs -> expert data -> fit -> filter -> train -> evaluate -> report",
-        description="Chains every stage for each setting and method, records each stage's inputs by content hash "
-        "in RUN/manifest.json and skips stages that are up to date, so an interrupted run resumes (training "
-        "continues from its last checkpoint). A method whose inputs are unavailable is skipped with the reason; "
-        "a failing method does not stop the others. Writes RUN/report/report.md.",
-    )
-    p.add_argument("--preset", default="smoke", choices=sorted(PRESETS),
-                   help="smoke: CPU, minutes, checks the pipeline; paper: GPU, the paper's scale (default smoke)")
-    p.add_argument("--setting", default="mg", choices=(*SETTINGS, "both"), help="ga, mg or both (default mg)")
-    p.add_argument("--methods", default=",".join(ALL_METHODS),
-                   help=f"comma-separated subset of {','.join(ALL_METHODS)} (default: all)")
-    p.add_argument("--windows", default=None, metavar="H,H,...",
-                   help="train each STL method per robustness horizon H (e.g. 1,5,10,20,30) and report the H chosen "
-                   "on validation seeds; default: each spec set's own H")
-    p.add_argument("--signal-window", default="fixed", metavar="fixed|tied|N",
-                   help="window of the window statistics (duty factor, flight share, sync errors) for the STL "
-                   "methods: fixed (20 steps, default), tied (H + 1 per window H: expert data collected, fitted "
-                   "and trained with it, as the paper's code sized them by H) or N steps")
-    p.add_argument("--seeds", type=int, default=1, help="training seeds per method, pooled in evaluation (default 1)")
-    p.add_argument("--seed", type=int, default=0, help="base seed (default 0)")
-    p.add_argument("--spec", action="append", default=[], metavar="METHOD=FILE",
-                   help="input for a method (repeatable): for an STL method a spec-set YAML or a recorded LLM JSON "
-                   "output, e.g. qwen=qwen-mg.json; for t2r generated Text2Reward code (specloco generate-reward), "
-                   "e.g. t2r=reward.py, used for every setting of the run. Without it t2r trains on the bundled "
-                   "example code, which we wrote by hand, labelled 'T2R-<S> (hand-written stand-in)'")
-    p.add_argument("--train-steps", type=int, default=None, help="training budget per policy (default: the preset's)")
-    p.add_argument("--train-envs", type=int, default=None, help="training envs (default: the preset's)")
-    p.add_argument("--speeds", default=None, help="evaluation speeds (default: the preset's)")
-    p.add_argument("--rollouts", type=int, default=None, help="evaluation rollouts per speed (default: the preset's)")
-    p.add_argument("--eval-steps", type=int, default=None, help="evaluation steps per rollout (default: the preset's)")
-    p.add_argument("--no-video", action="store_true", help="no videos in the report")
-    p.add_argument("--out", required=True, metavar="RUN", help="run directory (reused to resume)")
-    p.set_defaults(func=_run)
+    _FLAGS.add_to(add_command(
+        subparsers, "run", _run,
+        "run a whole experiment: specs -> expert data -> fit -> filter -> train -> evaluate -> report"))
 
 
 def _run(args: argparse.Namespace) -> int:
+    """Chains every stage for each setting and method, records each stage's inputs by content hash in
+    RUN/manifest.json and skips stages that are up to date, so an interrupted run resumes (training
+    continues from its last checkpoint). A method whose inputs are unavailable is skipped with the
+    reason; a failing method does not stop the others. Writes RUN/report/report.md."""
     from rich.console import Console
 
-    from specloco.eval.cli import parse_speeds
-    from specloco.pipeline.run import PipelineError, RunConfig, run_pipeline
+    from specloco.pipeline.run import run_pipeline
 
-    specs = {}
-    for item in args.spec:
-        m, sep, path = item.partition("=")
-        if not sep or not path.strip():
-            raise PipelineError(f"--spec {item!r}: expected METHOD=FILE, e.g. qwen=qwen-mg.json")
-        specs[m.strip()] = path.strip()
-    cfg = RunConfig(
-        out=args.out, preset=args.preset, settings=SETTINGS if args.setting == "both" else (args.setting,),
-        methods=tuple(m.strip() for m in args.methods.split(",") if m.strip()),
-        windows=_ints(args.windows, "--windows") if args.windows else None, seeds=args.seeds, seed=args.seed,
-        signal_window=int(args.signal_window) if args.signal_window.isdigit() else args.signal_window,
-        specs=specs, train_steps=args.train_steps, train_envs=args.train_envs,
-        speeds=parse_speeds(args.speeds) if args.speeds else None, rollouts=args.rollouts, eval_steps=args.eval_steps,
-        video=not args.no_video)
+    cfg = RunConfig(**_FLAGS.values(args))
     console = Console(highlight=False)
     report, outcomes = run_pipeline(cfg, console=console)
     failed = [o for o in outcomes if o.status == "failed"]

@@ -10,7 +10,9 @@ paper's recorded GPT-5.5 output, bundled as ``paper-gpt55-<setting>``), ``qwen``
 bundled: skipped unless ``--spec qwen=FILE`` gives one), ``t2r`` (Text2Reward code given with ``--spec
 t2r=FILE``, e.g. from ``specloco generate-reward``; without one, the bundled example code, which we wrote by
 hand and which is labelled "T2R-<S> (hand-written stand-in)"), ``oracle`` (expert-switching oracle with
-the scripted experts; not trained).
+the scripted experts; not trained), ``distilled`` (the policy bundled in ``experts/distilled/<setting>/``,
+distilled from the scripted expert by ``specloco distill``; not trained in the run; skipped for a
+setting with none bundled).
 
 Resumability: every stage records its inputs (parameters and content hashes of the files it reads)
 in ``RUN/manifest.json`` (:mod:`specloco.pipeline.manifest`); a stage whose inputs and outputs are
@@ -41,317 +43,39 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-import os
 import shutil
-import subprocess
-import sys
 import time
 import traceback
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from rich.console import Console
+
+import specloco.rewards
+from specloco import __version__
+from specloco._io import atomic_write_text
 from specloco.errors import SpeclocoError
+from specloco.eval.metrics import EvalResult
+from specloco.eval.report import ReportConfig
+from specloco.experts.reference import distilled_policy
+from specloco.experts.scripted import PARAMS_PATH
+from specloco.pipeline.config import (  # noqa: F401  (ALL_METHODS, PRESETS, PipelineError: the CLI's names here)
+    ALL_METHODS, BUNDLED_SPECS, PRESETS, VALIDATION_SEED_OFFSET, PipelineError, RunConfig, display_name,
+)
 from specloco.pipeline.manifest import Manifest, content_hash, hash_inputs
-from specloco.train import rundir
-from specloco.vocab import DEFAULT_HORIZON, DEFAULT_SIGNAL_WINDOW, SettingError, resolve_signal_window
+from specloco.pipeline.stages import Stages
+from specloco.stl import load_spec_set, resolve_spec_set_path
+from specloco.train import config as train_config
+from specloco.train import preset, rundir
+from specloco.vocab import DEFAULT_HORIZON, DEFAULT_SIGNAL_WINDOW, resolve_signal_window
 
-
-class PipelineError(SpeclocoError):
-    """Bad ``specloco run`` settings (unknown method, preset, window, spec source)."""
-
-
-ALL_METHODS: tuple[str, ...] = ("heuristic", "human", "gpt55", "qwen", "t2r", "oracle")
-STL_METHODS: tuple[str, ...] = ("human", "gpt55", "qwen")
-SOURCE_METHODS: tuple[str, ...] = STL_METHODS + ("t2r",)  # the methods ``--spec METHOD=FILE`` applies to
-BUNDLED_SPECS: dict[str, str] = {"human": "human-{s}", "gpt55": "paper-gpt55-{s}"}
-VALIDATION_SEED_OFFSET = 1000
-
-
-def display_name(method: str, setting: str, *, supplied: bool = False) -> str:
-    """The name of a method's block in the tables, plots and report (the paper's naming).
-
-    ``supplied``: the method's input was given with ``--spec METHOD=FILE``. Only ``t2r`` depends on it:
-    the bundled Text2Reward code was written by hand, not by an LLM, and the label must say so.
-    """
-    s = setting.upper()
-    if method == "t2r":
-        return f"T2R-{s}" if supplied else f"T2R-{s} (hand-written stand-in)"
-    return {"heuristic": "Heuristic", "human": f"Human-{s}", "gpt55": f"GPT-{s}", "qwen": f"Qwen-{s}",
-            "oracle": "Expert Oracle"}[method]
-
-
-@dataclasses.dataclass(frozen=True)
-class PipelinePreset:
-    """Scale of every stage.
-
-    Attributes:
-      name: preset name.
-      collect_trajectories, collect_steps: expert trajectories per regime and their length.
-      fit_warmup: steps dropped at the start of each expert trajectory when fitting and filtering.
-      train_preset: the training preset (``specloco.train.PRESETS``).
-      train_overrides: TrainConfig fields changed from that preset.
-      eval_speeds, eval_rollouts, eval_steps, eval_warmup: the test protocol.
-      val_rollouts: rollouts per speed of the validation evaluations (window selection).
-      video_speeds: speeds rendered to video per method in the report.
-    """
-
-    name: str
-    collect_trajectories: int
-    collect_steps: int
-    fit_warmup: int
-    train_preset: str
-    train_overrides: Mapping[str, Any]
-    eval_speeds: tuple[float, ...]
-    eval_rollouts: int
-    eval_steps: int
-    eval_warmup: int
-    val_rollouts: int
-    video_speeds: tuple[float, ...]
-
-
-PRESETS: dict[str, PipelinePreset] = {
-    # CPU, minutes: proves every stage runs end to end; the policies do not learn to walk.
-    "smoke": PipelinePreset(
-        name="smoke", collect_trajectories=4, collect_steps=200, fit_warmup=50, train_preset="smoke",
-        train_overrides={"num_timesteps": 3000, "eval_every": 1500, "run_evals": False},
-        eval_speeds=(0.5, 1.0, 1.9), eval_rollouts=4, eval_steps=200, eval_warmup=50, val_rollouts=2,
-        video_speeds=(1.0,)),
-    # GPU: the paper's protocol (50 x 500 expert steps per regime, 9 speeds x 20 rollouts x 500 steps).
-    "paper": PipelinePreset(
-        name="paper", collect_trajectories=50, collect_steps=500, fit_warmup=50, train_preset="paper",
-        train_overrides={}, eval_speeds=(0.3, 0.5, 0.7, 1.0, 1.3, 1.6, 1.9, 2.0, 2.1), eval_rollouts=20,
-        eval_steps=500, eval_warmup=50, val_rollouts=20, video_speeds=(0.5, 1.3, 1.9)),
-}
-
-
-@dataclasses.dataclass(frozen=True)
-class RunConfig:
-    """Settings of ``specloco run``.
-
-    Attributes:
-      out: the run directory.
-      preset: ``smoke`` or ``paper`` (see :data:`PRESETS`).
-      settings: ``ga`` and/or ``mg``.
-      methods: subset of :data:`ALL_METHODS`, in table order.
-      windows: robustness horizons H to train each STL method with (None: the spec set's own H, else 10).
-      signal_window: W of the window statistics for the STL methods: ``fixed`` (20), ``tied`` (H + 1 for
-        each H: the expert data is collected, fitted and trained with that W) or an integer N.
-      seeds: training seeds per method (seeds ``seed`` .. ``seed + seeds − 1``), pooled in evaluation.
-      seed: base seed (training seeds, evaluation seed; validation uses ``seed + 1000``).
-      specs: method -> source overriding the bundled one: for an STL method a spec-set YAML or a recorded
-        LLM JSON, for ``t2r`` a Text2Reward code file (used for every setting of the run).
-      train_steps, train_envs: override the preset's training budget / env count.
-      speeds, rollouts, eval_steps: override the preset's test protocol.
-      video: render videos in the report.
-      collect_trajectories, collect_steps: override the preset's expert data size.
-      train_command: argv prefix of the training child process (default: this Python running
-        ``specloco.pipeline.worker``); it is called with ``train --run-dir D --config C.json [--resume]``.
-    """
-
-    out: str
-    preset: str = "smoke"
-    settings: tuple[str, ...] = ("mg",)
-    methods: tuple[str, ...] = ALL_METHODS
-    windows: tuple[int, ...] | None = None
-    signal_window: str | int = "fixed"
-    seeds: int = 1
-    seed: int = 0
-    specs: Mapping[str, str] = dataclasses.field(default_factory=dict)
-    train_steps: int | None = None
-    train_envs: int | None = None
-    speeds: tuple[float, ...] | None = None
-    rollouts: int | None = None
-    eval_steps: int | None = None
-    video: bool = True
-    collect_trajectories: int | None = None
-    collect_steps: int | None = None
-    train_command: tuple[str, ...] | None = None
-
-    def __post_init__(self) -> None:
-        if self.preset not in PRESETS:
-            raise PipelineError(f"unknown preset {self.preset!r}; use one of {', '.join(PRESETS)}")
-        try:
-            resolve_signal_window(self.signal_window, 0)
-        except SettingError as err:
-            raise PipelineError(f"--signal-window: {err}") from None
-        if not self.settings or any(s not in ("ga", "mg") for s in self.settings):
-            raise PipelineError(f"--setting must be ga, mg or both, got {','.join(self.settings) or 'nothing'}")
-        bad = [m for m in self.methods if m not in ALL_METHODS]
-        if bad or not self.methods:
-            raise PipelineError(f"unknown method(s) {', '.join(bad) or '(none given)'}; choose from {', '.join(ALL_METHODS)}")
-        if len(set(self.methods)) != len(self.methods):
-            raise PipelineError(f"--methods lists a method twice: {','.join(self.methods)}")
-        if self.windows is not None:
-            if not self.windows or any(isinstance(h, bool) or not isinstance(h, int) or h < 1 for h in self.windows):
-                raise PipelineError(f"--windows must be integers >= 1, got {list(self.windows)}")
-            if len(set(self.windows)) != len(self.windows):
-                raise PipelineError(f"--windows lists a value twice: {list(self.windows)}")
-        if isinstance(self.seeds, bool) or not isinstance(self.seeds, int) or self.seeds < 1:
-            raise PipelineError(f"--seeds must be an integer >= 1, got {self.seeds!r}")
-        for m in self.specs:
-            if m not in SOURCE_METHODS:
-                raise PipelineError(f"--spec {m}=...: only the STL methods ({', '.join(STL_METHODS)}) and t2r take "
-                                    "a source")
-        if "t2r" in self.specs and not Path(self.specs["t2r"]).is_file():
-            raise PipelineError(f"--spec t2r={self.specs['t2r']}: no such file (expected Text2Reward code, .py)")
-        for name in ("train_steps", "train_envs", "rollouts", "eval_steps", "collect_trajectories", "collect_steps"):
-            v = getattr(self, name)
-            if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < 1):
-                raise PipelineError(f"{name} must be an integer >= 1, got {v!r}")
-
-    @property
-    def scale(self) -> PipelinePreset:
-        p = PRESETS[self.preset]
-        return dataclasses.replace(
-            p,
-            collect_trajectories=self.collect_trajectories or p.collect_trajectories,
-            collect_steps=self.collect_steps or p.collect_steps,
-            eval_speeds=tuple(self.speeds) if self.speeds else p.eval_speeds,
-            eval_rollouts=self.rollouts or p.eval_rollouts,
-            eval_steps=self.eval_steps or p.eval_steps,
-        )
-
-    def to_dict(self) -> dict[str, Any]:
-        d = dataclasses.asdict(self)
-        d["scale"] = dataclasses.asdict(self.scale)
-        return d
-
-
-# ------------------------------------------------------------------------------------------
-# Stage implementations (tests replace them with fakes to check the orchestration alone)
-
-
-class Stages:
-    """What each stage does; :class:`Runner` decides whether and in which order to run them."""
-
-    def __init__(self, console=None):
-        self.console = console
-
-    def import_specs(self, source: str, setting: str, out: Path) -> None:
-        """A spec set from a bundled name, a spec-set YAML, or a recorded LLM output (JSON) -> ``out``."""
-        from specloco.stl import load_spec_set, save_spec_set
-
-        src = Path(source)
-        if src.suffix.lower() == ".json":
-            from specloco.llm.importers import import_llm_output, write_import
-
-            result = import_llm_output(src, setting, name=out.stem, metadata={"origin": str(src)})
-            yaml_path, _md, _js = write_import(result, out)
-            if yaml_path is None:
-                raise PipelineError(f"{src}: no predicate of the LLM output could be mapped to a spec")
-            return
-        ss = load_spec_set(source)
-        from specloco.stl import normalize_setting
-
-        if normalize_setting(ss.setting) != setting:
-            raise PipelineError(f"spec source {source}: a spec set for setting {ss.setting!r}, not {setting!r}")
-        save_spec_set(ss, out)
-
-    def collect(self, setting: str, out: Path, *, trajectories: int, steps: int, seed: int,
-                window: int = DEFAULT_SIGNAL_WINDOW) -> None:
-        from specloco.data.collect import CollectConfig, collect
-
-        collect(CollectConfig(expert="scripted", setting=setting, trajectories=trajectories, steps=steps, seed=seed,
-                              window=window), out, overwrite=True, progress=True)
-
-    def fit(self, spec: Path, data: Path, out: Path, *, horizon: int, warmup: int) -> None:
-        from specloco.data.dataset import load_dataset
-        from specloco.fitting.thresholds import FitConfig, fit_spec_set
-        from specloco.stl import load_spec_set, save_spec_set
-
-        result = fit_spec_set(load_spec_set(spec), load_dataset(data),
-                              FitConfig(horizon=horizon, warmup=warmup, skip_unfittable=True))
-        save_spec_set(result.spec_set, out)
-
-    def filter(self, fitted: Path, data: Path, out: Path, report: Path, *, horizon: int, warmup: int) -> int:
-        """Returns the number of specs kept."""
-        from specloco.data.dataset import load_dataset
-        from specloco.eval._io import atomic_write_text
-        from specloco.fitting.filtering import FilterConfig, filter_spec_set, render_report
-        from specloco.stl import load_spec_set, save_spec_set
-
-        ds = load_dataset(data)
-        result = filter_spec_set(load_spec_set(fitted), ds, FilterConfig(horizon=horizon, warmup=warmup))
-        kept = sum(s.kept for s in result.stats)
-        atomic_write_text(report, render_report(result, ds))
-        save_spec_set(result.spec_set, out)
-        if kept == 0:
-            raise PipelineError(f"the filter dropped every spec of {fitted.name} (see {report}); nothing to train with")
-        return kept
-
-    def train(self, run_dir: Path, train_config: Mapping[str, Any], *, resume: bool, log: Path,
-              command: Sequence[str] | None = None, status: Callable[[str], None] | None = None) -> None:
-        """Train (or resume) in a child process; raises PipelineError with the log's tail on failure."""
-        log.parent.mkdir(parents=True, exist_ok=True)
-        cfg_path = run_dir.parent / f".{run_dir.name}.train-config.json"
-        cfg_path.parent.mkdir(parents=True, exist_ok=True)
-        cfg_path.write_text(json.dumps(dict(train_config), indent=1), encoding="utf-8")
-        argv = list(command or (sys.executable, "-m", "specloco.pipeline.worker"))
-        argv += ["train", "--run-dir", str(run_dir), "--config", str(cfg_path)] + (["--resume"] if resume else [])
-        env = dict(os.environ)
-        with open(log, "a", encoding="utf-8") as fh:
-            fh.write(f"\n$ {' '.join(argv)}\n")
-            fh.flush()
-            proc = subprocess.Popen(argv, stdout=fh, stderr=subprocess.STDOUT, env=env)
-            try:
-                code = proc.wait()
-            except KeyboardInterrupt:
-                # Ctrl-C reached the child too (same process group): let it write its final checkpoint.
-                try:
-                    proc.wait(timeout=120)
-                except subprocess.TimeoutExpired:
-                    proc.kill()
-                raise
-            except BaseException:
-                proc.terminate()
-                try:
-                    proc.wait(timeout=30)
-                except subprocess.TimeoutExpired:
-                    proc.kill()
-                raise
-        if code != 0:
-            why = f"killed by signal {-code}" if code < 0 else f"exit code {code}"
-            raise PipelineError(f"training {'(resumed) ' if resume else ''}failed ({why}): {_log_tail(log)} "
-                                f"[log: {log}]")
-
-    def evaluate(self, refs: Sequence[str], setting: str, out: Path, *, method: str, speeds: Sequence[float],
-                 rollouts: int, steps: int, warmup: int, seed: int, spec_set: Path | None, window: int | None) -> None:
-        from specloco.eval import rollout as ro
-        from specloco.eval.cli import resolve_actor
-
-        config = ro.EvalConfig(setting=setting, speeds=tuple(speeds), rollouts=rollouts, steps=steps, warmup=warmup,
-                               seed=seed, horizon=window)
-        env = ro.make_env(setting)  # cached per setting: compiled rollouts are reused across methods
-        actors = [resolve_actor(str(r), obs_size=env.observation_size, rollouts=rollouts) for r in refs]
-        run = ro.evaluate(actors, config, method=method, spec_set=spec_set, window=window, env=env, progress=True)
-        tmp = out.with_name(f".{out.name}.partial")
-        if tmp.exists():
-            shutil.rmtree(tmp)
-        ro.write_eval_dir(run, tmp)
-        if out.exists():
-            shutil.rmtree(out)
-        os.replace(tmp, out)
-
-    def report(self, eval_dirs: Sequence[Path], out: Path, *, ablation: Sequence[Path], runs: Sequence[Path],
-               config) -> Path:
-        from specloco.eval.report import build_report
-
-        return build_report(eval_dirs, out, runs=runs, ablation=ablation, config=config)
-
-
-def _log_tail(log: Path, n: int = 3) -> str:
-    try:
-        lines = [ln.strip() for ln in log.read_text(encoding="utf-8", errors="replace").splitlines() if ln.strip()]
-    except OSError:
-        return "(no log)"
-    lines = [ln for ln in lines if not ln.startswith(("W1", "E1", "I1", "Failed to import", "$ "))]
-    tail = " | ".join(lines[-n:]) if lines else "(empty log)"
-    return tail[-600:]
-
-
-# ------------------------------------------------------------------------------------------
-# Orchestration
+ORACLE = "oracle"
+"""The oracle's method name and actor reference (:mod:`specloco.experts.reference`)."""
+DISTILLED = "distilled"
+"""The distilled policy's method name; its actor reference is ``distilled:<setting>`` (the bundled policy)."""
+T2R_EXAMPLES: Path = Path(specloco.rewards.__file__).parent / "examples"
+"""The bundled Text2Reward code per setting, ``t2r_example_<setting>.py`` (written by hand)."""
 
 
 @dataclasses.dataclass
@@ -379,8 +103,6 @@ class Runner:
     """Runs the stages of one :class:`RunConfig` (see the module docstring)."""
 
     def __init__(self, config: RunConfig, stages: Stages | None = None, console=None):
-        from rich.console import Console
-
         self.cfg = config
         self.root = Path(config.out).resolve()  # absolute: orbax checkpoints refuse relative paths
         self.console = console or Console(highlight=False, stderr=False)
@@ -391,9 +113,6 @@ class Runner:
         self.t0 = time.monotonic()
 
     # --- generic stage handling
-
-    def _rel(self, p: Path) -> str:
-        return os.path.relpath(p, self.root).replace(os.sep, "/")
 
     def stage(self, key: str, inputs: Mapping[str, Any], outputs: Sequence[Path], fn: Callable[[bool], Any], *,
               needs: Sequence[str] = (), label: str | None = None) -> Outcome:
@@ -477,8 +196,6 @@ class Runner:
     def run(self) -> tuple[Path | None, list[Outcome]]:
         """Run everything; returns (report.md or None, outcomes)."""
         self.root.mkdir(parents=True, exist_ok=True)
-        from specloco.eval._io import atomic_write_text
-
         atomic_write_text(self.root / "pipeline.json", json.dumps(self.cfg.to_dict(), indent=1, default=str) + "\n")
         main_evals: list[Path] = []
         ablation: list[Path] = []
@@ -499,11 +216,9 @@ class Runner:
         data = self.root / s / ("data" if default else f"data-W{window}")
         key = f"{s}/collect" + ("" if default else f"/W{window}")
         if key not in self.outcomes:
-            from specloco.experts import scripted
-
             inputs = {"setting": s, "trajectories": sc.collect_trajectories, "steps": sc.collect_steps,
-                      "seed": cfg.seed, "expert": "scripted", "expert_params": content_hash(scripted.PARAMS_PATH),
-                      "version": _version()}
+                      "seed": cfg.seed, "expert": "scripted", "expert_params": content_hash(PARAMS_PATH),
+                      "version": __version__}
             if not default:
                 inputs["signal_window"] = window
             self.stage(key, inputs, [data], lambda same: self.stages.collect(
@@ -536,14 +251,24 @@ class Runner:
         """Run one method's chain; returns (main eval dir or None, ablation eval dirs, training run dirs)."""
         cfg, sc = self.cfg, self.cfg.scale
         base = self.root / s
-        if m == "oracle":
+        if m == ORACLE:
             out = base / "eval" / "oracle"
-            o = self.stage(f"{s}/eval/oracle",
-                           self._eval_inputs(s, name, ["oracle"], sc.eval_rollouts, cfg.seed, None, None), [out],
-                           lambda same: self.stages.evaluate(
-                               ["oracle"], s, out, method=name, speeds=sc.eval_speeds, rollouts=sc.eval_rollouts,
-                               steps=sc.eval_steps, warmup=sc.eval_warmup, seed=cfg.seed, spec_set=None, window=None),
-                           label=f"{name}: evaluate")
+            o = self._evaluate(f"{s}/eval/oracle", out, s, name, [ORACLE], rollouts=sc.eval_rollouts, seed=cfg.seed,
+                               spec_set=None, window=None, label=f"{name}: evaluate")
+            return (out if o.ok else None), [], []
+        if m == DISTILLED:
+            ref = f"{DISTILLED}:{s}"
+            try:
+                folder = distilled_policy(s)
+            except SpeclocoError as err:
+                self.skip(f"{s}/eval/{m}", str(err), label=name)
+                return None, [], []
+            self.notes.append(f"{name}: the policy bundled in `experts/distilled/{s}/`, made by "
+                              f"`{json.loads((folder / 'provenance.json').read_text())['command']}` "
+                              "(DAgger from the scripted expert), not trained in this run")
+            out = base / "eval" / m
+            o = self._evaluate(f"{s}/eval/{m}", out, s, name, [ref], rollouts=sc.eval_rollouts, seed=cfg.seed,
+                               spec_set=None, window=None, label=f"{name}: evaluate")
             return (out if o.ok else None), [], []
 
         # --- the reward (and, for STL methods, specs -> fit -> filter per H)
@@ -554,9 +279,7 @@ class Runner:
         elif m == "t2r":
             given = cfg.specs.get(m)
             if given is None:
-                import specloco.rewards as _rewards
-
-                code = Path(_rewards.__file__).parent / "examples" / f"t2r_example_{s}.py"
+                code = T2R_EXAMPLES / f"t2r_example_{s}.py"
                 if not code.is_file():
                     self.skip(f"{s}/train/{m}", f"no Text2Reward code for setting {s} ({code} is missing)", label=name)
                     return None, [], []
@@ -582,7 +305,7 @@ class Runner:
             src_hash = _source_hash(src)
             imp_key = f"{s}/specs/{m}"
             o = self.stage(imp_key, {"source": src if src_hash is None else Path(src).name, "source_hash": src_hash,
-                                     "setting": s, "version": _version()},
+                                     "setting": s, "version": __version__},
                            [spec_yaml], lambda same: self.stages.import_specs(src, s, spec_yaml),
                            label=f"{name}: import specs from {src}")
             if not o.ok:
@@ -595,11 +318,11 @@ class Runner:
                 report = base / "specs" / f"{m}.H{h}.filtered.md"
                 fk, flk = f"{s}/fit/{m}/H{h}", f"{s}/filter/{m}/H{h}"
                 self.stage(fk, {"spec": content_hash(spec_yaml), "data": content_hash(data), "horizon": h,
-                                "warmup": sc.fit_warmup, "version": _version()}, [fitted],
+                                "warmup": sc.fit_warmup, "version": __version__}, [fitted],
                            lambda same, f=fitted, h=h: self.stages.fit(spec_yaml, data, f, horizon=h, warmup=sc.fit_warmup),
                            needs=[imp_key, collect_key], label=f"{name}: fit thresholds (H={h})")
                 self.stage(flk, {"fitted": content_hash(fitted), "data": content_hash(data), "horizon": h,
-                                 "warmup": sc.fit_warmup, "version": _version()}, [filtered, report],
+                                 "warmup": sc.fit_warmup, "version": __version__}, [filtered, report],
                            lambda same, f=fitted, o2=filtered, r=report, h=h: self.stages.filter(
                                f, data, o2, r, horizon=h, warmup=sc.fit_warmup),
                            needs=[fk], label=f"{name}: expert-consistency filter (H={h})")
@@ -618,7 +341,7 @@ class Runner:
                 rd = base / "train" / f"{tag}-s{seed}"
                 key = f"{s}/train/{m}" + ("" if h is None else f"/H{h}") + f"/s{seed}"
                 tcfg = self._train_config(ref, s, seed, h)
-                inputs = {**rinputs, "train": {k2: v for k2, v in tcfg.items() if k2 != "reward"}, "version": _version()}
+                inputs = {**rinputs, "train": {k2: v for k2, v in tcfg.items() if k2 != "reward"}, "version": __version__}
                 self.stage(key, inputs, [rundir.policy_path(rd)],
                            lambda same, rd=rd, tcfg=tcfg, key=key: self._train(rd, tcfg, same, key),
                            needs=needs, label=f"{name}{'' if h is None else f' (H={h})'}: train seed {seed} "
@@ -643,22 +366,15 @@ class Runner:
             if multi:
                 vd = base / "val" / tag
                 vk = f"{s}/val/{m}{hsfx}"
-                self.stage(vk, self._eval_inputs(s, name, ok_runs, sc.val_rollouts, cfg.seed + VALIDATION_SEED_OFFSET,
-                                                 spec_set, h), [vd],
-                           lambda same, vd=vd, ok_runs=ok_runs, h=h, spec_set=spec_set: self.stages.evaluate(
-                               ok_runs, s, vd, method=name, speeds=sc.eval_speeds, rollouts=sc.val_rollouts,
-                               steps=sc.eval_steps, warmup=sc.eval_warmup, seed=cfg.seed + VALIDATION_SEED_OFFSET,
-                               spec_set=spec_set, window=h),
-                           needs=okeys, label=f"{name} (H={h}): validation evaluation")
+                self._evaluate(vk, vd, s, name, ok_runs, rollouts=sc.val_rollouts,
+                               seed=cfg.seed + VALIDATION_SEED_OFFSET, spec_set=spec_set, window=h, needs=okeys,
+                               label=f"{name} (H={h}): validation evaluation")
                 if self.outcomes[vk].ok:
                     vals[h] = vd
             ed = base / "eval" / tag
             ek = f"{s}/eval/{m}{hsfx}"
-            self.stage(ek, self._eval_inputs(s, name, ok_runs, sc.eval_rollouts, cfg.seed, spec_set, h), [ed],
-                       lambda same, ed=ed, ok_runs=ok_runs, h=h, spec_set=spec_set: self.stages.evaluate(
-                           ok_runs, s, ed, method=name, speeds=sc.eval_speeds, rollouts=sc.eval_rollouts,
-                           steps=sc.eval_steps, warmup=sc.eval_warmup, seed=cfg.seed, spec_set=spec_set, window=h),
-                       needs=okeys, label=f"{name}{'' if h is None else f' (H={h})'}: evaluate")
+            self._evaluate(ek, ed, s, name, ok_runs, rollouts=sc.eval_rollouts, seed=cfg.seed, spec_set=spec_set,
+                           window=h, needs=okeys, label=f"{name}{'' if h is None else f' (H={h})'}: evaluate")
             if self.outcomes[ek].ok:
                 evals[h] = ed
         if not evals:
@@ -673,9 +389,6 @@ class Runner:
         return main, list(evals.values()), all_runs
 
     def _train_config(self, reward: str, setting: str, seed: int, horizon: int | None) -> dict[str, Any]:
-        from specloco.train import config as tconfig
-        from specloco.train import preset
-
         sc = self.cfg.scale
         over = dict(sc.train_overrides)
         if self.cfg.train_steps:
@@ -687,7 +400,7 @@ class Runner:
         if horizon is not None:  # STL methods: window statistics follow --signal-window (fit data matches)
             over["signal_window"] = self.cfg.signal_window
         cfg = preset(sc.train_preset, reward=reward, setting=setting, seed=seed, horizon=horizon, **over)
-        return tconfig.to_dict(cfg)
+        return train_config.to_dict(cfg)
 
     def _train(self, run_dir: Path, tcfg: Mapping[str, Any], same_inputs: bool, key: str) -> None:
         log = self.root / "logs" / (key.replace("/", "_") + ".log")
@@ -698,10 +411,9 @@ class Runner:
         if same_inputs and state and state.get("status") == "complete" and rundir.policy_path(run_dir).is_file() \
                 and int(state.get("steps", 0)) >= int(tcfg["num_timesteps"]):
             return  # finished before the previous invocation could record it
-        checkpoints = rundir.list_checkpoints(run_dir)
-        if same_inputs and checkpoints and state is not None:
-            step = checkpoints[-1].step
-            self.manifest.record(key, resumed_from=step)  # kept with the stage, so the report can say so
+        latest = rundir.latest_checkpoint(run_dir, required=False)
+        if same_inputs and latest is not None and state is not None:
+            self.manifest.record(key, resumed_from=latest.step)  # kept with the stage, so the report can say so
             self.stages.train(run_dir, tcfg, resume=True, log=log, command=self.cfg.train_command)
             return
         self.manifest.record(key, resumed_from=None)
@@ -709,26 +421,32 @@ class Runner:
             shutil.rmtree(run_dir)
         self.stages.train(run_dir, tcfg, resume=False, log=log, command=self.cfg.train_command)
 
-    def _eval_inputs(self, s: str, name: str, refs, rollouts: int, seed: int, spec_set: Path | None,
-                     h: int | None) -> dict:
+    def _evaluate(self, key: str, out: Path, s: str, name: str, controllers: Sequence[Path | str], *, rollouts: int,
+                  seed: int, spec_set: Path | None, window: int | None, needs: Sequence[str] = (),
+                  label: str) -> Outcome:
+        """The evaluation stage ``key`` of ``controllers`` (training run directories, pooled, or
+        :data:`ORACLE`) into ``out``."""
         sc = self.cfg.scale
-        pol = []
-        for r in refs:
-            if isinstance(r, Path):
-                pol.append(content_hash(rundir.policy_path(r)))
-            else:
-                from specloco.experts import scripted
+        refs = [c if _is_reference(c) else f"policy:{c}" for c in controllers]
+        return self.stage(key, self._eval_inputs(s, name, controllers, rollouts, seed, spec_set, window), [out],
+                          lambda same: self.stages.evaluate(
+                              refs, s, out, method=name, speeds=sc.eval_speeds, rollouts=rollouts, steps=sc.eval_steps,
+                              warmup=sc.eval_warmup, seed=seed, spec_set=spec_set, window=window),
+                          needs=needs, label=label)
 
-                pol.append({"oracle": content_hash(scripted.PARAMS_PATH)})
+    def _eval_inputs(self, s: str, name: str, controllers: Sequence[Path | str], rollouts: int, seed: int,
+                     spec_set: Path | None, h: int | None) -> dict:
+        sc = self.cfg.scale
+        pol = [{"oracle": content_hash(PARAMS_PATH)} if c == ORACLE
+               else {"distilled": content_hash(rundir.policy_path(distilled_policy(s)))} if _is_reference(c)
+               else content_hash(rundir.policy_path(c)) for c in controllers]
         # the display name is written into metrics.json, so a relabelled method is evaluated again
         return {"setting": s, "method": name, "policies": pol, "speeds": list(sc.eval_speeds), "rollouts": rollouts,
                 "steps": sc.eval_steps, "warmup": sc.eval_warmup, "seed": seed, "window": h,
-                "spec_set": content_hash(spec_set) if spec_set else None, "version": _version()}
+                "spec_set": content_hash(spec_set) if spec_set else None, "version": __version__}
 
     def _select(self, s: str, m: str, name: str, vals: Mapping[int | None, Path]) -> int | None:
         """The H with the best validation score (see the module docstring); writes selection/<m>.json."""
-        from specloco.eval.metrics import EvalResult
-
         scores = {}
         for h, d in vals.items():
             try:
@@ -747,8 +465,6 @@ class Runner:
                             "smaller H",
                "validation_seed": self.cfg.seed + VALIDATION_SEED_OFFSET,
                "scores": {str(h): {k: v for k, v in sc.items() if not k.startswith("_")} for h, sc in scores.items()}}
-        from specloco.eval._io import atomic_write_text
-
         atomic_write_text(self.root / s / "selection" / f"{m}.json", json.dumps(doc, indent=1, allow_nan=True) + "\n")
         pretty = ", ".join(f"H={h}: success {100 * sc['success_rate']:.0f}%, survival {100 * sc['survival_rate']:.0f}%"
                            for h, sc in scores.items())
@@ -756,8 +472,6 @@ class Runner:
         return best
 
     def _report(self, main: list[Path], ablation: list[Path], runs: list[Path]) -> Path | None:
-        from specloco.eval.report import ReportConfig
-
         sc = self.cfg.scale
         out = self.root / "report"
         existing_runs = [r for r in runs if (r / rundir.METRICS_FILE).is_file()]
@@ -786,7 +500,7 @@ class Runner:
                             preset_note=preset_note)
         inputs = {"main": [content_hash(p) for p in main], "ablation": [content_hash(p) for p in ablation],
                   "runs": [content_hash(r / rundir.METRICS_FILE) for r in existing_runs], "notes": notes,
-                  "video": self.cfg.video, "version": _version()}
+                  "video": self.cfg.video, "version": __version__}
         result: dict[str, Path] = {}
 
         def go(same):
@@ -798,8 +512,6 @@ class Runner:
         return result.get("path", out / "report.md")
 
     def _write_summary(self) -> None:
-        from specloco.eval._io import atomic_write_text
-
         lines = ["| stage | status | seconds | reason |", "|:---|:---|---:|:---|"]
         for o in self.outcomes.values():
             reason = (o.reason or "").replace("|", "\\|")
@@ -809,28 +521,18 @@ class Runner:
         atomic_write_text(self.root / "stages.md", "\n".join(lines))
 
 
-def _version() -> str:
-    from specloco import __version__
-
-    return __version__
-
-
 def _source_hash(src: str) -> str | None:
     """Content hash of a spec source: a file's hash, a bundled name's file hash."""
     p = Path(src)
     if p.is_file():
         return content_hash(p)
     try:
-        from specloco.stl import resolve_spec_set_path
-
         return content_hash(resolve_spec_set_path(src))
     except SpeclocoError:
         return None
 
 
 def _spec_horizon(path: Path) -> int:
-    from specloco.stl import load_spec_set
-
     try:
         h = load_spec_set(path).horizon
     except SpeclocoError:
@@ -841,3 +543,8 @@ def _spec_horizon(path: Path) -> int:
 def run_pipeline(config: RunConfig, *, stages: Stages | None = None, console=None) -> tuple[Path | None, list[Outcome]]:
     """Run (or resume) an experiment; see :class:`Runner`."""
     return Runner(config, stages=stages, console=console).run()
+
+
+def _is_reference(controller: Path | str) -> bool:
+    """Whether an evaluated controller is an actor reference (the oracle, a bundled policy), not a run."""
+    return isinstance(controller, str) and (controller == ORACLE or controller.startswith(DISTILLED + ":"))

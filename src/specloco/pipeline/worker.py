@@ -13,8 +13,15 @@ interrupted (a final checkpoint is written by the training stage).
 from __future__ import annotations
 
 import argparse
+import ctypes
 import json
+import os
+import signal
 import sys
+
+from specloco.errors import SpeclocoError
+from specloco.train import config as tconfig
+from specloco.train import resume, train
 
 
 def _die_with_parent() -> None:
@@ -22,10 +29,6 @@ def _die_with_parent() -> None:
     directory that the next invocation resumes. (Done here, not in a preexec_fn: forking a
     multithreaded JAX process to run Python code before exec can deadlock.)"""
     try:
-        import ctypes
-        import os
-        import signal
-
         ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, int(signal.SIGTERM))  # PR_SET_PDEATHSIG
         if os.getppid() == 1:  # the parent died before prctl took effect
             sys.exit(3)
@@ -42,12 +45,7 @@ def main(argv: list[str] | None = None) -> int:
     tr.add_argument("--config", required=True, help="JSON file with TrainConfig fields")
     tr.add_argument("--resume", action="store_true")
     args = ap.parse_args(argv)
-    from specloco.errors import SpeclocoError
-
     try:
-        from specloco.train import config as tconfig
-        from specloco.train import resume, train
-
         with open(args.config, encoding="utf-8") as fh:
             raw = json.load(fh)
         cfg = tconfig.from_dict(raw, where=args.config)

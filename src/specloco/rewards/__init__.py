@@ -1,6 +1,6 @@
-"""Reward sources for the joystick env (see :mod:`specloco.rewards.base` for the interface)."""
+"""Reward sources for the joystick env (the interface they implement: :mod:`specloco.env.reward`)."""
 
-from specloco.rewards.base import RewardError, RewardSource, ZeroReward, check_reward_source
+from specloco.rewards.base import RewardError
 from specloco.rewards.heuristic import HeuristicConfig, HeuristicReward
 
-__all__ = ["HeuristicConfig", "HeuristicReward", "RewardError", "RewardSource", "ZeroReward", "check_reward_source"]
+__all__ = ["HeuristicConfig", "HeuristicReward", "RewardError"]

@@ -11,7 +11,12 @@ import dataclasses
 from collections.abc import Mapping
 from typing import Any
 
+from specloco._overrides import coerce, kind_of
 from specloco.rewards.base import RewardError
+from specloco.rewards.code import load_code_reward
+from specloco.rewards.heuristic import HeuristicConfig, HeuristicReward
+from specloco.rewards.stl import STLReward, STLRewardConfig
+from specloco.stl import load_spec_set
 
 
 def _kind(ref: str) -> tuple[str, str]:
@@ -22,26 +27,6 @@ def _kind(ref: str) -> tuple[str, str]:
     if sep and kind in ("stl", "code") and target:
         return kind, target
     raise RewardError(f"unknown reward {ref!r}; use 'heuristic', 'stl:<spec set name or path>' or 'code:<file.py>'")
-
-
-def _coerce(key: str, value: Any, default: Any) -> Any:
-    if isinstance(default, bool):
-        if not isinstance(value, bool):
-            raise RewardError(f"reward option {key}: expects true/false, got {value!r}")
-        return value
-    if isinstance(default, (int, float)):
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise RewardError(f"reward option {key}: expects a number, got {value!r}")
-        if isinstance(default, int) and not float(value).is_integer():
-            raise RewardError(f"reward option {key}: expects an integer, got {value!r}")
-        return type(default)(value)
-    if isinstance(default, tuple):
-        if not isinstance(value, (list, tuple)) or len(value) != len(default):
-            raise RewardError(f"reward option {key}: expects a list of {len(default)} values, got {value!r}")
-        return tuple(_coerce(key, v, d) for v, d in zip(value, default))
-    if isinstance(default, str) and not isinstance(value, str):
-        raise RewardError(f"reward option {key}: expects text, got {value!r}")
-    return value
 
 
 def apply_overrides(config: Any, overrides: Mapping[str, Any], where: str = "reward") -> Any:
@@ -64,9 +49,10 @@ def apply_overrides(config: Any, overrides: Mapping[str, Any], where: str = "rew
                 raise RewardError(f"{where}: reward option {head!r} is not a mapping, so {key!r} has no meaning")
             if sub not in current:
                 raise RewardError(f"{where}: reward option {key!r}: {sub!r} is not one of {', '.join(current)}")
-            changes[head] = {**current, sub: _coerce(key, value, current[sub])}
+            changes[head] = {**current, sub: coerce(value, kind_of(current[sub]), f"reward option {key}",
+                                                    error=RewardError)}
         else:
-            changes[head] = _coerce(key, value, current) if current is not None else value
+            changes[head] = coerce(value, kind_of(current), f"reward option {key}", error=RewardError)
     return dataclasses.replace(config, **changes)
 
 
@@ -75,12 +61,8 @@ def reward_config(ref: str, overrides: Mapping[str, Any] | None = None, *, horiz
     kind, _ = _kind(ref)
     overrides = dict(overrides or {})
     if kind == "heuristic":
-        from specloco.rewards.heuristic import HeuristicConfig
-
         return apply_overrides(HeuristicConfig(), overrides, f"reward {ref!r}")
     if kind == "stl":
-        from specloco.rewards.stl import STLRewardConfig
-
         config = apply_overrides(STLRewardConfig(), overrides, f"reward {ref!r}")
         return config if horizon is None else dataclasses.replace(config, horizon=horizon)
     if overrides:
@@ -115,14 +97,7 @@ def make_reward(ref: str, setting: str, *, horizon: int | None = None, overrides
     kind, target = _kind(ref)
     config = reward_config(ref, overrides, horizon=horizon)
     if kind == "heuristic":
-        from specloco.rewards.heuristic import HeuristicReward
-
         return HeuristicReward(config)
     if kind == "stl":
-        from specloco.rewards.stl import STLReward
-        from specloco.stl import load_spec_set
-
         return STLReward(load_spec_set(target), config, setting=setting)
-    from specloco.rewards.code import load_code_reward
-
     return load_code_reward(target)

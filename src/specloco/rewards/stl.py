@@ -36,8 +36,9 @@ from typing import Any
 
 import jax.numpy as jnp
 
+from specloco.catalog import SIGNALS
 from specloco.rewards.base import RewardError
-from specloco.stl import Semantics, SpecSet, compile_spec, validate_spec_set
+from specloco.stl import Semantics, SpecSet, compile_spec, normalize_setting, validate_spec_set
 from specloco.vocab import DEFAULT_HORIZON, GAITS, GROUPS
 
 _LOG_CLIP = 1e3
@@ -103,19 +104,15 @@ class STLReward:
             spec_set: a fitted spec set (every active spec's parameters have values).
             config: reward configuration.
             setting: the training setting ("ga"/"mg"); must match the spec set's.
-            signal_shapes: name -> shape of the env's signals (default: the signal registry).
+            signal_shapes: name -> shape of the env's signals (default: the signal catalogue).
 
         Raises:
             UnknownSignalError, UnboundParameterError, WindowError, SpecSetError, RewardError.
         """
         self.config = config = config or STLRewardConfig()
         if signal_shapes is None:
-            from specloco.env.signals import SIGNALS
-
             signal_shapes = {name: tuple(sig.shape) for name, sig in SIGNALS.items()}
         if setting is not None:
-            from specloco.stl import normalize_setting
-
             if normalize_setting(setting) != spec_set.setting:
                 raise RewardError(
                     f"spec set {spec_set.name!r} is for setting {spec_set.setting!r}, "

@@ -86,6 +86,10 @@ FOOT_RADIUS: float = 0.0175
 FOOT_FRICTION: tuple[float, float, float] = (0.8, 0.02, 0.01)
 FLOOR_FRICTION: tuple[float, float, float] = (1.0, 0.005, 0.0001)
 
+# --- physics ---
+GRAVITY: float = 9.81
+"""Gravitational acceleration, m/s² (the model's ``opt.gravity`` magnitude)."""
+
 # --- timing ---
 SIM_DT: float = 0.004
 CTRL_DT: float = 0.02

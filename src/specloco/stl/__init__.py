@@ -7,7 +7,16 @@ Public API::
     c = stl.compile_formula(f, signals=["vx", "vx_cmd"], horizon=10, semantics="softmin:5")
     rho = c.robustness({"vx": vx, "vx_cmd": cmd}, {"eps": 0.2})      # [..., T]
     state = c.init((num_envs,)); state, rho_t = c.update(state, signals_t, params, reset)
+
+Parsing, printing and spec sets need no JAX (the LLM stage and the catalogue's users import them
+without it); the JAX evaluator (:mod:`specloco.stl.robustness`, :mod:`specloco.stl.semantics`) loads
+on first use of one of its names here.
 """
+
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING, Any
 
 from specloco.stl.ast import names_in, variables_in, window_symbols
 from specloco.stl.errors import (
@@ -21,8 +30,6 @@ from specloco.stl.errors import (
 )
 from specloco.stl.parse import parse_formula
 from specloco.stl.printer import format_formula, format_node
-from specloco.stl.robustness import CompiledFormula, MonitorState, compile_formula, lookback, resolve_windows
-from specloco.stl.semantics import Semantics
 from specloco.stl.specset import (
     GROUPS,
     MODES,
@@ -52,18 +59,24 @@ Precedence, loosest first: ->, or, and, not/G/F, comparisons, + -, * /, unary -.
 """
 
 
-def compile_spec(spec: Spec, signals, *, horizon: int | None, semantics="exact", max_window: int = 10_000):
-    """Compile a spec of a spec set: its window symbols come from its fixed parameters and ``horizon``.
+# why lazy: the evaluator imports JAX, which parsing and spec sets must not need
+_EVALUATOR = {
+    "CompiledFormula": "robustness", "MonitorState": "robustness", "compile_formula": "robustness",
+    "compile_spec": "robustness", "lookback": "robustness", "resolve_windows": "robustness",
+    "Semantics": "semantics",
+}
 
-    Raises the engine's typed errors with the spec's name in the message.
-    """
-    formula = spec.ast
-    windows = {s: int(spec.params[s].value) for s in window_symbols(formula) - {"H"} if s in spec.params}
-    compiled = compile_formula(
-        formula, signals, windows=windows, horizon=horizon, semantics=semantics,
-        max_window=max_window, where=f"spec {spec.name!r}",
+if TYPE_CHECKING:
+    from specloco.stl.robustness import (
+        CompiledFormula, MonitorState, compile_formula, compile_spec, lookback, resolve_windows,
     )
-    return compiled
+    from specloco.stl.semantics import Semantics
+
+
+def __getattr__(name: str) -> Any:
+    if name in _EVALUATOR:
+        return getattr(importlib.import_module(f"specloco.stl.{_EVALUATOR[name]}"), name)
+    raise AttributeError(f"module 'specloco.stl' has no attribute {name!r}")
 
 
 __all__ = [

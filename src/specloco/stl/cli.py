@@ -2,28 +2,29 @@
 
 from __future__ import annotations
 
-import argparse
 import csv
 import io
 import math
 import sys
 from pathlib import Path
 
+import jax
 import numpy as np
 
+from specloco._cli import command_group, parse_pairs
+from specloco._io import atomic_write_text
+from specloco.catalog import SIGNALS
 from specloco.stl import ast
 from specloco.stl.errors import SpecError, TraceError, UnboundParameterError
 from specloco.stl.parse import parse_formula
 from specloco.stl.printer import format_formula
-from specloco.stl.robustness import compile_formula
-from specloco._io import atomic_write_text
-from specloco.stl.specset import load_spec_set
+from specloco.stl.robustness import compile_formula, compile_spec
+from specloco.stl.specset import load_spec_set, validate_spec_set
 from specloco.vocab import GROUPS
 
 
 def register(subparsers) -> None:
-    stl = subparsers.add_parser("stl", help="parse, check and evaluate STL formulas and spec sets")
-    sub = stl.add_subparsers(dest="stl_command", metavar="COMMAND")
+    sub = command_group(subparsers, "stl", "parse, check and evaluate STL formulas and spec sets", "stl_command")
 
     check = sub.add_parser("check", help="parse a formula or a spec set and report errors")
     check.add_argument("spec_set", nargs="?", help="spec-set YAML path or bundled name")
@@ -34,12 +35,11 @@ def register(subparsers) -> None:
     rob.add_argument("--formula", action="append", default=[], help="formula (repeatable); columns f0, f1, ...")
     rob.add_argument("--spec-set", help="spec-set YAML path or bundled name; columns named by spec")
     rob.add_argument("--trace", required=True, help="CSV: one row per control step, one column per signal")
-    rob.add_argument("--param", action="append", default=[], metavar="NAME=VALUE", help="parameter value")
+    rob.add_argument("--param", action="append", default=[], metavar="NAME=NUMBER", help="parameter value")
     rob.add_argument("--horizon", type=int, default=None, help="value of the window symbol H")
     rob.add_argument("--semantics", default="exact", help="exact | softmin:BETA | lse:TEMP (default exact)")
     rob.add_argument("--out", help="output CSV (default: standard output)")
     rob.set_defaults(func=_robustness)
-    stl.set_defaults(func=lambda args: (stl.print_help(), 2)[1])
 
 
 def _check(args) -> int:
@@ -51,14 +51,7 @@ def _check(args) -> int:
         print(f"ok: {format_formula(f)}  (identifiers: {', '.join(names) or 'none'})")
         return 0
     spec_set = load_spec_set(args.spec_set)
-    try:
-        from specloco.env.signals import SIGNALS
-    except ImportError:
-        SIGNALS = None
-    if SIGNALS is not None:
-        from specloco.stl.specset import validate_spec_set
-
-        validate_spec_set(spec_set, SIGNALS)
+    validate_spec_set(spec_set, SIGNALS)
     groups = {g: sum(s.group == g for s in spec_set.specs) for g in GROUPS}
     fitted = sum(all(r.value is not None for r in s.params.values()) for s in spec_set.specs)
     print(
@@ -99,26 +92,11 @@ def read_trace_csv(path: str) -> dict[str, np.ndarray]:
     return {h: data[:, j] for j, h in enumerate(header)}
 
 
-def _parse_params(items: list[str]) -> dict[str, float]:
-    out = {}
-    for item in items:
-        name, sep, value = item.partition("=")
-        if not sep or not name.strip():
-            raise SpecError(f"--param {item!r}: expected NAME=VALUE")
-        try:
-            out[name.strip()] = float(value)
-        except ValueError:
-            raise SpecError(f"--param {item!r}: {value!r} is not a number") from None
-    return out
-
-
 def _robustness(args) -> int:
-    import jax
-
     if bool(args.formula) == bool(args.spec_set):
         raise SpecError("give --formula (one or more) or --spec-set, not both and not neither")
     trace = read_trace_csv(args.trace)
-    params = _parse_params(args.param)
+    params = parse_pairs(args.param, "--param", error=SpecError, what="NAME=NUMBER", value=float)
     columns: list[tuple[str, object, dict]] = []
     if args.formula:
         for i, text in enumerate(args.formula):
@@ -131,8 +109,6 @@ def _robustness(args) -> int:
                 raise UnboundParameterError(missing, where=f"formula f{i} (not a column of {args.trace}; pass --param)")
             columns.append((f"f{i}", c, params))
     else:
-        from specloco.stl import compile_spec
-
         spec_set = load_spec_set(args.spec_set)
         horizon = args.horizon if args.horizon is not None else spec_set.horizon
         for spec in spec_set.specs:

@@ -14,6 +14,7 @@ from lark import Token, Transformer, v_args
 
 from specloco.stl import ast
 from specloco.stl.errors import SpecSyntaxError, WindowError
+from specloco.stl.printer import format_node
 
 MAX_FORMULA_CHARS = 100_000
 MAX_NESTING = 200
@@ -36,8 +37,6 @@ class _KindError(Exception):
 
 
 def _describe(node) -> str:
-    from specloco.stl.printer import format_node
-
     text = format_node(node)
     return text if len(text) <= 40 else text[:37] + "..."
 

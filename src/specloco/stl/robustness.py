@@ -30,7 +30,9 @@ import numpy as np
 from specloco.stl import ast
 from specloco.stl.errors import SpecError, TraceError, UnboundParameterError, WindowError
 from specloco.stl.parse import parse_formula
+from specloco.stl.printer import format_formula
 from specloco.stl.semantics import Semantics
+from specloco.stl.specset import Spec
 
 DEFAULT_MAX_WINDOW = 10_000
 
@@ -453,8 +455,6 @@ def _sliding_min_doubling(x, lo: int, width: int):
 
 
 def _short(f: ast.Formula) -> str:
-    from specloco.stl.printer import format_formula
-
     text = format_formula(f)
     return text if len(text) <= 60 else text[:57] + "..."
 
@@ -500,3 +500,17 @@ def compile_formula(
     used = {n: tuple(shapes[n]) for n in sorted(names) if n in shapes}
     params = tuple(sorted(names - set(shapes)))
     return CompiledFormula(resolved, used, params, Semantics.parse(semantics), total)
+
+
+def compile_spec(spec: Spec, signals, *, horizon: int | None, semantics="exact", max_window: int = 10_000):
+    """Compile a spec of a spec set: its window symbols come from its fixed parameters and ``horizon``.
+
+    Raises the engine's typed errors with the spec's name in the message.
+    """
+    formula = spec.ast
+    windows = {s: int(spec.params[s].value) for s in ast.window_symbols(formula) - {"H"} if s in spec.params}
+    compiled = compile_formula(
+        formula, signals, windows=windows, horizon=horizon, semantics=semantics,
+        max_window=max_window, where=f"spec {spec.name!r}",
+    )
+    return compiled

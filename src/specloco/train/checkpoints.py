@@ -31,8 +31,12 @@ from typing import Any
 import jax
 import jax.numpy as jnp
 import numpy as np
+from brax.training import checkpoint as brax_checkpoint
+from flax import serialization
+from flax.training import orbax_utils
+from orbax import checkpoint as ocp
 
-from specloco._io import atomic_write_bytes, atomic_write_text
+from specloco._io import atomic_write_bytes, atomic_write_text, default_mode
 from specloco.train.config import RunDirError
 from specloco.train.rundir import (  # noqa: F401  (list_checkpoints, latest_checkpoint re-exported)
     CHECKPOINT_META, CHECKPOINT_PARAMS, Checkpoint, checkpoint_path, latest_checkpoint, list_checkpoints,
@@ -76,20 +80,11 @@ def to_device(params: Any) -> Any:
 # checkpoints
 
 
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
 def save_checkpoint(run_dir: Path, step: int, params: Any, meta: dict[str, Any]) -> Checkpoint:
     """Write ``params`` (brax's (normalizer, policy, value)) at global env step ``step``.
 
     An existing checkpoint of the same step is replaced. ``meta`` gets ``step`` and ``time`` added.
     """
-    from flax.training import orbax_utils
-    from orbax import checkpoint as ocp
-
     folder = checkpoint_path(run_dir, step)
     root = folder.parent
     root.mkdir(parents=True, exist_ok=True)
@@ -97,7 +92,7 @@ def save_checkpoint(run_dir: Path, step: int, params: Any, meta: dict[str, Any])
     # orbax's writer threads run) never leaves a half checkpoint, nor collides with the next save.
     tmp = Path(tempfile.mkdtemp(dir=root, prefix=f".{folder.name}.", suffix=".tmp"))
     try:
-        os.chmod(tmp, 0o777 & ~_umask())
+        os.chmod(tmp, default_mode(directory=True))
         host = to_host(params)
         ocp.PyTreeCheckpointer().save(tmp / CHECKPOINT_PARAMS, host, save_args=orbax_utils.save_args_from_target(host))
         meta = {"format": "specloco-checkpoint", "version": FORMAT_VERSION, **meta, "step": int(step),
@@ -118,8 +113,6 @@ def save_checkpoint(run_dir: Path, step: int, params: Any, meta: dict[str, Any])
 
 def load_checkpoint_params(ckpt: Checkpoint | Path) -> Any:
     """(normalizer, policy, value) parameters of a checkpoint, as numpy arrays."""
-    from brax.training import checkpoint as brax_checkpoint
-
     path = ckpt.params_path if isinstance(ckpt, Checkpoint) else Path(ckpt)
     try:
         params = brax_checkpoint.load(path)
@@ -134,8 +127,6 @@ def load_checkpoint_params(ckpt: Checkpoint | Path) -> Any:
 
 def save_policy_file(path: Path, params: Any, meta: dict[str, Any]) -> Path:
     """Write the normaliser and policy parameters (``params[0]``, ``params[1]``) and ``meta`` atomically."""
-    from flax import serialization
-
     state = serialization.to_state_dict((to_host(params[0]), to_host(params[1])))
     doc = {"format": POLICY_FORMAT, "version": FORMAT_VERSION, "meta": json.loads(json.dumps(meta, default=_json_default)),
            "params": state}
@@ -149,8 +140,6 @@ def read_policy_file(path: Path) -> tuple[dict[str, Any], dict[str, Any]]:
     Raises:
       RunDirError: unreadable or not a specloco policy file.
     """
-    from flax import serialization
-
     path = Path(path)
     try:
         doc = serialization.msgpack_restore(path.read_bytes())

@@ -9,7 +9,10 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from specloco.train.config import TrainConfigError, normalize_setting
+from specloco._cli import ConfigFlags, Flag, add_command, parse_pairs, yaml_value
+from specloco.train.config import TrainConfig, TrainConfigError, normalize_setting, to_dict
+from specloco.train.presets import PRESETS, preset
+from specloco.vocab import parse_signal_window
 
 _EPILOG = """\
 examples:
@@ -17,6 +20,7 @@ examples:
   specloco train --reward stl:human-mg-fitted --setting mg --preset smoke --horizon 30 --out runs/stl
   specloco train --reward stl:human-mg-fitted --reward-set termination_penalty=2 --reward-set weights.pattern=0.5 ...
   specloco train --reward code:my_reward.py --setting ga --preset paper --steps 100000000 --out runs/t2r
+  specloco train --init runs/distilled --reward stl:human-mg-fitted --set learning_rate=1e-4 --out runs/ft
   specloco train --resume runs/heur --steps 40000          # continue to 40 000 env steps
   specloco train --preset paper --out runs/x --dry-run      # print the resolved config only
 
@@ -26,22 +30,30 @@ continues from the last one with the step counter intact.
 """
 
 
+_FLAGS = ConfigFlags(TrainConfig, {
+    "reward": "heuristic | stl:<spec set name or path> | code:<reward.py>",
+    "setting": Flag("mg (gait-aware) | ga (gait-agnostic)", parse=normalize_setting),
+    "num_timesteps": Flag("total env-step budget (brax rounds up to whole epochs)", flag="--steps"),
+    "num_envs": Flag("parallel training envs (must divide batch_size*num_minibatches)", flag="--envs"),
+    "seed": "PRNG seed",
+    "horizon": "STL robustness horizon H (default: the spec set's)",
+    "eval_every": "env steps between evaluations/checkpoints",
+    "signal_window": Flag("W of the window statistics (duty factor, flight share, sync errors): fixed (20), tied "
+                          "(H + 1, follows --horizon) or N steps; fit the spec set on data collected with the same W",
+                          metavar="fixed|tied|N", parse=parse_signal_window),
+    "init": Flag("start from this run's policy (a specloco distill or train run directory, a checkpoint "
+                 "folder or a policy file) instead of fresh parameters", metavar="RUN_DIR"),
+}, error=TrainConfigError, presets=PRESETS)
+
+
 def register(subparsers) -> None:
-    p = subparsers.add_parser(
-        "train", help="train a policy with brax PPO (heuristic | stl:SPECSET | code:REWARD.py reward)",
-        description="Train a joystick policy with brax PPO and write a run directory.",
-        epilog=_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--reward", default=None, help="heuristic (default) | stl:<spec set name or path> | code:<reward.py>")
-    p.add_argument("--setting", default=None, help="mg (gait-aware, default) | ga (gait-agnostic)")
-    p.add_argument("--preset", default=None, help="smoke (CPU, default) | paper (GPU, the paper's PPO settings)")
-    p.add_argument("--steps", type=int, default=None, help="total env-step budget (brax rounds up to whole epochs)")
-    p.add_argument("--envs", type=int, default=None, help="parallel training envs (must divide batch_size*num_minibatches)")
-    p.add_argument("--seed", type=int, default=None, help="PRNG seed (default 0)")
-    p.add_argument("--horizon", type=int, default=None, help="STL robustness horizon H (default: the spec set's)")
-    p.add_argument("--eval-every", type=int, default=None, help="env steps between evaluations/checkpoints")
-    p.add_argument("--signal-window", default=None, metavar="fixed|tied|N",
-                   help="W of the window statistics (duty factor, flight share, sync errors): fixed (20, default), "
-                        "tied (H + 1, follows --horizon) or N steps; fit the spec set on data collected with the same W")
+    p = add_command(subparsers, "train", _train,
+                    "train a policy with brax PPO (heuristic | stl:SPECSET | code:REWARD.py reward)",
+                    epilog=_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    _FLAGS.add_to(p, "reward", "setting")
+    p.add_argument("--preset", default=None,
+                   help=f"smoke (CPU) | paper (GPU, the paper's PPO settings) (default {TrainConfig.preset})")
+    _FLAGS.add_to(p, "num_timesteps", "num_envs", "seed", "horizon", "eval_every", "signal_window", "init")
     p.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
                    help="any training-config field, e.g. --set learning_rate=1e-4 (VALUE is YAML; repeatable)")
     p.add_argument("--reward-set", action="append", default=[], metavar="KEY=VALUE",
@@ -55,28 +67,6 @@ def register(subparsers) -> None:
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--dry-run", action="store_true", help="print the resolved config and exit")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
-    p.set_defaults(func=_train)
-
-
-def _parse_pairs(items: list[str], flag: str) -> dict[str, Any]:
-    import yaml
-
-    out = {}
-    for item in items:
-        key, sep, value = item.partition("=")
-        if not sep or not key.strip():
-            raise TrainConfigError(f"{flag} expects KEY=VALUE, got {item!r}")
-        try:
-            parsed = yaml.safe_load(value)
-        except yaml.YAMLError:
-            parsed = value
-        if isinstance(parsed, str):  # YAML 1.1 reads 1e-4 as text
-            try:
-                parsed = float(parsed)
-            except ValueError:
-                pass
-        out[key.strip()] = parsed
-    return out
 
 
 def _use_compile_cache() -> None:
@@ -88,28 +78,13 @@ def _use_compile_cache() -> None:
 
 
 def _overrides(args: argparse.Namespace) -> dict[str, Any]:
-    ov: dict[str, Any] = {}
-    if args.reward is not None:
-        ov["reward"] = args.reward
-    if args.setting is not None:
-        ov["setting"] = normalize_setting(args.setting)
-    if args.steps is not None:
-        ov["num_timesteps"] = args.steps
-    if args.envs is not None:
-        ov["num_envs"] = args.envs
-    if args.seed is not None:
-        ov["seed"] = args.seed
-    if args.horizon is not None:
-        ov["horizon"] = args.horizon
-    if args.eval_every is not None:
-        ov["eval_every"] = args.eval_every
-    if args.signal_window is not None:
-        ov["signal_window"] = int(args.signal_window) if args.signal_window.isdigit() else args.signal_window
-    ov.update(_parse_pairs(args.set, "--set"))
-    env = _parse_pairs(args.env_set, "--env-set")
+    """The TrainConfig fields the command line changes (the preset holds the others)."""
+    ov = _FLAGS.values(args)
+    ov.update(_pairs(args.set, "--set"))
+    env = _pairs(args.env_set, "--env-set")
     if env:
         ov["env_overrides"] = {**ov.get("env_overrides", {}), **env}
-    rew = _parse_pairs(args.reward_set, "--reward-set")
+    rew = _pairs(args.reward_set, "--reward-set")
     if rew:
         ov["reward_overrides"] = {**ov.get("reward_overrides", {}), **rew}
     for k in ("policy_hidden_layer_sizes", "value_hidden_layer_sizes"):
@@ -118,10 +93,12 @@ def _overrides(args: argparse.Namespace) -> dict[str, Any]:
     return ov
 
 
-def _train(args: argparse.Namespace) -> int:
-    from specloco.train import config as C
-    from specloco.train.presets import preset
+def _pairs(items: list[str], flag: str) -> dict[str, Any]:
+    return parse_pairs(items, flag, error=TrainConfigError, value=yaml_value)
 
+
+def _train(args: argparse.Namespace) -> int:
+    """Train a joystick policy with brax PPO and write a run directory."""
     ov = _overrides(args)
     if args.resume:
         from specloco.train.ppo import resume
@@ -144,7 +121,7 @@ def _train(args: argparse.Namespace) -> int:
     else:
         if not args.out:
             raise TrainConfigError("--out RUN_DIR is required (or --resume RUN_DIR to continue a run)")
-        cfg = preset(args.preset or "smoke", **ov)
+        cfg = preset(args.preset or TrainConfig.preset, **ov)
         if args.dry_run:
             _print_resolved(cfg)
             return 0
@@ -172,10 +149,9 @@ def _train(args: argparse.Namespace) -> int:
 
 def _print_resolved(cfg) -> None:
     """``--dry-run``: the training config and the reward's resolved config, as ``config.yaml`` records them."""
-    from specloco.train import config as C
     from specloco.train.ppo import reward_record
 
-    print(json.dumps({"train": C.to_dict(cfg), "reward": reward_record(cfg)}, indent=2))
+    print(json.dumps({"train": to_dict(cfg), "reward": reward_record(cfg)}, indent=2))
 
 
 def _fmt(v) -> str:

@@ -10,11 +10,13 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import typing
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
 from specloco import vocab
+from specloco._overrides import coerce
 from specloco.errors import SpeclocoError
 
 
@@ -98,6 +100,10 @@ class TrainConfig:
       env_overrides: dotted-key overrides of the env config, e.g. ``{"noise.obs": 0.001}``.
       model_path: MJCF to load instead of the bundled Barkour vB model.
       max_devices_per_host: cap on the local devices used (None: all).
+      init: a run directory, checkpoint folder or policy file whose observation normaliser and policy
+        (and value network, from a checkpoint of this run's value sizes) start the run instead of fresh
+        parameters, e.g. a ``specloco distill`` run. Its network and env interface must match
+        (:mod:`specloco.train.init`). None: fresh parameters.
     """
 
     reward: str = "heuristic"
@@ -134,6 +140,7 @@ class TrainConfig:
     env_overrides: Mapping[str, Any] = field(default_factory=dict)
     model_path: str | None = None
     max_devices_per_host: int | None = None
+    init: str | None = None
 
     @property
     def steps_per_batch(self) -> int:
@@ -228,49 +235,15 @@ def from_dict(raw: Mapping[str, Any], where: str = "training config") -> TrainCo
     unknown = sorted(set(raw) - set(fields))
     if unknown:
         raise TrainConfigError(f"{where}: unknown field(s) {unknown}; valid: {', '.join(fields)}")
-    defaults = TrainConfig()
-    kwargs: dict[str, Any] = {}
-    for name, value in raw.items():
-        kwargs[name] = _coerce(name, value, getattr(defaults, name), where)
-    cfg = TrainConfig(**kwargs)
+    cfg = TrainConfig(**{name: _field(name, value, where) for name, value in raw.items()})
     validate(cfg)
     return cfg
 
 
-_OPTIONAL = {"max_grad_norm", "horizon", "curriculum_stage_steps", "model_path", "max_devices_per_host"}
+_KINDS: dict[str, Any] = typing.get_type_hints(TrainConfig)
 
 
-def _coerce(name: str, value: Any, default: Any, where: str) -> Any:
-    if value is None:
-        if name in _OPTIONAL:
-            return None
-        raise TrainConfigError(f"{where}: field {name!r} may not be null")
-    if name == "signal_window":
-        if isinstance(value, bool) or not isinstance(value, (str, int)):
-            raise TrainConfigError(f"{where}: field 'signal_window' expects 'fixed', 'tied' or an integer, got {value!r}")
-        return int(value) if isinstance(value, str) and value.isdigit() else value
-    if name in ("policy_hidden_layer_sizes", "value_hidden_layer_sizes"):
-        if not isinstance(value, (list, tuple)):
-            raise TrainConfigError(f"{where}: field {name!r} expects a list of widths, got {value!r}")
-        return tuple(value)
-    if name in ("env_overrides", "reward_overrides"):
-        if not isinstance(value, Mapping):
-            raise TrainConfigError(f"{where}: field {name!r} expects a mapping, got {value!r}")
-        return dict(value)
-    if isinstance(default, bool):
-        if not isinstance(value, bool):
-            raise TrainConfigError(f"{where}: field {name!r} expects true/false, got {value!r}")
-        return value
-    if name in ("max_grad_norm",) or isinstance(default, float):
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise TrainConfigError(f"{where}: field {name!r} expects a number, got {value!r}")
-        return float(value)
-    if isinstance(default, int) or name in ("horizon", "curriculum_stage_steps", "max_devices_per_host"):
-        if isinstance(value, bool) or not isinstance(value, int):
-            if isinstance(value, float) and value.is_integer():
-                return int(value)
-            raise TrainConfigError(f"{where}: field {name!r} expects an integer, got {value!r}")
-        return value
-    if not isinstance(value, str):
-        raise TrainConfigError(f"{where}: field {name!r} expects text, got {value!r}")
-    return value
+def _field(name: str, value: Any, where: str) -> Any:
+    if name == "signal_window" and isinstance(value, str):
+        value = vocab.parse_signal_window(value)
+    return coerce(value, _KINDS[name], f"{where}: field {name!r}", error=TrainConfigError)

@@ -47,6 +47,7 @@ from specloco.train.checkpoints import load_checkpoint_params, save_checkpoint, 
 from specloco.train.config import (
     RunDirError, TrainConfig, TrainConfigError, TrainError, normalize_setting, resolved_stage_steps, to_dict, validate,
 )
+from specloco.train.init import load_init_params
 from specloco.train.policy import network_meta
 from specloco.train.rundir import (  # noqa: F401  (names re-exported for callers of ppo)
     CHECKPOINT_META, CONFIG_FILE, METRICS_FILE, RUN_FILE, TB_DIR, latest_checkpoint, policy_path, read_config,
@@ -105,7 +106,7 @@ def reward_record(cfg: TrainConfig, reward=None) -> dict[str, Any]:
 
 def window_warning(reward, window: int) -> str | None:
     """A warning when an STL spec set's window statistics were fitted with another W than training uses."""
-    from specloco.env.signals import SIGNALS
+    from specloco.catalog import SIGNALS
     from specloco.rewards.stl import STLReward
 
     if not isinstance(reward, STLReward):
@@ -140,7 +141,9 @@ def make_env(cfg: TrainConfig, step_offset: int = 0, reward=None) -> EnvBundle:
     The env's curriculum counts per-env steps; brax spreads ``num_timesteps`` over ``num_envs``, so a
     stage of ``S`` env steps is ``S // num_envs`` per-env steps (at least 1).
     """
-    from specloco.env.joystick import BarkourJoystick, config_dict, default_config, make_randomization_fn, override_config
+    from specloco.env.config import config_dict, default_config, override_config
+    from specloco.env.joystick import BarkourJoystick
+    from specloco.env.randomize import make_randomization_fn
 
     if reward is None:
         reward = build_reward(cfg)
@@ -367,7 +370,8 @@ class TrainResult:
     wall_s: float
 
 
-def _versions() -> dict[str, str]:
+def package_versions() -> dict[str, str]:
+    """Installed versions of specloco and the packages a run depends on (config.yaml `versions`)."""
     import importlib.metadata as md
 
     out = {}
@@ -387,7 +391,7 @@ def _float(v: Any) -> float | None:
     return float(a.mean()) if a.size else None
 
 
-class _MetricsLog:
+class MetricsLog:
     """metrics.csv (rewritten atomically with the union of columns) and TensorBoard events."""
 
     def __init__(self, run_dir: Path):
@@ -480,7 +484,7 @@ def _run_segment(cfg: TrainConfig, run_dir: Path, bundle: EnvBundle, *, offset: 
                        cfg.value_hidden_layer_sizes, cfg.normalize_observations)
     common_meta = {"segment": segment, "setting": normalize_setting(cfg.setting), "reward": cfg.reward,
                    "reward_name": bundle.reward_name, "network": net, "env_config": bundle.env_config}
-    log = _MetricsLog(run_dir)
+    log = MetricsLog(run_dir)
     bar = _Progress(progress, total=offset + realised_steps(cfg, remaining), start=offset,
                     label=f"train {bundle.reward_name or cfg.reward}")
     latest: dict[str, Any] = {"params": None, "step": offset, "ckpt": None, "metrics": {}}
@@ -560,7 +564,7 @@ def _run_segment(cfg: TrainConfig, run_dir: Path, bundle: EnvBundle, *, offset: 
 
 def _write_config(run_dir: Path, cfg: TrainConfig, bundle_env_config: dict | None, reward_info: dict) -> None:
     write_config(run_dir, {"train": to_dict(cfg), "env": bundle_env_config, "reward": reward_info,
-                           "versions": _versions()})
+                           "versions": package_versions()})
 
 
 def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Callable | None = None,
@@ -590,13 +594,19 @@ def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Ca
     warning = survival_warning(cfg, reward)
     if warning:
         print(f"warning: {warning}", file=sys.stderr)
-    from specloco.env.joystick import default_config
+    from specloco.env.config import default_config
 
     if cfg.curriculum_stage_steps is None:
         stages = len(default_config(normalize_setting(cfg.setting)).curriculum.vx_max_stages)
         cfg = cfg.replace(curriculum_stage_steps=resolved_stage_steps(cfg, stages))
-    run_dir.mkdir(parents=True, exist_ok=True)
     bundle = env_factory(cfg, 0) if env_factory is not None else make_env(cfg, 0, reward=reward)
+    restore = None
+    if cfg.init is not None:  # checked before the run directory exists, so a refused policy leaves nothing
+        norm, policy, value = load_init_params(cfg.init, cfg, bundle.env_config)
+        if value is None:
+            value = initial_params(cfg, bundle.env.observation_size, bundle.env.action_size, cfg.seed)[2]
+        restore = (norm, policy, value)
+    run_dir.mkdir(parents=True, exist_ok=True)
     mismatch = window_warning(reward, bundle.env.config.window) if env_factory is None else None
     if mismatch:
         print(f"warning: {mismatch}", file=sys.stderr)
@@ -606,7 +616,7 @@ def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Ca
     state = {"format": "specloco-run", "version": 1, "status": "running", "steps": 0, "num_timesteps": cfg.num_timesteps,
              "last_checkpoint": None, "segments": [], "compat": compat.active()}
     write_json(run_dir / RUN_FILE, state)
-    return _run_segment(cfg, run_dir, bundle, offset=0, segment=0, restore=None, state=state, progress=progress)
+    return _run_segment(cfg, run_dir, bundle, offset=0, segment=0, restore=restore, state=state, progress=progress)
 
 
 def resume(run_dir: str | Path, *, num_timesteps: int | None = None, out: str | Path | None = None, reward=None,

@@ -92,6 +92,14 @@ def read_config(run_dir: str | os.PathLike, *, required: bool = True) -> dict[st
     return doc
 
 
+def read_train_section(run_dir: str | os.PathLike) -> dict[str, Any]:
+    """The ``train`` section of ``config.yaml`` as written, for provenance (the setting, horizon and
+    reward a policy was trained with): ``{}`` when the file or the section is missing or unreadable.
+    Nothing is validated (:func:`read_run_config` does)."""
+    train = read_config(run_dir, required=False).get("train")
+    return train if isinstance(train, dict) else {}
+
+
 def write_config(run_dir: str | os.PathLike, doc: dict[str, Any]) -> Path:
     """Write the ``config.yaml`` document atomically (keys in the given order)."""
     return atomic_write_text(Path(run_dir) / CONFIG_FILE, yaml.safe_dump(doc, sort_keys=False, width=100))
@@ -172,21 +180,23 @@ def list_checkpoints(run_dir: str | os.PathLike) -> list[Checkpoint]:
     return out
 
 
-def latest_checkpoint(run_dir: str | os.PathLike) -> Checkpoint:
-    """The newest complete checkpoint.
+def latest_checkpoint(run_dir: str | os.PathLike, *, required: bool = True) -> Checkpoint | None:
+    """The newest complete checkpoint (None when there is none and not ``required``).
 
     Raises:
-      RunDirError: the run has none.
+      RunDirError: (``required``) the run has none.
     """
     found = list_checkpoints(run_dir)
-    if not found:
-        raise RunDirError(f"{run_dir}: no complete checkpoint under {CHECKPOINT_DIR}/ (nothing to resume from)")
-    return found[-1]
+    if found:
+        return found[-1]
+    if not required:
+        return None
+    raise RunDirError(f"{run_dir}: no complete checkpoint under {CHECKPOINT_DIR}/ (nothing to resume from)")
 
 
 __all__ = [
     "CHECKPOINT_DIR", "CHECKPOINT_META", "CHECKPOINT_PARAMS", "CONFIG_FILE", "METRICS_FILE", "POLICY_FILE",
     "RUN_FILE", "TB_DIR", "Checkpoint", "RunDirError", "checkpoint_path", "is_checkpoint", "latest_checkpoint",
     "list_checkpoints", "policy_path", "read_config", "read_json", "read_run_config", "read_run_state",
-    "write_config",
+    "read_train_section", "write_config",
 ]

@@ -1,0 +1,64 @@
+"""Bundle a ``specloco distill`` run as the package's distilled policy (``distilled:SETTING``).
+
+Copies the run's policy file, config and metrics into ``src/specloco/experts/distilled/<setting>/``
+and writes ``provenance.json``: the command that re-makes the run, its seed, the env-interface hash
+it was made for (checked when the policy is loaded), and the evaluation given with ``--eval``.
+
+    python scripts/bundle_distilled.py runs/distilled --eval runs/distilled-eval
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+from pathlib import Path
+
+from specloco._io import atomic_write_text
+from specloco.experts.reference import DISTILLED_DIR
+from specloco.train.init import interface_hash
+from specloco.train.rundir import CONFIG_FILE, METRICS_FILE, POLICY_FILE, read_config, read_json
+from specloco.vocab import normalize_setting
+
+
+def command_of(distill: dict) -> str:
+    """The ``specloco distill`` command line that reproduces a run's ``distill`` config."""
+    loop = distill["dagger"]
+    flags = [f"--expert {distill['expert']}", f"--setting {normalize_setting(distill['setting'])}",
+             f"--preset {distill['preset']}", f"--vx-max {distill['vx_max']:g}"]
+    if not distill["domain_randomization"]:
+        flags.append("--no-domain-randomization")
+    flags += [f"--{k.replace('_', '-')} {v:g}" if isinstance(v, float) else f"--{k.replace('_', '-')} {v}"
+              for k, v in loop.items()]
+    return "specloco distill " + " ".join(flags) + " --out RUN_DIR"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("run_dir", type=Path)
+    ap.add_argument("--eval", type=Path, default=None, help="a specloco evaluate directory of the run")
+    args = ap.parse_args()
+    doc = read_config(args.run_dir)
+    setting = normalize_setting(doc["distill"]["setting"])
+    out = DISTILLED_DIR / setting
+    out.mkdir(parents=True, exist_ok=True)
+    for name in (POLICY_FILE, CONFIG_FILE, METRICS_FILE):
+        shutil.copyfile(args.run_dir / name, out / name)
+    provenance = {
+        "command": command_of(doc["distill"]),
+        "seed": doc["distill"]["dagger"]["seed"],
+        "interface_sha256": interface_hash(doc["env"]),
+        "versions": doc.get("versions", {}),
+        "steps": read_json(args.run_dir / "run.json").get("steps"),
+    }
+    if args.eval is not None:
+        metrics = read_json(args.eval / "metrics.json")
+        provenance["evaluation"] = {"protocol": metrics.get("protocol"), "speeds": [
+            {k: s.get(k) for k in ("cmd_vx", "survival_rate", "success_rate", "vx_mean", "cot_mean", "dominant_gait", "gait_match")}
+            for s in metrics.get("speeds", [])]}
+    atomic_write_text(out / "provenance.json", json.dumps(provenance, indent=2) + "\n")
+    print(f"bundled {args.run_dir} as distilled:{setting} in {out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,175 @@
+"""Settings of ``specloco run``: the methods, the scale presets and :class:`RunConfig`.
+
+See :mod:`specloco.pipeline.run` for what the stages do with them.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from specloco.errors import SpeclocoError
+from specloco.vocab import SettingError, resolve_signal_window
+
+
+class PipelineError(SpeclocoError):
+    """Bad ``specloco run`` settings (unknown method, preset, window, spec source)."""
+
+
+ALL_METHODS: tuple[str, ...] = ("heuristic", "human", "gpt55", "qwen", "t2r", "oracle", "distilled")
+STL_METHODS: tuple[str, ...] = ("human", "gpt55", "qwen")
+SOURCE_METHODS: tuple[str, ...] = STL_METHODS + ("t2r",)  # the methods ``--spec METHOD=FILE`` applies to
+BUNDLED_SPECS: dict[str, str] = {"human": "human-{s}", "gpt55": "paper-gpt55-{s}"}
+VALIDATION_SEED_OFFSET = 1000
+
+
+def display_name(method: str, setting: str, *, supplied: bool = False) -> str:
+    """The name of a method's block in the tables, plots and report (the paper's naming).
+
+    ``supplied``: the method's input was given with ``--spec METHOD=FILE``. Only ``t2r`` depends on it:
+    the bundled Text2Reward code was written by hand, not by an LLM, and the label must say so.
+    """
+    s = setting.upper()
+    if method == "t2r":
+        return f"T2R-{s}" if supplied else f"T2R-{s} (hand-written stand-in)"
+    return {"heuristic": "Heuristic", "human": f"Human-{s}", "gpt55": f"GPT-{s}", "qwen": f"Qwen-{s}",
+            "oracle": "Expert Oracle", "distilled": "Distilled experts (bundled policy)"}[method]
+
+
+@dataclasses.dataclass(frozen=True)
+class PipelinePreset:
+    """Scale of every stage.
+
+    Attributes:
+      name: preset name.
+      collect_trajectories, collect_steps: expert trajectories per regime and their length.
+      fit_warmup: steps dropped at the start of each expert trajectory when fitting and filtering.
+      train_preset: the training preset (``specloco.train.PRESETS``).
+      train_overrides: TrainConfig fields changed from that preset.
+      eval_speeds, eval_rollouts, eval_steps, eval_warmup: the test protocol.
+      val_rollouts: rollouts per speed of the validation evaluations (window selection).
+      video_speeds: speeds rendered to video per method in the report.
+    """
+
+    name: str
+    collect_trajectories: int
+    collect_steps: int
+    fit_warmup: int
+    train_preset: str
+    train_overrides: Mapping[str, Any]
+    eval_speeds: tuple[float, ...]
+    eval_rollouts: int
+    eval_steps: int
+    eval_warmup: int
+    val_rollouts: int
+    video_speeds: tuple[float, ...]
+
+
+PRESETS: dict[str, PipelinePreset] = {
+    # CPU, minutes: proves every stage runs end to end; the policies do not learn to walk.
+    "smoke": PipelinePreset(
+        name="smoke", collect_trajectories=4, collect_steps=200, fit_warmup=50, train_preset="smoke",
+        train_overrides={"num_timesteps": 3000, "eval_every": 1500, "run_evals": False},
+        eval_speeds=(0.5, 1.0, 1.9), eval_rollouts=4, eval_steps=200, eval_warmup=50, val_rollouts=2,
+        video_speeds=(1.0,)),
+    # GPU: the paper's protocol (50 x 500 expert steps per regime, 9 speeds x 20 rollouts x 500 steps).
+    "paper": PipelinePreset(
+        name="paper", collect_trajectories=50, collect_steps=500, fit_warmup=50, train_preset="paper",
+        train_overrides={}, eval_speeds=(0.3, 0.5, 0.7, 1.0, 1.3, 1.6, 1.9, 2.0, 2.1), eval_rollouts=20,
+        eval_steps=500, eval_warmup=50, val_rollouts=20, video_speeds=(0.5, 1.3, 1.9)),
+}
+
+
+@dataclasses.dataclass(frozen=True)
+class RunConfig:
+    """Settings of ``specloco run``.
+
+    Attributes:
+      out: the run directory.
+      preset: ``smoke`` or ``paper`` (see :data:`PRESETS`).
+      settings: ``ga`` and/or ``mg``.
+      methods: subset of :data:`ALL_METHODS`, in table order.
+      windows: robustness horizons H to train each STL method with (None: the spec set's own H, else 10).
+      signal_window: W of the window statistics for the STL methods: ``fixed`` (20), ``tied`` (H + 1 for
+        each H: the expert data is collected, fitted and trained with that W) or an integer N.
+      seeds: training seeds per method (seeds ``seed`` .. ``seed + seeds − 1``), pooled in evaluation.
+      seed: base seed (training seeds, evaluation seed; validation uses ``seed + 1000``).
+      specs: method -> source overriding the bundled one: for an STL method a spec-set YAML or a recorded
+        LLM JSON, for ``t2r`` a Text2Reward code file (used for every setting of the run).
+      train_steps, train_envs: override the preset's training budget / env count.
+      speeds, rollouts, eval_steps: override the preset's test protocol.
+      video: render videos in the report.
+      collect_trajectories, collect_steps: override the preset's expert data size.
+      train_command: argv prefix of the training child process (default: this Python running
+        ``specloco.pipeline.worker``); it is called with ``train --run-dir D --config C.json [--resume]``.
+    """
+
+    out: str
+    preset: str = "smoke"
+    settings: tuple[str, ...] = ("mg",)
+    methods: tuple[str, ...] = ALL_METHODS
+    windows: tuple[int, ...] | None = None
+    signal_window: str | int = "fixed"
+    seeds: int = 1
+    seed: int = 0
+    specs: Mapping[str, str] = dataclasses.field(default_factory=dict)
+    train_steps: int | None = None
+    train_envs: int | None = None
+    speeds: tuple[float, ...] | None = None
+    rollouts: int | None = None
+    eval_steps: int | None = None
+    video: bool = True
+    collect_trajectories: int | None = None
+    collect_steps: int | None = None
+    train_command: tuple[str, ...] | None = None
+
+    def __post_init__(self) -> None:
+        if self.preset not in PRESETS:
+            raise PipelineError(f"unknown preset {self.preset!r}; use one of {', '.join(PRESETS)}")
+        try:
+            resolve_signal_window(self.signal_window, 0)
+        except SettingError as err:
+            raise PipelineError(f"--signal-window: {err}") from None
+        if not self.settings or any(s not in ("ga", "mg") for s in self.settings):
+            raise PipelineError(f"--setting must be ga, mg or both, got {','.join(self.settings) or 'nothing'}")
+        bad = [m for m in self.methods if m not in ALL_METHODS]
+        if bad or not self.methods:
+            raise PipelineError(f"unknown method(s) {', '.join(bad) or '(none given)'}; choose from {', '.join(ALL_METHODS)}")
+        if len(set(self.methods)) != len(self.methods):
+            raise PipelineError(f"--methods lists a method twice: {','.join(self.methods)}")
+        if self.windows is not None:
+            if not self.windows or any(isinstance(h, bool) or not isinstance(h, int) or h < 1 for h in self.windows):
+                raise PipelineError(f"--windows must be integers >= 1, got {list(self.windows)}")
+            if len(set(self.windows)) != len(self.windows):
+                raise PipelineError(f"--windows lists a value twice: {list(self.windows)}")
+        if isinstance(self.seeds, bool) or not isinstance(self.seeds, int) or self.seeds < 1:
+            raise PipelineError(f"--seeds must be an integer >= 1, got {self.seeds!r}")
+        for m in self.specs:
+            if m not in SOURCE_METHODS:
+                raise PipelineError(f"--spec {m}=...: only the STL methods ({', '.join(STL_METHODS)}) and t2r take "
+                                    "a source")
+        if "t2r" in self.specs and not Path(self.specs["t2r"]).is_file():
+            raise PipelineError(f"--spec t2r={self.specs['t2r']}: no such file (expected Text2Reward code, .py)")
+        for name in ("train_steps", "train_envs", "rollouts", "eval_steps", "collect_trajectories", "collect_steps"):
+            v = getattr(self, name)
+            if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < 1):
+                raise PipelineError(f"{name} must be an integer >= 1, got {v!r}")
+
+    @property
+    def scale(self) -> PipelinePreset:
+        p = PRESETS[self.preset]
+        return dataclasses.replace(
+            p,
+            collect_trajectories=self.collect_trajectories or p.collect_trajectories,
+            collect_steps=self.collect_steps or p.collect_steps,
+            eval_speeds=tuple(self.speeds) if self.speeds else p.eval_speeds,
+            eval_rollouts=self.rollouts or p.eval_rollouts,
+            eval_steps=self.eval_steps or p.eval_steps,
+        )
+
+    def to_dict(self) -> dict[str, Any]:
+        d = dataclasses.asdict(self)
+        d["scale"] = dataclasses.asdict(self.scale)
+        return d

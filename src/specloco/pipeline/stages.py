@@ -1,0 +1,135 @@
+"""What each stage of ``specloco run`` does (:class:`Stages`); :class:`specloco.pipeline.run.Runner`
+decides whether and in which order the stages run, and tests replace them with fakes to check the
+orchestration alone. Training runs in a child process (:mod:`specloco.pipeline.worker`).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from specloco._io import atomic_write_text
+from specloco.data.collect import CollectConfig, collect
+from specloco.data.dataset import load_dataset
+from specloco.eval import rollout as ro
+from specloco.eval.report import ReportConfig, build_report
+from specloco.experts.reference import resolve_actor
+from specloco.fitting.filtering import FilterConfig, filter_spec_set, render_report
+from specloco.fitting.thresholds import FitConfig, fit_spec_set
+from specloco.llm.importers import import_llm_output, write_import
+from specloco.pipeline.config import PipelineError
+from specloco.stl import load_spec_set, normalize_setting, save_spec_set
+from specloco.vocab import DEFAULT_SIGNAL_WINDOW
+
+
+class Stages:
+    """What each stage does (see the module docstring)."""
+
+    def __init__(self, console=None):
+        self.console = console
+
+    def import_specs(self, source: str, setting: str, out: Path) -> None:
+        """A spec set from a bundled name, a spec-set YAML, or a recorded LLM output (JSON) -> ``out``."""
+        src = Path(source)
+        if src.suffix.lower() == ".json":
+            result = import_llm_output(src, setting, name=out.stem, metadata={"origin": str(src)})
+            yaml_path, _md, _js = write_import(result, out)
+            if yaml_path is None:
+                raise PipelineError(f"{src}: no predicate of the LLM output could be mapped to a spec")
+            return
+        ss = load_spec_set(source)
+        if normalize_setting(ss.setting) != setting:
+            raise PipelineError(f"spec source {source}: a spec set for setting {ss.setting!r}, not {setting!r}")
+        save_spec_set(ss, out)
+
+    def collect(self, setting: str, out: Path, *, trajectories: int, steps: int, seed: int,
+                window: int = DEFAULT_SIGNAL_WINDOW) -> None:
+        collect(CollectConfig(expert="scripted", setting=setting, trajectories=trajectories, steps=steps, seed=seed,
+                              window=window), out, overwrite=True, progress=True)
+
+    def fit(self, spec: Path, data: Path, out: Path, *, horizon: int, warmup: int) -> None:
+        result = fit_spec_set(load_spec_set(spec), load_dataset(data),
+                              FitConfig(horizon=horizon, warmup=warmup, skip_unfittable=True))
+        save_spec_set(result.spec_set, out)
+
+    def filter(self, fitted: Path, data: Path, out: Path, report: Path, *, horizon: int, warmup: int) -> int:
+        """Returns the number of specs kept."""
+        ds = load_dataset(data)
+        result = filter_spec_set(load_spec_set(fitted), ds, FilterConfig(horizon=horizon, warmup=warmup))
+        kept = sum(s.kept for s in result.stats)
+        atomic_write_text(report, render_report(result, ds))
+        save_spec_set(result.spec_set, out)
+        if kept == 0:
+            raise PipelineError(f"the filter dropped every spec of {fitted.name} (see {report}); nothing to train with")
+        return kept
+
+    def train(self, run_dir: Path, train_config: Mapping[str, Any], *, resume: bool, log: Path,
+              command: Sequence[str] | None = None) -> None:
+        """Train (or resume) in a child process; raises PipelineError with the log's tail on failure."""
+        log.parent.mkdir(parents=True, exist_ok=True)
+        cfg_path = run_dir.parent / f".{run_dir.name}.train-config.json"
+        cfg_path.parent.mkdir(parents=True, exist_ok=True)
+        cfg_path.write_text(json.dumps(dict(train_config), indent=1), encoding="utf-8")
+        argv = list(command or (sys.executable, "-m", "specloco.pipeline.worker"))
+        argv += ["train", "--run-dir", str(run_dir), "--config", str(cfg_path)] + (["--resume"] if resume else [])
+        env = dict(os.environ)
+        with open(log, "a", encoding="utf-8") as fh:
+            fh.write(f"\n$ {' '.join(argv)}\n")
+            fh.flush()
+            proc = subprocess.Popen(argv, stdout=fh, stderr=subprocess.STDOUT, env=env)
+            try:
+                code = proc.wait()
+            except KeyboardInterrupt:
+                # Ctrl-C reached the child too (same process group): let it write its final checkpoint.
+                try:
+                    proc.wait(timeout=120)
+                except subprocess.TimeoutExpired:
+                    proc.kill()
+                raise
+            except BaseException:
+                proc.terminate()
+                try:
+                    proc.wait(timeout=30)
+                except subprocess.TimeoutExpired:
+                    proc.kill()
+                raise
+        if code != 0:
+            why = f"killed by signal {-code}" if code < 0 else f"exit code {code}"
+            raise PipelineError(f"training {'(resumed) ' if resume else ''}failed ({why}): {_log_tail(log)} "
+                                f"[log: {log}]")
+
+    def evaluate(self, refs: Sequence[str], setting: str, out: Path, *, method: str, speeds: Sequence[float],
+                 rollouts: int, steps: int, warmup: int, seed: int, spec_set: Path | None, window: int | None) -> None:
+        """Evaluate the actors of ``refs`` (references of :mod:`specloco.experts.reference`, pooled) into ``out``."""
+        config = ro.EvalConfig(setting=setting, speeds=tuple(speeds), rollouts=rollouts, steps=steps, warmup=warmup,
+                               seed=seed, horizon=window)
+        env = ro.make_env(setting)  # cached per setting: compiled rollouts are reused across methods
+        actors = [resolve_actor(r, obs_size=env.observation_size, rollouts=rollouts) for r in refs]
+        run = ro.evaluate(actors, config, method=method, spec_set=spec_set, window=window, env=env, progress=True)
+        tmp = out.with_name(f".{out.name}.partial")
+        if tmp.exists():
+            shutil.rmtree(tmp)
+        ro.write_eval_dir(run, tmp)
+        if out.exists():
+            shutil.rmtree(out)
+        os.replace(tmp, out)
+
+    def report(self, eval_dirs: Sequence[Path], out: Path, *, ablation: Sequence[Path], runs: Sequence[Path],
+               config: ReportConfig) -> Path:
+        return build_report(eval_dirs, out, runs=runs, ablation=ablation, config=config)
+
+
+def _log_tail(log: Path, n: int = 3) -> str:
+    try:
+        lines = [ln.strip() for ln in log.read_text(encoding="utf-8", errors="replace").splitlines() if ln.strip()]
+    except OSError:
+        return "(no log)"
+    lines = [ln for ln in lines if not ln.startswith(("W1", "E1", "I1", "Failed to import", "$ "))]
+    tail = " | ".join(lines[-n:]) if lines else "(empty log)"
+    return tail[-600:]

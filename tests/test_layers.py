@@ -1,0 +1,161 @@
+"""The package's layering: no import cycle between specloco's top-level parts, and the signal
+catalogue and the STL parser/spec sets import without JAX."""
+
+from __future__ import annotations
+
+import ast
+import subprocess
+import sys
+import textwrap
+from collections import defaultdict
+from pathlib import Path
+
+import specloco
+
+SRC = Path(specloco.__file__).resolve().parent
+ROOT = "specloco"
+
+
+def _module_name(path: Path) -> str:
+    parts = list(path.relative_to(SRC.parent).with_suffix("").parts)
+    if parts[-1] == "__init__":
+        parts.pop()
+    return ".".join(parts)
+
+
+def _part(module: str) -> str:
+    """The top-level part a module belongs to: ``specloco.env.joystick`` -> ``env``; the package's own
+    ``__init__`` is ``specloco``."""
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 else ROOT
+
+
+def _targets(node: ast.AST, module: str, is_package: bool) -> list[str]:
+    """Absolute specloco modules named by one import statement (relative imports resolved)."""
+    if isinstance(node, ast.Import):
+        return [a.name for a in node.names if a.name.split(".")[0] == ROOT]
+    assert isinstance(node, ast.ImportFrom)
+    base = node.module or ""
+    if node.level:
+        package = module.split(".") if is_package else module.split(".")[:-1]
+        anchor = package[: len(package) - (node.level - 1)]
+        base = ".".join(anchor + ([base] if base else []))
+    if base.split(".")[0] != ROOT:
+        return []
+    # ``from specloco import env`` names a part; ``from specloco import __version__`` the package itself
+    return [f"{base}.{a.name}" for a in node.names] if base == ROOT else [base]
+
+
+def import_graph() -> dict[str, dict[str, list[str]]]:
+    """part -> imported part -> ``file:line`` of every import statement making that edge (any nesting
+    level: module top, functions, ``TYPE_CHECKING`` blocks)."""
+    parts = {p.stem if p.is_file() else p.name for p in SRC.iterdir()
+             if (p.suffix == ".py" or (p / "__init__.py").is_file()) and p.name != "__init__.py"}
+    graph: dict[str, dict[str, list[str]]] = defaultdict(lambda: defaultdict(list))
+    for path in sorted(SRC.rglob("*.py")):
+        module = _module_name(path)
+        src_part = _part(module)
+        tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
+        for node in ast.walk(tree):
+            if not isinstance(node, (ast.Import, ast.ImportFrom)):
+                continue
+            for target in _targets(node, module, path.name == "__init__.py"):
+                dst = _part(target)
+                if target.count(".") == 1 and dst not in parts:
+                    dst = ROOT  # a name defined in specloco/__init__.py
+                if dst != src_part:
+                    graph[src_part][dst].append(f"{path.relative_to(SRC.parent)}:{node.lineno}")
+    return graph
+
+
+def find_cycle(graph: dict[str, dict[str, list[str]]], within: set[str] | None = None) -> list[str] | None:
+    """One cycle ``[a, b, ..., a]`` of the graph (restricted to the nodes ``within``), or None."""
+    nodes = set(graph) | {m for ms in graph.values() for m in ms}
+    nodes = nodes if within is None else nodes & within
+    state: dict[str, int] = {}
+    stack: list[str] = []
+
+    def visit(n: str) -> list[str] | None:
+        state[n] = 1
+        stack.append(n)
+        for m in sorted(set(graph.get(n, {})) & nodes):
+            if state.get(m) == 1:
+                return stack[stack.index(m):] + [m]
+            if m not in state:
+                found = visit(m)
+                if found:
+                    return found
+        stack.pop()
+        state[n] = 2
+        return None
+
+    for n in sorted(nodes):
+        if n not in state:
+            found = visit(n)
+            if found:
+                return found
+    return None
+
+
+def tangles(graph: dict[str, dict[str, list[str]]]) -> list[set[str]]:
+    """The groups of parts that import each other (strongly connected components of 2 or more)."""
+    nodes = sorted(set(graph) | {m for ms in graph.values() for m in ms})
+    reach = {n: _reachable(graph, n) for n in nodes}
+    groups: list[set[str]] = []
+    for n in nodes:
+        group = {m for m in reach[n] if n in reach[m]} | {n}
+        if len(group) > 1 and group not in groups:
+            groups.append(group)
+    return groups
+
+
+def _reachable(graph: dict[str, dict[str, list[str]]], start: str) -> set[str]:
+    seen: set[str] = set()
+    todo = [start]
+    while todo:
+        for m in graph.get(todo.pop(), {}):
+            if m not in seen:
+                seen.add(m)
+                todo.append(m)
+    return seen
+
+
+def test_cycle_finder_and_relative_imports():
+    g = {"a": {"b": ["x"]}, "b": {"c": ["y"]}, "c": {"a": ["z"]}, "d": {"a": ["w"]}}
+    assert find_cycle(g) == ["a", "b", "c", "a"]
+    assert tangles(g) == [{"a", "b", "c"}]
+    assert find_cycle({"a": {"b": ["x"]}, "b": {}}) is None and tangles({"a": {"b": ["x"]}}) == []
+    rel = ast.parse("from ..stl import ast\nfrom . import gaits\nfrom .. import vocab").body
+    assert _targets(rel[0], "specloco.env.joystick", False) == ["specloco.stl"]
+    assert _targets(rel[1], "specloco.env", True) == ["specloco.env"]
+    assert _targets(rel[2], "specloco.env.joystick", False) == ["specloco.vocab"]
+
+
+def test_no_import_cycle_between_parts():
+    graph = import_graph()
+    assert graph, "no specloco imports found: the walker is broken"
+    report = []
+    for group in tangles(graph):
+        cycle = find_cycle(graph, group)
+        edges = "\n".join(f"    {a} -> {b}: {', '.join(graph[a][b][:3])}" for a, b in zip(cycle, cycle[1:]))
+        report.append(f"  {' -> '.join(cycle)} (parts importing each other: {', '.join(sorted(group))})\n{edges}")
+    assert not report, "import cycle(s) between specloco's parts:\n" + "\n".join(report)
+
+
+def test_catalogue_and_stl_import_without_jax():
+    code = textwrap.dedent("""
+        import sys
+        sys.modules["jax"] = None  # any import of jax now raises ImportError
+        from specloco import catalog
+        from specloco.stl import load_spec_set, parse_formula, validate_spec_set
+        import specloco.stl.parse, specloco.stl.specset
+
+        names = catalog.signal_names()
+        assert names and names == tuple(catalog.SIGNALS) and "vx" in names, names
+        assert catalog.signal_names("window") and catalog.scalar_signal_names()
+        validate_spec_set(load_spec_set("human-mg"), catalog.SIGNALS)
+        parse_formula("G[0,H](abs(vx - vx_cmd) <= eps)")
+        print("ok")
+    """)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0 and out.stdout.strip() == "ok", out.stderr
