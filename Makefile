@@ -23,7 +23,7 @@ $(STAMP): $(LOCK) pyproject.toml
 	touch $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/specloco run --preset smoke --setting mg --methods gpt55,qwen,oracle --out runs/demo
+	$(BIN)/specloco run --preset smoke --setting mg --methods gpt55,qwen,oracle,distilled --out runs/demo
 
 # The fast suite; `make test-slow` runs the few long tests (training, collection end to end).
 test: $(STAMP)

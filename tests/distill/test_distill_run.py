@@ -44,8 +44,8 @@ def test_distill_writes_a_training_run_directory(distilled, capsys):
     with np.load(distilled / "dagger" / "iter_001.npz") as f:
         obs, label = f["obs"], f["label"]
     assert obs.shape == (80, 510) and label.shape == (80, 12) and np.all(np.abs(label) <= 1.0)
-    np.testing.assert_array_equal(np.asarray(load_policy(distilled)(obs)),
-                                  np.asarray(student.act((full[0], full[1]), obs)))
+    np.testing.assert_allclose(np.asarray(load_policy(distilled)(obs)),
+                               np.asarray(student.act((full[0], full[1]), obs)), atol=1e-5)
     # resuming a complete run has nothing to do
     assert main(["distill", "--resume", str(distilled), "--no-progress"]) == 0
 

@@ -41,6 +41,9 @@ _FLAGS = ConfigFlags(RunConfig, {
     "rollouts": "evaluation rollouts per speed (default: the preset's)",
     "eval_steps": "evaluation steps per rollout (default: the preset's)",
     "video": "no videos in the report",
+    "init": Flag("fine-tune every trained method from this policy: distilled (the bundled distilled policy) or "
+                 "a run directory (specloco distill / train); rows are labelled '(fine-tuned from ...)'",
+                 metavar="distilled|RUN_DIR"),
     "out": Flag("run directory (reused to resume)", metavar="RUN"),
 }, error=PipelineError)
 

@@ -25,13 +25,24 @@ BUNDLED_SPECS: dict[str, str] = {"human": "human-{s}", "gpt55": "paper-gpt55-{s}
 VALIDATION_SEED_OFFSET = 1000
 
 
-def display_name(method: str, setting: str, *, supplied: bool = False) -> str:
+INIT_DISTILLED = "distilled"
+"""``--init distilled``: fine-tune from the bundled distilled policy of each setting."""
+UNTRAINED_METHODS: tuple[str, ...] = ("oracle", "distilled")
+"""Methods evaluated as they are, never trained (``--init`` does not apply to them)."""
+
+
+def display_name(method: str, setting: str, *, supplied: bool = False, init: str | None = None) -> str:
     """The name of a method's block in the tables, plots and report (the paper's naming).
 
     ``supplied``: the method's input was given with ``--spec METHOD=FILE``. Only ``t2r`` depends on it:
     the bundled Text2Reward code was written by hand, not by an LLM, and the label must say so.
+    ``init``: the run's ``--init``; a trained method's label then says what it was fine-tuned from, so
+    those rows are never read as training from scratch.
     """
     s = setting.upper()
+    if init is not None and method not in UNTRAINED_METHODS:
+        source = "distilled experts" if init == INIT_DISTILLED else Path(init).name
+        return f"{display_name(method, setting, supplied=supplied)} (fine-tuned from {source})"
     if method == "t2r":
         return f"T2R-{s}" if supplied else f"T2R-{s} (hand-written stand-in)"
     return {"heuristic": "Heuristic", "human": f"Human-{s}", "gpt55": f"GPT-{s}", "qwen": f"Qwen-{s}",
@@ -104,6 +115,9 @@ class RunConfig:
       collect_trajectories, collect_steps: override the preset's expert data size.
       train_command: argv prefix of the training child process (default: this Python running
         ``specloco.pipeline.worker``); it is called with ``train --run-dir D --config C.json [--resume]``.
+      init: start every trained method from this policy instead of fresh parameters: ``distilled`` (the
+        bundled distilled policy of each setting) or a run directory (``specloco distill`` or ``train``);
+        the tables label those rows "(fine-tuned from ...)". None: from scratch.
     """
 
     out: str
@@ -124,6 +138,7 @@ class RunConfig:
     collect_trajectories: int | None = None
     collect_steps: int | None = None
     train_command: tuple[str, ...] | None = None
+    init: str | None = None
 
     def __post_init__(self) -> None:
         if self.preset not in PRESETS:
@@ -152,6 +167,8 @@ class RunConfig:
                                     "a source")
         if "t2r" in self.specs and not Path(self.specs["t2r"]).is_file():
             raise PipelineError(f"--spec t2r={self.specs['t2r']}: no such file (expected Text2Reward code, .py)")
+        if self.init is not None and self.init != INIT_DISTILLED and not Path(self.init).is_dir():
+            raise PipelineError(f"--init {self.init}: use 'distilled' or a run directory")
         for name in ("train_steps", "train_envs", "rollouts", "eval_steps", "collect_trajectories", "collect_steps"):
             v = getattr(self, name)
             if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < 1):

@@ -61,7 +61,7 @@ from specloco.eval.report import ReportConfig
 from specloco.experts.reference import distilled_policy
 from specloco.experts.scripted import PARAMS_PATH
 from specloco.pipeline.config import (  # noqa: F401  (ALL_METHODS, PRESETS, PipelineError: the CLI's names here)
-    ALL_METHODS, BUNDLED_SPECS, PRESETS, VALIDATION_SEED_OFFSET, PipelineError, RunConfig, display_name,
+    ALL_METHODS, BUNDLED_SPECS, INIT_DISTILLED, PRESETS, VALIDATION_SEED_OFFSET, PipelineError, RunConfig, display_name,
 )
 from specloco.pipeline.manifest import Manifest, content_hash, hash_inputs
 from specloco.pipeline.stages import Stages
@@ -231,7 +231,7 @@ class Runner:
         cfg = self.cfg
         main_evals, ablation, runs = [], [], []
         for m in cfg.methods:
-            name = display_name(m, s, supplied=m in cfg.specs)
+            name = display_name(m, s, supplied=m in cfg.specs, init=cfg.init)
             try:
                 ev, abl, rs = self._method(s, m, name)
             except KeyboardInterrupt:
@@ -399,6 +399,9 @@ class Runner:
             over["num_envs"] = self.cfg.train_envs
         if horizon is not None:  # STL methods: window statistics follow --signal-window (fit data matches)
             over["signal_window"] = self.cfg.signal_window
+        if self.cfg.init is not None:
+            init = distilled_policy(setting) if self.cfg.init == INIT_DISTILLED else Path(self.cfg.init)
+            over["init"] = str(init.resolve())
         cfg = preset(sc.train_preset, reward=reward, setting=setting, seed=seed, horizon=horizon, **over)
         return train_config.to_dict(cfg)
 
