@@ -15,6 +15,8 @@ import shutil
 from pathlib import Path
 
 from specloco._io import atomic_write_text
+from specloco.distill.cli import LOOP_FLAGS, STAGE_FLAGS
+from specloco.distill.config import DaggerConfig, DistillConfig
 from specloco.experts.reference import DISTILLED_DIR
 from specloco.train.init import interface_hash
 from specloco.train.rundir import CONFIG_FILE, METRICS_FILE, POLICY_FILE, read_config, read_json
@@ -22,14 +24,19 @@ from specloco.vocab import normalize_setting
 
 
 def command_of(distill: dict) -> str:
-    """The ``specloco distill`` command line that reproduces a run's ``distill`` config."""
-    loop = distill["dagger"]
-    flags = [f"--expert {distill['expert']}", f"--setting {normalize_setting(distill['setting'])}",
-             f"--preset {distill['preset']}", f"--vx-max {distill['vx_max']:g}"]
-    if not distill["domain_randomization"]:
-        flags.append("--no-domain-randomization")
-    flags += [f"--{k.replace('_', '-')} {v:g}" if isinstance(v, float) else f"--{k.replace('_', '-')} {v}"
-              for k, v in loop.items()]
+    """The ``specloco distill`` command line that reproduces a run's ``distill`` config (the flags whose
+    values differ from the defaults, which are the recipe of the bundled policy)."""
+    flags = [f"--expert {distill['expert']}", f"--setting {normalize_setting(distill['setting'])}"]
+    for spec, given, default in ((STAGE_FLAGS, distill, DistillConfig()), (LOOP_FLAGS, distill["dagger"], DaggerConfig())):
+        for name in spec.flags:
+            if name in ("expert", "setting") or given[name] == getattr(default, name):
+                continue
+            option = "--" + name.replace("_", "-")
+            value = given[name]
+            if isinstance(value, bool):  # ConfigFlags: --name sets a false-by-default field, --no-name clears one
+                flags.append(option if value else "--no-" + option[2:])
+            else:
+                flags.append(f"{option} {value:g}" if isinstance(value, float) else f"{option} {value}")
     return "specloco distill " + " ".join(flags) + " --out RUN_DIR"
 
 

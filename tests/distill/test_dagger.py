@@ -54,7 +54,7 @@ def _student():
 def test_dagger_converges_to_the_expert():
     student, params = _student()
     cfg = DaggerConfig(iterations=4, envs=16, steps_per_iter=100, updates_per_iter=400, minibatch=256,
-                       learning_rate=3e-3, action_std=0.1, eval_steps=100, episode_length=40, seed=3)
+                       learning_rate=3e-3, action_std=0.1, eval_steps=100, episode_length=40, beta_min=0.0, seed=3)
     params, results = dagger(PointMass(), pd_expert(), student, params, cfg, chunk=25)
     assert [r.iteration for r in results] == [0, 1, 2, 3]
     assert [r.beta for r in results] == [1.0, 0.5, 0.25, 0.125]

@@ -21,14 +21,14 @@ The run directory is a training run's (config.yaml, run.json, metrics.csv, tb/, 
 policy.msgpack) plus dagger/iter_<i>.npz, the aggregated (observation, expert action) pairs.
 """
 
-_STAGE = ConfigFlags(DistillConfig, {
+STAGE_FLAGS = ConfigFlags(DistillConfig, {
     "expert": "scripted | oracle | a reference of specloco evaluate --policy (RUN_DIR, policy:RUN_DIR, ...)",
     "preset": "training preset the student's network sizes come from",
     "vx_max": "largest forward command of the rollouts, m/s",
     "domain_randomization": "no domain randomisation in the rollouts",
 }, error=DistillError)
 
-_LOOP = ConfigFlags(DaggerConfig, {
+LOOP_FLAGS = ConfigFlags(DaggerConfig, {
     "iterations": "rollout + regression rounds",
     "envs": "parallel envs per rollout",
     "steps_per_iter": "control steps per rollout",
@@ -48,8 +48,8 @@ def register(subparsers) -> None:
                     "distil an expert (scripted | oracle | RUN_DIR) into a policy network with DAgger",
                     epilog=_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--setting", choices=SETTINGS, default="mg", help="mg (gait-aware, default) | ga (gait-agnostic)")
-    _STAGE.add_to(p)
-    _LOOP.add_to(p)
+    STAGE_FLAGS.add_to(p)
+    LOOP_FLAGS.add_to(p)
     p.add_argument("--out", default=None, metavar="RUN_DIR", help="run directory to write")
     p.add_argument("--resume", default=None, metavar="RUN_DIR", help="continue this distillation run")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -62,8 +62,8 @@ def _distill(args: argparse.Namespace) -> int:
     train --init take."""
     if (args.out is None) == (args.resume is None):
         raise DistillError("give --out RUN_DIR for a new run or --resume RUN_DIR to continue one")
-    cfg = DistillConfig(**_STAGE.values(args), setting=args.setting,
-                        dagger=DaggerConfig(**_LOOP.values(args)))
+    cfg = DistillConfig(**STAGE_FLAGS.values(args), setting=args.setting,
+                        dagger=DaggerConfig(**LOOP_FLAGS.values(args)))
     from specloco.distill.run import distill, summary  # JAX and MJX load when the command runs, not for --help
 
     run_dir = args.resume or args.out

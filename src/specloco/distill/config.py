@@ -13,7 +13,8 @@ class DistillError(SpeclocoError):
 
 @dataclass(frozen=True)
 class DaggerConfig:
-    """The DAgger loop's settings.
+    """The DAgger loop's settings. The defaults are the measured recipe of the bundled gait-aware policy
+    (README, "Distillation"): about 12 minutes on 2 CPU cores.
 
     Attributes:
       iterations: K, rollout + regression rounds.
@@ -33,17 +34,17 @@ class DaggerConfig:
       seed: PRNG seed.
     """
 
-    iterations: int = 6
-    envs: int = 64
+    iterations: int = 8
+    envs: int = 128
     steps_per_iter: int = 500
     beta: float = 1.0
     beta_decay: float = 0.5
-    beta_min: float = 0.0
-    updates_per_iter: int = 1500
-    minibatch: int = 1024
+    beta_min: float = 0.5
+    updates_per_iter: int = 6000
+    minibatch: int = 2048
     learning_rate: float = 1e-3
     action_std: float = 0.2
-    eval_steps: int = 500
+    eval_steps: int = 200
     episode_length: int = 1000
     seed: int = 0
 
