@@ -342,6 +342,8 @@ class Runner:
                 key = f"{s}/train/{m}" + ("" if h is None else f"/H{h}") + f"/s{seed}"
                 tcfg = self._train_config(ref, s, seed, h)
                 inputs = {**rinputs, "train": {k2: v for k2, v in tcfg.items() if k2 != "reward"}, "version": __version__}
+                if tcfg.get("init"):  # a re-made starting policy retrains the method
+                    inputs["init_policy"] = content_hash(rundir.policy_path(tcfg["init"]))
                 self.stage(key, inputs, [rundir.policy_path(rd)],
                            lambda same, rd=rd, tcfg=tcfg, key=key: self._train(rd, tcfg, same, key),
                            needs=needs, label=f"{name}{'' if h is None else f' (H={h})'}: train seed {seed} "
