@@ -64,6 +64,9 @@ class SignalInfo:
 
 _W = "the last W control steps (W = env config `window`, default 20 steps = 0.4 s; at episode start only the steps so far)"
 
+_FOOT_LABELS = (("fl", "front-left"), ("fr", "front-right"), ("hl", "hind-left"), ("hr", "hind-right"))
+"""Per-foot signal suffix and its words, in ``FEET`` order."""
+
 _INFOS: tuple[SignalInfo, ...] = (
     SignalInfo("vx", "m/s", (), "step",
      "Forward velocity of the torso in the body frame (x axis points forward)."),
@@ -104,14 +107,9 @@ _INFOS: tuple[SignalInfo, ...] = (
      "Angular velocity of each of the 12 joints (same order as joint_torque)."),
     SignalInfo("power", "W", (), "step",
      "Mechanical power of the motors: sum over the 12 joints of |torque * joint velocity|."),
-    SignalInfo("contact_fl", "1", (), "step",
-     "1 if the front-left foot touches the ground (foot bottom less than 1 mm above the floor), else 0."),
-    SignalInfo("contact_fr", "1", (), "step",
-     "1 if the front-right foot touches the ground (foot bottom less than 1 mm above the floor), else 0."),
-    SignalInfo("contact_hl", "1", (), "step",
-     "1 if the hind-left foot touches the ground (foot bottom less than 1 mm above the floor), else 0."),
-    SignalInfo("contact_hr", "1", (), "step",
-     "1 if the hind-right foot touches the ground (foot bottom less than 1 mm above the floor), else 0."),
+    *(SignalInfo(f"contact_{foot}", "1", (), "step",
+      f"1 if the {label} foot touches the ground (foot bottom less than 1 mm above the floor), else 0.")
+      for foot, label in _FOOT_LABELS),
     SignalInfo("contact_count", "1", (), "step",
      "Number of feet touching the ground at this step (0 to 4)."),
     SignalInfo("foot_slip", "m/s", (), "step",
@@ -136,21 +134,16 @@ _INFOS: tuple[SignalInfo, ...] = (
     SignalInfo("foot_speed", "m/s", (4,), "step",
      "Horizontal speed of each foot (order front-left, front-right, hind-left, hind-right), in or out of contact."),
     # window statistics
-    SignalInfo("p_flight", "1", (), "window",
-     f"Share of {_W} in which no foot touches the ground."),
-    SignalInfo("p_1contact", "1", (), "window",
-     f"Share of {_W} in which exactly one foot touches the ground."),
-    SignalInfo("p_2contact", "1", (), "window",
-     f"Share of {_W} in which exactly two feet touch the ground."),
-    SignalInfo("p_3plus", "1", (), "window",
-     f"Share of {_W} in which three or four feet touch the ground."),
-    SignalInfo("p_diag2", "1", (), "window",
-     f"Share of {_W} in which exactly one diagonal pair is down and the other two feet are up "
-     "(front-left + hind-right, or front-right + hind-left): the trot support pattern."),
-    SignalInfo("p_front_pair", "1", (), "window",
-     f"Share of {_W} in which exactly the two front feet are down and both hind feet are up."),
-    SignalInfo("p_hind_pair", "1", (), "window",
-     f"Share of {_W} in which exactly the two hind feet are down and both front feet are up."),
+    *(SignalInfo(name, "1", (), "window", f"Share of {_W} in which {when}.") for name, when in (
+        ("p_flight", "no foot touches the ground"),
+        ("p_1contact", "exactly one foot touches the ground"),
+        ("p_2contact", "exactly two feet touch the ground"),
+        ("p_3plus", "three or four feet touch the ground"),
+        ("p_diag2", "exactly one diagonal pair is down and the other two feet are up "
+                    "(front-left + hind-right, or front-right + hind-left): the trot support pattern"),
+        ("p_front_pair", "exactly the two front feet are down and both hind feet are up"),
+        ("p_hind_pair", "exactly the two hind feet are down and both front feet are up"),
+    )),
     SignalInfo("duty_factor", "1", (), "window",
      f"Duty factor: mean over the 4 feet and {_W} of the contact indicator (the stance fraction)."),
     SignalInfo("diag_sync_error", "1", (), "window",

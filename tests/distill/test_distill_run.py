@@ -70,3 +70,27 @@ def test_train_init_starts_from_the_exact_policy_and_refuses_another_setting(dis
     err = capsys.readouterr().err
     assert "was made for another env: setting: 'gait_aware' (policy) vs 'gait_agnostic' (this run)" in err, err
     assert not refused.exists()
+
+
+def test_an_interrupted_distillation_resumes_from_its_last_iteration(distilled, tmp_path):
+    import shutil
+
+    from specloco.train.rundir import list_checkpoints
+
+    run = tmp_path / "cut"
+    shutil.copytree(distilled, run)
+    # as if stopped after iteration 0: its checkpoint and data are there, iteration 1's are not
+    state = json.loads((run / "run.json").read_text())
+    last = list_checkpoints(run)[-1]
+    shutil.rmtree(last.path)
+    (run / "dagger" / "iter_001.npz").unlink()
+    state.update(status="interrupted", iteration=1, steps=4 * (20 + 10),
+                 last_checkpoint=str(list_checkpoints(run)[-1].path.relative_to(run)))
+    (run / "run.json").write_text(json.dumps(state))
+    assert main(["distill", "--resume", str(run), "--no-progress"]) == 0
+    state = json.loads((run / "run.json").read_text())
+    assert state["status"] == "complete" and state["iteration"] == 2 and state["steps"] == 2 * 4 * (20 + 10)
+    assert (run / "dagger" / "iter_001.npz").is_file()
+    with np.load(run / "dagger" / "iter_001.npz") as f:
+        assert f["obs"].shape == (80, 510)
+    assert [c.step for c in list_checkpoints(run)] == [120, 240]

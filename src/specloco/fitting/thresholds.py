@@ -160,24 +160,16 @@ def _simplify(e: ast.Expr) -> ast.Expr:
         if e.op == "/" and bn == 0:
             return ast.BinOp(e.op, a, b)
         return ast.Num({"+": an + bn, "-": an - bn, "*": an * bn, "/": an / bn if bn else 0.0}[e.op])
-    if e.op == "+":
-        if an == 0:
-            return b
-        if bn == 0:
-            return a
-        if isinstance(b, ast.Neg):
-            return _simplify(ast.BinOp("-", a, b.operand))
-        if bn is not None and bn < 0:
-            return ast.BinOp("-", a, ast.Num(-bn))
-    if e.op == "-":
+    if e.op in ("+", "-"):
+        flipped = "-" if e.op == "+" else "+"  # a + -x = a - x and a - -x = a + x
         if bn == 0:
             return a
         if an == 0:
-            return _simplify(ast.Neg(b))
+            return b if e.op == "+" else _simplify(ast.Neg(b))
         if isinstance(b, ast.Neg):
-            return _simplify(ast.BinOp("+", a, b.operand))
+            return _simplify(ast.BinOp(flipped, a, b.operand))
         if bn is not None and bn < 0:
-            return ast.BinOp("+", a, ast.Num(-bn))
+            return ast.BinOp(flipped, a, ast.Num(-bn))
     if e.op == "*":
         if an == 1:
             return b

@@ -27,23 +27,18 @@ def _expr_level(e: ast.Expr) -> int:
     return _ATOM
 
 
-def _expr(e: ast.Expr, need: int) -> str:
-    text = _expr_text(e)
-    return f"({text})" if _expr_level(e) < need else text
-
-
 def _expr_text(e: ast.Expr) -> str:
     if isinstance(e, ast.Num):
         return _num(e.value)
     if isinstance(e, ast.Var):
         return e.name
     if isinstance(e, ast.Neg):
-        return "-" + _expr(e.operand, _ATOM)
+        return "-" + _child(e.operand, _ATOM)
     if isinstance(e, ast.Call):
-        return f"{e.fn}({', '.join(_expr(a, _SUM) for a in e.args)})"
+        return f"{e.fn}({', '.join(_child(a, _SUM) for a in e.args)})"
     if isinstance(e, ast.BinOp):
         level = _expr_level(e)
-        return f"{_expr(e.left, level)} {e.op} {_expr(e.right, level + 1)}"
+        return f"{_child(e.left, level)} {e.op} {_child(e.right, level + 1)}"
     raise TypeError(f"not an expression: {e!r}")
 
 
@@ -59,29 +54,34 @@ def _level(f: ast.Formula) -> int:
     return _CMP
 
 
-def _formula(f: ast.Formula, need: int) -> str:
-    text = _formula_text(f)
-    return f"({text})" if _level(f) < need else text
-
-
 def _formula_text(f: ast.Formula) -> str:
     if isinstance(f, ast.Compare):
-        parts = [_expr(f.terms[0], _SUM)]
+        parts = [_child(f.terms[0], _SUM)]
         for op, term in zip(f.ops, f.terms[1:]):
-            parts += [op, _expr(term, _SUM)]
+            parts += [op, _child(term, _SUM)]
         return " ".join(parts)
     if isinstance(f, ast.Not):
-        return f"not {_formula(f.operand, _CMP + 1)}"
+        return f"not {_child(f.operand, _CMP + 1)}"
     if isinstance(f, (ast.Always, ast.Eventually)):
         op = "G" if isinstance(f, ast.Always) else "F"
         return f"{op}[{_bound(f.lo)},{_bound(f.hi)}]({_formula_text(f.operand)})"
     if isinstance(f, ast.And):
-        return " and ".join(_formula(o, _AND + 1) for o in f.operands)
+        return " and ".join(_child(o, _AND + 1) for o in f.operands)
     if isinstance(f, ast.Or):
-        return " or ".join(_formula(o, _OR + 1) for o in f.operands)
+        return " or ".join(_child(o, _OR + 1) for o in f.operands)
     if isinstance(f, ast.Implies):
-        return f"{_formula(f.left, _IMPLIES + 1)} -> {_formula(f.right, _IMPLIES)}"
+        return f"{_child(f.left, _IMPLIES + 1)} -> {_child(f.right, _IMPLIES)}"
     raise TypeError(f"not a formula: {f!r}")
+
+
+def _child(node: ast.Node, need: int) -> str:
+    """``node``'s text, parenthesised when its level is below ``need`` (expressions and formulas each
+    on their own scale: an expression's level is compared only with expression levels)."""
+    if isinstance(node, ast.EXPR_TYPES):
+        text, level = _expr_text(node), _expr_level(node)
+    else:
+        text, level = _formula_text(node), _level(node)
+    return f"({text})" if level < need else text
 
 
 def format_node(node: ast.Node) -> str:
