@@ -61,7 +61,7 @@ from specloco.eval.report import ReportConfig
 from specloco.experts.reference import distilled_policy
 from specloco.experts.scripted import PARAMS_PATH
 from specloco.pipeline.config import (  # noqa: F401  (ALL_METHODS, PRESETS, PipelineError: the CLI's names here)
-    ALL_METHODS, BUNDLED_SPECS, INIT_DISTILLED, PRESETS, VALIDATION_SEED_OFFSET, PipelineError, RunConfig, display_name,
+    ALL_METHODS, BUNDLED_SPECS, FINE_TUNE_OVERRIDES, INIT_DISTILLED, PRESETS, VALIDATION_SEED_OFFSET, PipelineError, RunConfig, display_name,
 )
 from specloco.pipeline.manifest import Manifest, content_hash, hash_inputs
 from specloco.pipeline.stages import Stages
@@ -404,6 +404,7 @@ class Runner:
         if self.cfg.init is not None:
             init = distilled_policy(setting) if self.cfg.init == INIT_DISTILLED else Path(self.cfg.init)
             over["init"] = str(init.resolve())
+            over.update(FINE_TUNE_OVERRIDES)
         cfg = preset(sc.train_preset, reward=reward, setting=setting, seed=seed, horizon=horizon, **over)
         return train_config.to_dict(cfg)
 
