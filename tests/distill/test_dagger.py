@@ -82,3 +82,14 @@ def test_labelled_env_restarts_terminated_episodes_and_stores_the_pre_step_obser
     np.testing.assert_allclose(s2.info["label"], [-0.5])
     np.testing.assert_allclose(s2.pipeline_state, s.info["first_pipeline_state"])  # back at the first state
     assert int(s2.info["episode_step"]) == 0
+
+
+def test_bad_loop_settings_are_refused_with_the_value():
+    import pytest
+
+    from specloco.distill.config import DistillError
+
+    with pytest.raises(DistillError, match="envs must be an integer >= 1, got 0"):
+        DaggerConfig(envs=0)
+    with pytest.raises(DistillError, match="beta_min must be in \\[0, 1\\], got 1.5"):
+        DaggerConfig(beta_min=1.5)

@@ -48,6 +48,19 @@ class DaggerConfig:
     episode_length: int = 1000
     seed: int = 0
 
+    def __post_init__(self) -> None:
+        for name in ("iterations", "envs", "steps_per_iter", "updates_per_iter", "minibatch", "eval_steps",
+                     "episode_length"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise DistillError(f"{name} must be an integer >= 1, got {value!r}")
+        for name in ("beta", "beta_decay", "beta_min"):
+            if not 0.0 <= getattr(self, name) <= 1.0:
+                raise DistillError(f"{name} must be in [0, 1], got {getattr(self, name)!r}")
+        if not (self.learning_rate > 0 and self.action_std > 0):
+            raise DistillError(f"learning_rate and action_std must be > 0, got {self.learning_rate!r} and "
+                               f"{self.action_std!r}")
+
     def beta_at(self, iteration: int) -> float:
         return float(max(self.beta * self.beta_decay ** iteration, self.beta_min))
 

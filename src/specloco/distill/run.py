@@ -15,6 +15,7 @@ visited from the first iteration.
 from __future__ import annotations
 
 import dataclasses
+import io
 import os
 import time
 from pathlib import Path
@@ -71,8 +72,6 @@ def _data_path(run_dir: Path, iteration: int) -> Path:
 
 
 def _save_data(run_dir: Path, iteration: int, obs: np.ndarray, label: np.ndarray) -> None:
-    import io
-
     buf = io.BytesIO()
     np.savez(buf, obs=obs, label=label)
     path = _data_path(run_dir, iteration)
