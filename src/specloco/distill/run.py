@@ -32,7 +32,7 @@ from specloco.env.config import config_dict, default_config
 from specloco.env.joystick import BarkourJoystick
 from specloco.experts.reference import resolve_actor
 from specloco.train import presets
-from specloco.train.checkpoints import load_checkpoint_params, save_checkpoint, save_policy_file, write_json
+from specloco.train.checkpoints import load_checkpoint_params, save_checkpoint, save_policy_file, to_device, write_json
 from specloco.train.config import RunDirError, normalize_setting, to_dict
 from specloco.train.policy import network_meta
 from specloco.train.ppo import MetricsLog, initial_params, network_factory, package_versions
@@ -138,7 +138,7 @@ def distill(cfg: DistillConfig, run_dir: str | os.PathLike, *, resume: bool = Fa
         if start >= cfg.dagger.iterations:
             return []
         if start:
-            full = load_checkpoint_params(latest_checkpoint(run_dir))
+            full = to_device(load_checkpoint_params(latest_checkpoint(run_dir)))  # read back as NumPy
             params, value = (full[0], full[1]), full[2]
             data = _load_data(run_dir, start)
     else:
