@@ -114,9 +114,10 @@ class LabelledEnv:
                          obs=back(s.info["first_obs"], s.obs), info=info)
 
 
-RECORD = lambda s: {"obs": s.info["label_obs"], "label": s.info["label"], "terminated": s.info["terminated"]}  # noqa: E731
-"""What a DAgger rollout stores per step: the observation, the expert's action for it, and whether the
-step ended the episode by termination."""
+def record(state) -> dict:
+    """What a DAgger rollout stores per step (unbatched): the observation [O] the label answers, the
+    expert's action [A] for it, and whether the step ended the episode by termination []."""
+    return {"obs": state.info["label_obs"], "label": state.info["label"], "terminated": state.info["terminated"]}
 
 
 def mixed_actor(expert: engine.Actor, student: Student) -> engine.Controller:
@@ -226,7 +227,7 @@ def dagger(env, expert: engine.Actor, student: Student, params, config: DaggerCo
 
     wrapped = LabelledEnv(env, config.episode_length)
     dr = bool(getattr(getattr(getattr(env, "config", None), "dr", None), "enabled", False))
-    runner = engine.runner(wrapped, mixed_actor(expert, student), config.envs, chunk, dr=dr, record=RECORD,
+    runner = engine.runner(wrapped, mixed_actor(expert, student), config.envs, chunk, dr=dr, record=record,
                            freeze=False)
     opt, update = make_update(student, config)
     norm, policy = params
