@@ -10,6 +10,7 @@ it was made for (checked when the policy is loaded), and the evaluation given wi
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import shutil
 from pathlib import Path
@@ -26,18 +27,11 @@ from specloco.vocab import normalize_setting
 def command_of(distill: dict) -> str:
     """The ``specloco distill`` command line that reproduces a run's ``distill`` config (the flags whose
     values differ from the defaults, which are the recipe of the bundled policy)."""
-    flags = [f"--expert {distill['expert']}", f"--setting {normalize_setting(distill['setting'])}"]
-    for spec, given, default in ((STAGE_FLAGS, distill, DistillConfig()), (LOOP_FLAGS, distill["dagger"], DaggerConfig())):
-        for name in spec.flags:
-            if name in ("expert", "setting") or given[name] == getattr(default, name):
-                continue
-            option = "--" + name.replace("_", "-")
-            value = given[name]
-            if isinstance(value, bool):  # ConfigFlags: --name sets a false-by-default field, --no-name clears one
-                flags.append(option if value else "--no-" + option[2:])
-            else:
-                flags.append(f"{option} {value:g}" if isinstance(value, float) else f"{option} {value}")
-    return "specloco distill " + " ".join(flags) + " --out RUN_DIR"
+    stage = DistillConfig(**{**distill, "dagger": DaggerConfig(**distill["dagger"])})
+    flags = ["--expert", stage.expert, "--setting", normalize_setting(stage.setting)]
+    flags += STAGE_FLAGS.argv(dataclasses.replace(stage, expert=DistillConfig.expert))  # --expert given above
+    flags += LOOP_FLAGS.argv(stage.dagger)
+    return " ".join(["specloco distill", *flags, "--out RUN_DIR"])
 
 
 def main() -> None:

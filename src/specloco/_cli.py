@@ -78,10 +78,8 @@ class ConfigFlags:
         for name in names or tuple(self.flags):
             spec, kind, default = self._flag(name), _optional_of(hints[name]), self._default(name)
             if kind is bool:
-                const = default is not True
-                option = spec.flag or ("--" if const else "--no-") + name.replace("_", "-")
-                parser.add_argument(option, dest=name, action="store_const", const=const, default=None,
-                                    help=spec.help)
+                parser.add_argument(self._bool_option(name), dest=name, action="store_const",
+                                    const=default is not True, default=None, help=spec.help)
                 continue
             option = self._option(name)
             choices = spec.choices or (get_args(kind) if get_origin(kind) is Literal else None)
@@ -117,6 +115,25 @@ class ConfigFlags:
             else:
                 out[name] = raw
         return out
+
+    def argv(self, config: Any) -> list[str]:
+        """The command-line flags that give ``config`` (an instance of the config class) its values where
+        they differ from the class defaults (a reproducing command line)."""
+        out: list[str] = []
+        for name in self.flags:
+            value, default = getattr(config, name), self._default(name)
+            if value == default:
+                continue
+            if isinstance(value, bool):
+                out.append(self._bool_option(name))
+            else:
+                out += [self._option(name), _text(value).replace("%%", "%")]
+        return out
+
+    def _bool_option(self, name: str) -> str:
+        """``--name`` sets a false-by-default field, ``--no-name`` clears a true-by-default one."""
+        spec = self._flag(name)
+        return spec.flag or ("--" if self._default(name) is not True else "--no-") + name.replace("_", "-")
 
     def _flag(self, name: str) -> Flag:
         spec = self.flags[name]

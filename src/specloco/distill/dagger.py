@@ -256,7 +256,7 @@ def dagger(env, expert: engine.Actor, student: Student, params, config: DaggerCo
                                   step_keys=keys_for(k_roll), on_chunk=on_chunk)
         obs = steps.record["obs"].reshape(-1, env.observation_size)
         label = steps.record["label"].reshape(-1, env.action_size)
-        env_steps += obs.shape[0]
+        env_steps += obs.shape[0]  # the evaluation's are added below
         gap = float(jnp.mean(jnp.square(student.act((norm, policy), jnp.asarray(obs)) - jnp.asarray(label))))
         norm = running_statistics.update(norm, jnp.asarray(obs))
         obs_all = np.concatenate([obs_all, obs.astype(np.float32)])
@@ -274,3 +274,7 @@ def dagger(env, expert: engine.Actor, student: Student, params, config: DaggerCo
             on_iteration(res, (norm, policy), (obs, label))
     return (norm, policy), results
 
+
+def steps_per_iteration(config: DaggerConfig) -> int:
+    """Env steps one iteration runs: its rollout and its student-only evaluation, over all envs."""
+    return config.envs * (config.steps_per_iter + config.eval_steps)

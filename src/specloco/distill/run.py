@@ -27,7 +27,7 @@ from brax.training.acme import running_statistics
 
 from specloco._io import atomic_write_bytes
 from specloco.distill.config import DaggerConfig, DistillConfig, DistillError
-from specloco.distill.dagger import IterationResult, Student, dagger
+from specloco.distill.dagger import IterationResult, Student, dagger, steps_per_iteration
 from specloco.env.config import config_dict, default_config
 from specloco.env.joystick import BarkourJoystick
 from specloco.experts.reference import resolve_actor
@@ -35,7 +35,7 @@ from specloco.train import presets
 from specloco.train.checkpoints import load_checkpoint_params, save_checkpoint, save_policy_file, to_device, write_json
 from specloco.train.config import RunDirError, normalize_setting, to_dict
 from specloco.train.policy import network_meta
-from specloco.train.ppo import MetricsLog, initial_params, network_factory, package_versions
+from specloco.train.ppo import MetricsLog, Progress, initial_params, network_factory, package_versions
 from specloco.train.rundir import (CONFIG_FILE, RUN_FILE, latest_checkpoint, policy_path, read_config, read_json,
                                    write_config)
 
@@ -149,7 +149,8 @@ def distill(cfg: DistillConfig, run_dir: str | os.PathLike, *, resume: bool = Fa
                  "iteration": 0, "iterations": cfg.dagger.iterations, "last_checkpoint": None, "segments": []}
         write_json(run_dir / RUN_FILE, state)
     log = MetricsLog(run_dir)
-    bar = _Bar(progress, cfg.dagger.iterations - start, cfg.dagger.steps_per_iter + cfg.dagger.eval_steps)
+    bar = Progress(progress, total=(cfg.dagger.iterations - start) * steps_per_iteration(cfg.dagger), start=0,
+                   label="distill", fields=(("it", "iter {}"), ("loss", "loss {}"), ("survival", "survival {}")))
     t0 = time.monotonic()
     steps0 = int(state.get("steps", 0))
 
@@ -164,11 +165,12 @@ def distill(cfg: DistillConfig, run_dir: str | os.PathLike, *, resume: bool = Fa
         log.add(step, 0, time.monotonic() - t0, {
             "distill/iteration": res.iteration, "distill/beta": res.beta, "distill/pairs": res.pairs,
             "distill/loss": res.loss, "distill/expert_gap": res.expert_gap, "distill/survival": res.survival})
-        bar.iteration(res)
+        bar.update(bar.done, it=str(res.iteration), loss=f"{res.loss:.4f}", survival=f"{res.survival:.0%}")
 
     try:
         _, results = dagger(env, expert, student, params, cfg.dagger, data=data, start_iteration=start,
-                            on_chunk=bar.advance, on_iteration=on_iteration)
+                            on_chunk=lambda steps: bar.advance(steps * cfg.dagger.envs),
+                            on_iteration=on_iteration)
     except KeyboardInterrupt:
         state.update(status="interrupted")
         write_json(run_dir / RUN_FILE, state)
@@ -177,36 +179,6 @@ def distill(cfg: DistillConfig, run_dir: str | os.PathLike, *, resume: bool = Fa
         bar.stop()
         log.close()
     return results
-
-
-class _Bar:
-    """Progress over the iterations' rollout steps, with the last loss and student survival."""
-
-    def __init__(self, enabled: bool, iterations: int, steps_per_iteration: int):
-        self.bar = None
-        if not enabled:
-            return
-        from rich.console import Console
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-
-        self.bar = Progress(TextColumn("[bold]distill"), BarColumn(), MofNCompleteColumn(),
-                            TextColumn("iter {task.fields[it]}"), TextColumn("loss {task.fields[loss]}"),
-                            TextColumn("survival {task.fields[survival]}"), TimeElapsedColumn(),
-                            console=Console(stderr=True), refresh_per_second=4)
-        self.task = self.bar.add_task("distill", total=iterations * steps_per_iteration, it="-", loss="-", survival="-")
-        self.bar.start()
-
-    def advance(self, steps: int) -> None:
-        if self.bar is not None:
-            self.bar.advance(self.task, steps)
-
-    def iteration(self, res: IterationResult) -> None:
-        if self.bar is not None:
-            self.bar.update(self.task, it=str(res.iteration), loss=f"{res.loss:.4f}", survival=f"{res.survival:.0%}")
-
-    def stop(self) -> None:
-        if self.bar is not None:
-            self.bar.stop()
 
 
 def summary(results: list[IterationResult]) -> list[dict[str, Any]]:

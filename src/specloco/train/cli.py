@@ -20,7 +20,7 @@ examples:
   specloco train --reward stl:human-mg-fitted --setting mg --preset smoke --horizon 30 --out runs/stl
   specloco train --reward stl:human-mg-fitted --reward-set termination_penalty=2 --reward-set weights.pattern=0.5 ...
   specloco train --reward code:my_reward.py --setting ga --preset paper --steps 100000000 --out runs/t2r
-  specloco train --init runs/distilled --reward stl:human-mg-fitted --set learning_rate=1e-4 --out runs/ft
+  specloco train --init runs/distilled --reward stl:human-mg-fitted --set learning_rate=3e-5 --env-set curriculum.enabled=false --out runs/ft
   specloco train --resume runs/heur --steps 40000          # continue to 40 000 env steps
   specloco train --preset paper --out runs/x --dry-run      # print the resolved config only
 

@@ -432,27 +432,38 @@ class MetricsLog:
             self.tb.close()
 
 
-class _Progress:
-    """Rich progress bar: steps, steps/s, training episode reward and length, last eval reward."""
+class Progress:
+    """Rich progress bar on stderr: steps done of ``total``, steps/s and named text fields.
 
-    def __init__(self, enabled: bool, total: int, start: int, label: str):
+    Args:
+      enabled: False: every method does nothing.
+      total, start: the bar's length and where it starts.
+      label: its description.
+      fields: (field, column template) pairs shown after the steps/s, e.g. ``("loss", "loss {}")``.
+    """
+
+    def __init__(self, enabled: bool, total: int, start: int, label: str,
+                 fields: tuple[tuple[str, str], ...] = (("reward", "ep reward {}"), ("length", "ep len {}"),
+                                                        ("eval", "eval {}"))):
         self.bar = None
         self.last = (time.monotonic(), start)
+        self.done = start
         if not enabled:
             return
         from rich.console import Console
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress as RichProgress, TextColumn, TimeElapsedColumn
 
-        self.bar = Progress(
+        columns = [TextColumn(t.replace("{}", "{task.fields[%s]}" % f)) for f, t in fields]
+        self.bar = RichProgress(
             TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
-            TextColumn("{task.fields[sps]} steps/s"), TextColumn("ep reward {task.fields[reward]}"),
-            TextColumn("ep len {task.fields[length]}"), TextColumn("eval {task.fields[eval]}"), TimeElapsedColumn(),
+            TextColumn("{task.fields[sps]} steps/s"), *columns, TimeElapsedColumn(),
             console=Console(stderr=True), refresh_per_second=4,
         )
-        self.task = self.bar.add_task(label, total=total, completed=start, sps="-", reward="-", length="-", eval="-")
+        self.task = self.bar.add_task(label, total=total, completed=start, sps="-", **{f: "-" for f, _ in fields})
         self.bar.start()
 
     def update(self, step: int, **fields: Any) -> None:
+        self.done = step
         if self.bar is None:
             return
         now = time.monotonic()
@@ -461,6 +472,9 @@ class _Progress:
             fields.setdefault("sps", f"{(step - s0) / (now - t0):,.0f}")
             self.last = (now, step)
         self.bar.update(self.task, completed=step, **{k: v for k, v in fields.items() if v is not None})
+
+    def advance(self, steps: int, **fields: Any) -> None:
+        self.update(self.done + steps, **fields)
 
     def note(self, text: str) -> None:
         if self.bar is not None:
@@ -485,7 +499,7 @@ def _run_segment(cfg: TrainConfig, run_dir: Path, bundle: EnvBundle, *, offset: 
     common_meta = {"segment": segment, "setting": normalize_setting(cfg.setting), "reward": cfg.reward,
                    "reward_name": bundle.reward_name, "network": net, "env_config": bundle.env_config}
     log = MetricsLog(run_dir)
-    bar = _Progress(progress, total=offset + realised_steps(cfg, remaining), start=offset,
+    bar = Progress(progress, total=offset + realised_steps(cfg, remaining), start=offset,
                     label=f"train {bundle.reward_name or cfg.reward}")
     latest: dict[str, Any] = {"params": None, "step": offset, "ckpt": None, "metrics": {}}
     seg = {"index": segment, "start_step": offset, "end_step": offset, "seed": seed, "num_timesteps": remaining,
