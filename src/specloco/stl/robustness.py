@@ -27,7 +27,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from specloco.stl import ast
+from specloco.stl import ast, kernels
 from specloco.stl.errors import SpecError, TraceError, UnboundParameterError, WindowError
 from specloco.stl.parse import parse_formula
 from specloco.stl.printer import format_formula
@@ -92,13 +92,21 @@ def lookback(formula: ast.Formula) -> int:
 class _Evaluator:
     """Evaluates expressions and non-temporal formula nodes on arrays of shape [..., *components]."""
 
-    def __init__(self, compiled: "CompiledFormula", signals, params, pairwise: bool):
+    def __init__(self, compiled: "CompiledFormula", signals, params, offline: bool):
         self.c = compiled
         self.signals = signals
         self.params = params
-        # Offline, exact min/max of several operands fold pairwise (see Semantics.min_of). The
-        # online step keeps stack-and-reduce: pairwise folding there measured slower under PPO.
-        self.pairwise = pairwise
+        self.offline = offline
+
+    def min_of(self, values, sem: Semantics):
+        """Semantic min of same-shape arrays. Offline: the elementwise kernel (with its gradient);
+        online: stack, then reduce, which measured faster inside the step under PPO."""
+        if self.offline:
+            return kernels.min_of(sem, values)
+        return sem.min(jnp.stack(values, -1))
+
+    def max_of(self, values, sem: Semantics):
+        return -self.min_of([-v for v in values], sem)
 
     def rank(self, e: ast.Expr) -> int:
         if isinstance(e, ast.Var):
@@ -138,7 +146,7 @@ class _Evaluator:
             margins.append(rhs - lhs if op[0] == "<" else lhs - rhs)
         shape = jnp.broadcast_shapes(*(jnp.shape(m) for m in margins))
         margins = [jnp.broadcast_to(m, shape).astype(_float()) for m in margins]
-        value = margins[0] if len(margins) == 1 else sem.min_of(margins, pairwise=self.pairwise)
+        value = margins[0] if len(margins) == 1 else self.min_of(margins, sem)
         if rank:  # a predicate over vector signals is the conjunction over their components
             value = sem.min(value.reshape(value.shape[: value.ndim - rank] + (-1,)))
         return value
@@ -148,11 +156,11 @@ class _Evaluator:
         if isinstance(f, ast.Not):
             return -values[0]
         if isinstance(f, ast.And):
-            return sem.min_of(values, pairwise=self.pairwise)
+            return self.min_of(values, sem)
         if isinstance(f, ast.Or):
-            return sem.max_of(values, pairwise=self.pairwise)
+            return self.max_of(values, sem)
         if isinstance(f, ast.Implies):
-            return sem.max_of([-values[0], values[1]], pairwise=self.pairwise)
+            return self.max_of([-values[0], values[1]], sem)
         raise TypeError(f)
 
 
@@ -347,16 +355,15 @@ class CompiledFormula:
         """
         params = self._check_params(params or {})
         signals = self._check_signals(signals)
-        ev = _Evaluator(self, signals, params, pairwise=True)
+        ev = _Evaluator(self, signals, params, offline=True)
         sem = self.semantics
 
         def go(f):
             if isinstance(f, ast.Compare):
                 return ev.compare(f, sem)
             if isinstance(f, (ast.Always, ast.Eventually)):
-                child = go(f.operand)
                 sign = 1.0 if isinstance(f, ast.Always) else -1.0
-                return sign * _sliding_min(sem, sign * child, f.lo, f.hi)
+                return sign * kernels.sliding_min(sem, sign * go(f.operand), f.lo, f.hi)
             return ev.boolean(f, [go(c) for c in ast.children(f)], sem)
 
         return go(self.formula)
@@ -396,7 +403,7 @@ class CompiledFormula:
         signals = self._check_signals(signals)
         start = state.start if reset is None else jnp.where(reset, state.clock, state.start)
         n = state.clock - start
-        ev = _Evaluator(self, signals, params, pairwise=False)
+        ev = _Evaluator(self, signals, params, offline=False)
         sem = self.semantics
         new_nodes = []
         nodes = iter(state.nodes)
@@ -417,41 +424,6 @@ class CompiledFormula:
 
         rho = jnp.broadcast_to(go(self.formula), n.shape)
         return MonitorState(start, state.clock + 1, tuple(new_nodes)), rho
-
-
-def _sliding_min(sem: Semantics, x, lo: int, hi: int):
-    """Semantic min over x[..., t-hi .. t-lo] (existing samples only) for every t. x: [..., T]."""
-    t = x.shape[-1]
-    width = hi - lo + 1
-    if sem.kind == "exact" and width > 8:
-        return _sliding_min_doubling(x, lo, width)
-    pad = jnp.full(x.shape[:-1] + (hi,), jnp.inf, x.dtype)
-    padded = jnp.concatenate([pad, x], axis=-1)  # padded[..., hi + t] == x[..., t]
-    # window element j (0..width-1) at time t is x[t - lo - j]
-    cols = [jax.lax.slice_in_dim(padded, hi - lo - j, hi - lo - j + t, axis=-1) for j in range(width)]
-    return sem.min_of(cols)
-
-
-def _sliding_min_doubling(x, lo: int, width: int):
-    """Exact sliding min in O(T log W): min is idempotent, so two overlapping power-of-two windows
-    cover any width. Used for windows longer than 8, where stacking W shifted copies costs O(T W).
-
-    The trace is padded once in front, so that every level takes plain slices (no per-element pad
-    test), and each level is kept as its own array: left to itself, XLA fuses the levels into one
-    kernel that recomputes every level from the input, 2^levels reads per output.
-    """
-    t = x.shape[-1]
-    kept = x[..., : max(t - lo, 0)]
-    m = jnp.concatenate([jnp.full(x.shape[:-1] + (t - kept.shape[-1] + width - 1,), jnp.inf, x.dtype), kept], -1)
-    # m[..., i + width - 1] == x[..., i - lo]; the window at t is m[..., t : t + width].
-    span = 1
-    while span * 2 <= width:
-        n = m.shape[-1] - span
-        m = jax.lax.optimization_barrier(jnp.minimum(m[..., :n], m[..., span : span + n]))
-        span *= 2
-    if width > span:
-        return jnp.minimum(m[..., :t], m[..., width - span : width - span + t])
-    return m[..., :t]
 
 
 def _short(f: ast.Formula) -> str:

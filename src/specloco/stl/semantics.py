@@ -13,7 +13,8 @@ identity of min and is ignored; any ``-inf`` makes the min ``-inf``; a min over 
 
 Each semantics is a monoid over a small tuple of arrays (an "element"): ``lift`` makes an element
 from values, ``combine`` merges two, ``reduce`` folds an axis, ``lower`` returns the value. The
-online evaluator folds windows with ``combine`` in O(1) per step; the offline one uses ``reduce``.
+online evaluator folds windows with ``combine`` in O(1) per step; the offline kernels (kernels.py)
+combine doubling levels of a window and fold several operands.
 """
 
 from __future__ import annotations
@@ -90,14 +91,25 @@ class Semantics:
         return (z, s, jnp.where(finite, z, 0.0))
 
     def combine(self, a: tuple, b: tuple) -> tuple:
+        """The element of the values of ``a`` and ``b`` together (elementwise).
+
+        One exponential per call: the part holding the smaller minimum keeps its sums as they are, the
+        other's are scaled by ``exp(-β |gap|)``. A gap between two equal minima (both infinite
+        included) is 0, so no ``inf - inf`` reaches the arithmetic, nor a NaN the gradient.
+        """
         if self.kind == "exact":
             return (jnp.minimum(a[0], b[0]),)
-        m = jnp.minimum(a[0], b[0])
-        fa, fb = self._factor(a[0], m), self._factor(b[0], m)
-        out = (m, a[1] * fa + b[1] * fb)
-        if self.kind == "softmin":
-            out += (a[2] * fa + b[2] * fb,)
-        return out
+        a_min, b_min = a[0], b[0]
+        a_first = a_min <= b_min
+        gap = jnp.where(a_min == b_min, 0.0, a_min - b_min)
+        scale = jnp.exp(-self.beta * jnp.abs(gap))
+        sums = tuple(jnp.where(a_first, x + y * scale, x * scale + y) for x, y in zip(a[1:], b[1:]))
+        return (jnp.where(a_first, a_min, b_min),) + sums
+
+    def fold(self, elements) -> tuple:
+        """The element of a sequence of same-shape elements, combined pairwise (elementwise work
+        only: XLA runs a stack-then-reduce over a short trailing axis as a slow kernel of its own)."""
+        return functools.reduce(self.combine, elements)
 
     def _factor(self, mi, m):
         # exp(-β (mi - m)) for finite m; 0 for an identity (+inf) part; arbitrary when m is -inf.
@@ -140,20 +152,6 @@ class Semantics:
     def max(self, z, valid=None, axis: int = -1):
         """Semantic max of ``z`` along ``axis`` (mirror of :meth:`min`)."""
         return -self.min(-z, valid, axis)
-
-    def min_of(self, values, pairwise: bool = True):
-        """Semantic min of a sequence of same-shape arrays. Exact semantics folds them pairwise
-        unless ``pairwise`` is False: XLA turns a stack-then-reduce over a short trailing axis into
-        a slow reduction kernel of its own."""
-        if self.kind == "exact" and pairwise:
-            return functools.reduce(jnp.minimum, values)
-        return self.min(jnp.stack(values, -1))
-
-    def max_of(self, values, pairwise: bool = True):
-        """Semantic max of a sequence of same-shape arrays (mirror of :meth:`min_of`)."""
-        if self.kind == "exact" and pairwise:
-            return functools.reduce(jnp.maximum, values)
-        return self.max(jnp.stack(values, -1))
 
 
 EXACT = Semantics("exact")
