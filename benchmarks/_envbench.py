@@ -6,7 +6,9 @@ import time
 
 import jax
 
-from specloco.env.joystick import BarkourJoystick, on_model, randomization_fn
+from specloco.env.joystick import BarkourJoystick
+from specloco.env.randomize import randomization_fn
+from specloco.env.rollout import on_model
 
 
 def make_runner(env: BarkourJoystick, num_envs: int, unroll: int, physics_only: bool):
@@ -32,8 +34,8 @@ def make_runner(env: BarkourJoystick, num_envs: int, unroll: int, physics_only: 
     return run, jax.block_until_ready(run(state, jax.random.PRNGKey(2)))  # compile + warm up
 
 
-def interleaved_rates(runners: dict, steps_per_call: int, calls: int) -> dict[str, tuple[float, float]]:
-    """(wall, CPU) steps/s of each ``name -> (run, state)`` runner.
+def interleaved_times(runners: dict, calls: int) -> dict[str, tuple[float, float]]:
+    """(wall, CPU) seconds per call of each ``name -> (run, state)`` runner; ``run(state, key) -> state``.
 
     The variants take turns call by call (the order reversed every other round) and the totals count,
     so slow drifts of a shared machine hit every variant alike, and the CPU clock's lag in charging
@@ -49,5 +51,10 @@ def interleaved_rates(runners: dict, steps_per_call: int, calls: int) -> dict[st
             states[name] = jax.block_until_ready(runners[name][0](states[name], jax.random.PRNGKey(10 + i)))
             wall[name] += time.perf_counter() - t0
             cpu[name] += time.process_time() - c0
-    n = steps_per_call * calls
-    return {name: (n / wall[name], n / max(cpu[name], 1e-9)) for name in runners}
+    return {name: (wall[name] / calls, cpu[name] / calls) for name in runners}
+
+
+def interleaved_rates(runners: dict, steps_per_call: int, calls: int) -> dict[str, tuple[float, float]]:
+    """(wall, CPU) steps/s of each ``name -> (run, state)`` runner (see :func:`interleaved_times`)."""
+    return {name: (steps_per_call / w, steps_per_call / max(c, 1e-9))
+            for name, (w, c) in interleaved_times(runners, calls).items()}

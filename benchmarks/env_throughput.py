@@ -27,7 +27,8 @@ import jax  # noqa: E402
 from _envbench import interleaved_rates, make_runner  # noqa: E402
 
 from specloco.env.joystick import BarkourJoystick, default_config  # noqa: E402
-from specloco.rewards import HeuristicReward, ZeroReward  # noqa: E402
+from specloco.env.reward import ZeroReward  # noqa: E402
+from specloco.rewards import HeuristicReward  # noqa: E402
 
 
 def main() -> None:

@@ -1,10 +1,11 @@
 """PPO training and env-step throughput with the STL reward vs the heuristic reward and vs physics.
 
-Three figures, each measured side by side in one process:
+Four figures, each measured side by side in one process:
 
-1. **PPO training** steps/s of the same preset and run settings (``--preset``, default ``smoke``) with
+1. **PPO training** steps/s of the same preset and run settings (``--preset``, default ``cpu``) with
    the heuristic reward and with the STL reward of the full gait-aware human spec set at H = 30.
-   Each run trains ``--epochs`` epochs of ``--epoch-batches`` PPO batches through the same adapter as
+   Each run trains ``--epochs`` epochs of ``--epoch-batches`` PPO batches (default: 20 480 env steps)
+   through the same adapter as
    ``specloco train`` (no evaluation episodes); the first epoch holds the compilation and is not
    counted. The two rewards alternate for ``--ppo-repeats`` rounds and the best round counts.
 2. **Env step** with the STL reward (H = 30) vs the physics-only step (the MJX substeps alone, as in
@@ -12,15 +13,20 @@ Three figures, each measured side by side in one process:
    is visible.
 3. **Env step** with the STL reward at H = 30 vs H = 1 (the online evaluator's ring buffers make the
    cost flat in H).
+4. **PPO training over physics**: the STL (H = 30) training steps/s of figure 1 over the physics-only
+   steps/s (the MJX substeps alone, on domain-randomised models) at the training env count; the
+   physics runs ``--ppo-physics-steps`` env steps after each training round and its best round counts.
+   Everything PPO does besides stepping the physics (signals, reward, observation, policy, the PPO
+   update, host syncs) is what keeps it below 1; ``train_profile.py`` breaks it down.
 
 The spec set is the bundled ``human-mg-fitted`` when it exists, else ``human-mg`` with placeholder
 thresholds (values do not change the cost; the output says which was used). On the CPU backend the
 ratios use process CPU time, which other load on a shared machine barely disturbs (``--clock``).
 
-Last line: ``RESULT stl_over_heuristic=<x> stl_env_over_physics=<y> h30_over_h1=<z>``.
+Last line: ``RESULT stl_over_heuristic=<x> stl_env_over_physics=<y> h30_over_h1=<z> ppo_over_physics=<w>``.
 
-Usage: python benchmarks/train_throughput.py [--preset smoke] [--envs N] [--epochs 3] [--epoch-batches 16]
-       [--ppo-repeats 2] [--env-envs 128] [--env-calls 20] [--unroll 20] [--skip-ppo]
+Usage: python benchmarks/train_throughput.py [--preset cpu] [--envs N] [--epochs 3] [--epoch-batches 4]
+       [--ppo-repeats 2] [--ppo-physics-steps 20000] [--env-envs 128] [--env-calls 20] [--unroll 20] [--skip-ppo]
 """
 
 from __future__ import annotations
@@ -38,7 +44,8 @@ import jax  # noqa: E402
 from _envbench import interleaved_rates, make_runner  # noqa: E402
 
 from specloco.env.joystick import BarkourJoystick, default_config  # noqa: E402
-from specloco.rewards import HeuristicReward, ZeroReward  # noqa: E402
+from specloco.env.reward import ZeroReward  # noqa: E402
+from specloco.rewards import HeuristicReward  # noqa: E402
 from specloco.train import preset  # noqa: E402
 from specloco.train.ppo import make_env, run_ppo  # noqa: E402
 
@@ -69,11 +76,14 @@ def ppo_rate(cfg, reward, epochs: int) -> tuple[float, float, int]:
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--preset", default="smoke")
+    p.add_argument("--preset", default="cpu")
     p.add_argument("--envs", type=int, default=None, help="training envs (default: the preset's)")
     p.add_argument("--epochs", type=int, default=3, help="training epochs per run (the first is not counted)")
-    p.add_argument("--epoch-batches", type=int, default=16, help="PPO batches per epoch")
+    p.add_argument("--epoch-batches", type=int, default=None,
+                   help="PPO batches per epoch (default: 20 480 env steps' worth, 16 of smoke's, 4 of cpu's)")
     p.add_argument("--ppo-repeats", type=int, default=2, help="interleaved training runs per reward (best counts)")
+    p.add_argument("--ppo-physics-steps", type=int, default=20_000,
+                   help="env steps of the physics-only step timed after each round (at the training env count)")
     p.add_argument("--env-envs", type=int, default=128, help="envs of the env-step figures")
     p.add_argument("--env-calls", type=int, default=20, help="timed calls per env variant (interleaved)")
     p.add_argument("--unroll", type=int, default=20, help="control steps per env-step call")
@@ -89,28 +99,39 @@ def main() -> None:
     stl30, stl1 = stl_reward(ref, 30), stl_reward(ref, 1)
     print(f"stl specs={len(stl30.specs)} groups={','.join(stl30.groups)} device={platform} clock={clock}", flush=True)
 
-    ratio_train = float("nan")
+    ratio_train = ppo_over_physics = float("nan")
     if not args.skip_ppo:
         over = {"setting": "mg"}
         if args.envs:
             over["num_envs"] = args.envs
         base = preset(args.preset, **over)
-        epoch = base.steps_per_batch * args.epoch_batches
+        epoch = base.steps_per_batch * (args.epoch_batches or max(1, round(20_480 / base.steps_per_batch)))
         cfg = base.replace(eval_every=epoch, num_timesteps=epoch * args.epochs, run_evals=False,
                            log_training_metrics=False)
-        rates = {"heuristic": (0.0, 0.0), "stl_h30": (0.0, 0.0)}
+        rates = {"heuristic": (0.0, 0.0), "stl_h30": (0.0, 0.0), "physics": (0.0, 0.0)}
+        physics = {"physics": make_runner(BarkourJoystick(default_config("mg"), reward=ZeroReward()), cfg.num_envs,
+                                          args.unroll, True)}
         for r in range(args.ppo_repeats):  # interleaved runs (later ones load the compiled programs); best counts
-            for name, reward in (("heuristic", HeuristicReward()), ("stl_h30", stl30)):
-                w, c, _ = ppo_rate(cfg, reward, args.epochs)
+            for name, reward in (("heuristic", HeuristicReward()), ("stl_h30", stl30), ("physics", None)):
+                if reward is None:  # the physics-only step at the training env count, between the training runs
+                    n = cfg.num_envs * args.unroll
+                    w, c = interleaved_rates(physics, n, max(1, args.ppo_physics_steps // n))["physics"]
+                else:
+                    w, c, _ = ppo_rate(cfg, reward, args.epochs)
                 rates[name] = (max(rates[name][0], w), max(rates[name][1], c))
-                print(f"ppo round={r} preset={args.preset} envs={cfg.num_envs} reward={name} steps_per_s={w:.0f} "
-                      f"steps_per_cpu_s={c:.0f}", flush=True)
+                kind = "reward" if reward is not None else "variant"
+                print(f"ppo round={r} preset={args.preset} envs={cfg.num_envs} {kind}={name} "
+                      f"steps_per_s={w:.0f} steps_per_cpu_s={c:.0f}", flush=True)
         for name, (w, c) in rates.items():
-            print(f"ppo preset={args.preset} envs={cfg.num_envs} reward={name} best steps_per_s={w:.0f} "
-                  f"steps_per_cpu_s={c:.0f} device={platform}", flush=True)
+            print(f"ppo preset={args.preset} envs={cfg.num_envs} {'variant' if name == 'physics' else 'reward'}={name} "
+                  f"best steps_per_s={w:.0f} steps_per_cpu_s={c:.0f} device={platform}", flush=True)
         ratio_train = pick(rates["stl_h30"]) / pick(rates["heuristic"])
+        ppo_over_physics = pick(rates["stl_h30"]) / pick(rates["physics"])
         print(f"ratio stl_over_heuristic wall={rates['stl_h30'][0] / rates['heuristic'][0]:.3f} "
               f"cpu={rates['stl_h30'][1] / rates['heuristic'][1]:.3f}")
+        for name in ("stl_h30", "heuristic"):
+            print(f"ratio ppo_over_physics reward={name} wall={rates[name][0] / rates['physics'][0]:.3f} "
+                  f"cpu={rates[name][1] / rates['physics'][1]:.3f}")
 
     cfg_env = default_config("mg")
     variants = {
@@ -128,7 +149,7 @@ def main() -> None:
           f"zero_reward_env_over_physics={r['env_zero_reward'] / r['physics']:.3f}")
     print(f"clock {clock}")
     print(f"RESULT stl_over_heuristic={ratio_train:.3f} stl_env_over_physics={r['stl_h30'] / r['physics']:.3f} "
-          f"h30_over_h1={r['stl_h30'] / r['stl_h1']:.3f}")
+          f"h30_over_h1={r['stl_h30'] / r['stl_h1']:.3f} ppo_over_physics={ppo_over_physics:.3f}")
 
 
 if __name__ == "__main__":

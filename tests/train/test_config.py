@@ -61,7 +61,7 @@ def test_bad_values_name_the_field(changes, field):
 
 
 def test_unknown_preset_and_field():
-    with pytest.raises(TrainConfigError, match="valid: smoke, paper"):
+    with pytest.raises(TrainConfigError, match="valid: smoke, cpu, paper"):
         preset("huge")
     with pytest.raises(TrainConfigError, match="unknown training config field"):
         preset("smoke", nonsense=1)
@@ -169,3 +169,14 @@ def test_cli_unfitted_spec_set_is_rejected_with_the_spec_name(tmp_path, capsys):
     assert main(["train", "--reward", "stl:human-mg", "--out", str(tmp_path / "r")]) == 2
     err = capsys.readouterr().err
     assert "not fitted" in err and "spec" in err
+
+
+def test_cpu_preset_is_smoke_with_more_envs_and_the_same_shape_per_env():
+    s, c = PRESETS["smoke"], PRESETS["cpu"]
+    assert c.num_envs == 128 and c.steps_per_batch == 128 * 4 * 10
+    # every env contributes the same unrolls per batch as in smoke
+    assert c.batch_size * c.num_minibatches // c.num_envs == s.batch_size * s.num_minibatches // s.num_envs
+    same = ("unroll_length", "num_minibatches", "num_updates_per_batch", "learning_rate", "entropy_cost", "discounting",
+            "episode_length", "policy_hidden_layer_sizes", "value_hidden_layer_sizes", "normalize_observations")
+    assert all(getattr(c, f) == getattr(s, f) for f in same)
+    preset("cpu")  # validates

@@ -195,10 +195,7 @@ class BarkourJoystick(Env):
         data = self._physics(data, targets)
 
         # Signals, termination, observation, reward.
-        inputs, window = sig.inputs_from_data(
-            data, torso_body=self._torso, foot_sites=self._foot_sites, foot_bodies=self._foot_bodies,
-            command=info["command"], action=action, last_action=info["last_act"], window=info["window"])
-        signals = _finite_tree(sig.compute_signals(inputs))
+        signals, window = self.step_signals(data, info["command"], action, info["last_act"], info["window"])
         done = self._terminated(data, info["gait_mode"])
         obs = self._observe(data, info["command"], info["gait_mode"], action, obs_hist, k_noise)
 
@@ -239,6 +236,23 @@ class BarkourJoystick(Env):
             frame = frame.at[31:34].set(gaits.one_hot(info["gait_mode"]))
         obs = state.obs.at[: self._frame_size].set(frame)
         return state.replace(obs=obs, info=info)
+
+    def step_signals(self, data: mjx.Data, command: jax.Array, action: jax.Array, last_action: jax.Array,
+                     window: sig.ContactWindow) -> tuple[dict[str, jax.Array], sig.ContactWindow]:
+        """Every registry signal of one control step, as ``step`` computes them (non-finite values -> 0).
+
+        Args:
+          data: the MJX state after the step's physics (unbatched).
+          command: (3,). action, last_action: (12,) normalised actions of this and the previous step.
+          window: the contact window before this step.
+
+        Returns:
+          (signals: dict name -> array, the window with this step's contacts pushed).
+        """
+        inputs, window = sig.inputs_from_data(
+            data, torso_body=self._torso, foot_sites=self._foot_sites, foot_bodies=self._foot_bodies,
+            command=command, action=action, last_action=last_action, window=window)
+        return _finite_tree(sig.compute_signals(inputs)), window
 
     def physics_step(self, data: mjx.Data, targets: jax.Array) -> mjx.Data:
         """Advance one control step (all substeps) holding joint targets (12,) (no clipping)."""
@@ -310,10 +324,7 @@ class BarkourJoystick(Env):
         zeros12 = jnp.zeros(12, jnp.float32)
         window = sig.ContactWindow.empty(self.config.window)
         if with_signals:
-            inputs, window = sig.inputs_from_data(
-                data, torso_body=self._torso, foot_sites=self._foot_sites, foot_bodies=self._foot_bodies,
-                command=cmd, action=zeros12, last_action=zeros12, window=window)
-            signals = _finite_tree(sig.compute_signals(inputs))
+            signals, window = self.step_signals(data, cmd, zeros12, zeros12, window)
         else:
             window = window.push(sig.foot_contact(data.site_xpos[self._foot_sites]))
             signals = info["signals"]

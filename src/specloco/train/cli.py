@@ -52,7 +52,8 @@ def register(subparsers) -> None:
                     epilog=_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     _FLAGS.add_to(p, "reward", "setting")
     p.add_argument("--preset", default=None,
-                   help=f"smoke (CPU) | paper (GPU, the paper's PPO settings) (default {TrainConfig.preset})")
+                   help=f"smoke (CPU check) | cpu (CPU training, 128 envs) | paper (GPU, the paper's PPO settings) "
+                        f"(default {TrainConfig.preset})")
     _FLAGS.add_to(p, "num_timesteps", "num_envs", "seed", "horizon", "eval_every", "signal_window", "init")
     p.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
                    help="any training-config field, e.g. --set learning_rate=1e-4 (VALUE is YAML; repeatable)")

@@ -7,6 +7,17 @@
     CPU the steps themselves take well under a minute, compiling the env and the PPO update takes
     longer (a few minutes cold, much less from the persistent compilation cache).
 
+``cpu``
+    The smoke preset's PPO settings with the batch shape that trains fastest on a 2-core CPU
+    (``benchmarks/train_profile.py``): 128 envs, batches of 128 × 4 minibatches × unroll 10 = 5120
+    env steps (each env still contributes 4 unrolls of 10 steps per batch, and each transition is
+    used in 2 passes), a 400 000-step budget with an evaluation + checkpoint every 100 000 steps.
+    The MJX physics costs about the same CPU time per env step at 32 and at 128 envs, while the env's
+    bookkeeping per env step falls from about 22 to 9 µs (the profile: 178 vs 208 CPU µs per env step
+    in all; ``train_throughput`` on a loaded machine measured the same steps per CPU second as
+    ``smoke`` and 1.5× the wall-clock rate). The learning per env step differs from ``smoke`` (4×
+    fewer, 4× larger gradient steps); it has not been benchmarked for learning.
+
 ``paper``
     The paper code's PPO settings (8192 envs, batch 256, 32 minibatches, 4 updates per batch, unroll
     30, discount 0.955, lr 1.5e-4, entropy 0.004, policy 4×128, Brax's default value net 5×256,
@@ -23,6 +34,7 @@ from specloco.train.config import TrainConfig, TrainConfigError, validate
 
 PRESETS: dict[str, TrainConfig] = {
     "smoke": TrainConfig(preset="smoke"),
+    "cpu": TrainConfig(preset="cpu", num_envs=128, batch_size=128, num_timesteps=400_000, eval_every=100_000),
     "paper": TrainConfig(
         preset="paper",
         num_timesteps=400_000_000,
