@@ -1,9 +1,10 @@
 """Regenerate the bundled fitted spec sets (``<name>-fitted``) from scripted-expert data.
 
-    python scripts/fit_bundled.py [--trajectories 50] [--steps 500] [--seed 2026]
+    python scripts/fit_bundled.py [--trajectories 50] [--steps 500] [--seed 2026] [--names NAME ...]
 
 For each setting it collects scripted-expert trajectories per regime, fits every bundled symbolic
-spec set of that setting (human-*, paper-gpt55-*) and filters it (median robustness >= 0), then writes
+spec set of that setting (human-*, paper-gpt55-*, paper-qwen36-*; or only those named by ``--names``)
+and filters it (median robustness >= 0), then writes
 ``src/specloco/specs/<name>-fitted.yaml`` and the filter report beside it. The fitted files record the
 data hash, quantiles and sample counts in their provenance, and in place of the (temporary) data
 folder the command that reproduces them: the paper's 50 trajectories × 500 steps per regime.
@@ -30,8 +31,15 @@ def main() -> None:
     parser.add_argument("--trajectories", type=int, default=50)
     parser.add_argument("--steps", type=int, default=500)
     parser.add_argument("--seed", type=int, default=2026)
+    parser.add_argument("--names", nargs="+", metavar="NAME",
+                        help="only these bundled symbolic spec sets (default: all of them)")
     args = parser.parse_args()
     names = [n for n in bundled_spec_sets() if not n.endswith("-fitted")]
+    if args.names:
+        unknown = sorted(set(args.names) - set(names))
+        if unknown:
+            parser.error(f"not bundled symbolic spec sets: {', '.join(unknown)} (bundled: {', '.join(names)})")
+        names = [n for n in names if n in args.names]
     with tempfile.TemporaryDirectory() as tmp:
         for setting in ("ga", "mg"):
             todo = [n for n in names if load_spec_set(n).setting == setting]

@@ -20,7 +20,9 @@ Conventions (used in every description below):
   window is a right-aligned shift buffer kept in the env state and cleared at each episode start.
 
 Signals added beyond the contract list (used by the heuristic reward, also available to formulas):
-``vz``, ``wx``, ``wy``, ``joint_pos_offset``, ``foot_height``, ``foot_speed``.
+``vz``, ``wx``, ``wy``, ``joint_pos_offset``, ``foot_height``, ``foot_speed``; and, for the quantities
+language models name most often beyond it, the per-foot normal contact forces ``foot_force_fl`` …
+``foot_force_hr`` and ``orientation_error`` (the yaw-rate error they ask for is ``wz_error``).
 """
 
 from __future__ import annotations
@@ -133,6 +135,16 @@ _INFOS: tuple[SignalInfo, ...] = (
      "order front-left, front-right, hind-left, hind-right."),
     SignalInfo("foot_speed", "m/s", (4,), "step",
      "Horizontal speed of each foot (order front-left, front-right, hind-left, hind-right), in or out of contact."),
+    *(SignalInfo(f"foot_force_{foot}", "N", (), "step",
+      f"Normal contact force of the {label} foot: the component along the contact normal (the floor's up "
+      "axis) of the constraint force between that foot and the floor, from the simulator's contact solver "
+      "at the last physics substep; 0 when the foot does not touch the floor. The four sum to about the "
+      "robot's weight when it stands still.")
+      for foot, label in _FOOT_LABELS),
+    SignalInfo("orientation_error", "rad", (), "step",
+     "Orientation error from upright: the angle between the torso's up (body z) axis and the world up axis, "
+     "arccos(R_zz); 0 when the torso is level whatever its heading. Unlike tilt = max(|roll|, |pitch|) it "
+     "combines roll and pitch (a torso rolled and pitched by 0.1 rad each has tilt 0.1, orientation error about 0.141)."),
     # window statistics
     *(SignalInfo(name, "1", (), "window", f"Share of {_W} in which {when}.") for name, when in (
         ("p_flight", "no foot touches the ground"),
@@ -173,6 +185,19 @@ def _build() -> Mapping[str, SignalInfo]:
 
 SIGNALS: Mapping[str, SignalInfo] = _build()
 """All signals, in a fixed order (per-step first, then window statistics)."""
+
+
+NONNEGATIVE: frozenset[str] = frozenset(
+    ("vx_error", "vy_error", "wz_error", "vel_error_norm", "tilt", "orientation_error", "max_abs_torque", "power",
+     "contact_count", "foot_slip", "swing_clearance", "action_rate", "foot_speed")
+    + tuple(f"contact_{f}" for f, _ in _FOOT_LABELS) + tuple(f"foot_force_{f}" for f, _ in _FOOT_LABELS)
+    + tuple(n for n, info in SIGNALS.items() if info.kind == "window")  # shares and phases in [0, 1]
+)
+"""Signals that are never negative by definition (absolute errors, magnitudes, counts, shares, forces):
+``abs`` of one of them is the signal itself."""
+
+if not NONNEGATIVE <= set(SIGNALS):
+    raise AssertionError(f"NONNEGATIVE names unknown signals: {sorted(NONNEGATIVE - set(SIGNALS))}")
 
 
 def signal_names(kind: Kind | None = None) -> tuple[str, ...]:

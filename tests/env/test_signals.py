@@ -58,7 +58,7 @@ def make_inputs(**kw) -> sig.SignalInputs:
     base = dict(
         base_pos=[0.0, 0.0, 0.25], base_rot=np.eye(3), lin_vel_body=[0.0, 0.0, 0.0], ang_vel_body=[0.0, 0.0, 0.0],
         com_pos=[0.0, 0.0, 0.24], joint_pos=C.HOME_JOINTS, joint_vel=np.zeros(12), joint_torque=np.zeros(12),
-        foot_pos=foot_pos, foot_vel=np.zeros((4, 3)), contact=contact, command=[0.0, 0.0, 0.0],
+        foot_pos=foot_pos, foot_vel=np.zeros((4, 3)), contact=contact, foot_force=np.zeros(4), command=[0.0, 0.0, 0.0],
         action=np.zeros(12), last_action=np.zeros(12),
     )
     base.update(kw)
@@ -119,6 +119,12 @@ def test_orientation_and_height(compute):
     assert float(out["roll"]) == pytest.approx(0.1, abs=1e-6)
     assert float(out["pitch"]) == pytest.approx(-0.2, abs=1e-6)
     assert float(out["tilt"]) == pytest.approx(0.2, abs=1e-6)  # max(|0.1|, |-0.2|)
+    # the up axis R e_z has R_zz = cos(pitch) cos(roll), whatever the yaw
+    assert float(out["orientation_error"]) == pytest.approx(np.arccos(np.cos(0.2) * np.cos(0.1)), abs=1e-6)
+    level = compute(make_inputs(base_rot=rot_z(2.0)))
+    assert float(level["orientation_error"]) == 0.0 and float(level["tilt"]) == 0.0
+    small = compute(make_inputs(base_rot=rot_x(1e-3)))
+    assert float(small["orientation_error"]) == pytest.approx(1e-3, rel=1e-3)  # no float32 arccos plateau
     assert float(out["base_height"]) == pytest.approx(0.25)
     assert float(out["com_height"]) == pytest.approx(0.24)
     # sign convention: positive roll lifts the left side (+y), positive pitch lowers the nose (+x)
@@ -262,3 +268,49 @@ def test_inputs_from_mjx_data():
         v = np.zeros(6)
         mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_SITE, int(site), v, 0)
         np.testing.assert_allclose(np.asarray(inputs.foot_vel[i]), v[3:], atol=1e-5)
+
+
+def test_foot_force_against_mujoco_c():
+    """Per-foot normal force from MJX data equals the C API's mj_contactForce of that foot's contact."""
+    from specloco.robot import foot_geom_ids
+
+    m = load_model()
+    d = mujoco.MjData(m)
+    mujoco.mj_resetDataKeyframe(m, d, 0)
+    for _ in range(150):  # settle onto the feet
+        mujoco.mj_step(m, d)
+    mujoco.mj_forward(m, d)
+    want = np.zeros(4)
+    f6 = np.zeros(6)
+    feet = list(foot_geom_ids(m))
+    for i in range(d.ncon):
+        c = d.contact[i]
+        mujoco.mj_contactForce(m, d, i, f6)
+        foot = next(feet.index(g) for g in (c.geom1, c.geom2) if g in feet)
+        want[foot] += f6[0]
+    dx = mjx.put_data(m, d)
+    bodies = np.asarray(m.site_bodyid[foot_site_ids(m)])
+    inputs, _ = sig.inputs_from_data(
+        dx, torso_body=1, foot_sites=foot_site_ids(m), foot_bodies=bodies, command=jnp.zeros(3),
+        action=jnp.zeros(12), last_action=jnp.zeros(12), window=sig.ContactWindow.empty(20))
+    out = sig.compute_signals(inputs)
+    got = np.array([float(out[f"foot_force_{f}"]) for f in ("fl", "fr", "hl", "hr")])
+    np.testing.assert_allclose(got, want, rtol=1e-4, atol=1e-3)
+    assert want.sum() > 0.5 * mujoco.mj_getTotalmass(m) * 9.81  # the feet carry the robot
+    assert got[2:].min() > 1.5 * got[:2].max()  # the hind feet carry more than the front ones here
+
+
+def test_foot_force_after_mjx_steps_carries_the_weight():
+    """Through MJX's own solver: standing still, the four normal forces sum to the robot's weight."""
+    m = load_model()
+    mx = mjx.put_model(m)
+    d = mujoco.MjData(m)
+    mujoco.mj_resetDataKeyframe(m, d, 0)
+    dx = mjx.put_data(m, d)
+    dx = dx.replace(ctrl=jnp.asarray(m.key_ctrl[0]) if m.nkey and m.key_ctrl.size else dx.ctrl)
+    step = jax.jit(lambda x: jax.lax.fori_loop(0, 250, lambda _, y: mjx.step(mx, y), x))
+    dx = step(dx)
+    force = np.asarray(sig.foot_normal_force(dx, dx.site_xpos[foot_site_ids(m)]))
+    weight = mujoco.mj_getTotalmass(m) * 9.81
+    assert force.sum() == pytest.approx(weight, rel=0.05)
+    assert np.all(force > 0.1 * weight / 4)  # every foot bears load

@@ -15,6 +15,7 @@ from specloco.stl import ast, format_formula, load_spec_set, parse_formula, vali
 
 SHARED = Path(__file__).resolve().parents[2] / ".." / "shared" / "reference" / "llm-outputs"
 PAPER = {"ga": SHARED / "gpt55_gait_agnostic.json", "mg": SHARED / "gpt55_multi_gait.json"}
+QWEN_MG = SHARED / "qwen36_multi_gait.json"
 needs_shared = pytest.mark.skipif(not SHARED.is_dir(), reason="../shared (paper reference outputs) not present")
 
 
@@ -52,6 +53,39 @@ def test_reimport_matches_bundled(setting):
     want = [(s.name, s.group, s.mode, s.formula, sorted(s.params)) for s in bundled.specs]
     assert got == want
     assert result.spec_set.metadata["source_sha256"] == bundled.metadata["source_sha256"]
+
+
+def test_bundled_qwen_spec_sets_load_validate_and_are_fitted(signals):
+    ss = load_spec_set("paper-qwen36-mg")
+    validate_spec_set(ss, signals)
+    assert ss.setting == "mg" and ss.metadata["source"] == "llm-import" and "qwen3.6" in ss.metadata["model"]
+    assert ss.metadata["import_counts"] == {"mapped": 16, "approximate": 2, "unmapped": 0, "duplicate": 30}
+    fitted = load_spec_set("paper-qwen36-mg-fitted")
+    assert [s.name for s in fitted.specs] == [s.name for s in ss.specs]
+    assert all(r.value is not None for s in fitted.specs for r in s.params.values())
+    report = resolve_bundled("paper-qwen36-mg-fitted.filter-report.md").read_text()
+    assert "Kept 18 of 18 specs" in report and "fit_bundled.py" in report
+    assert "0 not mapped" in resolve_bundled("paper-qwen36-mg.import-report.md").read_text()
+
+
+def resolve_bundled(name: str) -> Path:
+    from specloco.stl import resolve_spec_set_path
+
+    return resolve_spec_set_path("paper-qwen36-mg").with_name(name)
+
+
+@needs_shared
+def test_qwen_reimport_matches_bundled():
+    result = import_llm_output(QWEN_MG, "mg", name="paper-qwen36-mg")
+    bundled = load_spec_set("paper-qwen36-mg")
+    got = [(s.name, s.group, s.mode, s.formula, sorted(s.params)) for s in result.spec_set.specs]
+    want = [(s.name, s.group, s.mode, s.formula, sorted(s.params)) for s in bundled.specs]
+    assert got == want
+    assert result.spec_set.metadata["source_sha256"] == bundled.metadata["source_sha256"]
+    # the prose form of the phase predicate is read from its declared fields
+    row = next(p for p in result.report.predicates if p.name == "front_hind_phase_offset")
+    assert row.formula == "G[0,H](phase_offset_min <= front_hind_phase <= phase_offset_max)"
+    assert any("cannot be read" in n for n in row.notes)
 
 
 @needs_shared
@@ -190,8 +224,8 @@ def test_qwen_like_variant(signals):
     assert specs["torque"].formula == "G[0,H](abs(joint_torque) <= tau_max)"
     assert specs["upright"].formula == "G[0,H](tilt <= theta_max)"
     assert specs["com_band"].formula == "G[0,H](com_height >= z_min and com_height <= z_max)"
-    # a two-sided band keeps the signed signal; only a one-sided upper bound means the magnitude
-    assert specs["signed_roll_band"].formula == "G[0,H](-roll_lim <= roll <= roll_lim)"
+    # a symmetric band on the signed signal is a bound on its magnitude (robustness roll_lim - |roll| either way)
+    assert specs["signed_roll_band"].formula == "G[0,H](abs(roll) <= roll_lim)"
     assert specs["vel_track"].formula == "G[0,H](vx_error + vy_error <= eps_v)"
     assert specs["vel_track"].group == "tracking" and specs["torque"].group == "safety"
     assert specs["no_flight"].group == "pattern"

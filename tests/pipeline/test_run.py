@@ -98,13 +98,13 @@ def test_killed_training_resumes_and_finished_stages_are_not_redone(tmp_path):
     reason = next(o.reason for o in outcomes if o.key == "mg/train/gpt55/H10/s0")
     assert "killed by signal 9" in reason
     assert s["mg/eval/gpt55/H10"] == "skipped"
-    assert s["mg/specs/qwen"] == "skipped"
-    assert s["mg/eval/oracle"] == "done"  # the other methods went on
+    assert s["mg/specs/qwen"] == "done"  # the bundled paper-qwen36-mg
+    assert s["mg/eval/qwen/H10"] == "done" and s["mg/eval/oracle"] == "done"  # the other methods went on
     assert report is not None and report.is_file()
     text = report.read_text()
     assert "killed by signal 9" in text and "Qwen" in text and "Expert Oracle" in text
     first = dict(st.calls)
-    assert first["collect"] == 1 and first["fit"] == 1 and first["filter"] == 1
+    assert first["collect"] == 1 and first["fit"] == 2 and first["filter"] == 2  # GPT and Qwen, one dataset
     manifest = json.loads((run / "manifest.json").read_text())["stages"]
     assert manifest["mg/train/gpt55/H10/s0"]["status"] == "failed"
 
@@ -118,7 +118,7 @@ def test_killed_training_resumes_and_finished_stages_are_not_redone(tmp_path):
     assert s2["mg/eval/gpt55/H10"] == "done"
     assert st2.calls["collect"] == 0 and st2.calls["fit"] == 0 and st2.calls["filter"] == 0
     assert st2.calls["evaluate"] == 1  # only GPT's evaluation; the oracle's is up to date
-    calls = _calls(run)
+    calls = [c for c in _calls(run) if c["run_dir"] == "gpt55-H10-s0"]
     assert [c["resume"] for c in calls] == [False, True]  # resumed, not retrained
     state = json.loads((run / "mg" / "train" / "gpt55-H10-s0" / "run.json").read_text())
     assert state["status"] == "complete" and state["segments"][-1]["start_step"] == 500
@@ -129,7 +129,7 @@ def test_killed_training_resumes_and_finished_stages_are_not_redone(tmp_path):
     st3 = FakeStages()
     _, outcomes3 = run_pipeline(cfg, stages=st3)
     assert all(o.status in ("cached", "skipped") for o in outcomes3), _status(outcomes3)
-    assert sum(st3.calls.values()) == 0 and len(_calls(run)) == 2
+    assert sum(st3.calls.values()) == 0 and len(_calls(run)) == 3  # GPT killed + resumed, Qwen once
 
 
 def test_changed_inputs_rerun_only_what_depends_on_them(tmp_path):
@@ -205,6 +205,18 @@ def test_qwen_with_a_given_spec_source(tmp_path):
     st = FakeStages()
     _, outcomes = run_pipeline(_cfg(tmp_path, methods=("qwen",), specs={"qwen": str(src)}), stages=st)
     assert _status(outcomes)["mg/eval/qwen/H10"] == "done"
+
+
+def test_qwen_uses_its_bundled_gait_aware_set_and_is_skipped_for_ga_with_the_reason(tmp_path):
+    st = FakeStages()
+    _, outcomes = run_pipeline(_cfg(tmp_path, settings=("mg", "ga"), methods=("qwen",)), stages=st)
+    s = _status(outcomes)
+    assert s["mg/specs/qwen"] == "done" and s["mg/eval/qwen/H10"] == "done"
+    imported = load_spec_set(tmp_path / "run" / "mg" / "specs" / "qwen.yaml")
+    assert imported.name == "paper-qwen36-mg" and imported.setting == "mg"
+    assert s["ga/specs/qwen"] == "skipped"
+    reason = next(o.reason for o in outcomes if o.key == "ga/specs/qwen")
+    assert "paper-qwen36-ga" in reason and "paper-qwen36-mg" in reason and "--spec qwen=FILE" in reason
 
 
 def test_t2r_label_says_when_the_code_is_the_hand_written_stand_in():

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import jax
 import jax.numpy as jnp
+import mujoco
 import numpy as np
 
 from specloco.catalog import CONTACT_THRESHOLD, SIGNALS, SignalError, get_signal_info
@@ -70,6 +71,7 @@ class SignalInputs:
       foot_pos: (4, 3) foot-sphere centres in the world frame, FEET order, m.
       foot_vel: (4, 3) foot-centre velocities in the world frame, FEET order, m/s.
       contact: (4,) float 0/1 contacts, FEET order.
+      foot_force: (4,) normal contact force of each foot on the floor, FEET order, N.
       command: (3,) commanded (vx, vy, wz) in the body frame.
       action: (12,) normalised action applied at this step.
       last_action: (12,) normalised action of the previous step (0 at episode start).
@@ -87,6 +89,7 @@ class SignalInputs:
     foot_pos: jax.Array
     foot_vel: jax.Array
     contact: jax.Array
+    foot_force: jax.Array
     command: jax.Array
     action: jax.Array
     last_action: jax.Array
@@ -100,6 +103,38 @@ class SignalInputs:
 def foot_contact(foot_pos: jax.Array) -> jax.Array:
     """(4, 3) foot centres -> (4,) float contacts: sphere bottom below 1 mm."""
     return (foot_pos[:, 2] - C.FOOT_RADIUS < CONTACT_THRESHOLD).astype(jnp.float32)
+
+
+_FOOT_CONTACT_REACH = C.FOOT_RADIUS + 0.005
+"""A contact point closer than this to a foot centre (m) is that foot's: a sphere's contact point lies
+about one radius from its centre (minus half the penetration)."""
+
+
+def foot_normal_force(data, foot_pos: jax.Array) -> jax.Array:
+    """(4,) normal force (N) of the contacts of each foot, from an ``mjx.Data`` after a physics step.
+
+    The contact solver's forces live in MJX's backend data (``data._impl``: ``contact`` and
+    ``efc_force``, as in ``mjx._src.support.contact_force``). A pyramidal contact of dimension d has
+    2(d - 1) rows whose sum is the normal force (1 row when d = 1); an elliptic contact's first row
+    is the normal force. Inactive contacts (no constraint rows, ``efc_address < 0``) give 0. Each
+    contact goes to the foot whose centre is within :data:`_FOOT_CONTACT_REACH` of its point.
+    """
+    impl = data._impl
+    con = impl.contact
+    if con.dist.shape[0] == 0:
+        return jnp.zeros(4, jnp.float32)
+    adr = con.efc_address
+    efc = impl.efc_force
+    rows = jnp.arange(10)  # the most rows one contact has: pyramidal, d = 6
+    n_rows = jnp.where(con.dim == 1, 1, 2 * (con.dim - 1))
+    elliptic = impl.efc_type[jnp.clip(adr, 0, efc.shape[0] - 1)] == int(mujoco.mjtConstraint.mjCNSTR_CONTACT_ELLIPTIC)
+    n_rows = jnp.where(elliptic, 1, n_rows)
+    idx = jnp.clip(adr[:, None] + rows[None], 0, efc.shape[0] - 1)
+    use = (rows[None] < n_rows[:, None]) & (adr[:, None] >= 0)
+    normal = jnp.sum(jnp.where(use, efc[idx], 0.0), axis=1)  # (ncon,)
+    dist = jnp.linalg.norm(con.pos[:, None, :] - foot_pos[None], axis=-1)  # (ncon, 4)
+    owner = (dist < _FOOT_CONTACT_REACH) & (dist == jnp.min(dist, axis=1, keepdims=True))
+    return (normal @ owner.astype(normal.dtype)).astype(jnp.float32)
 
 
 def roll_pitch(rot: jax.Array) -> tuple[jax.Array, jax.Array]:
@@ -198,6 +233,13 @@ SIGNAL_FNS: Mapping[str, _SignalFn] = types.MappingProxyType({
     "joint_pos_offset": lambda s: s.joint_pos - jnp.asarray(C.HOME_JOINTS, s.joint_pos.dtype),
     "foot_height": lambda s: s.foot_pos[:, 2] - C.FOOT_RADIUS,
     "foot_speed": lambda s: jnp.linalg.norm(s.foot_vel[:, :2], axis=1),
+    "foot_force_fl": lambda s: s.foot_force[0],
+    "foot_force_fr": lambda s: s.foot_force[1],
+    "foot_force_hl": lambda s: s.foot_force[2],
+    "foot_force_hr": lambda s: s.foot_force[3],
+    # arccos(R_zz) written as atan2 of the up axis' horizontal and vertical parts: exact near level, where
+    # arccos loses float32 precision
+    "orientation_error": lambda s: jnp.arctan2(jnp.linalg.norm(s.base_rot[:2, 2]), s.base_rot[2, 2]),
     # window statistics
     "p_flight": lambda s: _wmean((_rows(s)[4] == 0).astype(jnp.float32), s.window),
     "p_1contact": lambda s: _wmean((_rows(s)[4] == 1).astype(jnp.float32), s.window),
@@ -251,8 +293,8 @@ def inputs_from_data(
 ) -> tuple[SignalInputs, ContactWindow]:
     """Build the step's inputs from an ``mjx.Data`` and push this step's contacts into the window.
 
-    Base pose and velocities come from qpos/qvel (current). Foot and CoM positions and foot velocities
-    come from the kinematics of the last physics substep (at most one ``sim_dt`` = 4 ms old).
+    Base pose and velocities come from qpos/qvel (current). Foot and CoM positions, foot velocities and
+    foot contact forces come from the last physics substep (at most one ``sim_dt`` = 4 ms old).
 
     Args:
       data: ``mjx.Data`` (unbatched).
@@ -286,6 +328,7 @@ def inputs_from_data(
         foot_pos=foot_pos,
         foot_vel=foot_vel,
         contact=contact,
+        foot_force=foot_normal_force(data, foot_pos),
         command=command,
         action=action,
         last_action=last_action,

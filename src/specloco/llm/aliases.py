@@ -11,7 +11,10 @@ faithful the mapping is:
 * ``exact``: the same quantity;
 * ``approximate``: the closest registry quantity; the import report says what differs.
 
-Names of quantities the registry does not measure are in :data:`UNMEASURED`, with the reason given
+Names the table does not list are read word by word by two documented rules (:func:`lookup_alias`):
+velocity errors in any word order (``vel_err_x``, ``velocity_error_yaw``, ``err_wz``, ``yawRateErr``) and
+per-foot forces and contacts (``foot_force_RL``, ``force_FL``, ``GRF_rear_right``; RL/RR are the hind
+legs, as "rear"). Names of quantities the registry does not measure are in :data:`UNMEASURED`, with the reason given
 in the import report (and the closest signal, if any). Single Greek letters (``tau``, ``theta``,
 ``phi``) are deliberately not aliases: models use them for thresholds.
 
@@ -92,6 +95,10 @@ _TABLE: list[tuple[str, tuple[str, ...], str, str]] = [
                     "theta_pitch", "pitch_magnitude"), "exact", ""),
     ("tilt", ("tilt", "body_tilt", "body_tilt_angle", "tilt_angle", "base_tilt", "torso_tilt", "max_tilt",
               "inclination", "body_inclination", "roll_pitch_max", "max_roll_pitch"), "exact", ""),
+    ("orientation_error", ("orientation_error", "orient_error", "orient_err", "orientation_err", "attitude_error",
+                           "body_orientation_error", "base_orientation_error", "upright_error", "uprightness_error",
+                           "orientation_deviation", "gravity_alignment_error", "projected_gravity_error",
+                           "tilt_from_upright", "deviation_from_upright"), "exact", ""),
     ("base_height", ("base_height", "z_base", "h_base", "torso_height", "z_torso", "h_torso", "body_height",
                      "z_body", "base_z", "torso_z", "body_z", "trunk_height", "root_height", "z", "h", "height",
                      "base_pos_z", "standing_height", "ride_height"), "exact", ""),
@@ -190,8 +197,10 @@ for _names, _reason, _closest in (
      "the registry has velocities, not positions or headings", "wz_error"),
     (("base_acceleration", "acceleration", "jerk", "base_jerk", "vertical_acceleration", "body_acceleration"),
      "accelerations are not registry signals", None),
-    (("foot_force", "contact_force", "ground_reaction_force", "grf", "impact_force", "normal_force"),
-     "contact forces are not registry signals (contacts are 0/1 indicators)", "contact_count"),
+    (("foot_force", "contact_force", "ground_reaction_force", "grf", "impact_force", "normal_force", "foot_forces",
+      "contact_forces", "total_contact_force", "total_grf"),
+     "the registry has the normal contact force per foot (foot_force_fl, foot_force_fr, foot_force_hl, "
+     "foot_force_hr), not one force for all feet; name the foot", "foot_force_fl"),
     (("self_collision", "collision", "knee_contact", "body_contact"),
      "collisions other than foot contacts are not registry signals", None),
     (("joint_position", "joint_angle", "joint_limit_margin", "joint_pos", "q"),
@@ -219,12 +228,90 @@ def _build_index() -> tuple[dict[str, Alias], dict[str, Alias]]:
 _BY_NORM, _BY_COMPACT = _build_index()
 
 
+def name_tokens(name: str) -> tuple[str, ...]:
+    """The words of a name: camelCase split (``yawRateErr`` → yaw, rate, err), then :func:`norm_key` parts."""
+    spaced = re.sub(r"(?<=[a-z0-9])(?=[A-Z])", "_", str(name))
+    return tuple(t for t in norm_key(spaced).split("_") if t)
+
+
+# Name rules: what the table cannot list, every order and spelling of the words of a velocity error or of
+# a per-foot quantity. A rule applies only when every word of the name is one of its words.
+_ERROR_WORDS = frozenset({"err", "error", "errors", "e", "dev", "deviation", "delta", "diff", "difference"})
+_VELOCITY_WORDS = frozenset({"v", "vel", "velocity", "lin", "linear", "speed", "ang", "angular", "rate", "track",
+                             "tracking", "cmd", "command", "commanded", "abs", "body", "base"})
+_EXPLICIT_AXES = {"vx": "vx", "vy": "vy", "wz": "wz", "omega": "wz", "omegaz": "wz"}
+_AXIS_WORDS = {"x": "vx", "fwd": "vx", "forward": "vx", "longitudinal": "vx", "y": "vy", "lat": "vy",
+               "lateral": "vy", "side": "vy", "sideways": "vy", "yaw": "wz", "turn": "wz", "turning": "wz"}
+_FOOT_CODES = {"fl": "fl", "lf": "fl", "fr": "fr", "rf": "fr", "hl": "hl", "lh": "hl", "rl": "hl", "bl": "hl",
+               "hr": "hr", "rh": "hr", "rr": "hr", "br": "hr"}
+_FRONT_WORDS = frozenset({"front", "fore"})
+_HIND_WORDS = frozenset({"hind", "rear", "back"})
+_FORCE_WORDS = frozenset({"force", "forces", "grf", "load", "reaction", "fz", "fn"})
+_CONTACT_WORDS = frozenset({"contact", "stance", "touchdown", "grounded", "touch", "touching"})
+_FOOT_FILLERS = frozenset({"foot", "feet", "leg", "paw", "toe", "ground", "floor", "normal", "vertical", "z",
+                           "indicator", "flag", "state", "is", "in", "on", "of"})
+
+
+def _velocity_error_rule(words: tuple[str, ...]) -> Alias | None:
+    """``vel_err_x``, ``velocity_error_yaw``, ``err_wz``, ``yawRateErr`` → ``vx_error``/``vy_error``/``wz_error``.
+
+    A plain axis word (x, y, yaw) needs a velocity word beside it (``err_x`` may be a position error);
+    ``vx``/``vy``/``wz``/``omega`` (and ``w`` with ``z``) are velocities themselves."""
+    ws = set(words)
+    if not ws & _ERROR_WORDS:
+        return None
+    axes = {_EXPLICIT_AXES[w] for w in ws if w in _EXPLICIT_AXES}
+    explicit = bool(axes)
+    used = set(_ERROR_WORDS | _VELOCITY_WORDS | set(_EXPLICIT_AXES))
+    if {"w", "z"} <= ws:
+        axes.add("wz")
+        explicit = True
+        used |= {"w", "z"}
+    elif "z" in ws and ws & {"ang", "angular", "rate"}:
+        axes.add("wz")
+        used.add("z")
+    axes |= {_AXIS_WORDS[w] for w in ws if w in _AXIS_WORDS}
+    used |= set(_AXIS_WORDS)
+    if ws - used or len(axes) != 1 or not (explicit or ws & _VELOCITY_WORDS):
+        return None
+    return Alias(f"{axes.pop()}_error")
+
+
+def _foot_rule(words: tuple[str, ...]) -> Alias | None:
+    """``foot_force_RL``, ``force_FL``, ``GRF_rear_right``, ``FootForce_LH``, ``stance_FR`` → the per-foot
+    registry signal. Foot codes: FL/FR/HL/HR, LF/RF/LH/RH, and RL/RR (rear = hind) or BL/BR (back)."""
+    ws = set(words)
+    feet = {_FOOT_CODES[w] for w in ws if w in _FOOT_CODES}
+    used = set(_FOOT_CODES)
+    side = ws & {"left", "right"}
+    end = "f" if ws & _FRONT_WORDS else "h" if ws & _HIND_WORDS else None
+    if len(side) == 1 and end and not (ws & _FRONT_WORDS and ws & _HIND_WORDS):
+        feet.add(end + ("l" if side == {"left"} else "r"))
+        used |= {"left", "right"} | _FRONT_WORDS | _HIND_WORDS
+    kinds = {"foot_force" for w in ws if w in _FORCE_WORDS} | {"contact" for w in ws if w in _CONTACT_WORDS}
+    used |= _FORCE_WORDS | _CONTACT_WORDS | _FOOT_FILLERS
+    if ws - used or len(feet) != 1 or len(kinds) != 1:
+        return None
+    return Alias(f"{kinds.pop()}_{feet.pop()}")
+
+
+_NAME_RULES = (_velocity_error_rule, _foot_rule)
+
+
 def lookup_alias(name: str) -> Alias | None:
-    """The alias target of an LLM signal name, or ``None``."""
+    """The alias target of an LLM signal name, or ``None``: the table, then the name rules."""
     k = norm_key(name)
     if k in _BY_NORM:
         return _BY_NORM[k]
-    return _BY_COMPACT.get(compact_key(name))
+    found = _BY_COMPACT.get(compact_key(name))
+    if found is not None:
+        return found
+    words = name_tokens(name)
+    for rule in _NAME_RULES:
+        found = rule(words)
+        if found is not None:
+            return found
+    return None
 
 
 def lookup_unmeasured(name: str) -> tuple[str, str | None] | None:
@@ -242,6 +329,8 @@ def alias_table_markdown() -> str:
     lines = ["| Registry expression | Kind | LLM names (normalised) | Note |", "|---|---|---|---|"]
     for expr, kind, names, note in alias_table():
         lines.append(f"| `{expr}` | {kind} | {', '.join(names)} | {note} |")
+    lines += ["", "Names the table does not list are read word by word (camelCase split too) by two rules:", ""]
+    lines += [f"- {' '.join(rule.__doc__.split())}" for rule in _NAME_RULES]
     lines += ["", "| Not measured | Reason | Closest signal |", "|---|---|---|"]
     seen: dict[str, list[str]] = {}
     for k, (reason, closest) in UNMEASURED.items():

@@ -243,7 +243,11 @@ class _FrontEnd:
         if t.kind == "NAME":
             return self.name(i)
         op = t.text
-        if op in ("G", "F"):  # □ and ◇
+        if op in ("G", "F"):  # □ and ◇, also with a subscript: □_[0,H], ◇_{[0,H]}, □_H(...)
+            sub = self.tok(i + 1)
+            m = re.fullmatch(r"_([A-Za-z][A-Za-z0-9]*)?_?", sub.text) if sub.kind == "NAME" else None
+            if m and self.is_op(i + 2, "[", "(", "{"):
+                return self.temporal(i + 2, op, m.group(1))
             return self.temporal(i + 1, op, None)
         bar_closes = not self.want_operand and (op == "‖" or (op == "|" and top.kind == "abs"))
         if op in _GROUP_CLOSERS:

@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from specloco.errors import SpeclocoError
+from specloco.stl import bundled_spec_sets
 from specloco.vocab import SettingError, resolve_signal_window
 
 
@@ -21,7 +22,11 @@ class PipelineError(SpeclocoError):
 ALL_METHODS: tuple[str, ...] = ("heuristic", "human", "gpt55", "qwen", "t2r", "oracle", "distilled")
 STL_METHODS: tuple[str, ...] = ("human", "gpt55", "qwen")
 SOURCE_METHODS: tuple[str, ...] = STL_METHODS + ("t2r",)  # the methods ``--spec METHOD=FILE`` applies to
-BUNDLED_SPECS: dict[str, str] = {"human": "human-{s}", "gpt55": "paper-gpt55-{s}"}
+BUNDLED_SPECS: dict[str, str] = {"human": "human-{s}", "gpt55": "paper-gpt55-{s}", "qwen": "paper-qwen36-{s}"}
+"""Bundled symbolic spec set of each STL method, per setting ``{s}``; a setting may have none (Qwen's
+recorded output is gait-aware only), see :func:`bundled_spec_name`."""
+_GENERATE_HINT = ("generate one with `specloco generate --provider dashscope|vllm|ollama --model ...` and pass it "
+                  "with --spec {m}=FILE")
 VALIDATION_SEED_OFFSET = 1000
 
 
@@ -33,6 +38,25 @@ FINE_TUNE_OVERRIDES: Mapping[str, Any] = {"learning_rate": 3e-5, "env_overrides"
 bound within 10⁵ steps; 3e-5 with every speed from the start kept them."""
 UNTRAINED_METHODS: tuple[str, ...] = ("oracle", "distilled")
 """Methods evaluated as they are, never trained (``--init`` does not apply to them)."""
+
+
+def bundled_spec_name(method: str, setting: str) -> str:
+    """The bundled spec set ``method`` uses in ``setting`` when ``--spec`` gives none.
+
+    Raises:
+        PipelineError: nothing is bundled for that method and setting (the message says what to pass
+            instead; ``specloco run`` reports the method as skipped with it).
+    """
+    if method not in BUNDLED_SPECS:
+        raise PipelineError(f"method {method!r} has no bundled spec sets; " + _GENERATE_HINT.format(m=method))
+    name = BUNDLED_SPECS[method].format(s=setting)
+    if name not in bundled_spec_sets():
+        others = [n for n in bundled_spec_sets() if n.startswith(BUNDLED_SPECS[method].format(s=""))
+                  and not n.endswith("-fitted")]
+        recorded = f" (bundled for this method: {', '.join(others)})" if others else ""
+        raise PipelineError(f"no spec set {name!r} is bundled for setting {setting}{recorded}; "
+                            + _GENERATE_HINT.format(m=method))
+    return name
 
 
 def display_name(method: str, setting: str, *, supplied: bool = False, init: str | None = None) -> str:

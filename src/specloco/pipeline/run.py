@@ -6,8 +6,9 @@ Per setting (``ga``, ``mg``) and method, the chain is::
         ->  train (per H and seed, in a child process)  ->  evaluate (seeds pooled)  ->  report
 
 Methods: ``heuristic`` (hand-written reward), ``human`` (bundled human spec set), ``gpt55`` (the
-paper's recorded GPT-5.5 output, bundled as ``paper-gpt55-<setting>``), ``qwen`` (no recorded output is
-bundled: skipped unless ``--spec qwen=FILE`` gives one), ``t2r`` (Text2Reward code given with ``--spec
+paper's recorded GPT-5.5 output, bundled as ``paper-gpt55-<setting>``), ``qwen`` (the paper's recorded
+Qwen 3.6 gait-aware output, bundled as ``paper-qwen36-mg``; skipped for ``ga``, where none is recorded,
+unless ``--spec qwen=FILE`` gives one), ``t2r`` (Text2Reward code given with ``--spec
 t2r=FILE``, e.g. from ``specloco generate-reward``; without one, the bundled example code, which we wrote by
 hand and which is labelled "T2R-<S> (hand-written stand-in)"), ``oracle`` (expert-switching oracle with
 the scripted experts; not trained), ``distilled`` (the policy bundled in ``experts/distilled/<setting>/``,
@@ -61,7 +62,8 @@ from specloco.eval.report import ReportConfig
 from specloco.experts.reference import distilled_policy
 from specloco.experts.scripted import PARAMS_PATH
 from specloco.pipeline.config import (  # noqa: F401  (ALL_METHODS, PRESETS, PipelineError: the CLI's names here)
-    ALL_METHODS, BUNDLED_SPECS, FINE_TUNE_OVERRIDES, INIT_DISTILLED, PRESETS, VALIDATION_SEED_OFFSET, PipelineError, RunConfig, display_name,
+    ALL_METHODS, FINE_TUNE_OVERRIDES, INIT_DISTILLED, PRESETS, VALIDATION_SEED_OFFSET, PipelineError, RunConfig,
+    bundled_spec_name, display_name,
 )
 from specloco.pipeline.manifest import Manifest, content_hash, hash_inputs
 from specloco.pipeline.stages import Stages
@@ -296,12 +298,13 @@ class Runner:
             rewards[None] = (f"code:{code}", {"reward": "code", "code": sha}, [], None)
         else:
             spec_yaml = base / "specs" / f"{m}.yaml"
-            src = cfg.specs.get(m) or (BUNDLED_SPECS[m].format(s=s) if m in BUNDLED_SPECS else None)
+            src = cfg.specs.get(m)
             if src is None:
-                self.skip(f"{s}/specs/{m}", "no recorded Qwen output is bundled and no LLM server is configured; "
-                          "generate one with `specloco generate --provider dashscope|vllm|ollama --model ...` and "
-                          f"pass it with --spec {m}=FILE", label=f"{name}: specs")
-                return None, [], []
+                try:
+                    src = bundled_spec_name(m, s)
+                except PipelineError as err:
+                    self.skip(f"{s}/specs/{m}", str(err), label=f"{name}: specs")
+                    return None, [], []
             src_hash = _source_hash(src)
             imp_key = f"{s}/specs/{m}"
             o = self.stage(imp_key, {"source": src if src_hash is None else Path(src).name, "source_hash": src_hash,

@@ -14,7 +14,7 @@ from specloco._io import atomic_write_text
 from specloco.catalog import SIGNALS
 from specloco.llm.aliases import norm_key
 from specloco.llm.errors import ImportFormatError, LLMConfigError
-from specloco.llm.importers.candidates import ImportCandidate, group_candidates
+from specloco.llm.importers.candidates import ImportCandidate, file_candidates
 from specloco.llm.importers.formats import collect_groups, load_source
 from specloco.llm.importers.normalise import var_names
 from specloco.llm.importers.report import ImportReport, ImportResult, PredicateReport
@@ -70,7 +70,7 @@ def import_llm_output(
             f"{', '.join(map(str, data)) if isinstance(data, dict) else type(data).__name__})"
         )
     set_name = name or (snake_name(Path(label).stem).replace("_", "-") if not label.startswith("<") else f"imported-{setting}")
-    cands = [c for g in groups for c in group_candidates(g, frozenset(kinds), file_defs)]
+    cands = file_candidates(groups, frozenset(kinds), file_defs)
     decide = _Decisions(setting, kinds)
     for c in [c for c in cands if not c.combined] + [c for c in cands if c.combined]:
         decide(c)
@@ -103,7 +103,7 @@ class _Decisions:
     def __call__(self, c: ImportCandidate) -> None:
         mode, problem = self.mode_of(c)
         text = format_formula(c.wrapped) if c.wrapped is not None and problem is None else None
-        duplicate = self.duplicate_of(c, text, mode)
+        duplicate = f"repeats {c.repeats}" if c.repeats else self.duplicate_of(c, text, mode)
         if duplicate is not None:
             self.reports.append(PredicateReport(c.name, c.path, c.original, "duplicate", reason=duplicate))
         elif problem is not None or text is None:

@@ -17,7 +17,7 @@ from typing import Any
 
 from specloco.llm.aliases import norm_key
 from specloco.llm.importers.formats import RawGroup, RawPredicate
-from specloco.llm.importers.normalise import has_temporal, orig_key, split_units, strip_temporal
+from specloco.llm.importers.normalise import has_temporal, node_text, orig_key, split_units, strip_temporal
 from specloco.llm.importers.resolve import Scope, Unmappable, map_bound, map_formula
 from specloco.llm.lenient import LenientParseError, PredRef, parse_lenient, split_definition
 from specloco.llm.schema import snake_name
@@ -48,6 +48,7 @@ class ImportCandidate:
     problem: str | None = None
     orig_key: str | None = None
     category: str | None = None
+    repeats: str | None = None  # what this conjunct only repeats ("unmapped predicate x"): a duplicate
 
 
 def _form_from_fields(p: RawPredicate) -> tuple[str | None, list[str]]:
@@ -57,7 +58,7 @@ def _form_from_fields(p: RawPredicate) -> tuple[str | None, list[str]]:
     sig = p.signal.strip()
     names = [x.split("=")[0].strip() for x in p.params if x.split("=")[0].strip() != sig]
     op = norm_key(p.operator)
-    notes = [f"no symbolic form; rebuilt from signal {sig!r}, operator {p.operator!r} and parameters"]
+    notes = [f"rebuilt from signal {sig!r}, operator {p.operator!r} and parameters"]
     if op in ("between", "range", "in", "in_range", "within", "bounded", "two_sided", "interval") or (
         len(names) == 2 and op in ("", "le_le", "leq_leq")
     ):
@@ -83,26 +84,34 @@ def _operator_note(p: RawPredicate, node) -> list[str]:
     return []
 
 
-def group_candidates(g: RawGroup, signals: frozenset[str], file_defs: dict[str, str]) -> list[ImportCandidate]:
-    """Candidates of one group: its predicates, then the atoms its formula adds."""
-    reader = _GroupReader(g, signals, file_defs)
-    for i, p in enumerate(g.preds):
-        c = reader.read_predicate(i, p)
-        reader.mapped_by_name[norm_key(c.name)] = c.atom if c.problem is None else c.problem
-        reader.pred_cands.append(c)
-    if g.formula:
-        reader.read_formula(g.formula)
-    return reader.finish()
+def file_candidates(groups: list[RawGroup], signals: frozenset[str], file_defs: dict[str, str]) -> list[ImportCandidate]:
+    """Candidates of every group: its predicates, then the atoms its formula adds. The predicates of the
+    whole file are read first, so that a formula may name a predicate of another group (a combined
+    formula naming the shared ones)."""
+    known: dict[str, Any] = {}  # normalised predicate name -> mapped node or why unmapped, file-wide
+    readers = [_GroupReader(g, signals, file_defs, known) for g in groups]
+    for reader in readers:
+        for i, p in enumerate(reader.g.preds):
+            c = reader.read_predicate(i, p)
+            reader.mapped_by_name[norm_key(c.name)] = c.atom if c.problem is None else c.problem
+            known.setdefault(norm_key(c.name), reader.mapped_by_name[norm_key(c.name)])
+            reader.pred_cands.append(c)
+    for reader in readers:
+        if reader.g.formula:
+            reader.read_formula(reader.g.formula)
+    return [c for reader in readers for c in reader.finish()]
 
 
 class _GroupReader:
     """The state of one group while it is read: predicates mapped so far (by normalised name, the
-    mapped node or the reason it is unmapped), their candidates, and the formula's own candidates."""
+    mapped node or the reason it is unmapped), their candidates, and the formula's own candidates.
+    ``known`` holds the predicates of the whole file, by the same key (the group's own come first)."""
 
-    def __init__(self, g: RawGroup, signals: frozenset[str], file_defs: dict[str, str]):
+    def __init__(self, g: RawGroup, signals: frozenset[str], file_defs: dict[str, str], known: dict[str, Any]):
         self.g = g
         self.signals = signals
         self.file_defs = file_defs
+        self.known = known
         self.name = snake_name(g.explicit_name or g.key or "group", fallback="group")
         self.mapped_by_name: dict[str, Any] = {}
         self.pred_cands: list[ImportCandidate] = []
@@ -124,7 +133,9 @@ class _GroupReader:
                     declared.add(item.strip())
             if p.signal and re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", p.signal.strip()):
                 hint = p.signal.strip()
-        return Scope(self.signals, defs, declared, hint, notes, approx, params, self.mapped_by_name)
+        return Scope(self.signals, defs, declared, hint, notes, approx, params, {**self.known, **self.mapped_by_name},
+                     signal_field=p.signal if p is not None else None, reason=p.reason if p is not None else "",
+                     listed=frozenset(declared))
 
     def read_predicate(self, i: int, p: RawPredicate) -> ImportCandidate:
         g = self.g
@@ -133,7 +144,7 @@ class _GroupReader:
         form = p.form
         if not form:
             form, notes = _form_from_fields(p)
-            c.notes += notes
+            c.notes += [f"no symbolic form; {n}" for n in notes]
             c.original = form or json.dumps(p.raw)[:200]
         if not form:
             c.problem = "no symbolic form, and signal/operator/parameters do not define a comparison"
@@ -141,8 +152,17 @@ class _GroupReader:
         try:
             parsed = parse_lenient(form)
         except LenientParseError as err:
-            c.problem = f"cannot be read: {err}"
-            return c
+            # the declared fields often still say what the prose form meant ("x ≈ π (mod 2π) ...")
+            rebuilt, notes = _form_from_fields(p)
+            if rebuilt is None:
+                c.problem = f"cannot be read: {err}"
+                return c
+            c.notes += [f"symbolic form cannot be read ({err}); {n}: {rebuilt}" for n in notes]
+            try:
+                parsed = parse_lenient(rebuilt)
+            except LenientParseError as err2:
+                c.problem = f"cannot be read: {err}; nor the form rebuilt from its fields: {err2}"
+                return c
         c.notes += list(parsed.notes)
         c.orig_key = orig_key(strip_temporal(parsed.node))
         try:
@@ -179,6 +199,9 @@ class _GroupReader:
         matched = None
         if isinstance(atom, PredRef):
             matched = next((pc for pc in self.pred_cands if norm_key(pc.name) == norm_key(atom.name)), None)
+        okey = orig_key(atom)
+        if matched is None and okey:  # written as a listed predicate is: that predicate, however it mapped
+            matched = next((pc for pc in self.pred_cands if pc.orig_key == okey), None)
         scope = self.scope(None, notes, approx, params)
         if matched is None:
             try:
@@ -187,9 +210,10 @@ class _GroupReader:
                 self.add_unmappable(k, atom, notes, str(err))
                 return
             matched = by_text.get(format_node(strip_temporal(mapped)))
+            if matched is not None:
+                matched.approx += [a for a in approx if a not in matched.approx]
             if matched is None:
                 g = self.g
-                okey = orig_key(atom)
                 name = self.name if n_units == 1 and not g.preds else f"{self.name}_{k + 1}"
                 c = ImportCandidate(name, g.formula_path, okey or g.formula, g.group, g.mode_raw, g.combined,
                                     g.description, atom=mapped, notes=notes, approx=approx, params=params, orig_key=okey)
@@ -211,9 +235,12 @@ class _GroupReader:
             # an unmappable conjunct that is also a listed predicate is reported once, there
             self.consumed.update(i for i, pc in enumerate(self.pred_cands) if pc.orig_key == okey)
             return
+        repeats = None
+        if isinstance(atom, PredRef) and isinstance(self.known.get(norm_key(atom.name)), str):
+            repeats = f"unmapped predicate {atom.name}"  # reported as unmapped where it is defined
         self.formula_cands.append(
-            ImportCandidate(f"{self.name}_{k + 1}", g.formula_path, okey or g.formula, g.group, g.mode_raw, g.combined,
-                            g.description, notes=notes, problem=problem, orig_key=okey)
+            ImportCandidate(f"{self.name}_{k + 1}", g.formula_path, okey or node_text(atom), g.group, g.mode_raw,
+                            g.combined, g.description, notes=notes, problem=problem, orig_key=okey, repeats=repeats)
         )
 
     def finish(self) -> list[ImportCandidate]:

@@ -7,6 +7,7 @@ from __future__ import annotations
 from collections.abc import Collection
 from typing import Any
 
+from specloco.catalog import NONNEGATIVE
 from specloco.llm.lenient import PredRef
 from specloco.stl import ast, format_node
 
@@ -26,17 +27,29 @@ def var_names(node) -> set[str]:
     return {n.name for n in walk(node) if isinstance(n, ast.Var)}
 
 
+def node_text(node) -> str:
+    """A node as text for the report: a predicate name, or the formula as read."""
+    if isinstance(node, PredRef):
+        return node.name
+    try:
+        return format_node(node)
+    except TypeError:  # a PredRef deeper inside: the printer knows only STL nodes
+        return type(node).__name__
+
+
 def has_signal(node, signals: Collection[str]) -> bool:
     return any(n in signals for n in var_names(node))
 
 
 def simplify(node):
-    """abs(abs(x)) → abs(x); |vx - vx_cmd| → vx_error (and vy, wz); max(|roll|, |pitch|) → tilt; the
+    """abs(abs(x)) → abs(x); abs of a never-negative signal → the signal; |vx - vx_cmd| → vx_error (and vy, wz); max(|roll|, |pitch|) → tilt; the
     sum of the four foot contacts → contact_count."""
     if isinstance(node, ast.Call):
         args = tuple(simplify(a) for a in node.args)
         node = ast.Call(node.fn, args)
         if node.fn == "abs" and isinstance(args[0], ast.Call) and args[0].fn == "abs":
+            return args[0]
+        if node.fn == "abs" and isinstance(args[0], ast.Var) and args[0].name in NONNEGATIVE:
             return args[0]
         if node.fn == "abs" and isinstance(args[0], ast.BinOp) and args[0].op == "-":
             a, b = args[0].left, args[0].right

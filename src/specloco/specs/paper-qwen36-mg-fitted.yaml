@@ -1,0 +1,1020 @@
+specloco_spec_set: 1
+name: paper-qwen36-mg-fitted
+setting: mg
+description: 'Imported from qwen36_multi_gait.json: 18 specs, 0 predicates not mapped (see the import
+  report).
+
+
+  Fitted and filtered from scripted-expert data (50 trajectories x 500 steps per regime, seed 2026) by
+  scripts/fit_bundled.py.'
+horizon: 10
+metadata:
+  source: llm-import
+  source_file: qwen36_multi_gait.json
+  source_sha256: 93d2022d23e5972e48e7481d5743cda89aaaa82081fe2fc9510c56c30dd0f8a0
+  import_counts:
+    mapped: 16
+    approximate: 2
+    unmapped: 0
+    duplicate: 30
+  unmapped: []
+  llm_warnings:
+  - All horizons H are symbolic and should be chosen as integer multiples of the dominant gait period
+    to capture full cycles.
+  - Smooth approximations of STL robustness (e.g., using log-sum-exp) will be needed for differentiable
+    rewards in PPO.
+  - Some signals like 'Duty_factor' and 'Front_hind_phase_error' require cycle detection or event-based
+    processing; their computation must be compatible with online evaluation over [t-H, t].
+  - Parameter fitting assumes availability of segmented, labeled expert trajectories for each gait mode.
+  - H_walk = N_cycle_walk * T_cycle_walk
+  - 'p_3plus_min: fit as average P_3plus over expert walking trajectories.'
+  - 'p_flight_max: set slightly above observed noise floor in expert data (e.g., 0.01).'
+  - 'duty_factor_min_walk: estimate from mean duty factor of individual legs in expert walk data.'
+  - All safety and tracking bounds can be fit as max/min observed values plus small margins.
+  - H_trot = N_cycle_trot * T_cycle_trot
+  - 'p_diag2_min and p_2contact_min: fit from empirical fractions in expert trot data.'
+  - 'diag_sync_err_max: compute as max observed diagonal sync error in successful trots.'
+  - 'p_flight_trot_max: set based on maximum observed flight fraction in expert trot (typically <0.2).'
+  - Phase error predicate assumes a well-defined phase signal; if phase is noisy or undefined during long
+    flight, robustness may degrade.
+  - The symbolic form 'Front_hind_phase_error ≈ π' is approximated by a bounded interval; this assumes
+    phase is normalized to [0, 2π] or [-π, π].
+  - H_bound = N_cycle_bound * T_cycle_bound
+  - 'p_pair_support_min: sum of mean P_front_pair and P_hind_pair from expert bounding data.'
+  - 'p_flight_min_bound: fit as average P_flight in successful bounds (typically >0.2).'
+  - 'phase_offset_min/max: center around π with tolerance fitted from phase error distribution.'
+  - 'p_diag2_bound_max: set below typical trot values (e.g., <0.1) based on expert data.'
+  - 'pitch_max_bound: may be stricter than general pitch_max; fit from max pitch during flight in expert
+    bounds.'
+  model: qwen3.6-plus (paper run label multi_gait_qwen3.6-plus)
+  origin: 'the paper''s recorded Qwen 3.6 gait-aware output, byte for byte as qwen36_multi_gait.json;
+    regenerate with: specloco llm import qwen36_multi_gait.json --setting mg --name paper-qwen36-mg --out
+    paper-qwen36-mg.yaml'
+  importer: specloco 0.1.0 (specloco llm import)
+  fit:
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
+      500 --seed 2026'
+    expert:
+      id: scripted
+      params_file: scripted_params.json
+      params_sha256: 658c6f7dc7004b23910c1f7d3557d80143954d762439fdf450cd1bdfb8d15e6a
+      gait: from |vx_cmd| (0.7 / 1.7 m/s)
+    regimes:
+      walking_trot: 50
+      trot: 50
+      bound: 50
+    signal_window: 20
+    upper_q: 0.95
+    lower_q: 0.05
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+  filter:
+    rule: median >= 0
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
+      500 --seed 2026'
+    horizon: 10
+    warmup: 50
+    kept:
+    - roll_bound
+    - pitch_bound
+    - base_height_bound
+    - slip_bound
+    - swing_clearance_bound
+    - velocity_tracking_error_bound
+    - three_plus_contact_fraction
+    - no_flight_phase
+    - duty_factor_high
+    - diagonal_pair_support
+    - two_contact_dominance
+    - diagonal_sync_error_low
+    - low_flight_time
+    - pitch_stability_during_flight
+    - front_hind_pair_support
+    - significant_flight_phase
+    - front_hind_phase_offset
+    - low_diagonal_support
+    dropped: []
+    date: '2026-12-16T20:57:06+00:00'
+specs:
+- name: roll_bound
+  group: safety
+  mode: null
+  formula: G[0,H](abs(roll) <= roll_max)
+  description: 'Limit base roll to maintain lateral stability. [imported from shared_specifications.safety_specification.predicates[0]:
+    Roll <= roll_max]'
+  params:
+    roll_max:
+      value: 0.14106681048870082
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.95
+        side: upper
+        expression: abs(roll)
+        regimes:
+        - walking_trot
+        - trot
+        - bound
+        samples: 67500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        per_regime:
+          walking_trot: 0.14106681048870082
+          trot: 0.07691849768161774
+          bound: 0.020527105778455724
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
+    rule: median >= 0
+    median: 0.10724535584449768
+    q05: -0.010567888617515564
+    satisfaction: 0.9379259259259259
+    samples: 67500
+    regimes:
+      walking_trot:
+        median: 0.08639286458492279
+        q05: -0.027132004499435425
+        satisfaction: 0.8148
+        samples: 22500
+      trot:
+        median: 0.08368393033742905
+        q05: 0.042789265513420105
+        satisfaction: 0.9989777777777777
+        samples: 22500
+      bound:
+        median: 0.1319943219423294
+        q05: 0.11063338071107864
+        satisfaction: 1.0
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+- name: pitch_bound
+  group: safety
+  mode: null
+  formula: G[0,H](abs(pitch) <= pitch_max)
+  description: 'Limit base pitch to avoid tipping forward or backward. [imported from shared_specifications.safety_specification.predicates[1]:
+    Pitch <= pitch_max]'
+  params:
+    pitch_max:
+      value: 0.12154009491205216
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.95
+        side: upper
+        expression: abs(pitch)
+        regimes:
+        - walking_trot
+        - trot
+        - bound
+        samples: 67500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        per_regime:
+          walking_trot: 0.07100162282586098
+          trot: 0.04617609623819589
+          bound: 0.12154009491205216
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
+    rule: median >= 0
+    median: 0.0691857561469078
+    q05: -0.005486540496349335
+    satisfaction: 0.8932296296296296
+    samples: 67500
+    regimes:
+      walking_trot:
+        median: 0.08012876659631729
+        q05: 0.03754424303770065
+        satisfaction: 1.0
+        samples: 22500
+      trot:
+        median: 0.09306821972131729
+        q05: 0.057541437447071075
+        satisfaction: 0.9988888888888889
+        samples: 22500
+      bound:
+        median: 0.003643784672021866
+        q05: -0.01715267449617386
+        satisfaction: 0.6808
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+- name: base_height_bound
+  group: safety
+  mode: null
+  formula: G[0,H](base_height_min <= base_height <= base_height_max)
+  description: 'Maintain feasible and stable base height above ground. [imported from shared_specifications.safety_specification.predicates[2]:
+    base_height_min <= Base_height <= base_height_max]'
+  params:
+    base_height_max:
+      value: 0.2815021201968193
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.95
+        side: upper
+        expression: base_height
+        regimes:
+        - walking_trot
+        - trot
+        - bound
+        samples: 67500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        per_regime:
+          walking_trot: 0.2815021201968193
+          trot: 0.2556515172123909
+          bound: 0.2698481693863869
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
+    base_height_min:
+      value: 0.24008456543087958
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.05
+        side: lower
+        expression: base_height
+        regimes:
+        - walking_trot
+        - trot
+        - bound
+        samples: 67500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        per_regime:
+          walking_trot: 0.2590263783931732
+          trot: 0.24008456543087958
+          bound: 0.2512738943099976
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
+    rule: median >= 0
+    median: 0.009774908423423767
+    q05: -0.0021197497844696045
+    satisfaction: 0.8824
+    samples: 67500
+    regimes:
+      walking_trot:
+        median: 0.012247353792190552
+        q05: -0.0027392685413360593
+        satisfaction: 0.8627555555555556
+        samples: 22500
+      trot:
+        median: 0.003837868571281433
+        q05: -0.002396702766418457
+        satisfaction: 0.8113777777777778
+        samples: 22500
+      bound:
+        median: 0.011631876230239868
+        q05: 0.004372537136077881
+        satisfaction: 0.9730666666666666
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+- name: slip_bound
+  group: safety
+  mode: null
+  formula: G[0,H](foot_slip <= slip_max)
+  description: 'Limit foot slippage to ensure reliable contact forces. [imported from shared_specifications.safety_specification.predicates[3]:
+    Slip <= slip_max]'
+  params:
+    slip_max:
+      value: 1.7363783299922944
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.95
+        side: upper
+        expression: foot_slip
+        regimes:
+        - walking_trot
+        - trot
+        - bound
+        samples: 67500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        per_regime:
+          walking_trot: 1.0182986676692962
+          trot: 1.6355684161186206
+          bound: 1.7363783299922944
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
+    rule: median >= 0
+    median: 0.33689355850219727
+    q05: -0.9122189283370972
+    satisfaction: 0.7079111111111112
+    samples: 67500
+    regimes:
+      walking_trot:
+        median: 0.7255390882492065
+        q05: -0.7410732507705688
+        satisfaction: 0.8491111111111111
+        samples: 22500
+      trot:
+        median: 0.3648841381072998
+        q05: -1.0308774709701538
+        satisfaction: 0.6865333333333333
+        samples: 22500
+      bound:
+        median: 0.10116899013519287
+        q05: -0.9078367948532104
+        satisfaction: 0.5880888888888889
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+- name: swing_clearance_bound
+  group: safety
+  mode: null
+  formula: G[0,H](swing_clearance >= swing_clearance_min)
+  description: 'Ensure sufficient foot clearance during swing to avoid collisions. [imported from shared_specifications.safety_specification.predicates[4]:
+    Swing_clearance >= swing_clearance_min]'
+  params:
+    swing_clearance_min:
+      value: 0.0
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.05
+        side: lower
+        expression: swing_clearance
+        regimes:
+        - walking_trot
+        - trot
+        - bound
+        samples: 67500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        per_regime:
+          walking_trot: 0.0
+          trot: 0.00235770083963871
+          bound: 0.0
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: true
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
+    rule: median >= 0
+    median: 0.0
+    q05: 0.0
+    satisfaction: 1.0
+    samples: 67500
+    regimes:
+      walking_trot:
+        median: 0.0
+        q05: 0.0
+        satisfaction: 1.0
+        samples: 22500
+      trot:
+        median: 0.003134964033961296
+        q05: 0.0
+        satisfaction: 1.0
+        samples: 22500
+      bound:
+        median: 0.0
+        q05: 0.0
+        satisfaction: 1.0
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+    flags:
+    - at_extreme
+- name: velocity_tracking_error_bound
+  group: tracking
+  mode: null
+  formula: G[0,H](vel_error_norm <= vel_err_max)
+  description: 'Track commanded velocity within acceptable error. [imported from shared_specifications.tracking_specification.predicates[0]:
+    Velocity_tracking_error <= vel_err_max]'
+  params:
+    vel_err_max:
+      value: 0.6930179774761199
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.95
+        side: upper
+        expression: vel_error_norm
+        regimes:
+        - walking_trot
+        - trot
+        - bound
+        samples: 67500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        per_regime:
+          walking_trot: 0.15348109900951384
+          trot: 0.2543255537748336
+          bound: 0.6930179774761199
+        combine: loosest of the per-regime quantiles
+        at_data_extreme: false
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
+    rule: median >= 0
+    median: 0.5471331477165222
+    q05: 0.29800981730222703
+    satisfaction: 0.9739407407407408
+    samples: 67500
+    regimes:
+      walking_trot:
+        median: 0.6113575100898743
+        q05: 0.5210025310516357
+        satisfaction: 1.0
+        samples: 22500
+      trot:
+        median: 0.5194311738014221
+        q05: 0.38181158900260925
+        satisfaction: 0.9968444444444444
+        samples: 22500
+      bound:
+        median: 0.5272905230522156
+        q05: -0.1936178207397461
+        satisfaction: 0.9249777777777778
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+- name: three_plus_contact_fraction
+  group: pattern
+  mode: walking_trot
+  formula: G[0,H](p_3plus >= p_3plus_min)
+  description: 'Walking typically maintains at least three feet on the ground for static stability. [imported
+    from gait_templates[0].gait_specification.predicates[0]: P_3plus >= p_3plus_min]'
+  params:
+    p_3plus_min:
+      value: 0.5
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.05
+        side: lower
+        expression: p_3plus
+        regimes:
+        - walking_trot
+        samples: 22500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        at_data_extreme: false
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (walking_trot)'
+    rule: median >= 0
+    median: 0.050000011920928955
+    q05: 0.0
+    satisfaction: 0.9888888888888889
+    samples: 22500
+    regimes:
+      walking_trot:
+        median: 0.050000011920928955
+        q05: 0.0
+        satisfaction: 0.9888888888888889
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+- name: no_flight_phase
+  group: pattern
+  mode: walking_trot
+  formula: G[0,H](p_flight <= p_flight_max)
+  description: 'Walking should not include aerial phases; enforce near-zero flight time. [imported from
+    gait_templates[0].gait_specification.predicates[1]: P_flight <= p_flight_max]'
+  params:
+    p_flight_max:
+      value: 0.0
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.95
+        side: upper
+        expression: p_flight
+        regimes:
+        - walking_trot
+        samples: 22500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        at_data_extreme: true
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (walking_trot)'
+    rule: median >= 0
+    median: 0.0
+    q05: 0.0
+    satisfaction: 1.0
+    samples: 22500
+    regimes:
+      walking_trot:
+        median: 0.0
+        q05: 0.0
+        satisfaction: 1.0
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+    flags:
+    - degenerate
+    - at_extreme
+- name: duty_factor_high
+  group: pattern
+  mode: walking_trot
+  formula: G[0,H](duty_factor >= duty_factor_min_walk)
+  description: 'Walking uses high duty factor (>0.5) per leg. [imported from gait_templates[0].gait_specification.predicates[2]:
+    Duty_factor >= duty_factor_min_walk]'
+  params:
+    duty_factor_min_walk:
+      value: 0.6875
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.05
+        side: lower
+        expression: duty_factor
+        regimes:
+        - walking_trot
+        samples: 22500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        at_data_extreme: false
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept: median robustness 0.025 >= 0 on 22500 expert samples (walking_trot)'
+    rule: median >= 0
+    median: 0.02499997615814209
+    q05: -0.012499988079071045
+    satisfaction: 0.8655111111111111
+    samples: 22500
+    regimes:
+      walking_trot:
+        median: 0.02499997615814209
+        q05: -0.012499988079071045
+        satisfaction: 0.8655111111111111
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+- name: diagonal_pair_support
+  group: pattern
+  mode: trot
+  formula: G[0,H](p_diag2 >= p_diag2_min)
+  description: 'Trot relies on alternating diagonal two-foot support phases. [imported from gait_templates[1].gait_specification.predicates[0]:
+    P_diag2 >= p_diag2_min]'
+  params:
+    p_diag2_min:
+      value: 0.6000000238418579
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.05
+        side: lower
+        expression: p_diag2
+        regimes:
+        - trot
+        samples: 22500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        at_data_extreme: false
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (trot)'
+    rule: median >= 0
+    median: 0.04999995231628418
+    q05: -0.050000011920928955
+    satisfaction: 0.9408888888888889
+    samples: 22500
+    regimes:
+      trot:
+        median: 0.04999995231628418
+        q05: -0.050000011920928955
+        satisfaction: 0.9408888888888889
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+- name: two_contact_dominance
+  group: pattern
+  mode: trot
+  formula: G[0,H](p_2contact >= p_2contact_min)
+  description: 'Trot spends most time with exactly two feet in contact. [imported from gait_templates[1].gait_specification.predicates[1]:
+    P_2contact >= p_2contact_min]'
+  params:
+    p_2contact_min:
+      value: 0.6499999761581421
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.05
+        side: lower
+        expression: p_2contact
+        regimes:
+        - trot
+        samples: 22500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        at_data_extreme: false
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (trot)'
+    rule: median >= 0
+    median: 0.050000011920928955
+    q05: -0.04999995231628418
+    satisfaction: 0.8608888888888889
+    samples: 22500
+    regimes:
+      trot:
+        median: 0.050000011920928955
+        q05: -0.04999995231628418
+        satisfaction: 0.8608888888888889
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+- name: diagonal_sync_error_low
+  group: pattern
+  mode: trot
+  formula: G[0,H](diag_sync_error <= diag_sync_err_max)
+  description: 'Diagonal legs should land and lift synchronously in trot. [imported from gait_templates[1].gait_specification.predicates[2]:
+    Diagonal_pair_sync_error <= diag_sync_err_max]'
+  params:
+    diag_sync_err_max:
+      value: 0.22499999403953552
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.95
+        side: upper
+        expression: diag_sync_error
+        regimes:
+        - trot
+        samples: 22500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        at_data_extreme: false
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (trot)'
+    rule: median >= 0
+    median: 0.04999999701976776
+    q05: -0.050000011920928955
+    satisfaction: 0.8485333333333334
+    samples: 22500
+    regimes:
+      trot:
+        median: 0.04999999701976776
+        q05: -0.050000011920928955
+        satisfaction: 0.8485333333333334
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+- name: low_flight_time
+  group: pattern
+  mode: trot
+  formula: G[0,H](p_flight <= p_flight_trot_max)
+  description: 'Trot may have brief flight phases but should remain mostly grounded. [imported from gait_templates[1].gait_specification.predicates[3]:
+    P_flight <= p_flight_trot_max]'
+  params:
+    p_flight_trot_max:
+      value: 0.0
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.95
+        side: upper
+        expression: p_flight
+        regimes:
+        - trot
+        samples: 22500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        at_data_extreme: true
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (trot)'
+    rule: median >= 0
+    median: 0.0
+    q05: 0.0
+    satisfaction: 1.0
+    samples: 22500
+    regimes:
+      trot:
+        median: 0.0
+        q05: 0.0
+        satisfaction: 1.0
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+    flags:
+    - degenerate
+    - at_extreme
+- name: pitch_stability_during_flight
+  group: safety
+  mode: bound
+  formula: G[0,H](abs(pitch) <= pitch_max_bound)
+  description: 'Bounding involves aerial phases that can amplify pitch instability; tighter pitch bound
+    may be needed. [imported from gait_templates[2].mode_specific_safety.predicates[0]: Pitch <= pitch_max_bound]'
+  params:
+    pitch_max_bound:
+      value: 0.12154009491205216
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.95
+        side: upper
+        expression: abs(pitch)
+        regimes:
+        - bound
+        samples: 22500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        at_data_extreme: false
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept: median robustness 0.003644 >= 0 on 22500 expert samples (bound)'
+    rule: median >= 0
+    median: 0.003643784672021866
+    q05: -0.01715267449617386
+    satisfaction: 0.6808
+    samples: 22500
+    regimes:
+      bound:
+        median: 0.003643784672021866
+        q05: -0.01715267449617386
+        satisfaction: 0.6808
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+- name: front_hind_pair_support
+  group: pattern
+  mode: bound
+  formula: G[0,H](p_front_pair + p_hind_pair >= p_pair_support_min)
+  description: 'Bounding alternates between front-pair and hind-pair stance. [imported from gait_templates[2].gait_specification.predicates[0]:
+    (P_front_pair + P_hind_pair) >= p_pair_support_min]'
+  params:
+    p_pair_support_min:
+      value: 0.6000000089406967
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.05
+        side: lower
+        expression: p_front_pair + p_hind_pair
+        regimes:
+        - bound
+        samples: 22500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        at_data_extreme: false
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (bound)'
+    rule: median >= 0
+    median: 0.0
+    q05: -0.050000011920928955
+    satisfaction: 0.9452
+    samples: 22500
+    regimes:
+      bound:
+        median: 0.0
+        q05: -0.050000011920928955
+        satisfaction: 0.9452
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+- name: significant_flight_phase
+  group: pattern
+  mode: bound
+  formula: G[0,H](p_flight >= p_flight_min_bound)
+  description: 'Bounding includes substantial aerial phases; require minimum flight fraction. [imported
+    from gait_templates[2].gait_specification.predicates[1]: P_flight >= p_flight_min_bound]'
+  params:
+    p_flight_min_bound:
+      value: 0.0
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.05
+        side: lower
+        expression: p_flight
+        regimes:
+        - bound
+        samples: 22500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        at_data_extreme: true
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (bound)'
+    rule: median >= 0
+    median: 0.05000000074505806
+    q05: 0.0
+    satisfaction: 1.0
+    samples: 22500
+    regimes:
+      bound:
+        median: 0.05000000074505806
+        q05: 0.0
+        satisfaction: 1.0
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+    flags:
+    - at_extreme
+- name: front_hind_phase_offset
+  group: pattern
+  mode: bound
+  formula: G[0,H](phase_offset_min <= front_hind_phase <= phase_offset_max)
+  description: 'Bounding requires anti-phase coordination between front and hind pairs. [imported from
+    gait_templates[2].gait_specification.predicates[2]: Front_hind_phase_error ≈ π (mod 2π), encoded via
+    bounded deviation]'
+  params:
+    phase_offset_max:
+      value: 0.20000000298023224
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.95
+        side: upper
+        expression: front_hind_phase
+        regimes:
+        - bound
+        samples: 22500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        at_data_extreme: false
+    phase_offset_min:
+      value: 0.15000000596046448
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.05
+        side: lower
+        expression: front_hind_phase
+        regimes:
+        - bound
+        samples: 22500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        at_data_extreme: false
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (bound)'
+    rule: median >= 0
+    median: 0.0
+    q05: -0.40000003576278687
+    satisfaction: 0.8792
+    samples: 22500
+    regimes:
+      bound:
+        median: 0.0
+        q05: -0.40000003576278687
+        satisfaction: 0.8792
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+    flags:
+    - degenerate
+- name: low_diagonal_support
+  group: pattern
+  mode: bound
+  formula: G[0,H](p_diag2 <= p_diag2_bound_max)
+  description: 'Bounding should avoid diagonal support patterns typical of trot. [imported from gait_templates[2].gait_specification.predicates[3]:
+    P_diag2 <= p_diag2_bound_max]'
+  params:
+    p_diag2_bound_max:
+      value: 0.0
+      fit: auto
+      provenance:
+        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        quantile: 0.95
+        side: upper
+        expression: p_diag2
+        regimes:
+        - bound
+        samples: 22500
+        horizon: 10
+        warmup: 50
+        from_step: 50
+        date: '2026-12-16T20:57:06+00:00'
+        at_data_extreme: true
+  status: active
+  filter:
+    decision: kept
+    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (bound)'
+    rule: median >= 0
+    median: 0.0
+    q05: 0.0
+    satisfaction: 1.0
+    samples: 22500
+    regimes:
+      bound:
+        median: 0.0
+        q05: 0.0
+        satisfaction: 1.0
+        samples: 22500
+    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    horizon: 10
+    warmup: 50
+    date: '2026-12-16T20:57:06+00:00'
+    flags:
+    - degenerate
+    - at_extreme
