@@ -62,12 +62,12 @@ def _smooth_min_of_fwd(sem: Semantics, values: tuple):
     elem = sem.fold([sem.lift(v) for v in values])
     out = sem.lower(elem)
     # The operands stay as they are (often cheap to recompute); the fold is done once.
-    return out, (values, *materialize((elem[0], elem[1], out), values[0].reshape(-1)[0]))
+    return out, (values, materialize(_residuals(sem, elem, out), values[0].reshape(-1)[0]))
 
 
 def _smooth_min_of_bwd(sem: Semantics, residuals, g):
-    values, m, s, out = residuals
-    weight = _weight(sem, m, s, out, g)
+    values, kept = residuals
+    weight = _weight(sem, kept, g)
     return (tuple(_grad_of_sample(sem, z, weight) for z in values),)
 
 
@@ -79,37 +79,48 @@ _smooth_min_of.defvjp(_smooth_min_of_fwd, _smooth_min_of_bwd)
 
 @functools.partial(jax.custom_vjp, nondiff_argnums=(0, 1, 2))
 def _smooth_sliding_min(sem: Semantics, lo: int, hi: int, x: jax.Array) -> jax.Array:
-    return sem.lower(sliding_fold(sem, sem.lift(x), lo, hi))
+    # The operand once into memory (it may be a costly subformula), lifted where it is read.
+    return sem.lower(sliding_fold(sem, sem.lift(materialize(x, x.reshape(-1)[0])), lo, hi))
 
 
 def _smooth_sliding_min_fwd(sem: Semantics, lo: int, hi: int, x):
+    x = materialize(x, x.reshape(-1)[0])
     elem = sliding_fold(sem, sem.lift(x), lo, hi)
     out = sem.lower(elem)
-    return out, materialize((x, elem[0], elem[1], out), x.reshape(-1)[0])
+    return out, (x, materialize(_residuals(sem, elem, out), x.reshape(-1)[0]))
 
 
 def _smooth_sliding_min_bwd(sem: Semantics, lo: int, hi: int, residuals, g):
-    x, m, s, out = residuals
+    x, kept = residuals
     # Sample k entered the values at t = k+lo .. k+hi.
-    entered = sliding_fold(sem, _weight(sem, m, s, out, g), lo, hi, ahead=True)
+    entered = sliding_fold(sem, _weight(sem, kept, g), lo, hi, ahead=True)
     return (_grad_of_sample(sem, x, entered),)
 
 
 _smooth_sliding_min.defvjp(_smooth_sliding_min_fwd, _smooth_sliding_min_bwd)
 
 
-def _weight(sem: Semantics, m, s, out, g) -> tuple:
-    """Per value t, the element (-m_t, sums) whose rescaled sums give Σ_t ḡ_t ∂v_t/∂z_k.
+def _residuals(sem: Semantics, elem: tuple, out) -> tuple:
+    """What the gradient needs of the forward pass: lse the values alone (its softmax weight
+    ``exp(-β(z_k - m_t)) / s_t`` is ``exp(-β(z_k - v_t))``), softmin the minima and sums as well."""
+    return (out,) if sem.kind == "lse" else (elem[0], elem[1], out)
 
-    lse: ``p_tk = exp(-β(z_k - m_t)) / s_t``, one sum ``ḡ_t / s_t``; softmin: ``p_tk (1 + β v_t - β z_k)``,
-    two sums ``ḡ_t (1 + β v_t) / s_t`` and ``ḡ_t / s_t``. Values at ±inf carry no gradient.
+
+def _weight(sem: Semantics, kept: tuple, g) -> tuple:
+    """Per value t, the element (shift, sums) whose rescaled sums give Σ_t ḡ_t ∂v_t/∂z_k.
+
+    lse: ``p_tk = exp(-β(z_k - v_t))``, shift ``-v_t`` and one sum ``ḡ_t``; softmin:
+    ``p_tk (1 + β v_t - β z_k)`` with ``p_tk = exp(-β(z_k - m_t)) / s_t``, shift ``-m_t`` and two sums
+    ``ḡ_t (1 + β v_t) / s_t`` and ``ḡ_t / s_t``. Values at ±inf carry no gradient.
     """
+    if sem.kind == "lse":
+        (out,) = kept
+        finite = jnp.isfinite(out)
+        return (jnp.where(finite, -out, jnp.inf), jnp.where(finite, g, 0.0))
+    m, s, out = kept
     finite = jnp.isfinite(m)
     per_s = jnp.where(finite, g / jnp.where(finite & (s > 0), s, 1.0), 0.0)
-    shift = jnp.where(finite, -m, jnp.inf)
-    if sem.kind == "lse":
-        return (shift, per_s)
-    return (shift, per_s * (1.0 + sem.beta * jnp.where(finite, out, 0.0)), per_s)
+    return (jnp.where(finite, -m, jnp.inf), per_s * (1.0 + sem.beta * jnp.where(finite, out, 0.0)), per_s)
 
 
 def _grad_of_sample(sem: Semantics, z, weight: tuple) -> jax.Array:
@@ -160,7 +171,8 @@ def sliding_fold(sem: Semantics, elem: tuple, lo: int, hi: int, ahead: bool = Fa
     levels = [tuple(jnp.concatenate([k, f] if ahead else [f, k], -1) for f, k in zip(fill, kept))]
     span = 1
     while span * 2 <= width:
-        below = materialize(levels[-1], probe)  # read at two offsets
+        # Read at two offsets: computed once, except the input level (lifting is elementwise and cheap).
+        below = levels[-1] if span == 1 else materialize(levels[-1], probe)
         n = below[0].shape[-1] - span
         levels[-1] = below
         levels.append(sem.combine(tuple(x[..., :n] for x in below), tuple(x[..., span : span + n] for x in below)))
