@@ -9,8 +9,10 @@ rollout of each speed under ``traces/``) and, optionally, training run directori
     tables/table2_mg.{md,tex,csv}     Table II shape: gait-aware methods × speeds (with gait match)
     tables/table3_ga_windows.*        Table III shape: method × H, averaged over speeds (if windows)
     tables/table4_mg_windows.*        Table IV shape
+    tables/seeds_<s>.{md,csv,json}    mean over training seeds per speed, 95 % stratified-bootstrap CI, IQM
     plots/cot_vs_speed_<s>.png        CoT mean ± std vs commanded speed
     plots/rates_vs_speed_<s>.png      survival and success vs commanded speed
+    plots/seeds_vs_speed_<s>.png      seed means vs speed, the 95 % CI as a band
     plots/gait_<method>_<vx>.png      footfall diagram of the saved rollout (after the warm-up)
     plots/robustness_<method>_<vx>.png  per-spec robustness over the saved rollout (if evaluated)
     plots/training_<run>.png          training curves
@@ -35,7 +37,9 @@ from specloco.eval.errors import EvalError
 from specloco.eval.gait_classifier import classify_gait
 from specloco.eval.metrics import EvalResult
 from specloco.eval.rollout import load_example, speed_tag
-from specloco.eval.tables import fmt_speed, speed_table, window_table, write_speed_tables, write_window_tables
+from specloco.eval.tables import (
+    block_names, fmt_speed, speed_table, window_table, write_speed_tables, write_window_tables,
+)
 from specloco.robot.model import load_model
 from specloco.train.rundir import METRICS_FILE, read_config
 
@@ -198,6 +202,9 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
                f"Files: [{stem}.md](tables/{stem}.md), [{stem}.tex](tables/{stem}.tex), "
                f"[{stem}.csv](tables/{stem}.csv)", ""]
 
+    # --- seed statistics
+    md += _seed_sections(main, settings, out, problems)
+
     # --- speed plots
     md += ["## Plots", ""]
     for s in settings:
@@ -334,6 +341,103 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
         md += ["## Not produced", "", *[f"- {p}" for p in problems], ""]
     path = atomic_write_text(out / "report.md", "\n".join(md).rstrip() + "\n")
     return path
+
+
+_SEED_FORMATS = {"cot": lambda v: f"{v:.2f}", "survival": lambda v: f"{100 * v:.0f}%",
+                 "success": lambda v: f"{100 * v:.0f}%"}
+_SEED_HEADS = {"cot": "CoT ↓", "survival": "Survival ↑", "success": "Success ↑"}
+
+
+def _seed_sections(main: Sequence[Loaded], settings: Sequence[str], out: Path, problems: list[str]) -> list[str]:
+    """Per setting: the seed-statistics table (Markdown, CSV, JSON) and its band plot; report.md lines."""
+    import json
+
+    from specloco.eval import stats
+
+    md: list[str] = []
+    for s in settings:
+        res = [x.result for x in main if x.result.setting == s]
+        computed: list[tuple[str, stats.SeedStats]] = []
+        for r, name in zip(res, block_names(res)):
+            try:
+                computed.append((name, stats.seed_stats(r)))
+            except stats.StatsError as err:
+                problems.append(f"seed statistics: {err}")
+        if not computed:
+            continue
+        if not md:
+            md += ["## Seed statistics", "",
+                   f"Mean over training seeds (each seed scored on its own rollouts) with the "
+                   f"{100 * stats.DEFAULT_CONFIDENCE:.0f} % stratified-bootstrap confidence interval "
+                   f"({stats.DEFAULT_REPS} resamples, seed {stats.DEFAULT_SEED}), as \"mean [low, high]\"; "
+                   "the last row "
+                   "of each method is the interquartile mean over seeds × speeds. A method with one seed shows "
+                   "\"(1 seed)\": no interval. The tables above pool all seeds' rollouts instead.", ""]
+        stem = f"seeds_{s}"
+        lines = ["| Method | vx (m/s) | " + " | ".join(_SEED_HEADS[m] for m in stats.METRICS) + " |",
+                 "|:---|---:|" + "---:|" * len(stats.METRICS)]
+        rows = [["method", "n_seeds", "cmd_vx", *(f"{m}_{k}" for m in stats.METRICS for k in ("mean", "low", "high"))]]
+
+        def row(name: str, n: int, vx: str, ivs: list[stats.Interval]) -> None:
+            lines.append(f"| {name} | {vx} | " + " | ".join(iv.format(_SEED_FORMATS[m])
+                                                           for m, iv in zip(stats.METRICS, ivs)) + " |")
+            rows.append([name, str(n), vx, *(_num(v) for iv in ivs for v in (iv.estimate, iv.low, iv.high))])
+
+        for name, st in computed:
+            for j, vx in enumerate(st.speeds):
+                row(name, st.n_seeds, fmt_speed(vx), [st.per_speed[m][j] for m in stats.METRICS])
+            row(name, st.n_seeds, "IQM over speeds", [st.iqm[m] for m in stats.METRICS])
+        atomic_write_text(out / "tables" / f"{stem}.md", "\n".join(lines) + "\n")
+        csv_text = "\n".join(",".join(_csv_cell(c) for c in r) for r in rows) + "\n"
+        atomic_write_text(out / "tables" / f"{stem}.csv", csv_text)
+        atomic_write_text(out / "tables" / f"{stem}.json", json.dumps(
+            [dict(st.to_dict(), name=name) for name, st in computed], indent=1) + "\n")
+        md += [f"### Seeds — {SETTING_TITLES[s]}", "", *lines, "",
+               f"Files: [{stem}.md](tables/{stem}.md), [{stem}.csv](tables/{stem}.csv), "
+               f"[{stem}.json](tables/{stem}.json)", ""]
+        try:
+            _plot_seed_bands(computed, out / "plots" / f"seeds_vs_speed_{s}.png", title=SETTING_TITLES[s])
+            md += [f"![Seed means and 95 % intervals ({s})](plots/seeds_vs_speed_{s}.png)", ""]
+        except (OSError, ValueError) as err:
+            problems.append(f"seeds_vs_speed_{s}: {err}")
+    return md
+
+
+def _num(v: float) -> str:
+    return repr(round(float(v), 6)) if np.isfinite(v) else ""
+
+
+def _csv_cell(text: str) -> str:
+    return f'"{text}"' if any(c in text for c in ',"') else text
+
+
+def _plot_seed_bands(computed, path: Path, *, title: str) -> Path:
+    """One panel per metric: each method's mean over seeds vs speed, its interval as a shaded band."""
+    from matplotlib.figure import Figure
+
+    from specloco.eval import plots, stats
+
+    fig = Figure(figsize=(12.0, 3.8))
+    axs = fig.subplots(1, len(stats.METRICS))
+    for name, st in computed:
+        vx = np.asarray(st.speeds)
+        for ax, m in zip(axs, stats.METRICS):
+            scale = 1.0 if m == "cot" else 100.0
+            ivs = st.per_speed[m]
+            mean = scale * np.array([i.estimate for i in ivs])
+            (line,) = ax.plot(vx, mean, marker="o", label=name if st.n_seeds > 1 else f"{name} (1 seed)")
+            if st.n_seeds > 1:
+                ax.fill_between(vx, scale * np.array([i.low for i in ivs]), scale * np.array([i.high for i in ivs]),
+                                color=line.get_color(), alpha=0.25, linewidth=0)
+    for ax, m in zip(axs, stats.METRICS):
+        ax.set_xlabel("commanded $v_x$ (m/s)")
+        ax.set_title({"cot": "CoT", "survival": "Survival (%)", "success": "Success (%)"}[m])
+        ax.grid(alpha=0.3)
+        if m != "cot":
+            ax.set_ylim(-5, 105)
+    axs[-1].legend(fontsize=8)
+    fig.suptitle(f"Mean over training seeds, 95 % stratified-bootstrap interval ({title})")
+    return plots._save(fig, path)
 
 
 def count_outputs(report_dir: str | os.PathLike) -> dict[str, int]:
