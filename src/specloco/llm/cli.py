@@ -1,5 +1,5 @@
 """CLI of the LLM layer: ``specloco llm prompt|import|aliases``, ``specloco generate``,
-``specloco generate-reward`` and ``specloco reward check``.
+``specloco refine``, ``specloco generate-reward`` and ``specloco reward check``.
 
 Provider defaults (``--provider``, or guessed from ``--model`` when no ``--base-url`` is given):
 
@@ -25,6 +25,7 @@ from specloco.llm.errors import ImportFormatError
 from specloco.llm.importers import import_llm_output, write_import
 from specloco.llm.prompts import reward_prompt, spec_prompt
 from specloco.llm.propose import ProposeConfig, propose_spec_set, write_proposal
+from specloco.llm.refine import RefineConfig, gather_evidence, load_for_refine, refine_spec_set, write_refinement
 from specloco.llm.reward_gen import generate_reward_code, write_reward_code
 from specloco.rewards.code import RewardCodeError, TrialLimits, check_reward_code
 from specloco.vocab import SETTINGS
@@ -68,6 +69,14 @@ _PROPOSE = ConfigFlags(ProposeConfig, {
     "name": "spec-set name (default: the --out file's name)",
 })
 
+_REFINE = ConfigFlags(RefineConfig, {
+    "temperature": "sampling temperature (server default if unset)",
+    "seed": "sampling seed",
+    "max_repairs": "re-asks after an invalid answer",
+    "strict": "fail if any revised spec is still invalid after the repairs",
+    "name": "name of the new spec set (default: the --out file's name)",
+})
+
 _TRIAL = ConfigFlags(TrialLimits, {
     "memory_mib": "trial memory limit",
     "wall_s": Flag("trial wall-clock limit in s", flag="--timeout"),
@@ -99,6 +108,21 @@ def register(subparsers) -> None:
     gen = _generator(subparsers, "generate", _generate, "ask an LLM for a spec set (validated, repaired, cached)")
     _PROPOSE.add_to(gen, "samples", "strict", "name")
     gen.add_argument("--out", required=True, help="spec-set YAML to write (attempt log written beside it)")
+
+    rf = add_command(subparsers, "refine", _refine,
+                     "ask an LLM to revise a spec set's structure from its measured evidence",
+                     epilog=_PROVIDER_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
+    rf.add_argument("--specs", required=True, help="the spec set to revise (YAML or bundled name; a filtered set "
+                                                   "carries its filter statistics)")
+    rf.add_argument("--filter-report", default=None, help="filter report (Markdown) with the expert robustness")
+    rf.add_argument("--train-run", default=None, help="training run directory (per-spec robustness in metrics.csv)")
+    rf.add_argument("--eval", default=None, dest="eval_dir", help="evaluation folder (metrics.json)")
+    _CLIENT.add_to(rf, "model", "provider", "base_url", "api_key_env")
+    _REFINE.add_to(rf, "temperature", "seed", "max_repairs", "strict", "name")
+    rf.add_argument("--cache-dir", default=None, help="response cache folder (default ~/.cache/specloco/llm)")
+    rf.add_argument("--offline", action="store_true", help="use only cached answers; fail on a cache miss")
+    _CLIENT.add_to(rf, "timeout_s", "max_retries", "structured", "max_tokens")
+    rf.add_argument("--out", required=True, help="new spec-set YAML (refine report and attempt log written beside it)")
 
     gr = _generator(subparsers, "generate-reward", _generate_reward,
                     "Text2Reward: ask an LLM for reward code, check it, repair")
@@ -199,6 +223,31 @@ def _generate(args) -> int:
     for d in result.dropped:
         print(f"  dropped (still invalid): {d}")
     print(f"wrote {out} and {log}")
+    return 0
+
+
+def _refine(args) -> int:
+    """Build the feedback prompt from the spec set and its evidence, ask for a revised structure
+    (validated, repaired, cached and logged as by ``generate``; no thresholds taken from the model),
+    and write the new set, its refine report (diff with reasons) and the attempt log."""
+    old = load_for_refine(args.specs)
+    evidence = gather_evidence(old, filter_report=args.filter_report, train_run=args.train_run,
+                               eval_dir=args.eval_dir)
+    cfg = RefineConfig(**{"name": Path(args.out).stem, **_REFINE.values(args)})
+    client = _client(args)
+    with _status() as status:
+        result = refine_spec_set(old, evidence, cfg, client, progress=status, source=str(args.specs))
+    out, report, log = write_refinement(result, args.out)
+    c = result.spec_set.metadata["changes"]
+    cached = sum(a.cached for a in result.proposal.attempts)
+    print(f"{len(result.spec_set.specs)} specs: {c['revised']} revised, {c['added']} added, {c['removed']} removed, "
+          f"{c['unchanged']} unchanged; {len(result.proposal.attempts)} attempt(s) ({cached} from cache, "
+          f"{client.network_calls} network call(s))")
+    for m in evidence.missing:
+        print(f"  evidence not available: {m}")
+    for d in result.proposal.dropped:
+        print(f"  dropped (still invalid): {d}")
+    print(f"wrote {out}, {report} and {log}")
     return 0
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from specloco._cli import ConfigFlags, Flag, add_command, parse_pairs
-from specloco.pipeline.config import ALL_METHODS, PRESETS, PipelineError, RunConfig
+from specloco.pipeline.config import ALL_METHODS, LLM_PROVIDERS, PRESETS, PipelineError, RunConfig
 from specloco.vocab import SETTINGS, parse_signal_window
 
 
@@ -44,6 +44,18 @@ _FLAGS = ConfigFlags(RunConfig, {
     "init": Flag("fine-tune every trained method from this policy: distilled (the bundled distilled policy) or "
                  "a run directory (specloco distill / train); rows are labelled '(fine-tuned from ...)'",
                  metavar="distilled|RUN_DIR"),
+    "llm_model": Flag("the LLM to ask, as `specloco generate-reward --model` does: t2r without --spec t2r=FILE "
+                      "trains on the code it generates (cached answers are replayed, the stand-in is the labelled "
+                      "fallback when generation fails)", metavar="MODEL"),
+    "llm_provider": Flag("connection defaults of --llm-model (default: guessed from the name)",
+                         choices=sorted(LLM_PROVIDERS)),
+    "llm_base_url": "OpenAI-compatible /v1 URL of the LLM server (overrides the provider's)",
+    "llm_api_key_env": "environment variable holding the LLM server's API key",
+    "llm_cache_dir": "LLM response cache (default: generate's, ~/.cache/specloco/llm)",
+    "llm_offline": "replay cached LLM answers only; never reach the server",
+    "refine": Flag("refinement rounds after the first for gpt55 and qwen: the LLM (--llm-model, else gpt-5.5 / "
+                   "qwen3.6-plus) revises the spec structure from the round's filter report, training run and "
+                   "evaluation; each round is fitted, trained and evaluated in <setting>/refine-<k>/", metavar="K"),
     "out": Flag("run directory (reused to resume)", metavar="RUN"),
 }, error=PipelineError)
 
@@ -51,7 +63,7 @@ _FLAGS = ConfigFlags(RunConfig, {
 def register(subparsers) -> None:
     _FLAGS.add_to(add_command(
         subparsers, "run", _run,
-        "run a whole experiment: specs -> expert data -> fit -> filter -> train -> evaluate -> report"))
+        "run a whole experiment: specs -> expert data -> fit -> filter -> train -> evaluate [-> refine ...] -> report"))
 
 
 def _run(args: argparse.Namespace) -> int:

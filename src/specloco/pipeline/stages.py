@@ -48,6 +48,21 @@ class Stages:
             raise PipelineError(f"spec source {source}: a spec set for setting {ss.setting!r}, not {setting!r}")
         save_spec_set(ss, out)
 
+    def refine(self, evidence, request, out: Path, *, name: str) -> None:
+        """A revised spec set named ``name`` from a round's evidence
+        (:class:`specloco.pipeline.refine.RoundEvidence`), asked as
+        :class:`specloco.pipeline.refine.RefineRequest` says -> ``out`` (+ refine report, attempt log)."""
+        import dataclasses
+
+        from specloco.llm.refine import gather_evidence, load_for_refine, refine_spec_set, write_refinement
+
+        old = load_for_refine(evidence.filtered)
+        found = gather_evidence(old, filter_report=evidence.report, train_run=evidence.train_run,
+                                eval_dir=evidence.eval_dir)
+        result = refine_spec_set(old, found, dataclasses.replace(request.refine, name=name), request.client(),
+                                 source=str(evidence.filtered))
+        write_refinement(result, out)
+
     def collect(self, setting: str, out: Path, *, trajectories: int, steps: int, seed: int,
                 window: int = DEFAULT_SIGNAL_WINDOW) -> None:
         collect(CollectConfig(expert="scripted", setting=setting, trajectories=trajectories, steps=steps, seed=seed,
