@@ -12,7 +12,7 @@ TOOLS  := .venv-tools
 export JAX_COMPILATION_CACHE_DIR ?= $(CURDIR)/.cache/jax
 export JAX_PLATFORMS ?= cpu
 
-.PHONY: demo test test-slow test-latest bench lock clean
+.PHONY: demo test test-slow test-latest bench lock clean wheelhouse
 
 # --no-deps + `pip check`: the lock is the whole set; anything it lacks fails here, not at run time.
 $(STAMP): $(LOCK) pyproject.toml
@@ -48,6 +48,14 @@ LOCK_FLAGS = requirements/build.in --universal --python-version 3.11 --custom-co
 lock: $(TOOLS)/bin/uv
 	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra bench --extra tune $(LOCK_FLAGS) -o requirements.txt
 	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra bench --extra tune --extra cuda12 $(LOCK_FLAGS) -o requirements/lock-cuda12.txt
+
+# The GPU campaign's offline install (docs/gpu.md): the locked wheels a GPU image with its own CUDA jax
+# lacks (brax, MuJoCo, MJX, flax, optax, orbax, ...; no jax, no CUDA), for Python $(WHEEL_PYTHONS), into
+# the ignored wheelhouse/ that the device command carries. Fails if it would exceed 64 MiB.
+WHEEL_PYTHONS ?= 3.12 3.11
+wheelhouse: $(STAMP)
+	$(BIN)/python -m specloco.campaign.wheelhouse --lock requirements/lock-cuda12.txt --out wheelhouse \
+	  $(foreach v,$(WHEEL_PYTHONS),--python $(v))
 
 # The upgrade path (not CI): a separate venv with the newest versions the ranges allow, no lock.
 test-latest:

@@ -152,5 +152,6 @@ def test_every_stage_registers_its_commands():
     from specloco.cli import build_parser
 
     sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))  # noqa: SLF001
-    assert {"stl", "env", "llm", "generate", "generate-reward", "reward", "collect", "data", "fit", "filter", "train", "distill",
-            "evaluate", "report", "run"} == set(sub.choices)
+    assert {"stl", "env", "llm", "generate", "refine", "generate-reward", "reward", "collect", "data", "fit", "filter",
+            "train", "distill",
+            "evaluate", "report", "run", "campaign"} == set(sub.choices)

@@ -30,6 +30,7 @@ def _stages():
     """The stage CLI modules, in ``--help`` order. They load JAX and MJX, so they are imported after the
     version check, which then reports a mismatched install as an error instead of a traceback."""
     require_supported()
+    from specloco.campaign import cli as campaign_cli
     from specloco.data import cli as data_cli
     from specloco.distill import cli as distill_cli
     from specloco.env import cli as env_cli
@@ -40,7 +41,8 @@ def _stages():
     from specloco.stl import cli as stl_cli
     from specloco.train import cli as train_cli
 
-    return (stl_cli, env_cli, llm_cli, data_cli, fitting_cli, train_cli, distill_cli, eval_cli, pipeline_cli)
+    return (stl_cli, env_cli, llm_cli, data_cli, fitting_cli, train_cli, distill_cli, eval_cli, pipeline_cli,
+            campaign_cli)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -22,6 +22,7 @@ examples:
   specloco train --reward code:my_reward.py --setting ga --preset paper --steps 100000000 --out runs/t2r
   specloco train --init runs/distilled --reward stl:human-mg-fitted --set learning_rate=3e-5 --env-set curriculum.enabled=false --out runs/ft
   specloco train --resume runs/heur --steps 40000          # continue to 40 000 env steps
+  specloco train --preset paper --time-budget 240 --out runs/gpu   # stop at the first evaluation after 4 min
   specloco train --preset paper --out runs/x --dry-run      # print the resolved config only
 
 Run directory: config.yaml, run.json, metrics.csv, tb/ (TensorBoard), checkpoints/<step>/ and
@@ -41,6 +42,9 @@ _FLAGS = ConfigFlags(TrainConfig, {
     "signal_window": Flag("W of the window statistics (duty factor, flight share, sync errors): fixed (20), tied "
                           "(H + 1, follows --horizon) or N steps; fit the spec set on data collected with the same W",
                           metavar="fixed|tied|N", parse=parse_signal_window),
+    "time_budget": Flag("wall-clock seconds for this call, compilation included: training stops at the next "
+                        "evaluation after them, writes its checkpoint and policy (status 'budget'; --resume "
+                        "continues)", flag="--time-budget", metavar="SECONDS"),
     "init": Flag("start from this run's policy (a specloco distill or train run directory, a checkpoint "
                  "folder or a policy file) instead of fresh parameters", metavar="RUN_DIR"),
 }, error=TrainConfigError, presets=PRESETS)
@@ -54,7 +58,8 @@ def register(subparsers) -> None:
     p.add_argument("--preset", default=None,
                    help=f"smoke (CPU check) | cpu (CPU training, 128 envs) | paper (GPU, the paper's PPO settings) "
                         f"(default {TrainConfig.preset})")
-    _FLAGS.add_to(p, "num_timesteps", "num_envs", "seed", "horizon", "eval_every", "signal_window", "init")
+    _FLAGS.add_to(p, "num_timesteps", "num_envs", "seed", "horizon", "eval_every", "time_budget", "signal_window",
+                  "init")
     p.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
                    help="any training-config field, e.g. --set learning_rate=1e-4 (VALUE is YAML; repeatable)")
     p.add_argument("--reward-set", action="append", default=[], metavar="KEY=VALUE",
@@ -110,15 +115,19 @@ def _train(args: argparse.Namespace) -> int:
             raise TrainConfigError(f"--preset {args.preset} does not match the run's preset {stored.preset!r}; "
                                    "a resumed run keeps its config (only --steps may change)")
         budget = ov.pop("num_timesteps", None)
+        changes = {k: ov.pop(k) for k in ("time_budget",) if k in ov}
+        if budget is not None:
+            changes["num_timesteps"] = budget
         for key, value in ov.items():
             if getattr(stored, key) != value:
                 raise TrainConfigError(f"cannot change {key} on --resume (run has {getattr(stored, key)!r}, "
-                                       f"asked {value!r}); only --steps may change")
+                                       f"asked {value!r}); only --steps and --time-budget may change")
         if args.dry_run:
-            _print_resolved(stored if budget is None else stored.replace(num_timesteps=budget))
+            _print_resolved(stored.replace(**changes) if changes else stored)
             return 0
         _use_compile_cache()
-        result = resume(args.resume, num_timesteps=budget, out=args.out, progress=not args.no_progress)
+        result = resume(args.resume, num_timesteps=budget, time_budget=changes.get("time_budget"), out=args.out,
+                        progress=not args.no_progress)
     else:
         if not args.out:
             raise TrainConfigError("--out RUN_DIR is required (or --resume RUN_DIR to continue a run)")
@@ -141,6 +150,9 @@ def _train(args: argparse.Namespace) -> int:
         print(f"{result.status}: {result.steps} env steps in {result.run_dir} "
               f"(eval episode reward {_fmt(summary['eval_episode_reward'])}, "
               f"length {_fmt(summary['eval_avg_episode_length'])}; {summary['wall_s']} s)")
+    if result.status == "budget":
+        print(f"time budget spent: stopped at {result.steps} env steps; continue with "
+              f"specloco train --resume {result.run_dir}", file=sys.stderr)
     if result.status == "interrupted":
         print(f"interrupted: final checkpoint {result.checkpoint}; continue with "
               f"specloco train --resume {result.run_dir}", file=sys.stderr)

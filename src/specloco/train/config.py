@@ -76,6 +76,11 @@ class TrainConfig:
       value_hidden_layer_sizes: value MLP widths.
       eval_every: env steps between evaluations; a checkpoint is written at every evaluation and at
         the end. The first evaluation runs at the segment's start.
+      time_budget: wall-clock budget of one training call in seconds (compilation included; None: no
+        limit). Once it is spent, training stops at the next evaluation (the end of the PPO epoch under
+        way: one every ``eval_every`` env steps), writes that checkpoint and the policy, and the run's
+        status is ``budget`` with the env steps reached; ``--resume`` continues it. A resumed segment
+        gets the budget anew.
       num_eval_envs: envs of each evaluation (one episode each, run in parallel).
       deterministic_eval: evaluate with the policy's mean action instead of sampling.
       run_evals: run evaluation episodes (False: log the training episodes' metrics at each
@@ -128,6 +133,7 @@ class TrainConfig:
     policy_hidden_layer_sizes: tuple[int, ...] = (128, 128, 128, 128)
     value_hidden_layer_sizes: tuple[int, ...] = (128, 128, 128)
     eval_every: int = 10_000
+    time_budget: float | None = None
     num_eval_envs: int = 16
     deterministic_eval: bool = False
     run_evals: bool = True
@@ -195,6 +201,9 @@ def validate(cfg: TrainConfig) -> None:
         raise TrainConfigError(f"training config signal_window={cfg.signal_window!r}: {err}") from None
     _check(cfg.signal_window == "fixed" or "window" not in cfg.env_overrides, "signal_window", cfg.signal_window,
            "conflicts with env_overrides' 'window'; set one of them")
+    _check(cfg.time_budget is None or (isinstance(cfg.time_budget, (int, float)) and not isinstance(cfg.time_budget, bool)
+                                       and math.isfinite(cfg.time_budget) and cfg.time_budget > 0),
+           "time_budget", cfg.time_budget, "must be a number of seconds > 0 or null")
     _check(cfg.curriculum_stage_steps is None or cfg.curriculum_stage_steps >= 1, "curriculum_stage_steps",
            cfg.curriculum_stage_steps, "must be >= 1 or null")
     _check(isinstance(cfg.env_overrides, Mapping), "env_overrides", cfg.env_overrides, "must be a mapping")

@@ -356,7 +356,7 @@ class TrainResult:
     Attributes:
       run_dir: the run directory.
       steps: global env steps reached.
-      status: ``complete`` or ``interrupted``.
+      status: ``complete``, ``budget`` (stopped by ``time_budget``, at an evaluation) or ``interrupted``.
       metrics: the last evaluation's metrics (name -> float).
       checkpoint: folder of the last checkpoint written.
       wall_s: wall time of this call, s.
@@ -489,6 +489,10 @@ def _fmt(v: float | None, digits: int = 3) -> str | None:
     return None if v is None else f"{v:.{digits}g}"
 
 
+class _BudgetReached(Exception):
+    """Raised from brax's progress callback to end a segment whose ``time_budget`` is spent."""
+
+
 def _run_segment(cfg: TrainConfig, run_dir: Path, bundle: EnvBundle, *, offset: int, segment: int, restore,
                  state: dict[str, Any], progress: bool = True) -> TrainResult:
     t_start = time.monotonic()
@@ -548,10 +552,18 @@ def _run_segment(cfg: TrainConfig, run_dir: Path, bundle: EnvBundle, *, offset: 
         except Exception as err:  # a callback must never take training down
             bar.note(f"[yellow]progress callback failed: {err}")
 
+    def on_progress_with_budget(step, metrics):
+        on_progress(step, metrics)
+        # The epoch's checkpoint (on_params) and evaluation (on_progress) are written: stop here once
+        # the budget is spent. Raised outside on_progress, whose errors are only reported.
+        if (cfg.time_budget is not None and int(step) > 0
+                and time.monotonic() - t_start >= cfg.time_budget and latest["step"] < cfg.num_timesteps):
+            raise _BudgetReached(latest["step"])
+
     status = "complete"
     try:
         _, params, _ = run_ppo(cfg, bundle, num_timesteps=remaining, seed=seed, restore_params=restore,
-                               progress_fn=on_progress, policy_params_fn=on_params)
+                               progress_fn=on_progress_with_budget, policy_params_fn=on_params)
         latest["params"] = params
         if latest["ckpt"] is None or int(latest["ckpt"].name) != latest["step"]:
             write_checkpoint(latest["step"], params, "final")
@@ -561,6 +573,19 @@ def _run_segment(cfg: TrainConfig, run_dir: Path, bundle: EnvBundle, *, offset: 
             write_json(meta_path, meta)
             save_policy_file(policy_path(run_dir), params, meta)
         save_state("complete")
+    except _BudgetReached:
+        status = "budget"
+        if latest["ckpt"] is None or int(latest["ckpt"].name) != latest["step"]:
+            write_checkpoint(latest["step"], latest["params"], "budget")
+        else:  # the epoch's checkpoint is where the run stops: mark it, and its policy file
+            meta_path = latest["ckpt"] / CHECKPOINT_META
+            meta = {**read_json(meta_path), "reason": "budget"}
+            write_json(meta_path, meta)
+            save_policy_file(policy_path(run_dir), latest["params"], meta)
+        seg["time_budget_s"] = cfg.time_budget
+        save_state("budget")
+        bar.note(f"time budget of {cfg.time_budget:g} s spent: stopped at {latest['step']} env steps "
+                 f"(resume with specloco train --resume {run_dir})")
     except KeyboardInterrupt:
         status = "interrupted"
         if latest["params"] is not None:
@@ -634,7 +659,8 @@ def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Ca
 
 
 def resume(run_dir: str | Path, *, num_timesteps: int | None = None, out: str | Path | None = None, reward=None,
-           env_factory: Callable | None = None, progress: bool = True) -> TrainResult:
+           env_factory: Callable | None = None, progress: bool = True,
+           time_budget: float | None = None) -> TrainResult:
     """Continue a run from its last checkpoint, with the env-step counter intact.
 
     Args:
@@ -642,6 +668,7 @@ def resume(run_dir: str | Path, *, num_timesteps: int | None = None, out: str | 
       num_timesteps: new total budget (default: the stored one); must exceed the steps already done.
       out: write the continued run here instead (a copy of ``run_dir`` is made first).
       reward, env_factory, progress: as for :func:`train`.
+      time_budget: a new wall-clock budget for this segment, s (default: the stored one).
 
     Raises:
       RunDirError: not a run, no checkpoint, or the budget is already reached.
@@ -652,6 +679,8 @@ def resume(run_dir: str | Path, *, num_timesteps: int | None = None, out: str | 
     ckpt = latest_checkpoint(run_dir)
     if num_timesteps is not None:
         cfg = cfg.replace(num_timesteps=int(num_timesteps))
+    if time_budget is not None:
+        cfg = cfg.replace(time_budget=float(time_budget))
     if ckpt.step >= cfg.num_timesteps:
         raise RunDirError(f"{run_dir} already reached {ckpt.step} env steps of its {cfg.num_timesteps}-step budget; "
                           f"pass a larger --steps to continue")

@@ -5,7 +5,7 @@
     RUN_DIR/
       config.yaml        resolved config: {train: TrainConfig fields, env: env config, reward: {...},
                          versions: {package: version}}
-      run.json           status (running | complete | interrupted | failed), steps reached, budget, segments
+      run.json           status (running | complete | budget | interrupted | failed), steps reached, budget, segments
       metrics.csv        one row per evaluation: step, segment, wall_s, every eval/* and training/*
                          metric brax reports (reward terms as eval/episode_reward/*, eval/episode_stl/*,
                          eval/episode_stl_group/*, eval/episode_t2r/*)

@@ -1,0 +1,65 @@
+# The GPU results campaign (docs/gpu.md, "The results campaign"). `specloco campaign next` takes the
+# first job below whose ledger entry results/<setting>/<method>/<seed>/ is not there yet and whose
+# needs hold; `specloco campaign status` lists them; `specloco campaign report` writes the README's
+# Results section from the ledger.
+campaign:
+  preset: paper            # the paper code's PPO settings (8192 envs, batches of 245 760 env steps)
+  # Env-step budget of a job (the curriculum is spread over it). The paper trained 400 M; one call of
+  # the device tool (<= 10 min, install and evaluation included) reaches far less. First guess, to be
+  # set from the first call's campaign.json `suggested.steps` (measured steps/s x training time).
+  steps: 20000000
+  eval_every: 2457600      # 10 PPO batches: the granularity at which the time budget stops training
+  time_budget: 240         # s of training per job, compilation included (campaign.json suggests the next)
+  rollouts: 20             # the paper's protocol: 9 speeds (specloco.eval PAPER_SPEEDS) x 20 x 500 steps
+  eval_steps: 500
+
+gates:
+  stl-learnability-mg:
+    holds: true
+    evidence: >-
+      benchmarks/learnability.py --setting mg, 2026-12-16 on the 2-core CPU (README, Benchmarks):
+      eval episode length final/initial 1.166 (human-mg-fitted) and 1.282 (paper-gpt55-mg-fitted),
+      >= 1; over the heuristic's final 1.730 and 1.902, >= 0.9.
+  stl-learnability-ga:
+    holds: false
+    evidence: >-
+      not measured: run `python benchmarks/learnability.py --setting ga` and record its RESULT line
+      here (targets >= 1 and >= 0.9 for human-ga-fitted and paper-gpt55-ga-fitted).
+  stl-learnability-qwen-mg:
+    holds: false
+    evidence: >-
+      not measured for the Qwen spec set: run `python benchmarks/learnability.py --rewards
+      heuristic,stl:paper-qwen36-mg-fitted` and record its RESULT line here.
+
+jobs:
+  # Tables I (MG)
+  - {setting: mg, method: heuristic, seed: 0, reward: heuristic, label: Heuristic}
+  - {setting: mg, method: human, seed: 0, reward: "stl:human-mg-fitted", label: Human-MG,
+     needs: ["gate:stl-learnability-mg"]}
+  - {setting: mg, method: gpt55, seed: 0, reward: "stl:paper-gpt55-mg-fitted", label: GPT-MG,
+     needs: ["gate:stl-learnability-mg"]}
+  # Table II (GA)
+  - {setting: ga, method: heuristic, seed: 0, reward: heuristic, label: Heuristic}
+  - {setting: ga, method: human, seed: 0, reward: "stl:human-ga-fitted", label: Human-GA,
+     needs: ["gate:stl-learnability-ga"]}
+  - {setting: ga, method: gpt55, seed: 0, reward: "stl:paper-gpt55-ga-fitted", label: GPT-GA,
+     needs: ["gate:stl-learnability-ga"]}
+  # Text2Reward: LLM-generated code (`specloco generate-reward`) saved at these paths; the bundled
+  # hand-written examples are not Text2Reward output and are not trained here.
+  - {setting: mg, method: t2r, seed: 0, reward: "code:results/inputs/t2r-mg.py", label: T2R-MG,
+     needs: ["file:results/inputs/t2r-mg.py"]}
+  - {setting: ga, method: t2r, seed: 0, reward: "code:results/inputs/t2r-ga.py", label: T2R-GA,
+     needs: ["file:results/inputs/t2r-ga.py"]}
+  - {setting: mg, method: qwen, seed: 0, reward: "stl:paper-qwen36-mg-fitted", label: Qwen-MG,
+     needs: ["gate:stl-learnability-qwen-mg"]}
+  - {setting: ga, method: qwen, seed: 0, reward: "stl:paper-qwen36-ga-fitted", label: Qwen-GA,
+     needs: ["file:src/specloco/specs/paper-qwen36-ga-fitted.yaml", "gate:stl-learnability-ga"]}
+  # Tables III/IV: the robustness horizon H (Human-MG at the spec set's own H = 10 is the main job)
+  - {setting: mg, method: human-h1, seed: 0, reward: "stl:human-mg-fitted", horizon: 1, label: Human-MG,
+     group: ablation, needs: ["gate:stl-learnability-mg"]}
+  - {setting: mg, method: human-h5, seed: 0, reward: "stl:human-mg-fitted", horizon: 5, label: Human-MG,
+     group: ablation, needs: ["gate:stl-learnability-mg"]}
+  - {setting: mg, method: human-h20, seed: 0, reward: "stl:human-mg-fitted", horizon: 20, label: Human-MG,
+     group: ablation, needs: ["gate:stl-learnability-mg"]}
+  - {setting: mg, method: human-h30, seed: 0, reward: "stl:human-mg-fitted", horizon: 30, label: Human-MG,
+     group: ablation, needs: ["gate:stl-learnability-mg"]}
