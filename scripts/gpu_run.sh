@@ -36,7 +36,7 @@ grep -E 'Driver Version|NVIDIA [A-Z][0-9]+' "$OUT/image-facts.txt" | head -3 || 
 
 echo "== offline install"
 T1=$(now)
-SITE="${SPECLOCO_SITE:-/tmp/specloco-site}"
+SITE="${SPECLOCO_SITE:-$PWD/.device-site}"  # ignored, so a warm machine keeps it
 if [[ -f wheelhouse/requirements.txt ]]; then
   if [[ -f "$SITE/.installed" ]] && cmp -s wheelhouse/requirements.txt "$SITE/.installed"; then
     echo "already installed in $SITE (a warm machine)"
@@ -63,7 +63,7 @@ echo "== device check"
 if [[ $REHEARSE == 0 ]]; then
   # the image's CUDA jax is newer than pyproject's range; specloco.train.compat bridges it
   export SPECLOCO_ALLOW_UNSUPPORTED=1 JAX_PLATFORMS="${JAX_PLATFORMS:-}"
-  export JAX_COMPILATION_CACHE_DIR="${JAX_COMPILATION_CACHE_DIR:-/tmp/specloco-jax-cache}"
+  export JAX_COMPILATION_CACHE_DIR="${JAX_COMPILATION_CACHE_DIR:-$PWD/.cache/jax}"
 fi
 $PY - <<'PY' || { echo "error: jax failed to start"; exit 4; }
 import jax
