@@ -26,7 +26,7 @@ GAIT_REGIMES: tuple[tuple[str, float, float | None], ...] = tuple(
 
 REWARD_FUNCTION = "compute_dense_reward"
 
-_ROBOT = """\
+ROBOT = """\
 The robot is Google's Barkour vB quadruped simulated in MuJoCo: a 12-joint robot (abduction, hip and
 knee motor per leg, legs front-left, front-right, hind-left, hind-right) with position-controlled
 motors limited to 18 N·m. A learned policy acts every control step of 0.02 s. It receives a velocity
@@ -127,7 +127,12 @@ every threshold stays a named parameter, to be fitted later from expert demonstr
 with one JSON object and nothing else."""
 
 
-def _spec_rules(setting: str) -> str:
+def objective_text(setting: str) -> str:
+    """The locomotion objective of a setting (``ga`` or ``mg``), as the spec prompts state it."""
+    return _OBJECTIVE_GA if setting == "ga" else _OBJECTIVE_MG.format(regimes=regimes_text())
+
+
+def spec_rules(setting: str) -> str:
     modes = ", ".join(GAITS)
     mode_rule = (
         f'- "mode": one of {modes} for a spec that applies only in that gait, or null for a spec that applies '
@@ -179,14 +184,14 @@ The example only shows the format; choose your own specs."""
 def spec_prompt(setting: str, *, signals: Mapping[str, SignalInfo] | None = None) -> Prompt:
     """The spec-proposal prompt of ``setting`` (``ga``/``mg``), built from the grammar and registry."""
     setting = _check_setting(setting)
-    objective = _OBJECTIVE_GA if setting == "ga" else _OBJECTIVE_MG.format(regimes=regimes_text())
+    objective = objective_text(setting)
     user = "\n\n".join(
         [
-            _ROBOT,
+            ROBOT,
             objective,
             "Allowed grammar:\n" + grammar_text(),
             "Signals a formula may use (nothing else is measured):\n" + signal_table(signals),
-            _spec_rules(setting),
+            spec_rules(setting),
             _spec_format(setting),
         ]
     )
@@ -275,7 +280,7 @@ Rules (the code is checked automatically and rejected otherwise):
 - Optionally return a dict of named scalar terms as well; they are logged."""
     user = "\n\n".join(
         [
-            _ROBOT,
+            ROBOT,
             objective,
             "Context fields (one robot, one control step):\n" + reward_context_table(signals),
             rules,

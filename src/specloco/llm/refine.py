@@ -41,7 +41,7 @@ from specloco.llm.client import ChatClient
 from specloco.llm.errors import LLMConfigError, LLMResponseError
 from specloco.llm.extract import extract_json
 from specloco.llm.prompts import (
-    _OBJECTIVE_GA, _OBJECTIVE_MG, _ROBOT, Prompt, _spec_rules, grammar_text, regimes_text, signal_table,
+    ROBOT, Prompt, grammar_text, objective_text, signal_table, spec_rules,
 )
 from specloco.llm.propose import MAX_REPAIRS, ProposalResult, ProposeConfig, propose_spec_set, write_proposal
 from specloco.llm.schema import response_schema, snake_name, spec_list
@@ -467,8 +467,8 @@ def refine_schema(setting: str) -> dict[str, Any]:
 def refine_prompt(spec_set: SpecSet, evidence: Evidence) -> Prompt:
     """The feedback prompt: the task, the current specs with their evidence, the grammar and signals."""
     setting = spec_set.setting
-    objective = _OBJECTIVE_GA if setting == "ga" else _OBJECTIVE_MG.format(regimes=regimes_text())
-    parts = [_ROBOT, objective, _HOW_JUDGED,
+    objective = objective_text(setting)
+    parts = [ROBOT, objective, _HOW_JUDGED,
              f"The current spec set ({len(evidence.specs)} specs), each with its evidence:\n"
              + "\n".join(_spec_block(e) for e in evidence.specs)]
     if evidence.speeds:
@@ -479,7 +479,7 @@ def refine_prompt(spec_set: SpecSet, evidence: Evidence) -> Prompt:
                      + "\n".join(f"- {m}" for m in evidence.missing))
     parts += ["Allowed grammar:\n" + grammar_text(),
               "Signals a formula may use (nothing else is measured):\n" + signal_table(),
-              _spec_rules(setting), _REFINE_TASK, _refine_format(setting)]
+              spec_rules(setting), _REFINE_TASK, _refine_format(setting)]
     return Prompt(setting=setting, kind="refine",
                   messages=({"role": "system", "content": _REFINE_SYSTEM},
                             {"role": "user", "content": "\n\n".join(parts)}),
