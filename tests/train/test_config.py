@@ -149,6 +149,12 @@ def test_cli_bad_reward_options_are_typed_errors(option, message, capsys):
     (["train", "--envs", "7", "--out", "x"], "num_envs"),
     (["train", "--set", "learning_rate", "--out", "x"], "--set expects KEY=VALUE"),
     (["train", "--reward", "magic", "--out", "x"], "reward"),
+    (["train", "--coordinator", "10.0.0.1", "--num-processes", "2", "--process-id", "0", "--out", "x"],
+     "expected HOST:PORT"),
+    (["train", "--coordinator", "10.0.0.1:1234", "--num-processes", "2", "--process-id", "5", "--out", "x"],
+     "--process-id 5: must be in 0 .. 1"),
+    (["train", "--resume", "x", "--coordinator", "10.0.0.1:1234", "--num-processes", "2", "--process-id", "0"],
+     "--resume of a multi-process run is not supported yet"),
 ])
 def test_cli_errors_are_typed(argv, message, capsys):
     assert main(argv) == 2

@@ -67,6 +67,18 @@ def to_host(params: Any) -> Any:
     return jax.tree_util.tree_map(lambda x: np.asarray(x), params)
 
 
+def _plain_host(params: Any) -> Any:
+    """(normalizer, policy, value) with the normaliser state as nested dicts of numpy arrays: the
+    layout orbax writes for it anyway (brax's loader rebuilds the state from it), without the
+    state's ``UInt64`` count, which wraps numpy arrays back into jax arrays — arrays orbax refuses
+    to write in a multi-process run."""
+    from flax import serialization
+
+    norm, *rest = params
+    plain = jax.tree_util.tree_map(np.asarray, serialization.to_state_dict(norm))
+    return (plain, *to_host(tuple(rest)))
+
+
 def to_device(params: Any) -> Any:
     """Parameters as strongly typed jax arrays (brax compiles once for these; Python floats would be weak)."""
     def f(x):
@@ -78,6 +90,15 @@ def to_device(params: Any) -> Any:
 
 # ------------------------------------------------------------------------------------------------
 # checkpoints
+
+
+def _this_process_checkpointer() -> ocp.Checkpointer:
+    """An orbax checkpointer that writes from this process alone. orbax's default waits at a barrier
+    for every process of a multi-process run, but only process 0 writes the run directory (see
+    specloco.train.distributed), so the others would never arrive."""
+    me = jax.process_index()
+    options = ocp.options.MultiprocessingOptions(primary_host=me, active_processes={me})
+    return ocp.Checkpointer(ocp.PyTreeCheckpointHandler(multiprocessing_options=options), multiprocessing_options=options)
 
 
 def save_checkpoint(run_dir: Path, step: int, params: Any, meta: dict[str, Any]) -> Checkpoint:
@@ -93,8 +114,9 @@ def save_checkpoint(run_dir: Path, step: int, params: Any, meta: dict[str, Any])
     tmp = Path(tempfile.mkdtemp(dir=root, prefix=f".{folder.name}.", suffix=".tmp"))
     try:
         os.chmod(tmp, default_mode(directory=True))
-        host = to_host(params)
-        ocp.PyTreeCheckpointer().save(tmp / CHECKPOINT_PARAMS, host, save_args=orbax_utils.save_args_from_target(host))
+        host = _plain_host(params)
+        _this_process_checkpointer().save(tmp / CHECKPOINT_PARAMS, host,
+                                          save_args=orbax_utils.save_args_from_target(host))
         meta = {"format": "specloco-checkpoint", "version": FORMAT_VERSION, **meta, "step": int(step),
                 "time": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
         write_json(tmp / CHECKPOINT_META, meta)

@@ -11,6 +11,9 @@ from typing import Any
 
 from specloco._cli import ConfigFlags, Flag, add_command, parse_pairs, yaml_value
 from specloco.train.config import TrainConfig, TrainConfigError, normalize_setting, to_dict
+from specloco.train.distributed import DistributedConfig, from_environment, is_primary
+from specloco.train.distributed import initialize as initialize_distributed
+from specloco.train.distributed import validate as validate_distributed
 from specloco.train.presets import PRESETS, preset
 from specloco.vocab import parse_signal_window
 
@@ -71,6 +74,13 @@ def register(subparsers) -> None:
     p.add_argument("--resume", default=None, metavar="RUN_DIR", help="continue this run from its last checkpoint")
     p.add_argument("--out", default=None, metavar="RUN_DIR", help="run directory to write (with --resume: default RUN_DIR)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    hosts = p.add_argument_group(
+        "several hosts", "one process per host, all given the same --coordinator and --out (a shared folder; "
+        "process 0 writes it); or JAX_COORDINATOR_ADDRESS / JAX_NUM_PROCESSES / JAX_PROCESS_ID")
+    hosts.add_argument("--coordinator", default=None, metavar="HOST:PORT",
+                       help="process 0's address and a free port, or 'auto' (SLURM, Open MPI, ... tell JAX)")
+    hosts.add_argument("--num-processes", type=int, default=None, metavar="N", help="processes in the run")
+    hosts.add_argument("--process-id", type=int, default=None, metavar="I", help="this process, 0 .. N-1")
     p.add_argument("--dry-run", action="store_true", help="print the resolved config and exit")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
 
@@ -106,6 +116,10 @@ def _pairs(items: list[str], flag: str) -> dict[str, Any]:
 def _train(args: argparse.Namespace) -> int:
     """Train a joystick policy with brax PPO and write a run directory."""
     ov = _overrides(args)
+    hosts = DistributedConfig(args.coordinator, args.num_processes, args.process_id)
+    validate_distributed(from_environment(hosts))
+    if args.resume and from_environment(hosts).requested:
+        raise TrainConfigError("--resume of a multi-process run is not supported yet; resume it with one process")
     if args.resume:
         from specloco.train.ppo import resume
         from specloco.train.rundir import read_run_config
@@ -137,8 +151,15 @@ def _train(args: argparse.Namespace) -> int:
             return 0
         from specloco.train.ppo import train
 
+        initialize_distributed(hosts)  # before the first JAX computation
         _use_compile_cache()
-        result = train(cfg, args.out, progress=not args.no_progress)
+        result = train(cfg, args.out, progress=not args.no_progress and is_primary())
+    if result.params_digest is not None:
+        import jax
+
+        print(f"process {jax.process_index()} of {jax.process_count()}: final parameters {result.params_digest}")
+        if not is_primary():
+            return 0
     summary = {"run_dir": str(result.run_dir), "status": result.status, "steps": result.steps,
                "checkpoint": None if result.checkpoint is None else str(result.checkpoint),
                "eval_episode_reward": result.metrics.get("eval/episode_reward"),

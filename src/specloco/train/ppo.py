@@ -42,8 +42,10 @@ import numpy as np
 
 from specloco import vocab
 from specloco._io import atomic_write_text
-from specloco.train import compat
-from specloco.train.checkpoints import load_checkpoint_params, save_checkpoint, save_policy_file, to_device, write_json
+from specloco.train import compat, distributed
+from specloco.train.checkpoints import (
+    load_checkpoint_params, read_policy_file, save_checkpoint, save_policy_file, to_device, write_json,
+)
 from specloco.train.config import (
     RunDirError, TrainConfig, TrainConfigError, TrainError, normalize_setting, resolved_stage_steps, to_dict, validate,
 )
@@ -358,8 +360,11 @@ class TrainResult:
       steps: global env steps reached.
       status: ``complete``, ``budget`` (stopped by ``time_budget``, at an evaluation) or ``interrupted``.
       metrics: the last evaluation's metrics (name -> float).
-      checkpoint: folder of the last checkpoint written.
+      checkpoint: folder of the last checkpoint written (None on processes other than 0 of a
+        multi-process run, which write no run directory).
       wall_s: wall time of this call, s.
+      params_digest: of a multi-process run, a hash of the final parameters, the same on every
+        process (:func:`specloco.train.distributed.params_digest`); None otherwise.
     """
 
     run_dir: Path
@@ -368,6 +373,7 @@ class TrainResult:
     metrics: dict[str, float]
     checkpoint: Path | None
     wall_s: float
+    params_digest: str | None = None
 
 
 def package_versions() -> dict[str, str]:
@@ -607,7 +613,7 @@ def _write_config(run_dir: Path, cfg: TrainConfig, bundle_env_config: dict | Non
 
 
 def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Callable | None = None,
-          progress: bool = True) -> TrainResult:
+          progress: bool = True, _scratch: bool = False) -> TrainResult:
     """Train a policy from scratch into ``run_dir`` (created; must not hold a run already).
 
     Args:
@@ -625,6 +631,13 @@ def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Ca
     """
     validate(cfg)
     run_dir = Path(run_dir)
+    if cfg.time_budget is not None and distributed.process_count() > 1:
+        raise TrainConfigError("--time-budget stops process 0 alone (brax reports progress there only), which would "
+                               "leave the other processes waiting; it is not supported with several processes")
+    if not (_scratch or distributed.is_primary()):  # process 0 writes run_dir; this one trains beside it
+        steps = realised_steps(cfg, cfg.num_timesteps)  # brax reports progress on process 0 alone
+        return _as_secondary(run_dir, steps, lambda scratch: train(cfg, scratch, reward=reward, env_factory=env_factory,
+                                                                   progress=False, _scratch=True))
     if (run_dir / CONFIG_FILE).exists() or (run_dir / RUN_FILE).exists():
         raise RunDirError(f"{run_dir} already holds a run; continue it with --resume {run_dir} or choose another --out")
     given = reward
@@ -655,7 +668,29 @@ def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Ca
     state = {"format": "specloco-run", "version": 1, "status": "running", "steps": 0, "num_timesteps": cfg.num_timesteps,
              "last_checkpoint": None, "segments": [], "compat": compat.active()}
     write_json(run_dir / RUN_FILE, state)
-    return _run_segment(cfg, run_dir, bundle, offset=0, segment=0, restore=restore, state=state, progress=progress)
+    result = _run_segment(cfg, run_dir, bundle, offset=0, segment=0, restore=restore, state=state, progress=progress)
+    return _with_digest(result)
+
+
+def _as_secondary(run_dir: Path, steps: int, run: Callable[[Path], TrainResult]) -> TrainResult:
+    """A process other than 0 of a multi-process run: the same training into a scratch folder of its
+    own, removed after, so that only process 0 writes ``run_dir``."""
+    import tempfile
+
+    scratch = Path(tempfile.mkdtemp(prefix="specloco-process-"))
+    try:
+        result = run(scratch / "run")
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+    return dataclasses.replace(result, run_dir=run_dir, checkpoint=None, steps=steps)
+
+
+def _with_digest(result: TrainResult) -> TrainResult:
+    if distributed.process_count() == 1 or result.checkpoint is None:
+        return result
+    # From the policy file (flax msgpack): restoring the orbax checkpoint would wait for the other processes.
+    params = read_policy_file(policy_path(result.run_dir))[1]
+    return dataclasses.replace(result, params_digest=distributed.params_digest(params))
 
 
 def resume(run_dir: str | Path, *, num_timesteps: int | None = None, out: str | Path | None = None, reward=None,
