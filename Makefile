@@ -12,7 +12,7 @@ TOOLS  := .venv-tools
 export JAX_COMPILATION_CACHE_DIR ?= $(CURDIR)/.cache/jax
 export JAX_PLATFORMS ?= cpu
 
-.PHONY: demo test test-slow test-latest bench lock clean wheelhouse
+.PHONY: demo test test-slow test-latest bench lock clean wheelhouse browser
 
 # --no-deps + `pip check`: the lock is the whole set; anything it lacks fails here, not at run time.
 $(STAMP): $(LOCK) pyproject.toml
@@ -29,7 +29,10 @@ demo: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest -q -m "not slow" --durations=10 tests
 
+# The browser test of report.html needs Chromium: installed here where possible (root + apt), else
+# that one test skips and says so.
 test-slow: $(STAMP)
+	-@$(MAKE) --no-print-directory browser
 	$(BIN)/python -m pytest -q -m slow --durations=10 tests
 
 bench: $(STAMP)
@@ -67,6 +70,19 @@ test-latest:
 	@.venv-latest/bin/python -c "from specloco.versions import lock_differences as d; \
 	  print('\n'.join(d('$(LOCK)')) or '  none')"
 	.venv-latest/bin/python -m pytest -q -m "not slow" tests
+
+# Headless Chromium for the browser test of report.html (tests/eval/test_html_browser.py, in
+# `make test-slow`): Debian's package, installed only where no chromium is on PATH (~60 s, ~480 MB).
+browser:
+	@if command -v chromium >/dev/null 2>&1 || command -v chromium-browser >/dev/null 2>&1; then \
+	  echo "chromium: $$(command -v chromium || command -v chromium-browser) is installed"; \
+	elif ! command -v apt-get >/dev/null 2>&1; then \
+	  echo "make browser: no apt-get here; install Chromium with your package manager (the test looks for chromium on PATH)" >&2; exit 1; \
+	elif [ "$$(id -u)" != 0 ]; then \
+	  echo "make browser: installing Chromium needs root; run: sudo apt-get install -y chromium" >&2; exit 1; \
+	else \
+	  apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium && chromium --version; \
+	fi
 
 clean:
 	rm -rf $(VENV) .venv-latest $(TOOLS) .cache runs

@@ -25,6 +25,7 @@ Main tables hold the evaluations given as EVAL_DIR; the window tables hold ``abl
 from __future__ import annotations
 
 import dataclasses
+import math
 import os
 import re
 from collections.abc import Sequence
@@ -33,6 +34,7 @@ from pathlib import Path
 import numpy as np
 
 from specloco._io import atomic_write_text
+from specloco.eval import html
 from specloco.eval.errors import EvalError
 from specloco.eval.gait_classifier import classify_gait
 from specloco.eval.metrics import EvalResult
@@ -114,6 +116,46 @@ def _rel(path: Path, root: Path) -> str:
     return os.path.relpath(path, root).replace(os.sep, "/")
 
 
+class PathNames:
+    """Shows paths relative to the run folder, so no report names a machine's folders.
+
+    The run folder is the deepest folder holding the report folder and every input (for ``specloco
+    run``: RUN, holding RUN/report and RUN/<setting>/...). Files of the installed package show as
+    ``specloco/...``. :meth:`scrub` applies the same to free text (notes, error messages).
+    """
+
+    def __init__(self, out: Path, inputs: Sequence[Path]):
+        given = [Path(p).absolute() for p in [out, *inputs]]
+        common = Path(os.path.commonpath([str(p.resolve()) for p in given]))
+        self.root = common if common.parent != common else out.resolve()  # never the filesystem root
+        self.out = out.resolve()
+        prefixes = {str(self.root): "", str(Path(__file__).resolve().parents[1]): "specloco"}
+        as_given = Path(os.path.commonpath([str(p) for p in given]))
+        if as_given.parent != as_given:
+            prefixes.setdefault(str(as_given), "")  # the run folder as named, before symlinks resolve
+        # Longest first, so a run folder inside the package checkout is not shown as specloco/...
+        self._prefixes = sorted(prefixes.items(), key=lambda kv: -len(kv[0]))
+
+    def show(self, path: str | os.PathLike) -> str:
+        """``path`` relative to the run folder (or as ``specloco/...``); scrubbed text otherwise."""
+        p = Path(path)
+        try:
+            return _rel(p.resolve(), self.root) if p.resolve().is_relative_to(self.root) else self.scrub(str(path))
+        except (OSError, ValueError):
+            return self.scrub(str(path))
+
+    def link(self, path: str | os.PathLike) -> str:
+        """A link target from the report folder to ``path`` (relative)."""
+        return _rel(Path(path).resolve(), self.out)
+
+    def scrub(self, text: str) -> str:
+        """``text`` with every known machine prefix replaced by its run-relative form."""
+        for prefix, short in self._prefixes:
+            text = re.sub(re.escape(prefix) + r"(/|(?![\w.-]))", lambda m, s=short: (s + "/" if s else "")
+                          if m.group(1) == "/" else (s or "."), text)
+        return text
+
+
 def _reward_config_lines(run_dir: Path) -> list[str]:
     """The reward and its resolved config, as the run's config.yaml records them (nothing if absent)."""
     reward = read_config(run_dir, required=False).get("reward") or {}
@@ -126,13 +168,25 @@ def _reward_config_lines(run_dir: Path) -> list[str]:
     return [f"Reward of `{run_dir.name}`: `{ref}` ({shown}).", ""]
 
 
+def _filter_report_of(spec_set: str | None) -> tuple[Path | None, Path | None]:
+    """(spec set file, its filter report) where they exist: ``X.filtered.yaml`` has ``X.filtered.md``."""
+    if not spec_set:
+        return None, None
+    p = Path(spec_set)
+    if not p.is_file():
+        return None, None
+    rep = p.with_suffix(".md")
+    return p, (rep if rep.is_file() else None)
+
+
 def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathLike, *,
                  runs: Sequence[str | os.PathLike] = (), ablation: Sequence[str | os.PathLike] = (),
                  config: ReportConfig = ReportConfig(), progress: bool = False) -> Path:
-    """Write a report directory; returns the path of report.md.
+    """Write a report directory (report.md and report.html); returns the path of report.md.
 
     Nothing missing (no GL, a run without metrics, an evaluation without traces) stops the report:
-    each is listed in report.md with the reason.
+    each is listed in report.md with the reason. Paths in the report are relative to the run folder
+    (see :class:`PathNames`).
 
     Raises:
       EvalError: no evaluation directory given, or one that cannot be read.
@@ -146,15 +200,20 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
     out = Path(out_dir)
     (out / "tables").mkdir(parents=True, exist_ok=True)
     (out / "plots").mkdir(parents=True, exist_ok=True)
+    names = PathNames(out, [x.path for x in main + abl] + [Path(r) for r in runs])
+    page = html.Page(config.title)
     md: list[str] = [f"# {config.title}", ""]
     if config.preset_note:
         md += [f"> {config.preset_note}", ""]
+        page.para(config.preset_note, cls="note")
     problems: list[str] = []
     settings = [s for s in ("ga", "mg") if any(x.result.setting == s for x in main + abl)]
 
     # --- protocol
     md += ["## Protocol", ""]
+    page.heading("Protocol")
     seen = set()
+    protocol: list[str] = []
     for x in main + abl:
         p = x.result.protocol
         key = (x.result.setting, p.get("rollouts"), p.get("steps"), p.get("warmup"), p.get("seed"),
@@ -162,17 +221,21 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
         if key in seen:
             continue
         seen.add(key)
-        md.append(f"- {SETTING_TITLES[x.result.setting]}: {p.get('rollouts', '?')} rollouts × {p.get('steps', '?')} "
-                  f"steps per speed, warm-up {p.get('warmup', '?')} steps, seed {p.get('seed', '?')}, "
-                  f"{'deterministic' if p.get('deterministic', True) else 'stochastic'} actions, "
-                  f"domain randomisation {'on' if p.get('domain_randomization') else 'off'}, "
-                  f"initial joint noise ±{p.get('init_joint_noise_rad', '?')} rad, obs noise {p.get('obs_noise', '?')}.")
-    md += ["- CoT = Σ|τ·q̇|·Δt / (m·g·d) up to termination; survival = no early termination; success = survived "
-           "and |mean vx after warm-up − cmd| ≤ 15 % of cmd; gait = automatic classifier on the survived rollouts' "
-           "foot contacts after the warm-up (Success / Partial / Fail / NA, see `specloco.eval.gait_classifier`).", ""]
+        protocol.append(f"{SETTING_TITLES[x.result.setting]}: {p.get('rollouts', '?')} rollouts × {p.get('steps', '?')} "
+                        f"steps per speed, warm-up {p.get('warmup', '?')} steps, seed {p.get('seed', '?')}, "
+                        f"{'deterministic' if p.get('deterministic', True) else 'stochastic'} actions, "
+                        f"domain randomisation {'on' if p.get('domain_randomization') else 'off'}, "
+                        f"initial joint noise ±{p.get('init_joint_noise_rad', '?')} rad, obs noise {p.get('obs_noise', '?')}.")
+    protocol.append("CoT = Σ|τ·q̇|·Δt / (m·g·d) up to termination; survival = no early termination; success = survived "
+                    "and |mean vx after warm-up − cmd| ≤ 15 % of cmd; gait = automatic classifier on the survived "
+                    "rollouts' foot contacts after the warm-up (Success / Partial / Fail / NA, see "
+                    "`specloco.eval.gait_classifier`).")
+    md += [f"- {line}" for line in protocol] + [""]
+    page.bullets(protocol)
 
     # --- tables
     md += ["## Results", ""]
+    page.heading("Results")
     for s in settings:
         res = [x.result for x in main if x.result.setting == s]
         if not res:
@@ -180,10 +243,14 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
         stem = MAIN_TABLES[s]
         write_speed_tables(res, out / "tables", stem, dominant_column=True,
                            caption=f"Locomotion performance, {SETTING_TITLES[s]} setting.", label=f"tab:{stem}")
-        md += [f"### {'Table I' if s == 'ga' else 'Table II'} shape — {SETTING_TITLES[s]}", "",
-               speed_table(res, "markdown", dominant_column=True).rstrip(), "",
+        heading = f"{'Table I' if s == 'ga' else 'Table II'} shape — {SETTING_TITLES[s]}"
+        md += [f"### {heading}", "", speed_table(res, "markdown", dominant_column=True).rstrip(), "",
                f"Files: [{stem}.md](tables/{stem}.md), [{stem}.tex](tables/{stem}.tex), "
                f"[{stem}.csv](tables/{stem}.csv)", ""]
+        page.heading(heading, 3)
+        t = html.speed_table(res, dominant_column=True)
+        t.files = [(f"{stem}{e}", f"tables/{stem}{e}") for e in (".md", ".tex", ".csv")]
+        page.table(t)
     for s in settings:
         res = [x.result for x in (abl if abl else main) if x.result.setting == s and x.result.window is not None]
         if not abl:  # from the main evaluations, only methods evaluated with several windows form an ablation
@@ -197,16 +264,21 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
         write_window_tables(res, out / "tables", stem, caption=f"Effect of the robustness horizon H, "
                             f"{SETTING_TITLES[s]} setting (averaged over speeds).", label=f"tab:{stem}")
         which = "validation-seed ablation" if abl else "evaluations"
-        md += [f"### {'Table III' if s == 'ga' else 'Table IV'} shape — horizon H, {SETTING_TITLES[s]} ({which})", "",
-               window_table(res, "markdown").rstrip(), "",
+        heading = f"{'Table III' if s == 'ga' else 'Table IV'} shape — horizon H, {SETTING_TITLES[s]} ({which})"
+        md += [f"### {heading}", "", window_table(res, "markdown").rstrip(), "",
                f"Files: [{stem}.md](tables/{stem}.md), [{stem}.tex](tables/{stem}.tex), "
                f"[{stem}.csv](tables/{stem}.csv)", ""]
+        page.heading(heading, 3)
+        t = html.window_table(res)
+        t.files = [(f"{stem}{e}", f"tables/{stem}{e}") for e in (".md", ".tex", ".csv")]
+        page.table(t)
 
     # --- seed statistics
-    md += _seed_sections(main, settings, out, problems)
+    md += _seed_sections(main, settings, out, problems, page)
 
     # --- speed plots
     md += ["## Plots", ""]
+    page.heading("Plots")
     for s in settings:
         res = [x.result for x in main if x.result.setting == s]
         if not res:
@@ -216,12 +288,15 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
             r = fn(res, out / "plots" / f"{kind}_{s}.png", title=f"{label} ({SETTING_TITLES[s]})")
             if r.ok:
                 md += [f"![{label} ({s})](plots/{kind}_{s}.png)", ""]
+                page.image(f"plots/{kind}_{s}.png", f"{label} ({SETTING_TITLES[s]})")
             else:
                 problems.append(f"{kind}_{s}: {r.message}")
 
     # --- gait diagrams and robustness, per method
     gait_speeds = config.gait_speeds if config.gait_speeds is not None else _default_speeds([x.result for x in main])
     gait_lines, rob_lines = [], []
+    gait_rows: list[tuple[list[str], str]] = []
+    rob_figs: list[tuple[str, str]] = []
     for x in main:
         res = x.result
         name = f"{res.setting}-{slug(res.method)}"
@@ -235,7 +310,8 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
                 problems.append(str(err))
                 continue
             if trace is None:
-                problems.append(f"{res.method} ({res.setting}) vx={fmt_speed(vx)}: no saved rollout in {x.path}/traces")
+                problems.append(f"{res.method} ({res.setting}) vx={fmt_speed(vx)}: no saved rollout in "
+                                f"{names.show(x.path)}/traces")
                 continue
             n = trace.valid_steps
             c = trace.contacts[dt_warm:n]
@@ -250,6 +326,8 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
                 if r.ok:
                     gait_lines.append(f"| {res.method} ({res.setting}) | {fmt_speed(vx)} | {label} | "
                                       f"![gait](plots/gait_{name}_{tag}.png) |")
+                    gait_rows.append(([f"{res.method} ({res.setting})", fmt_speed(vx), label],
+                                      f"plots/gait_{name}_{tag}.png"))
                 else:
                     problems.append(f"gait diagram {res.method} vx={fmt_speed(vx)}: {r.message}")
             else:
@@ -258,33 +336,47 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
             if trace.robustness:
                 r = plots.plot_robustness(trace.robustness, out / "plots" / f"robustness_{name}_{tag}.png",
                                           dt=trace.dt, done_step=None if trace.survived else n - 1,
-                                          title=f"{res.method}: per-spec robustness ({res.spec_set}), vx = "
+                                          title=f"{res.method}: per-spec robustness "
+                                                f"({Path(res.spec_set).name if res.spec_set else 'specs'}), vx = "
                                                 f"{fmt_speed(vx)} m/s")
                 if r.ok:
                     rob_lines += [f"![robustness {res.method} {fmt_speed(vx)}](plots/robustness_{name}_{tag}.png)", ""]
+                    rob_figs.append((f"plots/robustness_{name}_{tag}.png",
+                                     f"{res.method} ({res.setting}): per-spec robustness, vx = {fmt_speed(vx)} m/s"))
                 else:
                     problems.append(f"robustness plot {res.method}: {r.message}")
+    gait_title = "Gait diagrams (saved rollout 0 of each speed, after the warm-up; bars = stance)"
     if gait_lines:
-        md += ["### Gait diagrams (saved rollout 0 of each speed, after the warm-up; bars = stance)", "",
+        md += [f"### {gait_title}", "",
                "| Method | vx (m/s) | Classified | Footfalls |", "|:---|---:|:---|:---|", *gait_lines, ""]
+        page.heading(gait_title, 3)
+        page.gallery(gait_rows, ["Method", "vx (m/s)", "Classified", "Footfalls"])
     if rob_lines:
         md += ["### Per-spec robustness over an episode", "", *rob_lines]
+        page.heading("Per-spec robustness over an episode", 3)
+        for src, cap in rob_figs:
+            page.image(src, cap)
 
     # --- training curves
     if runs:
         md += ["### Training curves", ""]
+        page.heading("Training curves", 3)
     for run in runs:
         rd = Path(run)
         stem = slug(rd.name if rd.name not in ("", ".") else str(rd))
         r = plots.plot_training_curves(rd / METRICS_FILE, out / "plots" / f"training_{stem}.png",
-                                       title=f"training: {rd}")
+                                       title=f"training: {names.show(rd)}")
         if r.ok:
             md += [f"![training {rd.name}](plots/training_{stem}.png)", ""]
+            page.image(f"plots/training_{stem}.png", f"training: {names.show(rd)}")
             if r.message:
-                problems.append(r.message)
+                problems.append(names.scrub(r.message))
         else:
-            problems.append(f"training curves of {rd}: {r.message}")
-        md += _reward_config_lines(rd)
+            problems.append(f"training curves of {names.show(rd)}: {names.scrub(str(r.message))}")
+        reward_lines = _reward_config_lines(rd)
+        md += reward_lines
+        if reward_lines:
+            page.para(reward_lines[0])
 
     # --- videos
     video_speeds = config.video_speeds if config.video_speeds is not None else gait_speeds
@@ -293,9 +385,12 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
         from specloco.eval import video  # the GL rendering stack, loaded only for videos
 
         backend, why = video.gl_backend()
+        page.heading("Videos")
         if backend is None:
-            md += ["## Videos", "", f"No videos: {why}. Install EGL (libegl1 libegl-mesa0) or OSMesa (libosmesa6) "
-                   "and PyOpenGL, then run `specloco report` again.", ""]
+            line = (f"No videos: {why}. Install EGL (libegl1 libegl-mesa0) or OSMesa (libosmesa6) "
+                    "and PyOpenGL, then run `specloco report` again.")
+            md += ["## Videos", "", line, ""]
+            page.para(line)
         else:
             model = load_model()
             (out / "videos").mkdir(exist_ok=True)
@@ -310,7 +405,8 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
                         problems.append(str(err))
                         continue
                     if qpos is None:
-                        problems.append(f"video {res.method} vx={fmt_speed(vx)}: no saved qpos in {x.path}/traces")
+                        problems.append(f"video {res.method} vx={fmt_speed(vx)}: no saved qpos in "
+                                        f"{names.show(x.path)}/traces")
                         continue
                     n = trace.valid_steps if trace is not None else qpos.shape[0]
                     name = f"{res.setting}-{slug(res.method)}_{speed_tag(vx)}.mp4"
@@ -320,27 +416,90 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
                     if vr.ok:
                         video_lines.append(f"- [{res.method} ({res.setting}), vx = {fmt_speed(vx)} m/s]"
                                            f"(videos/{name}) ({vr.frames} frames, {vr.backend})")
+                        page.video(f"videos/{name}", f"{res.method} ({res.setting}), vx = {fmt_speed(vx)} m/s, "
+                                                     f"{vr.frames} frames, {vr.backend}")
                     else:
                         problems.append(f"video {res.method} vx={fmt_speed(vx)}: {vr.message}")
             md += ["## Videos", "", *(video_lines or ["No video was rendered (see below)."]), ""]
+            if not video_lines:
+                page.para("No video was rendered (see below).")
     elif not config.video:
         md += ["## Videos", "", "Videos were not requested (--no-video).", ""]
+        page.heading("Videos")
+        page.para("Videos were not requested (--no-video).")
+
+    # --- spec sets and their filter decisions
+    spec_lines = []
+    page_specs: list[tuple[str, Path | None, Path | None]] = []
+    for x in main:
+        r = x.result
+        spec, rep = _filter_report_of(r.spec_set)
+        if spec is None:
+            continue
+        extra = f", H = {r.window}" if r.window is not None else ""
+        kept = _kept_line(rep)
+        spec_lines.append(f"- {r.method} ({r.setting}{extra}): [{names.show(spec)}]({names.link(spec)})"
+                          + (f", filter report [{names.show(rep)}]({names.link(rep)})" if rep else "")
+                          + (f" — {kept}" if kept else ""))
+        page_specs.append((f"{r.method} ({r.setting}{extra})", spec, rep))
+    if spec_lines:
+        md += ["## Spec sets", "", *spec_lines, ""]
+        page.heading("Spec sets")
+        page.para("Each STL method's spec set after the expert-consistency filter, with the filter's decision "
+                  "per spec.")
+        for label, spec, rep in page_specs:
+            kept = _kept_line(rep)
+            page.para(f"**{label}**: [{names.show(spec)}]({names.link(spec)})" + (f" — {kept}" if kept else ""))
+            if rep is not None:
+                page.details(f"Filter report of {label}", markdown=names.scrub(rep.read_text(encoding="utf-8")))
+
+    # --- run configs
+    configs = [(names.show(p), p) for p in ([names.root / "pipeline.json"] + [Path(r) / "config.yaml" for r in runs])
+               if p.is_file()]
+    if configs:
+        md += ["## Run configs", "", *[f"- [{shown}]({names.link(p)})" for shown, p in configs], ""]
+        page.heading("Run configs")
+        for shown, p in configs:
+            page.details(shown, text=names.scrub(p.read_text(encoding="utf-8")))
 
     # --- sources and notes
     md += ["## Sources", ""]
+    sources = []
     for x in main:
         r = x.result
         extra = f", H = {r.window}" if r.window is not None else ""
-        md.append(f"- {r.method} ({r.setting}{extra}): `{x.path}`" + (f", robustness of `{r.spec_set}`" if r.spec_set else ""))
+        sources.append(f"{r.method} ({r.setting}{extra}): `{names.show(x.path)}`"
+                       + (f", robustness of `{names.show(r.spec_set)}`" if r.spec_set else ""))
     for x in abl:
-        md.append(f"- ablation {x.result.method} ({x.result.setting}, H = {x.result.window}): `{x.path}`")
-    md.append("")
-    if config.notes:
-        md += ["## Notes", "", *[f"- {n}" for n in config.notes], ""]
+        sources.append(f"ablation {x.result.method} ({x.result.setting}, H = {x.result.window}): "
+                       f"`{names.show(x.path)}`")
+    md += [f"- {line}" for line in sources] + ["", f"Paths are relative to the run folder `{names.root.name}`.", ""]
+    page.heading("Sources")
+    page.bullets(sources)
+    page.para(f"Paths are relative to the run folder `{names.root.name}`.")
+    notes = [names.scrub(n) for n in config.notes]
+    problems = [names.scrub(p) for p in problems]
+    if notes:
+        md += ["## Notes", "", *[f"- {n}" for n in notes], ""]
+        page.heading("Notes")
+        page.bullets(notes)
     if problems:
         md += ["## Not produced", "", *[f"- {p}" for p in problems], ""]
+        page.heading("Not produced")
+        page.bullets(problems)
+    md += ["The same report as one page: [report.html](report.html).", ""]
+    page.para("The same report in Markdown: [report.md](report.md).")
+    page.write(out / "report.html")
     path = atomic_write_text(out / "report.md", "\n".join(md).rstrip() + "\n")
     return path
+
+
+def _kept_line(filter_report: Path | None) -> str | None:
+    """The filter report's "Kept N of M specs" line, if it has one."""
+    if filter_report is None:
+        return None
+    m = re.search(r"^- (Kept \d+ of \d+ specs[^\n]*)", filter_report.read_text(encoding="utf-8"), re.M)
+    return m.group(1) if m else None
 
 
 _SEED_FORMATS = {"cot": lambda v: f"{v:.2f}", "survival": lambda v: f"{100 * v:.0f}%",
@@ -348,8 +507,10 @@ _SEED_FORMATS = {"cot": lambda v: f"{v:.2f}", "survival": lambda v: f"{100 * v:.
 _SEED_HEADS = {"cot": "CoT ↓", "survival": "Survival ↑", "success": "Success ↑"}
 
 
-def _seed_sections(main: Sequence[Loaded], settings: Sequence[str], out: Path, problems: list[str]) -> list[str]:
-    """Per setting: the seed-statistics table (Markdown, CSV, JSON) and its band plot; report.md lines."""
+def _seed_sections(main: Sequence[Loaded], settings: Sequence[str], out: Path, problems: list[str],
+                   page: html.Page) -> list[str]:
+    """Per setting: the seed-statistics table (Markdown, CSV, JSON) and its band plot; report.md lines
+    (returned) and the same on ``page``."""
     import json
 
     from specloco.eval import stats
@@ -373,31 +534,40 @@ def _seed_sections(main: Sequence[Loaded], settings: Sequence[str], out: Path, p
                    "the last row "
                    "of each method is the interquartile mean over seeds × speeds. A method with one seed shows "
                    "\"(1 seed)\": no interval. The tables above pool all seeds' rollouts instead.", ""]
+            page.heading("Seed statistics")
+            page.para(md[2])
         stem = f"seeds_{s}"
         lines = ["| Method | vx (m/s) | " + " | ".join(_SEED_HEADS[m] for m in stats.METRICS) + " |",
                  "|:---|---:|" + "---:|" * len(stats.METRICS)]
         rows = [["method", "n_seeds", "cmd_vx", *(f"{m}_{k}" for m in stats.METRICS for k in ("mean", "low", "high"))]]
 
-        def row(name: str, n: int, vx: str, ivs: list[stats.Interval]) -> None:
-            lines.append(f"| {name} | {vx} | " + " | ".join(iv.format(_SEED_FORMATS[m])
-                                                           for m, iv in zip(stats.METRICS, ivs)) + " |")
+        table = html.Table(["Method", "vx (m/s)", *(_SEED_HEADS[m] for m in stats.METRICS)], [],
+                           files=[(f"{stem}{e}", f"tables/{stem}{e}") for e in (".md", ".csv", ".json")])
+
+        def row(name: str, n: int, vx: str, ivs: list[stats.Interval], vx_value: float) -> None:
+            cells = [iv.format(_SEED_FORMATS[m]) for m, iv in zip(stats.METRICS, ivs)]
+            lines.append(f"| {name} | {vx} | " + " | ".join(cells) + " |")
+            table.rows.append([name, (vx, vx_value), *((c, iv.estimate) for c, iv in zip(cells, ivs))])
             rows.append([name, str(n), vx, *(_num(v) for iv in ivs for v in (iv.estimate, iv.low, iv.high))])
 
         for name, st in computed:
             for j, vx in enumerate(st.speeds):
-                row(name, st.n_seeds, fmt_speed(vx), [st.per_speed[m][j] for m in stats.METRICS])
-            row(name, st.n_seeds, "IQM over speeds", [st.iqm[m] for m in stats.METRICS])
+                row(name, st.n_seeds, fmt_speed(vx), [st.per_speed[m][j] for m in stats.METRICS], vx)
+            row(name, st.n_seeds, "IQM over speeds", [st.iqm[m] for m in stats.METRICS], math.inf)
         atomic_write_text(out / "tables" / f"{stem}.md", "\n".join(lines) + "\n")
         csv_text = "\n".join(",".join(_csv_cell(c) for c in r) for r in rows) + "\n"
         atomic_write_text(out / "tables" / f"{stem}.csv", csv_text)
         atomic_write_text(out / "tables" / f"{stem}.json", json.dumps(
             [dict(st.to_dict(), name=name) for name, st in computed], indent=1) + "\n")
+        page.heading(f"Seeds — {SETTING_TITLES[s]}", 3)
+        page.table(table)
         md += [f"### Seeds — {SETTING_TITLES[s]}", "", *lines, "",
                f"Files: [{stem}.md](tables/{stem}.md), [{stem}.csv](tables/{stem}.csv), "
                f"[{stem}.json](tables/{stem}.json)", ""]
         try:
             _plot_seed_bands(computed, out / "plots" / f"seeds_vs_speed_{s}.png", title=SETTING_TITLES[s])
             md += [f"![Seed means and 95 % intervals ({s})](plots/seeds_vs_speed_{s}.png)", ""]
+            page.image(f"plots/seeds_vs_speed_{s}.png", f"Seed means and 95 % intervals ({SETTING_TITLES[s]})")
         except (OSError, ValueError) as err:
             problems.append(f"seeds_vs_speed_{s}: {err}")
     return md

@@ -55,11 +55,13 @@ class FilterConfig:
         rule: ``ge0`` (keep iff median ρ >= 0, the paper) or ``gt0`` (keep iff median ρ > 0).
         horizon: robustness horizon H; None uses the spec set's (or 10).
         warmup: steps dropped at the start of each trajectory.
+        data_label: how the outputs name the dataset (e.g. its path relative to them); default its path.
     """
 
     rule: str = "ge0"
     horizon: int | None = None
     warmup: int = DEFAULT_WARMUP
+    data_label: str | None = None
 
     def __post_init__(self):
         if self.rule not in RULES:
@@ -283,7 +285,7 @@ def filter_spec_set(spec_set: SpecSet, dataset: Dataset, config: FilterConfig = 
     metadata["filter"] = {
         "rule": RULES[config.rule],
         "data": dataset.data_hash,
-        "data_path": str(dataset.path),
+        "data_path": config.data_label or str(dataset.path),
         "horizon": horizon,
         "warmup": config.warmup,
         "kept": [s.name for s in all_stats if s.kept],
@@ -292,7 +294,8 @@ def filter_spec_set(spec_set: SpecSet, dataset: Dataset, config: FilterConfig = 
     }
     out = dataclasses.replace(spec_set, specs=tuple(specs), horizon=horizon, metadata=metadata)
     return FilterResult(
-        out, tuple(all_stats), config.rule, horizon, config.warmup, dataset.data_hash, str(dataset.path)
+        out, tuple(all_stats), config.rule, horizon, config.warmup, dataset.data_hash,
+        config.data_label or str(dataset.path),
     )
 
 

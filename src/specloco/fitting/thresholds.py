@@ -67,6 +67,7 @@ class FitConfig:
         skip_unfittable: leave a spec's parameters unfitted (with the reason in their provenance)
             instead of failing when its regime is missing from the data or has no valid samples;
             the filter then drops that spec, naming the reason.
+        data_label: how the fitted set names the dataset (e.g. its path relative to it); default its path.
     """
 
     upper_q: float = 0.95
@@ -74,6 +75,7 @@ class FitConfig:
     horizon: int | None = None
     warmup: int = DEFAULT_WARMUP
     skip_unfittable: bool = False
+    data_label: str | None = None
 
     def __post_init__(self):
         for name in ("upper_q", "lower_q"):
@@ -568,7 +570,7 @@ def fit_spec_set(spec_set: SpecSet, dataset: Dataset, config: FitConfig = FitCon
     metadata: dict[str, Any] = dict(spec_set.metadata)
     metadata["fit"] = {
         "data": dataset.data_hash,
-        "data_path": str(dataset.path),
+        "data_path": config.data_label or str(dataset.path),
         "expert": dict(dataset.meta.get("expert") or {}),
         "regimes": {r: d.num_trajectories for r, d in dataset.regimes.items()},
         "signal_window": dataset.signal_window,

@@ -28,11 +28,20 @@ from specloco.stl import load_spec_set, normalize_setting, save_spec_set
 from specloco.vocab import DEFAULT_SIGNAL_WINDOW
 
 
+def _relative(path: Path, start: Path) -> str:
+    """``path`` as the files in ``start`` name it: relative, so no machine path lands in a run folder."""
+    return Path(os.path.relpath(Path(path).resolve(), Path(start).resolve())).as_posix()
+
+
 class Stages:
     """What each stage does (see the module docstring)."""
 
     def __init__(self, console=None):
         self.console = console
+
+    def __getstate__(self) -> dict[str, Any]:
+        # Ray ships this object to its workers; a terminal console does not travel (nor is it used there)
+        return {**self.__dict__, "console": None}
 
     def import_specs(self, source: str, setting: str, out: Path) -> None:
         """A spec set from a bundled name, a spec-set YAML, or a recorded LLM output (JSON) -> ``out``."""
@@ -70,13 +79,15 @@ class Stages:
 
     def fit(self, spec: Path, data: Path, out: Path, *, horizon: int, warmup: int) -> None:
         result = fit_spec_set(load_spec_set(spec), load_dataset(data),
-                              FitConfig(horizon=horizon, warmup=warmup, skip_unfittable=True))
+                              FitConfig(horizon=horizon, warmup=warmup, skip_unfittable=True,
+                                        data_label=_relative(data, out.parent)))
         save_spec_set(result.spec_set, out)
 
     def filter(self, fitted: Path, data: Path, out: Path, report: Path, *, horizon: int, warmup: int) -> int:
         """Returns the number of specs kept."""
         ds = load_dataset(data)
-        result = filter_spec_set(load_spec_set(fitted), ds, FilterConfig(horizon=horizon, warmup=warmup))
+        result = filter_spec_set(load_spec_set(fitted), ds,
+                                 FilterConfig(horizon=horizon, warmup=warmup, data_label=_relative(data, out.parent)))
         kept = sum(s.kept for s in result.stats)
         atomic_write_text(report, render_report(result, ds))
         save_spec_set(result.spec_set, out)
