@@ -49,8 +49,8 @@ $(TOOLS)/bin/uv:
 LOCK_FLAGS = requirements/build.in --universal --python-version 3.11 --custom-compile-command "make lock" \
 	--quiet $(if $(UPGRADE),--upgrade)
 lock: $(TOOLS)/bin/uv
-	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra bench --extra tune $(LOCK_FLAGS) -o requirements.txt
-	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra bench --extra tune --extra cuda12 $(LOCK_FLAGS) -o requirements/lock-cuda12.txt
+	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra bench --extra tune --extra ray $(LOCK_FLAGS) -o requirements.txt
+	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra bench --extra tune --extra ray --extra cuda12 $(LOCK_FLAGS) -o requirements/lock-cuda12.txt
 
 # The GPU campaign's offline install (docs/gpu.md): the locked wheels a GPU image with its own CUDA jax
 # lacks (brax, MuJoCo, MJX, flax, optax, orbax, ...; no jax, no CUDA), for Python $(WHEEL_PYTHONS), into
@@ -65,7 +65,7 @@ test-latest:
 	rm -rf .venv-latest
 	$(PYTHON) -m venv .venv-latest
 	.venv-latest/bin/python -m pip install --quiet --upgrade pip
-	.venv-latest/bin/python -m pip install --quiet --upgrade -r requirements/build.in -e '.[test,bench,tune]'
+	.venv-latest/bin/python -m pip install --quiet --upgrade -r requirements/build.in -e '.[test,bench,tune,ray]'
 	@echo "differences from $(LOCK):"
 	@.venv-latest/bin/python -c "from specloco.versions import lock_differences as d; \
 	  print('\n'.join(d('$(LOCK)')) or '  none')"

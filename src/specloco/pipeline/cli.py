@@ -56,6 +56,10 @@ _FLAGS = ConfigFlags(RunConfig, {
     "refine": Flag("refinement rounds after the first for gpt55 and qwen: the LLM (--llm-model, else gpt-5.5 / "
                    "qwen3.6-plus) revises the spec structure from the round's filter report, training run and "
                    "evaluation; each round is fitted, trained and evaluated in <setting>/refine-<k>/", metavar="K"),
+    "backend": Flag("where the stages run: local (this process) or ray (each stage a Ray task; the run "
+                    "directory must be on a path every node shares)", choices=("local", "ray")),
+    "address": Flag("the Ray cluster with --backend ray: host:port of its head or auto (default: start a "
+                    "local one)", metavar="ADDR"),
     "out": Flag("run directory (reused to resume)", metavar="RUN"),
 }, error=PipelineError)
 

@@ -172,6 +172,9 @@ class RunConfig:
         LLM revises the spec structure from the round's measured evidence (``specloco refine``), then
         the round is fitted, filtered, trained and evaluated in ``<setting>/refine-<k>/``. The model is
         ``llm_model``, else the method's own (:data:`REFINE_DEFAULT_MODELS`).
+      backend: where the stages execute: ``local`` (this process, one after the other) or ``ray`` (each
+        stage a Ray task; :mod:`specloco.pipeline.executor`). It changes no stage's inputs.
+      address: the Ray cluster to connect to (``host:port`` or ``auto``); None with ``ray``: a new local one.
     """
 
     out: str
@@ -200,8 +203,16 @@ class RunConfig:
     llm_cache_dir: str | None = None
     llm_offline: bool = False
     refine: int = 0
+    backend: str = "local"
+    address: str | None = None
 
     def __post_init__(self) -> None:
+        if self.backend not in ("local", "ray"):
+            raise PipelineError(f"unknown backend {self.backend!r}; use local or ray")
+        if self.address is not None and self.backend != "ray":
+            raise PipelineError("--address names a Ray cluster; it needs --backend ray")
+        if self.address is not None and not self.address.strip():
+            raise PipelineError("--address is empty; give host:port of the Ray head, or auto")
         if self.preset not in PRESETS:
             raise PipelineError(f"unknown preset {self.preset!r}; use one of {', '.join(PRESETS)}")
         try:

@@ -17,6 +17,7 @@ import datetime as _dt
 import hashlib
 import json
 import os
+import threading
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -60,9 +61,11 @@ def _now() -> str:
 
 
 class Manifest:
-    """The manifest of one run directory (loaded on creation, saved atomically on every change)."""
+    """The manifest of one run directory (loaded on creation, saved atomically on every change; safe to
+    record from several threads, as the Runner does with a concurrent executor)."""
 
     def __init__(self, root: str | os.PathLike):
+        self._lock = threading.RLock()
         self.root = Path(root)
         self.path = self.root / "manifest.json"
         self.stages: dict[str, dict[str, Any]] = {}
@@ -95,13 +98,15 @@ class Manifest:
         return out
 
     def record(self, key: str, **fields: Any) -> None:
-        rec = dict(self.stages.get(key) or {})
-        rec.update(fields)
-        rec["updated"] = _now()
-        self.stages[key] = rec
-        self.save()
+        with self._lock:
+            rec = dict(self.stages.get(key) or {})
+            rec.update(fields)
+            rec["updated"] = _now()
+            self.stages[key] = rec
+            self.save()
 
     def save(self) -> None:
-        self.root.mkdir(parents=True, exist_ok=True)
-        text = json.dumps({"format": FORMAT, "stages": self.stages}, indent=1, sort_keys=True)
-        atomic_write_text(self.path, text + "\n")
+        with self._lock:
+            self.root.mkdir(parents=True, exist_ok=True)
+            text = json.dumps({"format": FORMAT, "stages": self.stages}, indent=1, sort_keys=True)
+            atomic_write_text(self.path, text + "\n")

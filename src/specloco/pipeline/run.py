@@ -55,9 +55,11 @@ import dataclasses
 import json
 import math
 import shutil
+import threading
 import time
 import traceback
 from collections.abc import Callable, Mapping, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -79,6 +81,7 @@ from specloco.pipeline.config import (  # noqa: F401  (ALL_METHODS, PRESETS, Pip
 )
 from specloco.llm.propose import log_path_for
 from specloco.llm.refine import report_path_for
+from specloco.pipeline.executor import Executor, StageCall, make_executor
 from specloco.pipeline.manifest import Manifest, content_hash, hash_inputs
 from specloco.pipeline.refine import ROUNDS_FILE, RefineRequest, RoundEvidence, round_key, rounds_table
 from specloco.pipeline.stages import Stages
@@ -116,28 +119,86 @@ class Outcome:
         return self.status in ("done", "cached")
 
 
+@dataclasses.dataclass
+class _Trace:
+    """The stage keys and report notes of one part of the plan, in the order it made them; parts run
+    side by side (a concurrent executor) are joined in plan order, so the order is the local one."""
+
+    keys: list[str] = dataclasses.field(default_factory=list)
+    notes: list[str] = dataclasses.field(default_factory=list)
+
+    def extend(self, other: _Trace) -> None:
+        self.keys += other.keys
+        self.notes += other.notes
+
+
 class Runner:
     """Runs the stages of one :class:`RunConfig` (see the module docstring)."""
 
-    def __init__(self, config: RunConfig, stages: Stages | None = None, console=None):
+    def __init__(self, config: RunConfig, stages: Stages | None = None, console=None,
+                 executor: Executor | None = None):
         self.cfg = config
         self.root = Path(config.out).resolve()  # absolute: orbax checkpoints refuse relative paths
         self.console = console or Console(highlight=False, stderr=False)
         self.stages = stages or Stages(self.console)
+        self.executor = executor or make_executor(config.backend, self.stages, config.address)
         self.manifest = Manifest(self.root)
         self.outcomes: dict[str, Outcome] = {}
-        self.notes: list[str] = []
+        self._root_trace = _Trace()
+        self.notes: list[str] = self._root_trace.notes
+        self._tls = threading.local()
+        self._once_lock = threading.Lock()
+        self._once: dict[str, threading.Lock] = {}
         self.rounds: dict[tuple[str, str, int], RoundEvidence] = {}  # (setting, method, round) -> its outputs
         self.t0 = time.monotonic()
 
     # --- generic stage handling
+
+    def _trace(self) -> _Trace:
+        return getattr(self._tls, "trace", None) or self._root_trace
+
+    def _note(self, text: str) -> None:
+        self._trace().notes.append(text)
+
+    def _set_outcome(self, out: Outcome) -> None:
+        self.outcomes[out.key] = out
+        self._trace().keys.append(out.key)
+
+    def _parallel(self, thunks: Sequence[Callable[[], Any]]) -> list[Any]:
+        """Call ``thunks`` (independent parts of the plan): one after the other, or side by side in
+        threads with a concurrent executor; returns their results in order."""
+        if not self.executor.concurrent or len(thunks) < 2:
+            return [t() for t in thunks]
+        traces = [_Trace() for _ in thunks]
+
+        def call(t, tr):
+            self._tls.trace = tr
+            try:
+                return t()
+            finally:
+                self._tls.trace = None
+
+        with ThreadPoolExecutor(len(thunks), thread_name_prefix="specloco-plan") as pool:
+            futures = [pool.submit(call, t, tr) for t, tr in zip(thunks, traces)]
+            results = [f.result() for f in futures]
+        parent = self._trace()
+        for tr in traces:
+            parent.extend(tr)
+        return results
+
+    def _key_lock(self, key: str) -> threading.Lock:
+        """A lock per stage key shared by several chains (expert data), so it runs once."""
+        with self._once_lock:
+            return self._once.setdefault(key, threading.Lock())
 
     def stage(self, key: str, inputs: Mapping[str, Any], outputs: Sequence[Path], fn: Callable[[bool], Any], *,
               needs: Sequence[str] = (), label: str | None = None) -> Outcome:
         """Run ``fn(same_inputs)`` unless the stage is up to date; record the outcome.
 
         ``same_inputs`` tells ``fn`` whether a previous, unfinished attempt had the same inputs (so its
-        partial outputs, e.g. training checkpoints, may be continued).
+        partial outputs, e.g. training checkpoints, may be continued). ``fn`` runs here and returns the
+        stage's work as a :class:`StageCall`, which the executor runs (here or as a Ray task), or None
+        when it did the work itself (or found nothing to do).
         """
         for n in needs:
             up = self.outcomes.get(n)
@@ -145,14 +206,14 @@ class Runner:
                 why = "not run" if up is None else f"{up.status}: {up.reason}" if up.reason else up.status
                 out = Outcome(key, "skipped", reason=f"needs {n} ({why})")
                 self.manifest.record(key, status="skipped", reason=out.reason)
-                self.outcomes[key] = out
+                self._set_outcome(out)
                 self._say(out, label)
                 return out
         full = dict(inputs, _stage=key.split("/")[1] if "/" in key else key)
         h = hash_inputs(full)
         if self.manifest.up_to_date(key, h):
             out = Outcome(key, "cached")
-            self.outcomes[key] = out
+            self._set_outcome(out)
             self._say(out, label)
             return out
         prev = self.manifest.get(key) or {}
@@ -161,7 +222,9 @@ class Runner:
         self.console.print(f"[bold]→[/bold] {label or key} ...")
         t = time.monotonic()
         try:
-            fn(same)
+            work = fn(same)
+            if isinstance(work, StageCall):
+                self.executor.run(work, key)
         except KeyboardInterrupt:
             self.manifest.record(key, status="interrupted", seconds=round(time.monotonic() - t, 1))
             raise
@@ -174,21 +237,21 @@ class Runner:
                 self._write_traceback(key)
             out = Outcome(key, "failed", secs, reason)
             self.manifest.record(key, status="failed", reason=reason, seconds=round(secs, 1))
-            self.outcomes[key] = out
+            self._set_outcome(out)
             self._say(out, label)
             return out
         secs = time.monotonic() - t
         self.manifest.record(key, status="done", outputs=self.manifest.output_hashes(outputs), seconds=round(secs, 1),
                              reason=None)
         out = Outcome(key, "done", secs)
-        self.outcomes[key] = out
+        self._set_outcome(out)
         self._say(out, label)
         return out
 
     def skip(self, key: str, reason: str, label: str | None = None) -> Outcome:
         out = Outcome(key, "skipped", reason=reason)
         self.manifest.record(key, status="skipped", reason=reason)
-        self.outcomes[key] = out
+        self._set_outcome(out)
         self._say(out, label)
         return out
 
@@ -218,12 +281,18 @@ class Runner:
         main_evals: list[Path] = []
         ablation: list[Path] = []
         runs: list[Path] = []
-        for s in self.cfg.settings:
-            m_evals, abl, rs = self._setting(s)
-            main_evals += m_evals
-            ablation += abl
-            runs += rs
-        report = self._report(main_evals, ablation, runs)
+        try:
+            for s in self.cfg.settings:
+                m_evals, abl, rs = self._setting(s)
+                main_evals += m_evals
+                ablation += abl
+                runs += rs
+            # the plan's order, whichever stage of a concurrent executor finished first
+            order = dict.fromkeys(self._root_trace.keys)
+            self.outcomes = {k: self.outcomes[k] for k in order if k in self.outcomes} | self.outcomes
+            report = self._report(main_evals, ablation, runs)
+        finally:
+            self.executor.close()
         self._write_summary()
         return report, list(self.outcomes.values())
 
@@ -233,26 +302,34 @@ class Runner:
         default = window == DEFAULT_SIGNAL_WINDOW
         data = self.root / s / ("data" if default else f"data-W{window}")
         key = f"{s}/collect" + ("" if default else f"/W{window}")
-        if key not in self.outcomes:
-            inputs = {"setting": s, "trajectories": sc.collect_trajectories, "steps": sc.collect_steps,
-                      "seed": cfg.seed, "expert": "scripted", "expert_params": content_hash(PARAMS_PATH),
-                      "version": __version__}
-            if not default:
-                inputs["signal_window"] = window
-            self.stage(key, inputs, [data], lambda same: self.stages.collect(
-                s, data, trajectories=sc.collect_trajectories, steps=sc.collect_steps, seed=cfg.seed, window=window),
-                label=f"{s}: collect expert data ({sc.collect_trajectories} x {sc.collect_steps} steps per regime"
-                      + ("" if default else f", signal window {window}") + ")")
+        self._trace().keys.append(key)
+        with self._key_lock(key):
+            if key not in self.outcomes:
+                self._collect_stage(s, key, data, window, default)
         return data, key
+
+    def _collect_stage(self, s: str, key: str, data: Path, window: int, default: bool) -> None:
+        cfg, sc = self.cfg, self.cfg.scale
+        inputs = {"setting": s, "trajectories": sc.collect_trajectories, "steps": sc.collect_steps,
+                  "seed": cfg.seed, "expert": "scripted", "expert_params": content_hash(PARAMS_PATH),
+                  "version": __version__}
+        if not default:
+            inputs["signal_window"] = window
+        self.stage(key, inputs, [data], lambda same: StageCall("collect", (s, data), dict(
+            trajectories=sc.collect_trajectories, steps=sc.collect_steps, seed=cfg.seed, window=window)),
+            label=f"{s}: collect expert data ({sc.collect_trajectories} x {sc.collect_steps} steps per regime"
+                  + ("" if default else f", signal window {window}") + ")")
 
     def _setting(self, s: str) -> tuple[list[Path], list[Path], list[Path]]:
         cfg = self.cfg
         main_evals, ablation, runs = [], [], []
-        for m in cfg.methods:
-            for k in range(1 + (cfg.refine if m in REFINE_METHODS else 0)):
+
+        def chain(m: str) -> list[tuple[Path | None, list[Path], list[Path]]]:
+            done = []
+            for k in range(1 + (cfg.refine if m in REFINE_METHODS else 0)):  # round k reads round k - 1
                 name = display_name(m, s, supplied=m in cfg.specs, init=cfg.init, refine_round=k)
                 try:
-                    ev, abl, rs = self._method(s, m, name, k)
+                    done.append(self._method(s, m, name, k))
                 except KeyboardInterrupt:
                     raise
                 except Exception as err:  # noqa: BLE001 - a bug in one method's chain must not stop the others
@@ -260,7 +337,11 @@ class Runner:
                     mk = round_key(m, k)
                     self._write_traceback(f"{s}/{mk}")
                     self.skip(f"{s}/{mk}", f"failed while planning: {reason}", label=name)
-                    ev, abl, rs = None, [], []
+                    done.append((None, [], []))
+            return done
+
+        for rounds in self._parallel([lambda m=m: chain(m) for m in cfg.methods]):
+            for ev, abl, rs in rounds:
                 if ev is not None:
                     main_evals.append(ev)
                 ablation += abl
@@ -285,7 +366,7 @@ class Runner:
             except SpeclocoError as err:
                 self.skip(f"{s}/eval/{m}", str(err), label=name)
                 return None, [], []
-            self.notes.append(f"{name}: the policy bundled in `experts/distilled/{s}/`, made by "
+            self._note(f"{name}: the policy bundled in `experts/distilled/{s}/`, made by "
                               f"`{json.loads((folder / 'provenance.json').read_text())['command']}` "
                               "(DAgger from the scripted expert), not trained in this run")
             out = base / "eval" / m
@@ -322,7 +403,7 @@ class Runner:
             else:
                 o = self.stage(imp_key, {"source": src if src_hash is None else Path(src).name,
                                          "source_hash": src_hash, "setting": s, "version": __version__},
-                               [spec_yaml], lambda same: self.stages.import_specs(src, s, spec_yaml),
+                               [spec_yaml], lambda same: StageCall("import_specs", (src, s, spec_yaml)),
                                label=f"{name}: import specs from {src}")
             if not o.ok:
                 return None, [], []
@@ -335,12 +416,13 @@ class Runner:
                 fk, flk = f"{s}/fit/{mk}/H{h}", f"{s}/filter/{mk}/H{h}"
                 self.stage(fk, {"spec": content_hash(spec_yaml), "data": content_hash(data), "horizon": h,
                                 "warmup": sc.fit_warmup, "version": __version__}, [fitted],
-                           lambda same, f=fitted, h=h: self.stages.fit(spec_yaml, data, f, horizon=h, warmup=sc.fit_warmup),
+                           lambda same, f=fitted, d=data, h=h: StageCall(
+                               "fit", (spec_yaml, d, f), dict(horizon=h, warmup=sc.fit_warmup)),
                            needs=[imp_key, collect_key], label=f"{name}: fit thresholds (H={h})")
                 self.stage(flk, {"fitted": content_hash(fitted), "data": content_hash(data), "horizon": h,
                                  "warmup": sc.fit_warmup, "version": __version__}, [filtered, report],
-                           lambda same, f=fitted, o2=filtered, r=report, h=h: self.stages.filter(
-                               f, data, o2, r, horizon=h, warmup=sc.fit_warmup),
+                           lambda same, f=fitted, d=data, o2=filtered, r=report, h=h: StageCall(
+                               "filter", (f, d, o2, r), dict(horizon=h, warmup=sc.fit_warmup)),
                            needs=[fk], label=f"{name}: expert-consistency filter (H={h})")
                 rewards[h] = (f"stl:{filtered}", {"reward": "stl", "spec": content_hash(filtered)}, [flk], filtered)
                 reports[h] = report
@@ -354,7 +436,7 @@ class Runner:
         multi = len(rewards) > 1
         for h, (ref, rinputs, needs, spec_set) in rewards.items():
             tag = m if h is None else f"{m}-H{h}"
-            run_dirs, train_keys = [], []
+            run_dirs, train_keys, seed_stages = [], [], []
             for k in range(cfg.seeds):
                 seed = cfg.seed + k
                 rd = base / "train" / f"{tag}-s{seed}"
@@ -363,15 +445,19 @@ class Runner:
                 inputs = {**rinputs, "train": {k2: v for k2, v in tcfg.items() if k2 != "reward"}, "version": __version__}
                 if tcfg.get("init"):  # a re-made starting policy retrains the method
                     inputs["init_policy"] = content_hash(rundir.policy_path(tcfg["init"]))
-                self.stage(key, inputs, [rundir.policy_path(rd)],
-                           lambda same, rd=rd, tcfg=tcfg, key=key: self._train(rd, tcfg, same, key),
-                           needs=needs, label=f"{name}{'' if h is None else f' (H={h})'}: train seed {seed} "
-                                             f"({tcfg['num_timesteps']} steps)")
-                if reward_code is not None:
-                    self.manifest.record(key, reward_code=reward_code)
+                label = f"{name}{'' if h is None else f' (H={h})'}: train seed {seed} ({tcfg['num_timesteps']} steps)"
+
+                def train_seed(key=key, inputs=inputs, rd=rd, tcfg=tcfg, needs=needs, label=label):
+                    self.stage(key, inputs, [rundir.policy_path(rd)],
+                               lambda same: self._train(rd, tcfg, same, key), needs=needs, label=label)
+                    if reward_code is not None:
+                        self.manifest.record(key, reward_code=reward_code)
+
+                seed_stages.append(train_seed)
                 run_dirs.append(rd)
                 train_keys.append(key)
                 all_runs.append(rd)
+            self._parallel(seed_stages)  # the seeds of one H side by side (concurrent executor)
             ok_runs = [rd for rd, key in zip(run_dirs, train_keys) if self.outcomes[key].ok]
             hsfx = "" if h is None else f"/H{h}"
             if not ok_runs:
@@ -381,7 +467,7 @@ class Runner:
                               label=f"{name}{'' if h is None else f' (H={h})'}: {kind}")
                 continue
             if len(ok_runs) < len(run_dirs):
-                self.notes.append(f"{name}{'' if h is None else f' (H={h})'}: {len(run_dirs) - len(ok_runs)} of "
+                self._note(f"{name}{'' if h is None else f' (H={h})'}: {len(run_dirs) - len(ok_runs)} of "
                                   f"{len(run_dirs)} training seeds failed; evaluated the others")
             okeys = [key for key in train_keys if self.outcomes[key].ok]
             if multi:
@@ -410,7 +496,7 @@ class Runner:
             return next(iter(evals.values())), [], all_runs
         main = evals.get(chosen) if chosen is not None else None
         if main is None:
-            self.notes.append(f"{name}: no validation result to choose H from; the main table omits it "
+            self._note(f"{name}: no validation result to choose H from; the main table omits it "
                               "(see the window table)")
         return main, list(evals.values()), all_runs
 
@@ -424,7 +510,7 @@ class Runner:
         given = cfg.specs.get(m)
         if given is not None:
             code = Path(given).resolve()
-            self.notes.append(f"{name}: reward code `{given}` given with `--spec t2r`")
+            self._note(f"{name}: reward code `{given}` given with `--spec t2r`")
             sha = content_hash(code)
             prov = {"path": given, "sha256": sha, "origin": t2r.SUPPLIED}
             t2r.record_in_run_config(self.root, s, prov)
@@ -443,7 +529,7 @@ class Runner:
                 prov = {**t2r.read_provenance(out), "path": out.relative_to(self.root).as_posix(), "sha256": sha}
                 t2r.record_in_run_config(self.root, s, prov)
                 replay = ", replayed from the response cache" if prov.get("replayed_from_cache") else ""
-                self.notes.append(f"{gen_name}: reward code `{prov['path']}` generated by `{prov['model']}` through "
+                self._note(f"{gen_name}: reward code `{prov['path']}` generated by `{prov['model']}` through "
                                   f"`specloco generate-reward`'s path ({prov['attempts']} attempt(s){replay}; prompt "
                                   f"sha256 {prov['prompt_sha256'][:12]}…, cache key {prov['cache_key'][:12]}…)")
                 pinned = {k: prov[k] for k in ("model", "prompt_sha256", "cache_key")}
@@ -453,7 +539,7 @@ class Runner:
         if not code.is_file():
             self.skip(f"{s}/train/{m}", f"no Text2Reward code for setting {s} ({why}; {code} is missing)", label=name)
             return None
-        self.notes.append(f"{name}: the bundled example code `rewards/examples/{code.name}` was written by the "
+        self._note(f"{name}: the bundled example code `rewards/examples/{code.name}` was written by the "
                           f"specloco developers, not generated by an LLM ({why}); name a model with `--llm-model` "
                           "or pass generated code (`specloco generate-reward`) with `--spec t2r=FILE`")
         sha = content_hash(code)
@@ -471,7 +557,7 @@ class Runner:
         request = RefineRequest.from_run(self.cfg, m)
         inputs = {**request.stage_inputs(), **prev.stage_inputs(), "setting": s, "version": __version__}
         return self.stage(key, inputs, [out, report_path_for(out), log_path_for(out)],
-                          lambda same: self.stages.refine(prev, request, out, name=f"{m}-{refine_dir(k)}"),
+                          lambda same: StageCall("refine", (prev, request, out), dict(name=f"{m}-{refine_dir(k)}")),
                           needs=[prev.eval_key], label=f"{name}: refine specs with {request.model}")
 
     def _train_config(self, reward: str, setting: str, seed: int, horizon: int | None) -> dict[str, Any]:
@@ -492,7 +578,8 @@ class Runner:
         cfg = preset(sc.train_preset, reward=reward, setting=setting, seed=seed, horizon=horizon, **over)
         return train_config.to_dict(cfg)
 
-    def _train(self, run_dir: Path, tcfg: Mapping[str, Any], same_inputs: bool, key: str) -> None:
+    def _train(self, run_dir: Path, tcfg: Mapping[str, Any], same_inputs: bool, key: str) -> StageCall | None:
+        """Decide here (the run folder is shared) whether to skip, resume or restart; the call trains."""
         log = self.root / "logs" / (key.replace("/", "_") + ".log")
         try:
             state = rundir.read_run_state(run_dir)
@@ -500,16 +587,19 @@ class Runner:
             state = None
         if same_inputs and state and state.get("status") == "complete" and rundir.policy_path(run_dir).is_file() \
                 and int(state.get("steps", 0)) >= int(tcfg["num_timesteps"]):
-            return  # finished before the previous invocation could record it
+            return None  # finished before the previous invocation could record it
         latest = rundir.latest_checkpoint(run_dir, required=False)
         if same_inputs and latest is not None and state is not None:
             self.manifest.record(key, resumed_from=latest.step)  # kept with the stage, so the report can say so
-            self.stages.train(run_dir, tcfg, resume=True, log=log, command=self.cfg.train_command)
-            return
+            return self._train_call(run_dir, tcfg, resume=True, log=log)
         self.manifest.record(key, resumed_from=None)
         if run_dir.exists():
             shutil.rmtree(run_dir)
-        self.stages.train(run_dir, tcfg, resume=False, log=log, command=self.cfg.train_command)
+        return self._train_call(run_dir, tcfg, resume=False, log=log)
+
+    def _train_call(self, run_dir: Path, tcfg: Mapping[str, Any], *, resume: bool, log: Path) -> StageCall:
+        return StageCall("train", (run_dir, dict(tcfg)), dict(resume=resume, log=log, command=self.cfg.train_command),
+                         accelerator=True)
 
     def _evaluate(self, key: str, out: Path, s: str, name: str, controllers: Sequence[Path | str], *, rollouts: int,
                   seed: int, spec_set: Path | None, window: int | None, needs: Sequence[str] = (),
@@ -519,9 +609,9 @@ class Runner:
         sc = self.cfg.scale
         refs = [c if _is_reference(c) else f"policy:{c}" for c in controllers]
         return self.stage(key, self._eval_inputs(s, name, controllers, rollouts, seed, spec_set, window), [out],
-                          lambda same: self.stages.evaluate(
-                              refs, s, out, method=name, speeds=sc.eval_speeds, rollouts=rollouts, steps=sc.eval_steps,
-                              warmup=sc.eval_warmup, seed=seed, spec_set=spec_set, window=window),
+                          lambda same: StageCall("evaluate", (refs, s, out), dict(
+                              method=name, speeds=sc.eval_speeds, rollouts=rollouts, steps=sc.eval_steps,
+                              warmup=sc.eval_warmup, seed=seed, spec_set=spec_set, window=window), accelerator=True),
                           needs=needs, label=label)
 
     def _eval_inputs(self, s: str, name: str, controllers: Sequence[Path | str], rollouts: int, seed: int,
@@ -542,7 +632,7 @@ class Runner:
             try:
                 a = EvalResult.read_json(d / "metrics.json").averaged()
             except SpeclocoError as err:
-                self.notes.append(f"{name} (H={h}): validation result unreadable: {err}")
+                self._note(f"{name} (H={h}): validation result unreadable: {err}")
                 continue
             cot = a["cot"] if math.isfinite(a["cot"]) else math.inf
             scores[h] = {"success_rate": a["success_rate"], "survival_rate": a["survival_rate"], "cot": a["cot"],
@@ -558,7 +648,7 @@ class Runner:
         atomic_write_text(base / "selection" / f"{m}.json", json.dumps(doc, indent=1, allow_nan=True) + "\n")
         pretty = ", ".join(f"H={h}: success {100 * sc['success_rate']:.0f}%, survival {100 * sc['survival_rate']:.0f}%"
                            for h, sc in scores.items())
-        self.notes.append(f"{name}: H = {best} chosen on validation seeds ({pretty})")
+        self._note(f"{name}: H = {best} chosen on validation seeds ({pretty})")
         return best
 
     def _report(self, main: list[Path], ablation: list[Path], runs: list[Path]) -> Path | None:
@@ -643,9 +733,11 @@ def _spec_horizon(path: Path) -> int:
     return int(h) if h is not None else DEFAULT_HORIZON
 
 
-def run_pipeline(config: RunConfig, *, stages: Stages | None = None, console=None) -> tuple[Path | None, list[Outcome]]:
-    """Run (or resume) an experiment; see :class:`Runner`."""
-    return Runner(config, stages=stages, console=console).run()
+def run_pipeline(config: RunConfig, *, stages: Stages | None = None, console=None,
+                 executor: Executor | None = None) -> tuple[Path | None, list[Outcome]]:
+    """Run (or resume) an experiment; see :class:`Runner` (``config.backend`` picks the executor unless
+    ``executor`` is given)."""
+    return Runner(config, stages=stages, console=console, executor=executor).run()
 
 
 def _is_reference(controller: Path | str) -> bool:
