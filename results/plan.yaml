@@ -21,10 +21,12 @@ gates:
       eval episode length final/initial 1.166 (human-mg-fitted) and 1.282 (paper-gpt55-mg-fitted),
       >= 1; over the heuristic's final 1.730 and 1.902, >= 0.9.
   stl-learnability-ga:
-    holds: false
+    holds: true
     evidence: >-
-      not measured: run `python benchmarks/learnability.py --setting ga` and record its RESULT line
-      here (targets >= 1 and >= 0.9 for human-ga-fitted and paper-gpt55-ga-fitted).
+      benchmarks/learnability.py --setting ga, 2026-12-16 on the 2-core CPU (loaded by other jobs):
+      eval episode length 155.9 -> 199.3 (human-ga-fitted) and -> 200.0 (paper-gpt55-ga-fitted), the
+      heuristic 155.9 -> 127.9; RESULT human_ga_fitted_end_over_start=1.279 human_ga_fitted_vs_heuristic=1.558
+      paper_gpt55_ga_fitted_end_over_start=1.283 paper_gpt55_ga_fitted_vs_heuristic=1.563 (targets >= 1, >= 0.9).
   stl-learnability-qwen-mg:
     holds: false
     evidence: >-

@@ -45,7 +45,11 @@ def test_the_plan_is_in_the_issue_order():
 
 
 def test_next_job_follows_the_ledger_and_the_gates(tmp_path):
-    plan = load_plan(PLAN)
+    # The plan with its GA gate unmet, whatever the committed plan records.
+    doc = yaml.safe_load(PLAN.read_text())
+    doc["gates"]["stl-learnability-ga"]["holds"] = False
+    (tmp_path / "plan.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
+    plan = load_plan(tmp_path / "plan.yaml")
     root = tmp_path / "results"
     assert next_job(plan, root, REPO).key == "mg/heuristic/0"
     for key in ("mg/heuristic/0", "mg/human/0", "mg/gpt55/0"):
