@@ -28,10 +28,11 @@ gates:
       heuristic 155.9 -> 127.9; RESULT human_ga_fitted_end_over_start=1.279 human_ga_fitted_vs_heuristic=1.558
       paper_gpt55_ga_fitted_end_over_start=1.283 paper_gpt55_ga_fitted_vs_heuristic=1.563 (targets >= 1, >= 0.9).
   stl-learnability-qwen-mg:
-    holds: false
+    holds: true
     evidence: >-
-      not measured for the Qwen spec set: run `python benchmarks/learnability.py --rewards
-      heuristic,stl:paper-qwen36-mg-fitted` and record its RESULT line here.
+      benchmarks/learnability.py --rewards heuristic,stl:paper-qwen36-mg-fitted, 2026-12-16 on the
+      2-core CPU (loaded by other jobs): eval episode length 156.0 -> 200.0, the heuristic 156.0 -> 105.1;
+      RESULT paper_qwen36_mg_fitted_end_over_start=1.282 paper_qwen36_mg_fitted_vs_heuristic=1.902.
 
 jobs:
   # Tables I (MG)

@@ -45,9 +45,10 @@ def test_the_plan_is_in_the_issue_order():
 
 
 def test_next_job_follows_the_ledger_and_the_gates(tmp_path):
-    # The plan with its GA gate unmet, whatever the committed plan records.
+    # The plan with its GA and Qwen gates unmet, whatever the committed plan records.
     doc = yaml.safe_load(PLAN.read_text())
-    doc["gates"]["stl-learnability-ga"]["holds"] = False
+    for gate in ("stl-learnability-ga", "stl-learnability-qwen-mg"):
+        doc["gates"][gate]["holds"] = False
     (tmp_path / "plan.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
     plan = load_plan(tmp_path / "plan.yaml")
     root = tmp_path / "results"
