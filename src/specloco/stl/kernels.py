@@ -34,7 +34,7 @@ def min_of(sem: Semantics, values: list) -> jax.Array:
     """Semantic min of same-shape arrays, elementwise."""
     if sem.kind == "exact":
         return functools.reduce(jnp.minimum, values)
-    return _smooth_min_of(sem, tuple(values))
+    return _jit_smooth_min_of(sem, tuple(values))
 
 
 def max_of(sem: Semantics, values: list) -> jax.Array:
@@ -47,7 +47,7 @@ def sliding_min(sem: Semantics, x: jax.Array, lo: int, hi: int) -> jax.Array:
         return x  # lo == 0 as well: a window of the sample itself
     if sem.kind == "exact":
         return _sliding_min_exact(x, lo, hi)
-    return _smooth_sliding_min(sem, lo, hi, x)
+    return _jit_smooth_sliding_min(sem, lo, hi, x)
 
 
 # --- smooth min of several operands ----------------------------------------------------------
@@ -98,6 +98,12 @@ def _smooth_sliding_min_bwd(sem: Semantics, lo: int, hi: int, residuals, g):
 
 
 _smooth_sliding_min.defvjp(_smooth_sliding_min_fwd, _smooth_sliding_min_bwd)
+
+# Called outside jit (offline evaluation of a few traces, tests), each kernel is one compiled program
+# instead of its operations dispatched one by one (the conditionals of materialize compiled apart each
+# time); inside jit these are inlined.
+_jit_smooth_min_of = jax.jit(_smooth_min_of, static_argnums=0)
+_jit_smooth_sliding_min = jax.jit(_smooth_sliding_min, static_argnums=(0, 1, 2))
 
 
 def _residuals(sem: Semantics, elem: tuple, out) -> tuple:
