@@ -12,10 +12,11 @@ Gradients (``p_tk`` is the softmax weight of sample k in the value at t, ``exp(-
 * ``lse``: ``∂v_t/∂z_k = p_tk = exp(-β(z_k - v_t))``;
 * ``softmin``: ``∂v_t/∂z_k = p_tk (1 - β(z_k - v_t))``.
 
-For a window the sum over the values a sample enters, ``Σ_t ḡ_t ∂v_t/∂z_k``, is itself a window
-aggregate of the same monoid over the time-reversed trace: pairs (``-m_t``, weight) combine with
-the same rescaling, so the backward pass is one more doubling pass, O(T log W), no exponential
-that can overflow (every exponent is a sample minus a minimum of values it entered, ≤ 0).
+For a window the sum over the values a sample enters, ``Σ_t ḡ_t ∂v_t/∂z_k`` (t = k+lo .. k+hi), is
+itself a window aggregate of the same monoid, looking ahead instead of back: pairs (``-m_t``,
+weight) combine with the same rescaling, so the backward pass is one more doubling pass, O(T log W),
+with no exponential that can overflow (every exponent is a sample minus a minimum of values it
+entered, ≤ 0).
 
 Samples at ±inf follow the exact rule (see semantics.py) and get a zero gradient.
 """
