@@ -108,26 +108,26 @@ _jit_smooth_sliding_min = jax.jit(_smooth_sliding_min, static_argnums=(0, 1, 2))
 
 
 def _residuals(sem: Semantics, elem: tuple, out) -> tuple:
-    """What the gradient needs of the forward pass: lse the values alone (its softmax weight
-    ``exp(-β(z_k - m_t)) / s_t`` is ``exp(-β(z_k - v_t))``), softmin the minima and sums as well."""
-    return (out,) if sem.kind == "lse" else (elem[0], elem[1], out)
+    """What the gradient needs of the forward pass: the minima, sums and values. (lse could make do
+    with its values alone, its weight ``exp(-β(z_k - m_t)) / s_t`` being ``exp(-β(z_k - v_t))``, but
+    that measured 1.5x slower for a conjunction under a window.)"""
+    return (elem[0], elem[1], out)
 
 
 def _weight(sem: Semantics, kept: tuple, g) -> tuple:
-    """Per value t, the element (shift, sums) whose rescaled sums give Σ_t ḡ_t ∂v_t/∂z_k.
+    """Per value t, the element (``-m_t``, sums) whose rescaled sums give Σ_t ḡ_t ∂v_t/∂z_k, with
+    ``p_tk = exp(-β(z_k - m_t)) / s_t``.
 
-    lse: ``p_tk = exp(-β(z_k - v_t))``, shift ``-v_t`` and one sum ``ḡ_t``; softmin:
-    ``p_tk (1 + β v_t - β z_k)`` with ``p_tk = exp(-β(z_k - m_t)) / s_t``, shift ``-m_t`` and two sums
+    lse: ``p_tk``, one sum ``ḡ_t / s_t``; softmin: ``p_tk (1 + β v_t - β z_k)``, two sums
     ``ḡ_t (1 + β v_t) / s_t`` and ``ḡ_t / s_t``. Values at ±inf carry no gradient.
     """
-    if sem.kind == "lse":
-        (out,) = kept
-        finite = jnp.isfinite(out)
-        return (jnp.where(finite, -out, jnp.inf), jnp.where(finite, g, 0.0))
     m, s, out = kept
     finite = jnp.isfinite(m)
     per_s = jnp.where(finite, g / jnp.where(finite & (s > 0), s, 1.0), 0.0)
-    return (jnp.where(finite, -m, jnp.inf), per_s * (1.0 + sem.beta * jnp.where(finite, out, 0.0)), per_s)
+    shift = jnp.where(finite, -m, jnp.inf)
+    if sem.kind == "lse":
+        return (shift, per_s)
+    return (shift, per_s * (1.0 + sem.beta * jnp.where(finite, out, 0.0)), per_s)
 
 
 def _grad_of_sample(sem: Semantics, z, weight: tuple) -> jax.Array:
