@@ -84,10 +84,15 @@ class ProposeConfig:
             raise LLMConfigError(f"setting {self.setting!r} is not 'ga' or 'mg'")
         if not 1 <= self.samples <= MAX_SAMPLES:
             raise LLMConfigError(f"samples must be in 1..{MAX_SAMPLES}, got {self.samples}")
-        if not 0 <= self.max_repairs <= MAX_REPAIRS:
-            raise LLMConfigError(f"max_repairs must be in 0..{MAX_REPAIRS}, got {self.max_repairs}")
-        if self.temperature is not None and not 0.0 <= self.temperature <= 2.0:
-            raise LLMConfigError(f"temperature must be in [0, 2], got {self.temperature}")
+        check_sampling(self.max_repairs, self.temperature)
+
+
+def check_sampling(max_repairs: int, temperature: float | None) -> None:
+    """Raise LLMConfigError naming a repair count or temperature out of range (generate, refine)."""
+    if not 0 <= max_repairs <= MAX_REPAIRS:
+        raise LLMConfigError(f"max_repairs must be in 0..{MAX_REPAIRS}, got {max_repairs}")
+    if temperature is not None and not 0.0 <= temperature <= 2.0:
+        raise LLMConfigError(f"temperature must be in [0, 2], got {temperature}")
 
 
 @dataclass(frozen=True)

@@ -43,7 +43,9 @@ from specloco.llm.extract import extract_json
 from specloco.llm.prompts import (
     ROBOT, Prompt, grammar_text, objective_text, signal_table, spec_rules,
 )
-from specloco.llm.propose import MAX_REPAIRS, ProposalResult, ProposeConfig, propose_spec_set, write_proposal
+from specloco.llm.propose import (
+    ProposalResult, ProposeConfig, check_sampling, propose_spec_set, write_proposal,
+)
 from specloco.llm.schema import response_schema, snake_name, spec_list
 from specloco.stl import SpecSet, SpecSetError, load_spec_set
 
@@ -80,10 +82,7 @@ class RefineConfig:
     name: str | None = None
 
     def __post_init__(self) -> None:
-        if not 0 <= self.max_repairs <= MAX_REPAIRS:
-            raise LLMConfigError(f"max_repairs must be in 0..{MAX_REPAIRS}, got {self.max_repairs}")
-        if self.temperature is not None and not 0.0 <= self.temperature <= 2.0:
-            raise LLMConfigError(f"temperature must be in [0, 2], got {self.temperature}")
+        check_sampling(self.max_repairs, self.temperature)
 
 
 # --------------------------------------------------------------------------------------------------
