@@ -32,7 +32,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from specloco._io import default_mode
+from specloco._io import atomic_write, default_mode
 from specloco.campaign.plan import CampaignError
 
 ENTRY_FILES: tuple[str, ...] = ("config.yaml", "run.json", "metrics.csv", "policy.msgpack", "eval/metrics.json",
@@ -142,20 +142,12 @@ def pack_entry(root: str | os.PathLike, key: str, out_dir: str | os.PathLike) ->
         raise CampaignError(f"{entry} is not a whole ledger entry; nothing packed")
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    dest = out_dir / pack_name(key)
-    fd, tmp = tempfile.mkstemp(prefix=".pack-", suffix=".tmp", dir=out_dir)
-    os.close(fd)
-    try:
-        with tarfile.open(tmp, "w:gz") as tar:
+    def write(fh) -> None:
+        with tarfile.open(fileobj=fh, mode="w:gz") as tar:
             for name in ENTRY_FILES:
                 tar.add(entry / name, arcname=f"{key}/{name}")
-        os.chmod(tmp, default_mode())
-        os.replace(tmp, dest)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    return dest
+
+    return atomic_write(out_dir / pack_name(key), write, binary=True)
 
 
 def unpack_entry(pack: str | os.PathLike, root: str | os.PathLike, *, replace: bool = False) -> Path:
