@@ -11,7 +11,10 @@ from pathlib import Path
 from typing import Any
 
 from specloco.errors import SpeclocoError
+from specloco.llm.cache import ResponseCache
 from specloco.llm.client import PROVIDERS as LLM_PROVIDERS
+from specloco.llm.client import ChatClient, ClientConfig
+from specloco.llm.errors import LLMConfigError
 from specloco.stl import bundled_spec_sets
 from specloco.vocab import SettingError, resolve_signal_window
 
@@ -276,3 +279,36 @@ class RunConfig:
         d = dataclasses.asdict(self)
         d["scale"] = dataclasses.asdict(self.scale)
         return d
+
+
+@dataclasses.dataclass(frozen=True)
+class LLMConnection:
+    """Which LLM a stage asks and where its answers are kept: the run's ``--llm-*`` flags.
+
+    Attributes:
+      model, provider, base_url, api_key_env: the connection (:class:`specloco.llm.client.ClientConfig`).
+      cache_dir: the response cache folder (None: the default one).
+      offline: replay from the cache only.
+    """
+
+    model: str
+    provider: str | None = None
+    base_url: str | None = None
+    api_key_env: str | None = None
+    cache_dir: str | None = None
+    offline: bool = False
+
+    @classmethod
+    def from_run(cls, cfg: RunConfig, model: str) -> LLMConnection:
+        """``cfg``'s connection, asking ``model``."""
+        return cls(model=model, provider=cfg.llm_provider, base_url=cfg.llm_base_url,
+                   api_key_env=cfg.llm_api_key_env, cache_dir=cfg.llm_cache_dir, offline=cfg.llm_offline)
+
+    def client(self) -> ChatClient:
+        """A client for the connection; a bad model or provider is a :class:`PipelineError`."""
+        try:
+            config = ClientConfig(model=self.model, provider=self.provider, base_url=self.base_url,
+                                  api_key_env=self.api_key_env)
+        except LLMConfigError as err:
+            raise PipelineError(f"--llm-model {self.model!r}: {err}") from None
+        return ChatClient(config, ResponseCache(self.cache_dir), offline=self.offline)

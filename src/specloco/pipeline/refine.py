@@ -23,10 +23,8 @@ from pathlib import Path
 from typing import Any
 
 from specloco.errors import SpeclocoError
-from specloco.llm.cache import ResponseCache
-from specloco.llm.client import ChatClient, ClientConfig
 from specloco.llm.refine import REFINE_PROMPT_VERSION, RefineConfig
-from specloco.pipeline.config import REFINE_DEFAULT_MODELS, RunConfig, refine_dir
+from specloco.pipeline.config import REFINE_DEFAULT_MODELS, LLMConnection, RunConfig, refine_dir
 from specloco.pipeline.manifest import content_hash
 
 ROUNDS_FILE = "refine-rounds.md"
@@ -37,35 +35,22 @@ class RefineRequest:
     """Whom the refine stage asks and how (the stage's config).
 
     Attributes:
-      model, provider, base_url, api_key_env: the connection (:class:`ClientConfig`); the model is the
-        run's ``--llm-model``, else the method's own (:data:`REFINE_DEFAULT_MODELS`).
-      cache_dir: the response cache folder (None: the default one).
-      offline: replay from the cache only.
+      connection: the LLM; its model is the run's ``--llm-model``, else the method's own
+        (:data:`REFINE_DEFAULT_MODELS`).
       refine: sampling and repair settings (:class:`RefineConfig`).
     """
 
-    model: str
-    provider: str | None = None
-    base_url: str | None = None
-    api_key_env: str | None = None
-    cache_dir: str | None = None
-    offline: bool = False
+    connection: LLMConnection
     refine: RefineConfig = RefineConfig()
 
     @classmethod
     def from_run(cls, cfg: RunConfig, method: str) -> RefineRequest:
-        return cls(model=cfg.llm_model or REFINE_DEFAULT_MODELS[method], provider=cfg.llm_provider,
-                   base_url=cfg.llm_base_url, api_key_env=cfg.llm_api_key_env, cache_dir=cfg.llm_cache_dir,
-                   offline=cfg.llm_offline)
-
-    def client(self) -> ChatClient:
-        config = ClientConfig(model=self.model, provider=self.provider, base_url=self.base_url,
-                              api_key_env=self.api_key_env)
-        return ChatClient(config, ResponseCache(self.cache_dir), offline=self.offline)
+        return cls(LLMConnection.from_run(cfg, cfg.llm_model or REFINE_DEFAULT_MODELS[method]))
 
     def stage_inputs(self) -> dict[str, Any]:
         """What decides the answer; the cache folder and ``offline`` do not (a replay is the same answer)."""
-        return {"model": self.model, "provider": self.provider, "base_url": self.base_url,
+        c = self.connection
+        return {"model": c.model, "provider": c.provider, "base_url": c.base_url,
                 "refine": asdict(self.refine), "prompt": REFINE_PROMPT_VERSION}
 
 

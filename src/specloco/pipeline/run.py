@@ -523,7 +523,7 @@ class Runner:
             gen_name = display_name(m, s, supplied=True, init=cfg.init)
             o = self.stage(key, {**request.stage_inputs(), "version": __version__}, [out, t2r.provenance_path(out)],
                            lambda same: t2r.generate(request, out),
-                           label=f"{gen_name}: generate reward code with {request.model}")
+                           label=f"{gen_name}: generate reward code with {request.connection.model}")
             if o.ok:
                 sha = content_hash(out)
                 prov = {**t2r.read_provenance(out), "path": out.relative_to(self.root).as_posix(), "sha256": sha}
@@ -534,7 +534,7 @@ class Runner:
                                   f"sha256 {prov['prompt_sha256'][:12]}…, cache key {prov['cache_key'][:12]}…)")
                 pinned = {k: prov[k] for k in ("model", "prompt_sha256", "cache_key")}
                 return out, gen_name, prov, {"reward": "code", "code": sha, "generated": pinned}, [key]
-            why = f"generating it with `{request.model}` failed: {o.reason}"
+            why = f"generating it with `{request.connection.model}` failed: {o.reason}"
         code = T2R_EXAMPLES / f"t2r_example_{s}.py"
         if not code.is_file():
             self.skip(f"{s}/train/{m}", f"no Text2Reward code for setting {s} ({why}; {code} is missing)", label=name)
@@ -558,7 +558,7 @@ class Runner:
         inputs = {**request.stage_inputs(), **prev.stage_inputs(), "setting": s, "version": __version__}
         return self.stage(key, inputs, [out, report_path_for(out), log_path_for(out)],
                           lambda same: StageCall("refine", (prev, request, out), dict(name=f"{m}-{refine_dir(k)}")),
-                          needs=[prev.eval_key], label=f"{name}: refine specs with {request.model}")
+                          needs=[prev.eval_key], label=f"{name}: refine specs with {request.connection.model}")
 
     def _train_config(self, reward: str, setting: str, seed: int, horizon: int | None) -> dict[str, Any]:
         sc = self.cfg.scale

@@ -68,7 +68,7 @@ class Stages:
         old = load_for_refine(evidence.filtered)
         found = gather_evidence(old, filter_report=evidence.report, train_run=evidence.train_run,
                                 eval_dir=evidence.eval_dir)
-        result = refine_spec_set(old, found, dataclasses.replace(request.refine, name=name), request.client(),
+        result = refine_spec_set(old, found, dataclasses.replace(request.refine, name=name), request.connection.client(),
                                  source=str(evidence.filtered))
         write_refinement(result, out)
 

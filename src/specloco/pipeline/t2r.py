@@ -15,12 +15,9 @@ from pathlib import Path
 from typing import Any
 
 from specloco._io import atomic_write_text
-from specloco.llm.cache import ResponseCache
-from specloco.llm.client import ChatClient, ClientConfig
-from specloco.llm.errors import LLMConfigError
 from specloco.llm.prompts import reward_prompt
 from specloco.llm.reward_gen import generate_reward_code, write_reward_code
-from specloco.pipeline.config import PipelineError, RunConfig
+from specloco.pipeline.config import LLMConnection, PipelineError, RunConfig
 
 GENERATED = "generated"
 SUPPLIED = "supplied"
@@ -35,20 +32,13 @@ class GenerationRequest:
 
     Attributes:
       setting: ``ga`` or ``mg``.
-      model, provider, base_url, api_key_env: the connection (:class:`ClientConfig`).
-      cache_dir: the response cache folder (None: the default one).
-      offline: replay from the cache only.
+      connection: the LLM (the run's ``--llm-*`` flags).
       temperature, seed, max_repairs: as ``generate-reward``'s flags (part of the cache key, except
         ``max_repairs``).
     """
 
     setting: str
-    model: str
-    provider: str | None = None
-    base_url: str | None = None
-    api_key_env: str | None = None
-    cache_dir: str | None = None
-    offline: bool = False
+    connection: LLMConnection
     temperature: float | None = None
     seed: int | None = None
     max_repairs: int = 2
@@ -58,22 +48,14 @@ class GenerationRequest:
         """The request of ``cfg`` for ``setting``; None when the run names no LLM."""
         if cfg.llm_model is None:
             return None
-        return cls(setting=setting, model=cfg.llm_model, provider=cfg.llm_provider, base_url=cfg.llm_base_url,
-                   api_key_env=cfg.llm_api_key_env, cache_dir=cfg.llm_cache_dir, offline=cfg.llm_offline)
+        return cls(setting=setting, connection=LLMConnection.from_run(cfg, cfg.llm_model))
 
     def stage_inputs(self) -> dict[str, Any]:
         """What the generated code depends on: everything in the cache key, not where the answer comes from
         (server URL, cache folder, offline), so replaying a cached answer does not retrain."""
-        return {"model": self.model, "setting": self.setting, "prompt_sha256": reward_prompt(self.setting).sha256,
+        return {"model": self.connection.model, "setting": self.setting,
+                "prompt_sha256": reward_prompt(self.setting).sha256,
                 "temperature": self.temperature, "seed": self.seed, "max_repairs": self.max_repairs}
-
-    def client(self) -> ChatClient:
-        try:
-            config = ClientConfig(model=self.model, provider=self.provider, base_url=self.base_url,
-                                  api_key_env=self.api_key_env)
-        except LLMConfigError as err:
-            raise PipelineError(f"--llm-model {self.model!r}: {err}") from None
-        return ChatClient(config, ResponseCache(self.cache_dir), offline=self.offline)
 
 
 def generate(request: GenerationRequest, out: Path) -> dict[str, Any]:
@@ -81,7 +63,7 @@ def generate(request: GenerationRequest, out: Path) -> dict[str, Any]:
 
     Raises the LLM layer's errors (no server, cache miss offline, every attempt rejected).
     """
-    client = request.client()
+    client = request.connection.client()
     result = generate_reward_code(request.setting, client, max_repairs=request.max_repairs,
                                   temperature=request.temperature, seed=request.seed)
     code, log = write_reward_code(result, out)
