@@ -5,19 +5,10 @@ from __future__ import annotations
 from typing import Any
 
 import pytest
-from llm_testkit import FakeOpenAIServer
+from llm_testkit import fake_server  # noqa: F401  (a fixture)
 
 from specloco.llm.cache import ResponseCache
 from specloco.llm.client import ChatClient, ClientConfig
-
-
-@pytest.fixture
-def fake_server():
-    server = FakeOpenAIServer()
-    try:
-        yield server
-    finally:
-        server.stop()
 
 
 @pytest.fixture

@@ -14,6 +14,8 @@ from dataclasses import dataclass, field
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from typing import Any, Callable
 
+import pytest
+
 
 @dataclass
 class Planned:
@@ -111,3 +113,13 @@ class FakeOpenAIServer:
         self.thread.join(timeout=2)
 
 
+
+
+@pytest.fixture
+def fake_server():
+    """A :class:`FakeOpenAIServer` for one test, stopped after it."""
+    server = FakeOpenAIServer()
+    try:
+        yield server
+    finally:
+        server.stop()

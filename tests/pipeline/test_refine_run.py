@@ -17,7 +17,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "llm"))
 
-from llm_testkit import FakeOpenAIServer  # noqa: E402
+from llm_testkit import fake_server  # noqa: E402,F401  (a fixture)
 from test_run import WORKER, FakeStages  # noqa: E402  (its fast fakes)
 
 from specloco.pipeline import RunConfig, run_pipeline  # noqa: E402
@@ -56,26 +56,17 @@ class FilteringStages(FakeStages):
         return len(ss.specs)
 
 
-@pytest.fixture
-def server():
-    s = FakeOpenAIServer()
-    try:
-        yield s
-    finally:
-        s.stop()
-
-
-def _cfg(tmp_path, server, **kw):
+def _cfg(tmp_path, fake_server, **kw):
     base = dict(out=str(tmp_path / "run"), preset="smoke", settings=("mg",), methods=("gpt55", "heuristic"),
                 train_steps=1000, video=False, train_command=WORKER, refine=1, llm_model="test-model",
-                llm_base_url=server.base_url, llm_cache_dir=str(tmp_path / "cache"))
+                llm_base_url=fake_server.base_url, llm_cache_dir=str(tmp_path / "cache"))
     base.update(kw)
     return RunConfig(**base)
 
 
-def test_run_refine_1_adds_a_round_the_manifest_keeps_and_a_replay_repeats(tmp_path, server):
-    server.push("{not json at all", REVISED)  # the first answer is malformed and repaired
-    cfg = _cfg(tmp_path, server)
+def test_run_refine_1_adds_a_round_the_manifest_keeps_and_a_replay_repeats(tmp_path, fake_server):
+    fake_server.push("{not json at all", REVISED)  # the first answer is malformed and repaired
+    cfg = _cfg(tmp_path, fake_server)
     run = Path(cfg.out)
     report, outcomes = run_pipeline(cfg, stages=FilteringStages())
     status = {o.key: o.status for o in outcomes}
@@ -83,13 +74,13 @@ def test_run_refine_1_adds_a_round_the_manifest_keeps_and_a_replay_repeats(tmp_p
                 "mg/train/gpt55/refine-1/H10/s0", "mg/eval/gpt55/refine-1/H10", "mg/eval/gpt55/H10", "report"):
         assert status[key] == "done", (key, status)
     assert not any("heuristic/refine" in k for k in status)  # only LLM methods are refined
-    assert len(server.chat_requests) == 2
+    assert len(fake_server.chat_requests) == 2
 
     r1 = run / "mg" / "refine-1"
     spec = r1 / "specs" / "gpt55.yaml"
     assert [s.name for s in load_spec_set(spec).specs] == ["bounded_roll", "bounded_tilt"]
     assert "| revised | `bounded_pitch` | `bounded_tilt` |" in (r1 / "specs" / "gpt55.refine-report.md").read_text()
-    prompt = server.chat_requests[0]["messages"][1]["content"]
+    prompt = fake_server.chat_requests[0]["messages"][1]["content"]
     assert "median robustness 0.1" in prompt and "fell short at" in prompt  # round 0's filter report and eval
     assert (r1 / "train" / "gpt55-H10-s0" / "policy.msgpack").is_file()
     eval1 = json.loads((r1 / "eval" / "gpt55-H10" / "metrics.json").read_text())
@@ -105,33 +96,33 @@ def test_run_refine_1_adds_a_round_the_manifest_keeps_and_a_replay_repeats(tmp_p
     st = FilteringStages()
     _, outcomes2 = run_pipeline(cfg, stages=st)
     assert {o.status for o in outcomes2} == {"cached"}
-    assert sum(st.calls.values()) == 0 and len(server.chat_requests) == 2
+    assert sum(st.calls.values()) == 0 and len(fake_server.chat_requests) == 2
 
     # offline replay of the refine stage from the cache: the same bytes, so nothing after it re-runs
     saved = {p.name: p.read_bytes() for p in (spec, spec.with_name("gpt55.refine-report.md"))}
     for p in r1.joinpath("specs").glob("gpt55.*"):
         if not p.name.startswith("gpt55.H"):
             p.unlink()
-    server.stop()
-    _, outcomes3 = run_pipeline(_cfg(tmp_path, server, llm_offline=True), stages=FilteringStages())
+    fake_server.stop()
+    _, outcomes3 = run_pipeline(_cfg(tmp_path, fake_server, llm_offline=True), stages=FilteringStages())
     s3 = {o.key: o.status for o in outcomes3}
     assert s3["mg/specs/gpt55/refine-1"] == "done" and s3["mg/fit/gpt55/refine-1/H10"] == "cached"
     for name, data in saved.items():
         assert (r1 / "specs" / name).read_bytes() == data, name
 
 
-def test_refine_needs_an_llm_method_and_a_count(tmp_path, server):
+def test_refine_needs_an_llm_method_and_a_count(tmp_path, fake_server):
     with pytest.raises(PipelineError, match="none of the methods \\(heuristic\\) is LLM-backed"):
-        _cfg(tmp_path, server, methods=("heuristic",))
+        _cfg(tmp_path, fake_server, methods=("heuristic",))
     with pytest.raises(PipelineError, match="--refine must be an integer >= 0"):
-        _cfg(tmp_path, server, refine=-1)
+        _cfg(tmp_path, fake_server, refine=-1)
 
 
-def test_a_failed_round_skips_the_next_with_the_reason(tmp_path, server):
+def test_a_failed_round_skips_the_next_with_the_reason(tmp_path, fake_server):
     from llm_testkit import Planned
 
-    server.default = Planned(status=400, content="no")  # the server refuses the refine request
-    cfg = _cfg(tmp_path, server, methods=("gpt55",), refine=2)
+    fake_server.default = Planned(status=400, content="no")  # the fake_server refuses the refine request
+    cfg = _cfg(tmp_path, fake_server, methods=("gpt55",), refine=2)
     _, outcomes = run_pipeline(cfg, stages=FilteringStages())
     status = {o.key: (o.status, o.reason) for o in outcomes}
     state, reason = status["mg/specs/gpt55/refine-1"]
