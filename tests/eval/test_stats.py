@@ -120,13 +120,7 @@ def test_report_shows_intervals_bands_and_one_seed(tmp_path):
     assert "(tables/seeds_ga.csv)" in text and "seeds_ga.json" in text
 
 
-# rliable 1.2 (rliable.library.get_interval_estimates with aggregate_iqm / aggregate_mean, 20 000
-# stratified-bootstrap reps) on these scores gave, once, in an environment that had it (it is not in the
-# lock: it needs arch, which fails to import with the locked pandas 3): point estimates and
-# (low, high) per estimator.
 RLIABLE_SCORES_SEED = 3
-RLIABLE_POINT = {"iqm": -0.07265999124566885, "mean": -0.04805685249990024}
-RLIABLE_CI = {"iqm": (-0.3319823537397564, 0.17933309901018213), "mean": (-0.36258837058350035, 0.2547817867259091)}
 
 
 def _ours_on_rliable_scores():
@@ -135,14 +129,9 @@ def _ours_on_rliable_scores():
                     "mean": stats.stratified_bootstrap(scores, stats.mean_rows, reps=20_000)}
 
 
-def test_agrees_with_rliable_recorded_values():
-    _, ours = _ours_on_rliable_scores()
-    for name, iv in ours.items():
-        assert iv.estimate == pytest.approx(RLIABLE_POINT[name], abs=1e-12)  # the same estimators
-        assert (iv.low, iv.high) == pytest.approx(RLIABLE_CI[name], abs=0.03)  # other random draws
-
-
 def test_agrees_with_rliable():
+    """rliable (locked with the test extra) on the same 5 x 9 scores: the same point estimates, and
+    intervals within the spread of two 20 000-rep bootstraps with different random draws."""
     rly = pytest.importorskip("rliable.library")
     rmetrics = pytest.importorskip("rliable.metrics")
     scores, ours = _ours_on_rliable_scores()

@@ -2,7 +2,10 @@
 interquartile mean (IQM) across speeds.
 
 The estimators are those of Agarwal et al., "Deep RL at the Edge of the Statistical Precipice" (the
-``rliable`` library), written here in NumPy:
+``rliable`` library), written here in NumPy. rliable itself is only in the test extra, where
+``tests/eval/test_stats.py`` checks these against it: it needs pandas < 3, arch and statsmodels, too
+much for an install that only reports a few intervals, and its IQM and mean are NaN as soon as one
+entry is (see NaN entries below).
 
 - a *score matrix* has shape (n_seeds, n_speeds): one number per training seed and commanded speed
   (the seed's own per-speed metric over its rollouts); speeds play the role of rliable's tasks;
