@@ -1,16 +1,19 @@
-"""``specloco run --backend ray`` on a real local Ray cluster started here on 127.0.0.1 (``ray.init``,
-2 CPUs, one node): the same outputs as the local backend, per-task failures, resume.
+"""``specloco run --backend ray --address HEAD`` on a real Ray cluster of two nodes started here on
+loopback addresses (``conftest.py``: a head and a worker node, one CPU each): the same outputs as the
+local backend, per-task failures, a worker node killed mid-grid, resume on the node left.
 
 The stages are the fast fakes of ``test_run.py`` (training is a real child process of a Ray worker,
-``fake_worker.py``); every call a Ray worker makes is logged to a file, as its counters stay remote.
-Skipped when Ray is not installed (``pip install 'specloco[ray]'``).
+``fake_worker.py``); every call a Ray worker makes is logged to a file with the id of the node it ran
+on, as its counters stay remote. Skipped when Ray is not installed (``pip install 'specloco[ray]'``).
 """
 
 from __future__ import annotations
 
 import json
 import os
+import signal
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -21,21 +24,29 @@ from ray import cloudpickle  # noqa: E402
 
 import test_run  # noqa: E402  (same folder; its fakes are shipped to the workers by value)
 from specloco.pipeline import RunConfig, run_pipeline  # noqa: E402
-from specloco.pipeline.config import PipelineError  # noqa: E402
-from specloco.pipeline.executor import RayExecutor, make_executor  # noqa: E402
+from specloco.pipeline.executor import RayExecutor, StageCall, make_executor  # noqa: E402
+
+# the GCS declares a SIGKILLed node dead after 3 missed checks 0.5 s apart, not after Ray's default
+# 5 checks 3 s apart (the next run then schedules on the live node only); read by the cluster's processes
+FAST_HEALTH_CHECK = {"RAY_health_check_initial_delay_ms": "0", "RAY_health_check_period_ms": "500",
+                     "RAY_health_check_timeout_ms": "1000", "RAY_health_check_failure_threshold": "3"}
 
 
 class LoggedStages(test_run.FakeStages):
-    """:class:`FakeStages` that append each call to ``log`` (shared by driver and workers); the first
-    evaluation of a method named in ``crash_once`` (a marker file) kills its Ray worker process."""
+    """:class:`FakeStages` that append each call (kind, output name, Ray node id) to ``log`` (shared by
+    driver and workers) and take ``pause`` seconds, so stages submitted together overlap and spread
+    over the nodes. With ``kill_node`` (a JSON file: a node id and the pid of its ``ray start``), the
+    first training that starts on that node SIGKILLs the node and goes down with it."""
 
-    def __init__(self, log: Path, crash_once: Path | None = None):
+    def __init__(self, log: Path, kill_node: Path | None = None, pause: float = 0.2):
         super().__init__()
-        self.log, self.crash_once = log, crash_once
+        self.log, self.kill_node, self.pause = log, kill_node, pause
 
     def _log(self, kind, what):
+        node = ray.get_runtime_context().get_node_id() if ray.is_initialized() else "driver"
         with open(self.log, "a") as fh:
-            fh.write(json.dumps([kind, str(what)]) + "\n")
+            fh.write(json.dumps([kind, str(what), node]) + "\n")
+        time.sleep(self.pause)
 
     def collect(self, setting, out, **kw):
         self._log("collect", out.name)
@@ -49,21 +60,32 @@ class LoggedStages(test_run.FakeStages):
         self._log("filter", out.name)
         return super().filter(fitted, data, out, report, **kw)
 
+    def train(self, run_dir, train_config, **kw):
+        self._log("train", run_dir.name)
+        target = json.loads(self.kill_node.read_text()) if self.kill_node and self.kill_node.exists() else None
+        if target and target["node"] == ray.get_runtime_context().get_node_id():
+            try:
+                os.replace(self.kill_node, self.kill_node.with_suffix(".taken"))  # one task takes it
+            except FileNotFoundError:
+                pass
+            else:
+                self._log("kill-node", run_dir.name)
+                os.kill(target["pid"], signal.SIGKILL)
+                time.sleep(60)  # this Ray worker dies with its node
+                raise RuntimeError("the worker node outlived its SIGKILL")
+        super().train(run_dir, train_config, **kw)
+
     def evaluate(self, refs, setting, out, **kw):
-        if self.crash_once is not None and self.crash_once.exists() and out.name in self.crash_once.read_text():
-            self.crash_once.unlink()
-            os._exit(1)  # the Ray worker process dies mid-grid
         self._log("evaluate", out.name)
         super().evaluate(refs, setting, out, **kw)
 
 
 @pytest.fixture(scope="module")
-def cluster():
+def cluster(ray_cluster_factory):
     cloudpickle.register_pickle_by_value(test_run)
     cloudpickle.register_pickle_by_value(sys.modules[__name__])
-    ray.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False, _node_ip_address="127.0.0.1")
-    yield
-    ray.shutdown()
+    with ray_cluster_factory(env=FAST_HEALTH_CHECK) as c:
+        yield c  # connected: the runs share one Ray job, so its workers import specloco once per node
 
 
 def _cfg(root: Path, **kw) -> RunConfig:
@@ -88,38 +110,64 @@ def _outputs(root: Path) -> dict[str, str]:
     return out
 
 
-def test_ray_grid_equals_local_then_failures_resume(cluster, tmp_path):
+def _train_key(run_dir: str) -> str:
+    return "mg/train/" + run_dir.replace("-", "/")  # gpt55-H10-s0 -> mg/train/gpt55/H10/s0
+
+
+def _run_dir(train_key: str) -> str:
+    return train_key.split("/", 2)[2].replace("/", "-")
+
+
+def test_two_node_grid_equals_local_and_a_killed_node_resumes(cluster, tmp_path):
     local, remote = tmp_path / "local", tmp_path / "ray"
     _, lo = run_pipeline(_cfg(local), stages=test_run.FakeStages())
     assert all(o.status == "done" for o in lo), [(o.key, o.status, o.reason) for o in lo]
 
+    # run 1: one training child is SIGKILLed (KILL_ONCE), and the worker node is SIGKILLed by the first
+    # training that starts on it
     log = tmp_path / "stage-calls.jsonl"
     (remote / "mg" / "train").mkdir(parents=True)
-    (remote / "mg" / "train" / "KILL_ONCE").write_text("")  # one training child is SIGKILLed
-    crash = tmp_path / "CRASH_ONCE"
-    crash.write_text("qwen-H10")  # qwen's evaluation kills its Ray worker
-    _, first = run_pipeline(_cfg(remote, backend="ray"), stages=LoggedStages(log, crash))
+    (remote / "mg" / "train" / "KILL_ONCE").write_text("")
+    kill = tmp_path / "KILL_NODE.json"
+    kill.write_text(json.dumps({"node": cluster.worker_id, "pid": cluster.worker.pid}))
+    head, worker = cluster.head_id, cluster.worker_id
+    _, first = run_pipeline(_cfg(remote, backend="ray", address=cluster.address), stages=LoggedStages(log, kill))
+    calls1 = _log(log)
+    assert not kill.exists(), f"no training ran on the worker node: {calls1}"
+    assert cluster.worker.wait(30) == -signal.SIGKILL
+    assert {c[2] for c in calls1} == {head, worker}, "the stages ran on both nodes"
+    [(_, lost_dir, where)] = [c for c in calls1 if c[0] == "kill-node"]
+    assert where == worker
     s = {o.key: o for o in first}
+    lost = _train_key(lost_dir)
+    assert s[lost].status == "failed" and "was lost" in s[lost].reason, s[lost]
     failed = sorted(k for k, o in s.items() if o.status == "failed")
-    train_failed = [k for k in failed if "/train/" in k]
-    assert len(train_failed) == 1 and "killed by signal 9" in s[train_failed[0]].reason
-    assert "mg/eval/qwen/H10" in failed and "was lost" in s["mg/eval/qwen/H10"].reason
-    assert [k for k in failed if k not in train_failed] == ["mg/eval/qwen/H10"]
-    other_seeds = [k for k in s if "/train/" in k and k not in train_failed]
-    assert len(other_seeds) == 3 and all(s[k].status == "done" for k in other_seeds)  # the others went on
-    assert [k for k, o in s.items() if o.status == "skipped"] == [], "evaluations use the seeds that trained"
-    assert len([c for c in _log(log) if c[0] == "collect"]) == 1  # shared by both methods, collected once
+    [child] = [k for k in failed if k != lost]
+    assert "/train/" in child and "killed by signal 9" in s[child].reason
+    trains = [k for k in s if "/train/" in k]
+    assert len(trains) == 4 and all(s[k].status == "done" for k in trains if k not in (lost, child))  # others went on
+    for m in ("gpt55", "qwen"):  # an evaluation pools the seeds that trained; skipped only when none did
+        seeds_ok = [k for k in trains if f"/{m}/" in k and s[k].status == "done"]
+        assert s[f"mg/eval/{m}/H10"].status == ("done" if seeds_ok else "skipped")
+    assert all(o.status in ("done", "skipped") for k, o in s.items() if k not in (lost, child))
+    assert len([c for c in calls1 if c[0] == "collect"]) == 1  # shared by both methods, collected once
 
-    # the same command resumes: only what failed (and what reads it) runs again
-    n_before = len(_log(log))
-    _, second = run_pipeline(_cfg(remote, backend="ray"), stages=LoggedStages(log))
+    # run 2, on the node left: the same command resumes; only what did not finish runs again
+    cluster.wait_dead(worker)
+    # what did not finish, and what reads it: its method's evaluation (it pooled the other seed), the report
+    not_done = {k for k, o in s.items() if o.status != "done"}
+    not_done |= {f"mg/eval/{k.split('/')[2]}/H10" for k in (lost, child)} | {"report"}
+    _, second = run_pipeline(_cfg(remote, backend="ray", address=cluster.address), stages=LoggedStages(log))
     s2 = {o.key: o.status for o in second}
-    assert all(v in ("done", "cached") for v in s2.values()), s2
-    rerun = _log(log)[n_before:]
-    assert {c[0] for c in rerun} == {"evaluate"} and all(c[0] != "fit" for c in rerun)
-    assert s2[train_failed[0]] == "done" and all(s2[k] == "cached" for k in other_seeds)
-    calls = _log(remote / "mg" / "train" / "calls.jsonl")
-    assert len(calls) == 5 and sum(c["resume"] for c in calls) == 1  # 4 seeds + 1 resume, none retrained
+    assert {k for k, v in s2.items() if v == "done"} == not_done, s2
+    assert {k for k, v in s2.items() if v == "cached"} == set(s2) - not_done
+    rerun = _log(log)[len(calls1):]
+    assert sorted(c[1] for c in rerun if c[0] == "train") == sorted(_run_dir(k) for k in (lost, child))
+    assert {c[0] for c in rerun} <= {"train", "evaluate"}  # no collect, fit or filter again
+    calls = _log(remote / "mg" / "train" / "calls.jsonl")  # the training child's own log
+    fresh = [c["run_dir"] for c in calls if not c["resume"]]
+    assert sorted(fresh) == sorted(_run_dir(k) for k in trains), "none retrained"
+    assert [c["run_dir"] for c in calls if c["resume"]] == [_run_dir(child)]  # from its checkpoint
 
     # outputs and plan order equal the local backend's
     assert [o.key for o in second] == [o.key for o in lo]
@@ -130,18 +178,20 @@ def test_ray_grid_equals_local_then_failures_resume(cluster, tmp_path):
 
     # a finished grid does nothing
     n_before = len(_log(log))
-    _, third = run_pipeline(_cfg(remote, backend="ray"), stages=LoggedStages(log))
+    _, third = run_pipeline(_cfg(remote, backend="ray", address=cluster.address), stages=LoggedStages(log))
     assert all(o.status == "cached" for o in third) and len(_log(log)) == n_before
 
 
 def test_ray_executor_asks_a_gpu_only_where_the_cluster_has_one(cluster):
-    from specloco.pipeline.executor import StageCall
-
-    ex = make_executor("ray", test_run.FakeStages())
-    assert isinstance(ex, RayExecutor) and ex.concurrent and ex.gpus == 0
-    assert ex.resources(StageCall("train", accelerator=True)) == {"num_cpus": 1, "num_gpus": 0}
-    ex.gpus = 2.0
-    assert ex.resources(StageCall("train", accelerator=True))["num_gpus"] == 1
-    assert ex.resources(StageCall("fit"))["num_gpus"] == 0
-    ex.close()  # not its connection: the cluster stays up
-    assert ray.is_initialized()
+    cluster.disconnect()  # the executor connects to --address itself, and closes what it opened
+    ex = make_executor("ray", test_run.FakeStages(), cluster.address)
+    try:
+        assert isinstance(ex, RayExecutor) and ex.concurrent and ex.gpus == 0
+        assert "CPUs" in ex.describe()
+        assert ex.resources(StageCall("train", accelerator=True)) == {"num_cpus": 1, "num_gpus": 0}
+        ex.gpus = 2.0
+        assert ex.resources(StageCall("train", accelerator=True))["num_gpus"] == 1
+        assert ex.resources(StageCall("fit"))["num_gpus"] == 0
+    finally:
+        ex.close()  # its own connection
+    assert not ray.is_initialized()
