@@ -17,8 +17,15 @@ ATOL = 1e-6
 # (vmap of a scan); on the engine XLA rounds some float32 operations differently from the first step
 # on (~1 ulp, grown by the contact dynamics to ~2e-6 per value over 40 steps), so their sums of
 # ~100 signed per-step values get an absolute tolerance that covers that. Collection and evaluation
-# are bit-identical.
+# are bit-identical on the machine that recorded them.
 ATOL_SUMS = {"joystick": 1e-4, "scripted_mjx": 1e-4}
+# XLA compiles for the host CPU's instruction set (vector width, fused multiply-adds), so float32
+# results differ between CPU models by an ulp or so, which the contact dynamics grow. Measured
+# between the recording machine and an AMD EPYC with AVX2: up to 6e-5 relative in collect, 2.1e-4 in
+# scripted_mjx, 4.3e-3 in joystick's random policy under DR. There a termination came 3 steps earlier,
+# and done_sum and reward_sum include the steps after it: 29 vs 32 and 0.120 vs 0.114.
+RTOL_CROSS_CPU = {"collect": 5e-4, "scripted_mjx": 5e-4, "joystick": 1e-2}
+RTOL_AFTER_TERMINATION = {("joystick", "random.done_sum"): 0.2, ("joystick", "random.reward_sum"): 0.1}
 # Termination heights above the defaults (0.18 m), so that some rollouts terminate and the freezing
 # (or, for env.joystick.rollout, the stepping on) after a termination is pinned as well.
 EARLY_END = {"termination.min_height": 0.25}
@@ -146,7 +153,8 @@ def _check(name: str, got: dict[str, float]) -> None:
     ref = REF[name]
     assert set(got) == set(ref)
     for k, v in ref.items():
-        assert got[k] == pytest.approx(v, rel=RTOL, abs=ATOL_SUMS.get(name, ATOL), nan_ok=True), (name, k, got[k], v)
+        rel = RTOL_AFTER_TERMINATION.get((name, k), RTOL_CROSS_CPU.get(name, RTOL))
+        assert got[k] == pytest.approx(v, rel=rel, abs=ATOL_SUMS.get(name, ATOL), nan_ok=True), (name, k, got[k], v)
 
 
 def collect_values() -> dict[str, float]:
