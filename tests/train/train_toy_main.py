@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import signal
 import sys
 from pathlib import Path
 
@@ -17,6 +18,9 @@ takes milliseconds, and 400 of them once finished before the signal arrived)."""
 
 
 def main() -> int:
+    # Started from a background job of a non-interactive shell (`make test &` in a script), this process
+    # inherits SIGINT ignored, and Python leaves it so; the test's Ctrl-C must reach it all the same.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     cfg = preset("smoke", num_envs=8, batch_size=8, num_minibatches=2, unroll_length=5, num_timesteps=BUDGET,
                  eval_every=80, episode_length=20, num_eval_envs=4, policy_hidden_layer_sizes=(16,),
                  value_hidden_layer_sizes=(16,))
