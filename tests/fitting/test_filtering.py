@@ -109,7 +109,7 @@ def test_report_lists_every_spec_decision_and_regime(make_dataset):
     res = filter_spec_set(_set([_ceiling("walk_only", mode="walking_trot"), _ceiling("shared"),
                                 _ceiling("trot_only", mode="trot")]), ds, FilterConfig(warmup=0))
     md = render_report(res, ds)
-    assert "| `walk_only` | safety | walking_trot | p=1 | 4 | 1 |" in md
+    assert "| `walk_only` | safety | walking_trot | p=1 | — | 4 | 1 |" in md  # a hand-written set: no scale
     assert "**kept**" in md and "**dropped**" in md
     assert "| `shared` | safety | walking_trot | p=1 |" in md  # active in walking_trot only
     assert "## Per regime" in md and "| `shared` | 1 (100 %) | -8 (0 %) ✗ |" in md
@@ -212,7 +212,7 @@ def test_skipped_specs_are_dropped_with_the_fitters_reason(make_dataset):
     assert by["bound_x"].reason.startswith("dropped: not fitted, no valid samples")
     assert by["shared_x"].kept and by["shared_x"].regimes == ("trot",)
     md = render_report(out, ds)
-    assert "| `bound_x` | pattern | bound | — | 0 | — | — | — | **dropped** | not fitted" in md
+    assert "| `bound_x` | pattern | bound | — | — | 0 | — | — | — | **dropped** | not fitted" in md
 
 
 @pytest.mark.parametrize("corruption", ["truncate", "nan"])

@@ -179,6 +179,16 @@ def test_mode_specific_specs_use_their_regime_shared_specs_pool(make_dataset):
     assert vals["c"].regimes == ("walking_trot", "trot")
     prov = res.spec_set.spec("shared").params["c"].provenance
     assert prov["per_regime"] == pytest.approx({"walking_trot": 95.0, "trot": 1095.0})
+    # per-regime (the default): each regime keeps its own quantile, and the commanded regime's is used
+    rule = res.spec_set.spec("shared").params["c"]
+    assert rule.values == pytest.approx({"walking_trot": 95.0, "trot": 1095.0})
+    assert res.spec_set.spec("shared").param_values("walking_trot") == {"c": pytest.approx(95.0)}
+    assert res.spec_set.spec("shared").param_values("trot") == {"c": pytest.approx(1095.0)}
+    assert res.spec_set.spec("shared").param_values("bound") == {"c": pytest.approx(1095.0)}  # no data: value
+    assert res.spec_set.spec("shared").param_values() == {"c": pytest.approx(1095.0)}  # regime unknown: value
+    # loosest (the paper's code): one value, no per-regime values
+    loose = fit_spec_set(_set(specs), ds, FitConfig(warmup=0, shared_params="loosest")).spec_set.spec("shared")
+    assert loose.params["c"].values is None and loose.param_values("walking_trot") == {"c": pytest.approx(1095.0)}
     # gait-agnostic pools: 0..100 and 1000..1100 (202 values); position 0.95 * 201 = 190.95 between
     # the sorted values #190 = 1089 and #191 = 1090 -> 1089.95
     res = fit_spec_set(_set(specs[2:], setting="ga"), ds, FitConfig(warmup=0))
@@ -254,3 +264,51 @@ def test_fit_records_the_signal_window_of_its_data(make_dataset):
     assert fit_spec_set(_set(specs), ds, FitConfig(warmup=0)).spec_set.metadata["fit"]["signal_window"] is None
     ds7 = dataclasses.replace(ds, meta={**ds.meta, "collection": {"signal_window": 7}})
     assert fit_spec_set(_set(specs), ds7, FitConfig(warmup=0)).spec_set.metadata["fit"]["signal_window"] == 7
+
+
+def test_shared_params_choice_is_checked():
+    with pytest.raises(FitError, match=r"shared-params must be one of per-regime, loosest, got 'pooled'"):
+        FitConfig(shared_params="pooled")
+
+
+def test_per_regime_values_survive_the_spec_file(make_dataset, tmp_path):
+    from specloco.stl import save_spec_set
+
+    ds = make_dataset({"walking_trot": {"x": _ramp(1, 101)}, "trot": {"x": _ramp(1, 101, offset=1000.0)}})
+    specs = [{"name": "shared", "group": "safety", "formula": "G[0,H](x <= c)", "params": {"c": {"fit": "auto"}}}]
+    fitted = fit_spec_set(_set(specs), ds, FitConfig(warmup=0)).spec_set
+    save_spec_set(fitted, tmp_path / "f.yaml")
+    again = load_spec_set(tmp_path / "f.yaml").spec("shared")
+    assert again.params["c"].values == pytest.approx({"walking_trot": 95.0, "trot": 1095.0})
+    assert again.scale == pytest.approx(fitted.spec("shared").scale)
+
+
+def test_scale_is_the_interquartile_range_of_the_robustness_on_every_regime(make_dataset):
+    # walking_trot x = 0..100, trot x = 1000..1100 (H = 0, warm-up 0). The walk-only spec x <= a is
+    # fitted on walking data (a = q95 = 95) but scaled on both regimes: ρ = 95 − x takes the 202 values
+    # 95..−5 and −905..−1005. Sorted ascending, q25 sits at position 0.25 · 201 = 50.25 (the trot
+    # values −1005..−905 fill positions 0..100: −1005 + 50.25 = −954.75) and q75 at 150.75 (walking
+    # positions 101..201 hold −5..95: −5 + 49.75 = 44.75), so the scale is 44.75 + 954.75 = 999.5.
+    ds = make_dataset({"walking_trot": {"x": _ramp(1, 101)}, "trot": {"x": _ramp(1, 101, offset=1000.0)}})
+    specs = [{"name": "walk", "group": "pattern", "mode": "walking_trot", "formula": "G[0,H](x <= a)",
+              "params": {"a": {"fit": "auto"}}},
+             {"name": "const", "group": "safety", "formula": "G[0,H](0 * x <= k)", "params": {"k": 3.0}},
+             {"name": "zero", "group": "safety", "formula": "G[0,H](0 * x <= k)", "params": {"k": 0.0}}]
+    out = fit_spec_set(_set(specs), ds, FitConfig(warmup=0)).spec_set
+    walk = out.spec("walk")
+    assert walk.scale == pytest.approx(999.5)
+    assert walk.scale_provenance["rule"] == "iqr" and walk.scale_provenance["samples"] == 202
+    assert walk.scale_provenance["regimes"] == ["walking_trot", "trot"]
+    # ρ ≡ 3 everywhere: no spread at all, so the parameter's magnitude (3) is the unit
+    assert out.spec("const").scale == pytest.approx(3.0)
+    assert out.spec("const").scale_provenance["rule"] == "parameter magnitude"
+    # ρ ≡ 0 and k = 0: nothing to measure a unit by, 1
+    assert out.spec("zero").scale == 1.0 and out.spec("zero").scale_provenance["rule"].startswith("none")
+
+
+def test_scale_falls_back_to_the_5_to_95_range_when_the_iqr_is_zero():
+    from specloco.fitting.scales import scale_of
+
+    # 100 samples: 90 zeros and 10 ones. q25 = q75 = 0, but q95 at position 94.05 is 1.
+    rho = np.r_[np.zeros(90), np.ones(10)]
+    assert scale_of(rho, [0.5]) == (pytest.approx(1.0), "q05-q95")

@@ -10,6 +10,7 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
+from specloco.rewards.base import RewardError
 from specloco.rewards.registry import make_reward
 from specloco.rewards.stl import STLReward, STLRewardConfig
 from specloco.stl import (
@@ -17,6 +18,7 @@ from specloco.stl import (
     load_spec_set,
 )
 from specloco.stl.specset import spec_set_from_dict
+from specloco.vocab import GAITS
 
 SHAPES = {"roll": (), "vx": (), "vx_cmd": (), "p_diag2": (), "p_flight": (), "joint_torque": (3,)}
 
@@ -100,6 +102,43 @@ def test_shared_spec_counts_only_in_its_active_modes():
     assert float(m_bound["stl_group/safety"]) == pytest.approx(math.tanh(1.0), rel=1e-5)  # torque only
 
 
+def test_per_regime_parameter_takes_the_commanded_modes_value():
+    raw = small_set().to_dict()
+    raw["specs"][2]["params"]["e"] = {"value": 0.7, "values": {"walking_trot": 0.1, "trot": 0.3, "bound": 0.7}}
+    reward = STLReward(spec_set_from_dict(raw), STLRewardConfig(group_semantics="exact", step_scale=1.0),
+                       signal_shapes=SHAPES)
+    sig = signals(vx=0.0, vx_cmd=0.5)  # standing under a 0.5 m/s command: |vx - vx_cmd| = 0.5
+    got = {mode: float(reward(reward.init({}), sig, {"gait_mode": mode, "done": 0.0})[2]["stl/track"])
+           for mode in (-1, 0, 1, 2)}
+    # walking_trot 0.1 - 0.5 = -0.4; trot 0.3 - 0.5 = -0.2; bound 0.7 - 0.5 = 0.2; no mode: value 0.7 -> 0.2
+    assert got == pytest.approx({-1: 0.2, 0: -0.4, 1: -0.2, 2: 0.2}, abs=1e-6)
+    assert reward.describe()[2]["params"]["e"] == pytest.approx({"walking_trot": 0.1, "trot": 0.3, "bound": 0.7})
+
+
+def test_spec_scales_divide_the_robustness_before_the_groups_min():
+    raw = small_set().to_dict()
+    raw["specs"][0]["scale"] = 0.1   # roll: margin 0.2 rad -> 2 units
+    raw["specs"][1]["scale"] = 10.0  # torque: margin 0.3 N·m -> 0.03 units
+    raw["specs"][2]["scale"] = 0.5   # tracking: margin 0.1 -> 0.2 units
+    spec_set = spec_set_from_dict(raw)
+    sig = signals(roll=0.1, vx=0.9, vx_cmd=1.0, p_diag2=0.8, tau=(0.5, -0.7, 0.2))
+    cfg = STLRewardConfig(group_semantics="exact", step_scale=1.0)
+    scaled = STLReward(spec_set, cfg, signal_shapes=SHAPES)
+    _, r, m = scaled(scaled.init({}), sig, {"gait_mode": 1, "done": 0.0})
+    # safety = min(2, 0.03) = 0.03: the torque margin now decides, not the roll's raw 0.2 < 0.3
+    assert float(m["stl_group/safety"]) == pytest.approx(math.tanh(0.03), rel=1e-5)
+    assert float(m["stl_group/tracking"]) == pytest.approx(math.tanh(0.2), rel=1e-5)
+    assert float(m["stl/roll"]) == pytest.approx(0.2, rel=1e-5)  # logged unscaled
+    # the pattern spec has no scale: 1, so 0.8 - 0.5 = 0.3
+    assert float(r) == pytest.approx(math.tanh(0.03) + math.tanh(0.2) + math.tanh(0.3), rel=1e-5)
+    raw_units = STLReward(spec_set, dataclasses.replace(cfg, spec_scale="none"), signal_shapes=SHAPES)
+    _, _, m = raw_units(raw_units.init({}), sig, {"gait_mode": 1, "done": 0.0})
+    assert float(m["stl_group/safety"]) == pytest.approx(math.tanh(0.2), rel=1e-5)  # min(0.2, 0.3)
+    assert [d["scale"] for d in scaled.describe()] == [0.1, 10.0, 0.5, 1.0, 1.0]
+    with pytest.raises(RewardError, match="spec_scale must be one of fitted, none, got 'raw'"):
+        STLRewardConfig(spec_scale="raw")
+
+
 def test_group_softmin_matches_paper_formula():
     reward = STLReward(small_set(), STLRewardConfig(group_semantics="softmin:2"), signal_shapes=SHAPES)
     sig = signals(roll=0.1, tau=(0.5, -0.7, 0.2))
@@ -163,34 +202,52 @@ def recorded_rollout():
     from specloco.env.joystick import BarkourJoystick
 
     cfg = override_config(default_config("mg"), {"dr.enabled": False})
-    reward = STLReward(filled(load_spec_set("human-mg")), STLRewardConfig(horizon=5))
+    spec_set = filled(load_spec_set("human-mg"))
+    per_regime = {"walking_trot": 0.1, "trot": 0.3, "bound": 0.5}  # shared specs: a value per regime
+    spec_set = dataclasses.replace(spec_set, specs=tuple(
+        s if s.mode is not None else dataclasses.replace(s, params={
+            n: (r if r.fit == "fixed" else dataclasses.replace(r, value=0.5, values=per_regime))
+            for n, r in s.params.items()})
+        for s in spec_set.specs))
+    reward = STLReward(spec_set, STLRewardConfig(horizon=5))
     env = BarkourJoystick(cfg, reward=reward)
     step = jax.jit(jax.vmap(env.step))
     state = jax.jit(jax.vmap(env.reset))(jax.random.split(jax.random.PRNGKey(0), 2))
+    # env 0 walks (0.4 m/s: walking_trot), env 1 trots (1.2 m/s): two regimes' parameter values
+    state = jax.jit(jax.vmap(env.with_command))(state, jnp.asarray([[0.4, 0.0, 0.0], [1.2, 0.0, 0.0]], jnp.float32))
     rng = np.random.default_rng(0)
-    sigs, metrics, dones = [], [], []
+    sigs, metrics, dones, modes = [], [], [], []
     for _ in range(30):
         state = step(state, jnp.asarray(rng.uniform(-0.3, 0.3, (2, 12)), jnp.float32))
+        modes.append(np.asarray(state.info["gait_mode"]))  # the mode the step was rewarded under
         sigs.append(jax.tree.map(np.asarray, state.info["signals"]))
         metrics.append(jax.tree.map(np.asarray, state.metrics))
         dones.append(np.asarray(state.done))
-    return reward, sigs, metrics, np.stack(dones)
+    return reward, sigs, metrics, np.stack(dones), np.stack(modes, axis=1)
 
 
 def test_env_reset_step_with_stl_reward_is_finite(recorded_rollout):
-    reward, _, metrics, _ = recorded_rollout
+    reward, _, metrics, _, _ = recorded_rollout
     for name in reward.metric_names:
         assert np.isfinite(np.stack([m[name] for m in metrics])).all(), name
 
 
 def test_online_reward_equals_offline_robustness(recorded_rollout):
-    reward, sigs, metrics, dones = recorded_rollout
+    """Online robustness equals offline robustness with each step's parameters those of its mode."""
+    reward, sigs, metrics, dones, modes = recorded_rollout
     assert not dones.any(), "the recorded rollout must stay in one episode"
+    names = list(GAITS)
+    per_step = {}
     for spec, compiled, params in zip(reward.specs, reward.compiled, reward.params):
         traces = {n: np.stack([s[n] for s in sigs], axis=1) for n in compiled.signals}  # [2, T, ...]
-        offline = np.asarray(compiled.robustness(traces, params))
+        assert all(traces[n].ndim == 2 for n in traces), "a scalar-signal spec: [2, T] parameters broadcast"
+        values = {n: np.vectorize(lambda m, n=n: spec.param_values(names[m])[n])(modes) for n in params}  # [2, T]
+        per_step.update({spec.name: values})
+        offline = np.asarray(compiled.robustness(traces, values))
         online = np.stack([m[f"stl/{spec.name}"] for m in metrics], axis=1)
         np.testing.assert_allclose(np.clip(offline, -1e3, 1e3), online, rtol=1e-5, atol=1e-5, err_msg=spec.name)
+    # the parameters did change with the mode: the rollout visits more than one regime's value
+    assert len(np.unique(per_step["vx_tracking"]["eps_vx"])) > 1
 
 
 @pytest.mark.parametrize("name", bundled_spec_sets())

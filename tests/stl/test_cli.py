@@ -88,3 +88,18 @@ def test_console_script_subprocess():
         capture_output=True, text=True, timeout=120,
     )
     assert proc.returncode == 2 and "window [5,2] is empty" in proc.stderr and "Traceback" not in proc.stderr
+
+
+@pytest.mark.parametrize("field, fragment", [
+    ("scale: -1.0", "spec 'track'.scale: must be a finite number > 0, got -1.0"),
+    ("params: {eps: {value: 0.7, values: {walking_trot: 0.1, canter: 0.5}}}",
+     "spec 'track'.params.eps.values: unknown regime(s) ['canter']"),
+])
+def test_check_rejects_bad_scales_and_regimes_exit_2(tmp_path, capsys, field, fragment):
+    path = tmp_path / "bad.yaml"
+    path.write_text("name: bad\nsetting: mg\nspecs:\n  - name: track\n    group: tracking\n"
+                    "    formula: G[0,H](abs(vx - vx_cmd) <= eps)\n"
+                    + ("    params: {eps: 0.2}\n" if not field.startswith("params") else "")
+                    + f"    {field}\n")
+    code, _, err = run(["stl", "check", str(path)], capsys)
+    assert code == 2 and fragment in err and "Traceback" not in err

@@ -64,6 +64,16 @@ def _broken(path: str, value):
         ("specs", [], "'specs' must be a non-empty list"),
         ("horizon", -3, "'horizon' must be a non-negative integer"),
         ("specs.1.params.tau_max", "eighteen", "must be a number or a mapping"),
+        ("specs.0.params.roll_max", {"value": 0.2, "values": {"gallop": 0.1}},
+         "spec 'roll_limit'.params.roll_max.values: unknown regime(s) ['gallop']"),
+        ("specs.0.params.roll_max", {"value": 0.2, "values": {"trot": float("nan")}},
+         "spec 'roll_limit'.params.roll_max.values.trot: must be a finite number"),
+        ("specs.0.params.roll_max", {"values": {"trot": 0.1}}, "per-regime values needs a value too"),
+        ("specs.2.params.d", {"value": 0.2, "values": {"trot": 0.1}},
+         "spec 'trot_pairs'.params.d.values: only shared specs (mode: null)"),
+        ("specs.0.scale", 0.0, "spec 'roll_limit'.scale: must be a finite number > 0, got 0.0"),
+        ("specs.0.scale", {"value": float("inf")}, "spec 'roll_limit'.scale.value: must be a finite number > 0"),
+        ("specs.0.scale", {"value": 1.0, "unit": "rad"}, "spec 'roll_limit'.scale: unknown field(s) ['unit']"),
     ],
 )
 def test_malformed_spec_sets_name_spec_and_field(path, value, fragment):
@@ -84,6 +94,22 @@ def test_validation_against_signals():
     assert "spec 'roll_limit'" in str(info.value) and "did you mean 'roll'" in str(info.value)
     with pytest.raises(UnboundParameterError, match="roll_limit"):
         validate_spec_set(spec_set_from_dict(BASE), SIGNALS, require_values=True)
+
+
+@pytest.mark.parametrize("name", ["human-ga", "human-mg"])
+def test_bundled_human_sets_track_the_command_relative_errors(name):
+    from specloco.catalog import SIGNALS as CATALOGUE
+    from specloco.catalog import VX_REL_FLOOR, VY_REL_FLOOR
+
+    ss = load_spec_set(name)
+    validate_spec_set(ss, CATALOGUE)
+    vx, vy = ss.spec("vx_tracking"), ss.spec("vy_tracking")
+    assert (vx.formula, vy.formula) == ("G[0,H](vx_rel_error <= eps_vx)", "G[0,H](vy_rel_error <= eps_vy)")
+    assert vx.group == vy.group == "tracking" and vx.mode is None and vy.mode is None
+    # the descriptions state the catalogue's floors
+    assert f"max(|vx_cmd|, {VX_REL_FLOOR:g} m/s)" in vx.description
+    assert f"max(|vy_cmd|, {VY_REL_FLOOR:g} m/s)" in vy.description
+    assert "relative to the" in ss.description and f"{VX_REL_FLOOR:g} m/s" in ss.description
 
 
 def test_bad_yaml_reports_the_line(tmp_path):

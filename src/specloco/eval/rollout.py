@@ -64,7 +64,7 @@ from specloco.eval.metrics import (
 from specloco.experts.actors import Actor
 from specloco.stl import compile_spec, load_spec_set, validate_spec_set
 from specloco.stl.errors import UnboundParameterError
-from specloco.vocab import DEFAULT_HORIZON, SETTINGS, regime_of
+from specloco.vocab import DEFAULT_HORIZON, GAITS, SETTINGS, regime_of
 
 PAPER_SPEEDS: tuple[float, ...] = (0.3, 0.5, 0.7, 1.0, 1.3, 1.6, 1.9, 2.0, 2.1)
 """The paper's commanded forward speeds (m/s)."""
@@ -208,13 +208,14 @@ class SpecRobustness:
 
     Attributes:
       name: the spec set's name (or path).
-      specs: (spec name, the gait modes it counts in, compiled formula, parameter values) per active spec.
+      specs: (spec name, the gait modes it counts in, compiled formula, parameter values) per active spec;
+        the values are per commanded regime (``mode -> name -> value``; key None: regime unknown).
       setting: the spec set's setting.
       horizon: the H used.
     """
 
     name: str
-    specs: tuple[tuple[str, tuple[str, ...], Any, dict[str, float]], ...]
+    specs: tuple[tuple[str, tuple[str, ...], Any, dict[str | None, dict[str, float]]], ...]
     setting: str
     horizon: int
 
@@ -234,7 +235,7 @@ class SpecRobustness:
         specs = []
         for sp in ss.active_specs:
             try:
-                params = sp.param_values()
+                params = {m: sp.param_values(m) for m in (None, *GAITS)}
             except UnboundParameterError as err:
                 raise EvalError(f"--spec-set {ref}: {err} (evaluate robustness with a fitted spec set)") from None
             specs.append((sp.name, sp.modes, compile_spec(sp, shapes, horizon=h, semantics="exact"), params))
@@ -250,7 +251,8 @@ class SpecRobustness:
             if self.setting == "mg" and regime not in modes:
                 continue
             sig = {n: np.swapaxes(record.signals[n], 0, 1) for n in compiled.signals}  # [R, T, ...]
-            rho = np.asarray(jax.device_get(compiled.robustness(sig, params)), np.float64)
+            values = params[regime if self.setting == "mg" else None]
+            rho = np.asarray(jax.device_get(compiled.robustness(sig, values)), np.float64)
             out[name] = np.swapaxes(rho, 0, 1)
         return out
 

@@ -10,6 +10,7 @@ Public API::
 Neither needs the env: they read only a dataset folder (:mod:`specloco.data.dataset`).
 """
 
+from specloco.fitting.expert_data import DEFAULT_WARMUP, FitError, spec_robustness
 from specloco.fitting.filtering import (
     RULES,
     FilterConfig,
@@ -19,14 +20,11 @@ from specloco.fitting.filtering import (
     filter_spec_set,
     judge,
     render_report,
-    spec_robustness,
 )
+from specloco.fitting.scales import fit_scales
 from specloco.fitting.thresholds import (
-    DEFAULT_HORIZON,
-    DEFAULT_WARMUP,
     Bound,
     FitConfig,
-    FitError,
     FitResult,
     FitRow,
     eval_expr,
@@ -34,9 +32,10 @@ from specloco.fitting.thresholds import (
     fit_spec_set,
     infer_bounds,
 )
+from specloco.vocab import DEFAULT_HORIZON
 
 __all__ = [
     "DEFAULT_HORIZON", "DEFAULT_WARMUP", "RULES", "Bound", "FilterConfig", "FilterResult", "FitConfig", "FitError",
     "FitResult", "FitRow", "RegimeStats", "SpecStats", "eval_expr", "filter_spec_set", "fit_spec", "fit_spec_set",
-    "infer_bounds", "judge", "render_report", "spec_robustness",
+    "fit_scales", "infer_bounds", "judge", "render_report", "spec_robustness",
 ]

@@ -11,7 +11,7 @@ from specloco._io import default_mode
 from specloco.data.dataset import load_dataset
 from specloco.fitting.filtering import RULES, FilterConfig, filter_spec_set, render_report
 from specloco.fitting.thresholds import FitConfig, FitError, fit_spec_set
-from specloco.stl.specset import load_spec_set, save_spec_set
+from specloco.stl.specset import SHARED_PARAMS, load_spec_set, save_spec_set
 
 
 _H = "robustness horizon H (default: the spec set's, or 10)"
@@ -24,6 +24,9 @@ _FIT = ConfigFlags(FitConfig, {
     "warmup": _WARMUP,
     "skip_unfittable": "leave specs whose regime has no valid expert samples unfitted (the filter then drops "
                        "them, with the reason) instead of failing",
+    "shared_params": Flag("gait-aware sets: per-regime (a shared spec keeps one value per regime and the reward "
+                          "uses the commanded regime's; ours) or loosest (one value, the loosest over the regimes: "
+                          "the paper's code)", choices=list(SHARED_PARAMS)),
 }, error=FitError)
 
 _FILTER = ConfigFlags(FilterConfig, {

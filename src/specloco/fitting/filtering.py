@@ -32,15 +32,13 @@ from typing import Any
 import numpy as np
 
 from specloco.data.dataset import Dataset
-from specloco.fitting.thresholds import (
+from specloco.fitting.expert_data import (
     DEFAULT_WARMUP,
     FitError,
     check_against_data,
     resolve_horizon,
-    spec_regimes,
+    spec_robustness,
 )
-from specloco.stl import compile_spec
-from specloco.stl.errors import UnboundParameterError
 from specloco.stl.specset import Spec, SpecSet
 from specloco.vocab import GAITS
 
@@ -93,7 +91,7 @@ class SpecStats:
         per_regime: regime -> :class:`RegimeStats`.
         kept: the decision.
         reason: one line explaining it.
-        params: the parameter values used.
+        params: the parameter values used: a number, or regime -> value for a per-regime parameter.
         active_modes: for a shared spec of a gait-aware set, the modes whose regime passed (else None).
         flags: warnings about a kept spec (``degenerate``, see the module docstring).
     """
@@ -109,9 +107,10 @@ class SpecStats:
     per_regime: Mapping[str, RegimeStats]
     kept: bool
     reason: str
-    params: Mapping[str, float]
+    params: Mapping[str, float | Mapping[str, float]]
     active_modes: tuple[str, ...] | None = None
     flags: tuple[str, ...] = ()
+    scale: float | None = None
 
 
 @dataclasses.dataclass(frozen=True)
@@ -136,38 +135,6 @@ def _stats(rho: np.ndarray, rule: str) -> RegimeStats:
         q05=float(np.quantile(rho, 0.05)),
         satisfaction=float(np.mean(_satisfied(rho, rule))),
     )
-
-
-def spec_robustness(spec: Spec, dataset: Dataset, horizon: int, warmup: int) -> dict[str, np.ndarray]:
-    """Exact robustness of ``spec`` at its valid times, per judging regime: regime -> [K] float64.
-
-    Raises:
-        FitError: unfitted parameters, no valid samples, or NaN robustness.
-    """
-    where = f"spec {spec.name!r}"
-    try:
-        params = spec.param_values()
-    except UnboundParameterError as exc:  # names the spec and says to run `specloco fit`
-        raise FitError(str(exc)) from None
-    compiled = compile_spec(spec, dataset.signal_shapes(), horizon=horizon, semantics="exact")
-    start = max(int(warmup), compiled.lookback)
-    out: dict[str, np.ndarray] = {}
-    for r in spec_regimes(spec, dataset):
-        data = dataset.regimes[r]
-        rho = np.asarray(compiled.robustness({n: data.signals[n] for n in compiled.signals}, params), np.float64)
-        mask = data.valid(start)
-        values = rho[mask]
-        if not np.all(np.isfinite(values)):
-            bad = np.argwhere(~np.isfinite(rho) & mask)[0]
-            raise FitError(
-                f"{where}: robustness is NaN/inf on {r} data (first at trajectory {bad[0]}, step {bad[1]}); "
-                "does the formula divide by a signal that can be zero?"
-            )
-        if values.size:  # a regime whose trajectories all ended before `start` does not judge
-            out[r] = values
-    if not out:
-        raise FitError(f"{where}: no valid samples (steps >= {start} of alive trajectories in {list(out)})")
-    return out
 
 
 DEGENERATE = "degenerate"
@@ -223,8 +190,12 @@ def judge(spec: Spec, per_regime: Mapping[str, np.ndarray], rule: str, setting: 
         flags += (AT_EXTREME,)
     return SpecStats(
         spec.name, spec.group, spec.mode, tuple(per_regime), total.samples, total.median, total.q05,
-        total.satisfaction, stats, kept, reason, spec.param_values(), active_modes, flags,
+        total.satisfaction, stats, kept, reason, _param_display(spec), active_modes, flags, spec.scale,
     )
+
+
+def _param_display(spec: Spec) -> dict[str, float | dict[str, float]]:
+    return {n: dict(r.values) if r.values else float(r.value) for n, r in spec.params.items()}
 
 
 def _skipped_reason(spec: Spec) -> str:
@@ -307,6 +278,13 @@ def _num(x: float | None) -> str:
     return "—" if x is None else f"{x:.4g}"
 
 
+def _param_text(value: float | Mapping[str, float]) -> str:
+    """``0.2`` or, per regime, ``walking_trot 0.08 / trot 0.22 / bound 0.69``."""
+    if isinstance(value, Mapping):
+        return " / ".join(f"{r} {_num(v)}" for r, v in value.items())
+    return _num(value)
+
+
 def _pct(x: float | None) -> str:
     return "—" if x is None else f"{100 * x:.1f} %"
 
@@ -333,19 +311,22 @@ def render_report(result: FilterResult, dataset: Dataset | None = None) -> str:
         f"{result.horizon}, steps before max({result.warmup}, lookback) and after termination excluded)",
         f"- Kept {len(kept)} of {len(result.stats)} specs"
         + (f"; dropped: {', '.join(f'`{s.name}`' for s in dropped)}" if dropped else "; none dropped"),
+        "- Scale: the unit of the spec's robustness in the reward (the interquartile range of its robustness on "
+        "every regime's expert data; `specloco.fitting.scales`)",
         "",
-        "| Spec | Group | Mode | Parameters | Samples | Median ρ | 5 % quantile ρ | Satisfied | Decision | Reason |",
-        "|---|---|---|---|---:|---:|---:|---:|---|---|",
+        "| Spec | Group | Mode | Parameters | Scale | Samples | Median ρ | 5 % quantile ρ | Satisfied | Decision "
+        "| Reason |",
+        "|---|---|---|---|---:|---:|---:|---:|---:|---|---|",
     ]
     for s in result.stats:
-        params = ", ".join(f"{k}={_num(v)}" for k, v in s.params.items()) or "—"
+        params = ", ".join(f"{k}={_param_text(v)}" for k, v in s.params.items()) or "—"
         decision = "**kept**" if s.kept else "**dropped**"
         if s.flags:
             decision += f" ({', '.join(s.flags)})"
         reason = s.reason.split(": ", 1)[1] if s.reason.startswith(("kept: ", "dropped: ")) else s.reason
         mode = s.mode or ("all" if s.active_modes is None else ", ".join(s.active_modes))
         lines.append(
-            f"| `{s.name}` | {s.group} | {mode} | {params} | {s.samples} | {_num(s.median)} | "
+            f"| `{s.name}` | {s.group} | {mode} | {params} | {_num(s.scale)} | {s.samples} | {_num(s.median)} | "
             f"{_num(s.q05)} | {_pct(s.satisfaction)} | {decision} | {reason} |"
         )
     for flag, text in FLAG_TEXT.items():

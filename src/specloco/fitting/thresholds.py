@@ -20,11 +20,16 @@ For every free parameter ``p`` of a spec (``fit: auto | upper | lower``) the fit
    a floor (pooling the components would let the worst joint exceed a 95 % ceiling far more often
    than 5 % of the steps).
 5. combines regimes for a shared spec. Gait-agnostic sets pool all regimes (the paper). Gait-aware
-   sets take the quantile per regime and keep the *loosest* (the largest ceiling, the smallest
-   floor; the paper's code did this for predicates shared across modes), so that a shared spec is
-   consistent with every regime's expert — pooling instead gave e.g. a support-contact floor of 2
-   that the bound expert, with its flight phases, violates at 87 % of its steps. The per-regime
-   values are kept in the provenance; the filter then decides per regime (``active_modes``).
+   sets take the quantile per regime: with ``shared_params="per-regime"`` (ours, the default) each
+   regime keeps its own value (``values`` in the spec file), and the reward, the filter and
+   evaluation use the commanded regime's — one tracking tolerance for every regime lets a robot
+   that stands satisfy a walking-trot command's tracking spec, because the bound expert's lag sets
+   the tolerance. ``value`` is then the *loosest* (the largest ceiling, the smallest floor), which
+   with ``shared_params="loosest"`` is the only value written: the paper's code did this for
+   predicates shared across modes. Pooling instead gave e.g. a support-contact floor of 2 that the
+   bound expert, with its flight phases, violates at 87 % of its steps. The filter then decides per
+   regime (``active_modes``).
+6. fits each spec's robustness scale (:mod:`specloco.fitting.scales`).
 
 Quantiles are NumPy's default (linear interpolation). Each fitted value carries provenance: data
 hash, quantile level and side, regimes, sample count, bounded expression, horizon, warm-up and date.
@@ -40,20 +45,20 @@ from typing import Any
 import numpy as np
 
 from specloco.data.dataset import Dataset, RegimeData
-from specloco.stl import ast, compile_spec
-from specloco.stl.errors import SpecError, UnknownSignalError
+from specloco.fitting.expert_data import (
+    DEFAULT_WARMUP,
+    FitError,
+    check_against_data,
+    resolve_horizon,
+    spec_regimes,
+    valid_start,
+)
+from specloco.fitting.scales import fit_scales
+from specloco.stl import ast
 from specloco.stl.parse import parse_formula
 from specloco.stl.printer import format_node
-from specloco.stl.specset import ParamRule, Spec, SpecSet, validate_spec_set
-from specloco.vocab import DEFAULT_HORIZON, GAITS
-
-DEFAULT_WARMUP = 50
-"""Control steps dropped at the start of every trajectory (the paper drops the first 50 of 500)."""
-
-
-class FitError(SpecError):
-    """A spec whose parameters cannot be fitted (not monotone, no data, ...); names spec and parameter."""
-
+from specloco.stl.specset import SHARED_PARAMS, ParamRule, Spec, SpecSet
+from specloco.vocab import GAITS
 
 @dataclasses.dataclass(frozen=True)
 class FitConfig:
@@ -68,6 +73,8 @@ class FitConfig:
             instead of failing when its regime is missing from the data or has no valid samples;
             the filter then drops that spec, naming the reason.
         data_label: how the fitted set names the dataset (e.g. its path relative to it); default its path.
+        shared_params: ``per-regime`` (a shared spec of a gait-aware set keeps one value per regime)
+            or ``loosest`` (only the loosest of them, the paper's code); module docstring, step 5.
     """
 
     upper_q: float = 0.95
@@ -76,8 +83,11 @@ class FitConfig:
     warmup: int = DEFAULT_WARMUP
     skip_unfittable: bool = False
     data_label: str | None = None
+    shared_params: str = SHARED_PARAMS[0]
 
     def __post_init__(self):
+        if self.shared_params not in SHARED_PARAMS:
+            raise FitError(f"shared-params must be one of {', '.join(SHARED_PARAMS)}, got {self.shared_params!r}")
         for name in ("upper_q", "lower_q"):
             q = getattr(self, name)
             if isinstance(q, bool) or not isinstance(q, (int, float)) or not 0.0 <= q <= 1.0:
@@ -384,42 +394,6 @@ def eval_expr(
 # Fitting a spec set.
 
 
-def spec_regimes(spec: Spec, dataset: Dataset) -> tuple[str, ...]:
-    """The regimes whose data judge ``spec``: its mode, or every regime in the data."""
-    if spec.mode is not None:
-        if spec.mode not in dataset.regimes:
-            have = ", ".join(dataset.regimes) or "none"
-            raise FitError(
-                f"spec {spec.name!r} is for regime {spec.mode!r}, but the dataset {dataset.path} has no "
-                f"{spec.mode} trajectories (it has: {have}); collect them with --regime {spec.mode}"
-            )
-        return (spec.mode,)
-    return tuple(dataset.regimes)
-
-
-def check_against_data(spec_set: SpecSet, dataset: Dataset) -> None:
-    """Every signal a spec uses is in the dataset (else a clear error naming spec and signal)."""
-    try:
-        validate_spec_set(spec_set, dataset.signal_info)
-    except UnknownSignalError as exc:
-        raise FitError(f"{exc} — the dataset {dataset.path} has no such signal") from None
-
-
-def resolve_horizon(spec_set: SpecSet, horizon: int | None) -> int:
-    if horizon is not None:
-        return int(horizon)
-    return int(spec_set.horizon) if spec_set.horizon is not None else DEFAULT_HORIZON
-
-
-def _lookback(spec: Spec, horizon: int, shapes) -> int:
-    return compile_spec(spec, shapes, horizon=horizon).lookback
-
-
-def valid_start(spec: Spec, horizon: int, warmup: int, shapes) -> int:
-    """First step at which a spec's value counts: ``max(warmup, lookback)``."""
-    return max(int(warmup), _lookback(spec, horizon, shapes))
-
-
 def _no_samples_reason(spec: Spec, dataset: Dataset, regimes: Sequence[str], start: int) -> str:
     """Why the spec's regimes hold no valid sample (empty string if they hold some)."""
     parts = []
@@ -532,15 +506,22 @@ def fit_spec(
             "from_step": start,
             "date": _today(),
         }
+        values = None
         if setting == "mg" and spec.mode is None and len(used) > 1:
             by_regime = {r: float(np.quantile(v, q)) for r, v in per_regime.items()}
             value = max(by_regime.values()) if side == "upper" else min(by_regime.values())
             provenance["per_regime"] = by_regime
-            provenance["combine"] = "loosest of the per-regime quantiles"
+            provenance["samples_per_regime"] = {r: int(v.size) for r, v in per_regime.items()}
+            if config.shared_params == "per-regime":
+                values = by_regime
+                provenance["combine"] = "per regime (value: the loosest of them)"
+            else:
+                provenance["combine"] = "loosest of the per-regime quantiles"
         else:
             value = float(np.quantile(pooled, q))
         provenance["at_data_extreme"] = bool(value == (pooled.max() if side == "upper" else pooled.min()))
-        params[p] = ParamRule(value=value, fit=rule.fit, quantile=rule.quantile, provenance=provenance)
+        params[p] = ParamRule(value=value, fit=rule.fit, quantile=rule.quantile, provenance=provenance,
+                              values=values)
         rows.append(FitRow(spec.name, p, side, float(q), value, int(pooled.size), tuple(used), ", ".join(exprs)))
     return dataclasses.replace(spec, params=params), rows, warnings
 
@@ -549,8 +530,9 @@ def fit_spec_set(spec_set: SpecSet, dataset: Dataset, config: FitConfig = FitCon
     """Fit every free parameter of every spec (active or dropped) to ``dataset``.
 
     Returns:
-        :class:`FitResult` with the fitted spec set (its ``horizon`` set to the one used, and
-        ``metadata.fit`` describing the run), one row per fitted value, and warnings.
+        :class:`FitResult` with the fitted spec set (its ``horizon`` set to the one used, each spec's
+        robustness ``scale``, and ``metadata.fit`` describing the run), one row per fitted value, and
+        warnings.
 
     Raises:
         FitError: naming the spec and parameter (non-monotone use, signal missing from the data,
@@ -578,7 +560,9 @@ def fit_spec_set(spec_set: SpecSet, dataset: Dataset, config: FitConfig = FitCon
         "lower_q": config.lower_q,
         "horizon": horizon,
         "warmup": config.warmup,
+        "shared_params": config.shared_params,
         "date": _today(),
     }
     fitted_set = dataclasses.replace(spec_set, specs=tuple(specs), horizon=horizon, metadata=metadata)
+    fitted_set = fit_scales(fitted_set, dataset, horizon, config.warmup)
     return FitResult(fitted_set, tuple(rows), tuple(warnings))

@@ -4,7 +4,7 @@ Per step, every retained (``status: active``) spec is evaluated online by the ST
 trailing window (ring buffers in the env state, re-initialised at each episode start). Per group
 g ∈ {safety, tracking, pattern}::
 
-    ρ_g = smin_β(ρ_spec for the group's active specs)         (soft-min; exact available)
+    ρ_g = smin_β(ρ_spec / s_spec for the group's active specs)  (soft-min; exact available)
     r   = clip(step_scale · Σ_g w_g · tanh(ρ_g / α_g)  −  termination_penalty · done,  reward_clip)
 
 The defaults (:class:`STLRewardConfig`) come from the paper where its text says, from the paper's
@@ -23,8 +23,17 @@ modes (:attr:`specloco.stl.specset.Spec.modes`: its own mode, or for a shared sp
 contributes 0. Non-finite robustness never leaks into the reward: ``+inf`` (an empty past window
 at an episode's start) counts as satisfied (tanh → 1), ``-inf`` and NaN as violated (tanh → −1).
 
-Metrics: ``stl/<spec>`` (robustness, clipped to ±1e3 for logging) and ``stl_group/<g>``
-(the weighted tanh term).
+``s_spec`` is the spec's fitted robustness scale (``scale`` in the spec file,
+:mod:`specloco.fitting.scales`; 1 where the file has none, or everywhere with ``spec_scale: none``),
+so that margins in N·m, rad and shares compare inside the soft-min.
+
+A parameter with per-regime values (a shared spec of a gait-aware set, ``values`` in the spec file)
+takes the value of the commanded gait mode at each step: the parameters are a [S, modes + 1] table
+gathered by the mode index inside the one compiled program (the last column, the parameter's
+``value``, serves a step with no mode).
+
+Metrics: ``stl/<spec>`` (robustness in the signals' units, unscaled, clipped to ±1e3 for logging)
+and ``stl_group/<g>`` (the weighted tanh term).
 """
 
 from __future__ import annotations
@@ -42,6 +51,7 @@ from specloco.stl import Semantics, SpecSet, compile_spec, normalize_setting, va
 from specloco.vocab import DEFAULT_HORIZON, GAITS, GROUPS
 
 _LOG_CLIP = 1e3
+SPEC_SCALES = ("fitted", "none")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -60,6 +70,8 @@ class STLRewardConfig:
         termination_penalty: subtracted (unscaled) on a terminating step (the paper's code: 1.6).
         reward_clip: (low, high) bounds of the per-step reward (the paper's code: −100, 1000).
         max_window: reject specs that need more history than this many steps.
+        spec_scale: ``fitted`` (divide each spec's robustness by its fitted scale; ours) or ``none``
+            (raw units, as the paper's code).
     """
 
     horizon: int | None = None
@@ -71,8 +83,11 @@ class STLRewardConfig:
     termination_penalty: float = 1.6
     reward_clip: tuple[float, float] = (-100.0, 1000.0)
     max_window: int = 256
+    spec_scale: str = SPEC_SCALES[0]
 
     def __post_init__(self):
+        if self.spec_scale not in SPEC_SCALES:
+            raise RewardError(f"STL reward spec_scale must be one of {', '.join(SPEC_SCALES)}, got {self.spec_scale!r}")
         object.__setattr__(self, "weights", {**{g: 1.0 for g in GROUPS}, **dict(self.weights)})
         object.__setattr__(self, "alphas", {**{g: 1.0 for g in GROUPS}, **dict(self.alphas)})
         object.__setattr__(self, "reward_clip", tuple(float(x) for x in self.reward_clip))
@@ -130,7 +145,13 @@ class STLReward:
             compile_spec(s, signal_shapes, horizon=horizon, semantics=config.spec_semantics, max_window=config.max_window)
             for s in specs
         )
-        self.params = tuple({n: jnp.float32(v) for n, v in s.param_values().items()} for s in specs)
+        # name -> [modes + 1]: the value per commanded mode, then the value for a step with no mode
+        self.params = tuple(
+            {n: jnp.asarray([s.param_values(m)[n] for m in GAITS] + [v], jnp.float32)
+             for n, v in s.param_values().items()}
+            for s in specs
+        )
+        self.scales = tuple(s.robustness_scale if config.spec_scale == "fitted" else 1.0 for s in specs)
         self.group_semantics = Semantics.parse(config.group_semantics)
         self.groups = tuple(g for g in GROUPS if any(s.group == g for s in specs))
         # [S, len(GAITS)]: spec i counts while the commanded mode is m
@@ -143,19 +164,20 @@ class STLReward:
 
     def __call__(self, state: tuple, signals: dict[str, Any], info: dict[str, Any]):
         cfg = self.config
+        mode = jnp.asarray(info.get("gait_mode", -1), jnp.int32)
+        column = jnp.where(mode < 0, len(GAITS), jnp.clip(mode, 0, len(GAITS) - 1))
         new_state, rho = [], []
         for c, st, p in zip(self.compiled, state, self.params):
-            st, r = c.update(st, signals, p)
+            st, r = c.update(st, signals, {n: v[column] for n, v in p.items()})
             new_state.append(st)
             rho.append(jnp.where(jnp.isnan(r), -jnp.inf, r))
-        mode = jnp.asarray(info.get("gait_mode", -1), jnp.int32)
         # gait-agnostic envs pass no mode (-1): every spec counts
         counts = jnp.where(mode < 0, True, self.mode_mask[:, jnp.clip(mode, 0, len(GAITS) - 1)])
         metrics = {f"stl/{s.name}": jnp.clip(r, -_LOG_CLIP, _LOG_CLIP) for s, r in zip(self.specs, rho)}
         reward = jnp.zeros((), jnp.float32)
         for g in self.groups:
             idx = [i for i, s in enumerate(self.specs) if s.group == g]
-            values = jnp.stack([rho[i] for i in idx])
+            values = jnp.stack([rho[i] / self.scales[i] for i in idx])
             valid = counts[jnp.asarray(idx)]
             rho_g = self.group_semantics.min(values, valid)
             term = cfg.weights.get(g, 1.0) * jnp.tanh(rho_g / cfg.alphas.get(g, 1.0))
@@ -167,6 +189,18 @@ class STLReward:
             reward = reward - cfg.termination_penalty * jnp.asarray(info.get("done", 0.0), jnp.float32)
         reward = jnp.clip(reward, *cfg.reward_clip).astype(jnp.float32)
         return tuple(new_state), reward, metrics
+
+    def describe(self) -> list[dict[str, Any]]:
+        """Per active spec what the reward uses: group, modes it counts in, robustness scale, and each
+        parameter's value (regime -> value for a per-regime parameter). For ``config.yaml``,
+        ``--dry-run`` and the report."""
+        out = []
+        for s, scale in zip(self.specs, self.scales):
+            params = {n: ({m: float(r.value_for(m)) for m in GAITS} if r.values else float(r.value))
+                      for n, r in s.params.items()}
+            out.append({"spec": s.name, "group": s.group, "modes": list(s.modes), "scale": float(scale),
+                        "params": params})
+        return out
 
     def step_bounds(self) -> tuple[float, float]:
         """(worst, best) per-step reward of a step that does not terminate."""

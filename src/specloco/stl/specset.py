@@ -18,12 +18,27 @@ Schema (YAML, format version 1)::
         params:
           roll_max: {fit: auto, quantile: 0.95}   # to be fitted from expert data
           tau_max: {value: 18.0, fit: fixed}      # fixed value
+          eps_vx:                                 # a shared spec of an mg set, fitted per regime:
+            value: 0.69                           #   the loosest of the per-regime values
+            values: {walking_trot: 0.28, trot: 0.22, bound: 0.69}
+        scale: {value: 0.21, provenance: {...}}   # robustness unit (written by the fitter); optional
         status: active           # active | dropped (set by the expert-consistency filter)
         filter: {}               # filter statistics and the reason of the decision
 
 A parameter rule has ``value`` (float or null), ``fit`` (auto | upper | lower | fixed), an
 optional ``quantile`` and ``provenance`` (a mapping written by the fitter). Window symbols other than
 ``H`` must be declared as fixed integer parameters.
+
+``values`` (shared specs of gait-aware sets only) holds one value per regime: wherever the reward,
+the filter or evaluation knows the commanded regime it uses that regime's value, and ``value``
+where it does not (or for a regime missing from ``values``). A file without ``values`` uses
+``value`` everywhere, which is the paper's code's rule for shared predicates (the loosest over the
+regimes; ``specloco fit --shared-params loosest`` writes such files).
+
+``scale`` (> 0) is the unit of the spec's robustness in the reward: the reward divides the spec's
+robustness by it before the groups' soft-min, so that margins in N·m, rad, m and shares compare
+(:mod:`specloco.fitting.scales` says how it is fitted). Absent means 1 (robustness in the signal's
+own units, as before scales existed).
 
 ``active_modes`` exists only for shared specs (``mode: null``) of gait-aware sets: the filter judges
 such a spec on each regime's expert data separately and lists the modes where it is consistent; the
@@ -65,17 +80,40 @@ def normalize_setting(value: str) -> str:
         raise SpecSetError(str(err)) from None
 
 
+SHARED_PARAMS = ("per-regime", "loosest")
+"""How a gait-aware set's shared spec is fitted: one value per regime (``values``; ours, the default),
+or the loosest of the per-regime quantiles only (the paper's code)."""
+
+
 @dataclasses.dataclass(frozen=True)
 class ParamRule:
-    """How a parameter gets its value."""
+    """How a parameter gets its value.
+
+    Attributes:
+        value: the value (None until fitted); for a per-regime parameter the loosest of ``values``.
+        fit: ``auto`` | ``upper`` | ``lower`` | ``fixed``.
+        quantile: the quantile level, None for the fitter's default.
+        provenance: written by the fitter.
+        values: regime -> value, for a shared spec of a gait-aware set fitted per regime; None otherwise.
+    """
 
     value: float | None = None
     fit: str = "auto"
     quantile: float | None = None
     provenance: Mapping[str, Any] = dataclasses.field(default_factory=dict)
+    values: Mapping[str, float] | None = None
+
+    def value_for(self, mode: str | None) -> float | None:
+        """The value used while the commanded regime is ``mode`` (None: regime unknown)."""
+        if mode is not None and self.values and mode in self.values:
+            return float(self.values[mode])
+        return self.value
 
     def to_dict(self) -> dict:
-        out: dict[str, Any] = {"value": self.value, "fit": self.fit}
+        out: dict[str, Any] = {"value": self.value}
+        if self.values:
+            out["values"] = {m: float(self.values[m]) for m in MODES if m in self.values}
+        out["fit"] = self.fit
         if self.quantile is not None:
             out["quantile"] = self.quantile
         if self.provenance:
@@ -96,6 +134,8 @@ class Spec:
     status: str = "active"
     filter: Mapping[str, Any] = dataclasses.field(default_factory=dict)
     active_modes: tuple[str, ...] | None = None
+    scale: float | None = None
+    scale_provenance: Mapping[str, Any] = dataclasses.field(default_factory=dict)
 
     @property
     def ast(self) -> ast.Formula:
@@ -112,12 +152,23 @@ class Spec:
             return (self.mode,)
         return self.active_modes if self.active_modes is not None else MODES
 
-    def param_values(self) -> dict[str, float]:
-        """Values of all parameters; raises UnboundParameterError naming the spec if any is unfitted."""
+    @property
+    def robustness_scale(self) -> float:
+        """The unit of the spec's robustness in the reward (1 where the file gives none)."""
+        return 1.0 if self.scale is None else float(self.scale)
+
+    def param_values(self, mode: str | None = None) -> dict[str, float]:
+        """Values of all parameters while the commanded regime is ``mode`` (None: unknown, so each
+        parameter's ``value``); raises UnboundParameterError naming the spec if any is unfitted."""
         missing = [n for n, r in self.params.items() if r.value is None]
         if missing:
             raise UnboundParameterError(missing, where=f"spec {self.name!r} (not fitted yet; run `specloco fit`)")
-        return {n: float(r.value) for n, r in self.params.items()}
+        return {n: float(r.value_for(mode)) for n, r in self.params.items()}
+
+    @property
+    def per_regime(self) -> bool:
+        """Whether some parameter has a value per regime."""
+        return any(r.values for r in self.params.values())
 
     def to_dict(self) -> dict:
         out: dict[str, Any] = {"name": self.name, "group": self.group, "mode": self.mode}
@@ -127,6 +178,9 @@ class Spec:
         if self.description:
             out["description"] = self.description
         out["params"] = {n: r.to_dict() for n, r in self.params.items()}
+        if self.scale is not None:
+            out["scale"] = {"value": float(self.scale), **({"provenance": _plain(self.scale_provenance)}
+                                                          if self.scale_provenance else {})}
         out["status"] = self.status
         if self.filter:
             out["filter"] = _plain(self.filter)
@@ -193,14 +247,22 @@ def _param_rule(raw: Any, where: str) -> ParamRule:
         return ParamRule(value=float(raw), fit="fixed")
     if not isinstance(raw, Mapping):
         raise _err(where, f"must be a number or a mapping with value/fit/quantile, got {raw!r}")
-    unknown = set(raw) - {"value", "fit", "quantile", "provenance"}
+    unknown = set(raw) - {"value", "values", "fit", "quantile", "provenance"}
     if unknown:
-        raise _err(where, f"unknown field(s) {sorted(unknown)}; allowed: value, fit, quantile, provenance")
+        raise _err(where, f"unknown field(s) {sorted(unknown)}; allowed: value, values, fit, quantile, provenance")
     value = raw.get("value")
     if value is not None:
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-            raise _err(f"{where}.value", f"must be a finite number or null, got {value!r}")
-        value = float(value)
+        value = _finite(value, f"{where}.value", "a finite number or null")
+    values = raw.get("values")
+    if values is not None:
+        if not isinstance(values, Mapping) or not values:
+            raise _err(f"{where}.values", f"must be a mapping of regime to value, got {values!r}")
+        bad = [str(m) for m in values if m not in MODES]
+        if bad:
+            raise _err(f"{where}.values", f"unknown regime(s) {bad}; regimes are {', '.join(MODES)}")
+        values = {m: _finite(values[m], f"{where}.values.{m}", "a finite number") for m in MODES if m in values}
+        if value is None:
+            raise _err(f"{where}.value", "a parameter with per-regime values needs a value too (the loosest of them)")
     fit = str(raw.get("fit", "fixed" if value is not None and "fit" not in raw else "auto"))
     if fit not in FIT_RULES:
         raise _err(f"{where}.fit", f"{fit!r} is not one of {', '.join(FIT_RULES)}")
@@ -214,7 +276,33 @@ def _param_rule(raw: Any, where: str) -> ParamRule:
     provenance = raw.get("provenance") or {}
     if not isinstance(provenance, Mapping):
         raise _err(f"{where}.provenance", "must be a mapping")
-    return ParamRule(value, fit, quantile, dict(provenance))
+    return ParamRule(value, fit, quantile, dict(provenance), values)
+
+
+def _finite(value: Any, where: str, what: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise _err(where, f"must be {what}, got {value!r}")
+    return float(value)
+
+
+def _scale(raw: Any, where: str) -> tuple[float | None, dict]:
+    """(scale, provenance) from a spec's ``scale`` field: a number or ``{value, provenance}``."""
+    if raw is None:
+        return None, {}
+    if isinstance(raw, Mapping):
+        unknown = set(raw) - {"value", "provenance"}
+        if unknown:
+            raise _err(where, f"unknown field(s) {sorted(unknown)}; allowed: value, provenance")
+        provenance = raw.get("provenance") or {}
+        if not isinstance(provenance, Mapping):
+            raise _err(f"{where}.provenance", "must be a mapping")
+        value, where = raw.get("value"), f"{where}.value"
+    else:
+        value, provenance = raw, {}
+    value = _finite(value, where, "a finite number > 0")
+    if value <= 0:
+        raise _err(where, f"must be a finite number > 0, got {value!r}")
+    return value, dict(provenance)
 
 
 def spec_from_dict(raw: Any, setting: str, where: str) -> Spec:
@@ -224,8 +312,8 @@ def spec_from_dict(raw: Any, setting: str, where: str) -> Spec:
     if not isinstance(name, str) or not _NAME.match(name):
         raise _err(f"{where}.name", f"{name!r} is not a valid spec name (letters, digits, underscores)")
     where = f"spec {name!r}"
-    unknown = set(raw) - {"name", "group", "mode", "active_modes", "formula", "description", "params", "status",
-                          "filter"}
+    unknown = set(raw) - {"name", "group", "mode", "active_modes", "formula", "description", "params", "scale",
+                          "status", "filter"}
     if unknown:
         raise _err(where, f"unknown field(s) {sorted(unknown)}")
     group = raw.get("group")
@@ -257,6 +345,11 @@ def spec_from_dict(raw: Any, setting: str, where: str) -> Spec:
     if not isinstance(params_raw, Mapping):
         raise _err(f"{where}.params", "must be a mapping of parameter name to rule")
     params = {str(k): _param_rule(v, f"{where}.params.{k}") for k, v in params_raw.items()}
+    for k, rule in params.items():
+        if rule.values is not None and (setting == "ga" or mode is not None):
+            raise _err(f"{where}.params.{k}.values",
+                       "only shared specs (mode: null) of a gait-aware (mg) set have per-regime values")
+    scale, scale_provenance = _scale(raw.get("scale"), f"{where}.scale")
     for sym in ast.window_symbols(parsed) - {"H"}:
         rule = params.get(sym)
         if rule is None or rule.value is None or not float(rule.value).is_integer():
@@ -268,7 +361,7 @@ def spec_from_dict(raw: Any, setting: str, where: str) -> Spec:
     if not isinstance(filt, Mapping):
         raise _err(f"{where}.filter", "must be a mapping")
     return Spec(name, group, formula, mode, params, str(raw.get("description") or ""), status, dict(filt),
-                active_modes)
+                active_modes, scale, scale_provenance)
 
 
 def spec_set_from_dict(raw: Any, source: str = "spec set") -> SpecSet:

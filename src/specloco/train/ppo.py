@@ -101,9 +101,15 @@ def reward_record(cfg: TrainConfig, reward=None) -> dict[str, Any]:
 
     if reward is None:
         config = reward_config(cfg.reward, cfg.reward_overrides, horizon=cfg.horizon)
+        if cfg.reward.startswith("stl:"):
+            reward = build_reward(cfg)
     else:
         config = getattr(reward, "config", None)
-    return {"ref": cfg.reward, "config": config_dict(config) if dataclasses.is_dataclass(config) else None}
+    record = {"ref": cfg.reward, "config": config_dict(config) if dataclasses.is_dataclass(config) else None}
+    if hasattr(reward, "describe"):  # an STL reward: the horizon, scales and per-regime values it uses
+        record["horizon"] = reward.horizon
+        record["specs"] = reward.describe()
+    return record
 
 
 def window_warning(reward, window: int) -> str | None:
@@ -640,7 +646,6 @@ def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Ca
                                                                    progress=False, _scratch=True))
     if (run_dir / CONFIG_FILE).exists() or (run_dir / RUN_FILE).exists():
         raise RunDirError(f"{run_dir} already holds a run; continue it with --resume {run_dir} or choose another --out")
-    given = reward
     if reward is None and env_factory is None:
         reward = build_reward(cfg)  # typed errors for a broken reference, before creating anything
     warning = survival_warning(cfg, reward)
@@ -662,7 +667,7 @@ def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Ca
     mismatch = window_warning(reward, bundle.env.config.window) if env_factory is None else None
     if mismatch:
         print(f"warning: {mismatch}", file=sys.stderr)
-    reward_info = {**reward_record(cfg, given), "name": bundle.reward_name, "metrics": list(bundle.metric_names)}
+    reward_info = {**reward_record(cfg, reward), "name": bundle.reward_name, "metrics": list(bundle.metric_names)}
     _write_config(run_dir, cfg, bundle.env_config, reward_info)
     compat.install()
     state = {"format": "specloco-run", "version": 1, "status": "running", "steps": 0, "num_timesteps": cfg.num_timesteps,
