@@ -20,9 +20,12 @@ Conventions (used in every description below):
   window is a right-aligned shift buffer kept in the env state and cleared at each episode start.
 
 Signals added beyond the contract list (used by the heuristic reward, also available to formulas):
-``vz``, ``wx``, ``wy``, ``joint_pos_offset``, ``foot_height``, ``foot_speed``; and, for the quantities
+``vz``, ``wx``, ``wy``, ``joint_pos_offset``, ``foot_height``, ``foot_speed``; for the quantities
 language models name most often beyond it, the per-foot normal contact forces ``foot_force_fl`` …
-``foot_force_hr`` and ``orientation_error`` (the yaw-rate error they ask for is ``wz_error``).
+``foot_force_hr`` and ``orientation_error`` (the yaw-rate error they ask for is ``wz_error``); and the
+command-relative tracking errors ``vx_rel_error``, ``vy_rel_error``, ``wz_rel_error`` (the absolute error
+divided by ``max(|command|, floor)``, floors :data:`VX_REL_FLOOR`, :data:`VY_REL_FLOOR`,
+:data:`WZ_REL_FLOOR`), so that one threshold can serve slow and fast commands.
 """
 
 from __future__ import annotations
@@ -36,6 +39,27 @@ from specloco.errors import SpeclocoError
 
 CONTACT_THRESHOLD: float = 1e-3
 """A foot is in contact when its sphere bottom is below this height (m)."""
+
+# The floors of the command-relative tracking errors: below them the error is divided by the floor, not by
+# the command, so a zero or tiny command does not blow the ratio up.
+VX_REL_FLOOR: float = 0.10
+"""Floor (m/s) of ``vx_rel_error``'s divisor ``max(|vx_cmd|, VX_REL_FLOOR)``: the paper's code's value
+(its tracking error was ``|vx* - vx| / max(|vx*|, 0.10)``)."""
+
+VY_REL_FLOOR: float = 0.10
+"""Floor (m/s) of ``vy_rel_error``'s divisor ``max(|vy_cmd|, VY_REL_FLOOR)``.
+
+Lateral commands are U(-0.2, 0.2) m/s in training and 0 in evaluation, and the experts are recorded at
+vy_cmd = 0, so there the floor alone sets the value (|vy| / floor) and a threshold fitted on expert data
+is the expert's zero-command sway divided by the floor. With the floor at half the largest training
+command, the relative form widens that sway bound by at most a factor 2 at the largest lateral
+commands; a floor scaled like the forward one to the lateral range (0.10 · 0.2 / 1.9 ≈ 0.01 m/s) would
+widen it twentyfold. 0.10 m/s is also the forward floor, so a slow command is slow on both axes."""
+
+WZ_REL_FLOOR: float = 0.10
+"""Floor (rad/s) of ``wz_rel_error``'s divisor ``max(|wz_cmd|, WZ_REL_FLOOR)``: half the largest yaw-rate
+command of training (U(-0.2, 0.2) rad/s, 0 in evaluation, experts recorded at 0), for the reasons given
+for :data:`VY_REL_FLOOR`."""
 
 Kind = Literal["step", "window"]
 """A signal's kind: "step" (a value of the current control step) or "window" (a statistic over the last W steps)."""
@@ -90,6 +114,22 @@ _INFOS: tuple[SignalInfo, ...] = (
      "Yaw-rate tracking error |wz_cmd - wz| (absolute)."),
     SignalInfo("vel_error_norm", "m/s", (), "step",
      "Planar velocity tracking error: sqrt((vx_cmd - vx)^2 + (vy_cmd - vy)^2), body frame."),
+    # command-relative tracking errors (beyond the contract list)
+    SignalInfo("vx_rel_error", "1", (), "step",
+     f"Forward-velocity tracking error relative to the command (normalised, command-relative; unitless): "
+     f"|vx_cmd - vx| / max(|vx_cmd|, {VX_REL_FLOOR:g} m/s), body frame. 0.2 means an error of 20 % of the "
+     f"command at any speed; for commands below the {VX_REL_FLOOR:g} m/s floor (and a zero command) the "
+     f"error is divided by the floor instead."),
+    SignalInfo("vy_rel_error", "1", (), "step",
+     f"Lateral-velocity tracking error relative to the command (normalised, command-relative; unitless): "
+     f"|vy_cmd - vy| / max(|vy_cmd|, {VY_REL_FLOOR:g} m/s), body frame. Lateral commands are small (at most "
+     f"0.2 m/s in training, 0 in evaluation), so the {VY_REL_FLOOR:g} m/s floor, half the largest one, often "
+     f"decides the value: at a zero command it is |vy| / {VY_REL_FLOOR:g}."),
+    SignalInfo("wz_rel_error", "1", (), "step",
+     f"Yaw-rate tracking error relative to the command (normalised, command-relative; unitless): "
+     f"|wz_cmd - wz| / max(|wz_cmd|, {WZ_REL_FLOOR:g} rad/s). Yaw-rate commands are small (at most 0.2 rad/s "
+     f"in training, 0 in evaluation), so the {WZ_REL_FLOOR:g} rad/s floor, half the largest one, often "
+     f"decides the value: at a zero command it is |wz| / {WZ_REL_FLOOR:g}."),
     SignalInfo("roll", "rad", (), "step",
      "Torso roll angle (signed; positive = left side up), ZYX Euler angle from the torso orientation."),
     SignalInfo("pitch", "rad", (), "step",
@@ -188,8 +228,9 @@ SIGNALS: Mapping[str, SignalInfo] = _build()
 
 
 NONNEGATIVE: frozenset[str] = frozenset(
-    ("vx_error", "vy_error", "wz_error", "vel_error_norm", "tilt", "orientation_error", "max_abs_torque", "power",
-     "contact_count", "foot_slip", "swing_clearance", "action_rate", "foot_speed")
+    ("vx_error", "vy_error", "wz_error", "vel_error_norm", "vx_rel_error", "vy_rel_error", "wz_rel_error", "tilt",
+     "orientation_error", "max_abs_torque", "power", "contact_count", "foot_slip", "swing_clearance", "action_rate",
+     "foot_speed")
     + tuple(f"contact_{f}" for f, _ in _FOOT_LABELS) + tuple(f"foot_force_{f}" for f, _ in _FOOT_LABELS)
     + tuple(n for n, info in SIGNALS.items() if info.kind == "window")  # shares and phases in [0, 1]
 )

@@ -113,6 +113,59 @@ def test_velocity_and_command_signals(compute):
     assert float(out["vel_error_norm"]) == pytest.approx(np.sqrt(0.5**2 + 0.3**2))  # 0.5831
 
 
+# (vx, vy, wz) and command (vx_cmd, vy_cmd, wz_cmd) -> (vx_rel_error, vy_rel_error, wz_rel_error), all floors 0.10
+REL_CASES = [
+    # zero command: every divisor is the floor 0.10
+    ((0.03, -0.04, 0.02), (0.0, 0.0, 0.0), (0.3, 0.4, 0.2)),  # 0.03/0.1, 0.04/0.1, 0.02/0.1
+    ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)),  # standing still at a zero command: 0, not 0/0
+    # |command| 0.05 < floor: still divided by 0.10
+    ((0.0, 0.1, 0.05), (0.05, 0.05, -0.05), (0.5, 0.5, 1.0)),  # 0.05/0.1, 0.05/0.1, |-0.05-0.05|/0.1
+    ((0.02, -0.1, -0.05), (-0.05, -0.05, 0.05), (0.7, 0.5, 1.0)),  # |-0.05-0.02|/0.1, 0.05/0.1, 0.1/0.1
+    # |command| == floor: both readings agree
+    ((0.0, 0.0, 0.0), (0.1, -0.1, 0.1), (1.0, 1.0, 1.0)),  # 0.1/0.1 on each axis
+    # |command| above the floor: divided by the command
+    ((0.4, -0.15, 0.1), (0.5, -0.2, 0.2), (0.2, 0.25, 0.5)),  # 0.1/0.5, 0.05/0.2, 0.1/0.2
+    ((-0.7, 0.25, -0.5), (-1.0, 0.5, -1.0), (0.3, 0.5, 0.5)),  # 0.3/1.0, 0.25/0.5, 0.5/1.0
+    ((1.8, 0.0, 0.0), (1.5, 0.0, 0.0), (0.2, 0.0, 0.0)),  # 0.3/1.5: the same 0.3 m/s error as above, a smaller share
+]
+
+
+def test_relative_error_floors_are_the_catalogued_constants():
+    # the hand-computed REL_CASES assume these floors
+    assert (catalog.VX_REL_FLOOR, catalog.VY_REL_FLOOR, catalog.WZ_REL_FLOOR) == (0.10, 0.10, 0.10)
+    for name, floor, unit in (("vx_rel_error", catalog.VX_REL_FLOOR, "m/s"), ("vy_rel_error", catalog.VY_REL_FLOOR, "m/s"),
+                              ("wz_rel_error", catalog.WZ_REL_FLOOR, "rad/s")):
+        info = catalog.SIGNALS[name]
+        assert info.unit == "1" and info.shape == () and info.kind == "step" and name in catalog.NONNEGATIVE
+        assert "relative to the command" in info.description and "normalised" in info.description
+        assert "command-relative" in info.description and f"{floor:g} {unit}" in info.description
+
+
+@pytest.mark.parametrize(("vel", "cmd", "want"), REL_CASES)
+def test_command_relative_tracking_errors(compute, vel, cmd, want):
+    out = compute(make_inputs(lin_vel_body=[vel[0], vel[1], 0.0], ang_vel_body=[0.0, 0.0, vel[2]], command=list(cmd)))
+    got = [float(out[k]) for k in ("vx_rel_error", "vy_rel_error", "wz_rel_error")]
+    assert got == pytest.approx(want, abs=1e-6)
+    # the absolute errors are the numerators
+    absolute = [float(out[k]) for k in ("vx_error", "vy_error", "wz_error")]
+    assert absolute == pytest.approx([abs(c - v) for c, v in zip(cmd, vel)], abs=1e-6)
+
+
+def test_relative_error_written_as_an_expression_is_the_signal(compute):
+    """The form an LLM writes, ``|vx - vx_cmd| / max(|vx_cmd|, 0.1)``, evaluated by the STL engine on the
+    computed signals, is the signal ``vx_rel_error`` (same floor)."""
+    from specloco import stl
+
+    names = ("vx", "vx_cmd", "vx_error", "vx_rel_error")
+    rows = [compute(make_inputs(lin_vel_body=[v[0], 0.0, 0.0], command=[c[0], 0.0, 0.0])) for v, c, _ in REL_CASES]
+    trace = {n: jnp.stack([r[n] for r in rows]) for n in names}  # [T] with T = len(REL_CASES)
+    expr = stl.compile_formula(stl.parse_formula("abs(vx - vx_cmd) / max(abs(vx_cmd), 0.1) <= 0"), signals=names,
+                               horizon=0)
+    sig_ = stl.compile_formula(stl.parse_formula("vx_rel_error <= 0"), signals=names, horizon=0)
+    np.testing.assert_allclose(expr.robustness(trace, {}), sig_.robustness(trace, {}), atol=1e-6)
+    np.testing.assert_allclose(-sig_.robustness(trace, {}), [w[0] for _, _, w in REL_CASES], atol=1e-6)
+
+
 def test_orientation_and_height(compute):
     # roll 0.1, pitch -0.2 under a yaw of 1.0: R = Rz(1.0) Ry(-0.2) Rx(0.1)
     out = compute(make_inputs(base_rot=rot_z(1.0) @ rot_y(-0.2) @ rot_x(0.1), base_pos=[3.0, -1.0, 0.25], com_pos=[3.0, -1.0, 0.24]))

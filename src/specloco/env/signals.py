@@ -18,7 +18,15 @@ import jax.numpy as jnp
 import mujoco
 import numpy as np
 
-from specloco.catalog import CONTACT_THRESHOLD, SIGNALS, SignalError, get_signal_info
+from specloco.catalog import (
+    CONTACT_THRESHOLD,
+    SIGNALS,
+    VX_REL_FLOOR,
+    VY_REL_FLOOR,
+    WZ_REL_FLOOR,
+    SignalError,
+    get_signal_info,
+)
 from specloco.robot import constants as C
 from specloco.vocab import DEFAULT_SIGNAL_WINDOW
 
@@ -156,6 +164,11 @@ def quat_to_mat(q: jax.Array) -> jax.Array:
     )
 
 
+def _rel_error(cmd: jax.Array, actual: jax.Array, floor: float) -> jax.Array:
+    """``|cmd - actual| / max(|cmd|, floor)`` for () scalars: the tracking error as a share of the command."""
+    return jnp.abs(cmd - actual) / jnp.maximum(jnp.abs(cmd), floor)
+
+
 def _wmean(x: jax.Array, w: ContactWindow) -> jax.Array:
     """Mean of a (W,) per-row quantity over the valid rows (0 for an empty window)."""
     v = w.valid.astype(jnp.float32)
@@ -209,6 +222,9 @@ SIGNAL_FNS: Mapping[str, _SignalFn] = types.MappingProxyType({
     "vy_error": lambda s: jnp.abs(s.command[1] - s.lin_vel_body[1]),
     "wz_error": lambda s: jnp.abs(s.command[2] - s.ang_vel_body[2]),
     "vel_error_norm": lambda s: jnp.linalg.norm(s.command[:2] - s.lin_vel_body[:2]),
+    "vx_rel_error": lambda s: _rel_error(s.command[0], s.lin_vel_body[0], VX_REL_FLOOR),
+    "vy_rel_error": lambda s: _rel_error(s.command[1], s.lin_vel_body[1], VY_REL_FLOOR),
+    "wz_rel_error": lambda s: _rel_error(s.command[2], s.ang_vel_body[2], WZ_REL_FLOOR),
     "roll": lambda s: roll_pitch(s.base_rot)[0],
     "pitch": lambda s: roll_pitch(s.base_rot)[1],
     "tilt": lambda s: jnp.maximum(*map(jnp.abs, roll_pitch(s.base_rot))),

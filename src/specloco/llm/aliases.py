@@ -12,10 +12,11 @@ faithful the mapping is:
 * ``approximate``: the closest registry quantity; the import report says what differs.
 
 Names the table does not list are read word by word by two documented rules (:func:`lookup_alias`):
-velocity errors in any word order (``vel_err_x``, ``velocity_error_yaw``, ``err_wz``, ``yawRateErr``) and
-per-foot forces and contacts (``foot_force_RL``, ``force_FL``, ``GRF_rear_right``; RL/RR are the hind
-legs, as "rear"). Names of quantities the registry does not measure are in :data:`UNMEASURED`, with the reason given
-in the import report (and the closest signal, if any). Single Greek letters (``tau``, ``theta``,
+velocity errors in any word order (``vel_err_x``, ``velocity_error_yaw``, ``err_wz``, ``yawRateErr``),
+absolute or relative to the command (``vx_err_rel``, ``normalizedYawRateError``), and per-foot forces
+and contacts (``foot_force_RL``, ``force_FL``, ``GRF_rear_right``; RL/RR are the hind legs, as "rear").
+Names of quantities the registry does not measure are in :data:`UNMEASURED`, with the reason given in
+the import report (and the closest signal, if any). Single Greek letters (``tau``, ``theta``,
 ``phi``) are deliberately not aliases: models use them for thresholds.
 
 :func:`alias_table_markdown` renders the table for the documentation.
@@ -25,6 +26,8 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+
+from specloco.catalog import VX_REL_FLOOR
 
 
 @dataclass(frozen=True)
@@ -54,6 +57,11 @@ def compact_key(name: str) -> str:
 
 _VEL = "approximate"
 
+_FORWARD_RELATIVE_NOTE = (
+    f"a command-relative error naming no axis read as the forward one, vx_rel_error = |vx_cmd - vx| / "
+    f"max(|vx_cmd|, {VX_REL_FLOOR:g}) (the paper's code normalised only the forward error by the command, "
+    f"its lateral and yaw terms had weight 0.01); the lateral and yaw ones are vy_rel_error and wz_rel_error")
+
 # target expression -> (names, kind, note)
 _TABLE: list[tuple[str, tuple[str, ...], str, str]] = [
     # velocities and commands
@@ -82,6 +90,27 @@ _TABLE: list[tuple[str, tuple[str, ...], str, str]] = [
     ("wz_error", ("e_wz", "wz_error", "w_z_error", "wz_err", "err_wz", "e_w_z", "e_omega_z", "e_omega",
                   "omega_z_error", "yaw_rate_error", "yaw_rate_tracking_error", "e_yaw_rate", "e_yaw",
                   "delta_wz", "angular_velocity_error", "yaw_tracking_error"), "exact", ""),
+    ("vx_rel_error", ("vx_rel_error", "vx_error_rel", "vx_err_rel", "rel_vx_error", "relative_vx_error",
+                      "vx_relative_error", "normalized_vx_error", "normalised_vx_error", "vx_error_normalized",
+                      "vx_error_normalised", "e_vx_rel", "rel_e_vx", "relative_forward_velocity_error",
+                      "normalized_forward_velocity_error", "normalised_forward_velocity_error",
+                      "forward_velocity_relative_error"), "exact", ""),
+    ("vy_rel_error", ("vy_rel_error", "vy_error_rel", "vy_err_rel", "rel_vy_error", "relative_vy_error",
+                      "vy_relative_error", "normalized_vy_error", "normalised_vy_error", "vy_error_normalized",
+                      "vy_error_normalised", "e_vy_rel", "rel_e_vy", "relative_lateral_velocity_error",
+                      "normalized_lateral_velocity_error", "normalised_lateral_velocity_error",
+                      "lateral_velocity_relative_error"), "exact", ""),
+    ("wz_rel_error", ("wz_rel_error", "wz_error_rel", "wz_err_rel", "rel_wz_error", "relative_wz_error",
+                      "wz_relative_error", "normalized_wz_error", "normalised_wz_error", "wz_error_normalized",
+                      "wz_error_normalised", "e_wz_rel", "rel_e_wz", "relative_yaw_rate_error",
+                      "normalized_yaw_rate_error", "normalised_yaw_rate_error", "yaw_rate_relative_error"),
+     "exact", ""),
+    ("vx_rel_error", ("relative_velocity_error", "normalised_velocity_error", "normalized_velocity_error",
+                      "relative_velocity_tracking_error", "normalised_velocity_tracking_error",
+                      "normalized_velocity_tracking_error", "relative_tracking_error", "normalised_tracking_error",
+                      "normalized_tracking_error", "velocity_error_relative_to_the_command",
+                      "velocity_error_relative_to_command", "relative_speed_error", "normalised_speed_error",
+                      "normalized_speed_error"), _VEL, _FORWARD_RELATIVE_NOTE),
     ("vel_error_norm", ("velocity_tracking_error", "vel_error_norm", "velocity_error", "velocity_error_norm",
                         "vel_tracking_error", "tracking_error", "command_tracking_error", "e_vel", "e_v",
                         "vel_err", "v_err", "speed_tracking_error", "planar_velocity_error",
@@ -237,6 +266,8 @@ def name_tokens(name: str) -> tuple[str, ...]:
 # Name rules: what the table cannot list, every order and spelling of the words of a velocity error or of
 # a per-foot quantity. A rule applies only when every word of the name is one of its words.
 _ERROR_WORDS = frozenset({"err", "error", "errors", "e", "dev", "deviation", "delta", "diff", "difference"})
+_RELATIVE_WORDS = frozenset({"rel", "relative", "normalised", "normalized", "normalise", "normalize"})
+_RELATIVE_FILLERS = frozenset({"to", "the", "of", "by", "wrt", "vs", "versus", "over"})  # "relative to the command"
 _VELOCITY_WORDS = frozenset({"v", "vel", "velocity", "lin", "linear", "speed", "ang", "angular", "rate", "track",
                              "tracking", "cmd", "command", "commanded", "abs", "body", "base"})
 _EXPLICIT_AXES = {"vx": "vx", "vy": "vy", "wz": "wz", "omega": "wz", "omegaz": "wz"}
@@ -253,16 +284,23 @@ _FOOT_FILLERS = frozenset({"foot", "feet", "leg", "paw", "toe", "ground", "floor
 
 
 def _velocity_error_rule(words: tuple[str, ...]) -> Alias | None:
-    """``vel_err_x``, ``velocity_error_yaw``, ``err_wz``, ``yawRateErr`` → ``vx_error``/``vy_error``/``wz_error``.
+    """``vel_err_x``, ``velocity_error_yaw``, ``err_wz``, ``yawRateErr`` → ``vx_error``/``vy_error``/``wz_error``;
+    with a relative word (rel, relative, normalised, normalized: ``vx_err_rel``, ``normalized_vy_error``,
+    ``yaw rate error relative to the command``) → the command-relative ``vx_rel_error``/``vy_rel_error``/
+    ``wz_rel_error``, and a relative velocity or tracking error naming no axis → ``vx_rel_error``
+    (approximate: the forward one).
 
     A plain axis word (x, y, yaw) needs a velocity word beside it (``err_x`` may be a position error);
     ``vx``/``vy``/``wz``/``omega`` (and ``w`` with ``z``) are velocities themselves."""
     ws = set(words)
     if not ws & _ERROR_WORDS:
         return None
+    relative = bool(ws & _RELATIVE_WORDS)
     axes = {_EXPLICIT_AXES[w] for w in ws if w in _EXPLICIT_AXES}
     explicit = bool(axes)
     used = set(_ERROR_WORDS | _VELOCITY_WORDS | set(_EXPLICIT_AXES))
+    if relative:
+        used |= _RELATIVE_WORDS | _RELATIVE_FILLERS
     if {"w", "z"} <= ws:
         axes.add("wz")
         explicit = True
@@ -272,9 +310,11 @@ def _velocity_error_rule(words: tuple[str, ...]) -> Alias | None:
         used.add("z")
     axes |= {_AXIS_WORDS[w] for w in ws if w in _AXIS_WORDS}
     used |= set(_AXIS_WORDS)
-    if ws - used or len(axes) != 1 or not (explicit or ws & _VELOCITY_WORDS):
+    if ws - used or len(axes) > 1 or not (explicit or ws & _VELOCITY_WORDS):
         return None
-    return Alias(f"{axes.pop()}_error")
+    if not axes:
+        return Alias("vx_rel_error", _VEL, _FORWARD_RELATIVE_NOTE) if relative else None
+    return Alias(f"{axes.pop()}_{'rel_' if relative else ''}error")
 
 
 def _foot_rule(words: tuple[str, ...]) -> Alias | None:

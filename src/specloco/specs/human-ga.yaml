@@ -5,7 +5,8 @@ description: >-
   Hand-written gait-agnostic spec set (the paper's Human-STL baseline), following the examples of
   paper section III-A: motor torque limit (fixed at the 18 N·m actuator limit), roll and pitch bounds,
   minimum centre-of-mass height, minimum number of support contacts, forward and lateral velocity
-  tracking. Thresholds are symbolic and fitted from expert data (`specloco fit`).
+  tracking relative to the command (the error divided by max(|command|, 0.1 m/s), so one threshold
+  serves slow and fast commands). Thresholds are symbolic and fitted from expert data (`specloco fit`).
 horizon: 10
 metadata:
   source: human
@@ -49,14 +50,19 @@ specs:
   - name: vx_tracking
     group: tracking
     mode: null
-    formula: G[0,H](abs(vx - vx_cmd) <= eps_vx)
-    description: The forward velocity follows the command.
+    formula: G[0,H](vx_rel_error <= eps_vx)
+    description: >-
+      The forward velocity follows the command within a share of it: the command-relative error
+      |vx_cmd - vx| / max(|vx_cmd|, 0.1 m/s), so one threshold serves slow and fast commands.
     params:
       eps_vx: {fit: auto}
   - name: vy_tracking
     group: tracking
     mode: null
-    formula: G[0,H](abs(vy - vy_cmd) <= eps_vy)
-    description: The lateral velocity follows the command.
+    formula: G[0,H](vy_rel_error <= eps_vy)
+    description: >-
+      The lateral velocity follows the command within a share of it: the command-relative error
+      |vy_cmd - vy| / max(|vy_cmd|, 0.1 m/s). Lateral commands are small (0 in evaluation and in the
+      expert data); below 0.1 m/s the error is divided by that floor instead.
     params:
       eps_vy: {fit: auto}

@@ -4,7 +4,8 @@ setting: mg
 description: >-
   Hand-written gait-aware (multi-gait) spec set (the paper's Human-STL baseline): the shared safety
   and tracking specs of human-ga (torque limit fixed at the 18 N·m actuator limit, roll and pitch
-  bounds, minimum centre-of-mass height, minimum support contacts, vx/vy tracking) plus contact-pattern
+  bounds, minimum centre-of-mass height, minimum support contacts, vx/vy tracking relative to the
+  command: the error divided by max(|command|, 0.1 m/s)) plus contact-pattern
   specs per gait regime: walking-trot (support and duty factor), trot (diagonal-pair support and
   synchronisation), bound (front-pair and hind-pair synchronisation, front/hind alternation, flight
   share). Thresholds are symbolic and fitted per regime from expert data (`specloco fit`).
@@ -51,15 +52,20 @@ specs:
   - name: vx_tracking
     group: tracking
     mode: null
-    formula: G[0,H](abs(vx - vx_cmd) <= eps_vx)
-    description: The forward velocity follows the command.
+    formula: G[0,H](vx_rel_error <= eps_vx)
+    description: >-
+      The forward velocity follows the command within a share of it: the command-relative error
+      |vx_cmd - vx| / max(|vx_cmd|, 0.1 m/s), so one threshold serves slow and fast commands.
     params:
       eps_vx: {fit: auto}
   - name: vy_tracking
     group: tracking
     mode: null
-    formula: G[0,H](abs(vy - vy_cmd) <= eps_vy)
-    description: The lateral velocity follows the command.
+    formula: G[0,H](vy_rel_error <= eps_vy)
+    description: >-
+      The lateral velocity follows the command within a share of it: the command-relative error
+      |vy_cmd - vy| / max(|vy_cmd|, 0.1 m/s). Lateral commands are small (0 in evaluation and in the
+      expert data); below 0.1 m/s the error is divided by that floor instead.
     params:
       eps_vy: {fit: auto}
   - name: walk_duty

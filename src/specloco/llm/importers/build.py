@@ -22,7 +22,8 @@ from specloco.llm.schema import normalize_mode, snake_name
 from specloco.stl import ParamRule, Spec, SpecError, SpecSet, format_formula, parse_formula, save_spec_set
 from specloco.vocab import SettingError, normalize_setting
 
-_TRACKING_SIGNALS = {"vx", "vy", "wz", "vx_cmd", "vy_cmd", "wz_cmd", "vx_error", "vy_error", "wz_error", "vel_error_norm"}
+_TRACKING_SIGNALS = {"vx", "vy", "wz", "vx_cmd", "vy_cmd", "wz_cmd", "vx_error", "vy_error", "wz_error", "vel_error_norm",
+                     "vx_rel_error", "vy_rel_error", "wz_rel_error"}
 
 
 def _group_by_signals(node, signals_kind: dict[str, str]) -> str:
