@@ -147,6 +147,15 @@ REF.update({
                         'vx_body_sum': 15.737901120863398,
                         'vy_body_sum': 4.67968836388903,
                         'wz_sum': -2.301453442842402}})
+# The evaluation's CoT divides by the torso's net displacement instead of its path length since
+# issue 25, so its distance and CoT changed (the rollouts did not: energy, qpos, survival and speed
+# are still the 8f736cd numbers). Recorded with eval_values() on an AMD EPYC (AVX2).
+REF["evaluate"].update({'dr.vx1.cot_mean': 25.316892632234627,
+                        'dr.vx1.distance_sum': 0.012937761620284361,
+                        'nodr.vx0.5.cot_mean': 3.4221556717891417,
+                        'nodr.vx0.5.distance_sum': 0.5163619881201642,
+                        'nodr.vx1.9.cot_mean': 3.2758249853439265,
+                        'nodr.vx1.9.distance_sum': 0.02630395064396063})
 
 
 def _check(name: str, got: dict[str, float]) -> None:

@@ -208,3 +208,143 @@ def test_pool_gaits_weights_rollouts_equally():
     assert label == gc.BOUND and share == pytest.approx(2 / 3) and shares[gc.TROT] == pytest.approx(1 / 3)
     assert gc.pool_gaits([stand])[0] == gc.STAND
     assert gc.pool_gaits([])[0] is None
+
+
+# --- stepping with short swings vs standing -------------------------------------------------------
+
+# A 0.2 s stride (10 samples) at duty 0.85: the generator rounds the 8.5-sample stance to 9 samples,
+# so every swing is one sample long (duty 0.9), which the running median (3) removes. At duty 0.8 the
+# swings are two samples, which the median keeps and the gap closing (≤ 2) fills. Either way the
+# denoised contacts never lift a foot.
+SHORT_SWING = dict(duty=0.85, period_s=0.2, steps=T)
+
+
+@pytest.mark.parametrize("duty,want_duty", [(0.85, 0.9), (0.8, 0.8)])
+def test_high_duty_stepping_is_not_stand(duty, want_duty):
+    c = gc.synthesize_contacts((0, 0.5, 0.5, 0), duty, 0.2, T)
+    # The denoising alone (the rhythm rule off) erases every step: what classified this as stand.
+    off = gc.GaitConfig(rhythm_min_touchdowns=10 ** 6)
+    assert gc.classify_gait(c, config=off).label == gc.STAND
+    a = gc.classify_gait(c)
+    assert a.label != gc.STAND
+    # Trot phases at duty ≥ 0.6: a walking trot, every stride; each foot keeps its raw contacts.
+    assert a.label == gc.WALKING_TROT and a.share == 1.0
+    assert a.raw_feet == (True, True, True, True)
+    assert a.stride_period_s == pytest.approx(0.2)
+    # 450 samples / 10 = 45 strides; a touchdown needs a swing before it inside the window: FL's first
+    # landing at sample 0 is not one, so 44 for FL and HR, 45 for FR and HL (landing at 5, 15, ...).
+    assert [t.size for t in a.touchdowns] == [44, 45, 45, 44]
+    assert a.duty_factor == pytest.approx(want_duty)
+
+
+def test_high_duty_stepping_with_jitter_and_walk_phases():
+    # ±0.03 cycles of phase jitter (±0.3 samples) and ±5 % period jitter: still a rhythm.
+    c = gc.synthesize_contacts((0, 0.5, 0.5, 0), **SHORT_SWING, phase_jitter=0.03, period_jitter=0.05, seed=1)
+    a = gc.classify_gait(c)
+    assert a.label == gc.WALKING_TROT and a.share >= 0.9, a.shares
+    # Four-beat phases: a walk.
+    assert gc.classify_gait(gc.synthesize_contacts((0, 0.5, 0.25, 0.75), **SHORT_SWING)).label == gc.WALK
+
+
+@pytest.mark.parametrize("phases", [
+    (0, 0.3, 0.6, 0.1),  # no template within max_phase_distance
+    (0, 0, 0, 0),        # pronk phases, but a pronk has a flight phase and this stride keeps 3.4 feet down
+    (0, 0, 0.5, 0.5),    # bound phases, same
+])
+def test_high_duty_stepping_outside_the_walking_templates_is_shuffle(phases):
+    a = gc.classify_gait(gc.synthesize_contacts(phases, **SHORT_SWING))
+    assert a.label == gc.SHUFFLE and a.share == 1.0
+    # Below shuffle_min_duty the same phases keep their old labels (a bound at duty 0.35 stays a bound).
+    if phases == (0, 0, 0.5, 0.5):
+        assert gc.classify_gait(gc.synthesize_contacts(phases, 0.35, 0.3, T)).label == gc.BOUND
+
+
+def test_all_feet_always_down_is_stand():
+    a = gc.classify_gait(np.ones((T, 4), bool))
+    assert a.label == gc.STAND and a.share == 1.0
+    assert [t.size for t in a.touchdowns] == [0, 0, 0, 0] and a.raw_feet == (False, False, False, False)
+
+
+def test_one_touchdown_per_foot_in_a_long_window_is_stand():
+    # Each foot lifts once for 5 samples (a real swing, kept by the denoising), at its own time.
+    c = np.ones((T, 4), bool)
+    for i, t0 in enumerate((60, 150, 240, 330)):
+        c[t0:t0 + 5, i] = False
+    a = gc.classify_gait(c)
+    assert [t.size for t in a.touchdowns] == [1, 1, 1, 1]
+    assert a.label == gc.STAND
+
+
+def test_stand_touchdown_limit_scales_with_the_window():
+    # 450 samples · 0.02 s = 9 s; one touchdown per max_stride_s = 2 s allows floor(4.5) = 4 per foot.
+    assert gc.stand_touchdown_limit(T) == 4
+    assert gc.stand_touchdown_limit(50) == 1  # 1 s: the stand_max_touchdowns floor
+    c = np.ones((T, 4), bool)
+    c[100:105, 0] = c[300:305, 0] = False  # FL: 2 touchdowns, a single (stand) stride: too few strides
+    for t0 in (50, 150, 250, 350):         # the other feet reposition 4 times
+        c[t0:t0 + 5, 1:] = False
+    assert gc.classify_gait(c).label == gc.STAND
+    c[420:425, 1:] = False                 # a fifth touchdown: more than one per 2 s
+    assert gc.classify_gait(c).label == gc.IRREGULAR
+
+
+def test_planted_fore_foot_with_stepping_feet_is_not_stand():
+    # FL never lifts; FR, HL, HR lift for 3 samples every 30 (kept by the denoising): mean contact
+    # (1 + 3 · 0.9) / 4 = 0.925 ≥ stand_duty, but 15 touchdowns per stepping foot > 4.
+    c = np.ones((T, 4), bool)
+    for t0 in range(10, T, 30):
+        c[t0:t0 + 3, 1:] = False
+    a = gc.classify_gait(c)
+    assert a.duty_factor == pytest.approx(0.925) and a.label == gc.IRREGULAR
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_contact_chatter_is_denoised_not_taken_for_a_rhythm(seed):
+    # 2 % of the samples flipped at random: one-sample gaps at geometric intervals (mean 50 samples).
+    rng = np.random.default_rng(seed)
+    c = np.ones((T, 4), bool) ^ (rng.random((T, 4)) < 0.02)
+    a = gc.classify_gait(c)
+    assert a.label == gc.STAND and a.raw_feet == (False, False, False, False)
+
+
+def test_has_rhythm():
+    assert gc.has_rhythm(np.arange(5, T, 10))              # every 10 samples = 0.2 s
+    assert not gc.has_rhythm(np.arange(5, 45, 10))         # 4 touchdowns < rhythm_min_touchdowns = 5
+    assert not gc.has_rhythm(np.arange(0, T, 2))           # 0.04 s < min_stride_s = 0.1 s: chatter
+    # Intervals 10, 10, 30, 10, 40, 10: median 10, tolerance max(1, 2) samples, 4 of 6 regular ≥ 0.6.
+    td = np.cumsum([0, 10, 10, 30, 10, 40, 10])
+    assert gc.has_rhythm(td)
+    assert not gc.has_rhythm(td, config=gc.GaitConfig(rhythm_min_share=0.7))
+
+
+def test_denoise_keeps_raw_feet_only_where_the_denoising_erased_a_rhythm():
+    # A trot whose swings survive the denoising keeps the denoised contacts on every foot.
+    c = gc.synthesize_contacts((0, 0.5, 0.5, 0), 0.45, 0.36, T)
+    assert gc.denoise_contacts(c)[1] == (False, False, False, False)
+    # Short swings on FL only: FL keeps its raw contacts, the still feet their denoised ones.
+    c = np.ones((T, 4), bool)
+    c[:, 0] = gc.synthesize_contacts((0, 0, 0, 0), **SHORT_SWING)[:, 0]
+    out, kept = gc.denoise_contacts(c)
+    assert kept == (True, False, False, False)
+    np.testing.assert_array_equal(out[:, 0], c[:, 0])
+
+
+def test_shuffle_label_reaches_every_consumer():
+    assert gc.SHUFFLE in gc.GAIT_LABELS
+    shuffle = gc.classify_gait(gc.synthesize_contacts((0, 0.3, 0.6, 0.1), **SHORT_SWING))
+    stand = gc.classify_gait(np.ones((T, 4), bool))
+    label, share, shares = gc.pool_gaits([shuffle, shuffle, stand])
+    assert label == gc.SHUFFLE and share == pytest.approx(2 / 3)
+    assert gc.gait_match(gc.WALKING_TROT, gc.SHUFFLE, 1.0, shares) == gc.MATCH_FAIL
+    assert gc.gait_match(gc.SHUFFLE, gc.SHUFFLE, 1.0) == gc.MATCH_SUCCESS  # a known label, not an error
+
+
+@pytest.mark.parametrize("kw,match", [
+    ({"stand_max_touchdowns": -1}, "stand_max_touchdowns"),
+    ({"rhythm_min_touchdowns": 2}, "rhythm_min_touchdowns"),
+    ({"rhythm_tolerance": 1.5}, "rhythm_tolerance"),
+    ({"shuffle_min_duty": -0.1}, "shuffle_min_duty"),
+])
+def test_gait_config_errors(kw, match):
+    with pytest.raises(EvalError, match=match):
+        gc.GaitConfig(**kw)

@@ -166,9 +166,10 @@ def test_trace_shape_errors_name_the_field():
                      contacts=tr.contacts, done=tr.done, robustness={"a": np.zeros(3)})
 
 
-def _rm(cot, survived=True, success=True, vx=1.0, rob=None):
+def _rm(cot, survived=True, success=True, vx=1.0, rob=None, flagged=False):
     return RolloutMetrics(energy=1.0, distance=2.0, cot=cot, cot_valid=math.isfinite(cot), survived=survived,
-                          steps=500 if survived else 100, mean_vx=vx, success=success, robustness=rob or {})
+                          steps=500 if survived else 100, mean_vx=vx, success=success, cot_flagged=flagged,
+                          robustness=rob or {})
 
 
 def test_aggregate_speed_means_stds_rates():
@@ -300,12 +301,12 @@ def test_eval_result_bad_inputs(tmp_path):
 def test_eval_result_csv(tmp_path):
     p = _result().write_csv(tmp_path / "metrics.csv")
     lines = p.read_text().splitlines()
-    assert lines[0] == ("method,setting,window,cmd_vx,n_rollouts,cot_mean,cot_std,n_cot_valid,survival_rate,"
-                        "success_rate,vx_mean,vx_std,energy_mean,distance_mean,steps_mean,prescribed_gait,"
-                        "dominant_gait,gait_share,gait_match,rob/safe")
-    # 0.3 m/s: CoT 1.0 ± 0.0 from one valid rollout; ga-prescribed gait empty; rob/safe 0.5.
-    assert lines[1] == "GPT-MG,mg,5,0.3,2,1.0,0.0,1,1.0,1.0,1.0,0.0,1.0,2.0,500.0,,,,—,0.5"
-    assert lines[2].startswith("GPT-MG,mg,5,1.9,1,2.0,0.0,1,0.0,0.0,")
+    assert lines[0] == ("method,setting,window,cmd_vx,n_rollouts,cot_mean,cot_std,n_cot_valid,n_cot_flagged,"
+                        "cot_flagged,survival_rate,success_rate,vx_mean,vx_std,energy_mean,distance_mean,steps_mean,"
+                        "prescribed_gait,dominant_gait,gait_share,gait_match,rob/safe")
+    # 0.3 m/s: CoT 1.0 ± 0.0 from one valid rollout, none flagged; ga-prescribed gait empty; rob/safe 0.5.
+    assert lines[1] == "GPT-MG,mg,5,0.3,2,1.0,0.0,1,0,False,1.0,1.0,1.0,0.0,1.0,2.0,500.0,,,,—,0.5"
+    assert lines[2].startswith("GPT-MG,mg,5,1.9,1,2.0,0.0,1,0,False,0.0,0.0,")
     assert not list(tmp_path.glob(".*tmp"))  # the atomic write left no temp file
 
 
@@ -314,3 +315,123 @@ def test_public_api_names_resolve():
         assert getattr(ev, name) is not None, name
     with pytest.raises(AttributeError):
         ev.no_such_thing  # noqa: B018
+
+
+def _xy_trace(xy, torque=2.0, vel=0.5, T=100):
+    """Constant torque/velocity on all 12 joints (12 · |τ q̇| W per step), torso at ``xy`` [T, 2], reset at 0."""
+    return RolloutTrace(torque=np.full((T, 12), torque), joint_vel=np.full((T, 12), vel), torso_xy=xy,
+                        vx_body=np.full(T, 0.5), contacts=np.ones((T, 4), bool), done=np.zeros(T, bool),
+                        start_xy=np.zeros(2))
+
+
+def test_cot_uses_net_displacement_and_flags_out_and_back():
+    # x rises 0.01 m per step for steps 0..59 (x_59 = 0.60), then falls 0.01 m per step (x_99 = 0.20).
+    step = np.where(np.arange(100) < 60, 0.01, -0.01)
+    tr = _xy_trace(np.stack([np.cumsum(step), np.zeros(100)], axis=1))
+    m = rollout_metrics(tr, 0.5, MASS)
+    # Path length 1.0 m, but the net displacement from the reset position (0, 0) is 0.20 m.
+    assert ev.metrics.path_length(tr) == pytest.approx(1.0)
+    assert m.distance == pytest.approx(0.20)
+    # E = 12 W · 100 · 0.02 s = 24 J; CoT = 24 / (10 · 9.81 · 0.20) = 1.2232416 (the path would give 0.2446).
+    assert m.cot == pytest.approx(1.2232416, rel=1e-7) and m.cot_valid
+    # Commanded distance 0.5 m/s · 100 · 0.02 s = 1.0 m; 0.20 < 0.5 m: flagged.
+    assert ev.metrics.commanded_distance(tr, 0.5) == pytest.approx(1.0)
+    assert m.cot_flagged
+
+
+def test_sway_without_progress_is_flagged():
+    # Standing and swaying sideways: y = −0.02, +0.02, ... m, x still. Path: 0.02 m from the reset point
+    # (0, 0), then 99 segments of 0.04 m = 3.98 m; net displacement |y_99| = 0.02 m.
+    y = np.where(np.arange(100) % 2 == 0, -0.02, 0.02)
+    tr = _xy_trace(np.stack([np.zeros(100), y], axis=1))
+    m = rollout_metrics(tr, 0.5, MASS)
+    assert ev.metrics.path_length(tr) == pytest.approx(3.98)
+    assert m.distance == pytest.approx(0.02)
+    # CoT = 24 / (98.1 · 0.02) = 12.232416: large, and flagged (0.02 m < half of 1.0 m).
+    assert m.cot == pytest.approx(12.232416, rel=1e-7) and m.cot_flagged
+
+
+def test_straight_diagonal_path_cot_by_hand():
+    # τ = 3, q̇ = 0.4 on 12 joints: 14.4 W; E = 14.4 · 100 · 0.02 = 28.8 J.
+    # 100 steps of (0.003, 0.004) m = 0.005 m each: d = 0.5 m (a 3-4-5 triangle).
+    xy = np.stack([0.003 * (np.arange(100) + 1), 0.004 * (np.arange(100) + 1)], axis=1)
+    tr = _xy_trace(xy, torque=3.0, vel=0.4)
+    m = rollout_metrics(tr, 0.25, MASS)
+    assert m.energy == pytest.approx(28.8) and m.distance == pytest.approx(0.5)
+    # CoT = 28.8 / (10 · 9.81 · 0.5) = 0.58715596
+    assert m.cot == pytest.approx(0.58715596, rel=1e-7)
+    # At 0.25 m/s the commanded distance is 0.25 · 2 s = 0.5 m; 0.5 ≥ 0.25: comparable.
+    assert not m.cot_flagged
+    # At 0.6 m/s it is 1.2 m; 0.5 < 0.6: flagged (same CoT value).
+    m2 = rollout_metrics(tr, 0.6, MASS)
+    assert m2.cot == pytest.approx(m.cot) and m2.cot_flagged
+    # The share is a MetricsConfig constant: at 0.4 of the commanded distance (0.48 m) 0.5 m passes.
+    assert not rollout_metrics(tr, 0.6, MASS, MetricsConfig(cot_min_distance_share=0.4)).cot_flagged
+    # Without the reset position the 99 segments span 1.98 s: 0.6 · 1.98 = 1.188 m commanded.
+    tr0 = RolloutTrace(torque=tr.torque, joint_vel=tr.joint_vel, torso_xy=xy, vx_body=tr.vx_body,
+                       contacts=tr.contacts, done=tr.done)
+    assert ev.metrics.commanded_distance(tr0, 0.6) == pytest.approx(1.188)
+    assert ev.metrics.commanded_distance(tr0, -0.6) == pytest.approx(1.188)  # |cmd|
+
+
+def test_zero_command_is_never_flagged_and_termination_limits_the_commanded_distance():
+    tr = _xy_trace(np.zeros((100, 2)) + [0.01, 0.0])
+    assert not rollout_metrics(tr, 0.0, MASS).cot_flagged  # commanded distance 0
+    # Terminated at step 9 (10 valid steps) after 0.1 m: commanded 1.0 · 10 · 0.02 = 0.2 m, half 0.1 m.
+    xy = np.stack([0.01 * (np.arange(100) + 1), np.zeros(100)], axis=1)
+    done = np.zeros(100, bool)
+    done[9:] = True
+    tr = RolloutTrace(torque=np.ones((100, 12)), joint_vel=np.ones((100, 12)), torso_xy=xy, vx_body=np.ones(100),
+                      contacts=np.ones((100, 4), bool), done=done, start_xy=np.zeros(2))
+    m = rollout_metrics(tr, 1.0, MASS)
+    assert m.distance == pytest.approx(0.1) and not m.cot_flagged  # 0.1 m is not below 0.1 m
+    assert rollout_metrics(tr, 1.2, MASS).cot_flagged  # half of 0.24 m is 0.12 m > 0.1 m
+    with pytest.raises(EvalError, match="cmd_vx must be finite"):
+        rollout_metrics(tr, math.nan, MASS)
+    with pytest.raises(EvalError, match="cot_min_distance_share"):
+        MetricsConfig(cot_min_distance_share=1.5)
+
+
+def test_speed_cot_leaves_flagged_rollouts_out_unless_most_are_flagged():
+    ok = [_rm(1.0), _rm(2.0), _rm(3.0)]
+    # 3 comparable + 2 flagged: mean over the comparable ones = 2.0, std = sqrt((1 + 0 + 1) / 3) = 0.8164966.
+    s = aggregate_speed(1.0, ok + [_rm(10.0, flagged=True), _rm(20.0, flagged=True)])
+    assert (s.cot_mean, s.cot_std) == (pytest.approx(2.0), pytest.approx(0.8164966))
+    assert (s.n_cot_valid, s.n_cot_flagged, s.cot_flagged) == (5, 2, False)
+    assert s.cot_flagged_share == pytest.approx(0.4)
+    # Exactly half flagged (2 of 4): still the comparable ones, mean (1 + 3) / 2 = 2.0, unmarked.
+    s = aggregate_speed(1.0, [_rm(1.0), _rm(3.0), _rm(10.0, flagged=True), _rm(20.0, flagged=True)])
+    assert s.cot_mean == pytest.approx(2.0) and not s.cot_flagged
+    # 1 comparable + 2 flagged: most flagged, mean over all three = 31 / 3 = 10.333333, marked.
+    s = aggregate_speed(1.0, [_rm(1.0), _rm(10.0, flagged=True), _rm(20.0, flagged=True)])
+    assert s.cot_mean == pytest.approx(10.333333) and s.cot_flagged and s.n_cot_flagged == 2
+    # A NaN CoT (no displacement at all) counts in neither.
+    s = aggregate_speed(1.0, [_rm(math.nan, flagged=True), _rm(2.0)])
+    assert (s.cot_mean, s.n_cot_valid, s.n_cot_flagged, s.cot_flagged) == (pytest.approx(2.0), 1, 0, False)
+
+
+def test_cot_flags_roundtrip_and_old_files_load_with_defaults():
+    s = aggregate_speed(1.0, [_rm(1.0), _rm(10.0, flagged=True), _rm(20.0, flagged=True)])
+    res = EvalResult(method="m", setting="ga", speeds=(s,))
+    d = json.loads(res.to_json())
+    assert d["speeds"][0]["n_cot_flagged"] == 2 and d["speeds"][0]["cot_flagged"] is True
+    assert [r["cot_flagged"] for r in d["speeds"][0]["rollouts"]] == [False, True, True]
+    back = EvalResult.from_dict(d).speeds[0]
+    assert back.cot_flagged and back.n_cot_flagged == 2 and back.rollouts[1].cot_flagged
+    # A file written before the flag: no n_cot_flagged / cot_flagged keys → 0 and False.
+    for sp in d["speeds"]:
+        del sp["n_cot_flagged"], sp["cot_flagged"]
+        for r in sp["rollouts"]:
+            del r["cot_flagged"]
+    old = EvalResult.from_dict(d).speeds[0]
+    assert old.n_cot_flagged == 0 and not old.cot_flagged and not any(r.cot_flagged for r in old.rollouts)
+
+
+def test_averaged_cot_flag_is_the_share_of_marked_speeds():
+    marked = aggregate_speed(1.0, [_rm(10.0, flagged=True)])
+    plain = aggregate_speed(0.5, [_rm(1.0)])
+    empty = aggregate_speed(2.0, [_rm(math.nan)])
+    a = EvalResult(method="m", setting="ga", speeds=(marked, plain, empty)).averaged()
+    # CoT (10 + 1) / 2 = 5.5 over the two speeds with a CoT, one of them marked: 0.5.
+    assert a["cot"] == pytest.approx(5.5) and a["cot_flagged"] == pytest.approx(0.5)
+    assert math.isnan(EvalResult(method="m", setting="ga", speeds=(empty,)).averaged()["cot_flagged"])

@@ -89,20 +89,24 @@ def test_metrics_match_numpy_reference(scripted_run, records, env):
             for t in range(n):
                 for j in range(12):
                     e += abs(tau[t, b, j] * qd[t, b, j]) * 0.02
-            d, prev = 0.0, rec.start_xy[b].astype(np.float64)
-            for t in range(n):
-                d += math.hypot(*(xy[t, b] - prev))
-                prev = xy[t, b]
-            cots.append(e / (mass * GRAVITY * d))
+            # d: net displacement from the reset position to the last valid position (not the path).
+            d = math.hypot(*(xy[n - 1, b] - rec.start_xy[b].astype(np.float64)))
+            flagged = d < 0.5 * vx * n * 0.02  # less than half of the commanded distance
+            cots.append((e / (mass * GRAVITY * d), flagged))
             vxs.append(float(np.mean(rec.signals["vx"][10:n, b])))
             surv.append(not hit.size)
             r = s.rollouts[b]
             assert r.energy == pytest.approx(e, rel=1e-6)
             assert r.distance == pytest.approx(d, rel=1e-6)
+            assert r.cot_flagged is flagged
             assert r.steps == n
             assert r.success == (surv[-1] and abs(vxs[-1] - vx) <= 0.15 * vx + 1e-9)
-        assert s.cot_mean == pytest.approx(np.mean(cots), rel=1e-6)
-        assert s.cot_std == pytest.approx(np.std(cots), rel=1e-5, abs=1e-9)
+        # The speed's CoT leaves flagged rollouts out unless most are flagged (then it averages all).
+        n_flagged = sum(f for _, f in cots)
+        used = [c for c, f in cots if 2 * n_flagged > len(cots) or not f]
+        assert s.n_cot_flagged == n_flagged
+        assert s.cot_mean == pytest.approx(np.mean(used), rel=1e-6)
+        assert s.cot_std == pytest.approx(np.std(used), rel=1e-5, abs=1e-9)
         assert s.vx_mean == pytest.approx(np.mean(vxs), rel=1e-6)
         assert s.survival_rate == pytest.approx(np.mean(surv))
         assert s.prescribed_gait == ("walking_trot" if vx <= 0.7 else "bound")

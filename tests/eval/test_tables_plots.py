@@ -79,7 +79,7 @@ def test_speed_table_csv():
     rows = list(csv.DictReader(io.StringIO(tables.speed_table(mg_results(), "csv"))))
     assert len(rows) == 4
     assert rows[0] == {"method": "Expert Oracle", "window": "", "setting": "mg", "cmd_vx": "0.3", "cot_mean": "0.92",
-                       "cot_std": "0.02", "survival_pct": "100.0", "success_pct": "100.0", "gait_match": "Success",
+                       "cot_std": "0.02", "cot_flagged": "0", "cot_flagged_pct": "0.0", "survival_pct": "100.0", "success_pct": "100.0", "gait_match": "Success",
                        "prescribed_gait": "", "dominant_gait": "walking_trot", "gait_share_pct": "90.0"}
     assert rows[3]["cot_mean"] == "" and rows[3]["gait_match"] == "NA"
 
@@ -201,3 +201,67 @@ def test_training_curves_odd_files(tmp_path):
     assert "no 'step' column" in res.message
     p.write_text("step,note\n0,abc\n")
     assert "no numeric metric columns" in plots.plot_training_curves(p, tmp_path / "t2.png").message
+
+
+def flagged_results():
+    # 0.5 m/s: 12 of the 20 rollouts with a CoT covered less than half the commanded distance (marked);
+    # 1.0 m/s: 10 of 20, not most (unmarked).
+    import dataclasses
+
+    return [EvalResult("Standing", "ga", (
+        dataclasses.replace(sp(0.5, 3.46, 0.5, 1.0, 0.0), n_cot_flagged=12),
+        dataclasses.replace(sp(1.0, 1.48, 0.1, 1.0, 1.0), n_cot_flagged=10)), window=5)]
+
+
+def test_speed_table_marks_a_cot_that_is_not_comparable():
+    lines = tables.speed_table(flagged_results()).splitlines()
+    assert lines[3] == "| 0.5 | 3.46 ± 0.50† | 100% | 0% |"
+    assert lines[4] == "| 1.0 | 1.48 ± 0.10 | 100% | 100% |"
+    assert lines[-2:] == ["", tables.COT_FLAG_NOTE]
+    assert tables.COT_FLAG_NOTE == ("† the robot covered less than half the commanded distance; its CoT divides "
+                                    "by a small distance and is not comparable.")
+    tex = tables.speed_table(flagged_results(), "latex").splitlines()
+    assert r"0.5 & $3.46 \pm 0.50^{\dagger}$ & $100\%$ & $0\%$ \\" in tex
+    assert tex[-2].startswith(r"\par\smallskip{\footnotesize $^{\dagger}$ the robot covered less than half")
+    rows = list(csv.DictReader(io.StringIO(tables.speed_table(flagged_results(), "csv"))))
+    # 12 / 20 = 60 % flagged: marked; 10 / 20 = 50 %: not.
+    assert [(r["cot_flagged"], r["cot_flagged_pct"]) for r in rows] == [("1", "60.0"), ("0", "50.0")]
+    # Without a mark there is no note.
+    assert tables.COT_FLAG_NOTE not in tables.speed_table(mg_results())
+    assert "dagger" not in tables.speed_table(mg_results(), "latex")
+
+
+def test_window_table_marks_an_average_over_a_marked_speed():
+    # CoT (3.46 + 1.48) / 2 = 2.47, one of the two speeds marked.
+    lines = tables.window_table(flagged_results()).splitlines()
+    assert lines[2] == "| Standing | 5 | 2.47† | 100% | 50% |"
+    assert lines[-1] == tables.COT_FLAG_NOTE
+    rows = list(csv.DictReader(io.StringIO(tables.window_table(flagged_results(), "csv"))))
+    assert rows[0]["cot_flagged_pct"] == "50.0"
+    assert tables.COT_FLAG_NOTE not in tables.window_table(ablation())
+
+
+def test_html_tables_mark_and_explain_the_flag():
+    from specloco.eval import html
+
+    t = html.speed_table(flagged_results())
+    assert t.rows[0][2] == ("3.46 ± 0.50†", 3.46) and t.rows[1][2] == ("1.48 ± 0.10", 1.48)
+    assert t.footnote == tables.COT_FLAG_NOTE
+    assert html.window_table(flagged_results()).footnote == tables.COT_FLAG_NOTE
+    assert html.speed_table(mg_results()).footnote is None
+    page = html.Page("p")
+    page.table(t)
+    assert '<p class="note">† the robot covered less than half' in page.render()
+
+
+def test_report_explains_the_flag(tmp_path):
+    from specloco.eval.report import ReportConfig, build_report
+
+    d = tmp_path / "eval"
+    d.mkdir()
+    flagged_results()[0].write_json(d / "metrics.json")
+    md = build_report([d], tmp_path / "report", config=ReportConfig(gait_speeds=(), video=False)).read_text()
+    assert "| 0.5 | 3.46 ± 0.50† | 100% | 0% | — |" in md
+    assert tables.COT_FLAG_NOTE in md and "net planar displacement" in md
+    page = (tmp_path / "report" / "report.html").read_text()
+    assert "† the robot covered less than half the commanded distance" in page

@@ -72,7 +72,7 @@ def _evaluate(args: argparse.Namespace) -> int:
     from rich.console import Console
 
     from specloco.eval import rollout as ro
-    from specloco.eval.tables import fmt_cot, fmt_dominant, fmt_pct, fmt_speed
+    from specloco.eval.tables import COT_FLAG_NOTE, any_cot_flagged, fmt_dominant, fmt_pct, fmt_speed, speed_cot
 
     setting = args.setting or reference_setting(args.policy)
     if setting not in SETTINGS:
@@ -96,11 +96,13 @@ def _evaluate(args: argparse.Namespace) -> int:
     for col in ("vx", "CoT", "survival", "success", "mean vx", "gait", "match"):
         table.add_column(col, justify="left" if col in ("gait", "match") else "right")
     for s in res.speeds:
-        table.add_row(fmt_speed(s.cmd_vx), fmt_cot(s.cot_mean, s.cot_std), fmt_pct(s.survival_rate),
+        table.add_row(fmt_speed(s.cmd_vx), speed_cot(s), fmt_pct(s.survival_rate),
                       fmt_pct(s.success_rate), "—" if s.vx_mean != s.vx_mean else f"{s.vx_mean:.2f}",
                       fmt_dominant(s), s.gait_match)
     console = Console(highlight=False)
     console.print(table)
+    if any_cot_flagged([res]):
+        console.print(COT_FLAG_NOTE)
     console.print(f"wrote {Path(args.out) / 'metrics.json'}, metrics.csv and traces/")
     return 0
 

@@ -6,7 +6,17 @@ FL, FR, HL, HR (index 0..3) and the control step is ``dt`` (0.02 s by default).
 Algorithm (per contact sequence ``[T, 4]``):
 
 1. **Denoise.** Each foot's 0/1 sequence goes through a running median of ``smooth_steps`` samples
-   (3 by default), which removes isolated flipped samples without moving real edges.
+   (3 by default), which removes isolated flipped samples without moving real edges, and swing gaps
+   of at most ``max_gap_steps`` samples (2) inside stance are filled.
+   **Short swings that recur are steps, not noise.** A policy can step with swings of one or two
+   samples (duty 0.8–0.9 at a 0.2 s stride), which the denoising would erase and leave a robot that
+   walks at the commanded speed looking like it stands. So a foot whose raw touchdowns keep a stride
+   rhythm — at least ``rhythm_min_touchdowns`` of them, their median interval within
+   [``min_stride_s``, ``max_stride_s``] and at least ``rhythm_min_share`` of the intervals within
+   ±``rhythm_tolerance`` (relative, at least one sample) of that median — keeps its raw contacts
+   when the denoising would leave at most ``rhythm_max_kept`` of those touchdowns. Contact chatter
+   flips samples at random times: its intervals are spread out and it keeps the denoised contacts;
+   a gait whose swings survive the denoising keeps them too.
 2. **Touchdowns** are rising edges (swing → stance).
 3. **Strides** are the intervals ``[a, b)`` between consecutive touchdowns of the reference foot FL.
    For each stride: period ``b − a``; duty factor = mean contact over the four feet and the stride;
@@ -25,9 +35,19 @@ Algorithm (per contact sequence ``[T, 4]``):
      If the nearest template is farther than ``max_phase_distance`` the stride is ``irregular``.
      A stride matching the trot family is ``walking_trot`` when its duty ≥ ``walking_trot_min_duty``
      and ``trot`` otherwise (two-beat diagonal gaits share the phases and differ in stance time).
+   - a stride with duty ≥ ``shuffle_min_duty`` (0.75: at least three feet down on average) whose
+     phases match no walking template (walk, the trot family, pace) is ``shuffle``: every foot
+     stepped once, but in no named order (farther than ``max_phase_distance`` from every template),
+     or in the order of a gait with flight phases (bound, pronk, gallop), which a stride that keeps
+     the body supported does not have.
 5. **Sequence label.** Fewer than ``min_strides`` strides (the robot hardly lifted FL): ``stand`` if
-   the mean contact of all feet ≥ ``stand_duty``, else ``irregular`` (share 1). Otherwise the dominant
-   label is the label of most strides and its share is that count over all strides.
+   the mean contact of all feet ≥ ``stand_duty`` **and no foot steps** — no foot has more than
+   ``stand_max_touchdowns`` (1) touchdowns, or, in a window longer than ``max_stride_s``, more than
+   one per ``max_stride_s`` (a foot landing less often than the slowest stride repositions itself,
+   the same cut that makes a long FL stride a stand stride) — else ``irregular`` (share 1). High
+   stance alone is not standing: a robot stepping with short swings keeps its feet down most of
+   the time. Otherwise the dominant label is the label of most strides and its share is that count
+   over all strides.
 
 Templates (phases of FR, HL, HR relative to FL; families are sampled on a fine grid):
 
@@ -37,6 +57,7 @@ trot            symmetric (0.5, h, h + 0.5) with |h − 0.5| ≤ 3/16 (diagonal 
                 FR+HL, including diagonal couplets, where a hind foot lands a little before
                 or after its diagonal fore foot), or skewed (x, x, 0), x ∈ [0.4, 0.6]
 (walking_trot)  same phases as trot, duty ≥ ``walking_trot_min_duty``
+(shuffle)       no walking template, duty ≥ ``shuffle_min_duty``
 pace            symmetric with |h| ≤ 3/16 (lateral pairs FL+HL and FR+HR, including lateral
                 couplets), or skewed (x, 0, x), x ∈ [0.4, 0.6]
 walk            symmetric with h in between (four-beat singlefoot: diagonal sequence around
@@ -80,9 +101,12 @@ from specloco.vocab import REGIME_THRESHOLDS
 FOOT_NAMES: tuple[str, ...] = ("FL", "FR", "HL", "HR")
 WALK, WALKING_TROT, TROT, PACE, BOUND, PRONK, GALLOP = (
     "walk", "walking_trot", "trot", "pace", "bound", "pronk", "gallop")
-STAND, IRREGULAR = "stand", "irregular"
+SHUFFLE, STAND, IRREGULAR = "shuffle", "stand", "irregular"
 TROT_FAMILY: tuple[str, ...] = (WALKING_TROT, TROT)
-GAIT_LABELS: tuple[str, ...] = (WALK, WALKING_TROT, TROT, PACE, BOUND, PRONK, GALLOP, STAND, IRREGULAR)
+# Template families that keep their name at a duty of shuffle_min_duty and above (match_template
+# returns the trot family as TROT).
+WALKING_FAMILIES: tuple[str, ...] = (WALK, TROT, PACE)
+GAIT_LABELS: tuple[str, ...] = (WALK, WALKING_TROT, TROT, PACE, BOUND, PRONK, GALLOP, SHUFFLE, STAND, IRREGULAR)
 
 MATCH_SUCCESS, MATCH_PARTIAL, MATCH_FAIL, MATCH_NA, NO_GAIT = "Success", "Partial", "Fail", "NA", "—"
 MATCH_LABELS: tuple[str, ...] = (MATCH_SUCCESS, MATCH_PARTIAL, MATCH_FAIL, MATCH_NA, NO_GAIT)
@@ -103,6 +127,18 @@ class GaitConfig:
       max_stride_s: strides longer than this are ``stand`` (duty ≥ stand_duty) or ``irregular``.
       min_strides: a sequence with fewer strides is labelled ``stand`` or ``irregular`` as a whole.
       stand_duty: mean contact at or above which a pause (or a stride-less sequence) is ``stand``.
+      stand_max_touchdowns: a stride-less sequence is ``stand`` only when no foot touches down more
+        than this many times (or more than once per ``max_stride_s`` in a longer window).
+      rhythm_min_touchdowns: raw touchdowns a foot needs before its short swings can count as a
+        stride rhythm (see the module docstring, step 1).
+      rhythm_tolerance: relative deviation from the median interval within which an interval between
+        raw touchdowns is regular (at least one sample).
+      rhythm_min_share: share of regular intervals a rhythm needs; random chatter at a 2 % flip rate
+        has about 15 %, a stepping foot close to 100 %.
+      rhythm_max_kept: a rhythmic foot keeps its raw contacts when the denoising keeps at most this
+        share of its raw touchdowns (it erased the steps rather than a few chatter flips).
+      shuffle_min_duty: duty at or above which a stride matching no walking template (walk, trot
+        family, pace) is ``shuffle`` rather than ``irregular`` or a gait with flight phases.
       max_phase_distance: RMS circular phase distance beyond which a stride matches no template.
       walking_trot_min_duty: duty at or above which a trot-phased stride is ``walking_trot``. The
         paper code's walking-trot specs ask duty ≥ 0.62 and its trot specs duty ≥ 0.52; 0.6 separates them.
@@ -118,6 +154,12 @@ class GaitConfig:
     max_stride_s: float = 2.0
     min_strides: int = 2
     stand_duty: float = 0.9
+    stand_max_touchdowns: int = 1
+    rhythm_min_touchdowns: int = 5
+    rhythm_tolerance: float = 0.2
+    rhythm_min_share: float = 0.6
+    rhythm_max_kept: float = 0.5
+    shuffle_min_duty: float = 0.75
     max_phase_distance: float = 0.1
     walking_trot_min_duty: float = 0.6
     success_share: float = 0.6
@@ -133,6 +175,15 @@ class GaitConfig:
         if not 0.0 <= self.partial_share <= self.success_share <= 1.0:
             raise EvalError(f"GaitConfig needs 0 <= partial_share <= success_share <= 1, got "
                             f"{self.partial_share} and {self.success_share}")
+        if self.stand_max_touchdowns < 0:
+            raise EvalError(f"GaitConfig.stand_max_touchdowns must be >= 0, got {self.stand_max_touchdowns}")
+        if self.rhythm_min_touchdowns < 3:
+            raise EvalError("GaitConfig.rhythm_min_touchdowns must be >= 3 (a rhythm needs two intervals), got "
+                            f"{self.rhythm_min_touchdowns}")
+        for name in ("rhythm_tolerance", "rhythm_min_share", "rhythm_max_kept", "shuffle_min_duty"):
+            v = getattr(self, name)
+            if not 0.0 <= v <= 1.0:
+                raise EvalError(f"GaitConfig.{name} must be in [0, 1], got {v}")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -172,6 +223,8 @@ class GaitAnalysis:
       touchdowns: per foot, the sample indices of touchdowns (after denoising).
       stride_period_s: median stride period (NaN without strides).
       duty_factor: mean contact of all feet over the whole (denoised) sequence.
+      raw_feet: (4,) per foot, whether its raw contacts were kept because its short swings keep a
+        stride rhythm (step 1 of the module docstring).
     """
 
     label: str
@@ -181,6 +234,7 @@ class GaitAnalysis:
     touchdowns: tuple[np.ndarray, ...]
     stride_period_s: float
     duty_factor: float
+    raw_feet: tuple[bool, ...] = (False, False, False, False)
 
 
 def _grid(lo: float, hi: float, step: float = 0.025) -> np.ndarray:
@@ -307,6 +361,56 @@ def touchdowns(contacts) -> tuple[np.ndarray, ...]:
     return tuple(np.flatnonzero(rise[:, i]) + 1 for i in range(4))
 
 
+def has_rhythm(foot_touchdowns: np.ndarray, dt: float = 0.02, config: GaitConfig = GaitConfig()) -> bool:
+    """Whether one foot's touchdowns recur at a stride rhythm (module docstring, step 1).
+
+    Args:
+      foot_touchdowns: (K,) increasing sample indices of the foot's touchdowns.
+      dt: sample period in seconds.
+      config: ``rhythm_*`` thresholds and the stride period bounds.
+    """
+    td = np.asarray(foot_touchdowns).reshape(-1)
+    if td.size < config.rhythm_min_touchdowns:
+        return False
+    gaps = np.diff(td)
+    median = float(np.median(gaps))
+    if not config.min_stride_s <= median * dt <= config.max_stride_s:
+        return False
+    tol = max(1.0, config.rhythm_tolerance * median)
+    return bool(np.mean(np.abs(gaps - median) <= tol) >= config.rhythm_min_share)
+
+
+def denoise_contacts(contacts, dt: float = 0.02, config: GaitConfig = GaitConfig()
+                     ) -> tuple[np.ndarray, tuple[bool, ...]]:
+    """Step 1 of the classifier: smoothed, gap-closed contacts, except rhythmic short-swing feet.
+
+    Args:
+      contacts: [T, 4] foot contacts (FL, FR, HL, HR).
+      dt: sample period in seconds.
+      config: smoothing, gap and rhythm thresholds.
+
+    Returns:
+      ([T, 4] booleans, (4,) whether each foot kept its raw contacts).
+    """
+    raw = _as_contacts(contacts)
+    out = close_gaps(smooth_contacts(raw, config.smooth_steps), config.max_gap_steps)
+    raw_td, den_td = touchdowns(raw), touchdowns(out)
+    kept = []
+    for i in range(4):
+        keep = (has_rhythm(raw_td[i], dt, config)
+                and den_td[i].size <= config.rhythm_max_kept * raw_td[i].size)
+        if keep:
+            out[:, i] = raw[:, i]
+        kept.append(bool(keep))
+    return out, tuple(kept)
+
+
+def stand_touchdown_limit(steps: int, dt: float = 0.02, config: GaitConfig = GaitConfig()) -> int:
+    """Most touchdowns per foot a stride-less sequence of ``steps`` samples may have and be ``stand``:
+    ``stand_max_touchdowns``, or one per ``max_stride_s`` when the window holds more of those."""
+    return max(config.stand_max_touchdowns, int(np.floor(steps * dt / config.max_stride_s + 1e-9)))
+
+
 def _typical_phases(tds: tuple[np.ndarray, ...]) -> np.ndarray:
     """Circular mean phase of each foot's touchdowns within the FL strides containing them."""
     ref = tds[0]
@@ -337,7 +441,7 @@ def classify_gait(contacts, dt: float = 0.02, config: GaitConfig = GaitConfig())
     """
     if not dt > 0:
         raise EvalError(f"dt must be positive, got {dt}")
-    c = close_gaps(smooth_contacts(contacts, config.smooth_steps), config.max_gap_steps)
+    c, raw_feet = denoise_contacts(contacts, dt, config)
     tds = touchdowns(c)
     ref = tds[0]
     n = c.shape[0]
@@ -367,7 +471,9 @@ def classify_gait(contacts, dt: float = 0.02, config: GaitConfig = GaitConfig())
             label = STAND if duty >= config.stand_duty else IRREGULAR
         elif period >= min_len and np.all(np.isfinite(phases)):
             fam, dist = match_template(phases[1:])
-            if dist <= config.max_phase_distance:
+            if duty >= config.shuffle_min_duty and (dist > config.max_phase_distance or fam not in WALKING_FAMILIES):
+                label = SHUFFLE
+            elif dist <= config.max_phase_distance:
                 label = fam
                 if fam == TROT and duty >= config.walking_trot_min_duty:
                     label = WALKING_TROT
@@ -376,15 +482,16 @@ def classify_gait(contacts, dt: float = 0.02, config: GaitConfig = GaitConfig())
                               phases=tuple(phases), label=label, distance=dist))
     duty_all = float(c.mean())
     if len(strides) < config.min_strides:
-        label = STAND if duty_all >= config.stand_duty else IRREGULAR
+        still = max(t.size for t in tds) <= stand_touchdown_limit(n, dt, config)
+        label = STAND if duty_all >= config.stand_duty and still else IRREGULAR
         return GaitAnalysis(label=label, share=1.0, shares={label: 1.0}, strides=tuple(strides),
-                            touchdowns=tds, stride_period_s=float("nan"), duty_factor=duty_all)
+                            touchdowns=tds, stride_period_s=float("nan"), duty_factor=duty_all, raw_feet=raw_feet)
     counts = Counter(s.label for s in strides)
     shares = {k: v / len(strides) for k, v in counts.most_common()}
     label = _argmax_label(shares)
     return GaitAnalysis(label=label, share=shares[label], shares=shares, strides=tuple(strides),
                         touchdowns=tds, stride_period_s=float(np.median([s.period_s for s in strides])),
-                        duty_factor=duty_all)
+                        duty_factor=duty_all, raw_feet=raw_feet)
 
 
 def _argmax_label(shares: Mapping[str, float]) -> str:

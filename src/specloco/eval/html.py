@@ -24,7 +24,10 @@ from pathlib import Path
 
 from specloco._io import atomic_write_text
 from specloco.eval.metrics import EvalResult
-from specloco.eval.tables import DASH, block_names, fmt_cot, fmt_dominant, fmt_pct, fmt_speed, window_groups
+from specloco.eval.tables import (
+    COT_FLAG_NOTE, DASH, any_averaged_cot_flagged, any_cot_flagged, averaged_cot, block_names, fmt_dominant, fmt_pct,
+    fmt_speed, speed_cot, window_groups,
+)
 
 # A cell is its text, or (text, value to sort by) where the text is a formatted number.
 Cell = str | tuple[str, float]
@@ -39,12 +42,14 @@ class Table:
       rows: cells per row; a ``(text, value)`` cell sorts by ``value`` (NaN sorts last).
       caption: shown above the table.
       files: (label, relative href) of the same table in other formats.
+      footnote: shown below the table (e.g. what a † in it means).
     """
 
     headers: Sequence[str]
     rows: Sequence[Sequence[Cell]]
     caption: str | None = None
     files: Sequence[tuple[str, str]] = ()
+    footnote: str | None = None
 
 
 def _num(text: str, value: float | None) -> Cell:
@@ -53,19 +58,20 @@ def _num(text: str, value: float | None) -> Cell:
 
 def speed_table(results: Sequence[EvalResult], *, dominant_column: bool = False) -> Table:
     """Tables I/II as one sortable table: a row per method and speed (the Markdown table's blocks
-    become the Method column, so sorting by any column keeps each row's method)."""
+    become the Method column, so sorting by any column keeps each row's method). A CoT that is not
+    comparable is marked † and the table's footnote says why."""
     gait = any(r.setting == "mg" for r in results)
     heads = ["Method", "vx (m/s)", "CoT ↓", "Survival ↑", "Success ↑"] + (["Gait match ↑"] if gait else []) \
         + (["Dominant gait"] if dominant_column else [])
     rows = []
     for res, name in zip(results, block_names(results)):
         for s in res.speeds:
-            row: list[Cell] = [name, _num(fmt_speed(s.cmd_vx), s.cmd_vx), _num(fmt_cot(s.cot_mean, s.cot_std), s.cot_mean),
+            row: list[Cell] = [name, _num(fmt_speed(s.cmd_vx), s.cmd_vx), _num(speed_cot(s), s.cot_mean),
                                _num(fmt_pct(s.survival_rate), s.survival_rate), _num(fmt_pct(s.success_rate), s.success_rate)]
             row += [s.gait_match] if gait else []
             row += [fmt_dominant(s)] if dominant_column else []
             rows.append(row)
-    return Table(heads, rows)
+    return Table(heads, rows, footnote=COT_FLAG_NOTE if any_cot_flagged(results) else None)
 
 
 def window_table(results: Sequence[EvalResult]) -> Table:
@@ -74,10 +80,11 @@ def window_table(results: Sequence[EvalResult]) -> Table:
     for m, group in window_groups(results):
         for r in group:
             a = r.averaged()
-            rows.append([m, DASH if r.window is None else _num(str(r.window), r.window), _num(fmt_cot(a["cot"]), a["cot"]),
+            rows.append([m, DASH if r.window is None else _num(str(r.window), r.window), _num(averaged_cot(a), a["cot"]),
                          _num(fmt_pct(a["survival_rate"]), a["survival_rate"]),
                          _num(fmt_pct(a["success_rate"]), a["success_rate"])])
-    return Table(["Method", "H", "CoT ↓", "Survival ↑", "Success ↑"], rows)
+    return Table(["Method", "H", "CoT ↓", "Survival ↑", "Success ↑"], rows,
+                 footnote=COT_FLAG_NOTE if any_averaged_cot_flagged(results) else None)
 
 
 _INLINE = re.compile(r"`([^`]+)`|\*\*(.+?)\*\*|\[([^\]]+)\]\(([^)\s]+)\)")
@@ -193,6 +200,8 @@ class Page:
         if table.caption:
             self._body.append(f'<p class="cap">{inline(table.caption)}</p>')
         self._body.append(_table_html(table.headers, table.rows))
+        if table.footnote:
+            self._body.append(f'<p class="note">{inline(table.footnote)}</p>')
         if table.files:
             self._body.append('<p class="files">' + " · ".join(
                 f'<a href="{html.escape(h)}">{html.escape(label)}</a>' for label, h in table.files) + "</p>")

@@ -5,11 +5,23 @@ the *valid* steps are 0..t_end, the terminating step included):
 
 - **Energy** E = Σ_{t ≤ t_end} Σ_joints |τ_tj · q̇_tj| · Δt (J). The absolute value counts negative
   (braking) work as spent energy, as the paper's code does.
-- **Distance** d = planar path length of the torso: Σ_{1 ≤ t ≤ t_end} ‖xy_t − xy_{t−1}‖, plus
-  ‖xy_0 − start_xy‖ when the reset position ``start_xy`` is known (m).
+- **Distance** d = net planar displacement of the torso: ‖xy_{t_end} − xy_first‖, where xy_first is
+  the reset position ``start_xy`` when it is known and xy_0 otherwise (m). Not the path length:
+  sway and back-and-forth motion add path length without carrying the robot anywhere, so a standing
+  policy would otherwise show a small CoT.
 - **CoT** = E / (m · g · d), m = total robot mass. When d ≤ ``min_distance`` (the robot did not
   move) CoT is undefined: it is reported as NaN with ``cot_valid = False`` and left out of the
-  per-speed mean and std (``n_cot_valid`` counts the rollouts that entered them).
+  per-speed mean and std.
+- **Short-distance flag.** The commanded distance is |cmd| · duration, the duration being the time
+  the displacement spans (t_end + 1 steps from the reset position, t_end steps from xy_0). When d is
+  below ``cot_min_distance_share`` (½) of it, the robot covered less than half the commanded distance:
+  its CoT divides by a small distance and is not comparable, ``cot_flagged = True`` and tables mark
+  it †. A zero command is never flagged.
+- **Per-speed CoT.** Over the rollouts with a defined CoT: if at least half of them are not flagged,
+  the mean and std are over the unflagged ones only (so an unmarked CoT is always a mean of
+  comparable values); if most are flagged, they are over all of them and the speed's CoT is marked †
+  (:attr:`SpeedResult.cot_flagged`). ``n_cot_valid`` counts the rollouts with a defined CoT and
+  ``n_cot_flagged`` the flagged ones among them.
 - **Survival**: no ``done`` within the recorded steps (``done`` must mean termination — a fall or a
   violated termination condition — not a time-limit truncation).
 - **Mean forward speed** v̄ = mean of body-frame vx over steps ``warmup_steps``..t_end (0-based; the
@@ -58,7 +70,9 @@ class MetricsConfig:
       success_tolerance: relative speed band of a success (0.15 = ±15 % of the command).
       zero_cmd_tolerance: absolute band (m/s) used instead when the command is zero.
       gravity: g in m/s².
-      min_distance: a path length at or below this (m) makes CoT undefined (NaN).
+      min_distance: a displacement at or below this (m) makes CoT undefined (NaN).
+      cot_min_distance_share: a displacement below this share of the commanded distance
+        (|cmd| · duration) flags the CoT as not comparable (``RolloutMetrics.cot_flagged``).
       gait_na_without_success: gait match is ``NA`` at a speed where no rollout succeeded (the
         commanded regime was never reached, so its gait is not judged — as in the paper's Table II).
       gait: thresholds of the gait classifier and match rule.
@@ -69,6 +83,7 @@ class MetricsConfig:
     zero_cmd_tolerance: float = 0.05
     gravity: float = GRAVITY
     min_distance: float = 0.0
+    cot_min_distance_share: float = 0.5
     gait_na_without_success: bool = True
     gait: gc.GaitConfig = gc.GaitConfig()
 
@@ -78,6 +93,9 @@ class MetricsConfig:
         if self.success_tolerance < 0 or self.zero_cmd_tolerance < 0:
             raise EvalError("MetricsConfig tolerances must be >= 0, got "
                             f"{self.success_tolerance} and {self.zero_cmd_tolerance}")
+        if not 0.0 <= self.cot_min_distance_share <= 1.0:
+            raise EvalError("MetricsConfig.cot_min_distance_share must be in [0, 1], got "
+                            f"{self.cot_min_distance_share}")
 
 
 def _as_bool(x) -> np.ndarray:
@@ -241,13 +259,16 @@ class RolloutMetrics:
 
     Attributes:
       energy: E (J) up to termination.
-      distance: d (m) up to termination.
+      distance: d (m), the net planar displacement up to termination.
       cot: cost of transport; NaN when ``cot_valid`` is False.
       cot_valid: whether d > min_distance.
       survived: no early termination.
       steps: valid steps (termination step included).
       mean_vx: post-warm-up mean body-frame vx (NaN if the rollout ended within the warm-up).
       success: survived and |mean_vx − cmd| within the band.
+      cot_flagged: d is below ``cot_min_distance_share`` (½) of the commanded distance: the CoT is
+        not comparable (tables mark †).
+        Absent from files written before the flag (whose distance was the path length): False.
       robustness: spec name → post-warm-up mean robustness.
     """
 
@@ -259,19 +280,21 @@ class RolloutMetrics:
     steps: int
     mean_vx: float
     success: bool
+    cot_flagged: bool = False
     robustness: Mapping[str, float] = dataclasses.field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         return {"energy": json_float(self.energy), "distance": json_float(self.distance),
-                "cot": json_float(self.cot), "cot_valid": self.cot_valid, "survived": self.survived,
-                "steps": self.steps, "mean_vx": json_float(self.mean_vx), "success": self.success,
-                "robustness": {k: json_float(v) for k, v in self.robustness.items()}}
+                "cot": json_float(self.cot), "cot_valid": self.cot_valid, "cot_flagged": self.cot_flagged,
+                "survived": self.survived, "steps": self.steps, "mean_vx": json_float(self.mean_vx),
+                "success": self.success, "robustness": {k: json_float(v) for k, v in self.robustness.items()}}
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> RolloutMetrics:
         return cls(energy=float_or_nan(d["energy"]), distance=float_or_nan(d["distance"]),
                    cot=float_or_nan(d["cot"]), cot_valid=bool(d["cot_valid"]), survived=bool(d["survived"]),
                    steps=int(d["steps"]), mean_vx=float_or_nan(d["mean_vx"]), success=bool(d["success"]),
+                   cot_flagged=bool(d.get("cot_flagged", False)),
                    robustness={k: float_or_nan(v) for k, v in d.get("robustness", {}).items()})
 
 
@@ -281,12 +304,38 @@ def energy(trace: RolloutTrace) -> float:
     return float(np.sum(np.abs(trace.torque[:n] * trace.joint_vel[:n])) * trace.dt)
 
 
-def path_length(trace: RolloutTrace) -> float:
-    """Planar path length of the torso up to termination (m)."""
+def _planar_positions(trace: RolloutTrace) -> np.ndarray:
+    """[n, 2] torso x, y from the first known position (the reset one, if known) to termination."""
     xy = trace.torso_xy[:trace.valid_steps]
     if trace.start_xy is not None:
         xy = np.concatenate([trace.start_xy[None, :], xy], axis=0)
-    return float(np.sum(np.linalg.norm(np.diff(xy, axis=0), axis=1)))
+    return xy
+
+
+def path_length(trace: RolloutTrace) -> float:
+    """Planar path length of the torso up to termination (m); sway included (not the CoT's d)."""
+    return float(np.sum(np.linalg.norm(np.diff(_planar_positions(trace), axis=0), axis=1)))
+
+
+def net_displacement(trace: RolloutTrace) -> float:
+    """Net planar displacement of the torso up to termination (m): the CoT's d.
+
+    ‖xy_{t_end} − xy_first‖ with xy_first the reset position ``start_xy`` when known, else xy_0.
+    """
+    xy = _planar_positions(trace)
+    return float(np.linalg.norm(xy[-1] - xy[0]))
+
+
+def commanded_distance(trace: RolloutTrace, cmd_vx: float) -> float:
+    """|cmd_vx| times the time :func:`net_displacement` spans (m).
+
+    That is t_end + 1 steps from the reset position when ``start_xy`` is known, else t_end steps
+    from the first recorded position.
+    """
+    if not math.isfinite(cmd_vx):
+        raise EvalError(f"cmd_vx must be finite, got {cmd_vx}")
+    spans = trace.valid_steps if trace.start_xy is not None else trace.valid_steps - 1
+    return abs(float(cmd_vx)) * spans * trace.dt
 
 
 def cost_of_transport(energy_j: float, distance_m: float, mass_kg: float, gravity: float = GRAVITY,
@@ -321,8 +370,9 @@ def rollout_metrics(trace: RolloutTrace, cmd_vx: float, mass_kg: float,
     if survived and trace.steps <= config.warmup_steps:
         raise EvalError(f"rollout has {trace.steps} steps, not more than the warm-up of "
                         f"{config.warmup_steps}: the success metric is undefined")
-    e, d = energy(trace), path_length(trace)
+    e, d = energy(trace), net_displacement(trace)
     cot = cost_of_transport(e, d, mass_kg, config.gravity, config.min_distance)
+    flagged = bool(d < config.cot_min_distance_share * commanded_distance(trace, cmd_vx))
     w = config.warmup_steps
     mean_vx = float(np.mean(trace.vx_body[w:n])) if n > w else math.nan
     # 1e-9 absorbs float rounding exactly at the band edge (1.0 − 0.85 is 0.15000000000000002).
@@ -334,7 +384,7 @@ def rollout_metrics(trace: RolloutTrace, cmd_vx: float, mass_kg: float,
         seg = seg[np.isfinite(seg)]
         rob[k] = float(seg.mean()) if seg.size else math.nan
     return RolloutMetrics(energy=e, distance=d, cot=cot, cot_valid=math.isfinite(cot), survived=survived,
-                          steps=n, mean_vx=mean_vx, success=success, robustness=rob)
+                          steps=n, mean_vx=mean_vx, success=success, cot_flagged=flagged, robustness=rob)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -344,8 +394,12 @@ class SpeedResult:
     Attributes:
       cmd_vx: commanded forward speed (m/s).
       n_rollouts: rollouts evaluated.
-      cot_mean, cot_std: CoT mean and population std over rollouts with a valid CoT (NaN if none).
-      n_cot_valid: rollouts with a valid CoT.
+      cot_mean, cot_std: CoT mean and population std (NaN if no rollout has a defined CoT): over the
+        unflagged rollouts with a defined CoT when they are at least half of those, else over all
+        rollouts with a defined CoT (and :attr:`cot_flagged` is True). See :func:`cot_summary`.
+      n_cot_valid: rollouts with a defined (finite) CoT.
+      n_cot_flagged: rollouts among those whose CoT is flagged (d below half the commanded distance).
+        Absent from files written before the flag: 0.
       survival_rate, success_rate: fractions in [0, 1].
       vx_mean, vx_std: mean and std of the per-rollout post-warm-up mean vx (finite ones).
       energy_mean, distance_mean, steps_mean: means over rollouts.
@@ -370,6 +424,7 @@ class SpeedResult:
     energy_mean: float
     distance_mean: float
     steps_mean: float
+    n_cot_flagged: int = 0
     prescribed_gait: str | None = None
     dominant_gait: str | None = None
     gait_share: float = math.nan
@@ -381,9 +436,21 @@ class SpeedResult:
     _FLOATS = ("cmd_vx", "cot_mean", "cot_std", "survival_rate", "success_rate", "vx_mean", "vx_std",
                "energy_mean", "distance_mean", "steps_mean", "gait_share")
 
+    @property
+    def cot_flagged_share(self) -> float:
+        """Share of the rollouts with a defined CoT whose CoT is flagged (NaN when none is defined)."""
+        return self.n_cot_flagged / self.n_cot_valid if self.n_cot_valid else math.nan
+
+    @property
+    def cot_flagged(self) -> bool:
+        """Whether the speed's CoT is marked † : most rollouts with a defined CoT are flagged, so
+        ``cot_mean`` averages CoTs that divide by small distances."""
+        return 2 * self.n_cot_flagged > self.n_cot_valid
+
     def to_dict(self, *, with_rollouts: bool = True) -> dict[str, Any]:
         d: dict[str, Any] = {f: json_float(getattr(self, f)) for f in self._FLOATS}
-        d.update(n_rollouts=self.n_rollouts, n_cot_valid=self.n_cot_valid, prescribed_gait=self.prescribed_gait,
+        d.update(n_rollouts=self.n_rollouts, n_cot_valid=self.n_cot_valid, n_cot_flagged=self.n_cot_flagged,
+                 cot_flagged=self.cot_flagged, prescribed_gait=self.prescribed_gait,
                  dominant_gait=self.dominant_gait, gait_match=self.gait_match,
                  gait_shares={k: json_float(v) for k, v in self.gait_shares.items()},
                  robustness={k: json_float(v) for k, v in self.robustness.items()})
@@ -395,7 +462,9 @@ class SpeedResult:
     def from_dict(cls, d: Mapping[str, Any]) -> SpeedResult:
         try:
             kw: dict[str, Any] = {f: float_or_nan(d.get(f)) for f in cls._FLOATS}
+            # cot_flagged is written for readers of the JSON; it is recomputed from the counts here.
             kw.update(n_rollouts=int(d["n_rollouts"]), n_cot_valid=int(d["n_cot_valid"]),
+                      n_cot_flagged=int(d.get("n_cot_flagged", 0)),
                       prescribed_gait=d.get("prescribed_gait"), dominant_gait=d.get("dominant_gait"),
                       gait_match=str(d.get("gait_match", gc.NO_GAIT)),
                       gait_shares={k: float_or_nan(v) for k, v in d.get("gait_shares", {}).items()},
@@ -413,6 +482,22 @@ def _mean_std(values: Sequence[float]) -> tuple[float, float]:
     return float(v.mean()), float(v.std())
 
 
+def cot_summary(rollouts: Sequence[RolloutMetrics]) -> tuple[float, float, int, int]:
+    """A speed's CoT: (mean, population std, n_cot_valid, n_cot_flagged).
+
+    Over the rollouts with a defined CoT; the flagged ones (d below half the commanded distance)
+    are left out when they are at most half of them, so that an unmarked CoT averages comparable
+    values only. When most are flagged, all of them are averaged and the caller marks the result †
+    (:attr:`SpeedResult.cot_flagged`): there is then no comparable CoT to report, and the flagged
+    one says what the rollouts did spend.
+    """
+    valid = [r for r in rollouts if r.cot_valid and math.isfinite(r.cot)]
+    n_flagged = sum(r.cot_flagged for r in valid)
+    used = valid if 2 * n_flagged > len(valid) else [r for r in valid if not r.cot_flagged]
+    mean, std = _mean_std([r.cot for r in used])
+    return mean, std, len(valid), n_flagged
+
+
 def aggregate_speed(cmd_vx: float, rollouts: Sequence[RolloutMetrics], *,
                     gaits: Sequence[gc.GaitAnalysis] = (), setting: str = "ga",
                     config: MetricsConfig = MetricsConfig()) -> SpeedResult:
@@ -428,7 +513,7 @@ def aggregate_speed(cmd_vx: float, rollouts: Sequence[RolloutMetrics], *,
     if not rollouts:
         raise EvalError(f"no rollouts to aggregate at cmd_vx = {cmd_vx}")
     n = len(rollouts)
-    cot_m, cot_s = _mean_std([r.cot for r in rollouts if r.cot_valid])
+    cot_m, cot_s, n_valid, n_flagged = cot_summary(rollouts)
     vx_m, vx_s = _mean_std([r.mean_vx for r in rollouts])
     success_rate = sum(r.success for r in rollouts) / n
     prescribed = gc.prescribed_gait(cmd_vx, setting)
@@ -441,7 +526,7 @@ def aggregate_speed(cmd_vx: float, rollouts: Sequence[RolloutMetrics], *,
     rob = {k: _mean_std([r.robustness.get(k, math.nan) for r in rollouts])[0] for k in names}
     return SpeedResult(
         cmd_vx=float(cmd_vx), n_rollouts=n, cot_mean=cot_m, cot_std=cot_s,
-        n_cot_valid=sum(r.cot_valid for r in rollouts),
+        n_cot_valid=n_valid, n_cot_flagged=n_flagged,
         survival_rate=sum(r.survived for r in rollouts) / n, success_rate=success_rate,
         vx_mean=vx_m, vx_std=vx_s, energy_mean=float(np.mean([r.energy for r in rollouts])),
         distance_mean=float(np.mean([r.distance for r in rollouts])),
@@ -465,7 +550,7 @@ def evaluate_speed(cmd_vx: float, traces: Sequence[RolloutTrace], mass_kg: float
 
 CSV_COLUMNS: tuple[str, ...] = (
     "method", "setting", "window", "cmd_vx", "n_rollouts", "cot_mean", "cot_std", "n_cot_valid",
-    "survival_rate", "success_rate", "vx_mean", "vx_std", "energy_mean", "distance_mean", "steps_mean",
+    "n_cot_flagged", "cot_flagged", "survival_rate", "success_rate", "vx_mean", "vx_std", "energy_mean", "distance_mean", "steps_mean",
     "prescribed_gait", "dominant_gait", "gait_share", "gait_match")
 
 
@@ -506,10 +591,14 @@ class EvalResult:
 
     def averaged(self) -> dict[str, float]:
         """Metrics averaged over speeds (Tables III/IV): cot (mean of the per-speed CoT means, NaN
-        speeds skipped), survival_rate and success_rate (means of the per-speed rates)."""
+        speeds skipped), cot_flagged (share of those speeds whose CoT is marked †, NaN without any;
+        tables mark the average † when it is above 0, since one CoT over a small distance can
+        dominate the mean), survival_rate and success_rate (means of the per-speed rates)."""
         if not self.speeds:
-            return {"cot": math.nan, "survival_rate": math.nan, "success_rate": math.nan}
+            return {"cot": math.nan, "cot_flagged": math.nan, "survival_rate": math.nan, "success_rate": math.nan}
+        with_cot = [s for s in self.speeds if math.isfinite(s.cot_mean)]
         return {"cot": _mean_std([s.cot_mean for s in self.speeds])[0],
+                "cot_flagged": float(np.mean([s.cot_flagged for s in with_cot])) if with_cot else math.nan,
                 "survival_rate": float(np.mean([s.survival_rate for s in self.speeds])),
                 "success_rate": float(np.mean([s.success_rate for s in self.speeds]))}
 

@@ -226,7 +226,9 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
                         f"{'deterministic' if p.get('deterministic', True) else 'stochastic'} actions, "
                         f"domain randomisation {'on' if p.get('domain_randomization') else 'off'}, "
                         f"initial joint noise ±{p.get('init_joint_noise_rad', '?')} rad, obs noise {p.get('obs_noise', '?')}.")
-    protocol.append("CoT = Σ|τ·q̇|·Δt / (m·g·d) up to termination; survival = no early termination; success = survived "
+    protocol.append("CoT = Σ|τ·q̇|·Δt / (m·g·d) up to termination, d = the torso's net planar displacement "
+                    "(first to last position, not the path length; a CoT marked † is not comparable, see the "
+                    "note under its table); survival = no early termination; success = survived "
                     "and |mean vx after warm-up − cmd| ≤ 15 % of cmd; gait = automatic classifier on the survived "
                     "rollouts' foot contacts after the warm-up (Success / Partial / Fail / NA, see "
                     "`specloco.eval.gait_classifier`).")

@@ -27,7 +27,7 @@ from collections.abc import Callable, Mapping, Sequence
 import numpy as np
 
 from specloco.eval.errors import EvalError
-from specloco.eval.metrics import EvalResult, RolloutMetrics
+from specloco.eval.metrics import EvalResult, RolloutMetrics, cot_summary
 
 DEFAULT_REPS = 10_000
 DEFAULT_CONFIDENCE = 0.95
@@ -161,8 +161,7 @@ def iqm_interval(scores, **kw) -> Interval:
 
 def _seed_value(metric: str, rollouts: Sequence[RolloutMetrics]) -> float:
     if metric == "cot":
-        v = [r.cot for r in rollouts if r.cot_valid and math.isfinite(r.cot)]
-        return float(np.mean(v)) if v else math.nan
+        return cot_summary(rollouts)[0]  # the same rule as a speed's CoT (flagged rollouts)
     if metric == "survival":
         return float(np.mean([r.survived for r in rollouts]))
     if metric == "success":

@@ -6,7 +6,9 @@
 - **Window tables** (Tables III and IV): method × robustness horizon H, with CoT, survival and success
   averaged over the evaluated speeds (:meth:`EvalResult.averaged`).
 
-Formatting rules: CoT with two decimals (``—`` when undefined); rates as percentages, whole numbers
+Formatting rules: CoT with two decimals (``—`` when undefined), followed by ``†`` when it is not
+comparable (:data:`COT_FLAG_NOTE`: a speed where most rollouts covered less than half the commanded
+distance, or a speed average that includes such a speed); rates as percentages, whole numbers
 when they are whole (``95%``) and one decimal otherwise (``55.6%``); speeds with at least one decimal.
 The LaTeX output needs ``\\usepackage{booktabs}`` (and ``multirow`` for window tables).
 """
@@ -27,6 +29,9 @@ from specloco.eval.metrics import EvalResult, SpeedResult
 FORMATS = ("markdown", "latex", "csv")
 _SUFFIX = {"markdown": ".md", "latex": ".tex", "csv": ".csv"}
 DASH = "—"
+COT_FLAG = "†"
+COT_FLAG_NOTE = (f"{COT_FLAG} the robot covered less than half the commanded distance; its CoT divides by a small "
+                 "distance and is not comparable.")
 
 
 def fmt_speed(v: float) -> str:
@@ -44,14 +49,45 @@ def fmt_pct(rate: float, *, latex: bool = False) -> str:
     return f"${s}\\%$" if latex else f"{s}%"
 
 
-def fmt_cot(mean: float, std: float | None = None, *, latex: bool = False) -> str:
-    """CoT as "1.20 ± 0.01" (or "1.20" without a std); "—" when undefined."""
+def fmt_cot(mean: float, std: float | None = None, *, latex: bool = False, flagged: bool = False) -> str:
+    """CoT as "1.20 ± 0.01" (or "1.20" without a std), "1.20 ± 0.01†" when ``flagged`` (not
+    comparable, see :data:`COT_FLAG_NOTE`); "—" when undefined."""
     if not math.isfinite(mean):
         return DASH
+    mark = (r"^{\dagger}" if latex else COT_FLAG) if flagged else ""
     if std is None:
-        return f"${mean:.2f}$" if latex else f"{mean:.2f}"
+        return f"${mean:.2f}{mark}$" if latex else f"{mean:.2f}{mark}"
     sd = std if math.isfinite(std) else 0.0
-    return f"${mean:.2f} \\pm {sd:.2f}$" if latex else f"{mean:.2f} ± {sd:.2f}"
+    return f"${mean:.2f} \\pm {sd:.2f}{mark}$" if latex else f"{mean:.2f} ± {sd:.2f}{mark}"
+
+
+def speed_cot(s: SpeedResult, *, latex: bool = False) -> str:
+    """A speed's CoT cell: mean ± std, marked † when most of its rollouts are flagged."""
+    return fmt_cot(s.cot_mean, s.cot_std, latex=latex, flagged=s.cot_flagged)
+
+
+def averaged_cot(a: dict[str, float], *, latex: bool = False) -> str:
+    """The CoT cell of :meth:`EvalResult.averaged`: marked † when any averaged speed is."""
+    return fmt_cot(a["cot"], latex=latex, flagged=a.get("cot_flagged", 0.0) > 0)
+
+
+def any_cot_flagged(results: Sequence[EvalResult]) -> bool:
+    """Whether a speed table of these results marks some CoT † (so it needs :data:`COT_FLAG_NOTE`)."""
+    return any(s.cot_flagged and math.isfinite(s.cot_mean) for r in results for s in r.speeds)
+
+
+def any_averaged_cot_flagged(results: Sequence[EvalResult]) -> bool:
+    """Whether a window table of these results marks some averaged CoT †."""
+    return any(math.isfinite(a["cot"]) and a["cot_flagged"] > 0 for a in (r.averaged() for r in results))
+
+
+def _flag_note(flagged: bool, *, latex: bool = False) -> list[str]:
+    """The lines that explain † under a table that uses it (none otherwise)."""
+    if not flagged:
+        return []
+    if latex:
+        return [r"\par\smallskip{\footnotesize $^{\dagger}$" + latex_escape(COT_FLAG_NOTE[1:]) + "}"]
+    return ["", COT_FLAG_NOTE]
 
 
 def fmt_dominant(s: SpeedResult) -> str:
@@ -111,12 +147,12 @@ def speed_table(results: Sequence[EvalResult], fmt: str = "markdown", *, gait_co
         for res, name in zip(results, names):
             lines.append(f"| **{name}** |{blank}")
             for s in res.speeds:
-                cells = [fmt_speed(s.cmd_vx), fmt_cot(s.cot_mean, s.cot_std), fmt_pct(s.survival_rate),
+                cells = [fmt_speed(s.cmd_vx), speed_cot(s), fmt_pct(s.survival_rate),
                          fmt_pct(s.success_rate)]
                 cells += [s.gait_match] if gait_column else []
                 cells += [fmt_dominant(s)] if dominant_column else []
                 lines.append("| " + " | ".join(cells) + " |")
-        return "\n".join(lines) + "\n"
+        return "\n".join(lines + _flag_note(any_cot_flagged(results))) + "\n"
     ncol = 1 + len(heads)
     tex_heads = [r"$v_x$ (m/s)", r"CoT $\downarrow$", r"Survival $\uparrow$", r"Success $\uparrow$"] \
         + ([r"Gait Match $\uparrow$"] if gait_column else []) + (["Dominant gait"] if dominant_column else [])
@@ -132,12 +168,12 @@ def speed_table(results: Sequence[EvalResult], fmt: str = "markdown", *, gait_co
             out.append(r"\midrule")
         out.append(rf"\multicolumn{{{ncol}}}{{l}}{{\textbf{{{latex_escape(name)}}}}} \\")
         for s in res.speeds:
-            cells = [fmt_speed(s.cmd_vx), fmt_cot(s.cot_mean, s.cot_std, latex=True),
+            cells = [fmt_speed(s.cmd_vx), speed_cot(s, latex=True),
                      fmt_pct(s.survival_rate, latex=True), fmt_pct(s.success_rate, latex=True)]
             cells += [s.gait_match] if gait_column else []
             cells += [latex_escape(fmt_dominant(s))] if dominant_column else []
             out.append(" & ".join(cells) + r" \\")
-    out += [r"\bottomrule", r"\end{tabular}", r"\end{table}"]
+    out += [r"\bottomrule", r"\end{tabular}", *_flag_note(any_cot_flagged(results), latex=True), r"\end{table}"]
     return "\n".join(out) + "\n"
 
 
@@ -148,12 +184,13 @@ def _csv_num(v: float | None) -> str:
 def _speed_csv(results: Sequence[EvalResult], names: Sequence[str]) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["method", "window", "setting", "cmd_vx", "cot_mean", "cot_std", "survival_pct", "success_pct",
-                "gait_match", "prescribed_gait", "dominant_gait", "gait_share_pct"])
+    w.writerow(["method", "window", "setting", "cmd_vx", "cot_mean", "cot_std", "cot_flagged", "cot_flagged_pct",
+                "survival_pct", "success_pct", "gait_match", "prescribed_gait", "dominant_gait", "gait_share_pct"])
     for res, name in zip(results, names):
         for s in res.speeds:
             w.writerow([name, "" if res.window is None else res.window, res.setting, fmt_speed(s.cmd_vx),
-                        _csv_num(s.cot_mean), _csv_num(s.cot_std), _csv_num(100 * s.survival_rate),
+                        _csv_num(s.cot_mean), _csv_num(s.cot_std), int(s.cot_flagged),
+                        _csv_num(100 * s.cot_flagged_share), _csv_num(100 * s.survival_rate),
                         _csv_num(100 * s.success_rate), s.gait_match, s.prescribed_gait or "",
                         s.dominant_gait or "", _csv_num(100 * s.gait_share)])
     return buf.getvalue()
@@ -184,12 +221,14 @@ def window_table(results: Sequence[EvalResult], fmt: str = "markdown", *, captio
     if fmt == "csv":
         buf = io.StringIO()
         w = csv.writer(buf, lineterminator="\n")
-        w.writerow(["method", "window", "setting", "n_speeds", "cot", "survival_pct", "success_pct"])
+        w.writerow(["method", "window", "setting", "n_speeds", "cot", "cot_flagged_pct", "survival_pct",
+                    "success_pct"])
         for m, g in groups:
             for r in g:
                 a = r.averaged()
                 w.writerow([m, "" if r.window is None else r.window, r.setting, len(r.speeds), _csv_num(a["cot"]),
-                            _csv_num(100 * a["survival_rate"]), _csv_num(100 * a["success_rate"])])
+                            _csv_num(100 * a["cot_flagged"]), _csv_num(100 * a["survival_rate"]),
+                            _csv_num(100 * a["success_rate"])])
         return buf.getvalue()
     if fmt == "markdown":
         lines = ["| Method | H | CoT ↓ | Survival ↑ | Success ↑ |", "|:---|---:|---:|---:|---:|"]
@@ -197,8 +236,8 @@ def window_table(results: Sequence[EvalResult], fmt: str = "markdown", *, captio
             for k, r in enumerate(g):
                 a = r.averaged()
                 lines.append(f"| {m if k == 0 else ''} | {DASH if r.window is None else r.window} | "
-                             f"{fmt_cot(a['cot'])} | {fmt_pct(a['survival_rate'])} | {fmt_pct(a['success_rate'])} |")
-        return "\n".join(lines) + "\n"
+                             f"{averaged_cot(a)} | {fmt_pct(a['survival_rate'])} | {fmt_pct(a['success_rate'])} |")
+        return "\n".join(lines + _flag_note(any_averaged_cot_flagged(results))) + "\n"
     out = [r"\begin{table}[t]", r"\centering"]
     if caption:
         out.append(rf"\caption{{{latex_escape(caption)}}}")
@@ -212,9 +251,10 @@ def window_table(results: Sequence[EvalResult], fmt: str = "markdown", *, captio
         for k, r in enumerate(g):
             a = r.averaged()
             first = rf"\multirow{{{len(g)}}}{{*}}{{{latex_escape(m)}}}" if k == 0 else ""
-            out.append(f"{first} & {DASH if r.window is None else r.window} & {fmt_cot(a['cot'], latex=True)} & "
+            out.append(f"{first} & {DASH if r.window is None else r.window} & {averaged_cot(a, latex=True)} & "
                        f"{fmt_pct(a['survival_rate'], latex=True)} & {fmt_pct(a['success_rate'], latex=True)} \\\\")
-    out += [r"\bottomrule", r"\end{tabular}", r"\end{table}"]
+    out += [r"\bottomrule", r"\end{tabular}", *_flag_note(any_averaged_cot_flagged(results), latex=True),
+            r"\end{table}"]
     return "\n".join(out) + "\n"
 
 
