@@ -78,7 +78,9 @@ def test_report_from_eval_dirs(tmp_path, capsys):
     run.mkdir()
     (run / "metrics.csv").write_text("step,eval/episode_reward\n0,0.1\n100,0.4\n")
     (run / "config.yaml").write_text("reward:\n  ref: stl:human-mg-fitted\n  config: {step_scale: 0.02, "
-                                     "termination_penalty: 1.6}\n")
+                                     "termination_penalty: 1.6}\n  horizon: 10\n  specs:\n"
+                                     "  - {spec: vx_tracking, group: tracking, modes: [walking_trot, trot, bound], "
+                                     "scale: 0.25, params: {eps_vx: {walking_trot: 0.3, trot: 0.2, bound: 0.5}}}\n")
     out = tmp_path / "rep"
     assert main(["report", str(a), str(b), str(c), "--runs", str(run), "--no-video", "--out", str(out)]) == 0
     text = (out / "report.md").read_text()
@@ -91,6 +93,8 @@ def test_report_from_eval_dirs(tmp_path, capsys):
     assert "plots/cot_vs_speed_mg.png" in text and "trot" in text  # the classified gait of the saved rollout
     assert "--no-video" in text
     assert "Reward of `run`: `stl:human-mg-fitted` (step_scale = 0.02, termination_penalty = 1.6)" in text
+    assert ("| `vx_tracking` | tracking | walking_trot, trot, bound | 0.25 | eps_vx = walking_trot 0.3 / trot 0.2 / "
+            "bound 0.5 |") in text  # the scale and per-regime values the reward used
     assert "plots" in capsys.readouterr().out
 
 

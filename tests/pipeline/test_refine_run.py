@@ -39,7 +39,7 @@ REVISED = json.dumps({
 class FilteringStages(FakeStages):
     """FakeStages whose fit copies the structure and whose filter writes a real filtered set and report."""
 
-    def fit(self, spec, data, out, *, horizon, warmup):
+    def fit(self, spec, data, out, *, horizon, warmup, shared_params):
         self.calls["fit"] += 1
         save_spec_set(load_spec_set(spec), out)
 

@@ -8,6 +8,7 @@ command line), so a crash is a real SIGKILL of the child.
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import subprocess
@@ -42,8 +43,9 @@ class FakeStages(Stages):
         out.mkdir(parents=True, exist_ok=True)
         (out / "meta.json").write_text(json.dumps({"n": trajectories, "steps": steps, "window": window}))
 
-    def fit(self, spec, data, out, *, horizon, warmup):
+    def fit(self, spec, data, out, *, horizon, warmup, shared_params):
         self.calls["fit"] += 1
+        self.shared_params = getattr(self, "shared_params", set()) | {shared_params}
         if spec.stem in self.fail_fit:
             raise PipelineError(f"fake fit failure for {spec.stem}")
         out.write_text(f"fitted {spec.name} H={horizon}\n")
@@ -292,3 +294,15 @@ def test_worker_reports_bad_training_config(tmp_path):
     assert proc.returncode == 2
     assert "error:" in proc.stderr and "reward" in proc.stderr
     assert not (tmp_path / "run").exists()
+
+
+def test_shared_params_choice_reaches_the_fit_stage_and_refits(tmp_path):
+    cfg = dataclasses.replace(_cfg(tmp_path), methods=("gpt55",))
+    st = FakeStages()
+    run_pipeline(cfg, stages=st)
+    assert st.shared_params == {"per-regime"}  # the default
+    st2 = FakeStages()
+    _, outcomes = run_pipeline(dataclasses.replace(cfg, shared_params="loosest"), stages=st2)
+    assert st2.shared_params == {"loosest"} and _status(outcomes)["mg/fit/gpt55/H10"] == "done"  # refitted
+    with pytest.raises(PipelineError, match="--shared-params must be one of per-regime, loosest, got 'pooled'"):
+        dataclasses.replace(cfg, shared_params="pooled")

@@ -28,7 +28,7 @@ import dataclasses
 import math
 import os
 import re
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -165,7 +165,24 @@ def _reward_config_lines(run_dir: Path) -> list[str]:
     shown = ", ".join(f"{k} = {v}" for k, v in config.items() if k != "max_window") or "no options"
     kind, sep, target = str(reward["ref"]).partition(":")
     ref = f"{kind}:{Path(target).name}" if sep and ("/" in target or "\\" in target) else reward["ref"]
-    return [f"Reward of `{run_dir.name}`: `{ref}` ({shown}).", ""]
+    lines = [f"Reward of `{run_dir.name}`: `{ref}` ({shown}).", ""]
+    specs = reward.get("specs") or []
+    if specs:
+        lines += [f"Specs it uses (H = {reward.get('horizon')}; robustness divided by the scale; a per-regime "
+                  "parameter takes the commanded regime's value):", "",
+                  "| Spec | Group | Modes | Scale | Parameters |", "|---|---|---|---:|---|"]
+        for sp in specs:
+            params = ", ".join(f"{n} = {_param_value(v)}" for n, v in (sp.get("params") or {}).items()) or "—"
+            lines.append(f"| `{sp['spec']}` | {sp['group']} | {', '.join(sp['modes'])} | {sp['scale']:.4g} | {params} |")
+        lines.append("")
+    return lines
+
+
+def _param_value(value) -> str:
+    """``0.2`` or ``walking_trot 0.08 / trot 0.22 / bound 0.69``."""
+    if isinstance(value, Mapping):
+        return " / ".join(f"{r} {v:.4g}" for r, v in value.items())
+    return f"{value:.4g}"
 
 
 def _filter_report_of(spec_set: str | None) -> tuple[Path | None, Path | None]:
@@ -379,6 +396,8 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
         md += reward_lines
         if reward_lines:
             page.para(reward_lines[0])
+        if len(reward_lines) > 2:
+            page.details(f"specs of {rd.name}'s reward", markdown="\n".join(reward_lines[2:]))
 
     # --- videos
     video_speeds = config.video_speeds if config.video_speeds is not None else gait_speeds

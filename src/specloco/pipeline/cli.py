@@ -6,6 +6,7 @@ import argparse
 
 from specloco._cli import ConfigFlags, Flag, add_command, parse_pairs
 from specloco.pipeline.config import ALL_METHODS, LLM_PROVIDERS, PRESETS, PipelineError, RunConfig
+from specloco.stl.specset import SHARED_PARAMS
 from specloco.vocab import SETTINGS, parse_signal_window
 
 
@@ -26,6 +27,9 @@ _FLAGS = ConfigFlags(RunConfig, {
                           "methods: fixed (20 steps), tied (H + 1 per window H: expert data collected, fitted "
                           "and trained with it, as the paper's code sized them by H) or N steps",
                           metavar="fixed|tied|N", parse=parse_signal_window),
+    "shared_params": Flag("gait-aware STL sets: fit a shared spec per regime (the reward uses the commanded "
+                          "regime's value; ours) or once, the loosest over the regimes (the paper's code)",
+                          choices=SHARED_PARAMS),
     "seeds": "training seeds per method, pooled in evaluation",
     "seed": "base seed",
     "specs": Flag("input for a method (repeatable): for an STL method a spec-set YAML or a recorded LLM JSON "

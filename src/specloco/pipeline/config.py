@@ -16,6 +16,7 @@ from specloco.llm.client import PROVIDERS as LLM_PROVIDERS
 from specloco.llm.client import ChatClient, ClientConfig
 from specloco.llm.errors import LLMConfigError
 from specloco.stl import bundled_spec_sets
+from specloco.stl.specset import SHARED_PARAMS
 from specloco.vocab import SettingError, resolve_signal_window
 
 
@@ -153,6 +154,9 @@ class RunConfig:
       windows: robustness horizons H to train each STL method with (None: the spec set's own H, else 10).
       signal_window: W of the window statistics for the STL methods: ``fixed`` (20), ``tied`` (H + 1 for
         each H: the expert data is collected, fitted and trained with that W) or an integer N.
+      shared_params: how the fit stage fits a gait-aware set's shared specs: ``per-regime`` (one value per
+        regime, the reward uses the commanded regime's) or ``loosest`` (the paper's code);
+        :class:`specloco.fitting.FitConfig`.
       seeds: training seeds per method (seeds ``seed`` .. ``seed + seeds − 1``), pooled in evaluation.
       seed: base seed (training seeds, evaluation seed; validation uses ``seed + 1000``).
       specs: method -> source overriding the bundled one: for an STL method a spec-set YAML or a recorded
@@ -186,6 +190,7 @@ class RunConfig:
     methods: tuple[str, ...] = ALL_METHODS
     windows: tuple[int, ...] | None = None
     signal_window: str | int = "fixed"
+    shared_params: str = SHARED_PARAMS[0]
     seeds: int = 1
     seed: int = 0
     specs: Mapping[str, str] = dataclasses.field(default_factory=dict)
@@ -210,6 +215,8 @@ class RunConfig:
     address: str | None = None
 
     def __post_init__(self) -> None:
+        if self.shared_params not in SHARED_PARAMS:
+            raise PipelineError(f"--shared-params must be one of {', '.join(SHARED_PARAMS)}, got {self.shared_params!r}")
         if self.backend not in ("local", "ray"):
             raise PipelineError(f"unknown backend {self.backend!r}; use local or ray")
         if self.address is not None and self.backend != "ray":

@@ -415,9 +415,11 @@ class Runner:
                 report = base / "specs" / f"{m}.H{h}.filtered.md"
                 fk, flk = f"{s}/fit/{mk}/H{h}", f"{s}/filter/{mk}/H{h}"
                 self.stage(fk, {"spec": content_hash(spec_yaml), "data": content_hash(data), "horizon": h,
-                                "warmup": sc.fit_warmup, "version": __version__}, [fitted],
+                                "warmup": sc.fit_warmup, "shared_params": cfg.shared_params, "version": __version__},
+                           [fitted],
                            lambda same, f=fitted, d=data, h=h: StageCall(
-                               "fit", (spec_yaml, d, f), dict(horizon=h, warmup=sc.fit_warmup)),
+                               "fit", (spec_yaml, d, f),
+                               dict(horizon=h, warmup=sc.fit_warmup, shared_params=cfg.shared_params)),
                            needs=[imp_key, collect_key], label=f"{name}: fit thresholds (H={h})")
                 self.stage(flk, {"fitted": content_hash(fitted), "data": content_hash(data), "horizon": h,
                                  "warmup": sc.fit_warmup, "version": __version__}, [filtered, report],

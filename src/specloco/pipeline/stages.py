@@ -77,10 +77,10 @@ class Stages:
         collect(CollectConfig(expert="scripted", setting=setting, trajectories=trajectories, steps=steps, seed=seed,
                               window=window), out, overwrite=True, progress=True)
 
-    def fit(self, spec: Path, data: Path, out: Path, *, horizon: int, warmup: int) -> None:
+    def fit(self, spec: Path, data: Path, out: Path, *, horizon: int, warmup: int, shared_params: str) -> None:
         result = fit_spec_set(load_spec_set(spec), load_dataset(data),
                               FitConfig(horizon=horizon, warmup=warmup, skip_unfittable=True,
-                                        data_label=_relative(data, out.parent)))
+                                        data_label=_relative(data, out.parent), shared_params=shared_params))
         save_spec_set(result.spec_set, out)
 
     def filter(self, fitted: Path, data: Path, out: Path, report: Path, *, horizon: int, warmup: int) -> int:
