@@ -3,8 +3,9 @@ name: human-ga-fitted
 setting: ga
 description: 'Hand-written gait-agnostic spec set (the paper''s Human-STL baseline), following the examples
   of paper section III-A: motor torque limit (fixed at the 18 N·m actuator limit), roll and pitch bounds,
-  minimum centre-of-mass height, minimum number of support contacts, forward and lateral velocity tracking.
-  Thresholds are symbolic and fitted from expert data (`specloco fit`).
+  minimum centre-of-mass height, minimum number of support contacts, forward and lateral velocity tracking
+  relative to the command (the error divided by max(|command|, 0.1 m/s), so one threshold serves slow
+  and fast commands). Thresholds are symbolic and fitted from expert data (`specloco fit`).
 
 
   Fitted and filtered from scripted-expert data (50 trajectories x 500 steps per regime, seed 2026) by
@@ -14,7 +15,7 @@ metadata:
   source: human
   author: specloco
   fit:
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     expert:
@@ -31,10 +32,11 @@ metadata:
     lower_q: 0.05
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:52:46+00:00'
+    shared_params: per-regime
+    date: '2026-12-24T09:49:40+00:00'
   filter:
     rule: median >= 0
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     horizon: 10
@@ -48,7 +50,7 @@ metadata:
     - vx_tracking
     - vy_tracking
     dropped: []
-    date: '2026-12-16T15:52:46+00:00'
+    date: '2026-12-24T09:49:41+00:00'
 specs:
 - name: torque_limit
   group: safety
@@ -59,6 +61,20 @@ specs:
     tau_max:
       value: 18.0
       fit: fixed
+  scale:
+    value: 4.365179061889648
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:49:41+00:00'
   status: active
   filter:
     decision: kept
@@ -70,8 +86,8 @@ specs:
     samples: 67500
     regimes:
       walking_trot:
-        median: 4.9772491455078125
-        q05: 3.8744678497314453
+        median: 4.979152679443359
+        q05: 3.8744869232177734
         satisfaction: 1.0
         samples: 22500
       trot:
@@ -84,10 +100,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:52:46+00:00'
+    date: '2026-12-24T09:49:41+00:00'
 - name: roll_limit
   group: safety
   mode: null
@@ -95,10 +111,10 @@ specs:
   description: The torso stays level sideways.
   params:
     roll_max:
-      value: 0.09962406791746616
+      value: 0.09977333247661588
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: abs(roll)
@@ -110,37 +126,51 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:52:46+00:00'
+        date: '2026-12-24T09:49:40+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.05496544390916824
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:49:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.0658 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.06568 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.06580261886119843
-    q05: -0.05201062560081482
+    median: 0.0656806230545044
+    q05: -0.05171769857406616
     satisfaction: 0.8761777777777778
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.044950127601623535
-        q05: -0.06857474148273468
-        satisfaction: 0.6715111111111111
+        median: 0.04382798820734024
+        q05: -0.06828419864177704
+        satisfaction: 0.6680444444444444
         samples: 22500
       trot:
-        median: 0.04224119335412979
-        q05: 0.0013465285301208496
-        satisfaction: 0.9570222222222222
+        median: 0.04225141555070877
+        q05: 0.0019488632678985596
+        satisfaction: 0.9604888888888888
         samples: 22500
       bound:
-        median: 0.09055159240961075
-        q05: 0.06919064372777939
+        median: 0.09049324691295624
+        q05: 0.06857065111398697
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:52:46+00:00'
+    date: '2026-12-24T09:49:41+00:00'
 - name: pitch_limit
   group: safety
   mode: null
@@ -148,10 +178,10 @@ specs:
   description: The torso stays level front to back.
   params:
     pitch_max:
-      value: 0.11041866987943649
+      value: 0.11040960624814028
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -163,37 +193,51 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:52:46+00:00'
+        date: '2026-12-24T09:49:40+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.08729941956698895
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:49:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05806 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.05764 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.058064332231879234
-    q05: -0.016607962548732758
-    satisfaction: 0.719037037037037
+    median: 0.05763513222336769
+    q05: -0.016552194952964783
+    satisfaction: 0.7194074074074074
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.06900734454393387
-        q05: 0.02642282098531723
+        median: 0.06908386200666428
+        q05: 0.02643316239118576
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 0.08194679766893387
-        q05: 0.04642001539468765
-        satisfaction: 0.9973333333333333
+        median: 0.08194054663181305
+        q05: 0.04651923477649689
+        satisfaction: 0.9978666666666667
         samples: 22500
       bound:
-        median: -0.007477637380361557
-        q05: -0.02827409654855728
-        satisfaction: 0.15977777777777777
+        median: -0.007479995489120483
+        q05: -0.02778109908103943
+        satisfaction: 0.16035555555555556
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:52:46+00:00'
+    date: '2026-12-24T09:49:41+00:00'
 - name: com_height_min
   group: safety
   mode: null
@@ -201,10 +245,10 @@ specs:
   description: The centre of mass stays above a minimum height (no crouching or falling).
   params:
     z_min:
-      value: 0.2390960156917572
+      value: 0.23911531642079353
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: com_height
@@ -216,37 +260,51 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:52:46+00:00'
+        date: '2026-12-24T09:49:40+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.010703012347221375
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:49:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.009544 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.00958 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.009544312953948975
-    q05: -0.0021450072526931763
-    satisfaction: 0.877362962962963
+    median: 0.009580075740814209
+    q05: -0.002164304256439209
+    satisfaction: 0.8776
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.019087672233581543
-        q05: 0.013231377303600312
+        median: 0.019032850861549377
+        q05: 0.01321208029985428
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 0.002116277813911438
-        q05: -0.003730282187461853
-        satisfaction: 0.6593333333333333
+        median: 0.002043984830379486
+        q05: -0.0036804527044296265
+        satisfaction: 0.6590666666666667
         samples: 22500
       bound:
-        median: 0.009435370564460754
-        q05: 0.004626139998435974
-        satisfaction: 0.9727555555555556
+        median: 0.009425312280654907
+        q05: 0.004687860608100891
+        satisfaction: 0.9737333333333333
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:52:46+00:00'
+    date: '2026-12-24T09:49:41+00:00'
 - name: support_contacts
   group: safety
   mode: null
@@ -257,7 +315,7 @@ specs:
       value: 2.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: contact_count
@@ -269,8 +327,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:52:46+00:00'
+        date: '2026-12-24T09:49:40+00:00'
         at_data_extreme: false
+  scale:
+    value: 2.0
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:49:41+00:00'
   status: active
   filter:
     decision: kept
@@ -278,7 +350,7 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: -2.0
-    satisfaction: 0.6879851851851851
+    satisfaction: 0.6869925925925926
     samples: 67500
     regimes:
       walking_trot:
@@ -289,33 +361,34 @@ specs:
       trot:
         median: 0.0
         q05: -1.0
-        satisfaction: 0.9295111111111111
+        satisfaction: 0.9265333333333333
         samples: 22500
       bound:
         median: -2.0
         q05: -2.0
         satisfaction: 0.13444444444444445
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:52:46+00:00'
+    date: '2026-12-24T09:49:41+00:00'
     flags:
     - degenerate
 - name: vx_tracking
   group: tracking
   mode: null
-  formula: G[0,H](abs(vx - vx_cmd) <= eps_vx)
-  description: The forward velocity follows the command.
+  formula: G[0,H](vx_rel_error <= eps_vx)
+  description: 'The forward velocity follows the command within a share of it: the command-relative error
+    |vx_cmd - vx| / max(|vx_cmd|, 0.1 m/s), so one threshold serves slow and fast commands.'
   params:
     eps_vx:
-      value: 0.25007268190383874
+      value: 0.199926995486021
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
-        expression: abs(vx - vx_cmd)
+        expression: vx_rel_error
         regimes:
         - walking_trot
         - trot
@@ -324,51 +397,67 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:52:46+00:00'
+        date: '2026-12-24T09:49:40+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.06416346877813339
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:49:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1357 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.08947 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.1357307732105255
-    q05: -0.14188769459724426
-    satisfaction: 0.8980148148148148
+    median: 0.0894671157002449
+    q05: -0.11936480551958079
+    satisfaction: 0.8992740740740741
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.1935253143310547
-        q05: 0.1398737132549286
-        satisfaction: 1.0
+        median: 0.07613185793161392
+        q05: -0.031033962965011597
+        satisfaction: 0.9223555555555556
         samples: 22500
       trot:
-        median: 0.1301155984401703
-        q05: -0.052024632692337036
-        satisfaction: 0.9167111111111111
+        median: 0.08812404423952103
+        q05: -0.05573734641075134
+        satisfaction: 0.9021333333333333
         samples: 22500
       bound:
-        median: 0.08601459860801697
-        q05: -0.6365630626678467
-        satisfaction: 0.7773333333333333
+        median: 0.10814668983221054
+        q05: -0.29093512892723083
+        satisfaction: 0.8733333333333333
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:52:46+00:00'
+    date: '2026-12-24T09:49:41+00:00'
 - name: vy_tracking
   group: tracking
   mode: null
-  formula: G[0,H](abs(vy - vy_cmd) <= eps_vy)
-  description: The lateral velocity follows the command.
+  formula: G[0,H](vy_rel_error <= eps_vy)
+  description: 'The lateral velocity follows the command within a share of it: the command-relative error
+    |vy_cmd - vy| / max(|vy_cmd|, 0.1 m/s). Lateral commands are small (0 in evaluation and in the expert
+    data); below 0.1 m/s the error is divided by that floor instead.'
   params:
     eps_vy:
-      value: 0.16153506115078925
+      value: 1.6120872616767883
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
-        expression: abs(vy - vy_cmd)
+        expression: vy_rel_error
         regimes:
         - walking_trot
         - trot
@@ -377,34 +466,48 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:52:46+00:00'
+        date: '2026-12-24T09:49:40+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.7613142132759094
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:49:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1144 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 1.134 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.11441121995449066
-    q05: -0.035283878445625305
-    satisfaction: 0.8968592592592592
+    median: 1.1338444948196411
+    q05: -0.3486825227737427
+    satisfaction: 0.8975111111111111
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.10491317510604858
-        q05: -0.0032825618982315063
-        satisfaction: 0.9254666666666667
+        median: 1.0431352853775024
+        q05: -0.03610241413116455
+        satisfaction: 0.9238666666666666
         samples: 22500
       trot:
-        median: 0.07080155611038208
-        q05: -0.08665646985173225
-        satisfaction: 0.7651111111111111
+        median: 0.7047147154808044
+        q05: -0.858231782913208
+        satisfaction: 0.7686666666666667
         samples: 22500
       bound:
-        median: 0.14333172887563705
-        q05: 0.10489888489246368
+        median: 1.4283605813980103
+        q05: 0.98810213804245
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:52:46+00:00'
+    date: '2026-12-24T09:49:41+00:00'

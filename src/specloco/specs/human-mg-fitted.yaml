@@ -3,10 +3,11 @@ name: human-mg-fitted
 setting: mg
 description: 'Hand-written gait-aware (multi-gait) spec set (the paper''s Human-STL baseline): the shared
   safety and tracking specs of human-ga (torque limit fixed at the 18 N·m actuator limit, roll and pitch
-  bounds, minimum centre-of-mass height, minimum support contacts, vx/vy tracking) plus contact-pattern
-  specs per gait regime: walking-trot (support and duty factor), trot (diagonal-pair support and synchronisation),
-  bound (front-pair and hind-pair synchronisation, front/hind alternation, flight share). Thresholds are
-  symbolic and fitted per regime from expert data (`specloco fit`).
+  bounds, minimum centre-of-mass height, minimum support contacts, vx/vy tracking relative to the command:
+  the error divided by max(|command|, 0.1 m/s)) plus contact-pattern specs per gait regime: walking-trot
+  (support and duty factor), trot (diagonal-pair support and synchronisation), bound (front-pair and hind-pair
+  synchronisation, front/hind alternation, flight share). Thresholds are symbolic and fitted per regime
+  from expert data (`specloco fit`).
 
 
   Fitted and filtered from scripted-expert data (50 trajectories x 500 steps per regime, seed 2026) by
@@ -16,7 +17,7 @@ metadata:
   source: human
   author: specloco
   fit:
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     expert:
@@ -33,10 +34,11 @@ metadata:
     lower_q: 0.05
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    shared_params: per-regime
+    date: '2026-12-24T09:50:51+00:00'
   filter:
     rule: median >= 0
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     horizon: 10
@@ -60,7 +62,7 @@ metadata:
     - bound_alternation
     - bound_flight
     dropped: []
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
 specs:
 - name: torque_limit
   group: safety
@@ -71,6 +73,20 @@ specs:
     tau_max:
       value: 18.0
       fit: fixed
+  scale:
+    value: 4.365179061889648
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
@@ -83,8 +99,8 @@ specs:
     samples: 67500
     regimes:
       walking_trot:
-        median: 4.9772491455078125
-        q05: 3.8744678497314453
+        median: 4.979152679443359
+        q05: 3.8744869232177734
         satisfaction: 1.0
         samples: 22500
       trot:
@@ -97,10 +113,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
 - name: roll_limit
   group: safety
   mode: null
@@ -108,10 +124,14 @@ specs:
   description: The torso stays level sideways.
   params:
     roll_max:
-      value: 0.14106681048870082
+      value: 0.1409487329423427
+      values:
+        walking_trot: 0.1409487329423427
+        trot: 0.07666815184056758
+        bound: 0.021282980311661957
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: abs(roll)
@@ -123,43 +143,61 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         per_regime:
-          walking_trot: 0.14106681048870082
-          trot: 0.07691849768161774
-          bound: 0.020527105778455724
-        combine: loosest of the per-regime quantiles
+          walking_trot: 0.1409487329423427
+          trot: 0.07666815184056758
+          bound: 0.021282980311661957
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
+  scale:
+    value: 0.04404253512620926
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.10724535584449768
-    q05: -0.010567888617515564
-    satisfaction: 0.9379259259259259
+    median: 0.017324574291706085
+    q05: -0.021265193819999695
+    satisfaction: 0.8106518518518518
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.08639286458492279
-        q05: -0.027132004499435425
-        satisfaction: 0.8148
+        median: 0.08500338345766068
+        q05: -0.027108803391456604
+        satisfaction: 0.8143555555555556
         samples: 22500
       trot:
-        median: 0.08368393033742905
-        q05: 0.042789265513420105
-        satisfaction: 0.9989777777777777
+        median: 0.019146233797073364
+        q05: -0.021156318485736847
+        satisfaction: 0.7855111111111112
         samples: 22500
       bound:
-        median: 0.1319943219423294
-        q05: 0.11063338071107864
-        satisfaction: 1.0
+        median: 0.012002892792224884
+        q05: -0.009919701144099236
+        satisfaction: 0.8320888888888889
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
 - name: pitch_limit
   group: safety
   mode: null
@@ -167,10 +205,14 @@ specs:
   description: The torso stays level front to back.
   params:
     pitch_max:
-      value: 0.12154009491205216
+      value: 0.12149299904704094
+      values:
+        walking_trot: 0.07095333077013492
+        trot: 0.04671822879463433
+        bound: 0.12149299904704094
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -182,43 +224,61 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         per_regime:
-          walking_trot: 0.07100162282586098
-          trot: 0.04617609623819589
-          bound: 0.12154009491205216
-        combine: loosest of the per-regime quantiles
+          walking_trot: 0.07095333077013492
+          trot: 0.04671822879463433
+          bound: 0.12149299904704094
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
+  scale:
+    value: 0.027610487770289183
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.0691857561469078
-    q05: -0.005486540496349335
-    satisfaction: 0.8932296296296296
+    median: 0.011058574542403221
+    q05: -0.014805782586336136
+    satisfaction: 0.7644444444444445
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.08012876659631729
-        q05: 0.03754424303770065
-        satisfaction: 1.0
+        median: 0.029627591371536255
+        q05: -0.01302310824394226
+        satisfaction: 0.7912888888888889
         samples: 22500
       trot:
-        median: 0.09306821972131729
-        q05: 0.057541437447071075
-        satisfaction: 0.9988888888888889
+        median: 0.01824917085468769
+        q05: -0.017172139137983322
+        satisfaction: 0.8238222222222222
         samples: 22500
       bound:
-        median: 0.003643784672021866
-        q05: -0.01715267449617386
-        satisfaction: 0.6808
+        median: 0.0036033987998962402
+        q05: -0.016697704792022705
+        satisfaction: 0.6782222222222222
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
 - name: com_height_min
   group: safety
   mode: null
@@ -226,10 +286,14 @@ specs:
   description: The centre of mass stays above a minimum height (no crouching or falling).
   params:
     z_min:
-      value: 0.23725688010454177
+      value: 0.2372641831636429
+      values:
+        walking_trot: 0.2536326050758362
+        trot: 0.2372641831636429
+        bound: 0.2471551015973091
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: com_height
@@ -241,43 +305,61 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         per_regime:
-          walking_trot: 0.25363277494907377
-          trot: 0.23725688010454177
-          bound: 0.24714341387152672
-        combine: loosest of the per-regime quantiles
+          walking_trot: 0.2536326050758362
+          trot: 0.2372641831636429
+          bound: 0.2471551015973091
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
+  scale:
+    value: 0.006655886769294739
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.01138344407081604
-    q05: -0.00030587613582611084
-    satisfaction: 0.9416148148148148
+    median: 0.0028077661991119385
+    q05: -0.002202257513999939
+    satisfaction: 0.7923555555555556
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.02092680335044861
-        q05: 0.015070508420467378
-        satisfaction: 1.0
+        median: 0.004515558481216431
+        q05: -0.0013052120804786678
+        satisfaction: 0.8264444444444444
         samples: 22500
       trot:
-        median: 0.003955408930778503
-        q05: -0.0018911510705947876
-        satisfaction: 0.8490222222222222
+        median: 0.003895111382007599
+        q05: -0.0018293261528015137
+        satisfaction: 0.85
         samples: 22500
       bound:
-        median: 0.01127450168132782
-        q05: 0.0064652711153030396
-        satisfaction: 0.9758222222222223
+        median: 0.001385524868965149
+        q05: -0.003351926803588867
+        satisfaction: 0.7006222222222223
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
 - name: support_contacts
   group: safety
   mode: null
@@ -286,9 +368,13 @@ specs:
   params:
     n_min:
       value: 0.0
+      values:
+        walking_trot: 2.0
+        trot: 2.0
+        bound: 0.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: contact_count
@@ -300,59 +386,82 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         per_regime:
           walking_trot: 2.0
           trot: 2.0
           bound: 0.0
-        combine: loosest of the per-regime quantiles
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: true
+  scale:
+    value: 1.0
+    provenance:
+      rule: q05-q95
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 2.0
+    median: 0.0
     q05: 0.0
-    satisfaction: 1.0
+    satisfaction: 0.9755111111111111
     samples: 67500
     regimes:
       walking_trot:
-        median: 2.0
-        q05: 2.0
+        median: 0.0
+        q05: 0.0
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 2.0
-        q05: 1.0
-        satisfaction: 1.0
+        median: 0.0
+        q05: -1.0
+        satisfaction: 0.9265333333333333
         samples: 22500
       bound:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
     flags:
     - at_extreme
 - name: vx_tracking
   group: tracking
   mode: null
-  formula: G[0,H](abs(vx - vx_cmd) <= eps_vx)
-  description: The forward velocity follows the command.
+  formula: G[0,H](vx_rel_error <= eps_vx)
+  description: 'The forward velocity follows the command within a share of it: the command-relative error
+    |vx_cmd - vx| / max(|vx_cmd|, 0.1 m/s), so one threshold serves slow and fast commands.'
   params:
     eps_vx:
-      value: 0.6930169999599456
+      value: 0.3836158394813531
+      values:
+        walking_trot: 0.15909013971686353
+        trot: 0.18006207942962646
+        bound: 0.3836158394813531
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
-        expression: abs(vx - vx_cmd)
+        expression: vx_rel_error
         regimes:
         - walking_trot
         - trot
@@ -361,57 +470,81 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         per_regime:
-          walking_trot: 0.08297589719295499
-          trot: 0.21734519600868224
-          bound: 0.6930169999599456
-        combine: loosest of the per-regime quantiles
+          walking_trot: 0.15909013971686353
+          trot: 0.18006207942962646
+          bound: 0.3836158394813531
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
+  scale:
+    value: 0.22810712456703186
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.5786750912666321
-    q05: 0.3010566234588623
-    satisfaction: 0.9741925925925926
+    median: 0.07538800686597824
+    q05: -0.08391867578029633
+    satisfaction: 0.8662222222222222
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.6364696025848389
-        q05: 0.5828180313110352
-        satisfaction: 1.0
+        median: 0.03529500216245651
+        q05: -0.071870818734169
+        satisfaction: 0.8155555555555556
         samples: 22500
       trot:
-        median: 0.5730599164962769
-        q05: 0.39091968536376953
-        satisfaction: 0.9976
+        median: 0.06825912743806839
+        q05: -0.07560226321220398
+        satisfaction: 0.8581777777777778
         samples: 22500
       bound:
-        median: 0.5289589166641235
-        q05: -0.1936187744140625
-        satisfaction: 0.9249777777777778
+        median: 0.2918355464935303
+        q05: -0.1072462797164917
+        satisfaction: 0.9249333333333334
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
 - name: vy_tracking
   group: tracking
   mode: null
-  formula: G[0,H](abs(vy - vy_cmd) <= eps_vy)
-  description: The lateral velocity follows the command.
+  formula: G[0,H](vy_rel_error <= eps_vy)
+  description: 'The lateral velocity follows the command within a share of it: the command-relative error
+    |vy_cmd - vy| / max(|vy_cmd|, 0.1 m/s). Lateral commands are small (0 in evaluation and in the expert
+    data); below 0.1 m/s the error is divided by that floor instead.'
   params:
     eps_vy:
-      value: 0.20992786139249803
+      value: 2.1034563779830933
+      values:
+        walking_trot: 1.4016851782798767
+        trot: 2.1034563779830933
+        bound: 0.44747411459684366
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
-        expression: abs(vy - vy_cmd)
+        expression: vy_rel_error
         regimes:
         - walking_trot
         - trot
@@ -420,43 +553,61 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         per_regime:
-          walking_trot: 0.1402529381215572
-          trot: 0.20992786139249803
-          bound: 0.042393358796834944
-        combine: loosest of the per-regime quantiles
+          walking_trot: 1.4016851782798767
+          trot: 2.1034563779830933
+          bound: 0.44747411459684366
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
+  scale:
+    value: 0.9398883581161499
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.1628040224313736
-    q05: 0.01310892403125763
-    satisfaction: 0.9608888888888889
+    median: 0.43441179394721985
+    q05: -0.24874281883239746
+    satisfaction: 0.8605333333333334
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.15330597758293152
-        q05: 0.04511024057865143
-        satisfaction: 1.0
+        median: 0.8327332735061646
+        q05: -0.24650442600250244
+        satisfaction: 0.8131555555555555
         samples: 22500
       trot:
-        median: 0.11919435858726501
-        q05: -0.03826366737484931
-        satisfaction: 0.8826666666666667
+        median: 1.1960839629173279
+        q05: -0.36686253547668457
+        satisfaction: 0.8844
         samples: 22500
       bound:
-        median: 0.19172453135252
-        q05: 0.15329168736934662
-        satisfaction: 1.0
+        median: 0.26374751329421997
+        q05: -0.1765109896659851
+        satisfaction: 0.8840444444444444
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
 - name: walk_duty
   group: pattern
   mode: walking_trot
@@ -467,7 +618,7 @@ specs:
       value: 0.6875
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -477,13 +628,13 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         at_data_extreme: false
     duty_walk_max:
       value: 0.8500000238418579
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: duty_factor
@@ -493,8 +644,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.15000003576278687
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
@@ -502,18 +667,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: -0.02499997615814209
-    satisfaction: 0.6218666666666667
+    satisfaction: 0.6254222222222222
     samples: 22500
     regimes:
       walking_trot:
         median: 0.0
         q05: -0.02499997615814209
-        satisfaction: 0.6218666666666667
+        satisfaction: 0.6254222222222222
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
 - name: walk_support
   group: pattern
   mode: walking_trot
@@ -524,7 +689,7 @@ specs:
       value: 0.5
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: p_3plus
@@ -534,8 +699,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.3499999940395355
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
@@ -551,10 +730,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9888888888888889
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
 - name: walk_no_flight
   group: pattern
   mode: walking_trot
@@ -565,7 +744,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: p_flight
@@ -575,8 +754,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         at_data_extreme: true
+  scale:
+    value: 0.10000000149011612
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
@@ -592,10 +785,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -609,7 +802,7 @@ specs:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: p_diag2
@@ -619,8 +812,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.6000000238418579
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
@@ -628,18 +835,18 @@ specs:
     rule: median >= 0
     median: 0.04999995231628418
     q05: -0.050000011920928955
-    satisfaction: 0.9408888888888889
+    satisfaction: 0.9405777777777777
     samples: 22500
     regimes:
       trot:
         median: 0.04999995231628418
         q05: -0.050000011920928955
-        satisfaction: 0.9408888888888889
+        satisfaction: 0.9405777777777777
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
 - name: trot_diag_sync
   group: pattern
   mode: trot
@@ -650,7 +857,7 @@ specs:
       value: 0.22499999403953552
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: diag_sync_error
@@ -660,8 +867,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.6249999701976776
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
@@ -669,18 +890,18 @@ specs:
     rule: median >= 0
     median: 0.04999999701976776
     q05: -0.050000011920928955
-    satisfaction: 0.8485333333333334
+    satisfaction: 0.8506666666666667
     samples: 22500
     regimes:
       trot:
         median: 0.04999999701976776
         q05: -0.050000011920928955
-        satisfaction: 0.8485333333333334
+        satisfaction: 0.8506666666666667
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
 - name: trot_duty
   group: pattern
   mode: trot
@@ -691,7 +912,7 @@ specs:
       value: 0.5375000238418579
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -701,13 +922,13 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         at_data_extreme: false
     duty_trot_max:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: duty_factor
@@ -717,8 +938,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.1875
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
@@ -726,18 +961,18 @@ specs:
     rule: median >= 0
     median: 0.012499988079071045
     q05: -0.02499997615814209
-    satisfaction: 0.8368888888888889
+    satisfaction: 0.8416888888888889
     samples: 22500
     regimes:
       trot:
         median: 0.012499988079071045
         q05: -0.02499997615814209
-        satisfaction: 0.8368888888888889
+        satisfaction: 0.8416888888888889
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
 - name: bound_front_sync
   group: pattern
   mode: bound
@@ -748,7 +983,7 @@ specs:
       value: 0.05000000074505806
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: front_sync_error
@@ -758,8 +993,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.850000012665987
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
@@ -767,18 +1016,18 @@ specs:
     rule: median >= 0
     median: 0.05000000074505806
     q05: 0.0
-    satisfaction: 0.9859111111111111
+    satisfaction: 0.9851555555555556
     samples: 22500
     regimes:
       bound:
         median: 0.05000000074505806
         q05: 0.0
-        satisfaction: 0.9859111111111111
+        satisfaction: 0.9851555555555556
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
 - name: bound_hind_sync
   group: pattern
   mode: bound
@@ -789,7 +1038,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: hind_sync_error
@@ -799,8 +1048,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.8500000238418579
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
@@ -808,18 +1071,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.9856888888888888
+    satisfaction: 0.9883555555555555
     samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: 0.0
-        satisfaction: 0.9856888888888888
+        satisfaction: 0.9883555555555555
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
     flags:
     - degenerate
 - name: bound_alternation
@@ -832,7 +1095,7 @@ specs:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: p_front_pair
@@ -842,13 +1105,13 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         at_data_extreme: false
     hind_pair_bound_min:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: p_hind_pair
@@ -858,8 +1121,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.20000000298023224
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
@@ -867,18 +1144,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.9610222222222222
+    satisfaction: 0.9622666666666667
     samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: 0.0
-        satisfaction: 0.9610222222222222
+        satisfaction: 0.9622666666666667
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
     flags:
     - degenerate
 - name: bound_flight
@@ -891,7 +1168,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: p_flight
@@ -901,8 +1178,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:51+00:00'
         at_data_extreme: true
+  scale:
+    value: 0.05000000074505806
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:51+00:00'
   status: active
   filter:
     decision: kept
@@ -918,9 +1209,9 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:51+00:00'
     flags:
     - at_extreme

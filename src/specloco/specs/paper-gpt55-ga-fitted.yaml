@@ -38,7 +38,7 @@ metadata:
     ga --name paper-gpt55-ga --out paper-gpt55-ga.yaml'
   importer: specloco 0.1.0 (specloco llm import)
   fit:
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     expert:
@@ -55,10 +55,11 @@ metadata:
     lower_q: 0.05
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:52:47+00:00'
+    shared_params: per-regime
+    date: '2026-12-24T09:49:41+00:00'
   filter:
     rule: median >= 0
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     horizon: 10
@@ -71,7 +72,7 @@ metadata:
     - body_tilt_bound
     - stance_contact_count_bounds
     dropped: []
-    date: '2026-12-16T15:52:47+00:00'
+    date: '2026-12-24T09:49:41+00:00'
 specs:
 - name: forward_velocity_tracking
   group: tracking
@@ -81,10 +82,10 @@ specs:
     from stl_specifications.specification_group_1.predicates[0]: e_vx <= eps_vx]'
   params:
     eps_vx:
-      value: 0.25007268190383874
+      value: 0.24802780449390385
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: vx_error
@@ -96,37 +97,51 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:52:47+00:00'
+        date: '2026-12-24T09:49:41+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.09961673617362976
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:49:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1357 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.134 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.1357307732105255
-    q05: -0.14188769459724426
-    satisfaction: 0.8980148148148148
+    median: 0.13395941257476807
+    q05: -0.14014625549316406
+    satisfaction: 0.8967407407407407
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.1935253143310547
-        q05: 0.1398737132549286
+        median: 0.1915731430053711
+        q05: 0.13782882690429688
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 0.1301155984401703
-        q05: -0.052024632692337036
-        satisfaction: 0.9167111111111111
+        median: 0.12869194149971008
+        q05: -0.04954195022583008
+        satisfaction: 0.9152888888888889
         samples: 22500
       bound:
-        median: 0.08601459860801697
-        q05: -0.6365630626678467
-        satisfaction: 0.7773333333333333
+        median: 0.08321630954742432
+        q05: -0.6386089324951172
+        satisfaction: 0.7749333333333334
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:52:47+00:00'
+    date: '2026-12-24T09:49:41+00:00'
 - name: lateral_velocity_tracking
   group: tracking
   mode: null
@@ -135,10 +150,10 @@ specs:
     from stl_specifications.specification_group_1.predicates[1]: e_vy <= eps_vy]'
   params:
     eps_vy:
-      value: 0.16153506115078925
+      value: 0.1612087234854698
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: vy_error
@@ -150,37 +165,51 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:52:47+00:00'
+        date: '2026-12-24T09:49:41+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.076131422072649
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:49:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1144 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.1134 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.11441121995449066
-    q05: -0.035283878445625305
-    satisfaction: 0.8968592592592592
+    median: 0.1133844405412674
+    q05: -0.034868255257606506
+    satisfaction: 0.8975111111111111
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.10491317510604858
-        q05: -0.0032825618982315063
-        satisfaction: 0.9254666666666667
+        median: 0.10431352257728577
+        q05: -0.00361025333404541
+        satisfaction: 0.9238666666666666
         samples: 22500
       trot:
-        median: 0.07080155611038208
-        q05: -0.08665646985173225
-        satisfaction: 0.7651111111111111
+        median: 0.07047146558761597
+        q05: -0.085823193192482
+        satisfaction: 0.7686666666666667
         samples: 22500
       bound:
-        median: 0.14333172887563705
-        q05: 0.10489888489246368
+        median: 0.1428360566496849
+        q05: 0.09881021082401276
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:52:47+00:00'
+    date: '2026-12-24T09:49:41+00:00'
 - name: yaw_rate_tracking
   group: tracking
   mode: null
@@ -189,10 +218,10 @@ specs:
     e_wz <= eps_wz]'
   params:
     eps_wz:
-      value: 0.6260726243257523
+      value: 0.6256309926509852
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: wz_error
@@ -204,37 +233,51 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:52:47+00:00'
+        date: '2026-12-24T09:49:41+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.25127163529396057
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:49:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.4102 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.4093 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.41017186641693115
-    q05: -0.2630620062351226
-    satisfaction: 0.9038074074074074
+    median: 0.4092867970466614
+    q05: -0.2659034729003906
+    satisfaction: 0.9034518518518518
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.260466992855072
-        q05: -0.3568406105041504
-        satisfaction: 0.7152888888888889
+        median: 0.2584456354379654
+        q05: -0.3572789430618286
+        satisfaction: 0.7142222222222222
         samples: 22500
       trot:
-        median: 0.34677964448928833
-        q05: 0.19438165426254272
+        median: 0.34636133909225464
+        q05: 0.19682234525680542
         satisfaction: 0.9961333333333333
         samples: 22500
       bound:
-        median: 0.5630225539207458
-        q05: 0.4197049140930176
+        median: 0.5622810423374176
+        q05: 0.40799680352211
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:52:47+00:00'
+    date: '2026-12-24T09:49:41+00:00'
 - name: base_height_bounds
   group: safety
   mode: null
@@ -244,10 +287,10 @@ specs:
     <= z_base <= z_max]'
   params:
     z_max:
-      value: 0.2775180503726005
+      value: 0.27751769721508024
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: base_height
@@ -259,13 +302,13 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:52:47+00:00'
+        date: '2026-12-24T09:49:41+00:00'
         at_data_extreme: false
     z_min:
-      value: 0.24223761558532714
+      value: 0.24224975258111953
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: base_height
@@ -277,37 +320,51 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:52:47+00:00'
+        date: '2026-12-24T09:49:41+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.008310496807098389
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:49:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.006913 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.006916 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.006912976503372192
-    q05: -0.0052566081285476685
-    satisfaction: 0.7779407407407407
+    median: 0.006915837526321411
+    q05: -0.005215823650360107
+    satisfaction: 0.7781185185185185
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.00826600193977356
-        q05: -0.006723332405090332
-        satisfaction: 0.7753777777777778
+        median: 0.00825190544128418
+        q05: -0.006723718345165252
+        satisfaction: 0.7758222222222222
         samples: 22500
       trot:
-        median: 0.001684814691543579
-        q05: -0.004549756646156311
-        satisfaction: 0.6028
+        median: 0.0016493052244186401
+        q05: -0.004506781697273254
+        satisfaction: 0.6024
         samples: 22500
       bound:
-        median: 0.008347868919372559
-        q05: 0.0007262825965881348
-        satisfaction: 0.9556444444444444
+        median: 0.008344471454620361
+        q05: 0.0007550418376922607
+        satisfaction: 0.9561333333333333
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:52:47+00:00'
+    date: '2026-12-24T09:49:41+00:00'
 - name: body_tilt_bound
   group: safety
   mode: null
@@ -316,10 +373,10 @@ specs:
     from stl_specifications.specification_group_2.predicates[1]: body_tilt_angle <= theta_max]'
   params:
     theta_max:
-      value: 0.12049549221992492
+      value: 0.12049350887537001
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: tilt
@@ -331,37 +388,51 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:52:47+00:00'
+        date: '2026-12-24T09:49:41+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.07205754518508911
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:49:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.0349 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.03519 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.03490043431520462
-    q05: -0.03668031617999077
-    satisfaction: 0.7913925925925926
+    median: 0.035193949937820435
+    q05: -0.03645693510770798
+    satisfaction: 0.7903703703703704
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.0640430897474289
-        q05: -0.04770331829786301
-        satisfaction: 0.7473777777777778
+        median: 0.06336501240730286
+        q05: -0.04756402224302292
+        satisfaction: 0.7470666666666667
         samples: 22500
       trot:
-        median: 0.061800211668014526
-        q05: 0.02170567959547043
-        satisfaction: 0.9929333333333333
+        median: 0.06140492111444473
+        q05: 0.02230244129896164
+        satisfaction: 0.9935111111111111
         samples: 22500
       bound:
-        median: 0.0025991834700107574
-        q05: -0.018197275698184967
-        satisfaction: 0.6338666666666667
+        median: 0.0026039108633995056
+        q05: -0.01769719272851944
+        satisfaction: 0.6305333333333333
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:52:47+00:00'
+    date: '2026-12-24T09:49:41+00:00'
 - name: stance_contact_count_bounds
   group: safety
   mode: null
@@ -374,7 +445,7 @@ specs:
       value: 4.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: contact_count
@@ -386,13 +457,13 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:52:47+00:00'
+        date: '2026-12-24T09:49:41+00:00'
         at_data_extreme: true
     n_contact_min:
       value: 2.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: contact_count
@@ -404,8 +475,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:52:47+00:00'
+        date: '2026-12-24T09:49:41+00:00'
         at_data_extreme: false
+  scale:
+    value: 2.0
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:49:41+00:00'
   status: active
   filter:
     decision: kept
@@ -413,7 +498,7 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: -2.0
-    satisfaction: 0.6879851851851851
+    satisfaction: 0.6869925925925926
     samples: 67500
     regimes:
       walking_trot:
@@ -424,17 +509,17 @@ specs:
       trot:
         median: 0.0
         q05: -1.0
-        satisfaction: 0.9295111111111111
+        satisfaction: 0.9265333333333333
         samples: 22500
       bound:
         median: -2.0
         q05: -2.0
         satisfaction: 0.13444444444444445
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:52:47+00:00'
+    date: '2026-12-24T09:49:41+00:00'
     flags:
     - degenerate
     - at_extreme

@@ -96,7 +96,7 @@ metadata:
     --name paper-gpt55-mg --out paper-gpt55-mg.yaml'
   importer: specloco 0.1.0 (specloco llm import)
   fit:
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     expert:
@@ -113,10 +113,11 @@ metadata:
     lower_q: 0.05
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    shared_params: per-regime
+    date: '2026-12-24T09:50:52+00:00'
   filter:
     rule: median >= 0
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     horizon: 10
@@ -151,7 +152,7 @@ metadata:
     - bound_duty_factor_range
     - bound_swing_clearance
     dropped: []
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 specs:
 - name: bounded_roll
   group: safety
@@ -161,10 +162,14 @@ specs:
     Roll <= theta_roll_max]'
   params:
     theta_roll_max:
-      value: 0.14106681048870082
+      value: 0.1409487329423427
+      values:
+        walking_trot: 0.1409487329423427
+        trot: 0.07666815184056758
+        bound: 0.021282980311661957
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: abs(roll)
@@ -176,43 +181,61 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         per_regime:
-          walking_trot: 0.14106681048870082
-          trot: 0.07691849768161774
-          bound: 0.020527105778455724
-        combine: loosest of the per-regime quantiles
+          walking_trot: 0.1409487329423427
+          trot: 0.07666815184056758
+          bound: 0.021282980311661957
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
+  scale:
+    value: 0.04404253512620926
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.10724535584449768
-    q05: -0.010567888617515564
-    satisfaction: 0.9379259259259259
+    median: 0.017324574291706085
+    q05: -0.021265193819999695
+    satisfaction: 0.8106518518518518
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.08639286458492279
-        q05: -0.027132004499435425
-        satisfaction: 0.8148
+        median: 0.08500338345766068
+        q05: -0.027108803391456604
+        satisfaction: 0.8143555555555556
         samples: 22500
       trot:
-        median: 0.08368393033742905
-        q05: 0.042789265513420105
-        satisfaction: 0.9989777777777777
+        median: 0.019146233797073364
+        q05: -0.021156318485736847
+        satisfaction: 0.7855111111111112
         samples: 22500
       bound:
-        median: 0.1319943219423294
-        q05: 0.11063338071107864
-        satisfaction: 1.0
+        median: 0.012002892792224884
+        q05: -0.009919701144099236
+        satisfaction: 0.8320888888888889
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: bounded_pitch
   group: safety
   mode: null
@@ -221,10 +244,14 @@ specs:
     Pitch <= theta_pitch_max]'
   params:
     theta_pitch_max:
-      value: 0.12154009491205216
+      value: 0.12149299904704094
+      values:
+        walking_trot: 0.07095333077013492
+        trot: 0.04671822879463433
+        bound: 0.12149299904704094
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -236,43 +263,61 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         per_regime:
-          walking_trot: 0.07100162282586098
-          trot: 0.04617609623819589
-          bound: 0.12154009491205216
-        combine: loosest of the per-regime quantiles
+          walking_trot: 0.07095333077013492
+          trot: 0.04671822879463433
+          bound: 0.12149299904704094
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
+  scale:
+    value: 0.027610487770289183
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.0691857561469078
-    q05: -0.005486540496349335
-    satisfaction: 0.8932296296296296
+    median: 0.011058574542403221
+    q05: -0.014805782586336136
+    satisfaction: 0.7644444444444445
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.08012876659631729
-        q05: 0.03754424303770065
-        satisfaction: 1.0
+        median: 0.029627591371536255
+        q05: -0.01302310824394226
+        satisfaction: 0.7912888888888889
         samples: 22500
       trot:
-        median: 0.09306821972131729
-        q05: 0.057541437447071075
-        satisfaction: 0.9988888888888889
+        median: 0.01824917085468769
+        q05: -0.017172139137983322
+        satisfaction: 0.8238222222222222
         samples: 22500
       bound:
-        median: 0.003643784672021866
-        q05: -0.01715267449617386
-        satisfaction: 0.6808
+        median: 0.0036033987998962402
+        q05: -0.016697704792022705
+        satisfaction: 0.6782222222222222
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: bounded_base_height
   group: safety
   mode: null
@@ -282,10 +327,14 @@ specs:
     <= h_base_max]'
   params:
     h_base_max:
-      value: 0.2815021201968193
+      value: 0.28150197565555574
+      values:
+        walking_trot: 0.28150197565555574
+        trot: 0.25564028322696686
+        bound: 0.2698303282260895
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: base_height
@@ -297,18 +346,26 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         per_regime:
-          walking_trot: 0.2815021201968193
-          trot: 0.2556515172123909
-          bound: 0.2698481693863869
-        combine: loosest of the per-regime quantiles
+          walking_trot: 0.28150197565555574
+          trot: 0.25564028322696686
+          bound: 0.2698303282260895
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
     h_base_min:
-      value: 0.24008456543087958
+      value: 0.24008887484669686
+      values:
+        walking_trot: 0.259026375412941
+        trot: 0.24008887484669686
+        bound: 0.2512851685285568
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: base_height
@@ -320,43 +377,61 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         per_regime:
-          walking_trot: 0.2590263783931732
-          trot: 0.24008456543087958
-          bound: 0.2512738943099976
-        combine: loosest of the per-regime quantiles
+          walking_trot: 0.259026375412941
+          trot: 0.24008887484669686
+          bound: 0.2512851685285568
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
+  scale:
+    value: 0.003390103578567505
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.009774908423423767
-    q05: -0.0021197497844696045
-    satisfaction: 0.8824
+    median: 0.0006839931011199951
+    q05: -0.0038365907967090602
+    satisfaction: 0.6121629629629629
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.012247353792190552
-        q05: -0.0027392685413360593
-        satisfaction: 0.8627555555555556
+        median: 0.0021362006664276123
+        q05: -0.003217935562133789
+        satisfaction: 0.6899555555555555
         samples: 22500
       trot:
-        median: 0.003837868571281433
-        q05: -0.002396702766418457
-        satisfaction: 0.8113777777777778
+        median: 0.0006305426359176636
+        q05: -0.0037737488746643066
+        satisfaction: 0.6081333333333333
         samples: 22500
       bound:
-        median: 0.011631876230239868
-        q05: 0.004372537136077881
-        satisfaction: 0.9730666666666666
+        median: 0.0001766979694366455
+        q05: -0.007161557674407959
+        satisfaction: 0.5384
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: bounded_joint_torque
   group: safety
   mode: null
@@ -366,9 +441,13 @@ specs:
   params:
     tau_joint_max:
       value: 18.0
+      values:
+        walking_trot: 13.671121978759766
+        trot: 18.0
+        bound: 18.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: max_abs_torque
@@ -380,13 +459,31 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         per_regime:
-          walking_trot: 13.671698760986327
+          walking_trot: 13.671121978759766
           trot: 18.0
           bound: 18.0
-        combine: loosest of the per-regime quantiles
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: true
+  scale:
+    value: 0.6615505218505859
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -394,14 +491,14 @@ specs:
       bound)'
     rule: median >= 0
     median: 0.0
-    q05: 0.0
-    satisfaction: 1.0
+    q05: -0.14844512939453125
+    satisfaction: 0.924
     samples: 67500
     regimes:
       walking_trot:
-        median: 4.9772491455078125
-        q05: 3.8744678497314453
-        satisfaction: 1.0
+        median: 0.6502742767333984
+        q05: -0.4543914794921875
+        satisfaction: 0.772
         samples: 22500
       trot:
         median: 0.0
@@ -413,10 +510,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
     flags:
     - at_extreme
 - name: bounded_slip
@@ -427,10 +524,14 @@ specs:
     shared_specifications.safety_specification.predicates[4]: Slip <= slip_max]'
   params:
     slip_max:
-      value: 1.7363783299922944
+      value: 1.7403488516807555
+      values:
+        walking_trot: 1.0171168386936187
+        trot: 1.6413796007633208
+        bound: 1.7403488516807555
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: foot_slip
@@ -442,43 +543,61 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         per_regime:
-          walking_trot: 1.0182986676692962
-          trot: 1.6355684161186206
-          bound: 1.7363783299922944
-        combine: loosest of the per-regime quantiles
+          walking_trot: 1.0171168386936187
+          trot: 1.6413796007633208
+          bound: 1.7403488516807555
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
+  scale:
+    value: 0.6581416130065918
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.33689355850219727
-    q05: -0.9122189283370972
-    satisfaction: 0.7079111111111112
+    median: 0.11208367347717285
+    q05: -1.213865041732788
+    satisfaction: 0.5796592592592592
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.7255390882492065
-        q05: -0.7410732507705688
-        satisfaction: 0.8491111111111111
+        median: 0.006653904914855957
+        q05: -1.4610321521759033
+        satisfaction: 0.5048
         samples: 22500
       trot:
-        median: 0.3648841381072998
-        q05: -1.0308774709701538
-        satisfaction: 0.6865333333333333
+        median: 0.2651712894439697
+        q05: -1.126483333110809
+        satisfaction: 0.6464
         samples: 22500
       bound:
-        median: 0.10116899013519287
-        q05: -0.9078367948532104
-        satisfaction: 0.5880888888888889
+        median: 0.10065054893493652
+        q05: -0.8899192333221435
+        satisfaction: 0.5877777777777777
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: bounded_smoothness
   group: safety
   mode: null
@@ -490,10 +609,14 @@ specs:
     from shared_specifications.safety_specification.predicates[5]: Smoothness <= smoothness_max]'
   params:
     smoothness_max:
-      value: 14.887809371948242
+      value: 14.889114379882812
+      values:
+        walking_trot: 1.4115460634231567
+        trot: 5.216496992111204
+        bound: 14.889114379882812
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: action_rate
@@ -505,42 +628,60 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         per_regime:
-          walking_trot: 1.410875034332275
-          trot: 5.20516083240509
-          bound: 14.887809371948242
-        combine: loosest of the per-regime quantiles
+          walking_trot: 1.4115460634231567
+          trot: 5.216496992111204
+          bound: 14.889114379882812
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
+  scale:
+    value: 0.963503360748291
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept in walking_trot, trot; inactive in bound (bound: median -0.03271 < 0, 45 % satisfied)'
+    reason: 'kept in walking_trot, trot; inactive in bound (bound: median -0.03255 < 0, 45 % satisfied)'
     rule: median >= 0
-    median: 10.301324844360352
-    q05: -0.15978431701660156
-    satisfaction: 0.8169037037037037
+    median: 0.07309591770172119
+    q05: -2.498436450958252
+    satisfaction: 0.5409925925925926
     samples: 67500
     regimes:
       walking_trot:
-        median: 13.67682933807373
-        q05: 12.203493118286133
-        satisfaction: 1.0
+        median: 0.20056331157684326
+        q05: -1.2727619409561157
+        satisfaction: 0.5700444444444445
         samples: 22500
       trot:
-        median: 10.294142246246338
-        q05: 6.11274528503418
-        satisfaction: 1.0
+        median: 0.6244230270385742
+        q05: -3.570983409881592
+        satisfaction: 0.6017777777777777
         samples: 22500
       bound:
-        median: -0.03270721435546875
-        q05: -0.2201213836669922
-        satisfaction: 0.4507111111111111
+        median: -0.03254508972167969
+        q05: -0.21870708465576172
+        satisfaction: 0.45115555555555553
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: bounded_velocity_tracking_error
   group: tracking
   mode: null
@@ -550,10 +691,14 @@ specs:
     <= e_vel_max]'
   params:
     e_vel_max:
-      value: 0.6930179774761199
+      value: 0.6930175065994262
+      values:
+        walking_trot: 0.15349477156996724
+        trot: 0.2530476704239845
+        bound: 0.6930175065994262
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: vel_error_norm
@@ -565,43 +710,61 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         per_regime:
-          walking_trot: 0.15348109900951384
-          trot: 0.2543255537748336
-          bound: 0.6930179774761199
-        combine: loosest of the per-regime quantiles
+          walking_trot: 0.15349477156996724
+          trot: 0.2530476704239845
+          bound: 0.6930175065994262
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
+  scale:
+    value: 0.4076535701751709
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.5471331477165222
-    q05: 0.29800981730222703
-    satisfaction: 0.9739407407407408
+    median: 0.09699513018131256
+    q05: -0.030402690172195435
+    satisfaction: 0.8659407407407408
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.6113575100898743
-        q05: 0.5210025310516357
-        satisfaction: 1.0
+        median: 0.07176690548658371
+        q05: -0.018520444631576538
+        satisfaction: 0.8174222222222223
         samples: 22500
       trot:
-        median: 0.5194311738014221
-        q05: 0.38181158900260925
-        satisfaction: 0.9968444444444444
+        median: 0.07982330024242401
+        q05: -0.05562892556190491
+        satisfaction: 0.8554222222222222
         samples: 22500
       bound:
-        median: 0.5272905230522156
-        q05: -0.1936178207397461
+        median: 0.5261366069316864
+        q05: -0.19361931085586548
         satisfaction: 0.9249777777777778
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: minimum_support_for_walk
   group: safety
   mode: walking_trot
@@ -613,7 +776,7 @@ specs:
       value: 2.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: contact_count
@@ -623,8 +786,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: true
+  scale:
+    value: 2.0
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -640,10 +817,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -658,7 +835,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: p_flight
@@ -668,8 +845,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: true
+  scale:
+    value: 0.10000000149011612
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -685,10 +876,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -703,7 +894,7 @@ specs:
       value: 0.5
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: p_3plus
@@ -713,8 +904,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.3499999940395355
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -730,10 +935,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9888888888888889
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: walk_duty_factor_range
   group: pattern
   mode: walking_trot
@@ -745,7 +950,7 @@ specs:
       value: 0.8500000238418579
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: duty_factor
@@ -755,13 +960,13 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
     df_walk_min:
       value: 0.6875
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -771,8 +976,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.15000003576278687
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -780,18 +999,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: -0.02499997615814209
-    satisfaction: 0.6218666666666667
+    satisfaction: 0.6254222222222222
     samples: 22500
     regimes:
       walking_trot:
         median: 0.0
         q05: -0.02499997615814209
-        satisfaction: 0.6218666666666667
+        satisfaction: 0.6254222222222222
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: walk_swing_clearance
   group: pattern
   mode: walking_trot
@@ -803,7 +1022,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: swing_clearance
@@ -813,8 +1032,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: true
+  scale:
+    value: 9.926967322826385e-05
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -830,10 +1063,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -848,7 +1081,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: p_flight
@@ -858,8 +1091,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: true
+  scale:
+    value: 0.10000000149011612
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -875,10 +1122,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -893,7 +1140,7 @@ specs:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: p_diag2
@@ -903,8 +1150,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.6000000238418579
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -912,18 +1173,18 @@ specs:
     rule: median >= 0
     median: 0.04999995231628418
     q05: -0.050000011920928955
-    satisfaction: 0.9408888888888889
+    satisfaction: 0.9405777777777777
     samples: 22500
     regimes:
       trot:
         median: 0.04999995231628418
         q05: -0.050000011920928955
-        satisfaction: 0.9408888888888889
+        satisfaction: 0.9405777777777777
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: high_two_contact_fraction
   group: pattern
   mode: trot
@@ -935,7 +1196,7 @@ specs:
       value: 0.6499999761581421
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: p_2contact
@@ -945,8 +1206,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.3999999761581421
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -954,18 +1229,18 @@ specs:
     rule: median >= 0
     median: 0.050000011920928955
     q05: -0.04999995231628418
-    satisfaction: 0.8608888888888889
+    satisfaction: 0.8568
     samples: 22500
     regimes:
       trot:
         median: 0.050000011920928955
         q05: -0.04999995231628418
-        satisfaction: 0.8608888888888889
+        satisfaction: 0.8568
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: low_diagonal_pair_sync_error
   group: pattern
   mode: trot
@@ -977,7 +1252,7 @@ specs:
       value: 0.22499999403953552
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: diag_sync_error
@@ -987,8 +1262,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.6249999701976776
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -996,18 +1285,18 @@ specs:
     rule: median >= 0
     median: 0.04999999701976776
     q05: -0.050000011920928955
-    satisfaction: 0.8485333333333334
+    satisfaction: 0.8506666666666667
     samples: 22500
     regimes:
       trot:
         median: 0.04999999701976776
         q05: -0.050000011920928955
-        satisfaction: 0.8485333333333334
+        satisfaction: 0.8506666666666667
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: trot_duty_factor_range
   group: pattern
   mode: trot
@@ -1019,7 +1308,7 @@ specs:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: duty_factor
@@ -1029,13 +1318,13 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
     df_trot_min:
       value: 0.5375000238418579
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -1045,8 +1334,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.1875
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1054,18 +1357,18 @@ specs:
     rule: median >= 0
     median: 0.012499988079071045
     q05: -0.02499997615814209
-    satisfaction: 0.8368888888888889
+    satisfaction: 0.8416888888888889
     samples: 22500
     regimes:
       trot:
         median: 0.012499988079071045
         q05: -0.02499997615814209
-        satisfaction: 0.8368888888888889
+        satisfaction: 0.8416888888888889
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: trot_swing_clearance
   group: pattern
   mode: trot
@@ -1074,10 +1377,10 @@ specs:
     Swing_clearance >= clearance_trot_min]'
   params:
     clearance_trot_min:
-      value: 0.00235770083963871
+      value: 0.002372043207287789
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: swing_clearance
@@ -1087,27 +1390,41 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
+  scale:
+    value: 9.926967322826385e-05
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.0007773 >= 0 on 22500 expert samples (trot)'
+    reason: 'kept: median robustness 0.0007709 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
-    median: 0.0007772631943225861
-    q05: -0.00235770083963871
-    satisfaction: 0.5707555555555556
+    median: 0.00077090784907341
+    q05: -0.0023720432072877884
+    satisfaction: 0.5694666666666667
     samples: 22500
     regimes:
       trot:
-        median: 0.0007772631943225861
-        q05: -0.00235770083963871
-        satisfaction: 0.5707555555555556
+        median: 0.00077090784907341
+        q05: -0.0023720432072877884
+        satisfaction: 0.5694666666666667
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: bounded_bound_pitch
   group: safety
   mode: bound
@@ -1116,10 +1433,10 @@ specs:
     be useful. [imported from gait_templates[2].mode_specific_safety.predicates[0]: Pitch <= theta_pitch_bound_max]'
   params:
     theta_pitch_bound_max:
-      value: 0.12154009491205216
+      value: 0.12149299904704094
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -1129,27 +1446,41 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.08729941956698895
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.003644 >= 0 on 22500 expert samples (bound)'
+    reason: 'kept: median robustness 0.003603 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
-    median: 0.003643784672021866
-    q05: -0.01715267449617386
-    satisfaction: 0.6808
+    median: 0.0036033987998962402
+    q05: -0.016697704792022705
+    satisfaction: 0.6782222222222222
     samples: 22500
     regimes:
       bound:
-        median: 0.003643784672021866
-        q05: -0.01715267449617386
-        satisfaction: 0.6808
+        median: 0.0036033987998962402
+        q05: -0.016697704792022705
+        satisfaction: 0.6782222222222222
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: bounded_bound_base_height
   group: safety
   mode: bound
@@ -1159,10 +1490,10 @@ specs:
     <= Base_height <= h_base_bound_max]'
   params:
     h_base_bound_max:
-      value: 0.2698481693863869
+      value: 0.2698303282260895
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: base_height
@@ -1172,13 +1503,13 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
     h_base_bound_min:
-      value: 0.2512738943099976
+      value: 0.2512851685285568
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: base_height
@@ -1188,27 +1519,41 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.008879542350769043
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.0001978 >= 0 on 22500 expert samples (bound)'
+    reason: 'kept: median robustness 0.0001767 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
-    median: 0.00019782781600952148
-    q05: -0.00723913311958313
-    satisfaction: 0.5436888888888889
+    median: 0.0001766979694366455
+    q05: -0.007161557674407959
+    satisfaction: 0.5384
     samples: 22500
     regimes:
       bound:
-        median: 0.00019782781600952148
-        q05: -0.00723913311958313
-        satisfaction: 0.5436888888888889
+        median: 0.0001766979694366455
+        q05: -0.007161557674407959
+        satisfaction: 0.5384
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: front_pair_synchronization
   group: pattern
   mode: bound
@@ -1220,7 +1565,7 @@ specs:
       value: 0.05000000074505806
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: front_sync_error
@@ -1230,8 +1575,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.850000012665987
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1239,18 +1598,18 @@ specs:
     rule: median >= 0
     median: 0.05000000074505806
     q05: 0.0
-    satisfaction: 0.9859111111111111
+    satisfaction: 0.9851555555555556
     samples: 22500
     regimes:
       bound:
         median: 0.05000000074505806
         q05: 0.0
-        satisfaction: 0.9859111111111111
+        satisfaction: 0.9851555555555556
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: hind_pair_synchronization
   group: pattern
   mode: bound
@@ -1262,7 +1621,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: hind_sync_error
@@ -1272,8 +1631,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.8500000238418579
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1281,18 +1654,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.9856888888888888
+    satisfaction: 0.9883555555555555
     samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: 0.0
-        satisfaction: 0.9856888888888888
+        satisfaction: 0.9883555555555555
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
     flags:
     - degenerate
 - name: front_hind_phase_offset
@@ -1307,7 +1680,7 @@ specs:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: front_hind_phase
@@ -1317,13 +1690,13 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
     phi_bound_min:
       value: 0.15000000596046448
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: front_hind_phase
@@ -1333,8 +1706,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.15000000596046448
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1342,18 +1729,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: -0.40000003576278687
-    satisfaction: 0.8792
+    satisfaction: 0.8812
     samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: -0.40000003576278687
-        satisfaction: 0.8792
+        satisfaction: 0.8812
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
     flags:
     - degenerate
 - name: front_pair_contact_fraction
@@ -1367,7 +1754,7 @@ specs:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: p_front_pair
@@ -1377,8 +1764,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.20000000298023224
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1386,18 +1787,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.9822666666666666
+    satisfaction: 0.9827555555555556
     samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: 0.0
-        satisfaction: 0.9822666666666666
+        satisfaction: 0.9827555555555556
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: hind_pair_contact_fraction
   group: pattern
   mode: bound
@@ -1409,7 +1810,7 @@ specs:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: p_hind_pair
@@ -1419,8 +1820,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.20000000298023224
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1428,18 +1843,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.978
+    satisfaction: 0.9790222222222222
     samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: 0.0
-        satisfaction: 0.978
+        satisfaction: 0.9790222222222222
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
 - name: bound_flight_fraction
   group: pattern
   mode: bound
@@ -1452,7 +1867,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: p_flight
@@ -1462,8 +1877,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: true
+  scale:
+    value: 0.05000000074505806
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1479,10 +1908,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
     flags:
     - at_extreme
 - name: bound_duty_factor_range
@@ -1496,7 +1925,7 @@ specs:
       value: 0.637499988079071
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: duty_factor
@@ -1506,13 +1935,13 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
     df_bound_min:
       value: 0.5249999761581421
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -1522,8 +1951,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.17500001192092896
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1531,18 +1974,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: -0.03750002384185791
-    satisfaction: 0.8723111111111111
+    satisfaction: 0.8762666666666666
     samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: -0.03750002384185791
-        satisfaction: 0.8723111111111111
+        satisfaction: 0.8762666666666666
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
     flags:
     - degenerate
 - name: bound_swing_clearance
@@ -1556,7 +1999,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: swing_clearance
@@ -1566,8 +2009,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T15:53:08+00:00'
+        date: '2026-12-24T09:50:52+00:00'
         at_data_extreme: true
+  scale:
+    value: 9.926967322826385e-05
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1583,10 +2040,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T15:53:08+00:00'
+    date: '2026-12-24T09:50:52+00:00'
     flags:
     - degenerate
     - at_extreme

@@ -52,7 +52,7 @@ metadata:
     paper-qwen36-mg.yaml'
   importer: specloco 0.1.0 (specloco llm import)
   fit:
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     expert:
@@ -69,10 +69,11 @@ metadata:
     lower_q: 0.05
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    shared_params: per-regime
+    date: '2026-12-24T09:50:53+00:00'
   filter:
     rule: median >= 0
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     horizon: 10
@@ -97,7 +98,7 @@ metadata:
     - front_hind_phase_offset
     - low_diagonal_support
     dropped: []
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
 specs:
 - name: roll_bound
   group: safety
@@ -107,10 +108,14 @@ specs:
     Roll <= roll_max]'
   params:
     roll_max:
-      value: 0.14106681048870082
+      value: 0.1409487329423427
+      values:
+        walking_trot: 0.1409487329423427
+        trot: 0.07666815184056758
+        bound: 0.021282980311661957
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: abs(roll)
@@ -122,43 +127,61 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         per_regime:
-          walking_trot: 0.14106681048870082
-          trot: 0.07691849768161774
-          bound: 0.020527105778455724
-        combine: loosest of the per-regime quantiles
+          walking_trot: 0.1409487329423427
+          trot: 0.07666815184056758
+          bound: 0.021282980311661957
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
+  scale:
+    value: 0.04404253512620926
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.10724535584449768
-    q05: -0.010567888617515564
-    satisfaction: 0.9379259259259259
+    median: 0.017324574291706085
+    q05: -0.021265193819999695
+    satisfaction: 0.8106518518518518
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.08639286458492279
-        q05: -0.027132004499435425
-        satisfaction: 0.8148
+        median: 0.08500338345766068
+        q05: -0.027108803391456604
+        satisfaction: 0.8143555555555556
         samples: 22500
       trot:
-        median: 0.08368393033742905
-        q05: 0.042789265513420105
-        satisfaction: 0.9989777777777777
+        median: 0.019146233797073364
+        q05: -0.021156318485736847
+        satisfaction: 0.7855111111111112
         samples: 22500
       bound:
-        median: 0.1319943219423294
-        q05: 0.11063338071107864
-        satisfaction: 1.0
+        median: 0.012002892792224884
+        q05: -0.009919701144099236
+        satisfaction: 0.8320888888888889
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
 - name: pitch_bound
   group: safety
   mode: null
@@ -167,10 +190,14 @@ specs:
     Pitch <= pitch_max]'
   params:
     pitch_max:
-      value: 0.12154009491205216
+      value: 0.12149299904704094
+      values:
+        walking_trot: 0.07095333077013492
+        trot: 0.04671822879463433
+        bound: 0.12149299904704094
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -182,43 +209,61 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         per_regime:
-          walking_trot: 0.07100162282586098
-          trot: 0.04617609623819589
-          bound: 0.12154009491205216
-        combine: loosest of the per-regime quantiles
+          walking_trot: 0.07095333077013492
+          trot: 0.04671822879463433
+          bound: 0.12149299904704094
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
+  scale:
+    value: 0.027610487770289183
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.0691857561469078
-    q05: -0.005486540496349335
-    satisfaction: 0.8932296296296296
+    median: 0.011058574542403221
+    q05: -0.014805782586336136
+    satisfaction: 0.7644444444444445
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.08012876659631729
-        q05: 0.03754424303770065
-        satisfaction: 1.0
+        median: 0.029627591371536255
+        q05: -0.01302310824394226
+        satisfaction: 0.7912888888888889
         samples: 22500
       trot:
-        median: 0.09306821972131729
-        q05: 0.057541437447071075
-        satisfaction: 0.9988888888888889
+        median: 0.01824917085468769
+        q05: -0.017172139137983322
+        satisfaction: 0.8238222222222222
         samples: 22500
       bound:
-        median: 0.003643784672021866
-        q05: -0.01715267449617386
-        satisfaction: 0.6808
+        median: 0.0036033987998962402
+        q05: -0.016697704792022705
+        satisfaction: 0.6782222222222222
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
 - name: base_height_bound
   group: safety
   mode: null
@@ -227,10 +272,14 @@ specs:
     base_height_min <= Base_height <= base_height_max]'
   params:
     base_height_max:
-      value: 0.2815021201968193
+      value: 0.28150197565555574
+      values:
+        walking_trot: 0.28150197565555574
+        trot: 0.25564028322696686
+        bound: 0.2698303282260895
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: base_height
@@ -242,18 +291,26 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         per_regime:
-          walking_trot: 0.2815021201968193
-          trot: 0.2556515172123909
-          bound: 0.2698481693863869
-        combine: loosest of the per-regime quantiles
+          walking_trot: 0.28150197565555574
+          trot: 0.25564028322696686
+          bound: 0.2698303282260895
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
     base_height_min:
-      value: 0.24008456543087958
+      value: 0.24008887484669686
+      values:
+        walking_trot: 0.259026375412941
+        trot: 0.24008887484669686
+        bound: 0.2512851685285568
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: base_height
@@ -265,43 +322,61 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         per_regime:
-          walking_trot: 0.2590263783931732
-          trot: 0.24008456543087958
-          bound: 0.2512738943099976
-        combine: loosest of the per-regime quantiles
+          walking_trot: 0.259026375412941
+          trot: 0.24008887484669686
+          bound: 0.2512851685285568
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
+  scale:
+    value: 0.003390103578567505
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.009774908423423767
-    q05: -0.0021197497844696045
-    satisfaction: 0.8824
+    median: 0.0006839931011199951
+    q05: -0.0038365907967090602
+    satisfaction: 0.6121629629629629
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.012247353792190552
-        q05: -0.0027392685413360593
-        satisfaction: 0.8627555555555556
+        median: 0.0021362006664276123
+        q05: -0.003217935562133789
+        satisfaction: 0.6899555555555555
         samples: 22500
       trot:
-        median: 0.003837868571281433
-        q05: -0.002396702766418457
-        satisfaction: 0.8113777777777778
+        median: 0.0006305426359176636
+        q05: -0.0037737488746643066
+        satisfaction: 0.6081333333333333
         samples: 22500
       bound:
-        median: 0.011631876230239868
-        q05: 0.004372537136077881
-        satisfaction: 0.9730666666666666
+        median: 0.0001766979694366455
+        q05: -0.007161557674407959
+        satisfaction: 0.5384
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
 - name: slip_bound
   group: safety
   mode: null
@@ -310,10 +385,14 @@ specs:
     Slip <= slip_max]'
   params:
     slip_max:
-      value: 1.7363783299922944
+      value: 1.7403488516807555
+      values:
+        walking_trot: 1.0171168386936187
+        trot: 1.6413796007633208
+        bound: 1.7403488516807555
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: foot_slip
@@ -325,43 +404,61 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         per_regime:
-          walking_trot: 1.0182986676692962
-          trot: 1.6355684161186206
-          bound: 1.7363783299922944
-        combine: loosest of the per-regime quantiles
+          walking_trot: 1.0171168386936187
+          trot: 1.6413796007633208
+          bound: 1.7403488516807555
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
+  scale:
+    value: 0.6581416130065918
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.33689355850219727
-    q05: -0.9122189283370972
-    satisfaction: 0.7079111111111112
+    median: 0.11208367347717285
+    q05: -1.213865041732788
+    satisfaction: 0.5796592592592592
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.7255390882492065
-        q05: -0.7410732507705688
-        satisfaction: 0.8491111111111111
+        median: 0.006653904914855957
+        q05: -1.4610321521759033
+        satisfaction: 0.5048
         samples: 22500
       trot:
-        median: 0.3648841381072998
-        q05: -1.0308774709701538
-        satisfaction: 0.6865333333333333
+        median: 0.2651712894439697
+        q05: -1.126483333110809
+        satisfaction: 0.6464
         samples: 22500
       bound:
-        median: 0.10116899013519287
-        q05: -0.9078367948532104
-        satisfaction: 0.5880888888888889
+        median: 0.10065054893493652
+        q05: -0.8899192333221435
+        satisfaction: 0.5877777777777777
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
 - name: swing_clearance_bound
   group: safety
   mode: null
@@ -371,9 +468,13 @@ specs:
   params:
     swing_clearance_min:
       value: 0.0
+      values:
+        walking_trot: 0.0
+        trot: 0.002372043207287789
+        bound: 0.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: swing_clearance
@@ -385,13 +486,31 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         per_regime:
           walking_trot: 0.0
-          trot: 0.00235770083963871
+          trot: 0.002372043207287789
           bound: 0.0
-        combine: loosest of the per-regime quantiles
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: true
+  scale:
+    value: 0.008469415828585625
+    provenance:
+      rule: q05-q95
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
@@ -399,8 +518,8 @@ specs:
       bound)'
     rule: median >= 0
     median: 0.0
-    q05: 0.0
-    satisfaction: 1.0
+    q05: -0.0023720432072877884
+    satisfaction: 0.8564888888888889
     samples: 67500
     regimes:
       walking_trot:
@@ -409,19 +528,19 @@ specs:
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 0.003134964033961296
-        q05: 0.0
-        satisfaction: 1.0
+        median: 0.00077090784907341
+        q05: -0.0023720432072877884
+        satisfaction: 0.5694666666666667
         samples: 22500
       bound:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
     flags:
     - at_extreme
 - name: velocity_tracking_error_bound
@@ -432,10 +551,14 @@ specs:
     Velocity_tracking_error <= vel_err_max]'
   params:
     vel_err_max:
-      value: 0.6930179774761199
+      value: 0.6930175065994262
+      values:
+        walking_trot: 0.15349477156996724
+        trot: 0.2530476704239845
+        bound: 0.6930175065994262
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: vel_error_norm
@@ -447,43 +570,61 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         per_regime:
-          walking_trot: 0.15348109900951384
-          trot: 0.2543255537748336
-          bound: 0.6930179774761199
-        combine: loosest of the per-regime quantiles
+          walking_trot: 0.15349477156996724
+          trot: 0.2530476704239845
+          bound: 0.6930175065994262
+        samples_per_regime:
+          walking_trot: 22500
+          trot: 22500
+          bound: 22500
+        combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
+  scale:
+    value: 0.4076535701751709
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.5471331477165222
-    q05: 0.29800981730222703
-    satisfaction: 0.9739407407407408
+    median: 0.09699513018131256
+    q05: -0.030402690172195435
+    satisfaction: 0.8659407407407408
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.6113575100898743
-        q05: 0.5210025310516357
-        satisfaction: 1.0
+        median: 0.07176690548658371
+        q05: -0.018520444631576538
+        satisfaction: 0.8174222222222223
         samples: 22500
       trot:
-        median: 0.5194311738014221
-        q05: 0.38181158900260925
-        satisfaction: 0.9968444444444444
+        median: 0.07982330024242401
+        q05: -0.05562892556190491
+        satisfaction: 0.8554222222222222
         samples: 22500
       bound:
-        median: 0.5272905230522156
-        q05: -0.1936178207397461
+        median: 0.5261366069316864
+        q05: -0.19361931085586548
         satisfaction: 0.9249777777777778
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
 - name: three_plus_contact_fraction
   group: pattern
   mode: walking_trot
@@ -495,7 +636,7 @@ specs:
       value: 0.5
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: p_3plus
@@ -505,8 +646,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.3499999940395355
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
@@ -522,10 +677,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9888888888888889
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
 - name: no_flight_phase
   group: pattern
   mode: walking_trot
@@ -537,7 +692,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: p_flight
@@ -547,8 +702,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         at_data_extreme: true
+  scale:
+    value: 0.10000000149011612
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
@@ -564,10 +733,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -582,7 +751,7 @@ specs:
       value: 0.6875
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -592,8 +761,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.1625000238418579
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
@@ -601,18 +784,18 @@ specs:
     rule: median >= 0
     median: 0.02499997615814209
     q05: -0.012499988079071045
-    satisfaction: 0.8655111111111111
+    satisfaction: 0.8649333333333333
     samples: 22500
     regimes:
       walking_trot:
         median: 0.02499997615814209
         q05: -0.012499988079071045
-        satisfaction: 0.8655111111111111
+        satisfaction: 0.8649333333333333
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
 - name: diagonal_pair_support
   group: pattern
   mode: trot
@@ -624,7 +807,7 @@ specs:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: p_diag2
@@ -634,8 +817,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.6000000238418579
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
@@ -643,18 +840,18 @@ specs:
     rule: median >= 0
     median: 0.04999995231628418
     q05: -0.050000011920928955
-    satisfaction: 0.9408888888888889
+    satisfaction: 0.9405777777777777
     samples: 22500
     regimes:
       trot:
         median: 0.04999995231628418
         q05: -0.050000011920928955
-        satisfaction: 0.9408888888888889
+        satisfaction: 0.9405777777777777
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
 - name: two_contact_dominance
   group: pattern
   mode: trot
@@ -666,7 +863,7 @@ specs:
       value: 0.6499999761581421
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: p_2contact
@@ -676,8 +873,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.3999999761581421
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
@@ -685,18 +896,18 @@ specs:
     rule: median >= 0
     median: 0.050000011920928955
     q05: -0.04999995231628418
-    satisfaction: 0.8608888888888889
+    satisfaction: 0.8568
     samples: 22500
     regimes:
       trot:
         median: 0.050000011920928955
         q05: -0.04999995231628418
-        satisfaction: 0.8608888888888889
+        satisfaction: 0.8568
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
 - name: diagonal_sync_error_low
   group: pattern
   mode: trot
@@ -708,7 +919,7 @@ specs:
       value: 0.22499999403953552
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: diag_sync_error
@@ -718,8 +929,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.6249999701976776
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
@@ -727,18 +952,18 @@ specs:
     rule: median >= 0
     median: 0.04999999701976776
     q05: -0.050000011920928955
-    satisfaction: 0.8485333333333334
+    satisfaction: 0.8506666666666667
     samples: 22500
     regimes:
       trot:
         median: 0.04999999701976776
         q05: -0.050000011920928955
-        satisfaction: 0.8485333333333334
+        satisfaction: 0.8506666666666667
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
 - name: low_flight_time
   group: pattern
   mode: trot
@@ -750,7 +975,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: p_flight
@@ -760,8 +985,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         at_data_extreme: true
+  scale:
+    value: 0.10000000149011612
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
@@ -777,10 +1016,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -792,10 +1031,10 @@ specs:
     may be needed. [imported from gait_templates[2].mode_specific_safety.predicates[0]: Pitch <= pitch_max_bound]'
   params:
     pitch_max_bound:
-      value: 0.12154009491205216
+      value: 0.12149299904704094
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -805,27 +1044,41 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.08729941956698895
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.003644 >= 0 on 22500 expert samples (bound)'
+    reason: 'kept: median robustness 0.003603 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
-    median: 0.003643784672021866
-    q05: -0.01715267449617386
-    satisfaction: 0.6808
+    median: 0.0036033987998962402
+    q05: -0.016697704792022705
+    satisfaction: 0.6782222222222222
     samples: 22500
     regimes:
       bound:
-        median: 0.003643784672021866
-        q05: -0.01715267449617386
-        satisfaction: 0.6808
+        median: 0.0036033987998962402
+        q05: -0.016697704792022705
+        satisfaction: 0.6782222222222222
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
 - name: front_hind_pair_support
   group: pattern
   mode: bound
@@ -837,7 +1090,7 @@ specs:
       value: 0.6000000089406967
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: p_front_pair + p_hind_pair
@@ -847,8 +1100,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.6000000238418579
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
@@ -856,18 +1123,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: -0.050000011920928955
-    satisfaction: 0.9452
+    satisfaction: 0.9464888888888889
     samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: -0.050000011920928955
-        satisfaction: 0.9452
+        satisfaction: 0.9464888888888889
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
 - name: significant_flight_phase
   group: pattern
   mode: bound
@@ -879,7 +1146,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: p_flight
@@ -889,8 +1156,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         at_data_extreme: true
+  scale:
+    value: 0.05000000074505806
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
@@ -906,10 +1187,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
     flags:
     - at_extreme
 - name: front_hind_phase_offset
@@ -924,7 +1205,7 @@ specs:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: front_hind_phase
@@ -934,13 +1215,13 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         at_data_extreme: false
     phase_offset_min:
       value: 0.15000000596046448
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.05
         side: lower
         expression: front_hind_phase
@@ -950,8 +1231,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         at_data_extreme: false
+  scale:
+    value: 0.15000000596046448
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
@@ -959,18 +1254,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: -0.40000003576278687
-    satisfaction: 0.8792
+    satisfaction: 0.8812
     samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: -0.40000003576278687
-        satisfaction: 0.8792
+        satisfaction: 0.8812
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
     flags:
     - degenerate
 - name: low_diagonal_support
@@ -984,7 +1279,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
         quantile: 0.95
         side: upper
         expression: p_diag2
@@ -994,8 +1289,22 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-16T20:57:06+00:00'
+        date: '2026-12-24T09:50:53+00:00'
         at_data_extreme: true
+  scale:
+    value: 0.699999988079071
+    provenance:
+      rule: iqr
+      statistic: q75 - q25 of the exact robustness on every regime's expert data
+      regimes:
+      - walking_trot
+      - trot
+      - bound
+      samples: 67500
+      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      horizon: 10
+      warmup: 50
+      date: '2026-12-24T09:50:53+00:00'
   status: active
   filter:
     decision: kept
@@ -1011,10 +1320,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b85db17292aad2493c53dae91beaaceaa99ce7d2d96b1305db0c1d03978d847c
+    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-16T20:57:06+00:00'
+    date: '2026-12-24T09:50:53+00:00'
     flags:
     - degenerate
     - at_extreme
