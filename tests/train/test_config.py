@@ -7,6 +7,7 @@ import json
 import pytest
 
 from specloco.cli import main
+from specloco.stl import load_spec_set
 from specloco.train import PRESETS, TrainConfig, TrainConfigError, preset
 from specloco.train.config import from_dict, resolved_stage_steps, to_dict
 from specloco.train.ppo import num_evals_for, realised_steps
@@ -111,7 +112,13 @@ def test_cli_dry_run_prints_the_resolved_stl_reward_config(capsys):
     # the paper code's defaults where not overridden: step scale 0.02, weights/alphas 1
     assert rc["step_scale"] == 0.02 and rc["termination_penalty"] == 2.5 and rc["reward_clip"] == [-10.0, 10.0]
     assert rc["weights"] == {"safety": 1.0, "tracking": 1.0, "pattern": 0.5} and rc["horizon"] == 20
-    assert rc["group_semantics"] == "softmin:5"
+    assert rc["group_semantics"] == "softmin:5" and rc["spec_scale"] == "fitted"
+    # what the reward uses per spec: the resolved horizon, each scale and the per-regime values
+    assert doc["reward"]["horizon"] == 20
+    spec = {s["spec"]: s for s in doc["reward"]["specs"]}["vx_tracking"]
+    fitted = load_spec_set("human-mg-fitted").spec("vx_tracking")
+    assert spec["scale"] == pytest.approx(fitted.scale) and spec["group"] == "tracking"
+    assert spec["params"]["eps_vx"] == pytest.approx(dict(fitted.params["eps_vx"].values))
 
 
 @pytest.mark.parametrize("overrides, message", [
