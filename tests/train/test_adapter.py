@@ -9,6 +9,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+import os
 from pathlib import Path
 
 import jax
@@ -33,17 +34,26 @@ def tiny_config(**changes):
 
 @pytest.fixture(scope="module")
 def toy_run(tmp_path_factory):
-    """A fresh toy run (NaN reward every 4th step) and its resume to 800 steps."""
+    """A fresh toy run (NaN reward every 4th step) and its resume to 800 steps.
+
+    Trained and resumed through a relative run directory, as `specloco train --out runs/x` gives one
+    (orbax refuses relative checkpoint paths; the README's own command once crashed on that)."""
     root = tmp_path_factory.mktemp("toy")
     run = root / "run"
     offsets: list[int] = []
-    first = train(tiny_config(), run, env_factory=toy_factory(nan_every=4, record=offsets), progress=False)
-    snapshot = {
-        "metrics": (run / "metrics.csv").read_text(),
-        "checkpoints": [c.step for c in list_checkpoints(run)],
-        "policy": load_policy(run)(jnp.ones(4)),
-    }
-    second = resume(run, num_timesteps=800, env_factory=toy_factory(nan_every=4, record=offsets), progress=False)
+    cwd = os.getcwd()
+    os.chdir(root)
+    try:
+        first = train(tiny_config(), Path("run"), env_factory=toy_factory(nan_every=4, record=offsets), progress=False)
+        snapshot = {
+            "metrics": (run / "metrics.csv").read_text(),
+            "checkpoints": [c.step for c in list_checkpoints(run)],
+            "policy": load_policy(Path("run"))(jnp.ones(4)),
+        }
+        second = resume(Path("run"), num_timesteps=800, env_factory=toy_factory(nan_every=4, record=offsets),
+                        progress=False)
+    finally:
+        os.chdir(cwd)
     return {"run": run, "first": first, "second": second, "snapshot": snapshot, "offsets": offsets}
 
 

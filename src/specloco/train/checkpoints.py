@@ -111,7 +111,8 @@ def save_checkpoint(run_dir: Path, step: int, params: Any, meta: dict[str, Any])
     root.mkdir(parents=True, exist_ok=True)
     # Written into a fresh hidden folder and renamed into place, so an interrupted save (Ctrl-C while
     # orbax's writer threads run) never leaves a half checkpoint, nor collides with the next save.
-    tmp = Path(tempfile.mkdtemp(dir=root, prefix=f".{folder.name}.", suffix=".tmp"))
+    # orbax refuses relative paths ("Checkpoint path should be absolute"), and run dirs are often relative
+    tmp = Path(tempfile.mkdtemp(dir=root.absolute(), prefix=f".{folder.name}.", suffix=".tmp"))
     try:
         os.chmod(tmp, default_mode(directory=True))
         host = _plain_host(params)
@@ -137,7 +138,7 @@ def load_checkpoint_params(ckpt: Checkpoint | Path) -> Any:
     """(normalizer, policy, value) parameters of a checkpoint, as numpy arrays."""
     path = ckpt.params_path if isinstance(ckpt, Checkpoint) else Path(ckpt)
     try:
-        params = brax_checkpoint.load(path)
+        params = brax_checkpoint.load(path.absolute())
     except Exception as err:  # orbax raises many kinds for a damaged folder
         raise RunDirError(f"cannot read checkpoint {path}: {err}") from None
     return tuple(params)
