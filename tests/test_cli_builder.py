@@ -154,4 +154,4 @@ def test_every_stage_registers_its_commands():
     sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))  # noqa: SLF001
     assert {"stl", "env", "llm", "generate", "refine", "generate-reward", "reward", "collect", "data", "fit", "filter",
             "train", "distill",
-            "evaluate", "report", "run", "campaign"} == set(sub.choices)
+            "evaluate", "report", "audit", "run", "campaign"} == set(sub.choices)

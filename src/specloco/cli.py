@@ -34,6 +34,7 @@ def _stages():
     from specloco.data import cli as data_cli
     from specloco.distill import cli as distill_cli
     from specloco.env import cli as env_cli
+    from specloco.eval import audit_cli
     from specloco.eval import cli as eval_cli
     from specloco.fitting import cli as fitting_cli
     from specloco.llm import cli as llm_cli
@@ -41,8 +42,8 @@ def _stages():
     from specloco.stl import cli as stl_cli
     from specloco.train import cli as train_cli
 
-    return (stl_cli, env_cli, llm_cli, data_cli, fitting_cli, train_cli, distill_cli, eval_cli, pipeline_cli,
-            campaign_cli)
+    return (stl_cli, env_cli, llm_cli, data_cli, fitting_cli, train_cli, distill_cli, eval_cli, audit_cli,
+            pipeline_cli, campaign_cli)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -16,7 +16,10 @@ actors of one structure share a compile::
 
 ``state`` is the batched env state (``state.obs`` [B, obs], ``state.pipeline_state.qpos`` [B, 19],
 ``state.info["command"]`` [B, 3], ...). :class:`Controller` is the minimal actor;
-``specloco.eval.rollout.Actor`` (with display name and provenance) is one too.
+``specloco.eval.rollout.Actor`` (with display name and provenance) is one too. Built here:
+:func:`zero_actor`, :func:`random_actor`, :func:`constant_actor` (one action, as consts) and
+:func:`command_scaled_actor` (an actor that is commanded another speed than the env, e.g. for the
+reward audit's counterfactuals).
 
 Any env with ``reset(key) -> State``, ``step(state, action) -> State`` (``State.done`` set),
 ``with_command(state, command) -> State`` and, for domain randomisation, ``sys`` and ``config.dr``
@@ -86,6 +89,54 @@ def random_actor(action_size: int) -> Controller:
     return observation_actor(
         lambda obs, key: jax.random.uniform(key, (obs.shape[0], action_size), minval=-1.0, maxval=1.0),
         ("random", action_size))
+
+
+def constant_actor(action: Sequence[float] | jax.Array) -> Controller:
+    """The same action [A] at every step and in every env (zeros: the home pose).
+
+    The action is the actor's ``consts``, so constant actors of one action size share a compile.
+    """
+    action = jnp.asarray(action, jnp.float32).reshape(-1)
+    size = int(action.shape[0])
+
+    def init(consts, keys, commands, state):
+        return None
+
+    def act(consts, carry, state, key):
+        return None, jnp.broadcast_to(consts, (state.obs.shape[0], size))
+
+    return Controller(init, act, consts=action, signature=("constant", size))
+
+
+def command_scaled_actor(actor: Actor, scale: Sequence[float] | float | jax.Array) -> Controller:
+    """``actor`` driven by a scaled command while the env (and its reward) keep the real one.
+
+    The wrapped actor's ``init`` receives ``commands * scale`` and its ``act`` sees a state whose
+    ``info["command"]`` is multiplied by ``scale`` ((3,) per command component, [B, 3] per env, or
+    a number); the env's own state is not changed. E.g. ``scale = 0.5``: a controller asked for half
+    the speed the env commands (and the reward scores). Only ``info["command"]`` is rewritten, not
+    the observation: an actor that reads its command from ``state.obs`` (a trained policy) still
+    sees the env's command; the scripted controller reads ``info["command"]``.
+
+    ``consts`` is ``(actor.consts, scale [3] or [B, 3])`` and the signature does not depend on the
+    scale, so every scale of one actor shares a compile.
+    """
+    inner = actor.signature if actor.signature is not None else actor
+    scale = jnp.broadcast_to(jnp.asarray(scale, jnp.float32), (3,)) if jnp.ndim(scale) == 0 else jnp.asarray(
+        scale, jnp.float32)
+
+    def seen(state, s):
+        return state.replace(info={**state.info, "command": state.info["command"] * s})
+
+    def init(consts, keys, commands, state):
+        c, s = consts
+        return actor.init(c, keys, None if commands is None else commands * s, seen(state, s))
+
+    def act(consts, carry, state, key):
+        c, s = consts
+        return actor.act(c, carry, seen(state, s), key)
+
+    return Controller(init, act, consts=(actor.consts, scale), signature=("command_scaled", inner))
 
 
 # ------------------------------------------------------------------------------------------------

@@ -1,0 +1,220 @@
+"""``specloco audit``: the verdict logic, the scores' termination handling, typed errors, the CLI's exit
+codes and (one small MJX audit, compiled once for the module) the reward's ranking of stand / fall."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from specloco.cli import main
+from specloco.eval import audit as au
+from specloco.eval.audit import AuditConfig, AuditError, AuditResult, Score, judge, judge_speed, score_rollouts
+
+
+# ------------------------------------------------------------------------------------------------
+# pure parts
+
+
+def test_judge_on_a_hand_made_table():
+    table = {
+        0.5: {"expert": 0.010, "stand": -0.002, "fall": -0.006},
+        1.0: {"expert": 0.004, "slow_0.5x": 0.007, "stand": 0.0},
+        2.1: {"expert": -0.001, "stand": 0.003},
+    }
+    verdicts, passed, summary = judge(table, tracks={2.1: False}, reasons={2.1: "expert too slow"})
+    v05, v10, v21 = verdicts
+    # 0.5: expert 0.010, best other stand -0.002 -> margin 0.010 - (-0.002) = 0.012
+    assert v05.status == "pass" and v05.runner_up == "stand" and v05.expert_rank == 1
+    assert v05.margin == pytest.approx(0.012)
+    # 1.0: slow_0.5x 0.007 beats the expert's 0.004 -> margin 0.004 - 0.007 = -0.003, rank 2
+    assert v10.status == "fail" and v10.runner_up == "slow_0.5x" and v10.expert_rank == 2
+    assert v10.margin == pytest.approx(-0.003) and "slow_0.5x" in v10.reason
+    # 2.1: stand wins, but the expert does not track it: reported, not counted
+    assert v21.status == "untracked" and v21.reason == "expert too slow" and v21.margin == pytest.approx(-0.004)
+    assert not passed and "FAIL at 1 of 2 tracked speeds (1 m/s)" in summary and "left out" in summary
+
+    verdicts, passed, summary = judge({k: table[k] for k in (0.5, 2.1)}, tracks={2.1: False})
+    assert passed and summary.startswith("PASS") and "0.012 at 0.5 m/s (over stand)" in summary
+
+
+def test_judge_ties_fail_and_no_tracked_speed_is_no_pass():
+    v = judge_speed(1.0, {"expert": 0.01, "stand": 0.01, "fall": -1.0})
+    assert v.status == "fail" and v.margin == 0 and v.expert_rank == 2 and "ties" in v.reason
+    _, passed, summary = judge({1.0: {"expert": 1.0, "stand": 0.0}}, tracks={1.0: False})
+    assert not passed and "tracks none" in summary
+    with pytest.raises(AuditError, match="nothing to rank"):
+        judge_speed(1.0, {"expert": 0.0})
+
+
+def test_score_counts_the_terminating_step_and_nothing_after():
+    # 2 rollouts x 4 steps; rollout 1 terminates at step 1 (reward -1.6 there, frozen after)
+    reward = np.array([[0.1, 0.1], [0.1, -1.6], [0.1, -1.6], [0.1, -1.6]])
+    alive = np.array([[1, 1], [1, 1], [1, 0], [1, 0]], bool)
+    done = np.array([[0, 0], [0, 1], [0, 0], [0, 0]], bool)
+    terms = {"stl_group/tracking": np.array([[1.0, 0.5], [1.0, -0.5], [1.0, 9.0], [1.0, 9.0]])}
+    vx = np.array([[0.0, 0.0], [1.0, 0.2], [1.0, 0.2], [1.0, 0.2]])
+    s = score_rollouts("x", 1.0, reward=reward, alive=alive, done=done, terms=terms, vx=vx, warmup=1, discounting=0.5)
+    # per rollout: 0.4 / 4 = 0.1 and (0.1 - 1.6) / 4 = -0.375 -> mean -0.1375
+    assert s.reward == pytest.approx(-0.1375) and s.reward_std == pytest.approx(0.2375)
+    assert s.terms["stl_group/tracking"] == pytest.approx((1.0 + 0.0) / 2)  # rollout 1: (0.5 - 0.5) / 2 steps
+    assert s.terminated == 0.5 and s.steps_to_termination == 2 and s.alive_fraction == pytest.approx((1 + 0.5) / 2)
+    assert s.mean_vx == pytest.approx((1.0 + 0.2) / 2) and s.success_rate == 0.5
+    # discounted: rollout 0: 0.1 (1 + .5 + .25 + .125) = 0.1875; rollout 1: 0.1 - 0.8 = -0.7
+    assert s.discounted_return == pytest.approx((0.1875 - 0.7) / 2)
+
+
+def test_behaviour_names_and_errors():
+    assert au.behaviour_names("ga") == ("expert", "stand", "slow_0.5x", "fast_1.5x", "backwards", "fall")
+    assert au.behaviour_names("mg")[-3:] == ("other_gait:walking_trot", "other_gait:trot", "other_gait:bound")
+    assert au.resolve_behaviours(["stand", "fall"], "mg") == ("expert", "stand", "fall")
+    with pytest.raises(AuditError, match=r"unknown behaviour 'jump'.*valid in setting 'mg': expert, stand"):
+        au.resolve_behaviours(["stand", "jump"], "mg")
+    with pytest.raises(AuditError, match="gait-aware setting only"):
+        au.resolve_behaviours(["other_gait:trot"], "ga")
+    with pytest.raises(AuditError, match="given twice"):
+        au.resolve_behaviours(["stand", "stand"], "mg")
+    with pytest.raises(AuditError, match="besides 'expert'"):
+        au.resolve_behaviours(["expert"], "mg")
+    for kw, match in (({"speeds": (1.0, 0.0)}, "speed 0 m/s"), ({"speeds": (-1.0,)}, "speed -1 m/s"),
+                      ({"steps": 40, "warmup": 50}, "must exceed the warm-up"), ({"rollouts": 0}, "rollouts")):
+        with pytest.raises(AuditError, match=match):
+            AuditConfig(**kw)
+    assert au.reward_reference("human-mg-fitted") == "stl:human-mg-fitted"
+    assert au.reward_reference("heuristic") == "heuristic" and au.reward_reference("code:r.py") == "code:r.py"
+
+
+def test_command_scaled_actor_sees_the_scaled_command_and_the_env_keeps_its_own():
+    import dataclasses
+
+    import jax.numpy as jnp
+
+    from specloco.env import rollout as engine
+
+    @dataclasses.dataclass(frozen=True)
+    class FakeState:
+        obs: jnp.ndarray
+        info: dict
+
+        def replace(self, **kw):
+            return dataclasses.replace(self, **kw)
+
+    seen = {}
+
+    def init(consts, keys, commands, state):
+        seen["init"] = commands
+        return consts
+
+    def act(consts, carry, state, key):
+        seen["act"] = state.info["command"]
+        return carry, jnp.zeros((state.obs.shape[0], 12)) + consts
+
+    inner = engine.Controller(init, act, consts=jnp.float32(3.0), signature=("fake",))
+    cmds = jnp.array([[1.0, 0.0, 0.0], [2.0, 0.1, 0.0]])
+    state = FakeState(jnp.zeros((2, 5)), {"command": cmds})
+    half, back = engine.command_scaled_actor(inner, 0.5), engine.command_scaled_actor(inner, (-1.0, 1.0, 1.0))
+    assert half.signature == back.signature == ("command_scaled", ("fake",))  # one compile for every scale
+    carry = half.init(half.consts, None, cmds, state)
+    _, action = half.act(half.consts, carry, state, None)
+    assert np.allclose(seen["init"], cmds * 0.5) and np.allclose(seen["act"], cmds * 0.5)
+    assert np.allclose(state.info["command"], cmds) and np.allclose(action, 3.0)
+    back.act(back.consts, carry, state, None)
+    assert np.allclose(seen["act"], [[-1.0, 0.0, 0.0], [-2.0, 0.1, 0.0]])
+    const = engine.constant_actor(au.FALL_ACTION)
+    _, a = const.act(const.consts, None, state, None)
+    assert a.shape == (2, 12) and np.allclose(a[1], au.FALL_ACTION)
+    assert const.signature == engine.constant_actor(np.zeros(12)).signature  # stand and fall share a compile
+
+
+def _score(b, v, r, **kw):
+    base = dict(controller_vx=v, gait="trot", reward_std=0.0, terms={"stl_group/safety": 0.5}, alive_fraction=1.0,
+                terminated=0.0, steps_to_termination=None, mean_vx=v, success_rate=1.0, discounted_return=r * 20)
+    return Score(behaviour=b, cmd_vx=v, reward=r, **{**base, **kw})
+
+
+def _hand_made(passed: bool) -> AuditResult:
+    speeds = (1.0, 2.1)
+    scores = (_score("expert", 1.0, 0.01), _score("stand", 1.0, 0.02 if not passed else -0.01, controller_vx=None),
+              _score("expert", 2.1, 0.0, mean_vx=1.7, success_rate=0.0), _score("stand", 2.1, 0.001, mean_vx=math.nan))
+    table = {v: {s.behaviour: s.reward for s in scores if s.cmd_vx == v} for v in speeds}
+    verdicts, ok, summary = judge(table, {2.1: False}, {2.1: "the expert does not track 2.1 m/s itself"})
+    return AuditResult(reward="stl:x", reward_name="stl:x", setting="mg", behaviours=("expert", "stand"), speeds=speeds,
+                       scores=scores, verdicts=verdicts, passed=ok, summary=summary, term_names=("stl_group/safety",),
+                       protocol={"rollouts": 2, "steps": 60, "seed": 0})
+
+
+def test_result_json_markdown_and_plot(tmp_path):
+    res = _hand_made(passed=False)
+    paths = au.write_audit_dir(res, tmp_path / "a")
+    d = json.loads(paths["json"].read_text())
+    assert d["schema"] == "specloco.audit/1" and d["passed"] is False
+    assert AuditResult.read_json(paths["json"]).to_dict() == res.to_dict()
+    assert paths["plot"].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    md = paths["markdown"].read_text()
+    assert "| stand | **+0.0200** | **+0.0010** |" in md and "untracked" in md and "stl_group/safety" in md
+    assert res.matrix("reward").shape == (2, 2) and res.matrix("stl_group/safety")[0, 0] == 0.5
+
+
+def test_cli_strict_exit_codes(tmp_path, monkeypatch, capsys):
+    for passed, strict, code in ((True, True, 0), (False, False, 0), (False, True, 1)):
+        monkeypatch.setattr(au, "audit_reward", lambda *a, _p=passed, **k: _hand_made(_p))
+        out = tmp_path / f"{passed}{strict}"
+        assert main(["audit", "human-mg-fitted", "--out", str(out)] + ["--strict"] * strict) == code
+        err = capsys.readouterr().err
+        assert (out / "audit.json").is_file() and (out / "audit.png").is_file() and (out / "audit.md").is_file()
+        if not passed:
+            assert ("error: reward audit failed" if strict else "warning: FAIL") in err
+
+
+@pytest.mark.parametrize("argv, match", [
+    (["human-mg-fitted", "--behaviours", "stand,jump"], "unknown behaviour 'jump'"),
+    (["human-mg-fitted", "--speeds", "0,1"], "speed 0 m/s"),
+    (["human-mg-fitted", "--speeds", "1,fast"], "'fast' is not a number"),
+    (["no-such-spec-set"], "no-such-spec-set"),
+    (["--reward", "heuristic"], "--setting"),
+    (["human-mg-fitted", "--setting", "ga"], "setting 'mg'"),
+    (["human-mg-fitted", "--reward", "heuristic"], "only one of"),
+    ([], "give one reward"),
+    (["human-mg-fitted", "--reward-set", "nope=1"], "nope"),
+    (["--run", "/no/such/run"], "not a run directory"),
+])
+def test_cli_bad_input_exits_2(argv, match, capsys, tmp_path):
+    assert main(["audit", *argv, "--out", str(tmp_path / "a")]) == 2
+    assert match in capsys.readouterr().err
+    assert not (tmp_path / "a").exists()
+
+
+# ------------------------------------------------------------------------------------------------
+# one small audit in MJX (compiled once for the module: the trot controller and the constant action;
+# about 35 s from JAX's persistent compilation cache, about 130 s cold on a loaded 2-core CPU: slow)
+
+SMALL = AuditConfig(speeds=(1.0, 1.3), rollouts=2, steps=60, warmup=10, behaviours=("stand", "fall"))
+
+
+@pytest.fixture(scope="module")
+def small_audit():
+    return au.audit_reward("stl:human-mg-fitted", "mg", SMALL)
+
+
+@pytest.mark.slow
+def test_small_audit_structure_and_ranking(small_audit, tmp_path):
+    res = small_audit
+    assert res.behaviours == ("expert", "stand", "fall") and res.speeds == (1.0, 1.3)
+    assert [(s.behaviour, s.cmd_vx) for s in res.scores] == [(b, v) for v in (1.0, 1.3) for b in res.behaviours]
+    assert res.term_names == ("stl_group/safety", "stl_group/tracking", "stl_group/pattern")
+    d = json.loads(au.write_audit_dir(res, tmp_path)["json"].read_text())
+    assert {"schema", "reward", "setting", "passed", "summary", "verdicts", "scores", "protocol", "reward_config",
+            "train"} <= set(d)
+    assert d["train"]["domain_randomization"] is False and d["train"]["env_overrides"] == {"push.enabled": False}
+    assert d["reward_config"]["ref"] == "stl:human-mg-fitted"
+    first = d["scores"][0]
+    assert first["behaviour"] == "expert" and first["gait"] == "trot" and set(first["terms"]) == set(res.term_names)
+    assert [v["cmd_vx"] for v in d["verdicts"]] == [1.0, 1.3]
+
+    expert, stand, fall = (res.score(b, 1.0) for b in ("expert", "stand", "fall"))
+    assert stand.reward < expert.reward
+    assert expert.terminated == 0 and stand.terminated == 0 and expert.alive_fraction == 1
+    # the crouch falls at once, reproducibly
+    assert fall.terminated == 1 and fall.steps_to_termination <= 10
