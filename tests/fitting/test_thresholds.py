@@ -312,3 +312,42 @@ def test_scale_falls_back_to_the_5_to_95_range_when_the_iqr_is_zero():
     # 100 samples: 90 zeros and 10 ones. q25 = q75 = 0, but q95 at position 94.05 is 1.
     rho = np.r_[np.zeros(90), np.ones(10)]
     assert scale_of(rho, [0.5]) == (pytest.approx(1.0), "q05-q95")
+
+
+def test_quantile_over_the_window_lets_the_expert_meet_the_spec_not_each_step(make_dataset):
+    # x = t mod 10 on one 100-step trajectory; G[0,3](x <= p), H = 3, so steps 3..99 count (97).
+    # Per step: 0, 1, 2 nine times each and 3..9 ten times each. Sorted, position 0.6 * 96 = 57.6
+    # lies in the 6s (positions 57..66) -> q60 = 6.
+    # Over the window t-3..t the spec needs max(x): k = t mod 10 for k >= 3, and 9 for k = 0, 1, 2
+    # (the window reaches back to the previous 7..9): 3..8 ten times each, 9 37 times. Sorted,
+    # position 57.6 lies in the 8s (positions 50..59) -> q60 = 8.
+    x = np.tile(np.arange(10, dtype=np.float32), (1, 10))  # [1, 100]
+    ds = make_dataset({"trot": {"x": x}})
+    ceiling = [{"name": "c", "group": "safety", "formula": "G[0,3](x <= p)", "params": {"p": {"fit": "auto"}}}]
+    windowed = fit_spec_set(_set(ceiling, horizon=3), ds, FitConfig(warmup=0, upper_q=0.6))
+    per_step = fit_spec_set(_set(ceiling, horizon=3), ds, FitConfig(warmup=0, upper_q=0.6, quantile_over="step"))
+    assert windowed.rows[0].samples == per_step.rows[0].samples == 97
+    assert windowed.rows[0].value == pytest.approx(8.0) and per_step.rows[0].value == pytest.approx(6.0)
+    assert windowed.spec_set.spec("c").params["p"].provenance["over"] == "worst over steps t-3..t-0"
+    assert per_step.spec_set.spec("c").params["p"].provenance["over"] == "per step"
+    with pytest.raises(FitError, match="quantile-over must be one of window, step, got 'episode'"):
+        FitConfig(quantile_over="episode")
+
+
+def test_windowed_worst_reads_only_the_existing_past():
+    from specloco.fitting.thresholds import windowed_worst
+
+    v = np.asarray([[1.0, 5.0, 2.0, 0.0, 3.0]])
+    # G[1,2]: steps t-2..t-1. t=0: none (own value kept, never a valid step), t=1: {1}, t=2: {1,5},
+    # t=3: {5,2}, t=4: {2,0}
+    np.testing.assert_array_equal(windowed_worst(v, 1, 2, "upper"), [[1.0, 1.0, 5.0, 5.0, 2.0]])
+    np.testing.assert_array_equal(windowed_worst(v, 0, 1, "lower"), [[1.0, 1.0, 2.0, 0.0, 0.0]])
+
+
+def test_eventually_and_negation_decide_whether_the_window_counts():
+    b = infer_bounds("G[0,H](F[0,4](x <= p))", ["p"])["p"][0]
+    assert b.window(lambda w: 10 if w == "H" else w) is None  # under F: some step suffices -> per step
+    b = infer_bounds("not F[1,3](x > p)", ["p"])["p"][0]  # = G[1,3](x <= p)
+    assert b.window(lambda w: w) == (1, 3) and b.side == "upper"
+    b = infer_bounds("G[0,H](G[0,2](x <= p))", ["p"])["p"][0]
+    assert b.window(lambda w: 10 if w == "H" else w) == (0, 12)

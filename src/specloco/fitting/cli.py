@@ -10,7 +10,7 @@ from specloco._cli import ConfigFlags, Flag, add_command
 from specloco._io import default_mode
 from specloco.data.dataset import load_dataset
 from specloco.fitting.filtering import RULES, FilterConfig, filter_spec_set, render_report
-from specloco.fitting.thresholds import FitConfig, FitError, fit_spec_set
+from specloco.fitting.thresholds import QUANTILE_OVER, FitConfig, FitError, fit_spec_set
 from specloco.stl.specset import SHARED_PARAMS, load_spec_set, save_spec_set
 
 
@@ -27,6 +27,9 @@ _FIT = ConfigFlags(FitConfig, {
     "shared_params": Flag("gait-aware sets: per-regime (a shared spec keeps one value per regime and the reward "
                           "uses the commanded regime's; ours) or loosest (one value, the loosest over the regimes: "
                           "the paper's code)", choices=list(SHARED_PARAMS)),
+    "quantile_over": Flag("window: the quantile of a bounded expression's worst value over the spec's G window, "
+                          "so the expert meets the spec (not each step) at the quantile's share of steps (ours); "
+                          "step: of its per-step values (the paper)", choices=list(QUANTILE_OVER)),
 }, error=FitError)
 
 _FILTER = ConfigFlags(FilterConfig, {

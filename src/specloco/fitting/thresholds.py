@@ -18,7 +18,13 @@ For every free parameter ``p`` of a spec (``fit: auto | upper | lower``) the fit
    of the parameter pooled. A predicate on a vector signal holds only if every component satisfies
    it, so each sample contributes its worst component: the largest for a ceiling, the smallest for
    a floor (pooling the components would let the worst joint exceed a 95 % ceiling far more often
-   than 5 % of the steps).
+   than 5 % of the steps). With ``quantile_over="window"`` (ours, the default) each sample is then
+   the worst value over the window the spec needs the predicate to hold in — the enclosing ``G``
+   windows, summed (``F`` under negation counts as ``G``; under an ``F`` the per-step value is used)
+   — so that a 95 % ceiling in ``G[0,H](e <= p)`` is met by the *spec* at 95 % of the expert's steps.
+   Per-step quantiles (``quantile_over="step"``, the paper's rule) leave the expert violating
+   ``G[0,10]`` far more often: measured on the scripted walking trot, its mean per-step STL reward was negative at most
+   speeds and a robot falling at once outscored it over 300 steps.
 5. combines regimes for a shared spec. Gait-agnostic sets pool all regimes (the paper). Gait-aware
    sets take the quantile per regime: with ``shared_params="per-regime"`` (ours, the default) each
    regime keeps its own value (``values`` in the spec file), and the reward, the filter and
@@ -39,7 +45,7 @@ from __future__ import annotations
 
 import dataclasses
 import datetime as _dt
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -60,6 +66,10 @@ from specloco.stl.printer import format_node
 from specloco.stl.specset import SHARED_PARAMS, ParamRule, Spec, SpecSet
 from specloco.vocab import GAITS
 
+QUANTILE_OVER = ("window", "step")
+"""What a quantile is taken over: the worst value within the spec's window (ours), or each step."""
+
+
 @dataclasses.dataclass(frozen=True)
 class FitConfig:
     """Settings of ``specloco fit``.
@@ -75,6 +85,9 @@ class FitConfig:
         data_label: how the fitted set names the dataset (e.g. its path relative to it); default its path.
         shared_params: ``per-regime`` (a shared spec of a gait-aware set keeps one value per regime)
             or ``loosest`` (only the loosest of them, the paper's code); module docstring, step 5.
+        quantile_over: ``window`` (the quantile of the bounded expression's worst value over the
+            window the spec needs it to hold in; ours) or ``step`` (of its per-step values); module
+            docstring, step 4.
     """
 
     upper_q: float = 0.95
@@ -84,8 +97,12 @@ class FitConfig:
     skip_unfittable: bool = False
     data_label: str | None = None
     shared_params: str = SHARED_PARAMS[0]
+    quantile_over: str = QUANTILE_OVER[0]
 
     def __post_init__(self):
+        if self.quantile_over not in QUANTILE_OVER:
+            raise FitError(f"quantile-over must be one of {', '.join(QUANTILE_OVER)}, "
+                           f"got {self.quantile_over!r}")
         if self.shared_params not in SHARED_PARAMS:
             raise FitError(f"shared-params must be one of {', '.join(SHARED_PARAMS)}, got {self.shared_params!r}")
         for name in ("upper_q", "lower_q"):
@@ -113,10 +130,20 @@ class Bound:
     side: str
     expr: ast.Expr
     predicate: str
+    windows: tuple[tuple[ast.Bound, ast.Bound], ...] | None = ()
 
     @property
     def text(self) -> str:
         return format_node(self.expr)
+
+    def window(self, resolve: Callable[[ast.Bound], int]) -> tuple[int, int] | None:
+        """[lo, hi] (control steps back) of the samples a satisfied spec needs the predicate to hold at:
+        the sum of the enclosing ``G`` windows (or ``F`` under negation). (0, 0): no temporal
+        operator; None: an operator that does not ask the predicate to hold throughout (``F``), so
+        the fit uses per-step samples."""
+        if self.windows is None:
+            return None
+        return sum(resolve(lo) for lo, _ in self.windows), sum(resolve(hi) for _, hi in self.windows)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -279,7 +306,7 @@ def infer_bounds(
     wanted = set(params)
     uses: dict[str, list[Bound]] = {p: [] for p in params}
 
-    def visit(f: ast.Formula, polarity: float) -> None:
+    def visit(f: ast.Formula, polarity: float, windows: tuple | None = ()) -> None:
         if isinstance(f, ast.Compare):
             for op, lhs, rhs in zip(f.ops, f.terms, f.terms[1:]):
                 names = {n.name for t in (lhs, rhs) for n in ast.walk(t) if isinstance(n, ast.Var)}
@@ -303,16 +330,21 @@ def infer_bounds(
                         )
                     expr = _simplify(ast.BinOp("/", num, ast.Num(coef)))
                     side = "upper" if polarity * coef > 0 else "lower"
-                    uses[p].append(Bound(p, side, expr, pred))
+                    uses[p].append(Bound(p, side, expr, pred, windows))
             return
         if isinstance(f, ast.Not):
-            visit(f.operand, -polarity)
+            visit(f.operand, -polarity, windows)
         elif isinstance(f, ast.Implies):
-            visit(f.left, -polarity)
-            visit(f.right, polarity)
+            visit(f.left, -polarity, windows)
+            visit(f.right, polarity, windows)
+        elif isinstance(f, (ast.Always, ast.Eventually)):
+            # "holds throughout the window": G under positive polarity, F under negative (¬F¬ = G)
+            throughout = isinstance(f, ast.Always) == (polarity > 0)
+            inner = windows + ((f.lo, f.hi),) if throughout and windows is not None else None
+            visit(f.operand, polarity, inner)
         else:
             for child in ast.children(f):
-                visit(child, polarity)
+                visit(child, polarity, windows)
 
     visit(formula, 1.0)
     for p, bounds in uses.items():
@@ -414,12 +446,29 @@ def _today() -> str:
     return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
 
 
+def windowed_worst(values: np.ndarray, lo: int, hi: int, side: str) -> np.ndarray:
+    """[N, T] -> [N, T]: at step t the worst value over steps t − hi .. t − lo (the largest for a
+    ceiling, the smallest for a floor), over the steps that exist (an episode's first steps see a
+    shorter window, as the STL engine's)."""
+    worst = np.maximum if side == "upper" else np.minimum
+    n, t = values.shape
+    out = np.full_like(values, -np.inf if side == "upper" else np.inf)
+    for k in range(lo, hi + 1):  # windows are short (tens of steps): a shifted extremum per lag
+        if k < t:
+            out[:, k:] = worst(out[:, k:], values[:, : t - k])
+    missing = np.isinf(out)  # t < lo: no sample in the window yet; never a valid step (t >= lookback)
+    out[missing] = values[missing]
+    return out
+
+
 def _bounded_samples(data: RegimeData, bounds: Sequence[Bound], start: int, known: Mapping[str, float],
-                     shapes: Mapping[str, tuple[int, ...]], side: str) -> np.ndarray:
+                     shapes: Mapping[str, tuple[int, ...]], side: str, resolve: Callable[[ast.Bound], int],
+                     over: str) -> np.ndarray:
     """[K] values of the bounded expressions at one regime's valid steps, all uses pooled.
 
     A vector expression is reduced to its worst component per sample (max for a ceiling, min for a
-    floor): the predicate holds only when every component does.
+    floor): the predicate holds only when every component does. With ``over="window"`` each sample
+    is then the worst value over the window the spec needs the predicate to hold in (:meth:`Bound.window`).
     """
     mask = data.valid(start)
     worst = np.max if side == "upper" else np.min
@@ -428,9 +477,30 @@ def _bounded_samples(data: RegimeData, bounds: Sequence[Bound], start: int, know
         names = {n.name for n in ast.walk(b.expr) if isinstance(n, ast.Var) and n.name in shapes}
         v = eval_expr(b.expr, {n: data.signals[n] for n in names}, known, shapes)
         components = np.shape(v)[mask.ndim:] if np.ndim(v) >= mask.ndim else ()
-        v = np.broadcast_to(v, mask.shape + components)[mask]
-        out.append(worst(v.reshape(v.shape[0], -1), axis=1) if components else v)
+        v = np.broadcast_to(v, mask.shape + components)
+        if components:
+            v = worst(v.reshape(mask.shape + (-1,)), axis=-1)
+        window = b.window(resolve) if over == "window" else None
+        if window is not None and window != (0, 0):
+            v = windowed_worst(np.asarray(v, np.float64), *window, side)
+        out.append(v[mask])
     return np.concatenate(out)
+
+
+def _window_resolver(spec: Spec, horizon: int) -> Callable[[ast.Bound], int]:
+    def resolve(b: ast.Bound) -> int:
+        if isinstance(b, int):
+            return b
+        return int(horizon) if b == "H" else int(spec.params[b].value)
+    return resolve
+
+
+def _over_text(bounds: Sequence[Bound], resolve, over: str) -> str:
+    windows = {b.window(resolve) if over == "window" else None for b in bounds}
+    if windows <= {None, (0, 0)}:
+        return "per step"
+    return "; ".join(sorted(f"worst over steps t-{w[1]}..t-{w[0]}" if w not in (None, (0, 0)) else "per step"
+                            for w in windows))
 
 
 def fit_spec(
@@ -485,7 +555,9 @@ def fit_spec(
                 )
         q = rule.quantile if rule.quantile is not None else (config.upper_q if side == "upper" else config.lower_q)
         used = [r for r in regimes if dataset.regimes[r].valid(start).any()]
-        per_regime = {r: _bounded_samples(dataset.regimes[r], bounds, start, known, shapes, side) for r in used}
+        resolve = _window_resolver(spec, horizon)
+        per_regime = {r: _bounded_samples(dataset.regimes[r], bounds, start, known, shapes, side, resolve,
+                                          config.quantile_over) for r in used}
         pooled = np.concatenate(list(per_regime.values())) if per_regime else np.zeros(0)
         bad = ~np.isfinite(pooled)
         if bad.any():
@@ -504,6 +576,7 @@ def fit_spec(
             "horizon": horizon,
             "warmup": config.warmup,
             "from_step": start,
+            "over": _over_text(bounds, resolve, config.quantile_over),
             "date": _today(),
         }
         values = None
