@@ -33,7 +33,7 @@ metadata:
     horizon: 10
     warmup: 50
     shared_params: per-regime
-    date: '2026-12-24T09:49:40+00:00'
+    date: '2026-12-24T10:24:40+00:00'
   filter:
     rule: median >= 0
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -50,7 +50,7 @@ metadata:
     - vx_tracking
     - vy_tracking
     dropped: []
-    date: '2026-12-24T09:49:41+00:00'
+    date: '2026-12-24T10:24:41+00:00'
 specs:
 - name: torque_limit
   group: safety
@@ -74,7 +74,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:49:41+00:00'
+      date: '2026-12-24T10:24:41+00:00'
   status: active
   filter:
     decision: kept
@@ -103,7 +103,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:49:41+00:00'
+    date: '2026-12-24T10:24:41+00:00'
 - name: roll_limit
   group: safety
   mode: null
@@ -111,7 +111,7 @@ specs:
   description: The torso stays level sideways.
   params:
     roll_max:
-      value: 0.09977333247661588
+      value: 0.15149103105068207
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -126,7 +126,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:49:40+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:24:40+00:00'
         at_data_extreme: false
   scale:
     value: 0.05496544390916824
@@ -141,36 +142,36 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:49:41+00:00'
+      date: '2026-12-24T10:24:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.06568 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.1174 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.0656806230545044
-    q05: -0.05171769857406616
-    satisfaction: 0.8761777777777778
+    median: 0.11739832162857056
+    q05: 0.0
+    satisfaction: 0.9500888888888889
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.04382798820734024
-        q05: -0.06828419864177704
-        satisfaction: 0.6680444444444444
+        median: 0.0955456867814064
+        q05: -0.016566500067710876
+        satisfaction: 0.8502666666666666
         samples: 22500
       trot:
-        median: 0.04225141555070877
-        q05: 0.0019488632678985596
-        satisfaction: 0.9604888888888888
+        median: 0.09396911412477493
+        q05: 0.05366656184196472
+        satisfaction: 1.0
         samples: 22500
       bound:
-        median: 0.09049324691295624
-        q05: 0.06857065111398697
+        median: 0.1422109454870224
+        q05: 0.12028834968805313
         satisfaction: 1.0
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:49:41+00:00'
+    date: '2026-12-24T10:24:41+00:00'
 - name: pitch_limit
   group: safety
   mode: null
@@ -178,7 +179,7 @@ specs:
   description: The torso stays level front to back.
   params:
     pitch_max:
-      value: 0.11040960624814028
+      value: 0.12696179747581482
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -193,7 +194,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:49:40+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:24:40+00:00'
         at_data_extreme: false
   scale:
     value: 0.08729941956698895
@@ -208,36 +210,36 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:49:41+00:00'
+      date: '2026-12-24T10:24:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05764 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.07419 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.05763513222336769
-    q05: -0.016552194952964783
-    satisfaction: 0.7194074074074074
+    median: 0.07418732345104218
+    q05: 0.0
+    satisfaction: 0.9500592592592593
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.06908386200666428
-        q05: 0.02643316239118576
+        median: 0.08563605695962906
+        q05: 0.04298535734415054
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 0.08194054663181305
-        q05: 0.04651923477649689
-        satisfaction: 0.9978666666666667
+        median: 0.09849274158477783
+        q05: 0.06307142972946167
+        satisfaction: 0.9994222222222222
         samples: 22500
       bound:
-        median: -0.007479995489120483
-        q05: -0.02778109908103943
-        satisfaction: 0.16035555555555556
+        median: 0.0090721994638443
+        q05: -0.011228904128074646
+        satisfaction: 0.8507555555555556
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:49:41+00:00'
+    date: '2026-12-24T10:24:41+00:00'
 - name: com_height_min
   group: safety
   mode: null
@@ -245,7 +247,7 @@ specs:
   description: The centre of mass stays above a minimum height (no crouching or falling).
   params:
     z_min:
-      value: 0.23911531642079353
+      value: 0.23695100843906403
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -260,7 +262,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:49:40+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:24:40+00:00'
         at_data_extreme: false
   scale:
     value: 0.010703012347221375
@@ -275,36 +278,36 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:49:41+00:00'
+      date: '2026-12-24T10:24:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.00958 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.01174 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.009580075740814209
-    q05: -0.002164304256439209
-    satisfaction: 0.8776
+    median: 0.011744379997253418
+    q05: 0.0
+    satisfaction: 0.9500444444444445
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.019032850861549377
-        q05: 0.01321208029985428
+        median: 0.021197155117988586
+        q05: 0.015376384556293489
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 0.002043984830379486
-        q05: -0.0036804527044296265
-        satisfaction: 0.6590666666666667
+        median: 0.004208289086818695
+        q05: -0.0015161484479904175
+        satisfaction: 0.8718222222222223
         samples: 22500
       bound:
-        median: 0.009425312280654907
-        q05: 0.004687860608100891
-        satisfaction: 0.9737333333333333
+        median: 0.011589616537094116
+        q05: 0.0068521648645401
+        satisfaction: 0.9783111111111111
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:49:41+00:00'
+    date: '2026-12-24T10:24:41+00:00'
 - name: support_contacts
   group: safety
   mode: null
@@ -312,7 +315,7 @@ specs:
   description: At least a minimum number of feet support the body.
   params:
     n_min:
-      value: 2.0
+      value: 0.0
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -327,8 +330,9 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:49:40+00:00'
-        at_data_extreme: false
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:24:40+00:00'
+        at_data_extreme: true
   scale:
     value: 2.0
     provenance:
@@ -342,38 +346,38 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:49:41+00:00'
+      date: '2026-12-24T10:24:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 2 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.0
-    q05: -2.0
-    satisfaction: 0.6869925925925926
+    median: 2.0
+    q05: 0.0
+    satisfaction: 1.0
     samples: 67500
     regimes:
       walking_trot:
+        median: 2.0
+        q05: 2.0
+        satisfaction: 1.0
+        samples: 22500
+      trot:
+        median: 2.0
+        q05: 1.0
+        satisfaction: 1.0
+        samples: 22500
+      bound:
         median: 0.0
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-      trot:
-        median: 0.0
-        q05: -1.0
-        satisfaction: 0.9265333333333333
-        samples: 22500
-      bound:
-        median: -2.0
-        q05: -2.0
-        satisfaction: 0.13444444444444445
-        samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:49:41+00:00'
+    date: '2026-12-24T10:24:41+00:00'
     flags:
-    - degenerate
+    - at_extreme
 - name: vx_tracking
   group: tracking
   mode: null
@@ -382,7 +386,7 @@ specs:
     |vx_cmd - vx| / max(|vx_cmd|, 0.1 m/s), so one threshold serves slow and fast commands.'
   params:
     eps_vx:
-      value: 0.199926995486021
+      value: 0.31929180771112364
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -397,10 +401,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:49:40+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:24:40+00:00'
         at_data_extreme: false
   scale:
-    value: 0.06416346877813339
+    value: 0.06416347622871399
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -412,36 +417,36 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:49:41+00:00'
+      date: '2026-12-24T10:24:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.08947 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.2088 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.0894671157002449
-    q05: -0.11936480551958079
-    satisfaction: 0.8992740740740741
+    median: 0.20883191376924515
+    q05: -7.45058054679303e-09
+    satisfaction: 0.95
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.07613185793161392
-        q05: -0.031033962965011597
-        satisfaction: 0.9223555555555556
+        median: 0.19549664855003357
+        q05: 0.08833083510398865
+        satisfaction: 0.9782222222222222
         samples: 22500
       trot:
-        median: 0.08812404423952103
-        q05: -0.05573734641075134
-        satisfaction: 0.9021333333333333
+        median: 0.20748883485794067
+        q05: 0.0636274516582489
+        satisfaction: 0.9684444444444444
         samples: 22500
       bound:
-        median: 0.10814668983221054
-        q05: -0.29093512892723083
-        satisfaction: 0.8733333333333333
+        median: 0.22751149535179138
+        q05: -0.1715703308582306
+        satisfaction: 0.9033333333333333
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:49:41+00:00'
+    date: '2026-12-24T10:24:41+00:00'
 - name: vy_tracking
   group: tracking
   mode: null
@@ -451,7 +456,7 @@ specs:
     data); below 0.1 m/s the error is divided by that floor instead.'
   params:
     eps_vy:
-      value: 1.6120872616767883
+      value: 1.960769772529602
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -466,7 +471,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:49:40+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:24:40+00:00'
         at_data_extreme: false
   scale:
     value: 0.7613142132759094
@@ -481,33 +487,33 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:49:41+00:00'
+      date: '2026-12-24T10:24:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 1.134 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 1.483 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 1.1338444948196411
-    q05: -0.3486825227737427
-    satisfaction: 0.8975111111111111
+    median: 1.4825270175933838
+    q05: 0.0
+    satisfaction: 0.9500296296296297
     samples: 67500
     regimes:
       walking_trot:
-        median: 1.0431352853775024
-        q05: -0.03610241413116455
-        satisfaction: 0.9238666666666666
+        median: 1.3918178081512451
+        q05: 0.3125801086425781
+        satisfaction: 0.9994666666666666
         samples: 22500
       trot:
-        median: 0.7047147154808044
-        q05: -0.858231782913208
-        satisfaction: 0.7686666666666667
+        median: 1.0533972382545471
+        q05: -0.5095492601394653
+        satisfaction: 0.8506222222222222
         samples: 22500
       bound:
-        median: 1.4283605813980103
-        q05: 0.98810213804245
+        median: 1.7770432233810425
+        q05: 1.3367846012115479
         satisfaction: 1.0
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:49:41+00:00'
+    date: '2026-12-24T10:24:41+00:00'

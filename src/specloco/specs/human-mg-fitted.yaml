@@ -35,7 +35,7 @@ metadata:
     horizon: 10
     warmup: 50
     shared_params: per-regime
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
   filter:
     rule: median >= 0
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -62,7 +62,7 @@ metadata:
     - bound_alternation
     - bound_flight
     dropped: []
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
 specs:
 - name: torque_limit
   group: safety
@@ -86,7 +86,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
@@ -116,7 +116,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
 - name: roll_limit
   group: safety
   mode: null
@@ -124,11 +124,11 @@ specs:
   description: The torso stays level sideways.
   params:
     roll_max:
-      value: 0.1409487329423427
+      value: 0.16805753111839294
       values:
-        walking_trot: 0.1409487329423427
-        trot: 0.07666815184056758
-        bound: 0.021282980311661957
+        walking_trot: 0.16805753111839294
+        trot: 0.09782446920871735
+        bound: 0.031202681362628937
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -143,11 +143,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         per_regime:
-          walking_trot: 0.1409487329423427
-          trot: 0.07666815184056758
-          bound: 0.021282980311661957
+          walking_trot: 0.16805753111839294
+          trot: 0.09782446920871735
+          bound: 0.031202681362628937
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -155,7 +156,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.04404253512620926
+    value: 0.05227099172770977
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -167,37 +168,37 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.017324574291706085
-    q05: -0.021265193819999695
-    satisfaction: 0.8106518518518518
+    median: 0.030384529381990433
+    q05: 0.0
+    satisfaction: 0.9502074074074074
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.08500338345766068
-        q05: -0.027108803391456604
-        satisfaction: 0.8143555555555556
+        median: 0.11211218684911728
+        q05: 0.0
+        satisfaction: 0.9500888888888889
         samples: 22500
       trot:
-        median: 0.019146233797073364
-        q05: -0.021156318485736847
-        satisfaction: 0.7855111111111112
+        median: 0.04030255228281021
+        q05: 0.0
+        satisfaction: 0.9503111111111111
         samples: 22500
       bound:
-        median: 0.012002892792224884
-        q05: -0.009919701144099236
-        satisfaction: 0.8320888888888889
+        median: 0.02192259393632412
+        q05: 0.0
+        satisfaction: 0.9502222222222222
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
 - name: pitch_limit
   group: safety
   mode: null
@@ -205,11 +206,11 @@ specs:
   description: The torso stays level front to back.
   params:
     pitch_max:
-      value: 0.12149299904704094
+      value: 0.13819070160388947
       values:
-        walking_trot: 0.07095333077013492
-        trot: 0.04671822879463433
-        bound: 0.12149299904704094
+        walking_trot: 0.08397644013166428
+        trot: 0.06389036774635315
+        bound: 0.13819070160388947
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -224,11 +225,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         per_regime:
-          walking_trot: 0.07095333077013492
-          trot: 0.04671822879463433
-          bound: 0.12149299904704094
+          walking_trot: 0.08397644013166428
+          trot: 0.06389036774635315
+          bound: 0.13819070160388947
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -236,7 +238,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.027610487770289183
+    value: 0.027689307928085327
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -248,37 +250,37 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.011058574542403221
-    q05: -0.014805782586336136
-    satisfaction: 0.7644444444444445
+    median: 0.02734082192182541
+    q05: 0.0
+    satisfaction: 0.9503259259259259
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.029627591371536255
-        q05: -0.01302310824394226
-        satisfaction: 0.7912888888888889
+        median: 0.042650699615478516
+        q05: 0.0
+        satisfaction: 0.9500888888888889
         samples: 22500
       trot:
-        median: 0.01824917085468769
-        q05: -0.017172139137983322
-        satisfaction: 0.8238222222222222
+        median: 0.03542131185531616
+        q05: 0.0
+        satisfaction: 0.9504444444444444
         samples: 22500
       bound:
-        median: 0.0036033987998962402
-        q05: -0.016697704792022705
-        satisfaction: 0.6782222222222222
+        median: 0.020301103591918945
+        q05: 0.0
+        satisfaction: 0.9504444444444444
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
 - name: com_height_min
   group: safety
   mode: null
@@ -286,11 +288,11 @@ specs:
   description: The centre of mass stays above a minimum height (no crouching or falling).
   params:
     z_min:
-      value: 0.2372641831636429
+      value: 0.2354348599910736
       values:
-        walking_trot: 0.2536326050758362
-        trot: 0.2372641831636429
-        bound: 0.2471551015973091
+        walking_trot: 0.2523273929953575
+        trot: 0.2354348599910736
+        bound: 0.24380317330360413
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -305,11 +307,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         per_regime:
-          walking_trot: 0.2536326050758362
-          trot: 0.2372641831636429
-          bound: 0.2471551015973091
+          walking_trot: 0.2523273929953575
+          trot: 0.2354348599910736
+          bound: 0.24380317330360413
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -317,7 +320,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.006655886769294739
+    value: 0.006283298134803772
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -329,37 +332,37 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.0028077661991119385
-    q05: -0.002202257513999939
-    satisfaction: 0.7923555555555556
+    median: 0.005292825400829315
+    q05: 0.0
+    satisfaction: 0.9501777777777778
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.004515558481216431
-        q05: -0.0013052120804786678
-        satisfaction: 0.8264444444444444
+        median: 0.005820780992507935
+        q05: 1.0430812836117553e-08
+        satisfaction: 0.95
         samples: 22500
       trot:
-        median: 0.003895111382007599
-        q05: -0.0018293261528015137
-        satisfaction: 0.85
+        median: 0.0057244375348091125
+        q05: 0.0
+        satisfaction: 0.9503555555555555
         samples: 22500
       bound:
-        median: 0.001385524868965149
-        q05: -0.003351926803588867
-        satisfaction: 0.7006222222222223
+        median: 0.004737451672554016
+        q05: 0.0
+        satisfaction: 0.9501777777777778
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
 - name: support_contacts
   group: safety
   mode: null
@@ -370,7 +373,7 @@ specs:
       value: 0.0
       values:
         walking_trot: 2.0
-        trot: 2.0
+        trot: 1.0
         bound: 0.0
       fit: auto
       provenance:
@@ -386,10 +389,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         per_regime:
           walking_trot: 2.0
-          trot: 2.0
+          trot: 1.0
           bound: 0.0
         samples_per_regime:
           walking_trot: 22500
@@ -400,7 +404,7 @@ specs:
   scale:
     value: 1.0
     provenance:
-      rule: q05-q95
+      rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
       regimes:
       - walking_trot
@@ -410,7 +414,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
@@ -419,7 +423,7 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.9755111111111111
+    satisfaction: 1.0
     samples: 67500
     regimes:
       walking_trot:
@@ -428,9 +432,9 @@ specs:
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 0.0
-        q05: -1.0
-        satisfaction: 0.9265333333333333
+        median: 1.0
+        q05: 0.0
+        satisfaction: 1.0
         samples: 22500
       bound:
         median: 0.0
@@ -440,7 +444,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
     flags:
     - at_extreme
 - name: vx_tracking
@@ -451,11 +455,11 @@ specs:
     |vx_cmd - vx| / max(|vx_cmd|, 0.1 m/s), so one threshold serves slow and fast commands.'
   params:
     eps_vx:
-      value: 0.3836158394813531
+      value: 0.4908621311187744
       values:
-        walking_trot: 0.15909013971686353
-        trot: 0.18006207942962646
-        bound: 0.3836158394813531
+        walking_trot: 0.23096096515655518
+        trot: 0.2556643486022949
+        bound: 0.4908621311187744
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -470,11 +474,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         per_regime:
-          walking_trot: 0.15909013971686353
-          trot: 0.18006207942962646
-          bound: 0.3836158394813531
+          walking_trot: 0.23096096515655518
+          trot: 0.2556643486022949
+          bound: 0.4908621311187744
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -482,7 +487,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.22810712456703186
+    value: 0.2617776691913605
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -494,37 +499,37 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.07538800686597824
-    q05: -0.08391867578029633
-    satisfaction: 0.8662222222222222
+    median: 0.14944180846214294
+    q05: 0.0
+    satisfaction: 0.9501037037037037
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.03529500216245651
-        q05: -0.071870818734169
-        satisfaction: 0.8155555555555556
+        median: 0.10716582089662552
+        q05: 0.0
+        satisfaction: 0.9500444444444445
         samples: 22500
       trot:
-        median: 0.06825912743806839
-        q05: -0.07560226321220398
-        satisfaction: 0.8581777777777778
+        median: 0.14386138319969177
+        q05: 0.0
+        satisfaction: 0.9501333333333334
         samples: 22500
       bound:
-        median: 0.2918355464935303
-        q05: -0.1072462797164917
-        satisfaction: 0.9249333333333334
+        median: 0.399081826210022
+        q05: 0.0
+        satisfaction: 0.9501333333333334
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
 - name: vy_tracking
   group: tracking
   mode: null
@@ -534,11 +539,11 @@ specs:
     data); below 0.1 m/s the error is divided by that floor instead.'
   params:
     eps_vy:
-      value: 2.1034563779830933
+      value: 2.4703190326690674
       values:
-        walking_trot: 1.4016851782798767
-        trot: 2.1034563779830933
-        bound: 0.44747411459684366
+        walking_trot: 1.648189663887024
+        trot: 2.4703190326690674
+        bound: 0.6239851117134094
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -553,11 +558,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         per_regime:
-          walking_trot: 1.4016851782798767
-          trot: 2.1034563779830933
-          bound: 0.44747411459684366
+          walking_trot: 1.648189663887024
+          trot: 2.4703190326690674
+          bound: 0.6239851117134094
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -565,7 +571,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.9398883581161499
+    value: 1.0068891048431396
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -577,37 +583,37 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.43441179394721985
-    q05: -0.24874281883239746
-    satisfaction: 0.8605333333333334
+    median: 0.6653591990470886
+    q05: 0.0
+    satisfaction: 0.9504
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.8327332735061646
-        q05: -0.24650442600250244
-        satisfaction: 0.8131555555555555
+        median: 1.079237699508667
+        q05: 0.0
+        satisfaction: 0.9503111111111111
         samples: 22500
       trot:
-        median: 1.1960839629173279
-        q05: -0.36686253547668457
-        satisfaction: 0.8844
+        median: 1.5629464983940125
+        q05: 0.0
+        satisfaction: 0.9504444444444444
         samples: 22500
       bound:
-        median: 0.26374751329421997
-        q05: -0.1765109896659851
-        satisfaction: 0.8840444444444444
+        median: 0.4402585029602051
+        q05: 0.0
+        satisfaction: 0.9504444444444444
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
 - name: walk_duty
   group: pattern
   mode: walking_trot
@@ -615,7 +621,7 @@ specs:
   description: Walking-trot stance fraction stays in the expert's band (long stance, overlapping support).
   params:
     duty_walk_min:
-      value: 0.6875
+      value: 0.675000011920929
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -628,10 +634,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         at_data_extreme: false
     duty_walk_max:
-      value: 0.8500000238418579
+      value: 0.875
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -644,10 +651,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         at_data_extreme: false
   scale:
-    value: 0.15000003576278687
+    value: 0.1625000238418579
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -659,26 +667,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (walking_trot)'
+    reason: 'kept: median robustness 0.0125 >= 0 on 22500 expert samples (walking_trot)'
     rule: median >= 0
-    median: 0.0
-    q05: -0.02499997615814209
-    satisfaction: 0.6254222222222222
+    median: 0.012499988079071045
+    q05: 0.0
+    satisfaction: 0.9658222222222222
     samples: 22500
     regimes:
       walking_trot:
-        median: 0.0
-        q05: -0.02499997615814209
-        satisfaction: 0.6254222222222222
+        median: 0.012499988079071045
+        q05: 0.0
+        satisfaction: 0.9658222222222222
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
 - name: walk_support
   group: pattern
   mode: walking_trot
@@ -699,7 +707,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         at_data_extreme: false
   scale:
     value: 0.3499999940395355
@@ -714,7 +723,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
@@ -733,7 +742,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
 - name: walk_no_flight
   group: pattern
   mode: walking_trot
@@ -754,7 +763,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -769,7 +779,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
@@ -788,7 +798,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -799,7 +809,7 @@ specs:
   description: In a trot, the body is carried on one diagonal pair (FL+HR or FR+HL) much of the time.
   params:
     diag2_trot_min:
-      value: 0.6000000238418579
+      value: 0.550000011920929
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -812,7 +822,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -827,26 +838,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (trot)'
+    reason: 'kept: median robustness 0.1 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
-    median: 0.04999995231628418
-    q05: -0.050000011920928955
-    satisfaction: 0.9405777777777777
+    median: 0.09999996423721313
+    q05: 0.0
+    satisfaction: 0.9866222222222222
     samples: 22500
     regimes:
       trot:
-        median: 0.04999995231628418
-        q05: -0.050000011920928955
-        satisfaction: 0.9405777777777777
+        median: 0.09999996423721313
+        q05: 0.0
+        satisfaction: 0.9866222222222222
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
 - name: trot_diag_sync
   group: pattern
   mode: trot
@@ -854,7 +865,7 @@ specs:
   description: The feet of each diagonal pair land and lift together.
   params:
     diag_sync_trot_max:
-      value: 0.22499999403953552
+      value: 0.2750000059604645
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -867,10 +878,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         at_data_extreme: false
   scale:
-    value: 0.6249999701976776
+    value: 0.625
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -882,26 +894,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (trot)'
+    reason: 'kept: median robustness 0.1 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
-    median: 0.04999999701976776
-    q05: -0.050000011920928955
-    satisfaction: 0.8506666666666667
+    median: 0.10000000894069672
+    q05: 0.0
+    satisfaction: 0.9862666666666666
     samples: 22500
     regimes:
       trot:
-        median: 0.04999999701976776
-        q05: -0.050000011920928955
-        satisfaction: 0.8506666666666667
+        median: 0.10000000894069672
+        q05: 0.0
+        satisfaction: 0.9862666666666666
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
 - name: trot_duty
   group: pattern
   mode: trot
@@ -909,7 +921,7 @@ specs:
   description: Trot stance fraction stays in the expert's band.
   params:
     duty_trot_min:
-      value: 0.5375000238418579
+      value: 0.5249999761581421
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -922,10 +934,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         at_data_extreme: false
     duty_trot_max:
-      value: 0.6000000238418579
+      value: 0.612500011920929
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -938,7 +951,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         at_data_extreme: false
   scale:
     value: 0.1875
@@ -953,26 +967,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.0125 >= 0 on 22500 expert samples (trot)'
+    reason: 'kept: median robustness 0.025 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
-    median: 0.012499988079071045
-    q05: -0.02499997615814209
-    satisfaction: 0.8416888888888889
+    median: 0.025000035762786865
+    q05: -0.012499988079071045
+    satisfaction: 0.9470666666666666
     samples: 22500
     regimes:
       trot:
-        median: 0.012499988079071045
-        q05: -0.02499997615814209
-        satisfaction: 0.8416888888888889
+        median: 0.025000035762786865
+        q05: -0.012499988079071045
+        satisfaction: 0.9470666666666666
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
 - name: bound_front_sync
   group: pattern
   mode: bound
@@ -993,7 +1007,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         at_data_extreme: false
   scale:
     value: 0.850000012665987
@@ -1008,7 +1023,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
@@ -1027,7 +1042,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
 - name: bound_hind_sync
   group: pattern
   mode: bound
@@ -1048,7 +1063,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         at_data_extreme: false
   scale:
     value: 0.8500000238418579
@@ -1063,7 +1079,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
@@ -1082,7 +1098,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
     flags:
     - degenerate
 - name: bound_alternation
@@ -1105,7 +1121,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         at_data_extreme: false
     hind_pair_bound_min:
       value: 0.20000000298023224
@@ -1121,7 +1138,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         at_data_extreme: false
   scale:
     value: 0.20000000298023224
@@ -1136,7 +1154,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
@@ -1155,7 +1173,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
     flags:
     - degenerate
 - name: bound_flight
@@ -1178,7 +1196,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:51+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:20+00:00'
         at_data_extreme: true
   scale:
     value: 0.05000000074505806
@@ -1193,7 +1212,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:51+00:00'
+      date: '2026-12-24T10:25:20+00:00'
   status: active
   filter:
     decision: kept
@@ -1212,6 +1231,6 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:51+00:00'
+    date: '2026-12-24T10:25:20+00:00'
     flags:
     - at_extreme

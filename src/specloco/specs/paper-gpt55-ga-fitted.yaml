@@ -56,7 +56,7 @@ metadata:
     horizon: 10
     warmup: 50
     shared_params: per-regime
-    date: '2026-12-24T09:49:41+00:00'
+    date: '2026-12-24T10:24:41+00:00'
   filter:
     rule: median >= 0
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -72,7 +72,7 @@ metadata:
     - body_tilt_bound
     - stance_contact_count_bounds
     dropped: []
-    date: '2026-12-24T09:49:41+00:00'
+    date: '2026-12-24T10:24:42+00:00'
 specs:
 - name: forward_velocity_tracking
   group: tracking
@@ -82,7 +82,7 @@ specs:
     from stl_specifications.specification_group_1.predicates[0]: e_vx <= eps_vx]'
   params:
     eps_vx:
-      value: 0.24802780449390385
+      value: 0.38817405700683594
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -97,7 +97,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:49:41+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:24:41+00:00'
         at_data_extreme: false
   scale:
     value: 0.09961673617362976
@@ -112,36 +113,36 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:49:41+00:00'
+      date: '2026-12-24T10:24:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.134 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.2741 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.13395941257476807
-    q05: -0.14014625549316406
-    satisfaction: 0.8967407407407407
+    median: 0.27410566806793213
+    q05: 0.0
+    satisfaction: 0.9500296296296297
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.1915731430053711
-        q05: 0.13782882690429688
+        median: 0.33171939849853516
+        q05: 0.27797508239746094
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 0.12869194149971008
-        q05: -0.04954195022583008
-        satisfaction: 0.9152888888888889
+        median: 0.26883819699287415
+        q05: 0.09060430526733398
+        satisfaction: 0.9742222222222222
         samples: 22500
       bound:
-        median: 0.08321630954742432
-        q05: -0.6386089324951172
-        satisfaction: 0.7749333333333334
+        median: 0.22336256504058838
+        q05: -0.4984626770019531
+        satisfaction: 0.8758666666666667
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:49:41+00:00'
+    date: '2026-12-24T10:24:42+00:00'
 - name: lateral_velocity_tracking
   group: tracking
   mode: null
@@ -150,7 +151,7 @@ specs:
     from stl_specifications.specification_group_1.predicates[1]: e_vy <= eps_vy]'
   params:
     eps_vy:
-      value: 0.1612087234854698
+      value: 0.19607697427272797
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -165,7 +166,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:49:41+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:24:41+00:00'
         at_data_extreme: false
   scale:
     value: 0.076131422072649
@@ -180,36 +182,36 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:49:41+00:00'
+      date: '2026-12-24T10:24:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1134 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.1483 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.1133844405412674
-    q05: -0.034868255257606506
-    satisfaction: 0.8975111111111111
+    median: 0.1482526957988739
+    q05: 0.0
+    satisfaction: 0.9500296296296297
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.10431352257728577
-        q05: -0.00361025333404541
-        satisfaction: 0.9238666666666666
+        median: 0.13918177783489227
+        q05: 0.031258001923561096
+        satisfaction: 0.9994666666666666
         samples: 22500
       trot:
-        median: 0.07047146558761597
-        q05: -0.085823193192482
-        satisfaction: 0.7686666666666667
+        median: 0.10533972084522247
+        q05: -0.05095493793487549
+        satisfaction: 0.8506222222222222
         samples: 22500
       bound:
-        median: 0.1428360566496849
-        q05: 0.09881021082401276
+        median: 0.1777043119072914
+        q05: 0.13367846608161926
         satisfaction: 1.0
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:49:41+00:00'
+    date: '2026-12-24T10:24:42+00:00'
 - name: yaw_rate_tracking
   group: tracking
   mode: null
@@ -218,7 +220,7 @@ specs:
     e_wz <= eps_wz]'
   params:
     eps_wz:
-      value: 0.6256309926509852
+      value: 0.8915344476699829
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -233,10 +235,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:49:41+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:24:41+00:00'
         at_data_extreme: false
   scale:
-    value: 0.25127163529396057
+    value: 0.2512716054916382
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -248,36 +251,36 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:49:41+00:00'
+      date: '2026-12-24T10:24:41+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.4093 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.6752 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.4092867970466614
-    q05: -0.2659034729003906
-    satisfaction: 0.9034518518518518
+    median: 0.675190269947052
+    q05: 0.0
+    satisfaction: 0.9501185185185185
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.2584456354379654
-        q05: -0.3572789430618286
-        satisfaction: 0.7142222222222222
+        median: 0.5243490934371948
+        q05: -0.09137547016143799
+        satisfaction: 0.8519555555555556
         samples: 22500
       trot:
-        median: 0.34636133909225464
-        q05: 0.19682234525680542
-        satisfaction: 0.9961333333333333
+        median: 0.6122648119926453
+        q05: 0.46272581815719604
+        satisfaction: 0.9984
         samples: 22500
       bound:
-        median: 0.5622810423374176
-        q05: 0.40799680352211
+        median: 0.8281845152378082
+        q05: 0.6739002466201782
         satisfaction: 1.0
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:49:41+00:00'
+    date: '2026-12-24T10:24:42+00:00'
 - name: base_height_bounds
   group: safety
   mode: null
@@ -287,7 +290,7 @@ specs:
     <= z_base <= z_max]'
   params:
     z_max:
-      value: 0.27751769721508024
+      value: 0.28126446902751917
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -302,10 +305,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:49:41+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:24:41+00:00'
         at_data_extreme: false
     z_min:
-      value: 0.24224975258111953
+      value: 0.23936322331428528
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -320,10 +324,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:49:41+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:24:41+00:00'
         at_data_extreme: false
   scale:
-    value: 0.008310496807098389
+    value: 0.008644670248031616
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -335,36 +340,36 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:49:41+00:00'
+      date: '2026-12-24T10:24:42+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.006916 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.01017 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.006915837526321411
-    q05: -0.005215823650360107
-    satisfaction: 0.7781185185185185
+    median: 0.010168120265007019
+    q05: -0.0018772453069686881
+    satisfaction: 0.9010666666666667
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.00825190544128418
-        q05: -0.006723718345165252
-        satisfaction: 0.7758222222222222
+        median: 0.011998653411865234
+        q05: -0.002976970374584198
+        satisfaction: 0.8589333333333333
         samples: 22500
       trot:
-        median: 0.0016493052244186401
-        q05: -0.004506781697273254
-        satisfaction: 0.6024
+        median: 0.004535838961601257
+        q05: -0.0016202479600906372
+        satisfaction: 0.8708
         samples: 22500
       bound:
-        median: 0.008344471454620361
-        q05: 0.0007550418376922607
-        satisfaction: 0.9561333333333333
+        median: 0.011791735887527466
+        q05: 0.004419925808906555
+        satisfaction: 0.9734666666666667
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:49:41+00:00'
+    date: '2026-12-24T10:24:42+00:00'
 - name: body_tilt_bound
   group: safety
   mode: null
@@ -373,7 +378,7 @@ specs:
     from stl_specifications.specification_group_2.predicates[1]: body_tilt_angle <= theta_max]'
   params:
     theta_max:
-      value: 0.12049350887537001
+      value: 0.156950443983078
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -388,7 +393,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:49:41+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:24:41+00:00'
         at_data_extreme: false
   scale:
     value: 0.07205754518508911
@@ -403,36 +409,36 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:49:41+00:00'
+      date: '2026-12-24T10:24:42+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.03519 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.07165 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.035193949937820435
-    q05: -0.03645693510770798
-    satisfaction: 0.7903703703703704
+    median: 0.07165088504552841
+    q05: 0.0
+    satisfaction: 0.9500740740740741
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.06336501240730286
-        q05: -0.04756402224302292
-        satisfaction: 0.7470666666666667
+        median: 0.09982195496559143
+        q05: -0.011107087135314941
+        satisfaction: 0.8780888888888889
         samples: 22500
       trot:
-        median: 0.06140492111444473
-        q05: 0.02230244129896164
-        satisfaction: 0.9935111111111111
+        median: 0.09786185622215271
+        q05: 0.05875937640666962
+        satisfaction: 0.9995111111111111
         samples: 22500
       bound:
-        median: 0.0026039108633995056
-        q05: -0.01769719272851944
-        satisfaction: 0.6305333333333333
+        median: 0.03906084597110748
+        q05: 0.018759742379188538
+        satisfaction: 0.9726222222222223
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:49:41+00:00'
+    date: '2026-12-24T10:24:42+00:00'
 - name: stance_contact_count_bounds
   group: safety
   mode: null
@@ -457,10 +463,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:49:41+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:24:41+00:00'
         at_data_extreme: true
     n_contact_min:
-      value: 2.0
+      value: 0.0
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -475,12 +482,13 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:49:41+00:00'
-        at_data_extreme: false
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:24:41+00:00'
+        at_data_extreme: true
   scale:
-    value: 2.0
+    value: 1.0
     provenance:
-      rule: iqr
+      rule: q05-q95
       statistic: q75 - q25 of the exact robustness on every regime's expert data
       regimes:
       - walking_trot
@@ -490,15 +498,15 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:49:41+00:00'
+      date: '2026-12-24T10:24:42+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept: median robustness 0 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
     median: 0.0
-    q05: -2.0
-    satisfaction: 0.6869925925925926
+    q05: 0.0
+    satisfaction: 1.0
     samples: 67500
     regimes:
       walking_trot:
@@ -507,19 +515,18 @@ specs:
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 0.0
-        q05: -1.0
-        satisfaction: 0.9265333333333333
+        median: 1.0
+        q05: 0.0
+        satisfaction: 1.0
         samples: 22500
       bound:
-        median: -2.0
-        q05: -2.0
-        satisfaction: 0.13444444444444445
+        median: 0.0
+        q05: 0.0
+        satisfaction: 1.0
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:49:41+00:00'
+    date: '2026-12-24T10:24:42+00:00'
     flags:
-    - degenerate
     - at_extreme

@@ -114,7 +114,7 @@ metadata:
     horizon: 10
     warmup: 50
     shared_params: per-regime
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:21+00:00'
   filter:
     rule: median >= 0
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -152,7 +152,7 @@ metadata:
     - bound_duty_factor_range
     - bound_swing_clearance
     dropped: []
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 specs:
 - name: bounded_roll
   group: safety
@@ -162,11 +162,11 @@ specs:
     Roll <= theta_roll_max]'
   params:
     theta_roll_max:
-      value: 0.1409487329423427
+      value: 0.16805753111839294
       values:
-        walking_trot: 0.1409487329423427
-        trot: 0.07666815184056758
-        bound: 0.021282980311661957
+        walking_trot: 0.16805753111839294
+        trot: 0.09782446920871735
+        bound: 0.031202681362628937
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -181,11 +181,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         per_regime:
-          walking_trot: 0.1409487329423427
-          trot: 0.07666815184056758
-          bound: 0.021282980311661957
+          walking_trot: 0.16805753111839294
+          trot: 0.09782446920871735
+          bound: 0.031202681362628937
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -193,7 +194,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.04404253512620926
+    value: 0.05227099172770977
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -205,37 +206,37 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:21+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.017324574291706085
-    q05: -0.021265193819999695
-    satisfaction: 0.8106518518518518
+    median: 0.030384529381990433
+    q05: 0.0
+    satisfaction: 0.9502074074074074
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.08500338345766068
-        q05: -0.027108803391456604
-        satisfaction: 0.8143555555555556
+        median: 0.11211218684911728
+        q05: 0.0
+        satisfaction: 0.9500888888888889
         samples: 22500
       trot:
-        median: 0.019146233797073364
-        q05: -0.021156318485736847
-        satisfaction: 0.7855111111111112
+        median: 0.04030255228281021
+        q05: 0.0
+        satisfaction: 0.9503111111111111
         samples: 22500
       bound:
-        median: 0.012002892792224884
-        q05: -0.009919701144099236
-        satisfaction: 0.8320888888888889
+        median: 0.02192259393632412
+        q05: 0.0
+        satisfaction: 0.9502222222222222
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: bounded_pitch
   group: safety
   mode: null
@@ -244,11 +245,11 @@ specs:
     Pitch <= theta_pitch_max]'
   params:
     theta_pitch_max:
-      value: 0.12149299904704094
+      value: 0.13819070160388947
       values:
-        walking_trot: 0.07095333077013492
-        trot: 0.04671822879463433
-        bound: 0.12149299904704094
+        walking_trot: 0.08397644013166428
+        trot: 0.06389036774635315
+        bound: 0.13819070160388947
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -263,11 +264,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         per_regime:
-          walking_trot: 0.07095333077013492
-          trot: 0.04671822879463433
-          bound: 0.12149299904704094
+          walking_trot: 0.08397644013166428
+          trot: 0.06389036774635315
+          bound: 0.13819070160388947
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -275,7 +277,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.027610487770289183
+    value: 0.027689307928085327
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -287,37 +289,37 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:21+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.011058574542403221
-    q05: -0.014805782586336136
-    satisfaction: 0.7644444444444445
+    median: 0.02734082192182541
+    q05: 0.0
+    satisfaction: 0.9503259259259259
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.029627591371536255
-        q05: -0.01302310824394226
-        satisfaction: 0.7912888888888889
+        median: 0.042650699615478516
+        q05: 0.0
+        satisfaction: 0.9500888888888889
         samples: 22500
       trot:
-        median: 0.01824917085468769
-        q05: -0.017172139137983322
-        satisfaction: 0.8238222222222222
+        median: 0.03542131185531616
+        q05: 0.0
+        satisfaction: 0.9504444444444444
         samples: 22500
       bound:
-        median: 0.0036033987998962402
-        q05: -0.016697704792022705
-        satisfaction: 0.6782222222222222
+        median: 0.020301103591918945
+        q05: 0.0
+        satisfaction: 0.9504444444444444
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: bounded_base_height
   group: safety
   mode: null
@@ -327,11 +329,11 @@ specs:
     <= h_base_max]'
   params:
     h_base_max:
-      value: 0.28150197565555574
+      value: 0.28424142450094225
       values:
-        walking_trot: 0.28150197565555574
-        trot: 0.25564028322696686
-        bound: 0.2698303282260895
+        walking_trot: 0.28424142450094225
+        trot: 0.25864747166633606
+        bound: 0.27423903346061707
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -346,11 +348,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         per_regime:
-          walking_trot: 0.28150197565555574
-          trot: 0.25564028322696686
-          bound: 0.2698303282260895
+          walking_trot: 0.28424142450094225
+          trot: 0.25864747166633606
+          bound: 0.27423903346061707
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -358,11 +361,11 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
     h_base_min:
-      value: 0.24008887484669686
+      value: 0.23774297535419464
       values:
-        walking_trot: 0.259026375412941
-        trot: 0.24008887484669686
-        bound: 0.2512851685285568
+        walking_trot: 0.2573942244052887
+        trot: 0.23774297535419464
+        bound: 0.24803891777992249
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -377,11 +380,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         per_regime:
-          walking_trot: 0.259026375412941
-          trot: 0.24008887484669686
-          bound: 0.2512851685285568
+          walking_trot: 0.2573942244052887
+          trot: 0.23774297535419464
+          bound: 0.24803891777992249
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -389,7 +393,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.003390103578567505
+    value: 0.003774121403694153
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -401,37 +405,37 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:21+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.0006839931011199951
-    q05: -0.0038365907967090602
-    satisfaction: 0.6121629629629629
+    median: 0.003716900944709778
+    q05: -0.0010342895984649658
+    satisfaction: 0.9053629629629629
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.0021362006664276123
-        q05: -0.003217935562133789
-        satisfaction: 0.6899555555555555
+        median: 0.003983914852142334
+        q05: -0.0006133615970611572
+        satisfaction: 0.9002222222222223
         samples: 22500
       trot:
-        median: 0.0006305426359176636
-        q05: -0.0037737488746643066
-        satisfaction: 0.6081333333333333
+        median: 0.0032639503479003906
+        q05: -0.0010322898626327509
+        satisfaction: 0.9028444444444444
         samples: 22500
       bound:
-        median: 0.0001766979694366455
-        q05: -0.007161557674407959
-        satisfaction: 0.5384
+        median: 0.003932148218154907
+        q05: -0.002752840518951416
+        satisfaction: 0.9130222222222222
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: bounded_joint_torque
   group: safety
   mode: null
@@ -442,7 +446,7 @@ specs:
     tau_joint_max:
       value: 18.0
       values:
-        walking_trot: 13.671121978759766
+        walking_trot: 14.125513076782227
         trot: 18.0
         bound: 18.0
       fit: auto
@@ -459,9 +463,10 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         per_regime:
-          walking_trot: 13.671121978759766
+          walking_trot: 14.125513076782227
           trot: 18.0
           bound: 18.0
         samples_per_regime:
@@ -471,7 +476,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: true
   scale:
-    value: 0.6615505218505859
+    value: 0.9165630340576172
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -483,7 +488,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:21+00:00'
   status: active
   filter:
     decision: kept
@@ -491,14 +496,14 @@ specs:
       bound)'
     rule: median >= 0
     median: 0.0
-    q05: -0.14844512939453125
-    satisfaction: 0.924
+    q05: 0.0
+    satisfaction: 0.983437037037037
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.6502742767333984
-        q05: -0.4543914794921875
-        satisfaction: 0.772
+        median: 1.104665756225586
+        q05: 0.0
+        satisfaction: 0.9503111111111111
         samples: 22500
       trot:
         median: 0.0
@@ -513,7 +518,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
     flags:
     - at_extreme
 - name: bounded_slip
@@ -524,11 +529,11 @@ specs:
     shared_specifications.safety_specification.predicates[4]: Slip <= slip_max]'
   params:
     slip_max:
-      value: 1.7403488516807555
+      value: 2.7678629279136633
       values:
-        walking_trot: 1.0171168386936187
-        trot: 1.6413796007633208
-        bound: 1.7403488516807555
+        walking_trot: 2.478148937225342
+        trot: 2.7678629279136633
+        bound: 2.630268049240112
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -543,11 +548,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         per_regime:
-          walking_trot: 1.0171168386936187
-          trot: 1.6413796007633208
-          bound: 1.7403488516807555
+          walking_trot: 2.478148937225342
+          trot: 2.7678629279136633
+          bound: 2.630268049240112
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -555,7 +561,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.6581416130065918
+    value: 0.7858904600143433
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -567,53 +573,50 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:21+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.11208367347717285
-    q05: -1.213865041732788
-    satisfaction: 0.5796592592592592
+    median: 1.2252302169799805
+    q05: 0.0
+    satisfaction: 0.9501037037037037
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.006653904914855957
-        q05: -1.4610321521759033
-        satisfaction: 0.5048
+        median: 1.4676860570907593
+        q05: 0.0
+        satisfaction: 0.9503111111111111
         samples: 22500
       trot:
-        median: 0.2651712894439697
-        q05: -1.126483333110809
-        satisfaction: 0.6464
+        median: 1.3916547298431396
+        q05: 1.0728836075780219e-07
+        satisfaction: 0.95
         samples: 22500
       bound:
-        median: 0.10065054893493652
-        q05: -0.8899192333221435
-        satisfaction: 0.5877777777777777
+        median: 0.9905698299407959
+        q05: 4.768371582807539e-08
+        satisfaction: 0.95
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: bounded_smoothness
   group: safety
   mode: null
-  active_modes:
-  - walking_trot
-  - trot
   formula: G[0,H](action_rate <= smoothness_max)
   description: 'Discourages abrupt actions or state changes that may destabilize locomotion. [imported
     from shared_specifications.safety_specification.predicates[5]: Smoothness <= smoothness_max]'
   params:
     smoothness_max:
-      value: 14.889114379882812
+      value: 15.107821464538574
       values:
-        walking_trot: 1.4115460634231567
-        trot: 5.216496992111204
-        bound: 14.889114379882812
+        walking_trot: 2.6843080520629883
+        trot: 8.787480354309082
+        bound: 15.107821464538574
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -628,11 +631,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         per_regime:
-          walking_trot: 1.4115460634231567
-          trot: 5.216496992111204
-          bound: 14.889114379882812
+          walking_trot: 2.6843080520629883
+          trot: 8.787480354309082
+          bound: 15.107821464538574
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -640,7 +644,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.963503360748291
+    value: 2.781585931777954
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -652,36 +656,37 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept in walking_trot, trot; inactive in bound (bound: median -0.03255 < 0, 45 % satisfied)'
+    reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
+      bound)'
     rule: median >= 0
-    median: 0.07309591770172119
-    q05: -2.498436450958252
-    satisfaction: 0.5409925925925926
+    median: 1.4667155742645264
+    q05: 0.0
+    satisfaction: 0.9502666666666667
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.20056331157684326
-        q05: -1.2727619409561157
-        satisfaction: 0.5700444444444445
+        median: 1.473325252532959
+        q05: 0.0
+        satisfaction: 0.9502666666666667
         samples: 22500
       trot:
-        median: 0.6244230270385742
-        q05: -3.570983409881592
-        satisfaction: 0.6017777777777777
+        median: 4.195406436920166
+        q05: 0.0
+        satisfaction: 0.9504
         samples: 22500
       bound:
-        median: -0.03254508972167969
-        q05: -0.21870708465576172
-        satisfaction: 0.45115555555555553
+        median: 0.18616199493408203
+        q05: 0.0
+        satisfaction: 0.9501333333333334
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: bounded_velocity_tracking_error
   group: tracking
   mode: null
@@ -691,11 +696,11 @@ specs:
     <= e_vel_max]'
   params:
     e_vel_max:
-      value: 0.6930175065994262
+      value: 0.8866367936134338
       values:
-        walking_trot: 0.15349477156996724
-        trot: 0.2530476704239845
-        bound: 0.6930175065994262
+        walking_trot: 0.1720152199268341
+        trot: 0.3086766004562378
+        bound: 0.8866367936134338
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -710,11 +715,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         per_regime:
-          walking_trot: 0.15349477156996724
-          trot: 0.2530476704239845
-          bound: 0.6930175065994262
+          walking_trot: 0.1720152199268341
+          trot: 0.3086766004562378
+          bound: 0.8866367936134338
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -722,7 +728,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.4076535701751709
+    value: 0.5668995454907417
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -734,37 +740,37 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.09699513018131256
-    q05: -0.030402690172195435
-    satisfaction: 0.8659407407407408
+    median: 0.1297801434993744
+    q05: 0.0
+    satisfaction: 0.9502814814814815
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.07176690548658371
-        q05: -0.018520444631576538
-        satisfaction: 0.8174222222222223
+        median: 0.09028735011816025
+        q05: 0.0
+        satisfaction: 0.9504
         samples: 22500
       trot:
-        median: 0.07982330024242401
-        q05: -0.05562892556190491
-        satisfaction: 0.8554222222222222
+        median: 0.13545222580432892
+        q05: 0.0
+        satisfaction: 0.9503111111111111
         samples: 22500
       bound:
-        median: 0.5261366069316864
-        q05: -0.19361931085586548
-        satisfaction: 0.9249777777777778
+        median: 0.7197559177875519
+        q05: 0.0
+        satisfaction: 0.9501333333333334
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: minimum_support_for_walk
   group: safety
   mode: walking_trot
@@ -786,7 +792,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: true
   scale:
     value: 2.0
@@ -801,7 +808,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
@@ -820,7 +827,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -845,7 +852,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -860,7 +868,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
@@ -879,7 +887,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -904,7 +912,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
   scale:
     value: 0.3499999940395355
@@ -919,7 +928,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
@@ -938,7 +947,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: walk_duty_factor_range
   group: pattern
   mode: walking_trot
@@ -947,7 +956,7 @@ specs:
     df_walk_min <= Duty_factor <= df_walk_max]'
   params:
     df_walk_max:
-      value: 0.8500000238418579
+      value: 0.875
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -960,10 +969,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
     df_walk_min:
-      value: 0.6875
+      value: 0.675000011920929
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -976,10 +986,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
   scale:
-    value: 0.15000003576278687
+    value: 0.1625000238418579
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -991,26 +1002,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (walking_trot)'
+    reason: 'kept: median robustness 0.0125 >= 0 on 22500 expert samples (walking_trot)'
     rule: median >= 0
-    median: 0.0
-    q05: -0.02499997615814209
-    satisfaction: 0.6254222222222222
+    median: 0.012499988079071045
+    q05: 0.0
+    satisfaction: 0.9658222222222222
     samples: 22500
     regimes:
       walking_trot:
-        median: 0.0
-        q05: -0.02499997615814209
-        satisfaction: 0.6254222222222222
+        median: 0.012499988079071045
+        q05: 0.0
+        satisfaction: 0.9658222222222222
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: walk_swing_clearance
   group: pattern
   mode: walking_trot
@@ -1032,7 +1043,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: true
   scale:
     value: 9.926967322826385e-05
@@ -1047,7 +1059,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
@@ -1066,7 +1078,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -1091,7 +1103,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -1106,7 +1119,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
@@ -1125,7 +1138,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -1137,7 +1150,7 @@ specs:
     P_diag2 >= p_diag2_trot_min]'
   params:
     p_diag2_trot_min:
-      value: 0.6000000238418579
+      value: 0.550000011920929
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -1150,7 +1163,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -1165,26 +1179,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (trot)'
+    reason: 'kept: median robustness 0.1 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
-    median: 0.04999995231628418
-    q05: -0.050000011920928955
-    satisfaction: 0.9405777777777777
+    median: 0.09999996423721313
+    q05: 0.0
+    satisfaction: 0.9866222222222222
     samples: 22500
     regimes:
       trot:
-        median: 0.04999995231628418
-        q05: -0.050000011920928955
-        satisfaction: 0.9405777777777777
+        median: 0.09999996423721313
+        q05: 0.0
+        satisfaction: 0.9866222222222222
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: high_two_contact_fraction
   group: pattern
   mode: trot
@@ -1193,7 +1207,7 @@ specs:
     P_2contact >= p_2contact_trot_min]'
   params:
     p_2contact_trot_min:
-      value: 0.6499999761581421
+      value: 0.6000000238418579
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -1206,7 +1220,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
   scale:
     value: 0.3999999761581421
@@ -1221,26 +1236,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (trot)'
+    reason: 'kept: median robustness 0.1 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
-    median: 0.050000011920928955
-    q05: -0.04999995231628418
-    satisfaction: 0.8568
+    median: 0.09999996423721313
+    q05: 0.0
+    satisfaction: 0.9790666666666666
     samples: 22500
     regimes:
       trot:
-        median: 0.050000011920928955
-        q05: -0.04999995231628418
-        satisfaction: 0.8568
+        median: 0.09999996423721313
+        q05: 0.0
+        satisfaction: 0.9790666666666666
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: low_diagonal_pair_sync_error
   group: pattern
   mode: trot
@@ -1249,7 +1264,7 @@ specs:
     Diagonal_pair_sync_error <= e_diag_sync_trot_max]'
   params:
     e_diag_sync_trot_max:
-      value: 0.22499999403953552
+      value: 0.2750000059604645
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -1262,10 +1277,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
   scale:
-    value: 0.6249999701976776
+    value: 0.625
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -1277,26 +1293,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (trot)'
+    reason: 'kept: median robustness 0.1 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
-    median: 0.04999999701976776
-    q05: -0.050000011920928955
-    satisfaction: 0.8506666666666667
+    median: 0.10000000894069672
+    q05: 0.0
+    satisfaction: 0.9862666666666666
     samples: 22500
     regimes:
       trot:
-        median: 0.04999999701976776
-        q05: -0.050000011920928955
-        satisfaction: 0.8506666666666667
+        median: 0.10000000894069672
+        q05: 0.0
+        satisfaction: 0.9862666666666666
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: trot_duty_factor_range
   group: pattern
   mode: trot
@@ -1305,7 +1321,7 @@ specs:
     df_trot_min <= Duty_factor <= df_trot_max]'
   params:
     df_trot_max:
-      value: 0.6000000238418579
+      value: 0.612500011920929
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -1318,10 +1334,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
     df_trot_min:
-      value: 0.5375000238418579
+      value: 0.5249999761581421
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -1334,7 +1351,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
   scale:
     value: 0.1875
@@ -1349,26 +1367,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.0125 >= 0 on 22500 expert samples (trot)'
+    reason: 'kept: median robustness 0.025 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
-    median: 0.012499988079071045
-    q05: -0.02499997615814209
-    satisfaction: 0.8416888888888889
+    median: 0.025000035762786865
+    q05: -0.012499988079071045
+    satisfaction: 0.9470666666666666
     samples: 22500
     regimes:
       trot:
-        median: 0.012499988079071045
-        q05: -0.02499997615814209
-        satisfaction: 0.8416888888888889
+        median: 0.025000035762786865
+        q05: -0.012499988079071045
+        satisfaction: 0.9470666666666666
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: trot_swing_clearance
   group: pattern
   mode: trot
@@ -1377,7 +1395,7 @@ specs:
     Swing_clearance >= clearance_trot_min]'
   params:
     clearance_trot_min:
-      value: 0.002372043207287789
+      value: 0.0
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -1390,8 +1408,9 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
-        at_data_extreme: false
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
+        at_data_extreme: true
   scale:
     value: 9.926967322826385e-05
     provenance:
@@ -1405,26 +1424,28 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.0007709 >= 0 on 22500 expert samples (trot)'
+    reason: 'kept: median robustness 0.003143 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
-    median: 0.00077090784907341
-    q05: -0.0023720432072877884
-    satisfaction: 0.5694666666666667
+    median: 0.0031429510563611984
+    q05: 0.0
+    satisfaction: 1.0
     samples: 22500
     regimes:
       trot:
-        median: 0.00077090784907341
-        q05: -0.0023720432072877884
-        satisfaction: 0.5694666666666667
+        median: 0.0031429510563611984
+        q05: 0.0
+        satisfaction: 1.0
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
+    flags:
+    - at_extreme
 - name: bounded_bound_pitch
   group: safety
   mode: bound
@@ -1433,7 +1454,7 @@ specs:
     be useful. [imported from gait_templates[2].mode_specific_safety.predicates[0]: Pitch <= theta_pitch_bound_max]'
   params:
     theta_pitch_bound_max:
-      value: 0.12149299904704094
+      value: 0.13819070160388947
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -1446,7 +1467,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
   scale:
     value: 0.08729941956698895
@@ -1461,26 +1483,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.003603 >= 0 on 22500 expert samples (bound)'
+    reason: 'kept: median robustness 0.0203 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
-    median: 0.0036033987998962402
-    q05: -0.016697704792022705
-    satisfaction: 0.6782222222222222
+    median: 0.020301103591918945
+    q05: 0.0
+    satisfaction: 0.9504444444444444
     samples: 22500
     regimes:
       bound:
-        median: 0.0036033987998962402
-        q05: -0.016697704792022705
-        satisfaction: 0.6782222222222222
+        median: 0.020301103591918945
+        q05: 0.0
+        satisfaction: 0.9504444444444444
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: bounded_bound_base_height
   group: safety
   mode: bound
@@ -1490,7 +1512,7 @@ specs:
     <= Base_height <= h_base_bound_max]'
   params:
     h_base_bound_max:
-      value: 0.2698303282260895
+      value: 0.27423903346061707
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -1503,10 +1525,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
     h_base_bound_min:
-      value: 0.2512851685285568
+      value: 0.24803891777992249
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -1519,10 +1542,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
   scale:
-    value: 0.008879542350769043
+    value: 0.009197406470775604
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -1534,26 +1558,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.0001767 >= 0 on 22500 expert samples (bound)'
+    reason: 'kept: median robustness 0.003932 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
-    median: 0.0001766979694366455
-    q05: -0.007161557674407959
-    satisfaction: 0.5384
+    median: 0.003932148218154907
+    q05: -0.002752840518951416
+    satisfaction: 0.9130222222222222
     samples: 22500
     regimes:
       bound:
-        median: 0.0001766979694366455
-        q05: -0.007161557674407959
-        satisfaction: 0.5384
+        median: 0.003932148218154907
+        q05: -0.002752840518951416
+        satisfaction: 0.9130222222222222
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: front_pair_synchronization
   group: pattern
   mode: bound
@@ -1575,7 +1599,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
   scale:
     value: 0.850000012665987
@@ -1590,7 +1615,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
@@ -1609,7 +1634,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: hind_pair_synchronization
   group: pattern
   mode: bound
@@ -1631,7 +1656,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
   scale:
     value: 0.8500000238418579
@@ -1646,7 +1672,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
@@ -1665,7 +1691,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
     flags:
     - degenerate
 - name: front_hind_phase_offset
@@ -1677,7 +1703,7 @@ specs:
     <= phi_bound_max]'
   params:
     phi_bound_max:
-      value: 0.20000000298023224
+      value: 0.6000000238418579
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -1690,10 +1716,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
     phi_bound_min:
-      value: 0.15000000596046448
+      value: 0.10000000149011612
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -1706,8 +1733,9 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
-        at_data_extreme: false
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
+        at_data_extreme: true
   scale:
     value: 0.15000000596046448
     provenance:
@@ -1721,28 +1749,28 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (bound)'
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
-    median: 0.0
-    q05: -0.40000003576278687
-    satisfaction: 0.8812
+    median: 0.05000000447034836
+    q05: 0.0
+    satisfaction: 0.9581777777777778
     samples: 22500
     regimes:
       bound:
-        median: 0.0
-        q05: -0.40000003576278687
-        satisfaction: 0.8812
+        median: 0.05000000447034836
+        q05: 0.0
+        satisfaction: 0.9581777777777778
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
     flags:
-    - degenerate
+    - at_extreme
 - name: front_pair_contact_fraction
   group: pattern
   mode: bound
@@ -1764,7 +1792,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
   scale:
     value: 0.20000000298023224
@@ -1779,7 +1808,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
@@ -1798,7 +1827,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: hind_pair_contact_fraction
   group: pattern
   mode: bound
@@ -1820,7 +1849,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
   scale:
     value: 0.20000000298023224
@@ -1835,7 +1865,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
@@ -1854,7 +1884,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
 - name: bound_flight_fraction
   group: pattern
   mode: bound
@@ -1877,7 +1907,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: true
   scale:
     value: 0.05000000074505806
@@ -1892,7 +1923,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
@@ -1911,7 +1942,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
     flags:
     - at_extreme
 - name: bound_duty_factor_range
@@ -1922,7 +1953,7 @@ specs:
     df_bound_min <= Duty_factor <= df_bound_max]'
   params:
     df_bound_max:
-      value: 0.637499988079071
+      value: 0.675000011920929
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -1935,7 +1966,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
     df_bound_min:
       value: 0.5249999761581421
@@ -1951,10 +1983,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: false
   scale:
-    value: 0.17500001192092896
+    value: 0.13750004768371582
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -1966,28 +1999,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
     median: 0.0
-    q05: -0.03750002384185791
-    satisfaction: 0.8762666666666666
+    q05: -0.02499997615814209
+    satisfaction: 0.9368
     samples: 22500
     regimes:
       bound:
         median: 0.0
-        q05: -0.03750002384185791
-        satisfaction: 0.8762666666666666
+        q05: -0.02499997615814209
+        satisfaction: 0.9368
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
-    flags:
-    - degenerate
+    date: '2026-12-24T10:25:22+00:00'
 - name: bound_swing_clearance
   group: pattern
   mode: bound
@@ -2009,7 +2040,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:52+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:21+00:00'
         at_data_extreme: true
   scale:
     value: 9.926967322826385e-05
@@ -2024,7 +2056,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:52+00:00'
+      date: '2026-12-24T10:25:22+00:00'
   status: active
   filter:
     decision: kept
@@ -2043,7 +2075,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:52+00:00'
+    date: '2026-12-24T10:25:22+00:00'
     flags:
     - degenerate
     - at_extreme

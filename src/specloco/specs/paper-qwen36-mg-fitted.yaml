@@ -70,7 +70,7 @@ metadata:
     horizon: 10
     warmup: 50
     shared_params: per-regime
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:23+00:00'
   filter:
     rule: median >= 0
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -98,7 +98,7 @@ metadata:
     - front_hind_phase_offset
     - low_diagonal_support
     dropped: []
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
 specs:
 - name: roll_bound
   group: safety
@@ -108,11 +108,11 @@ specs:
     Roll <= roll_max]'
   params:
     roll_max:
-      value: 0.1409487329423427
+      value: 0.16805753111839294
       values:
-        walking_trot: 0.1409487329423427
-        trot: 0.07666815184056758
-        bound: 0.021282980311661957
+        walking_trot: 0.16805753111839294
+        trot: 0.09782446920871735
+        bound: 0.031202681362628937
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -127,11 +127,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         per_regime:
-          walking_trot: 0.1409487329423427
-          trot: 0.07666815184056758
-          bound: 0.021282980311661957
+          walking_trot: 0.16805753111839294
+          trot: 0.09782446920871735
+          bound: 0.031202681362628937
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -139,7 +140,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.04404253512620926
+    value: 0.05227099172770977
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -151,37 +152,37 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:23+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.017324574291706085
-    q05: -0.021265193819999695
-    satisfaction: 0.8106518518518518
+    median: 0.030384529381990433
+    q05: 0.0
+    satisfaction: 0.9502074074074074
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.08500338345766068
-        q05: -0.027108803391456604
-        satisfaction: 0.8143555555555556
+        median: 0.11211218684911728
+        q05: 0.0
+        satisfaction: 0.9500888888888889
         samples: 22500
       trot:
-        median: 0.019146233797073364
-        q05: -0.021156318485736847
-        satisfaction: 0.7855111111111112
+        median: 0.04030255228281021
+        q05: 0.0
+        satisfaction: 0.9503111111111111
         samples: 22500
       bound:
-        median: 0.012002892792224884
-        q05: -0.009919701144099236
-        satisfaction: 0.8320888888888889
+        median: 0.02192259393632412
+        q05: 0.0
+        satisfaction: 0.9502222222222222
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
 - name: pitch_bound
   group: safety
   mode: null
@@ -190,11 +191,11 @@ specs:
     Pitch <= pitch_max]'
   params:
     pitch_max:
-      value: 0.12149299904704094
+      value: 0.13819070160388947
       values:
-        walking_trot: 0.07095333077013492
-        trot: 0.04671822879463433
-        bound: 0.12149299904704094
+        walking_trot: 0.08397644013166428
+        trot: 0.06389036774635315
+        bound: 0.13819070160388947
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -209,11 +210,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         per_regime:
-          walking_trot: 0.07095333077013492
-          trot: 0.04671822879463433
-          bound: 0.12149299904704094
+          walking_trot: 0.08397644013166428
+          trot: 0.06389036774635315
+          bound: 0.13819070160388947
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -221,7 +223,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.027610487770289183
+    value: 0.027689307928085327
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -233,37 +235,37 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:23+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.011058574542403221
-    q05: -0.014805782586336136
-    satisfaction: 0.7644444444444445
+    median: 0.02734082192182541
+    q05: 0.0
+    satisfaction: 0.9503259259259259
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.029627591371536255
-        q05: -0.01302310824394226
-        satisfaction: 0.7912888888888889
+        median: 0.042650699615478516
+        q05: 0.0
+        satisfaction: 0.9500888888888889
         samples: 22500
       trot:
-        median: 0.01824917085468769
-        q05: -0.017172139137983322
-        satisfaction: 0.8238222222222222
+        median: 0.03542131185531616
+        q05: 0.0
+        satisfaction: 0.9504444444444444
         samples: 22500
       bound:
-        median: 0.0036033987998962402
-        q05: -0.016697704792022705
-        satisfaction: 0.6782222222222222
+        median: 0.020301103591918945
+        q05: 0.0
+        satisfaction: 0.9504444444444444
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
 - name: base_height_bound
   group: safety
   mode: null
@@ -272,11 +274,11 @@ specs:
     base_height_min <= Base_height <= base_height_max]'
   params:
     base_height_max:
-      value: 0.28150197565555574
+      value: 0.28424142450094225
       values:
-        walking_trot: 0.28150197565555574
-        trot: 0.25564028322696686
-        bound: 0.2698303282260895
+        walking_trot: 0.28424142450094225
+        trot: 0.25864747166633606
+        bound: 0.27423903346061707
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -291,11 +293,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         per_regime:
-          walking_trot: 0.28150197565555574
-          trot: 0.25564028322696686
-          bound: 0.2698303282260895
+          walking_trot: 0.28424142450094225
+          trot: 0.25864747166633606
+          bound: 0.27423903346061707
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -303,11 +306,11 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
     base_height_min:
-      value: 0.24008887484669686
+      value: 0.23774297535419464
       values:
-        walking_trot: 0.259026375412941
-        trot: 0.24008887484669686
-        bound: 0.2512851685285568
+        walking_trot: 0.2573942244052887
+        trot: 0.23774297535419464
+        bound: 0.24803891777992249
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -322,11 +325,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         per_regime:
-          walking_trot: 0.259026375412941
-          trot: 0.24008887484669686
-          bound: 0.2512851685285568
+          walking_trot: 0.2573942244052887
+          trot: 0.23774297535419464
+          bound: 0.24803891777992249
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -334,7 +338,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.003390103578567505
+    value: 0.003774121403694153
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -346,37 +350,37 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:23+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.0006839931011199951
-    q05: -0.0038365907967090602
-    satisfaction: 0.6121629629629629
+    median: 0.003716900944709778
+    q05: -0.0010342895984649658
+    satisfaction: 0.9053629629629629
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.0021362006664276123
-        q05: -0.003217935562133789
-        satisfaction: 0.6899555555555555
+        median: 0.003983914852142334
+        q05: -0.0006133615970611572
+        satisfaction: 0.9002222222222223
         samples: 22500
       trot:
-        median: 0.0006305426359176636
-        q05: -0.0037737488746643066
-        satisfaction: 0.6081333333333333
+        median: 0.0032639503479003906
+        q05: -0.0010322898626327509
+        satisfaction: 0.9028444444444444
         samples: 22500
       bound:
-        median: 0.0001766979694366455
-        q05: -0.007161557674407959
-        satisfaction: 0.5384
+        median: 0.003932148218154907
+        q05: -0.002752840518951416
+        satisfaction: 0.9130222222222222
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
 - name: slip_bound
   group: safety
   mode: null
@@ -385,11 +389,11 @@ specs:
     Slip <= slip_max]'
   params:
     slip_max:
-      value: 1.7403488516807555
+      value: 2.7678629279136633
       values:
-        walking_trot: 1.0171168386936187
-        trot: 1.6413796007633208
-        bound: 1.7403488516807555
+        walking_trot: 2.478148937225342
+        trot: 2.7678629279136633
+        bound: 2.630268049240112
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -404,11 +408,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         per_regime:
-          walking_trot: 1.0171168386936187
-          trot: 1.6413796007633208
-          bound: 1.7403488516807555
+          walking_trot: 2.478148937225342
+          trot: 2.7678629279136633
+          bound: 2.630268049240112
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -416,7 +421,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.6581416130065918
+    value: 0.7858904600143433
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -428,37 +433,37 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:23+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.11208367347717285
-    q05: -1.213865041732788
-    satisfaction: 0.5796592592592592
+    median: 1.2252302169799805
+    q05: 0.0
+    satisfaction: 0.9501037037037037
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.006653904914855957
-        q05: -1.4610321521759033
-        satisfaction: 0.5048
+        median: 1.4676860570907593
+        q05: 0.0
+        satisfaction: 0.9503111111111111
         samples: 22500
       trot:
-        median: 0.2651712894439697
-        q05: -1.126483333110809
-        satisfaction: 0.6464
+        median: 1.3916547298431396
+        q05: 1.0728836075780219e-07
+        satisfaction: 0.95
         samples: 22500
       bound:
-        median: 0.10065054893493652
-        q05: -0.8899192333221435
-        satisfaction: 0.5877777777777777
+        median: 0.9905698299407959
+        q05: 4.768371582807539e-08
+        satisfaction: 0.95
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
 - name: swing_clearance_bound
   group: safety
   mode: null
@@ -470,7 +475,7 @@ specs:
       value: 0.0
       values:
         walking_trot: 0.0
-        trot: 0.002372043207287789
+        trot: 0.0
         bound: 0.0
       fit: auto
       provenance:
@@ -486,10 +491,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         per_regime:
           walking_trot: 0.0
-          trot: 0.002372043207287789
+          trot: 0.0
           bound: 0.0
         samples_per_regime:
           walking_trot: 22500
@@ -498,9 +504,9 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: true
   scale:
-    value: 0.008469415828585625
+    value: 9.926967322826385e-05
     provenance:
-      rule: q05-q95
+      rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
       regimes:
       - walking_trot
@@ -510,7 +516,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:23+00:00'
   status: active
   filter:
     decision: kept
@@ -518,8 +524,8 @@ specs:
       bound)'
     rule: median >= 0
     median: 0.0
-    q05: -0.0023720432072877884
-    satisfaction: 0.8564888888888889
+    q05: 0.0
+    satisfaction: 1.0
     samples: 67500
     regimes:
       walking_trot:
@@ -528,9 +534,9 @@ specs:
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 0.00077090784907341
-        q05: -0.0023720432072877884
-        satisfaction: 0.5694666666666667
+        median: 0.0031429510563611984
+        q05: 0.0
+        satisfaction: 1.0
         samples: 22500
       bound:
         median: 0.0
@@ -540,7 +546,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
     flags:
     - at_extreme
 - name: velocity_tracking_error_bound
@@ -551,11 +557,11 @@ specs:
     Velocity_tracking_error <= vel_err_max]'
   params:
     vel_err_max:
-      value: 0.6930175065994262
+      value: 0.8866367936134338
       values:
-        walking_trot: 0.15349477156996724
-        trot: 0.2530476704239845
-        bound: 0.6930175065994262
+        walking_trot: 0.1720152199268341
+        trot: 0.3086766004562378
+        bound: 0.8866367936134338
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -570,11 +576,12 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         per_regime:
-          walking_trot: 0.15349477156996724
-          trot: 0.2530476704239845
-          bound: 0.6930175065994262
+          walking_trot: 0.1720152199268341
+          trot: 0.3086766004562378
+          bound: 0.8866367936134338
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -582,7 +589,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.4076535701751709
+    value: 0.5668995454907417
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -594,37 +601,37 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:23+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.09699513018131256
-    q05: -0.030402690172195435
-    satisfaction: 0.8659407407407408
+    median: 0.1297801434993744
+    q05: 0.0
+    satisfaction: 0.9502814814814815
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.07176690548658371
-        q05: -0.018520444631576538
-        satisfaction: 0.8174222222222223
+        median: 0.09028735011816025
+        q05: 0.0
+        satisfaction: 0.9504
         samples: 22500
       trot:
-        median: 0.07982330024242401
-        q05: -0.05562892556190491
-        satisfaction: 0.8554222222222222
+        median: 0.13545222580432892
+        q05: 0.0
+        satisfaction: 0.9503111111111111
         samples: 22500
       bound:
-        median: 0.5261366069316864
-        q05: -0.19361931085586548
-        satisfaction: 0.9249777777777778
+        median: 0.7197559177875519
+        q05: 0.0
+        satisfaction: 0.9501333333333334
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
 - name: three_plus_contact_fraction
   group: pattern
   mode: walking_trot
@@ -646,7 +653,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         at_data_extreme: false
   scale:
     value: 0.3499999940395355
@@ -661,7 +669,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:23+00:00'
   status: active
   filter:
     decision: kept
@@ -680,7 +688,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
 - name: no_flight_phase
   group: pattern
   mode: walking_trot
@@ -702,7 +710,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -717,7 +726,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:23+00:00'
   status: active
   filter:
     decision: kept
@@ -736,7 +745,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -748,7 +757,7 @@ specs:
     Duty_factor >= duty_factor_min_walk]'
   params:
     duty_factor_min_walk:
-      value: 0.6875
+      value: 0.675000011920929
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -761,7 +770,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         at_data_extreme: false
   scale:
     value: 0.1625000238418579
@@ -776,26 +786,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:23+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.025 >= 0 on 22500 expert samples (walking_trot)'
+    reason: 'kept: median robustness 0.0375 >= 0 on 22500 expert samples (walking_trot)'
     rule: median >= 0
-    median: 0.02499997615814209
-    q05: -0.012499988079071045
-    satisfaction: 0.8649333333333333
+    median: 0.037499964237213135
+    q05: 0.0
+    satisfaction: 0.9726666666666667
     samples: 22500
     regimes:
       walking_trot:
-        median: 0.02499997615814209
-        q05: -0.012499988079071045
-        satisfaction: 0.8649333333333333
+        median: 0.037499964237213135
+        q05: 0.0
+        satisfaction: 0.9726666666666667
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
 - name: diagonal_pair_support
   group: pattern
   mode: trot
@@ -804,7 +814,7 @@ specs:
     P_diag2 >= p_diag2_min]'
   params:
     p_diag2_min:
-      value: 0.6000000238418579
+      value: 0.550000011920929
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -817,7 +827,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -832,26 +843,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:23+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (trot)'
+    reason: 'kept: median robustness 0.1 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
-    median: 0.04999995231628418
-    q05: -0.050000011920928955
-    satisfaction: 0.9405777777777777
+    median: 0.09999996423721313
+    q05: 0.0
+    satisfaction: 0.9866222222222222
     samples: 22500
     regimes:
       trot:
-        median: 0.04999995231628418
-        q05: -0.050000011920928955
-        satisfaction: 0.9405777777777777
+        median: 0.09999996423721313
+        q05: 0.0
+        satisfaction: 0.9866222222222222
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
 - name: two_contact_dominance
   group: pattern
   mode: trot
@@ -860,7 +871,7 @@ specs:
     P_2contact >= p_2contact_min]'
   params:
     p_2contact_min:
-      value: 0.6499999761581421
+      value: 0.6000000238418579
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -873,7 +884,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         at_data_extreme: false
   scale:
     value: 0.3999999761581421
@@ -888,26 +900,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:23+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (trot)'
+    reason: 'kept: median robustness 0.1 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
-    median: 0.050000011920928955
-    q05: -0.04999995231628418
-    satisfaction: 0.8568
+    median: 0.09999996423721313
+    q05: 0.0
+    satisfaction: 0.9790666666666666
     samples: 22500
     regimes:
       trot:
-        median: 0.050000011920928955
-        q05: -0.04999995231628418
-        satisfaction: 0.8568
+        median: 0.09999996423721313
+        q05: 0.0
+        satisfaction: 0.9790666666666666
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
 - name: diagonal_sync_error_low
   group: pattern
   mode: trot
@@ -916,7 +928,7 @@ specs:
     Diagonal_pair_sync_error <= diag_sync_err_max]'
   params:
     diag_sync_err_max:
-      value: 0.22499999403953552
+      value: 0.2750000059604645
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -929,10 +941,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         at_data_extreme: false
   scale:
-    value: 0.6249999701976776
+    value: 0.625
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -944,26 +957,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:23+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (trot)'
+    reason: 'kept: median robustness 0.1 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
-    median: 0.04999999701976776
-    q05: -0.050000011920928955
-    satisfaction: 0.8506666666666667
+    median: 0.10000000894069672
+    q05: 0.0
+    satisfaction: 0.9862666666666666
     samples: 22500
     regimes:
       trot:
-        median: 0.04999999701976776
-        q05: -0.050000011920928955
-        satisfaction: 0.8506666666666667
+        median: 0.10000000894069672
+        q05: 0.0
+        satisfaction: 0.9862666666666666
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
 - name: low_flight_time
   group: pattern
   mode: trot
@@ -985,7 +998,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -1000,7 +1014,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:23+00:00'
   status: active
   filter:
     decision: kept
@@ -1019,7 +1033,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -1031,7 +1045,7 @@ specs:
     may be needed. [imported from gait_templates[2].mode_specific_safety.predicates[0]: Pitch <= pitch_max_bound]'
   params:
     pitch_max_bound:
-      value: 0.12149299904704094
+      value: 0.13819070160388947
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -1044,7 +1058,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         at_data_extreme: false
   scale:
     value: 0.08729941956698895
@@ -1059,26 +1074,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:24+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.003603 >= 0 on 22500 expert samples (bound)'
+    reason: 'kept: median robustness 0.0203 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
-    median: 0.0036033987998962402
-    q05: -0.016697704792022705
-    satisfaction: 0.6782222222222222
+    median: 0.020301103591918945
+    q05: 0.0
+    satisfaction: 0.9504444444444444
     samples: 22500
     regimes:
       bound:
-        median: 0.0036033987998962402
-        q05: -0.016697704792022705
-        satisfaction: 0.6782222222222222
+        median: 0.020301103591918945
+        q05: 0.0
+        satisfaction: 0.9504444444444444
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
 - name: front_hind_pair_support
   group: pattern
   mode: bound
@@ -1087,7 +1102,7 @@ specs:
     (P_front_pair + P_hind_pair) >= p_pair_support_min]'
   params:
     p_pair_support_min:
-      value: 0.6000000089406967
+      value: 0.550000011920929
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -1100,7 +1115,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -1115,26 +1131,26 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:24+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (bound)'
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
-    median: 0.0
-    q05: -0.050000011920928955
-    satisfaction: 0.9464888888888889
+    median: 0.050000011920928955
+    q05: 0.0
+    satisfaction: 0.9904
     samples: 22500
     regimes:
       bound:
-        median: 0.0
-        q05: -0.050000011920928955
-        satisfaction: 0.9464888888888889
+        median: 0.050000011920928955
+        q05: 0.0
+        satisfaction: 0.9904
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
 - name: significant_flight_phase
   group: pattern
   mode: bound
@@ -1156,7 +1172,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         at_data_extreme: true
   scale:
     value: 0.05000000074505806
@@ -1171,7 +1188,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:24+00:00'
   status: active
   filter:
     decision: kept
@@ -1190,7 +1207,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
     flags:
     - at_extreme
 - name: front_hind_phase_offset
@@ -1202,7 +1219,7 @@ specs:
     bounded deviation]'
   params:
     phase_offset_max:
-      value: 0.20000000298023224
+      value: 0.6000000238418579
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -1215,10 +1232,11 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         at_data_extreme: false
     phase_offset_min:
-      value: 0.15000000596046448
+      value: 0.10000000149011612
       fit: auto
       provenance:
         data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -1231,8 +1249,9 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
-        at_data_extreme: false
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
+        at_data_extreme: true
   scale:
     value: 0.15000000596046448
     provenance:
@@ -1246,28 +1265,28 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:24+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0 >= 0 on 22500 expert samples (bound)'
+    reason: 'kept: median robustness 0.05 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
-    median: 0.0
-    q05: -0.40000003576278687
-    satisfaction: 0.8812
+    median: 0.05000000447034836
+    q05: 0.0
+    satisfaction: 0.9581777777777778
     samples: 22500
     regimes:
       bound:
-        median: 0.0
-        q05: -0.40000003576278687
-        satisfaction: 0.8812
+        median: 0.05000000447034836
+        q05: 0.0
+        satisfaction: 0.9581777777777778
         samples: 22500
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
     flags:
-    - degenerate
+    - at_extreme
 - name: low_diagonal_support
   group: pattern
   mode: bound
@@ -1289,7 +1308,8 @@ specs:
         horizon: 10
         warmup: 50
         from_step: 50
-        date: '2026-12-24T09:50:53+00:00'
+        over: worst over steps t-10..t-0
+        date: '2026-12-24T10:25:23+00:00'
         at_data_extreme: true
   scale:
     value: 0.699999988079071
@@ -1304,7 +1324,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T09:50:53+00:00'
+      date: '2026-12-24T10:25:24+00:00'
   status: active
   filter:
     decision: kept
@@ -1323,7 +1343,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T09:50:53+00:00'
+    date: '2026-12-24T10:25:24+00:00'
     flags:
     - degenerate
     - at_extreme
