@@ -1,52 +1,75 @@
-"""Can PPO learn from the STL reward on a CPU? The same PPO settings and env-step budget per reward.
+"""Does PPO learn the *task* from a reward on a CPU? Tracking, not survival, in two protocols.
 
-For each reward (default: ``heuristic``, ``stl:human-mg-fitted``, ``stl:paper-gpt55-mg-fitted``;
-``--setting ga`` switches to the gait-agnostic trio) this trains one smoke-preset policy with the
-same seed, envs and budget, then evaluates its first checkpoint (the untrained policy, step 0) and
-its last with the evaluation protocol at vx_cmd = 0.5 and 1.0 m/s (deterministic actions, DR off).
+``finetune`` (protocol a): PPO from the bundled distilled policy (``experts/distilled/<setting>``)
+for ``--steps`` env steps (default 10⁵) per reward with the settings ``specloco run --init`` uses
+(smoke preset, learning rate 3e-5, no speed curriculum), then the evaluation protocol at 0.3–1.6 m/s
+(10 rollouts × 500 steps, seed 777, deterministic actions, DR off) for the distilled start and each
+fine-tuned policy. Per reward and speed: survival, success (±15 % of the command after the 50-step
+warm-up), mean forward speed and mean |vx − cmd| (the mean over rollouts of each rollout's
+post-warm-up |mean vx − cmd|). The question: does the reward keep a walking policy walking at the
+commanded speed? (The fitted STL reward of the first spec sets let it drift slow: 30 % success at
+0.3 m/s and 0 % at 1.0 m/s.)
 
-Per reward it prints brax's evaluation episode length at the start and end of training (of the
-preset's 200-step episodes), and per checkpoint and speed the survival rate, the share of rollouts
-that ended in termination and the mean forward speed reached after the warm-up.
+``scratch`` (protocol b): PPO from a random policy with the same budget per reward (default the
+``cpu`` preset with Playground-like settings, 3 M env steps, a checkpoint every 10⁶), and the
+protocol at 0.5 and 1.0 m/s (4 rollouts × 500 steps) on every checkpoint: mean forward speed
+against env steps.
 
-The question it answers: does the STL reward teach the robot to stay up at least as well as the
-hand-designed reward? (As first shipped, without a termination cost, it taught the robot to fall:
-episode length 156 → 9 steps.) Last line:
+Each protocol writes its raw output (commit, date, machine, command, every figure) to
+``results/bench/learnability-<protocol>-<setting>.json``; ``render`` writes the README's tables from
+those files between the ``<!-- learnability:<protocol>:begin/end -->`` markers. Last line:
 
-    RESULT <name>_end_over_start=<final / initial eval episode length>
-           <name>_vs_heuristic=<final eval episode length / the heuristic's final> ...
+    RESULT <name>_min_success=<lowest success over the speeds> ...            (finetune)
+    RESULT <name>_vx_<speed>=<mean vx at the last checkpoint> ...             (scratch)
 
-for each STL reward; the targets are >= 1 and >= 0.9. Sized for <= 30 minutes on 2 cores.
-
-Usage: python benchmarks/learnability.py [--setting mg|ga] [--steps 400000] [--envs 64]
-       [--eval-every 100000] [--rollouts 8] [--eval-steps 200] [--seed 0] [--rewards A,B,...]
-       [--out runs/learnability]
+Usage: python benchmarks/learnability.py finetune [--setting mg] [--rewards A,B,...] [--steps 100000]
+       python benchmarks/learnability.py scratch [--setting mg] [--rewards A,B] [--steps 3000000]
+       python benchmarks/learnability.py render [--readme README.md]
 """
 
 from __future__ import annotations
 
 import argparse
-import csv
+import datetime as _dt
 import json
+import math
 import os
+import platform
+import shlex
 import shutil
+import subprocess
+import sys
 import time
 from pathlib import Path
 
 os.environ.setdefault("JAX_PLATFORMS", "cpu")
 os.environ.setdefault("TF_CPP_MIN_LOG_LEVEL", "3")  # see specloco/__init__.py
-os.environ.setdefault("JAX_COMPILATION_CACHE_DIR", str(Path(__file__).resolve().parents[1] / ".cache" / "jax"))
+ROOT = Path(__file__).resolve().parents[1]
+os.environ.setdefault("JAX_COMPILATION_CACHE_DIR", str(ROOT / ".cache" / "jax"))
 
+from specloco._io import atomic_write_text  # noqa: E402
 from specloco.eval import rollout as ro  # noqa: E402
 from specloco.experts.actors import policy_actor  # noqa: E402
+from specloco.experts.reference import distilled_policy  # noqa: E402
+from specloco.pipeline.config import FINE_TUNE_OVERRIDES  # noqa: E402
 from specloco.train import preset  # noqa: E402
-from specloco.train.ppo import METRICS_FILE, train  # noqa: E402
+from specloco.train.ppo import train  # noqa: E402
 
+RESULTS = ROOT / "results" / "bench"
 DEFAULT_REWARDS = {
-    "mg": ("heuristic", "stl:human-mg-fitted", "stl:paper-gpt55-mg-fitted"),
-    "ga": ("heuristic", "stl:human-ga-fitted", "stl:paper-gpt55-ga-fitted"),
+    ("finetune", "mg"): ("heuristic", "stl:human-mg-fitted", "stl:paper-gpt55-mg-fitted", "stl:paper-qwen36-mg-fitted"),
+    ("scratch", "mg"): ("heuristic", "stl:human-mg-fitted"),
+    ("finetune", "ga"): ("heuristic", "stl:human-ga-fitted", "stl:paper-gpt55-ga-fitted"),
+    ("scratch", "ga"): ("heuristic", "stl:human-ga-fitted"),
 }
-SPEEDS = (0.5, 1.0)
+FINETUNE_SPEEDS = (0.3, 0.5, 0.7, 1.0, 1.3, 1.6)
+SCRATCH_SPEEDS = (0.5, 1.0)
+SCRATCH_SETTINGS = {"episode_length": 1000, "discounting": 0.97, "entropy_cost": 0.01, "num_updates_per_batch": 4,
+                    "unroll_length": 20}
+"""The from-scratch protocol's PPO changes to the ``cpu`` preset, after MuJoCo Playground's Barkour
+joystick settings (long episodes, γ 0.97, more entropy and updates): with the preset as it is, neither
+reward's policy walked in 20 M steps."""
+START = "distilled (before)"
 
 
 def result_name(ref: str) -> str:
@@ -54,70 +77,176 @@ def result_name(ref: str) -> str:
     return ref.partition(":")[2].replace("-", "_") if ":" in ref else ref
 
 
-def episode_lengths(run_dir: Path) -> tuple[float, float]:
-    """(first, last) ``eval/avg_episode_length`` of a run's metrics.csv."""
-    with open(run_dir / METRICS_FILE, newline="") as f:
-        rows = [r for r in csv.DictReader(f) if r.get("eval/avg_episode_length")]
-    return float(rows[0]["eval/avg_episode_length"]), float(rows[-1]["eval/avg_episode_length"])
+def provenance(argv: list[str]) -> dict:
+    """Commit, date, machine and the command of this run."""
+    try:
+        commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True,
+                                check=True).stdout.strip()
+        dirty = bool(subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT,
+                                    capture_output=True, text=True).stdout.strip())
+    except (OSError, subprocess.CalledProcessError):
+        commit, dirty = "unknown", False
+    import jax
+
+    return {
+        "commit": commit + ("+changes" if dirty else ""),
+        "date": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
+        "machine": f"{platform.machine()}, {os.cpu_count()} cores, {jax.devices()[0].platform}",
+        "command": "python benchmarks/learnability.py " + shlex.join(argv),
+    }
 
 
-def checkpoint_dirs(run_dir: Path) -> tuple[Path, Path]:
-    """(first, last) checkpoint folders of a run."""
-    found = sorted(p for p in (run_dir / "checkpoints").iterdir() if p.is_dir() and p.name.isdigit())
-    return found[0], found[-1]
-
-
-def protocol_figures(checkpoint: Path, setting: str, rollouts: int, steps: int, env) -> dict[str, dict[str, float]]:
-    """speed -> survival, termination share and mean vx of one checkpoint under the eval protocol."""
-    cfg = ro.EvalConfig(setting=setting, speeds=SPEEDS, rollouts=rollouts, steps=steps, warmup=50, seed=777)
-    actor = policy_actor(checkpoint, obs_size=env.observation_size, rollouts=rollouts, name=checkpoint.name)
+def protocol(run_dir: Path, setting: str, speeds, rollouts: int, steps: int, env) -> dict[str, dict[str, float]]:
+    """speed -> survival, success, mean vx and mean |vx − cmd| of a policy under the eval protocol."""
+    cfg = ro.EvalConfig(setting=setting, speeds=tuple(speeds), rollouts=rollouts, steps=steps, warmup=50, seed=777)
+    actor = policy_actor(run_dir, obs_size=env.observation_size, rollouts=rollouts, name=run_dir.name)
     result = ro.evaluate(actor, cfg, env=env, progress=False).result
-    return {f"{s.cmd_vx:g}": {"survival": s.survival_rate, "terminated": 1.0 - s.survival_rate, "vx": s.vx_mean}
-            for s in result.speeds}
+    out = {}
+    for s in result.speeds:
+        errors = [abs(r.mean_vx - s.cmd_vx) for r in s.rollouts if math.isfinite(r.mean_vx)]
+        out[f"{s.cmd_vx:g}"] = {"survival": s.survival_rate, "success": s.success_rate, "vx": s.vx_mean,
+                                "abs_vx_error": sum(errors) / len(errors) if errors else math.nan}
+    return out
+
+
+def checkpoints(run_dir: Path) -> list[Path]:
+    return sorted(p for p in (run_dir / "checkpoints").iterdir() if p.is_dir() and p.name.isdigit())
+
+
+def finetune(args, out: Path, env) -> dict:
+    start = distilled_policy(args.setting)
+    figures = {START: protocol(start, args.setting, FINETUNE_SPEEDS, args.rollouts, args.eval_steps, env)}
+    report(START, figures[START])
+    for ref in args.rewards:
+        t0 = time.monotonic()
+        cfg = preset("smoke", reward=ref, setting=args.setting, num_timesteps=args.steps, seed=args.seed,
+                     init=str(start), **FINE_TUNE_OVERRIDES)
+        run_dir = out / result_name(ref)
+        train(cfg, run_dir, progress=False)
+        figures[ref] = protocol(run_dir, args.setting, FINETUNE_SPEEDS, args.rollouts, args.eval_steps, env)
+        report(f"{ref} ({time.monotonic() - t0:.0f} s)", figures[ref])
+    return {"speeds": list(FINETUNE_SPEEDS), "steps": args.steps, "seed": args.seed, "rollouts": args.rollouts,
+            "eval_steps": args.eval_steps, "settings": {"preset": "smoke", **FINE_TUNE_OVERRIDES},
+            "figures": figures}
+
+
+def scratch(args, out: Path, env) -> dict:
+    figures: dict[str, dict] = {}
+    for ref in args.rewards:
+        t0 = time.monotonic()
+        cfg = preset("cpu", reward=ref, setting=args.setting, num_timesteps=args.steps, seed=args.seed,
+                     eval_every=args.eval_every, **SCRATCH_SETTINGS)
+        run_dir = out / result_name(ref)
+        train(cfg, run_dir, progress=False)
+        curve = {}
+        for ckpt in checkpoints(run_dir):
+            curve[str(int(ckpt.name))] = protocol(ckpt, args.setting, SCRATCH_SPEEDS, args.rollouts, args.eval_steps, env)
+        figures[ref] = curve
+        last = curve[max(curve, key=int)]
+        report(f"{ref} at {max(map(int, curve))} steps ({time.monotonic() - t0:.0f} s)", last)
+    return {"speeds": list(SCRATCH_SPEEDS), "steps": args.steps, "seed": args.seed, "rollouts": args.rollouts,
+            "eval_steps": args.eval_steps, "settings": {"preset": "cpu", **SCRATCH_SETTINGS}, "figures": figures}
+
+
+def report(label: str, fig: dict[str, dict[str, float]]) -> None:
+    cells = "  ".join(f"{v}: surv {f['survival']:.0%} succ {f['success']:.0%} vx {f['vx']:.3f}" for v, f in fig.items())
+    print(f"{label}\n    {cells}", flush=True)
+
+
+# ------------------------------------------------------------------------------------------
+# README tables from the raw output
+
+
+def _pct(x: float) -> str:
+    return "–" if not math.isfinite(x) else f"{100 * x:.0f}"
+
+
+def _num(x: float, digits: int = 2) -> str:
+    return "–" if not math.isfinite(x) else f"{x:.{digits}f}"
+
+
+def finetune_table(data: dict) -> str:
+    speeds = [f"{s:g}" for s in data["speeds"]]
+    lines = ["| Policy | " + " | ".join(f"{s} m/s" for s in speeds) + " |", "|---|" + "---|" * len(speeds)]
+    for name, fig in data["figures"].items():
+        label = name if name == START else f"+ `{name}`"
+        cells = [f"{_pct(fig[s]['success'])} % / {_num(fig[s]['vx'])} / {_num(fig[s]['abs_vx_error'])}" for s in speeds]
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def scratch_table(data: dict) -> str:
+    speeds = [f"{s:g}" for s in data["speeds"]]
+    lines = ["| Reward | env steps | " + " | ".join(f"mean vx at {s} (survival)" for s in speeds) + " |",
+             "|---|---:|" + "---|" * len(speeds)]
+    for name, curve in data["figures"].items():
+        for step in sorted(curve, key=int):
+            fig = curve[step]
+            cells = [f"{_num(fig[s]['vx'], 3)} ({_pct(fig[s]['survival'])} %)" for s in speeds]
+            lines.append(f"| `{name}` | {int(step):,} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+TABLES = {"finetune": finetune_table, "scratch": scratch_table}
+
+
+def render(readme: Path, setting: str) -> None:
+    text = readme.read_text(encoding="utf-8")
+    for name, table in TABLES.items():
+        path = RESULTS / f"learnability-{name}-{setting}.json"
+        begin, end = f"<!-- learnability:{name}:begin", f"<!-- learnability:{name}:end -->"
+        if not path.is_file() or begin not in text:
+            continue
+        data = json.loads(path.read_text(encoding="utf-8"))
+        p = data["provenance"]
+        body = (f"{begin} (generated by `python benchmarks/learnability.py render` from "
+                f"`results/bench/{path.name}`; do not edit by hand) -->\n"
+                f"Measured {p['date'][:10]} at commit `{p['commit']}` on {p['machine']}: `{p['command']}`\n\n"
+                f"{table(data)}\n{end}")
+        head, _, rest = text.partition(begin)
+        _, _, tail = rest.partition(end)
+        text = head + body + tail
+    atomic_write_text(readme, text)
 
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("protocol", nargs="?", default="finetune", choices=("finetune", "scratch", "render"),
+                   help="default finetune (what `make bench` runs, ~25 min on 2 cores)")
     p.add_argument("--setting", choices=("mg", "ga"), default="mg")
-    p.add_argument("--steps", type=int, default=400_000, help="env-step budget per reward")
-    p.add_argument("--envs", type=int, default=64)
-    p.add_argument("--eval-every", type=int, default=100_000)
-    p.add_argument("--rollouts", type=int, default=8, help="protocol rollouts per speed and checkpoint")
-    p.add_argument("--eval-steps", type=int, default=200, help="control steps per protocol rollout")
+    p.add_argument("--rewards", default=None, help="comma-separated reward references")
+    p.add_argument("--steps", type=int, default=None, help="env steps per reward (finetune 100000, scratch 3000000)")
+    p.add_argument("--eval-every", type=int, default=1_000_000, help="scratch: env steps between checkpoints")
+    p.add_argument("--rollouts", type=int, default=None, help="protocol rollouts per speed (finetune 10, scratch 4)")
+    p.add_argument("--eval-steps", type=int, default=500, help="control steps per protocol rollout")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--rewards", default=None, help="comma-separated reward references (first: the reference)")
     p.add_argument("--out", default="runs/learnability", help="folder of the training runs (replaced)")
+    p.add_argument("--readme", default=str(ROOT / "README.md"), help="render: the README to update")
     args = p.parse_args()
-    rewards = tuple(args.rewards.split(",")) if args.rewards else DEFAULT_REWARDS[args.setting]
-    out = Path(args.out)
+    if args.protocol == "render":
+        render(Path(args.readme), args.setting)
+        return
+    args.rewards = tuple(args.rewards.split(",")) if args.rewards else DEFAULT_REWARDS[(args.protocol, args.setting)]
+    args.steps = args.steps or (100_000 if args.protocol == "finetune" else 3_000_000)
+    args.rollouts = args.rollouts or (10 if args.protocol == "finetune" else 4)
+    out = Path(args.out) / f"{args.protocol}-{args.setting}"
     shutil.rmtree(out, ignore_errors=True)
+    meta = provenance(sys.argv[1:])
     env = ro.make_env(args.setting)
-    figures: dict[str, dict] = {}
-    for ref in rewards:
-        t0 = time.monotonic()
-        cfg = preset("smoke", reward=ref, setting=args.setting, num_timesteps=args.steps, num_envs=args.envs,
-                     eval_every=args.eval_every, seed=args.seed)
-        run_dir = out / result_name(ref)
-        train(cfg, run_dir, progress=False)
-        start_len, end_len = episode_lengths(run_dir)
-        first, last = checkpoint_dirs(run_dir)
-        start, end = (protocol_figures(c, args.setting, args.rollouts, args.eval_steps, env) for c in (first, last))
-        figures[ref] = {"start_len": start_len, "end_len": end_len, "start": start, "end": end,
-                        "wall_s": time.monotonic() - t0}
-        print(f"{ref}: eval episode length {start_len:.1f} -> {end_len:.1f} (of {cfg.episode_length}) "
-              f"in {figures[ref]['wall_s']:.0f} s", flush=True)
-        for label, fig in (("start", start), ("end", end)):
-            cells = "  ".join(f"vx_cmd {v}: survival {f['survival']:.0%} terminated {f['terminated']:.0%} "
-                              f"vx {f['vx']:.3f}" for v, f in fig.items())
-            print(f"    {label:5s} {cells}", flush=True)
-    (out / "learnability.json").write_text(json.dumps(figures, indent=2))
-    reference = figures[rewards[0]]["end_len"]
+    data = (finetune if args.protocol == "finetune" else scratch)(args, out, env)
+    data = {"provenance": meta, "protocol": args.protocol, "setting": args.setting, **data}
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    path = RESULTS / f"learnability-{args.protocol}-{args.setting}.json"
+    atomic_write_text(path, json.dumps(data, indent=2, allow_nan=True) + "\n")
+    print(f"wrote {path.relative_to(ROOT)}")
     parts = []
-    for ref in rewards[1:]:
-        f = figures[ref]
-        name = result_name(ref)
-        parts.append(f"{name}_end_over_start={f['end_len'] / f['start_len']:.3f}")
-        parts.append(f"{name}_vs_{result_name(rewards[0])}={f['end_len'] / reference:.3f}")
+    for ref, fig in data["figures"].items():
+        if args.protocol == "finetune":
+            key = "distilled" if ref == START else result_name(ref)
+            parts.append(f"{key}_min_success={min(f['success'] for f in fig.values()):.2f}")
+        else:
+            last = fig[max(fig, key=int)]
+            parts += [f"{result_name(ref)}_vx_{s}={f['vx']:.3f}" for s, f in last.items()]
     print("RESULT " + " ".join(parts))
 
 
