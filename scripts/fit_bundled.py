@@ -1,6 +1,6 @@
 """Regenerate the bundled fitted spec sets (``<name>-fitted``) from scripted-expert data.
 
-    python scripts/fit_bundled.py [--trajectories 50] [--steps 500] [--seed 2026] [--names NAME ...]
+    python scripts/fit_bundled.py [--trajectories 50] [--steps 500] [--seed 2026] [--names NAME ...] [--no-audit]
 
 For each setting it collects scripted-expert trajectories per regime, fits every bundled symbolic
 spec set of that setting (human-*, paper-gpt55-*, paper-qwen36-*; or only those named by ``--names``)
@@ -8,6 +8,11 @@ and filters it (median robustness >= 0), then writes
 ``src/specloco/specs/<name>-fitted.yaml`` and the filter report beside it. The fitted files record the
 data hash, quantiles and sample counts in their provenance, and in place of the (temporary) data
 folder the command that reproduces them: the paper's 50 trajectories × 500 steps per regime.
+
+With ``--audit`` (the default) each fitted file's reward is then audited (``specloco audit
+stl:<the fitted file>`` at the audit's defaults: 4 rollouts × 300 steps at the protocol's nine
+speeds, :func:`specloco.eval.audit.audit_reward`) and the audit is appended to its filter report
+under "## Reward audit" (:func:`specloco.eval.audit.append_audit`), beside the filter decisions.
 """
 
 from __future__ import annotations
@@ -20,6 +25,7 @@ from pathlib import Path
 from specloco._io import atomic_write_text
 from specloco.data import load_dataset
 from specloco.data.collect import CollectConfig, collect
+from specloco.eval.audit import AuditConfig, append_audit, audit_reward
 from specloco.fitting import FilterConfig, FitConfig, filter_spec_set, fit_spec_set, render_report
 from specloco.stl import bundled_spec_sets, load_spec_set, save_spec_set
 
@@ -33,6 +39,9 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=2026)
     parser.add_argument("--names", nargs="+", metavar="NAME",
                         help="only these bundled symbolic spec sets (default: all of them)")
+    parser.add_argument("--audit", action=argparse.BooleanOptionalAction, default=True,
+                        help="audit each fitted set's reward and append the audit to its filter report "
+                             "(default: on)")
     args = parser.parse_args()
     names = [n for n in bundled_spec_sets() if not n.endswith("-fitted")]
     if args.names:
@@ -65,10 +74,18 @@ def main() -> None:
                     f"({args.trajectories} trajectories x {args.steps} steps per regime, seed {args.seed}) by "
                     "scripts/fit_bundled.py.",
                 )
-                save_spec_set(out, SPECS / f"{name}-fitted.yaml")
-                atomic_write_text(SPECS / f"{name}-fitted.filter-report.md", render_report(result, dataset))
+                fitted_path = SPECS / f"{name}-fitted.yaml"
+                save_spec_set(out, fitted_path)
+                report = render_report(result, dataset)
                 kept = sum(s.active for s in out.specs)
                 print(f"{name}-fitted: {kept}/{len(out.specs)} specs kept")
+                if args.audit:
+                    audit = audit_reward(f"stl:{fitted_path}", setting, AuditConfig())
+                    # the report names the bundled set, not this machine's path to it
+                    audit = dataclasses.replace(audit, reward=f"stl:{name}-fitted")
+                    report = append_audit(report, audit)
+                    print(f"{name}-fitted: reward audit {audit.summary}")
+                atomic_write_text(SPECS / f"{name}-fitted.filter-report.md", report)
 
 
 if __name__ == "__main__":

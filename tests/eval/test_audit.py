@@ -157,6 +157,63 @@ def test_result_json_markdown_and_plot(tmp_path):
     assert res.matrix("reward").shape == (2, 2) and res.matrix("stl_group/safety")[0, 0] == 0.5
 
 
+def test_compact_markdown_and_the_files_of_a_stem(tmp_path):
+    res = _hand_made(passed=False)
+    compact = res.to_markdown(title="X", level=3, detail=False)
+    assert compact.startswith("### X\n\n**FAIL at 1 of 1 tracked speeds (1 m/s)")
+    assert "#### Reward per step" in compact and "#### Verdict per speed" in compact
+    assert "stl_group/safety" not in compact and "Share of the budget alive" not in compact
+    paths = au.write_audit_files(res, tmp_path / "specs" / "gpt55.H10.audit")
+    assert sorted(p.name for p in paths.values()) == ["gpt55.H10.audit.json", "gpt55.H10.audit.md",
+                                                      "gpt55.H10.audit.png"]
+    assert paths == au.audit_files(tmp_path / "specs" / "gpt55.H10.audit")
+    assert AuditResult.read_json(paths["json"]).summary == res.summary
+
+
+def test_append_audit_to_a_filter_report():
+    report = "# Filter report: x\n\n- Kept 2 of 3 specs\n\n| Spec | Decision |\n|---|---|\n| `a` | kept |\n"
+    res = _hand_made(passed=False)
+    out = au.append_audit(report, res)
+    # the filter report unchanged, then one blank line and the audit under "## Reward audit"
+    assert out.startswith(report + "\n## Reward audit\n\n**FAIL at 1 of 1 tracked speeds")
+    assert out.count("## Reward audit\n") == 1 and out.endswith("\n")
+    assert "### Reward per step" in out and "| stand | **+0.0200** | **+0.0010** |" in out
+    assert "### Term `stl_group/safety`" in out  # the full audit, every term
+    # appending again (a re-run) replaces the section: the same text
+    assert au.append_audit(out, res) == out
+    passed = au.append_audit(out, _hand_made(passed=True))
+    assert passed.startswith(report) and passed.count("## Reward audit\n") == 1 and "**PASS:" in passed
+    assert au.append_audit("", res).startswith("## Reward audit\n")
+
+
+def test_report_finds_the_audit_beside_the_evaluated_spec_set(tmp_path):
+    from specloco.eval.metrics import EvalResult, SpeedResult
+    from specloco.eval.report import ReportConfig, build_report
+
+    specs = tmp_path / "run" / "mg" / "specs"
+    specs.mkdir(parents=True)
+    (specs / "gpt55.H10.filtered.yaml").write_text("not read by the report\n")
+    au.write_audit_files(_hand_made(passed=False), specs / "gpt55.H10.audit")
+    speed = SpeedResult(cmd_vx=1.0, n_rollouts=1, cot_mean=1.0, cot_std=0.0, n_cot_valid=1, survival_rate=1.0,
+                        success_rate=1.0, vx_mean=1.0, vx_std=0.0, energy_mean=1.0, distance_mean=1.0, steps_mean=60.0)
+    ev = tmp_path / "run" / "mg" / "eval" / "gpt55-H10"
+    ev.mkdir(parents=True)
+    EvalResult("GPT-MG", "mg", (speed,), window=10, spec_set=str(specs / "gpt55.H10.filtered.yaml")).write_json(
+        ev / "metrics.json")
+    out = tmp_path / "run" / "report"
+    md = build_report([ev], out, config=ReportConfig(gait_speeds=(), video=False)).read_text()
+    assert "## Reward audit" in md and "### ⚠ GPT-MG (mg, H = 10)" in md and "**FAIL at 1 of 1 tracked speeds" in md
+    assert "[mg/specs/gpt55.H10.audit.md](../mg/specs/gpt55.H10.audit.md)" in md
+    assert (out / "plots" / "audit_gpt-mg-mg-h-10.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "Reward audit" in (out / "report.html").read_text()
+    # given explicitly (as specloco run does): only those, under their labels; none: no section
+    md2 = build_report([ev], out, config=ReportConfig(gait_speeds=(), video=False),
+                       audits=[("label A", specs / "gpt55.H10.audit.json")]).read_text()
+    assert "### ⚠ label A" in md2 and "GPT-MG (mg, H = 10)\n" not in md2
+    assert "Reward audit" not in build_report([ev], out, config=ReportConfig(gait_speeds=(), video=False),
+                                              audits=[]).read_text()
+
+
 def test_cli_strict_exit_codes(tmp_path, monkeypatch, capsys):
     for passed, strict, code in ((True, True, 0), (False, False, 0), (False, True, 1)):
         monkeypatch.setattr(au, "audit_reward", lambda *a, _p=passed, **k: _hand_made(_p))

@@ -75,6 +75,10 @@ class LoggedStages(test_run.FakeStages):
                 raise RuntimeError("the worker node outlived its SIGKILL")
         super().train(run_dir, train_config, **kw)
 
+    def audit(self, train_config, out, **kw):
+        self._log("audit", out.name)
+        return super().audit(train_config, out, **kw)
+
     def evaluate(self, refs, setting, out, **kw):
         self._log("evaluate", out.name)
         super().evaluate(refs, setting, out, **kw)
@@ -163,7 +167,7 @@ def test_two_node_grid_equals_local_and_a_killed_node_resumes(cluster, tmp_path)
     assert {k for k, v in s2.items() if v == "cached"} == set(s2) - not_done
     rerun = _log(log)[len(calls1):]
     assert sorted(c[1] for c in rerun if c[0] == "train") == sorted(_run_dir(k) for k in (lost, child))
-    assert {c[0] for c in rerun} <= {"train", "evaluate"}  # no collect, fit or filter again
+    assert {c[0] for c in rerun} <= {"train", "evaluate"}  # no collect, fit, filter or audit again
     calls = _log(remote / "mg" / "train" / "calls.jsonl")  # the training child's own log
     fresh = [c["run_dir"] for c in calls if not c["resume"]]
     assert sorted(fresh) == sorted(_run_dir(k) for k in trains), "none retrained"
@@ -192,6 +196,7 @@ def test_ray_executor_asks_a_gpu_only_where_the_cluster_has_one(cluster):
         ex.gpus = 2.0
         assert ex.resources(StageCall("train", accelerator=True))["num_gpus"] == 1
         assert ex.resources(StageCall("fit"))["num_gpus"] == 0
+        assert ex.resources(StageCall("audit", accelerator=True))["num_gpus"] == 1  # rollouts, as evaluation
     finally:
         ex.close()  # its own connection
     assert not ray.is_initialized()

@@ -1,7 +1,9 @@
 """``specloco run`` orchestration: manifest, up-to-date skipping, resume after a killed training stage,
-failure isolation, skipped methods, window selection, T2R labels and supplied code, CLI errors.
+failure isolation, skipped methods, window selection, T2R labels and supplied code, the reward audit
+before training (``--strict-audit``), CLI errors.
 
-Collection, fitting, filtering and evaluation are replaced by fast fakes (they have their own tests);
+Collection, fitting, filtering, the reward audit and evaluation are replaced by fast fakes (they have
+their own tests);
 training runs as a real child process (``tests/pipeline/fake_worker.py`` speaks the worker's
 command line), so a crash is a real SIGKILL of the child.
 """
@@ -20,6 +22,7 @@ import pytest
 
 from specloco.cli import main
 from specloco.errors import SpeclocoError
+from specloco.eval.audit import AuditResult, Score, audit_files, judge
 from specloco.eval.metrics import EvalResult, RolloutMetrics, aggregate_speed
 from specloco.pipeline import RunConfig, Stages, display_name, run_pipeline
 from specloco.pipeline.run import PipelineError
@@ -31,11 +34,13 @@ WORKER = (sys.executable, str(Path(__file__).with_name("fake_worker.py")))
 class FakeStages(Stages):
     """Fast stand-ins; ``calls`` counts invocations per stage kind."""
 
-    def __init__(self, success=None, fail_fit=()):
+    def __init__(self, success=None, fail_fit=(), fail_audit=()):
         super().__init__()
         self.calls: Counter = Counter()
         self.success = success or {}  # (method tag, seed kind) -> success rate
         self.fail_fit = set(fail_fit)
+        self.fail_audit = set(fail_audit)  # methods whose audit ranks standing above the expert at one speed
+        self.audited: list[tuple[dict, dict]] = []  # (training config, protocol) of each audit
 
     def collect(self, setting, out, *, trajectories, steps, seed, window=20):
         self.calls["collect"] += 1
@@ -55,6 +60,26 @@ class FakeStages(Stages):
         out.write_text(f"filtered {fitted.name}\n")
         report.write_text("report\n")
         return 1
+
+    def audit(self, train_config, out, *, config):
+        """A real audit.json (expert vs stand per speed), a stand-in heat map and the Markdown."""
+        self.calls["audit"] += 1
+        self.audited.append((dict(train_config), dict(config)))
+        method = out.name.split(".")[0]
+        bad = method in self.fail_audit
+        table = {v: {"expert": 0.01, "stand": 0.02 if bad and i == 0 else -0.01}
+                 for i, v in enumerate(config["speeds"])}
+        verdicts, passed, summary = judge(table)
+        scores = tuple(Score(b, v, None, None, r, 0.0, {}, 1.0, 0.0, None, v, 1.0, r)
+                       for v, row in table.items() for b, r in row.items())
+        res = AuditResult(reward=train_config["reward"], reward_name=method, setting=train_config["setting"],
+                          behaviours=("expert", "stand"), speeds=tuple(table), scores=scores, verdicts=verdicts,
+                          passed=passed, summary=summary, protocol=dict(config))
+        paths = audit_files(out)
+        res.write_json(paths["json"])
+        paths["plot"].write_bytes(b"\x89PNG fake heat map")
+        paths["markdown"].write_text(res.to_markdown(level=1))
+        return passed
 
     def evaluate(self, refs, setting, out, *, method, speeds, rollouts, steps, warmup, seed, spec_set, window):
         self.calls["evaluate"] += 1
@@ -306,3 +331,125 @@ def test_shared_params_choice_reaches_the_fit_stage_and_refits(tmp_path):
     assert st2.shared_params == {"loosest"} and _status(outcomes)["mg/fit/gpt55/H10"] == "done"  # refitted
     with pytest.raises(PipelineError, match="--shared-params must be one of per-regime, loosest, got 'pooled'"):
         dataclasses.replace(cfg, shared_params="pooled")
+
+
+# ------------------------------------------------------------------------------------------------
+# the reward audit before training
+
+
+def test_audit_runs_once_per_stl_set_before_training_and_is_cached(tmp_path):
+    cfg = _cfg(tmp_path, methods=("gpt55", "heuristic"))
+    run = Path(cfg.out)
+    st = FakeStages()
+    report, outcomes = run_pipeline(cfg, stages=st)
+    s = _status(outcomes)
+    assert s["mg/audit/gpt55/H10"] == "done" and st.calls["audit"] == 1
+    assert not any("/audit/heuristic" in k for k in s)  # only STL spec sets are audited
+    keys = [o.key for o in outcomes]
+    assert keys.index("mg/filter/gpt55/H10") < keys.index("mg/audit/gpt55/H10") < keys.index("mg/train/gpt55/H10/s0")
+    [(tcfg, protocol)] = st.audited
+    # the reward as the method's training builds it, at the smoke preset's audit protocol
+    trained = next(c for c in _calls(run) if c["reward"].startswith("stl:"))
+    assert tcfg["reward"] == trained["reward"] == f"stl:{run / 'mg' / 'specs' / 'gpt55.H10.filtered.yaml'}"
+    assert (tcfg["horizon"], tcfg["signal_window"], tcfg["setting"]) == (10, "fixed", "mg")
+    assert protocol == {"speeds": [0.5, 1.0, 1.9], "rollouts": 2, "steps": 200, "warmup": 50, "seed": 0}
+    for ext in ("json", "md", "png"):
+        assert (run / "mg" / "specs" / f"gpt55.H10.audit.{ext}").is_file()
+    text = report.read_text()
+    assert "## Reward audit" in text and "### GPT-MG (mg, H = 10)" in text and "**PASS:" in text
+    assert "| expert | **+0.0100** | **+0.0100** | **+0.0100** |" in text  # the reward-per-step table
+    assert "![reward audit GPT-MG (mg, H = 10)](plots/audit_" in text
+    assert len(list((run / "report" / "plots").glob("audit_*.png"))) == 1
+    assert "Reward audit" in (run / "report" / "report.html").read_text()
+
+    # the re-run finds it up to date; a longer training retrains but does not re-audit
+    st2 = FakeStages()
+    _, outcomes2 = run_pipeline(cfg, stages=st2)
+    assert _status(outcomes2)["mg/audit/gpt55/H10"] == "cached" and sum(st2.calls.values()) == 0
+    st3 = FakeStages()
+    _, outcomes3 = run_pipeline(dataclasses.replace(cfg, train_steps=2000), stages=st3)
+    s3 = _status(outcomes3)
+    assert s3["mg/audit/gpt55/H10"] == "cached" and s3["mg/train/gpt55/H10/s0"] == "done" and st3.calls["audit"] == 0
+    # a different audit protocol (--speeds) audits again
+    st4 = FakeStages()
+    _, outcomes4 = run_pipeline(dataclasses.replace(cfg, train_steps=2000, speeds=(1.0,)), stages=st4)
+    assert _status(outcomes4)["mg/audit/gpt55/H10"] == "done" and st4.audited[0][1]["speeds"] == [1.0]
+
+
+def test_strict_audit_refuses_a_failing_set_and_trains_a_passing_one(tmp_path):
+    import io
+
+    from rich.console import Console
+
+    cfg = _cfg(tmp_path, methods=("gpt55", "qwen"), strict_audit=True)
+    run = Path(cfg.out)
+    log = io.StringIO()
+    report, outcomes = run_pipeline(cfg, stages=FakeStages(fail_audit={"gpt55"}),
+                                    console=Console(file=log, width=400, highlight=False))
+    by_key = {o.key: o for o in outcomes}
+    assert by_key["mg/audit/gpt55/H10"].status == "done"  # the audit ran; its verdict refuses the set
+    train = by_key["mg/train/gpt55/H10/s0"]
+    assert train.status == "skipped"
+    assert train.reason.startswith("audit failed: FAIL at 1 of 3 tracked speeds (0.5 m/s)")
+    assert "stand scores 0.01 above the expert" in train.reason and "mg/specs/gpt55.H10.audit.md" in train.reason
+    ev = by_key["mg/eval/gpt55/H10"]
+    assert ev.status == "skipped" and "audit failed" in ev.reason
+    assert by_key["mg/eval/qwen/H10"].status == "done"  # the passing set trained
+    assert {c["run_dir"] for c in _calls(run)} == {"qwen-H10-s0"}
+    console = log.getvalue()
+    assert "⚠ GPT-MG (H=10): reward audit failed: FAIL at 1 of 3" in console
+    assert "not trained (--strict-audit)" in console
+    text = report.read_text()
+    assert "`mg/train/gpt55/H10/s0` skipped: audit failed: FAIL at 1 of 3 tracked speeds" in text
+    assert "### ⚠ GPT-MG (mg, H = 10)" in text and "### Qwen-MG (mg, H = 10)" in text  # both audits reported
+    assert "| 0.5 | fail | +0.0100 | stand +0.0200 | -0.0100 |" in text
+    table = (run / "report" / "tables" / "table2_mg.md").read_text()
+    assert "Qwen-MG" in table and "GPT-MG" not in table
+
+    # the same run without --strict-audit trains the flagged set (warning, note), auditing nothing again
+    st = FakeStages(fail_audit={"gpt55"})
+    log2 = io.StringIO()
+    report2, outcomes2 = run_pipeline(dataclasses.replace(cfg, strict_audit=False), stages=st,
+                                      console=Console(file=log2, width=400, highlight=False))
+    s2 = _status(outcomes2)
+    assert s2["mg/audit/gpt55/H10"] == "cached" and st.calls["audit"] == 0
+    assert s2["mg/train/gpt55/H10/s0"] == "done" and s2["mg/eval/gpt55/H10"] == "done"
+    assert "trained anyway (--strict-audit refuses such a set)" in log2.getvalue()
+    assert "the reward audit failed: FAIL at 1 of 3" in report2.read_text()
+
+
+def test_strict_audit_flag_and_the_audit_protocol_of_each_preset(tmp_path, monkeypatch):
+    from specloco.eval.audit import AuditConfig
+    from specloco.pipeline import run as run_module
+
+    seen = {}
+
+    def fake_run(cfg, **kw):
+        seen["cfg"] = cfg
+        return None, []
+
+    monkeypatch.setattr(run_module, "run_pipeline", fake_run)
+    assert main(["run", "--strict-audit", "--methods", "human", "--out", str(tmp_path / "r")]) == 1  # no report
+    assert seen["cfg"].strict_audit is True and RunConfig(out="x").strict_audit is False
+    default = AuditConfig()  # the paper preset audits at specloco audit's defaults
+    paper = RunConfig(out="x", preset="paper").audit_protocol()
+    assert (tuple(paper["speeds"]), paper["rollouts"], paper["steps"], paper["warmup"]) == (
+        default.speeds, default.rollouts, default.steps, default.warmup)
+    assert RunConfig(out="x", speeds=(0.7,)).audit_protocol()["speeds"] == [0.7]  # smoke: the run's speeds
+
+
+def test_the_audit_stage_asks_for_the_accelerator_as_evaluation_does(tmp_path):
+    from specloco.pipeline.executor import LocalExecutor
+
+    class Recording(LocalExecutor):
+        seen: dict = {}
+
+        def run(self, call, key):
+            self.seen[key] = call.accelerator
+            return super().run(call, key)
+
+    st = FakeStages()
+    ex = Recording(st)
+    run_pipeline(_cfg(tmp_path, methods=("gpt55",)), stages=st, executor=ex)
+    assert ex.seen["mg/audit/gpt55/H10"] is True and ex.seen["mg/eval/gpt55/H10"] is True
+    assert ex.seen["mg/filter/gpt55/H10"] is False

@@ -61,8 +61,10 @@ A speed where the expert itself does not track the command (its success rate bel
 counted. The audit passes when the expert ranks first at every speed it tracks (and it tracks at
 least one).
 
-The pipeline calls :func:`audit_reward` and :func:`write_audit_dir` (``audit.json``, ``audit.png``,
-``audit.md``); :meth:`AuditResult.to_markdown` gives the report section.
+The pipeline calls :func:`audit_reward` with the training config of the method it audits and
+:func:`write_audit_files` (``<method>.H<h>.audit.{json,png,md}`` beside the filtered set; ``specloco
+audit --out DIR``: :func:`write_audit_dir`, ``DIR/audit.{json,png,md}``); :meth:`AuditResult.to_markdown`
+gives the report section and :func:`append_audit` the one a bundled set's filter report ends with.
 """
 
 from __future__ import annotations
@@ -574,8 +576,9 @@ class AuditResult:
             raise AuditError(f"cannot read reward audit {path}: {err}") from err
         return cls.from_dict(d, source=str(path))
 
-    def to_markdown(self, *, title: str | None = None, level: int = 2) -> str:
-        """The audit as a Markdown section (heading, verdict, reward matrix, verdicts, terms)."""
+    def to_markdown(self, *, title: str | None = None, level: int = 2, detail: bool = True) -> str:
+        """The audit as a Markdown section: heading, verdict, reward matrix, verdicts per speed and,
+        with ``detail``, the share of the budget alive and every term's matrix."""
         h = "#" * level
         p = self.protocol
         lines = [f"{h} {title or f'Reward audit: {self.reward_name} ({self.setting})'}", "",
@@ -593,6 +596,8 @@ class AuditResult:
                          f"{_fmt(v.runner_up_reward)} | {_fmt(v.margin)} | "
                          f"{'—' if ex is None or not math.isfinite(ex.mean_vx) else f'{ex.mean_vx:.2f}'} | {v.reason} |")
         lines.append("")
+        if not detail:
+            return "\n".join(lines).rstrip() + "\n"
         lines += self._md_matrix("alive_fraction", f"{h}# Share of the budget alive", fmt=lambda x: f"{x:.0%}",
                                  bold=False)
         for t in self.term_names:
@@ -844,16 +849,48 @@ def plot_audit(result: AuditResult, path: str | os.PathLike) -> Path:
     return atomic_write(path, lambda fh: fig.savefig(fh, format="png", dpi=120), binary=True)
 
 
+def audit_files(stem: str | os.PathLike) -> dict[str, Path]:
+    """The three files of an audit named ``stem``: ``<stem>.json``, ``<stem>.png``, ``<stem>.md``
+    (``specloco run``: ``<setting>/specs/<method>.H<h>.audit``)."""
+    stem = Path(stem)
+    return {k: stem.with_name(f"{stem.name}.{ext}") for k, ext in (("json", "json"), ("plot", "png"),
+                                                                    ("markdown", "md"))}
+
+
+def write_audit_files(result: AuditResult, stem: str | os.PathLike) -> dict[str, Path]:
+    """Write :func:`audit_files` of ``stem`` (JSON, heat map, Markdown; atomically each)."""
+    paths = audit_files(stem)
+    paths["json"].parent.mkdir(parents=True, exist_ok=True)
+    return {"json": result.write_json(paths["json"]), "plot": plot_audit(result, paths["plot"]),
+            "markdown": atomic_write_text(paths["markdown"], result.to_markdown(level=1))}
+
+
 def write_audit_dir(result: AuditResult, out_dir: str | os.PathLike) -> dict[str, Path]:
     """Write ``audit.json``, ``audit.png`` (heat map) and ``audit.md`` into ``out_dir`` (atomically each)."""
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    return {"json": result.write_json(out / "audit.json"), "plot": plot_audit(result, out / "audit.png"),
-            "markdown": atomic_write_text(out / "audit.md", result.to_markdown(level=1))}
+    return write_audit_files(result, Path(out_dir) / "audit")
+
+
+AUDIT_HEADING = "## Reward audit"
+"""The heading of the audit section :func:`append_audit` adds to a filter report."""
+
+
+def append_audit(report_text: str, result: AuditResult) -> str:
+    """``report_text`` (a filter report, Markdown) with ``result`` as its last section, under
+    :data:`AUDIT_HEADING` (a pure function). A report that already ends with such a section has it
+    replaced, so appending again gives the same text."""
+    text = report_text
+    at = text.find(f"\n{AUDIT_HEADING}\n")
+    if text.startswith(f"{AUDIT_HEADING}\n"):
+        at = 0
+    if at >= 0:
+        text = text[:at]
+    section = result.to_markdown(title=AUDIT_HEADING[3:], level=2)
+    return (text.rstrip() + "\n\n" if text.strip() else "") + section
 
 
 __all__ = [
-    "AuditConfig", "AuditError", "AuditResult", "BASE_BEHAVIOURS", "COMMAND_SCALES", "FALL_ACTION", "Score",
-    "SpeedVerdict", "audit_reward", "behaviour_names", "judge", "judge_speed", "plot_audit", "resolve_behaviours",
-    "reward_reference", "score_rollouts", "train_config", "write_audit_dir",
+    "AUDIT_HEADING", "AuditConfig", "AuditError", "AuditResult", "BASE_BEHAVIOURS", "COMMAND_SCALES", "FALL_ACTION",
+    "Score", "SpeedVerdict", "append_audit", "audit_files", "audit_reward", "behaviour_names", "judge", "judge_speed",
+    "plot_audit", "resolve_behaviours", "reward_reference", "score_rollouts", "train_config", "write_audit_dir",
+    "write_audit_files",
 ]

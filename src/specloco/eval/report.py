@@ -16,6 +16,7 @@ rollout of each speed under ``traces/``) and, optionally, training run directori
     plots/gait_<method>_<vx>.png      footfall diagram of the saved rollout (after the warm-up)
     plots/robustness_<method>_<vx>.png  per-spec robustness over the saved rollout (if evaluated)
     plots/training_<run>.png          training curves
+    plots/audit_<method>.png          reward audit heat map of each audited spec set (copied)
     videos/<method>_<vx>.mp4          the saved rollout rendered offscreen (if GL is available)
 
 Main tables hold the evaluations given as EVAL_DIR; the window tables hold ``ablation`` evaluations
@@ -28,6 +29,7 @@ import dataclasses
 import math
 import os
 import re
+import shutil
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
@@ -196,14 +198,73 @@ def _filter_report_of(spec_set: str | None) -> tuple[Path | None, Path | None]:
     return p, (rep if rep.is_file() else None)
 
 
+def _audit_of(spec_set: str | None) -> Path | None:
+    """The reward audit of a filtered spec set, where it exists: ``X.filtered.yaml`` has
+    ``X.audit.json`` (with ``X.audit.md`` and ``X.audit.png``; what ``specloco run`` writes)."""
+    if not spec_set:
+        return None
+    p = Path(spec_set)
+    name = p.name.removesuffix(".yaml").removesuffix(".filtered")
+    audit = p.with_name(f"{name}.audit.json")
+    return audit if audit.is_file() else None
+
+
+def _audit_section(audits: Sequence[tuple[str, Path]], out: Path, names: PathNames, page: html.Page,
+                   problems: list[str]) -> list[str]:
+    """The "Reward audit" section: per audit its verdict, the reward-per-step and verdict tables, and
+    its heat map (copied into ``plots/audit_<label>.png``)."""
+    from specloco.eval.audit import AuditError, AuditResult
+
+    loaded = []
+    for label, path in audits:
+        try:
+            loaded.append((label, Path(path), AuditResult.read_json(path)))
+        except AuditError as err:
+            problems.append(f"reward audit of {label}: {err}")
+    if not loaded:
+        return []
+    intro = ("Before training, each STL spec set's reward (built as its training builds it) scored the scripted "
+             "expert and counterfactual behaviours (standing, the expert commanded at 0.5× / 1.5× / −1× the "
+             "speed, a fall, in MG the other regimes' gaits) per commanded speed: the return per step over the budget. "
+             "A set passes when the expert ranks first at every speed it tracks itself; a flagged (⚠) set rewards a "
+             "behaviour it should not teach at least as much as the expert.")
+    md = ["## Reward audit", "", intro, ""]
+    page.heading("Reward audit")
+    page.para(intro)
+    for label, path, res in loaded:
+        flag = "" if res.passed else "⚠ "
+        body = names.scrub(res.to_markdown(title=f"{flag}{label}", level=3, detail=False)).rstrip().split("\n")
+        full = path.with_suffix(".md")
+        links = [f"[{names.show(full)}]({names.link(full)})"] if full.is_file() else []
+        links.append(f"[{path.name}]({names.link(path)})")
+        md += body + ["", "Full audit (every term, share of the budget alive): " + ", ".join(links), ""]
+        page.heading(f"{flag}{label}", 3)
+        page.para(f"**{res.summary}**")
+        png = path.with_suffix(".png")
+        if png.is_file():
+            target = out / "plots" / f"audit_{slug(label)}.png"
+            shutil.copyfile(png, target)
+            md += [f"![reward audit {label}](plots/{target.name})", ""]
+            page.image(f"plots/{target.name}", f"Reward audit of {label}: reward per step, behaviours × speeds")
+        else:
+            problems.append(f"reward audit of {label}: no heat map {names.show(png)}")
+        page.details(f"Audit tables of {label}", markdown="\n".join(body[3:]))
+    return md
+
+
 def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathLike, *,
                  runs: Sequence[str | os.PathLike] = (), ablation: Sequence[str | os.PathLike] = (),
-                 config: ReportConfig = ReportConfig(), progress: bool = False) -> Path:
+                 config: ReportConfig = ReportConfig(), progress: bool = False,
+                 audits: Sequence[tuple[str, str | os.PathLike]] | None = None) -> Path:
     """Write a report directory (report.md and report.html); returns the path of report.md.
 
     Nothing missing (no GL, a run without metrics, an evaluation without traces) stops the report:
     each is listed in report.md with the reason. Paths in the report are relative to the run folder
     (see :class:`PathNames`).
+
+    ``audits``: (label, audit.json) of the reward audits for the "Reward audit" section (the heat map
+    ``.png`` and full ``.md`` beside each); None: those found beside the evaluated spec sets
+    (``X.audit.json`` beside ``X.filtered.yaml``).
 
     Raises:
       EvalError: no evaluation directory given, or one that cannot be read.
@@ -473,6 +534,17 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
             page.para(f"**{label}**: [{names.show(spec)}]({names.link(spec)})" + (f" — {kept}" if kept else ""))
             if rep is not None:
                 page.details(f"Filter report of {label}", markdown=names.scrub(rep.read_text(encoding="utf-8")))
+
+    # --- reward audits of the spec sets
+    if audits is None:
+        found: dict[Path, str] = {}
+        for x in main + abl:
+            a = _audit_of(x.result.spec_set)
+            if a is not None:
+                extra = f", H = {x.result.window}" if x.result.window is not None else ""
+                found.setdefault(a, f"{x.result.method} ({x.result.setting}{extra})")
+        audits = [(label, a) for a, label in found.items()]
+    md += _audit_section([(label, Path(a)) for label, a in audits], out, names, page, problems)
 
     # --- run configs
     configs = [(names.show(p), p) for p in ([names.root / "pipeline.json"] + [Path(r) / "config.yaml" for r in runs])

@@ -64,6 +64,9 @@ _FLAGS = ConfigFlags(RunConfig, {
                     "directory must be on a path every node shares)", choices=("local", "ray")),
     "address": Flag("the Ray cluster with --backend ray: host:port of its head or auto (default: start a "
                     "local one)", metavar="ADDR"),
+    "strict_audit": "refuse to train an STL method whose spec set fails its reward audit (a counterfactual "
+                    "behaviour, e.g. standing, scores at least as high as the expert); without it the set is "
+                    "trained and flagged in the log and the report",
     "out": Flag("run directory (reused to resume)", metavar="RUN"),
 }, error=PipelineError)
 

@@ -111,6 +111,9 @@ class PipelinePreset:
       eval_speeds, eval_rollouts, eval_steps, eval_warmup: the test protocol.
       val_rollouts: rollouts per speed of the validation evaluations (window selection).
       video_speeds: speeds rendered to video per method in the report.
+      audit_rollouts, audit_steps: the reward audit's rollouts per behaviour and speed and their
+        length (:class:`specloco.eval.audit.AuditConfig`), run on every STL spec set before training.
+      audit_speeds: the audit's commanded speeds; None: the run's evaluation speeds (``--speeds``).
     """
 
     name: str
@@ -125,6 +128,9 @@ class PipelinePreset:
     eval_warmup: int
     val_rollouts: int
     video_speeds: tuple[float, ...]
+    audit_rollouts: int
+    audit_steps: int
+    audit_speeds: tuple[float, ...] | None
 
 
 PRESETS: dict[str, PipelinePreset] = {
@@ -133,12 +139,14 @@ PRESETS: dict[str, PipelinePreset] = {
         name="smoke", collect_trajectories=4, collect_steps=200, fit_warmup=50, train_preset="smoke",
         train_overrides={"num_timesteps": 3000, "eval_every": 1500, "run_evals": False},
         eval_speeds=(0.5, 1.0, 1.9), eval_rollouts=4, eval_steps=200, eval_warmup=50, val_rollouts=2,
-        video_speeds=(1.0,)),
+        video_speeds=(1.0,), audit_rollouts=2, audit_steps=200, audit_speeds=None),
     # GPU: the paper's protocol (50 x 500 expert steps per regime, 9 speeds x 20 rollouts x 500 steps).
     "paper": PipelinePreset(
         name="paper", collect_trajectories=50, collect_steps=500, fit_warmup=50, train_preset="paper",
         train_overrides={}, eval_speeds=(0.3, 0.5, 0.7, 1.0, 1.3, 1.6, 1.9, 2.0, 2.1), eval_rollouts=20,
-        eval_steps=500, eval_warmup=50, val_rollouts=20, video_speeds=(0.5, 1.3, 1.9)),
+        eval_steps=500, eval_warmup=50, val_rollouts=20, video_speeds=(0.5, 1.3, 1.9),
+        # the audit's own defaults (specloco audit): 4 rollouts x 300 steps at the protocol's nine speeds
+        audit_rollouts=4, audit_steps=300, audit_speeds=(0.3, 0.5, 0.7, 1.0, 1.3, 1.6, 1.9, 2.0, 2.1)),
 }
 
 
@@ -182,6 +190,10 @@ class RunConfig:
       backend: where the stages execute: ``local`` (this process, one after the other) or ``ray`` (each
         stage a Ray task; :mod:`specloco.pipeline.executor`). It changes no stage's inputs.
       address: the Ray cluster to connect to (``host:port`` or ``auto``); None with ``ray``: a new local one.
+      strict_audit: refuse to train an STL method whose spec set fails its reward audit (a counterfactual
+        behaviour scores at least as high as the expert at a speed the expert tracks): its training and
+        evaluation stages are skipped with the reason "audit failed: ...". Without it such a set is
+        trained and flagged (a warning in the run log and the report).
     """
 
     out: str
@@ -213,6 +225,7 @@ class RunConfig:
     refine: int = 0
     backend: str = "local"
     address: str | None = None
+    strict_audit: bool = False
 
     def __post_init__(self) -> None:
         if self.shared_params not in SHARED_PARAMS:
@@ -281,6 +294,14 @@ class RunConfig:
             eval_rollouts=self.rollouts or p.eval_rollouts,
             eval_steps=self.eval_steps or p.eval_steps,
         )
+
+    def audit_protocol(self) -> dict[str, Any]:
+        """The reward audit's protocol in this run (:class:`specloco.eval.audit.AuditConfig` fields):
+        the preset's rollouts and steps, its speeds (else the run's evaluation speeds), the evaluation
+        warm-up and the run's seed."""
+        sc = self.scale
+        return {"speeds": list(sc.audit_speeds if sc.audit_speeds is not None else sc.eval_speeds),
+                "rollouts": sc.audit_rollouts, "steps": sc.audit_steps, "warmup": sc.eval_warmup, "seed": self.seed}
 
     def to_dict(self) -> dict[str, Any]:
         d = dataclasses.asdict(self)

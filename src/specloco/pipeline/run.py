@@ -2,7 +2,7 @@
 
 Per setting (``ga``, ``mg``) and method, the chain is::
 
-    specs (import)  ->  collect (scripted expert)  ->  fit (per H)  ->  filter (per H)
+    specs (import)  ->  collect (scripted expert)  ->  fit (per H)  ->  filter (per H)  ->  audit (per H)
         ->  train (per H and seed, in a child process)  ->  evaluate (seeds pooled)  ->  report
 
 Methods: ``heuristic`` (hand-written reward), ``human`` (bundled human spec set), ``gpt55`` (the
@@ -22,6 +22,15 @@ unchanged is skipped. An interrupted training stage is continued from its last c
 (``specloco.train.resume``) when its inputs are unchanged. A stage that fails is recorded with its
 reason; the stages that need it are skipped with that reason and all other methods go on.
 
+Reward audit: every filtered STL spec set is audited before training (stage
+``<setting>/audit/<method>/H<h>``, :mod:`specloco.eval.audit`): its reward, built as the method's
+training builds it, scores the scripted expert and the counterfactual behaviours (standing, the wrong
+speed, backwards, a fall, in MG the other gaits) at the preset's audit protocol
+(:meth:`~specloco.pipeline.config.RunConfig.audit_protocol`). A set whose audit ranks a counterfactual
+at least as high as the expert at a speed the expert tracks is flagged: a warning in the run log and in
+the report's notes; with ``--strict-audit`` its training and evaluation stages are skipped with the
+reason "audit failed: ...". The report has a "Reward audit" section with every audit.
+
 Window selection (``--windows``): for each STL method, a policy is trained per H; each is evaluated
 on *validation* rollouts (evaluation seed ``seed + 1000``, disjoint from the test seed ``seed``) and
 the reported H is the one with the highest mean success rate over the speeds, ties broken by higher
@@ -37,6 +46,7 @@ Layout of RUN::
 
     manifest.json  pipeline.json (the resolved run config)  logs/ (one log per training stage)
     <setting>/specs/<method>.yaml, <method>.H<h>.fitted.yaml, <method>.H<h>.filtered.{yaml,md}
+    <setting>/specs/<method>.H<h>.audit.{json,md,png}   the reward audit of the filtered set
     <setting>/specs/t2r.py, t2r.llm-log.json, t2r.provenance.json   generated Text2Reward code
     <setting>/data/                 expert dataset
     <setting>/train/<method>[-H<h>]-s<seed>/   training runs
@@ -150,6 +160,7 @@ class Runner:
         self._once_lock = threading.Lock()
         self._once: dict[str, threading.Lock] = {}
         self.rounds: dict[tuple[str, str, int], RoundEvidence] = {}  # (setting, method, round) -> its outputs
+        self._audits: dict[str, tuple[str, Path]] = {}  # audit stage key -> (report label, its audit.json)
         self.t0 = time.monotonic()
 
     # --- generic stage handling
@@ -377,6 +388,7 @@ class Runner:
         # --- the reward (and, for STL methods, specs -> fit -> filter per H)
         rewards: dict[int | None, tuple[str, Mapping[str, Any], list[str], Path | None]] = {}
         reports: dict[int | None, Path] = {}  # the filter report of each H (STL methods)
+        refused: dict[int | None, str | None] = {}  # why --strict-audit refuses to train an H (None: it does not)
         spec_yaml: Path | None = None
         reward_code: dict[str, Any] | None = None  # provenance of t2r code, kept with each training stage
         if m == "heuristic":
@@ -426,7 +438,10 @@ class Runner:
                            lambda same, f=fitted, d=data, o2=filtered, r=report, h=h: StageCall(
                                "filter", (f, d, o2, r), dict(horizon=h, warmup=sc.fit_warmup)),
                            needs=[fk], label=f"{name}: expert-consistency filter (H={h})")
-                rewards[h] = (f"stl:{filtered}", {"reward": "stl", "spec": content_hash(filtered)}, [flk], filtered)
+                ak = f"{s}/audit/{mk}/H{h}"
+                refused[h] = self._audit(ak, base / "specs" / f"{m}.H{h}.audit", s, name, h, filtered, flk)
+                rewards[h] = (f"stl:{filtered}", {"reward": "stl", "spec": content_hash(filtered)},
+                              [flk] + ([ak] if cfg.strict_audit else []), filtered)
                 reports[h] = report
 
         # --- train per (H, seed), evaluate per H
@@ -449,7 +464,10 @@ class Runner:
                     inputs["init_policy"] = content_hash(rundir.policy_path(tcfg["init"]))
                 label = f"{name}{'' if h is None else f' (H={h})'}: train seed {seed} ({tcfg['num_timesteps']} steps)"
 
-                def train_seed(key=key, inputs=inputs, rd=rd, tcfg=tcfg, needs=needs, label=label):
+                def train_seed(key=key, inputs=inputs, rd=rd, tcfg=tcfg, needs=needs, label=label, h=h):
+                    if refused.get(h):
+                        self.skip(key, refused[h], label=label)
+                        return
                     self.stage(key, inputs, [rundir.policy_path(rd)],
                                lambda same: self._train(rd, tcfg, same, key), needs=needs, label=label)
                     if reward_code is not None:
@@ -548,6 +566,49 @@ class Runner:
         prov = {"path": str(code), "sha256": sha, "origin": t2r.STAND_IN, "fallback_reason": why}
         t2r.record_in_run_config(self.root, s, {**prov, "path": f"rewards/examples/{code.name}"})
         return code, name, {k: v for k, v in prov.items() if k != "fallback_reason"}, {"reward": "code", "code": sha}, []
+
+    def _audit(self, key: str, stem: Path, s: str, name: str, h: int, filtered: Path, filter_key: str) -> str | None:
+        """The reward-audit stage ``key`` of the filtered set ``filtered`` (:mod:`specloco.eval.audit`):
+        its reward exactly as this method's training builds it, scored on the expert and the
+        counterfactual behaviours -> ``<stem>.json``, ``.png``, ``.md``. A failing audit is flagged (run
+        log, report notes); returns the reason to refuse training (``--strict-audit`` and a failed
+        ranking), else None."""
+        from specloco.eval.audit import AuditResult, audit_files
+
+        cfg = self.cfg
+        paths = audit_files(stem)
+        tcfg = self._train_config(f"stl:{filtered}", s, cfg.seed, h)
+        tcfg.pop("init", None)  # the starting policy does not change the reward
+        protocol = cfg.audit_protocol()
+        # what shapes the reward and env (not the training budget: a longer training is not re-audited)
+        shaping = {k: tcfg[k] for k in ("setting", "preset", "horizon", "signal_window", "reward_overrides",
+                                         "env_overrides", "episode_length", "discounting", "model_path")}
+        label = f"{name}: reward audit (H={h}, {len(protocol['speeds'])} speeds, {protocol['rollouts']} rollouts × " \
+                f"{protocol['steps']} steps)"
+        o = self.stage(key, {"spec": content_hash(filtered), "train": shaping,
+                             "audit": protocol, "version": __version__}, list(paths.values()),
+                       lambda same: StageCall("audit", (tcfg, stem), dict(config=protocol), accelerator=True),
+                       needs=[filter_key], label=label)
+        if not o.ok:
+            return None  # the train stages need the audit with --strict-audit, and say why they were skipped
+        shown = paths["markdown"].relative_to(self.root).as_posix()
+        try:
+            result = AuditResult.read_json(paths["json"])
+        except SpeclocoError as err:
+            self._note(f"{name} (H={h}): the reward audit's result is unreadable: {err}")
+            return f"audit failed: its result is unreadable ({err})" if cfg.strict_audit else None
+        self._audits[key] = (f"{name} ({s}, H = {h})", paths["json"])
+        if result.passed:
+            return None
+        refuse = cfg.strict_audit and result.status == "fail"
+        what = "failed" if result.status == "fail" else "gave no verdict"
+        then = ("not trained (--strict-audit)" if refuse else
+                "trained anyway (--strict-audit refuses such a set)" if result.status == "fail" else "trained")
+        self.console.print(f"[yellow]⚠ {name} (H={h}): reward audit {what}: {result.summary} — {then}; see "
+                           f"{shown}[/yellow]")
+        self._note(f"⚠ {name} (H={h}): the reward audit {what}: {result.summary}; {then} "
+                   f"(`{shown}`, section Reward audit)")
+        return f"audit failed: {result.summary} (see {shown})" if refuse else None
 
     def _refine_specs(self, s: str, m: str, name: str, k: int, key: str, out: Path) -> Outcome:
         """Round ``k``'s specs stage: the LLM revises round ``k - 1``'s set from its evidence."""
@@ -689,6 +750,9 @@ class Runner:
         inputs = {"main": [content_hash(p) for p in main], "ablation": [content_hash(p) for p in ablation],
                   "runs": [content_hash(r / rundir.METRICS_FILE) for r in existing_runs], "notes": notes,
                   "video": self.cfg.video, "version": __version__}
+        audits = [self._audits[k] for k in self.outcomes if k in self._audits and self.outcomes[k].ok
+                  and self._audits[k][1].is_file()]  # in plan order
+        inputs["audits"] = [[label, content_hash(p), content_hash(p.with_suffix(".png"))] for label, p in audits]
         result: dict[str, Path] = {}
 
         if refined:
@@ -696,7 +760,8 @@ class Runner:
                                 for r in refined]
 
         def go(same):
-            result["path"] = self.stages.report(main, out, ablation=ablation, runs=existing_runs, config=rcfg)
+            result["path"] = self.stages.report(main, out, ablation=ablation, runs=existing_runs, config=rcfg,
+                                                audits=audits)
             if refined:
                 atomic_write_text(out / ROUNDS_FILE, rounds_table(refined))
 

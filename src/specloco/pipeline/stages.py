@@ -146,9 +146,29 @@ class Stages:
             shutil.rmtree(out)
         os.replace(tmp, out)
 
+    def audit(self, train_config: Mapping[str, Any], out: Path, *, config: Mapping[str, Any]) -> bool:
+        """Audit the reward of ``train_config`` (a TrainConfig as a dict: the reward exactly as the
+        method's training builds it; :func:`specloco.eval.audit.audit_reward`) with the protocol
+        ``config`` (:class:`~specloco.eval.audit.AuditConfig` fields) -> ``<out>.json``, ``<out>.png``,
+        ``<out>.md``; the spec set's path in them is relative to their folder. Returns whether the
+        audit passed (the Runner reads the verdict from the JSON)."""
+        import dataclasses
+
+        from specloco.eval.audit import AuditConfig, audit_reward, write_audit_files
+        from specloco.train import config as tconfig
+
+        base = tconfig.from_dict(dict(train_config), where=f"{out.name} (training config)")
+        result = audit_reward(None, None, AuditConfig(**dict(config)), base_config=base, progress=True)
+        kind, sep, target = result.reward.partition(":")
+        if sep and Path(target).is_absolute():  # no machine path in the run folder
+            ref = f"{kind}:{_relative(Path(target), out.parent)}"
+            result = dataclasses.replace(result, reward=ref, reward_config={**result.reward_config, "ref": ref})
+        write_audit_files(result, out)
+        return result.passed
+
     def report(self, eval_dirs: Sequence[Path], out: Path, *, ablation: Sequence[Path], runs: Sequence[Path],
-               config: ReportConfig) -> Path:
-        return build_report(eval_dirs, out, runs=runs, ablation=ablation, config=config)
+               config: ReportConfig, audits: Sequence[tuple[str, Path]] = ()) -> Path:
+        return build_report(eval_dirs, out, runs=runs, ablation=ablation, config=config, audits=audits)
 
 
 def _log_tail(log: Path, n: int = 3) -> str:
