@@ -64,6 +64,9 @@ def test_score_counts_the_terminating_step_and_nothing_after():
     assert s.mean_vx == pytest.approx((1.0 + 0.2) / 2) and s.success_rate == 0.5
     # discounted: rollout 0: 0.1 (1 + .5 + .25 + .125) = 0.1875; rollout 1: 0.1 - 0.8 = -0.7
     assert s.discounted_return == pytest.approx((0.1875 - 0.7) / 2)
+    # value: mean over the steps alive of G_t = r_t + 0.5 G_{t+1}. Rollout 0: G = 0.1875, 0.175, 0.15,
+    # 0.1 -> mean 0.153125; rollout 1 (alive at steps 0, 1): G_1 = -1.6, G_0 = 0.1 - 0.8 = -0.7 -> -1.15
+    assert s.value == pytest.approx((0.153125 - 1.15) / 2)
 
 
 def test_behaviour_names_and_errors():
@@ -130,7 +133,8 @@ def test_command_scaled_actor_sees_the_scaled_command_and_the_env_keeps_its_own(
 
 def _score(b, v, r, **kw):
     base = dict(controller_vx=v, gait="trot", reward_std=0.0, terms={"stl_group/safety": 0.5}, alive_fraction=1.0,
-                terminated=0.0, steps_to_termination=None, mean_vx=v, success_rate=1.0, discounted_return=r * 20)
+                terminated=0.0, steps_to_termination=None, mean_vx=v, success_rate=1.0, discounted_return=r * 20,
+                value=r * 20)
     return Score(behaviour=b, cmd_vx=v, reward=r, **{**base, **kw})
 
 
@@ -138,7 +142,7 @@ def _hand_made(passed: bool) -> AuditResult:
     speeds = (1.0, 2.1)
     scores = (_score("expert", 1.0, 0.01), _score("stand", 1.0, 0.02 if not passed else -0.01, controller_vx=None),
               _score("expert", 2.1, 0.0, mean_vx=1.7, success_rate=0.0), _score("stand", 2.1, 0.001, mean_vx=math.nan))
-    table = {v: {s.behaviour: s.reward for s in scores if s.cmd_vx == v} for v in speeds}
+    table = {v: {s.behaviour: s.value for s in scores if s.cmd_vx == v} for v in speeds}
     verdicts, ok, summary = judge(table, {2.1: False}, {2.1: "the expert does not track 2.1 m/s itself"})
     return AuditResult(reward="stl:x", reward_name="stl:x", setting="mg", behaviours=("expert", "stand"), speeds=speeds,
                        scores=scores, verdicts=verdicts, passed=ok, summary=summary, term_names=("stl_group/safety",),
@@ -153,7 +157,8 @@ def test_result_json_markdown_and_plot(tmp_path):
     assert AuditResult.read_json(paths["json"]).to_dict() == res.to_dict()
     assert paths["plot"].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     md = paths["markdown"].read_text()
-    assert "| stand | **+0.0200** | **+0.0010** |" in md and "untracked" in md and "stl_group/safety" in md
+    assert "| stand | **+0.4000** | **+0.0200** |" in md  # the value (r * 20 here) ranks: bold
+    assert "| stand | +0.0200 | +0.0010 |" in md and "untracked" in md and "stl_group/safety" in md
     assert res.matrix("reward").shape == (2, 2) and res.matrix("stl_group/safety")[0, 0] == 0.5
 
 
@@ -177,7 +182,8 @@ def test_append_audit_to_a_filter_report():
     # the filter report unchanged, then one blank line and the audit under "## Reward audit"
     assert out.startswith(report + "\n## Reward audit\n\n**FAIL at 1 of 1 tracked speeds")
     assert out.count("## Reward audit\n") == 1 and out.endswith("\n")
-    assert "### Reward per step" in out and "| stand | **+0.0200** | **+0.0010** |" in out
+    assert "### Value" in out and "| stand | **+0.4000** | **+0.0200** |" in out
+    assert "### Reward per step" in out and "| stand | +0.0200 | +0.0010 |" in out
     assert "### Term `stl_group/safety`" in out  # the full audit, every term
     # appending again (a re-run) replaces the section: the same text
     assert au.append_audit(out, res) == out
@@ -271,7 +277,7 @@ def test_small_audit_structure_and_ranking(small_audit, tmp_path):
     assert [v["cmd_vx"] for v in d["verdicts"]] == [1.0, 1.3]
 
     expert, stand, fall = (res.score(b, 1.0) for b in ("expert", "stand", "fall"))
-    assert stand.reward < expert.reward
+    assert stand.reward < expert.reward and stand.value < expert.value and fall.value < expert.value
     assert expert.terminated == 0 and stand.terminated == 0 and expert.alive_fraction == 1
     # the crouch falls at once, reproducibly
     assert fall.terminated == 1 and fall.steps_to_termination <= 10

@@ -70,7 +70,7 @@ class FakeStages(Stages):
         table = {v: {"expert": 0.01, "stand": 0.02 if bad and i == 0 else -0.01}
                  for i, v in enumerate(config["speeds"])}
         verdicts, passed, summary = judge(table)
-        scores = tuple(Score(b, v, None, None, r, 0.0, {}, 1.0, 0.0, None, v, 1.0, r)
+        scores = tuple(Score(b, v, None, None, r, 0.0, {}, 1.0, 0.0, None, v, 1.0, r, value=r)
                        for v, row in table.items() for b, r in row.items())
         res = AuditResult(reward=train_config["reward"], reward_name=method, setting=train_config["setting"],
                           behaviours=("expert", "stand"), speeds=tuple(table), scores=scores, verdicts=verdicts,
@@ -357,7 +357,7 @@ def test_audit_runs_once_per_stl_set_before_training_and_is_cached(tmp_path):
         assert (run / "mg" / "specs" / f"gpt55.H10.audit.{ext}").is_file()
     text = report.read_text()
     assert "## Reward audit" in text and "### GPT-MG (mg, H = 10)" in text and "**PASS:" in text
-    assert "| expert | **+0.0100** | **+0.0100** | **+0.0100** |" in text  # the reward-per-step table
+    assert "| expert | **+0.0100** | **+0.0100** | **+0.0100** |" in text  # the value table (ranks: bold)
     assert "![reward audit GPT-MG (mg, H = 10)](plots/audit_" in text
     assert len(list((run / "report" / "plots").glob("audit_*.png"))) == 1
     assert "Reward audit" in (run / "report" / "report.html").read_text()

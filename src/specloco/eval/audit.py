@@ -53,9 +53,16 @@ Scores (per behaviour and speed, means over rollouts):
   ``success_rate``: rollouts that survived with ``mean_vx`` within ±15 % of the command
   (:func:`specloco.eval.metrics.success_band`); ``discounted_return``: Σ γ^t r_t from the start
   with the training discount γ (what PPO's value of the initial state sees).
+* ``value``: the mean, over the steps before termination, of the discounted return-to-go
+  G_t = Σ_{k≥0} γ^k r_{t+k} (training γ; truncated at the budget's end): the value of the states the
+  behaviour visits, which is what PPO improves. It ranks the behaviours.
 
-Verdict per speed (:func:`judge`): the expert *passes* when its ``reward`` is strictly above every
-other behaviour's; the margin is expert − best other (the runner-up, or the winner when negative).
+Verdict per speed (:func:`judge`): the expert *passes* when its ``value`` is strictly above every
+other behaviour's. Why the value and not the reward per step: with a reward whose steps are
+negative (the expert's are, at some speeds), a fixed budget makes a fall cheap — 1.6 spread over
+300 steps is 0.005 a step — while under the training discount (γ = 0.955, about 22 steps ahead) it
+costs what it costs PPO; and the start-up from rest, the same for every behaviour, weighs one
+step in 300 instead of most of G_0. the margin is expert − best other (the runner-up, or the winner when negative).
 A speed where the expert itself does not track the command (its success rate below
 ``track_min_success``, 0.5 by default) is reported as ``untracked`` with that reason and not
 counted. The audit passes when the expert ranks first at every speed it tracks (and it tracks at
@@ -247,6 +254,8 @@ class AuditConfig:
                 "rollout_keys": "fold_in(PRNGKey(seed), i), same for every behaviour and speed",
                 "reward": "return per step: sum of r_t over the steps up to termination (its step included, "
                           "with the termination penalty) / steps",
+                "value": "mean over the steps up to termination of the discounted return-to-go (training "
+                         "discount); ranks the behaviours",
                 "terms": "mean over the steps up to termination",
                 "track_min_success": self.track_min_success,
                 "success_band": f"±{MetricsConfig().success_tolerance:.0%} of the command"}
@@ -294,6 +303,8 @@ class Score:
       mean_vx: post-warm-up forward speed (NaN when no rollout lasted past the warm-up).
       success_rate: rollouts that survived with ``mean_vx`` in the success band of ``cmd_vx``.
       discounted_return: Σ γ^t r_t from the first step, mean over rollouts.
+      value: mean over the steps before termination of the discounted return-to-go (ranks the
+        behaviours; module docstring). NaN in files written before it existed.
     """
 
     behaviour: str
@@ -309,11 +320,12 @@ class Score:
     mean_vx: float
     success_rate: float
     discounted_return: float
+    value: float = math.nan
 
     def to_dict(self) -> dict[str, Any]:
         d = dataclasses.asdict(self)
         for k in ("reward", "reward_std", "alive_fraction", "terminated", "steps_to_termination", "mean_vx",
-                  "success_rate", "discounted_return", "controller_vx"):
+                  "success_rate", "discounted_return", "value", "controller_vx"):
             d[k] = json_float(d[k])
         d["terms"] = {k: json_float(v) for k, v in self.terms.items()}
         return d
@@ -328,7 +340,7 @@ class Score:
                    steps_to_termination=None if d.get("steps_to_termination") is None
                    else float(d["steps_to_termination"]),
                    mean_vx=float_or_nan(d.get("mean_vx")), success_rate=float_or_nan(d.get("success_rate")),
-                   discounted_return=float_or_nan(d.get("discounted_return")))
+                   discounted_return=float_or_nan(d.get("discounted_return")), value=float_or_nan(d.get("value")))
 
 
 def score_rollouts(behaviour: str, cmd_vx: float, *, reward, alive, done, terms: Mapping[str, Any], vx,
@@ -360,13 +372,20 @@ def score_rollouts(behaviour: str, cmd_vx: float, *, reward, alive, done, terms:
     success = ~terminated & np.isfinite(mvx) & (np.abs(mvx - cmd_vx) <= band + 1e-9)
     disc = (discounting ** np.arange(steps))[:, None]
     finite_vx = mvx[np.isfinite(mvx)]
+    counted = np.where(alive, reward, 0.0)
+    to_go = np.zeros_like(counted)
+    acc = np.zeros(counted.shape[1])
+    for t in range(steps - 1, -1, -1):
+        acc = counted[t] + discounting * acc
+        to_go[t] = acc
+    value = np.where(alive, to_go, 0.0).sum(0) / np.maximum(n_alive, 1)
     return Score(
         behaviour=behaviour, cmd_vx=float(cmd_vx), controller_vx=None if controller_vx is None else float(controller_vx),
         gait=gait, reward=float(per_rollout.mean()), reward_std=float(per_rollout.std()), terms=term_means,
         alive_fraction=float(np.mean(n_alive / steps)), terminated=float(np.mean(terminated)),
         steps_to_termination=float(np.mean(first[terminated])) if terminated.any() else None,
         mean_vx=float(finite_vx.mean()) if finite_vx.size else math.nan, success_rate=float(np.mean(success)),
-        discounted_return=float(np.mean((np.where(alive, reward, 0.0) * disc).sum(0))))
+        discounted_return=float(np.mean((counted * disc).sum(0))), value=float(np.mean(value)))
 
 
 # ------------------------------------------------------------------------------------------------
@@ -381,38 +400,38 @@ class SpeedVerdict:
       cmd_vx: the speed.
       status: ``pass`` (the expert ranks first), ``fail`` (another behaviour scores at least as high)
         or ``untracked`` (the expert does not track this speed itself: not counted).
-      expert_reward: the expert's reward.
+      expert_value: the expert's value (the score that ranks; module docstring).
       expert_rank: 1 + the number of other behaviours scoring at least as high.
       runner_up: the best other behaviour (the winner when the expert is not first).
-      runner_up_reward: its reward.
+      runner_up_value: its value.
       margin: expert − runner-up (> 0 on a pass).
       reason: a sentence saying why.
     """
 
     cmd_vx: float
     status: str
-    expert_reward: float
+    expert_value: float
     expert_rank: int
     runner_up: str
-    runner_up_reward: float
+    runner_up_value: float
     margin: float
     reason: str
 
     def to_dict(self) -> dict[str, Any]:
-        return {**dataclasses.asdict(self), "expert_reward": json_float(self.expert_reward),
-                "runner_up_reward": json_float(self.runner_up_reward), "margin": json_float(self.margin)}
+        return {**dataclasses.asdict(self), "expert_value": json_float(self.expert_value),
+                "runner_up_value": json_float(self.runner_up_value), "margin": json_float(self.margin)}
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> SpeedVerdict:
-        return cls(cmd_vx=float(d["cmd_vx"]), status=str(d["status"]), expert_reward=float_or_nan(d["expert_reward"]),
+        return cls(cmd_vx=float(d["cmd_vx"]), status=str(d["status"]), expert_value=float_or_nan(d["expert_value"]),
                    expert_rank=int(d["expert_rank"]), runner_up=str(d["runner_up"]),
-                   runner_up_reward=float_or_nan(d["runner_up_reward"]), margin=float_or_nan(d["margin"]),
+                   runner_up_value=float_or_nan(d["runner_up_value"]), margin=float_or_nan(d["margin"]),
                    reason=str(d.get("reason", "")))
 
 
 def judge_speed(cmd_vx: float, rewards: Mapping[str, float], *, expert_tracks: bool = True,
                 untracked_reason: str = "", expert: str = EXPERT) -> SpeedVerdict:
-    """The verdict at one speed from behaviour -> reward (a pure function).
+    """The verdict at one speed from behaviour -> score (its value; a pure function).
 
     Raises:
       AuditError: no expert score, or no other behaviour to compare with.
@@ -585,15 +604,18 @@ class AuditResult:
                  f"**{self.summary}**", "",
                  f"Reward `{self.reward}` as `specloco train` builds it; {p.get('rollouts')} rollouts × "
                  f"{p.get('steps')} steps per behaviour and speed, seed {p.get('seed')}, no domain randomisation. "
-                 "Values: return per step over the budget (steps after a termination count 0; the terminating "
-                 "step carries the termination penalty). Bold: best at that speed.", ""]
-        lines += self._md_matrix("reward", f"{h}# Reward per step")
+                 "Value: the mean over the steps alive of the discounted return-to-go (the training γ), what PPO "
+                 "improves; it ranks the behaviours. Reward per step: the return over the budget per step (steps "
+                 "after a termination count 0; the terminating step carries the termination penalty). Bold: best "
+                 "at that speed.", ""]
+        lines += self._md_matrix("value", f"{h}# Value (mean discounted return-to-go over the steps alive; ranks)")
+        lines += self._md_matrix("reward", f"{h}# Reward per step", bold=False)
         lines += [f"{h}# Verdict per speed", "", "| vx cmd | status | expert | runner-up | margin | expert mean vx | why |",
                   "|---|---|---|---|---|---|---|"]
         for v in self.verdicts:
             ex = self.score(EXPERT, v.cmd_vx)
-            lines.append(f"| {v.cmd_vx:g} | {v.status} | {_fmt(v.expert_reward)} | {v.runner_up} "
-                         f"{_fmt(v.runner_up_reward)} | {_fmt(v.margin)} | "
+            lines.append(f"| {v.cmd_vx:g} | {v.status} | {_fmt(v.expert_value)} | {v.runner_up} "
+                         f"{_fmt(v.runner_up_value)} | {_fmt(v.margin)} | "
                          f"{'—' if ex is None or not math.isfinite(ex.mean_vx) else f'{ex.mean_vx:.2f}'} | {v.reason} |")
         lines.append("")
         if not detail:
@@ -759,7 +781,7 @@ def _audit(ref: str, setting: str, behaviours: tuple[str, ...], config: AuditCon
     band = MetricsConfig().success_tolerance
     for v in config.speeds:
         here = [s for s in scores if abs(s.cmd_vx - v) < 1e-9]
-        table[v] = {s.behaviour: s.reward for s in here}
+        table[v] = {s.behaviour: s.value for s in here}
         ex = next(s for s in here if s.behaviour == EXPERT)
         tracks[v] = ex.success_rate >= config.track_min_success
         vx_text = "no speed after the warm-up" if not math.isfinite(ex.mean_vx) else f"mean vx {ex.mean_vx:.2f} m/s"
@@ -811,13 +833,13 @@ def _plain(x: Any) -> Any:
 
 
 def plot_audit(result: AuditResult, path: str | os.PathLike) -> Path:
-    """Heat map behaviours × speeds: the numbers are the reward per step; the colour is the reward
+    """Heat map behaviours × speeds: the numbers are the value (which ranks); the colour is the value
     scaled within each speed (0 the worst behaviour there, 1 the best), so a column shows the
     ranking at that speed. The best per speed is boxed; speed labels say pass / FAIL / untracked."""
     from matplotlib.figure import Figure
     from matplotlib.patches import Rectangle
 
-    m = result.matrix("reward")
+    m = result.matrix("value")
     nb, ns = m.shape
     lo, hi = np.nanmin(m, 0, initial=np.inf, where=np.isfinite(m)), np.nanmax(m, 0, initial=-np.inf,
                                                                              where=np.isfinite(m))
@@ -842,7 +864,8 @@ def plot_audit(result: AuditResult, path: str | os.PathLike) -> Path:
         if result.verdict(v).status == "fail":
             lab.set_color("red")
     ax.set_xlabel("commanded vx (m/s)")
-    ax.set_title(f"{result.reward_name} ({result.setting}): reward per step — {result.status.upper()}", fontsize=9)
+    ax.set_title(f"{result.reward_name} ({result.setting}): value (mean discounted return-to-go) — "
+                 f"{result.status.upper()}", fontsize=9)
     cb = fig.colorbar(im, ax=ax, fraction=0.04, pad=0.02)
     cb.set_label("within-speed scale (0 worst, 1 best)", fontsize=7)
     fig.tight_layout()

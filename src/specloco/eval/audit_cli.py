@@ -66,7 +66,7 @@ def _audit(args: argparse.Namespace) -> int:
     """Per commanded speed, roll out the scripted expert and counterfactual behaviours (stand, the expert
     commanded at 0.5x / 1.5x / minus the speed while the env keeps the speed, a fixed action that falls, the
     other regimes' gaits in the gait-aware setting) and score each with the training reward exactly as
-    specloco train builds it (DR and pushes off). Reports the return per step and every reward term,
+    specloco train builds it (DR and pushes off). Reports the value (which ranks), the return per step and every reward term,
     and per speed whether the expert ranks first and by what margin; speeds the expert cannot track
     itself are listed, not judged."""
     from specloco.eval.audit import audit_reward, write_audit_dir
@@ -120,9 +120,9 @@ def _print(result) -> None:
     if not console.is_terminal and console.width < needed:  # a pipe or file: no need to fit 80 columns
         console = Console(highlight=False, width=needed)
     p = result.protocol
-    m = result.matrix("reward")
-    table = Table(title=f"{result.reward_name} ({result.setting}): reward per step, {p['rollouts']} rollouts × "
-                        f"{p['steps']} steps (bold: best at that speed)")
+    m = result.matrix("value")
+    table = Table(title=f"{result.reward_name} ({result.setting}): value (mean discounted return-to-go, which ranks), "
+                        f"{p['rollouts']} rollouts × {p['steps']} steps (bold: best at that speed)")
     table.add_column("behaviour")
     for v in result.speeds:
         table.add_column(f"{v:g}", justify="right")
@@ -145,7 +145,7 @@ def _print(result) -> None:
     for v in result.verdicts:
         ex = result.score(EXPERT, v.cmd_vx)
         colour = {"pass": "green", "fail": "red"}.get(v.status, "yellow")
-        vt.add_row(f"{v.cmd_vx:g}", f"[{colour}]{v.status}[/{colour}]", _fmt(v.expert_reward), v.runner_up,
+        vt.add_row(f"{v.cmd_vx:g}", f"[{colour}]{v.status}[/{colour}]", _fmt(v.expert_value), v.runner_up,
                    _fmt(v.margin), "—" if ex.mean_vx != ex.mean_vx else f"{ex.mean_vx:.2f}", f"{ex.success_rate:.0%}")
     console.print(vt)
     for v in result.verdicts:
