@@ -33,7 +33,7 @@ metadata:
     horizon: 10
     warmup: 50
     shared_params: per-regime
-    date: '2026-12-24T10:24:40+00:00'
+    date: '2026-12-24T10:46:58+00:00'
   filter:
     rule: median >= 0
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -50,7 +50,7 @@ metadata:
     - vx_tracking
     - vy_tracking
     dropped: []
-    date: '2026-12-24T10:24:41+00:00'
+    date: '2026-12-24T10:46:59+00:00'
 specs:
 - name: torque_limit
   group: safety
@@ -74,7 +74,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:24:41+00:00'
+      date: '2026-12-24T10:46:59+00:00'
   status: active
   filter:
     decision: kept
@@ -103,7 +103,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:24:41+00:00'
+    date: '2026-12-24T10:46:59+00:00'
 - name: roll_limit
   group: safety
   mode: null
@@ -127,7 +127,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:24:40+00:00'
+        date: '2026-12-24T10:46:58+00:00'
         at_data_extreme: false
   scale:
     value: 0.05496544390916824
@@ -142,7 +142,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:24:41+00:00'
+      date: '2026-12-24T10:46:59+00:00'
   status: active
   filter:
     decision: kept
@@ -171,7 +171,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:24:41+00:00'
+    date: '2026-12-24T10:46:59+00:00'
 - name: pitch_limit
   group: safety
   mode: null
@@ -195,7 +195,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:24:40+00:00'
+        date: '2026-12-24T10:46:58+00:00'
         at_data_extreme: false
   scale:
     value: 0.08729941956698895
@@ -210,7 +210,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:24:41+00:00'
+      date: '2026-12-24T10:46:59+00:00'
   status: active
   filter:
     decision: kept
@@ -239,7 +239,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:24:41+00:00'
+    date: '2026-12-24T10:46:59+00:00'
 - name: com_height_min
   group: safety
   mode: null
@@ -263,7 +263,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:24:40+00:00'
+        date: '2026-12-24T10:46:58+00:00'
         at_data_extreme: false
   scale:
     value: 0.010703012347221375
@@ -278,7 +278,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:24:41+00:00'
+      date: '2026-12-24T10:46:59+00:00'
   status: active
   filter:
     decision: kept
@@ -307,7 +307,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:24:41+00:00'
+    date: '2026-12-24T10:46:59+00:00'
 - name: support_contacts
   group: safety
   mode: null
@@ -331,7 +331,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:24:40+00:00'
+        date: '2026-12-24T10:46:58+00:00'
         at_data_extreme: true
   scale:
     value: 2.0
@@ -346,7 +346,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:24:41+00:00'
+      date: '2026-12-24T10:46:59+00:00'
   status: active
   filter:
     decision: kept
@@ -375,7 +375,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:24:41+00:00'
+    date: '2026-12-24T10:46:59+00:00'
     flags:
     - at_extreme
 - name: vx_tracking
@@ -402,7 +402,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:24:40+00:00'
+        date: '2026-12-24T10:46:58+00:00'
         at_data_extreme: false
   scale:
     value: 0.06416347622871399
@@ -417,7 +417,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:24:41+00:00'
+      date: '2026-12-24T10:46:59+00:00'
   status: active
   filter:
     decision: kept
@@ -446,7 +446,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:24:41+00:00'
+    date: '2026-12-24T10:46:59+00:00'
 - name: vy_tracking
   group: tracking
   mode: null
@@ -472,7 +472,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:24:40+00:00'
+        date: '2026-12-24T10:46:58+00:00'
         at_data_extreme: false
   scale:
     value: 0.7613142132759094
@@ -487,7 +487,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:24:41+00:00'
+      date: '2026-12-24T10:46:59+00:00'
   status: active
   filter:
     decision: kept
@@ -516,4 +516,4 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:24:41+00:00'
+    date: '2026-12-24T10:46:59+00:00'

@@ -35,7 +35,7 @@ metadata:
     horizon: 10
     warmup: 50
     shared_params: per-regime
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:50+00:00'
   filter:
     rule: median >= 0
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -62,7 +62,7 @@ metadata:
     - bound_alternation
     - bound_flight
     dropped: []
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
 specs:
 - name: torque_limit
   group: safety
@@ -86,7 +86,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:50+00:00'
   status: active
   filter:
     decision: kept
@@ -116,7 +116,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
 - name: roll_limit
   group: safety
   mode: null
@@ -144,7 +144,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         per_regime:
           walking_trot: 0.16805753111839294
           trot: 0.09782446920871735
@@ -168,7 +168,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:50+00:00'
   status: active
   filter:
     decision: kept
@@ -198,7 +198,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
 - name: pitch_limit
   group: safety
   mode: null
@@ -226,7 +226,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         per_regime:
           walking_trot: 0.08397644013166428
           trot: 0.06389036774635315
@@ -250,7 +250,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:50+00:00'
   status: active
   filter:
     decision: kept
@@ -280,7 +280,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
 - name: com_height_min
   group: safety
   mode: null
@@ -308,7 +308,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         per_regime:
           walking_trot: 0.2523273929953575
           trot: 0.2354348599910736
@@ -332,7 +332,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:50+00:00'
   status: active
   filter:
     decision: kept
@@ -362,7 +362,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
 - name: support_contacts
   group: safety
   mode: null
@@ -390,7 +390,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         per_regime:
           walking_trot: 2.0
           trot: 1.0
@@ -414,7 +414,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:50+00:00'
   status: active
   filter:
     decision: kept
@@ -444,7 +444,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
     flags:
     - at_extreme
 - name: vx_tracking
@@ -475,7 +475,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         per_regime:
           walking_trot: 0.23096096515655518
           trot: 0.2556643486022949
@@ -499,7 +499,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:50+00:00'
   status: active
   filter:
     decision: kept
@@ -529,7 +529,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
 - name: vy_tracking
   group: tracking
   mode: null
@@ -559,7 +559,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         per_regime:
           walking_trot: 1.648189663887024
           trot: 2.4703190326690674
@@ -583,7 +583,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:50+00:00'
   status: active
   filter:
     decision: kept
@@ -613,7 +613,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
 - name: walk_duty
   group: pattern
   mode: walking_trot
@@ -635,7 +635,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         at_data_extreme: false
     duty_walk_max:
       value: 0.875
@@ -652,7 +652,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         at_data_extreme: false
   scale:
     value: 0.1625000238418579
@@ -667,7 +667,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:50+00:00'
   status: active
   filter:
     decision: kept
@@ -686,7 +686,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
 - name: walk_support
   group: pattern
   mode: walking_trot
@@ -708,7 +708,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         at_data_extreme: false
   scale:
     value: 0.3499999940395355
@@ -723,7 +723,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:51+00:00'
   status: active
   filter:
     decision: kept
@@ -742,7 +742,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
 - name: walk_no_flight
   group: pattern
   mode: walking_trot
@@ -764,7 +764,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -779,7 +779,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:51+00:00'
   status: active
   filter:
     decision: kept
@@ -798,7 +798,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -823,7 +823,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -838,7 +838,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:51+00:00'
   status: active
   filter:
     decision: kept
@@ -857,7 +857,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
 - name: trot_diag_sync
   group: pattern
   mode: trot
@@ -879,7 +879,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         at_data_extreme: false
   scale:
     value: 0.625
@@ -894,7 +894,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:51+00:00'
   status: active
   filter:
     decision: kept
@@ -913,7 +913,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
 - name: trot_duty
   group: pattern
   mode: trot
@@ -935,7 +935,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         at_data_extreme: false
     duty_trot_max:
       value: 0.612500011920929
@@ -952,7 +952,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         at_data_extreme: false
   scale:
     value: 0.1875
@@ -967,7 +967,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:51+00:00'
   status: active
   filter:
     decision: kept
@@ -986,7 +986,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
 - name: bound_front_sync
   group: pattern
   mode: bound
@@ -1008,7 +1008,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         at_data_extreme: false
   scale:
     value: 0.850000012665987
@@ -1023,7 +1023,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:51+00:00'
   status: active
   filter:
     decision: kept
@@ -1042,7 +1042,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
 - name: bound_hind_sync
   group: pattern
   mode: bound
@@ -1064,7 +1064,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         at_data_extreme: false
   scale:
     value: 0.8500000238418579
@@ -1079,7 +1079,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:51+00:00'
   status: active
   filter:
     decision: kept
@@ -1098,7 +1098,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
     flags:
     - degenerate
 - name: bound_alternation
@@ -1122,7 +1122,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         at_data_extreme: false
     hind_pair_bound_min:
       value: 0.20000000298023224
@@ -1139,7 +1139,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         at_data_extreme: false
   scale:
     value: 0.20000000298023224
@@ -1154,7 +1154,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:51+00:00'
   status: active
   filter:
     decision: kept
@@ -1173,7 +1173,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
     flags:
     - degenerate
 - name: bound_flight
@@ -1197,7 +1197,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:20+00:00'
+        date: '2026-12-24T11:06:50+00:00'
         at_data_extreme: true
   scale:
     value: 0.05000000074505806
@@ -1212,7 +1212,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:20+00:00'
+      date: '2026-12-24T11:06:51+00:00'
   status: active
   filter:
     decision: kept
@@ -1231,6 +1231,6 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:20+00:00'
+    date: '2026-12-24T11:06:51+00:00'
     flags:
     - at_extreme

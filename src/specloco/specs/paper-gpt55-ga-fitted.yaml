@@ -56,7 +56,7 @@ metadata:
     horizon: 10
     warmup: 50
     shared_params: per-regime
-    date: '2026-12-24T10:24:41+00:00'
+    date: '2026-12-24T10:55:39+00:00'
   filter:
     rule: median >= 0
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -72,7 +72,7 @@ metadata:
     - body_tilt_bound
     - stance_contact_count_bounds
     dropped: []
-    date: '2026-12-24T10:24:42+00:00'
+    date: '2026-12-24T10:55:39+00:00'
 specs:
 - name: forward_velocity_tracking
   group: tracking
@@ -98,7 +98,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:24:41+00:00'
+        date: '2026-12-24T10:55:39+00:00'
         at_data_extreme: false
   scale:
     value: 0.09961673617362976
@@ -113,7 +113,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:24:41+00:00'
+      date: '2026-12-24T10:55:39+00:00'
   status: active
   filter:
     decision: kept
@@ -142,7 +142,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:24:42+00:00'
+    date: '2026-12-24T10:55:39+00:00'
 - name: lateral_velocity_tracking
   group: tracking
   mode: null
@@ -167,7 +167,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:24:41+00:00'
+        date: '2026-12-24T10:55:39+00:00'
         at_data_extreme: false
   scale:
     value: 0.076131422072649
@@ -182,7 +182,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:24:41+00:00'
+      date: '2026-12-24T10:55:39+00:00'
   status: active
   filter:
     decision: kept
@@ -211,7 +211,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:24:42+00:00'
+    date: '2026-12-24T10:55:39+00:00'
 - name: yaw_rate_tracking
   group: tracking
   mode: null
@@ -236,7 +236,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:24:41+00:00'
+        date: '2026-12-24T10:55:39+00:00'
         at_data_extreme: false
   scale:
     value: 0.2512716054916382
@@ -251,7 +251,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:24:41+00:00'
+      date: '2026-12-24T10:55:39+00:00'
   status: active
   filter:
     decision: kept
@@ -280,7 +280,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:24:42+00:00'
+    date: '2026-12-24T10:55:39+00:00'
 - name: base_height_bounds
   group: safety
   mode: null
@@ -306,7 +306,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:24:41+00:00'
+        date: '2026-12-24T10:55:39+00:00'
         at_data_extreme: false
     z_min:
       value: 0.23936322331428528
@@ -325,7 +325,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:24:41+00:00'
+        date: '2026-12-24T10:55:39+00:00'
         at_data_extreme: false
   scale:
     value: 0.008644670248031616
@@ -340,7 +340,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:24:42+00:00'
+      date: '2026-12-24T10:55:39+00:00'
   status: active
   filter:
     decision: kept
@@ -369,7 +369,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:24:42+00:00'
+    date: '2026-12-24T10:55:39+00:00'
 - name: body_tilt_bound
   group: safety
   mode: null
@@ -394,7 +394,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:24:41+00:00'
+        date: '2026-12-24T10:55:39+00:00'
         at_data_extreme: false
   scale:
     value: 0.07205754518508911
@@ -409,7 +409,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:24:42+00:00'
+      date: '2026-12-24T10:55:39+00:00'
   status: active
   filter:
     decision: kept
@@ -438,7 +438,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:24:42+00:00'
+    date: '2026-12-24T10:55:39+00:00'
 - name: stance_contact_count_bounds
   group: safety
   mode: null
@@ -464,7 +464,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:24:41+00:00'
+        date: '2026-12-24T10:55:39+00:00'
         at_data_extreme: true
     n_contact_min:
       value: 0.0
@@ -483,7 +483,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:24:41+00:00'
+        date: '2026-12-24T10:55:39+00:00'
         at_data_extreme: true
   scale:
     value: 1.0
@@ -498,7 +498,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:24:42+00:00'
+      date: '2026-12-24T10:55:39+00:00'
   status: active
   filter:
     decision: kept
@@ -527,6 +527,6 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:24:42+00:00'
+    date: '2026-12-24T10:55:39+00:00'
     flags:
     - at_extreme

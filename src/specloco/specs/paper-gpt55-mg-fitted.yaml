@@ -114,7 +114,7 @@ metadata:
     horizon: 10
     warmup: 50
     shared_params: per-regime
-    date: '2026-12-24T10:25:21+00:00'
+    date: '2026-12-24T11:15:06+00:00'
   filter:
     rule: median >= 0
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -152,7 +152,7 @@ metadata:
     - bound_duty_factor_range
     - bound_swing_clearance
     dropped: []
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 specs:
 - name: bounded_roll
   group: safety
@@ -182,7 +182,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         per_regime:
           walking_trot: 0.16805753111839294
           trot: 0.09782446920871735
@@ -206,7 +206,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:21+00:00'
+      date: '2026-12-24T11:15:06+00:00'
   status: active
   filter:
     decision: kept
@@ -236,7 +236,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: bounded_pitch
   group: safety
   mode: null
@@ -265,7 +265,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         per_regime:
           walking_trot: 0.08397644013166428
           trot: 0.06389036774635315
@@ -289,7 +289,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:21+00:00'
+      date: '2026-12-24T11:15:06+00:00'
   status: active
   filter:
     decision: kept
@@ -319,7 +319,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: bounded_base_height
   group: safety
   mode: null
@@ -349,7 +349,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         per_regime:
           walking_trot: 0.28424142450094225
           trot: 0.25864747166633606
@@ -381,7 +381,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         per_regime:
           walking_trot: 0.2573942244052887
           trot: 0.23774297535419464
@@ -405,7 +405,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:21+00:00'
+      date: '2026-12-24T11:15:06+00:00'
   status: active
   filter:
     decision: kept
@@ -435,7 +435,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: bounded_joint_torque
   group: safety
   mode: null
@@ -464,7 +464,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         per_regime:
           walking_trot: 14.125513076782227
           trot: 18.0
@@ -488,7 +488,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:21+00:00'
+      date: '2026-12-24T11:15:06+00:00'
   status: active
   filter:
     decision: kept
@@ -518,7 +518,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
     flags:
     - at_extreme
 - name: bounded_slip
@@ -549,7 +549,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         per_regime:
           walking_trot: 2.478148937225342
           trot: 2.7678629279136633
@@ -573,7 +573,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:21+00:00'
+      date: '2026-12-24T11:15:06+00:00'
   status: active
   filter:
     decision: kept
@@ -603,7 +603,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: bounded_smoothness
   group: safety
   mode: null
@@ -632,7 +632,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         per_regime:
           walking_trot: 2.6843080520629883
           trot: 8.787480354309082
@@ -656,7 +656,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:06+00:00'
   status: active
   filter:
     decision: kept
@@ -686,7 +686,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: bounded_velocity_tracking_error
   group: tracking
   mode: null
@@ -716,7 +716,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         per_regime:
           walking_trot: 0.1720152199268341
           trot: 0.3086766004562378
@@ -740,7 +740,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:06+00:00'
   status: active
   filter:
     decision: kept
@@ -770,7 +770,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: minimum_support_for_walk
   group: safety
   mode: walking_trot
@@ -793,7 +793,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: true
   scale:
     value: 2.0
@@ -808,7 +808,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -827,7 +827,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -853,7 +853,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -868,7 +868,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -887,7 +887,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -913,7 +913,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
   scale:
     value: 0.3499999940395355
@@ -928,7 +928,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -947,7 +947,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: walk_duty_factor_range
   group: pattern
   mode: walking_trot
@@ -970,7 +970,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
     df_walk_min:
       value: 0.675000011920929
@@ -987,7 +987,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
   scale:
     value: 0.1625000238418579
@@ -1002,7 +1002,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -1021,7 +1021,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: walk_swing_clearance
   group: pattern
   mode: walking_trot
@@ -1044,7 +1044,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: true
   scale:
     value: 9.926967322826385e-05
@@ -1059,7 +1059,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -1078,7 +1078,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -1104,7 +1104,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -1119,7 +1119,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -1138,7 +1138,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -1164,7 +1164,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -1179,7 +1179,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -1198,7 +1198,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: high_two_contact_fraction
   group: pattern
   mode: trot
@@ -1221,7 +1221,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
   scale:
     value: 0.3999999761581421
@@ -1236,7 +1236,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -1255,7 +1255,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: low_diagonal_pair_sync_error
   group: pattern
   mode: trot
@@ -1278,7 +1278,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
   scale:
     value: 0.625
@@ -1293,7 +1293,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -1312,7 +1312,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: trot_duty_factor_range
   group: pattern
   mode: trot
@@ -1335,7 +1335,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
     df_trot_min:
       value: 0.5249999761581421
@@ -1352,7 +1352,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
   scale:
     value: 0.1875
@@ -1367,7 +1367,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -1386,7 +1386,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: trot_swing_clearance
   group: pattern
   mode: trot
@@ -1409,7 +1409,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: true
   scale:
     value: 9.926967322826385e-05
@@ -1424,7 +1424,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -1443,7 +1443,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
     flags:
     - at_extreme
 - name: bounded_bound_pitch
@@ -1468,7 +1468,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
   scale:
     value: 0.08729941956698895
@@ -1483,7 +1483,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -1502,7 +1502,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: bounded_bound_base_height
   group: safety
   mode: bound
@@ -1526,7 +1526,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
     h_base_bound_min:
       value: 0.24803891777992249
@@ -1543,7 +1543,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
   scale:
     value: 0.009197406470775604
@@ -1558,7 +1558,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -1577,7 +1577,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: front_pair_synchronization
   group: pattern
   mode: bound
@@ -1600,7 +1600,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
   scale:
     value: 0.850000012665987
@@ -1615,7 +1615,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -1634,7 +1634,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: hind_pair_synchronization
   group: pattern
   mode: bound
@@ -1657,7 +1657,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
   scale:
     value: 0.8500000238418579
@@ -1672,7 +1672,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -1691,7 +1691,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
     flags:
     - degenerate
 - name: front_hind_phase_offset
@@ -1717,7 +1717,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
     phi_bound_min:
       value: 0.10000000149011612
@@ -1734,7 +1734,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: true
   scale:
     value: 0.15000000596046448
@@ -1749,7 +1749,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -1768,7 +1768,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
     flags:
     - at_extreme
 - name: front_pair_contact_fraction
@@ -1793,7 +1793,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
   scale:
     value: 0.20000000298023224
@@ -1808,7 +1808,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -1827,7 +1827,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: hind_pair_contact_fraction
   group: pattern
   mode: bound
@@ -1850,7 +1850,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
   scale:
     value: 0.20000000298023224
@@ -1865,7 +1865,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -1884,7 +1884,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: bound_flight_fraction
   group: pattern
   mode: bound
@@ -1908,7 +1908,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: true
   scale:
     value: 0.05000000074505806
@@ -1923,7 +1923,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -1942,7 +1942,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
     flags:
     - at_extreme
 - name: bound_duty_factor_range
@@ -1967,7 +1967,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
     df_bound_min:
       value: 0.5249999761581421
@@ -1984,7 +1984,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: false
   scale:
     value: 0.13750004768371582
@@ -1999,7 +1999,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -2018,7 +2018,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
 - name: bound_swing_clearance
   group: pattern
   mode: bound
@@ -2041,7 +2041,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:21+00:00'
+        date: '2026-12-24T11:15:06+00:00'
         at_data_extreme: true
   scale:
     value: 9.926967322826385e-05
@@ -2056,7 +2056,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:22+00:00'
+      date: '2026-12-24T11:15:07+00:00'
   status: active
   filter:
     decision: kept
@@ -2075,7 +2075,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:22+00:00'
+    date: '2026-12-24T11:15:07+00:00'
     flags:
     - degenerate
     - at_extreme

@@ -70,7 +70,7 @@ metadata:
     horizon: 10
     warmup: 50
     shared_params: per-regime
-    date: '2026-12-24T10:25:23+00:00'
+    date: '2026-12-24T11:27:17+00:00'
   filter:
     rule: median >= 0
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
@@ -98,7 +98,7 @@ metadata:
     - front_hind_phase_offset
     - low_diagonal_support
     dropped: []
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
 specs:
 - name: roll_bound
   group: safety
@@ -128,7 +128,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         per_regime:
           walking_trot: 0.16805753111839294
           trot: 0.09782446920871735
@@ -152,7 +152,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:23+00:00'
+      date: '2026-12-24T11:27:17+00:00'
   status: active
   filter:
     decision: kept
@@ -182,7 +182,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
 - name: pitch_bound
   group: safety
   mode: null
@@ -211,7 +211,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         per_regime:
           walking_trot: 0.08397644013166428
           trot: 0.06389036774635315
@@ -235,7 +235,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:23+00:00'
+      date: '2026-12-24T11:27:17+00:00'
   status: active
   filter:
     decision: kept
@@ -265,7 +265,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
 - name: base_height_bound
   group: safety
   mode: null
@@ -294,7 +294,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         per_regime:
           walking_trot: 0.28424142450094225
           trot: 0.25864747166633606
@@ -326,7 +326,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         per_regime:
           walking_trot: 0.2573942244052887
           trot: 0.23774297535419464
@@ -350,7 +350,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:23+00:00'
+      date: '2026-12-24T11:27:17+00:00'
   status: active
   filter:
     decision: kept
@@ -380,7 +380,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
 - name: slip_bound
   group: safety
   mode: null
@@ -409,7 +409,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         per_regime:
           walking_trot: 2.478148937225342
           trot: 2.7678629279136633
@@ -433,7 +433,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:23+00:00'
+      date: '2026-12-24T11:27:17+00:00'
   status: active
   filter:
     decision: kept
@@ -463,7 +463,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
 - name: swing_clearance_bound
   group: safety
   mode: null
@@ -492,7 +492,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         per_regime:
           walking_trot: 0.0
           trot: 0.0
@@ -516,7 +516,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:23+00:00'
+      date: '2026-12-24T11:27:17+00:00'
   status: active
   filter:
     decision: kept
@@ -546,7 +546,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
     flags:
     - at_extreme
 - name: velocity_tracking_error_bound
@@ -577,7 +577,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         per_regime:
           walking_trot: 0.1720152199268341
           trot: 0.3086766004562378
@@ -601,7 +601,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:23+00:00'
+      date: '2026-12-24T11:27:17+00:00'
   status: active
   filter:
     decision: kept
@@ -631,7 +631,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
 - name: three_plus_contact_fraction
   group: pattern
   mode: walking_trot
@@ -654,7 +654,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         at_data_extreme: false
   scale:
     value: 0.3499999940395355
@@ -669,7 +669,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:23+00:00'
+      date: '2026-12-24T11:27:17+00:00'
   status: active
   filter:
     decision: kept
@@ -688,7 +688,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
 - name: no_flight_phase
   group: pattern
   mode: walking_trot
@@ -711,7 +711,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -726,7 +726,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:23+00:00'
+      date: '2026-12-24T11:27:17+00:00'
   status: active
   filter:
     decision: kept
@@ -745,7 +745,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -771,7 +771,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         at_data_extreme: false
   scale:
     value: 0.1625000238418579
@@ -786,7 +786,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:23+00:00'
+      date: '2026-12-24T11:27:17+00:00'
   status: active
   filter:
     decision: kept
@@ -805,7 +805,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
 - name: diagonal_pair_support
   group: pattern
   mode: trot
@@ -828,7 +828,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -843,7 +843,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:23+00:00'
+      date: '2026-12-24T11:27:17+00:00'
   status: active
   filter:
     decision: kept
@@ -862,7 +862,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
 - name: two_contact_dominance
   group: pattern
   mode: trot
@@ -885,7 +885,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         at_data_extreme: false
   scale:
     value: 0.3999999761581421
@@ -900,7 +900,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:23+00:00'
+      date: '2026-12-24T11:27:17+00:00'
   status: active
   filter:
     decision: kept
@@ -919,7 +919,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
 - name: diagonal_sync_error_low
   group: pattern
   mode: trot
@@ -942,7 +942,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         at_data_extreme: false
   scale:
     value: 0.625
@@ -957,7 +957,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:23+00:00'
+      date: '2026-12-24T11:27:17+00:00'
   status: active
   filter:
     decision: kept
@@ -976,7 +976,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
 - name: low_flight_time
   group: pattern
   mode: trot
@@ -999,7 +999,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -1014,7 +1014,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:23+00:00'
+      date: '2026-12-24T11:27:17+00:00'
   status: active
   filter:
     decision: kept
@@ -1033,7 +1033,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -1059,7 +1059,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         at_data_extreme: false
   scale:
     value: 0.08729941956698895
@@ -1074,7 +1074,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:24+00:00'
+      date: '2026-12-24T11:27:17+00:00'
   status: active
   filter:
     decision: kept
@@ -1093,7 +1093,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
 - name: front_hind_pair_support
   group: pattern
   mode: bound
@@ -1116,7 +1116,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -1131,7 +1131,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:24+00:00'
+      date: '2026-12-24T11:27:18+00:00'
   status: active
   filter:
     decision: kept
@@ -1150,7 +1150,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
 - name: significant_flight_phase
   group: pattern
   mode: bound
@@ -1173,7 +1173,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         at_data_extreme: true
   scale:
     value: 0.05000000074505806
@@ -1188,7 +1188,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:24+00:00'
+      date: '2026-12-24T11:27:18+00:00'
   status: active
   filter:
     decision: kept
@@ -1207,7 +1207,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
     flags:
     - at_extreme
 - name: front_hind_phase_offset
@@ -1233,7 +1233,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         at_data_extreme: false
     phase_offset_min:
       value: 0.10000000149011612
@@ -1250,7 +1250,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         at_data_extreme: true
   scale:
     value: 0.15000000596046448
@@ -1265,7 +1265,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:24+00:00'
+      date: '2026-12-24T11:27:18+00:00'
   status: active
   filter:
     decision: kept
@@ -1284,7 +1284,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
     flags:
     - at_extreme
 - name: low_diagonal_support
@@ -1309,7 +1309,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:25:23+00:00'
+        date: '2026-12-24T11:27:17+00:00'
         at_data_extreme: true
   scale:
     value: 0.699999988079071
@@ -1324,7 +1324,7 @@ specs:
       data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:25:24+00:00'
+      date: '2026-12-24T11:27:18+00:00'
   status: active
   filter:
     decision: kept
@@ -1343,7 +1343,7 @@ specs:
     data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:25:24+00:00'
+    date: '2026-12-24T11:27:18+00:00'
     flags:
     - degenerate
     - at_extreme
