@@ -352,7 +352,7 @@ def test_audit_runs_once_per_stl_set_before_training_and_is_cached(tmp_path):
     trained = next(c for c in _calls(run) if c["reward"].startswith("stl:"))
     assert tcfg["reward"] == trained["reward"] == f"stl:{run / 'mg' / 'specs' / 'gpt55.H10.filtered.yaml'}"
     assert (tcfg["horizon"], tcfg["signal_window"], tcfg["setting"]) == (10, "fixed", "mg")
-    assert protocol == {"speeds": [0.5, 1.0, 1.9], "rollouts": 2, "steps": 200, "warmup": 50, "seed": 0}
+    assert protocol == {"speeds": [0.5, 1.0, 1.9], "rollouts": 2, "steps": 150, "warmup": 50, "seed": 0}
     for ext in ("json", "md", "png"):
         assert (run / "mg" / "specs" / f"gpt55.H10.audit.{ext}").is_file()
     text = report.read_text()
