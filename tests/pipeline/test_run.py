@@ -352,12 +352,12 @@ def test_audit_runs_once_per_stl_set_before_training_and_is_cached(tmp_path):
     trained = next(c for c in _calls(run) if c["reward"].startswith("stl:"))
     assert tcfg["reward"] == trained["reward"] == f"stl:{run / 'mg' / 'specs' / 'gpt55.H10.filtered.yaml'}"
     assert (tcfg["horizon"], tcfg["signal_window"], tcfg["setting"]) == (10, "fixed", "mg")
-    assert protocol == {"speeds": [0.5, 1.0, 1.9], "rollouts": 2, "steps": 150, "warmup": 50, "seed": 0}
+    assert protocol == {"speeds": [1.0], "rollouts": 2, "steps": 150, "warmup": 50, "seed": 0}
     for ext in ("json", "md", "png"):
         assert (run / "mg" / "specs" / f"gpt55.H10.audit.{ext}").is_file()
     text = report.read_text()
     assert "## Reward audit" in text and "### GPT-MG (mg, H = 10)" in text and "**PASS:" in text
-    assert "| expert | **+0.0100** | **+0.0100** | **+0.0100** |" in text  # the value table (ranks: bold)
+    assert "| expert | **+0.0100** |" in text  # the value table (ranks: bold)
     assert "![reward audit GPT-MG (mg, H = 10)](plots/audit_" in text
     assert len(list((run / "report" / "plots").glob("audit_*.png"))) == 1
     assert "Reward audit" in (run / "report" / "report.html").read_text()
@@ -370,10 +370,10 @@ def test_audit_runs_once_per_stl_set_before_training_and_is_cached(tmp_path):
     _, outcomes3 = run_pipeline(dataclasses.replace(cfg, train_steps=2000), stages=st3)
     s3 = _status(outcomes3)
     assert s3["mg/audit/gpt55/H10"] == "cached" and s3["mg/train/gpt55/H10/s0"] == "done" and st3.calls["audit"] == 0
-    # a different audit protocol (--speeds) audits again
+    # a different audit protocol (its seed) audits again
     st4 = FakeStages()
-    _, outcomes4 = run_pipeline(dataclasses.replace(cfg, train_steps=2000, speeds=(1.0,)), stages=st4)
-    assert _status(outcomes4)["mg/audit/gpt55/H10"] == "done" and st4.audited[0][1]["speeds"] == [1.0]
+    _, outcomes4 = run_pipeline(dataclasses.replace(cfg, train_steps=2000, seed=1), stages=st4)
+    assert _status(outcomes4)["mg/audit/gpt55/H10"] == "done" and st4.audited[0][1]["seed"] == 1
 
 
 def test_strict_audit_refuses_a_failing_set_and_trains_a_passing_one(tmp_path):
@@ -390,19 +390,19 @@ def test_strict_audit_refuses_a_failing_set_and_trains_a_passing_one(tmp_path):
     assert by_key["mg/audit/gpt55/H10"].status == "done"  # the audit ran; its verdict refuses the set
     train = by_key["mg/train/gpt55/H10/s0"]
     assert train.status == "skipped"
-    assert train.reason.startswith("audit failed: FAIL at 1 of 3 tracked speeds (0.5 m/s)")
+    assert train.reason.startswith("audit failed: FAIL at 1 of 1 tracked speeds (1 m/s)")
     assert "stand scores 0.01 above the expert" in train.reason and "mg/specs/gpt55.H10.audit.md" in train.reason
     ev = by_key["mg/eval/gpt55/H10"]
     assert ev.status == "skipped" and "audit failed" in ev.reason
     assert by_key["mg/eval/qwen/H10"].status == "done"  # the passing set trained
     assert {c["run_dir"] for c in _calls(run)} == {"qwen-H10-s0"}
     console = log.getvalue()
-    assert "⚠ GPT-MG (H=10): reward audit failed: FAIL at 1 of 3" in console
+    assert "⚠ GPT-MG (H=10): reward audit failed: FAIL at 1 of 1" in console
     assert "not trained (--strict-audit)" in console
     text = report.read_text()
-    assert "`mg/train/gpt55/H10/s0` skipped: audit failed: FAIL at 1 of 3 tracked speeds" in text
+    assert "`mg/train/gpt55/H10/s0` skipped: audit failed: FAIL at 1 of 1 tracked speeds" in text
     assert "### ⚠ GPT-MG (mg, H = 10)" in text and "### Qwen-MG (mg, H = 10)" in text  # both audits reported
-    assert "| 0.5 | fail | +0.0100 | stand +0.0200 | -0.0100 |" in text
+    assert "| 1 | fail | +0.0100 | stand +0.0200 | -0.0100 |" in text
     table = (run / "report" / "tables" / "table2_mg.md").read_text()
     assert "Qwen-MG" in table and "GPT-MG" not in table
 
@@ -415,7 +415,7 @@ def test_strict_audit_refuses_a_failing_set_and_trains_a_passing_one(tmp_path):
     assert s2["mg/audit/gpt55/H10"] == "cached" and st.calls["audit"] == 0
     assert s2["mg/train/gpt55/H10/s0"] == "done" and s2["mg/eval/gpt55/H10"] == "done"
     assert "trained anyway (--strict-audit refuses such a set)" in log2.getvalue()
-    assert "the reward audit failed: FAIL at 1 of 3" in report2.read_text()
+    assert "the reward audit failed: FAIL at 1 of 1" in report2.read_text()
 
 
 def test_strict_audit_flag_and_the_audit_protocol_of_each_preset(tmp_path, monkeypatch):
@@ -435,7 +435,7 @@ def test_strict_audit_flag_and_the_audit_protocol_of_each_preset(tmp_path, monke
     paper = RunConfig(out="x", preset="paper").audit_protocol()
     assert (tuple(paper["speeds"]), paper["rollouts"], paper["steps"], paper["warmup"]) == (
         default.speeds, default.rollouts, default.steps, default.warmup)
-    assert RunConfig(out="x", speeds=(0.7,)).audit_protocol()["speeds"] == [0.7]  # smoke: the run's speeds
+    assert RunConfig(out="x", speeds=(0.7,)).audit_protocol()["speeds"] == [1.0]  # smoke: one speed, always
 
 
 def test_the_audit_stage_asks_for_the_accelerator_as_evaluation_does(tmp_path):

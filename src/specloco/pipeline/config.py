@@ -139,7 +139,8 @@ PRESETS: dict[str, PipelinePreset] = {
         name="smoke", collect_trajectories=4, collect_steps=200, fit_warmup=50, train_preset="smoke",
         train_overrides={"num_timesteps": 3000, "eval_every": 1500, "run_evals": False},
         eval_speeds=(0.5, 1.0, 1.9), eval_rollouts=4, eval_steps=200, eval_warmup=50, val_rollouts=2,
-        video_speeds=(1.0,), audit_rollouts=2, audit_steps=150, audit_speeds=None),
+        # one audit speed: each audited speed and gait compiles and rolls out (make demo's 10 minutes)
+        video_speeds=(1.0,), audit_rollouts=2, audit_steps=150, audit_speeds=(1.0,)),
     # GPU: the paper's protocol (50 x 500 expert steps per regime, 9 speeds x 20 rollouts x 500 steps).
     "paper": PipelinePreset(
         name="paper", collect_trajectories=50, collect_steps=500, fit_warmup=50, train_preset="paper",
