@@ -1,8 +1,10 @@
 """Bundle a ``specloco distill`` run as the package's distilled policy (``distilled:SETTING``).
 
 Copies the run's policy file, config and metrics into ``src/specloco/experts/distilled/<setting>/``
-and writes ``provenance.json``: the command that re-makes the run, its seed, the env-interface hash
-it was made for (checked when the policy is loaded), and the evaluation given with ``--eval``.
+and writes ``provenance.json``: the command that re-makes the run, the commit it was bundled at
+(``git rev-parse HEAD``, ``+changes`` when ``src/`` had uncommitted changes), its seed, the
+env-interface hash it was made for (checked when the policy is loaded), and the evaluation given with
+``--eval``.
 
     python scripts/bundle_distilled.py runs/distilled --eval runs/distilled-eval
 """
@@ -13,6 +15,7 @@ import argparse
 import dataclasses
 import json
 import shutil
+import subprocess
 from pathlib import Path
 
 from specloco._io import atomic_write_text
@@ -34,6 +37,20 @@ def command_of(distill: dict) -> str:
     return " ".join(["specloco distill", *flags, "--out RUN_DIR"])
 
 
+def bundle_commit() -> str:
+    """HEAD of this checkout, with ``+changes`` when ``src/`` differs from it (the code that made the run
+    may then not be that commit's); ``unknown (no git)`` where git or the repository is missing."""
+    root = Path(__file__).resolve().parents[1]
+    try:
+        head = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True,
+                              check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--", "src"], capture_output=True,
+                               text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown (no git)"
+    return head + ("+changes" if dirty else "")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("run_dir", type=Path)
@@ -47,6 +64,7 @@ def main() -> None:
         shutil.copyfile(args.run_dir / name, out / name)
     provenance = {
         "command": command_of(doc["distill"]),
+        "commit": bundle_commit(),
         "seed": doc["distill"]["dagger"]["seed"],
         "interface_sha256": interface_hash(doc["env"]),
         "versions": doc.get("versions", {}),
