@@ -25,15 +25,19 @@ $(STAMP): $(LOCK) pyproject.toml
 demo: $(STAMP)
 	$(BIN)/specloco run --preset smoke --setting mg --methods gpt55,qwen,oracle,distilled --out runs/demo
 
-# The fast suite; `make test-slow` runs the few long tests (training, collection end to end).
+# The fast suite; `make test-slow` runs the few long tests (training, collection end to end). Both on
+# TEST_WORKERS xdist workers, a test module per worker (tests/conftest.py): compiling is single-threaded,
+# and the suites' budgets (pyproject.toml, suite_budgets) are for the 2-core CI machine. TEST_WORKERS=0
+# runs in this process.
+TEST_WORKERS ?= 2
 test: $(STAMP)
-	$(BIN)/python -m pytest -q -m "not slow" --durations=10 tests
+	$(BIN)/python -m pytest -q -m "not slow" -n $(TEST_WORKERS) --durations=10 tests
 
 # The browser test of report.html needs Chromium: installed here where possible (root + apt), else
 # that one test skips and says so.
 test-slow: $(STAMP)
 	-@$(MAKE) --no-print-directory browser
-	$(BIN)/python -m pytest -q -m slow --durations=10 tests
+	$(BIN)/python -m pytest -q -m slow -n $(TEST_WORKERS) --durations=10 tests
 
 bench: $(STAMP)
 	@for b in benchmarks/[!_]*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
@@ -69,7 +73,7 @@ test-latest:
 	@echo "differences from $(LOCK):"
 	@.venv-latest/bin/python -c "from specloco.versions import lock_differences as d; \
 	  print('\n'.join(d('$(LOCK)')) or '  none')"
-	.venv-latest/bin/python -m pytest -q -m "not slow" tests
+	.venv-latest/bin/python -m pytest -q -m "not slow" -n $(TEST_WORKERS) tests
 
 # Headless Chromium for the browser test of report.html (tests/eval/test_html_browser.py, in
 # `make test-slow`): Debian's package, installed only where no chromium is on PATH (~60 s, ~480 MB).

@@ -3,8 +3,40 @@
 import os
 from pathlib import Path
 
+import pytest
+
 _REPO = Path(__file__).resolve().parents[1]
 os.environ.setdefault("JAX_PLATFORMS", "cpu")
 os.environ.setdefault("JAX_COMPILATION_CACHE_DIR", str(_REPO / ".cache" / "jax"))
 
-pytest_plugins = ["synthetic_datasets"]
+pytest_plugins = ["synthetic_datasets", "suite_budget"]
+
+SHARED_WORKER = {
+    "tests/pipeline/test_ray_run.py": "the Ray cluster",
+    "tests/pipeline/test_ray_smoke.py": "the Ray cluster",
+    "tests/campaign/test_rehearsal.py": "the smoke preset's heuristic training",
+    "tests/distill/test_distill_run.py": "the smoke preset's heuristic training",
+    "tests/train/test_smoke_cli.py": "the smoke preset's heuristic training",
+    "tests/train/test_time_budget.py": "the smoke preset's heuristic training",
+    "tests/eval/test_cli.py": "the scripted expert's evaluation",
+    "tests/eval/test_rollout.py": "the scripted expert's evaluation",
+}
+"""Modules that run in the same xdist worker, one after the other, by the name of what they share: a
+session fixture (one two-node Ray cluster, ``pipeline/conftest.py``), or compiled programs that the
+first of them to run puts in the persistent compilation cache for the others (two workers compiling
+the same minutes-long program at once would each compile it)."""
+
+
+@pytest.hookimpl(optionalhook=True)
+def pytest_xdist_make_scheduler(config, log):
+    """``make test`` / ``make test-slow`` run on 2 xdist workers (``-n 2``): each module runs whole in
+    one worker, so its module-scoped fixtures (compiled programs, trained runs) are built once, and the
+    modules of :data:`SHARED_WORKER` share a worker. A worker takes the next module when it is free."""
+    from xdist.scheduler import LoadScopeScheduling
+
+    class ModuleScheduling(LoadScopeScheduling):
+        def _split_scope(self, nodeid: str) -> str:
+            module = nodeid.split("::", 1)[0]
+            return SHARED_WORKER.get(module, module)
+
+    return ModuleScheduling(config, log)

@@ -54,11 +54,13 @@ def test_train_init_starts_from_the_exact_policy_and_refuses_another_setting(dis
     from specloco.train import load_policy
     from specloco.train.rundir import list_checkpoints
 
-    small = ["--set", "num_envs=8", "--set", "batch_size=8", "--set", "num_minibatches=2", "--set", "unroll_length=5",
-             "--set", "eval_every=160", "--set", "episode_length=20", "--set", "num_eval_envs=4", "--no-progress"]
+    # the smoke preset's training (the campaign rehearsal, test_smoke_cli.py and test_time_budget.py run
+    # it too, so its programs come from the persistent cache: 46 s on a loaded 2-core machine, against
+    # 157 s for a small config of its own), stopped by the time budget after its first epoch
+    small = ["--preset", "smoke", "--steps", "20000", "--time-budget", "0.001", "--no-progress"]
     run = tmp_path / "ft"
-    assert main(["train", "--init", str(distilled), "--reward", "heuristic", "--setting", "mg", "--steps", "160",
-                 *small, "--out", str(run)]) == 0
+    assert main(["train", "--init", str(distilled), "--reward", "heuristic", "--setting", "mg", *small,
+                 "--out", str(run)]) == 0
     first = list_checkpoints(run)[0]
     assert first.step == 0
     obs = np.random.default_rng(0).normal(size=(16, 510)).astype(np.float32)
@@ -66,7 +68,7 @@ def test_train_init_starts_from_the_exact_policy_and_refuses_another_setting(dis
     np.testing.assert_array_equal(np.asarray(load_policy(first.path)(obs)), np.asarray(load_policy(distilled)(obs)))
     capsys.readouterr()
     refused = tmp_path / "ga"
-    assert main(["train", "--init", str(distilled), "--setting", "ga", "--steps", "160", *small, "--out", str(refused)]) == 2
+    assert main(["train", "--init", str(distilled), "--setting", "ga", *small, "--out", str(refused)]) == 2
     err = capsys.readouterr().err
     assert "was made for another env: setting: 'gait_aware' (policy) vs 'gait_agnostic' (this run)" in err, err
     assert not refused.exists()

@@ -25,7 +25,19 @@ ATOL_SUMS = {"joystick": 1e-4, "scripted_mjx": 1e-4}
 # scripted_mjx, 4.3e-3 in joystick's random policy under DR. There a termination came 3 steps earlier,
 # and done_sum and reward_sum include the steps after it: 29 vs 32 and 0.120 vs 0.114.
 RTOL_CROSS_CPU = {"collect": 5e-4, "scripted_mjx": 5e-4, "joystick": 1e-2}
-RTOL_AFTER_TERMINATION = {("joystick", "random.done_sum"): 0.2, ("joystick", "random.reward_sum"): 0.1}
+# References recorded per CPU for the values that count the steps after a termination (issue 27; they
+# replace +-20 % on done_sum and +-10 % on reward_sum, which let done_sum be anything in 23..34).
+# env.joystick.rollout steps on after a termination, so a termination a few steps earlier moves
+# done_sum by whole steps and reward_sum by the rewards of those steps, far more than float noise: a
+# run must equal one CPU's pair, done_sum exactly and reward_sum within the case's RTOL_CROSS_CPU
+# (float noise; the two pairs are 4.6 % apart). Measured: the recording machine (its CPU model was not
+# recorded) and an AMD EPYC with AVX2 and FMA, no AVX-512 (2026-12-24, joystick_values(); the same
+# numbers as 5ae1087 measured there). Another CPU model that fails only here: add its pair, with its
+# CPU model and instruction set.
+AFTER_TERMINATION = {"joystick": {
+    "recording machine (8f736cd; CPU not recorded)": {"random.done_sum": 29.0, "random.reward_sum": 0.11976024249452166},
+    "AMD EPYC, AVX2 + FMA, no AVX-512": {"random.done_sum": 32.0, "random.reward_sum": 0.11425844382756623},
+}}
 # Termination heights above the defaults (0.18 m), so that some rollouts terminate and the freezing
 # (or, for env.joystick.rollout, the stepping on) after a termination is pinned as well.
 EARLY_END = {"termination.min_height": 0.25}
@@ -161,9 +173,19 @@ REF["evaluate"].update({'dr.vx1.cot_mean': 25.316892632234627,
 def _check(name: str, got: dict[str, float]) -> None:
     ref = REF[name]
     assert set(got) == set(ref)
+    rel, atol = RTOL_CROSS_CPU.get(name, RTOL), ATOL_SUMS.get(name, ATOL)
+    per_cpu = AFTER_TERMINATION.get(name, {})
+    after = {k for pair in per_cpu.values() for k in pair}
     for k, v in ref.items():
-        rel = RTOL_AFTER_TERMINATION.get((name, k), RTOL_CROSS_CPU.get(name, RTOL))
-        assert got[k] == pytest.approx(v, rel=rel, abs=ATOL_SUMS.get(name, ATOL), nan_ok=True), (name, k, got[k], v)
+        if k not in after:
+            assert got[k] == pytest.approx(v, rel=rel, abs=atol, nan_ok=True), (name, k, got[k], v)
+    if per_cpu:
+        def matches(pair):
+            return all(got[k] == (v if k.endswith("done_sum") else pytest.approx(v, rel=rel, abs=atol))
+                       for k, v in pair.items())
+
+        mine = {k: got[k] for k in sorted(after)}
+        assert any(matches(p) for p in per_cpu.values()), (name, mine, "matches no CPU's references", per_cpu)
 
 
 def collect_values() -> dict[str, float]:

@@ -3,6 +3,8 @@
 :class:`LoopbackRayCluster` starts ``ray start --head --block`` (the head node: GCS and a raylet, one
 CPU) and ``ray start --address HEAD --block`` (a worker node: its own raylet, one CPU) as child
 processes of the test, each node on its own loopback address, and stops exactly those processes.
+The :func:`ray_cluster` fixture is one such cluster for the whole session (the Ray tests are in the
+slow suite and share it: starting one takes tens of seconds on 2 cores).
 
 Why 127.0.0.2 and 127.0.0.3, not 127.0.0.1: Ray replaces ``127.0.0.1`` and ``localhost`` with the
 machine's outward address wherever it reads an address (``resolve_ip_for_localhost``: in ``ray start
@@ -161,11 +163,20 @@ class LoopbackRayCluster:
             ray.init(address=self.address, log_to_driver=False, logging_level="ERROR")
         return ray.nodes()
 
-    def task_nodes(self) -> dict[str, set[str]]:
+    def _task_logs(self) -> list[Path]:
+        return sorted((self.temp_dir / "session_latest" / "logs").glob("worker-*.out"))
+
+    def log_mark(self) -> dict[str, int]:
+        """Where the Ray workers' task logs end now: :meth:`task_nodes` given it reads only what comes
+        after (the tasks of a later run on a cluster that earlier tests used too)."""
+        return {p.name: p.stat().st_size for p in self._task_logs()}
+
+    def task_nodes(self, since: dict[str, int] | None = None) -> dict[str, set[str]]:
         """The address of the node(s) that ran each Ray task, by task name, read from the session logs
         both nodes write under :attr:`temp_dir`: each Ray worker's ``python-core-worker-<id>_<pid>.log``
         names its node's address, and its ``worker-<id>-<job>-<pid>.out`` has a ``:task_name:<name>``
-        line for each task it started (a Ray 2.60 log format: the state API needs the dashboard)."""
+        line for each task it started (a Ray 2.60 log format: the state API needs the dashboard).
+        ``since``: a :meth:`log_mark`; only the tasks logged after it."""
         logs = self.temp_dir / "session_latest" / "logs"
         node = {}
         for core in logs.glob("python-core-worker-*.log"):
@@ -173,9 +184,12 @@ class LoopbackRayCluster:
             if m:
                 node[core.name[len("python-core-worker-"):].rsplit("_", 1)[0]] = m.group(1)
         found: dict[str, set[str]] = {}
-        for out in logs.glob("worker-*.out"):
+        for out in self._task_logs():
             ip = node.get(out.name.split("-")[1])
-            for line in out.read_text(errors="replace").splitlines():
+            with open(out, "rb") as fh:
+                fh.seek((since or {}).get(out.name, 0))
+                text = fh.read().decode(errors="replace")
+            for line in text.splitlines():
                 if ip and line.startswith(":task_name:"):
                     found.setdefault(line[len(":task_name:"):], set()).add(ip)
         return found
@@ -231,10 +245,41 @@ def loopback_ray_cluster(env: dict[str, str] | None = None):
                 os.environ[k] = v
 
 
-@pytest.fixture(scope="module")
-def ray_cluster_factory():
-    """:func:`loopback_ray_cluster`, or a skip where Ray or the loopback addresses are missing."""
+HEALTH_CHECK = {"RAY_health_check_initial_delay_ms": "0", "RAY_health_check_period_ms": "1000",
+                "RAY_health_check_timeout_ms": "5000", "RAY_health_check_failure_threshold": "3"}
+"""The shared cluster's health checks: a SIGKILLed node is declared dead after 3 missed checks 1 s
+apart, not after Ray's default 5 checks 3 s apart (a run that follows then schedules on the live node
+only); each check may take 5 s, so that a machine loaded by compiling children does not lose a live
+node."""
+
+
+def _skip_without_a_cluster() -> None:
     pytest.importorskip("ray")
     if not sys.platform.startswith("linux") or not _loopback_usable():
         pytest.skip(f"needs the loopback addresses {HEAD_IP} and {WORKER_IP} (Linux)")
-    return loopback_ray_cluster
+
+
+@pytest.fixture(scope="session")
+def _session_ray_cluster():
+    """The session's :func:`loopback_ray_cluster`, or a skip where Ray or the loopback addresses are
+    missing."""
+    _skip_without_a_cluster()
+    with loopback_ray_cluster(env=HEALTH_CHECK) as cluster:
+        yield cluster
+
+
+@pytest.fixture
+def ray_cluster(_session_ray_cluster):
+    """One two-node cluster (:data:`HEALTH_CHECK`) for every Ray test of the session (``make test-slow``
+    starts it once): each test gets it with a live worker node, started anew (and the killed one
+    declared dead) where an earlier test killed it, and this process connected to it."""
+    cluster = _session_ray_cluster
+    if cluster.worker is None or cluster.worker.poll() is not None:
+        lost = cluster.worker_id
+        if cluster.worker is not None:
+            cluster._stopped.append(cluster.worker)
+        cluster.add_worker()
+        if lost is not None:
+            cluster.wait_dead(lost)
+    cluster.nodes()  # connects
+    return cluster

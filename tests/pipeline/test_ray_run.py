@@ -1,5 +1,6 @@
 """``specloco run --backend ray --address HEAD`` on a real Ray cluster of two nodes started here on
-loopback addresses (``conftest.py``: a head and a worker node, one CPU each): the same outputs as the
+loopback addresses (``conftest.py``: a head and a worker node, one CPU each; slow, sharing the
+session's cluster with ``test_ray_smoke.py``): the same outputs as the
 local backend, per-task failures, a worker node killed mid-grid, resume on the node left.
 
 The stages are the fast fakes of ``test_run.py`` (training is a real child process of a Ray worker,
@@ -26,10 +27,9 @@ import test_run  # noqa: E402  (same folder; its fakes are shipped to the worker
 from specloco.pipeline import RunConfig, run_pipeline  # noqa: E402
 from specloco.pipeline.executor import RayExecutor, StageCall, make_executor  # noqa: E402
 
-# the GCS declares a SIGKILLed node dead after 3 missed checks 0.5 s apart, not after Ray's default
-# 5 checks 3 s apart (the next run then schedules on the live node only); read by the cluster's processes
-FAST_HEALTH_CHECK = {"RAY_health_check_initial_delay_ms": "0", "RAY_health_check_period_ms": "500",
-                     "RAY_health_check_timeout_ms": "1000", "RAY_health_check_failure_threshold": "3"}
+# slow: starting the cluster and Ray's workers takes a minute on 2 cores; the cluster is the session's
+# (conftest.ray_cluster), shared with test_ray_smoke.py
+pytestmark = pytest.mark.slow
 
 
 class LoggedStages(test_run.FakeStages):
@@ -84,12 +84,11 @@ class LoggedStages(test_run.FakeStages):
         super().evaluate(refs, setting, out, **kw)
 
 
-@pytest.fixture(scope="module")
-def cluster(ray_cluster_factory):
+@pytest.fixture
+def cluster(ray_cluster):
     cloudpickle.register_pickle_by_value(test_run)
     cloudpickle.register_pickle_by_value(sys.modules[__name__])
-    with ray_cluster_factory(env=FAST_HEALTH_CHECK) as c:
-        yield c  # connected: the runs share one Ray job, so its workers import specloco once per node
+    return ray_cluster  # connected: the runs share one Ray job, so its workers import specloco once per node
 
 
 def _cfg(root: Path, **kw) -> RunConfig:
@@ -120,6 +119,23 @@ def _train_key(run_dir: str) -> str:
 
 def _run_dir(train_key: str) -> str:
     return train_key.split("/", 2)[2].replace("/", "-")
+
+
+# first: the grid test below kills the worker node (the next test of the session starts another)
+def test_ray_executor_asks_a_gpu_only_where_the_cluster_has_one(cluster):
+    cluster.disconnect()  # the executor connects to --address itself, and closes what it opened
+    ex = make_executor("ray", test_run.FakeStages(), cluster.address)
+    try:
+        assert isinstance(ex, RayExecutor) and ex.concurrent and ex.gpus == 0
+        assert "CPUs" in ex.describe()
+        assert ex.resources(StageCall("train", accelerator=True)) == {"num_cpus": 1, "num_gpus": 0}
+        ex.gpus = 2.0
+        assert ex.resources(StageCall("train", accelerator=True))["num_gpus"] == 1
+        assert ex.resources(StageCall("fit"))["num_gpus"] == 0
+        assert ex.resources(StageCall("audit", accelerator=True))["num_gpus"] == 1  # rollouts, as evaluation
+    finally:
+        ex.close()  # its own connection
+    assert not ray.is_initialized()
 
 
 def test_two_node_grid_equals_local_and_a_killed_node_resumes(cluster, tmp_path):
@@ -184,19 +200,3 @@ def test_two_node_grid_equals_local_and_a_killed_node_resumes(cluster, tmp_path)
     n_before = len(_log(log))
     _, third = run_pipeline(_cfg(remote, backend="ray", address=cluster.address), stages=LoggedStages(log))
     assert all(o.status == "cached" for o in third) and len(_log(log)) == n_before
-
-
-def test_ray_executor_asks_a_gpu_only_where_the_cluster_has_one(cluster):
-    cluster.disconnect()  # the executor connects to --address itself, and closes what it opened
-    ex = make_executor("ray", test_run.FakeStages(), cluster.address)
-    try:
-        assert isinstance(ex, RayExecutor) and ex.concurrent and ex.gpus == 0
-        assert "CPUs" in ex.describe()
-        assert ex.resources(StageCall("train", accelerator=True)) == {"num_cpus": 1, "num_gpus": 0}
-        ex.gpus = 2.0
-        assert ex.resources(StageCall("train", accelerator=True))["num_gpus"] == 1
-        assert ex.resources(StageCall("fit"))["num_gpus"] == 0
-        assert ex.resources(StageCall("audit", accelerator=True))["num_gpus"] == 1  # rollouts, as evaluation
-    finally:
-        ex.close()  # its own connection
-    assert not ray.is_initialized()

@@ -1,14 +1,20 @@
 """``specloco run --backend ray`` with the real stages, smoke preset, on a two-node Ray cluster started
 here on loopback addresses (``conftest.py``), against ``specloco run`` with the local backend (slow).
 
-A tiny grid: setting mg, methods gpt55 and qwen, 2 training seeds each, the smallest training budget
-(one PPO batch, 1280 env steps, 8 envs) and evaluation (1 speed, 1 rollout, 60 steps). The worker
-node is SIGKILLed as soon as a training starts on it; the same command is then run again with a new
-worker node and must redo only that seed and what reads it.
+A tiny grid: setting mg, methods gpt55 and qwen, one training seed each, the smallest training budget
+(one PPO batch, 1280 env steps, 8 envs) and evaluation (1 speed, 1 rollout, 60 steps). The two
+trainings run at once, one on each node; the worker node is SIGKILLed as soon as a training starts on
+it, so that method's evaluation has no seed and is skipped while the other method goes on to its
+evaluation; the same command is then run again with a new worker node and must redo only the lost
+training and what reads it (its evaluation, the report), not the other method's.
 
-Compilation dominates: about 3 minutes per backend on a 2-core CPU once the persistent compilation
-cache holds these programs (the local run fills it, the Ray run's training children read it), ~8
-minutes for the test; more with a cold cache.
+One seed per method, not two (issue 27: the test took 711 s with a cold cache): each training is a
+child process that costs about two minutes on a loaded 2-core machine whether or not the compilation
+cache holds its programs (start-up, tracing, the run), and the grid had 9 of them (4 local, 4 on Ray,
+1 re-run); now 5. Pooling seeds into one evaluation and resuming with a seed of the same method done
+are covered with the fake stages on the same cluster (``test_ray_run.py``) and locally
+(``test_run.py``); here the real stages, the file-by-file equality with the local backend and the
+node loss are what is tested.
 
 Compared: every file of the two run folders, with the run folder's path replaced. Equal as they are:
 the expert data, the spec sets but for their fit/filter ``date``, the training configs, the
@@ -41,12 +47,8 @@ from specloco.cli import main  # noqa: E402
 pytestmark = pytest.mark.slow
 
 WORKER_IP = "127.0.0.3"
-GRID = ["run", "--preset", "smoke", "--setting", "mg", "--methods", "gpt55,qwen", "--seeds", "2", "--no-video",
+GRID = ["run", "--preset", "smoke", "--setting", "mg", "--methods", "gpt55,qwen", "--seeds", "1", "--no-video",
         "--train-steps", "1280", "--train-envs", "8", "--speeds", "1.0", "--rollouts", "1", "--eval-steps", "60"]
-# a node lost mid-grid is declared dead after 3 missed checks 1 s apart, not Ray's default 5 checks 3 s
-# apart (each check may take 5 s: a loaded machine must not lose a live node)
-HEALTH_CHECK = {"RAY_health_check_period_ms": "1000", "RAY_health_check_timeout_ms": "5000",
-                "RAY_health_check_failure_threshold": "3"}
 
 CLOCK_KEYS = {"created", "date", "time", "started", "wall_s"}
 """Keys of wall-clock values (times of day, durations) in the JSON and YAML outputs."""
@@ -113,13 +115,14 @@ class KillWorkerAtFirstTraining(threading.Thread):
     while its training child still imports JAX (long before its first checkpoint), so the re-run
     trains that seed from the start."""
 
-    def __init__(self, cluster):
+    def __init__(self, cluster, since: dict[str, int]):
         super().__init__(daemon=True)
-        self.cluster, self.killed, self.done = cluster, None, threading.Event()
+        self.cluster, self.since, self.killed, self.done = cluster, since, None, threading.Event()
 
     def run(self):
         while not self.done.is_set():
-            started = [t for t, ips in self.cluster.task_nodes().items() if "/train/" in t and WORKER_IP in ips]
+            started = [t for t, ips in self.cluster.task_nodes(self.since).items()
+                       if "/train/" in t and WORKER_IP in ips]
             if started:
                 self.cluster.kill_worker()
                 self.killed = started[0]
@@ -131,41 +134,45 @@ def _stages(run: Path) -> dict[str, dict]:
     return json.loads((run / "manifest.json").read_text())["stages"]
 
 
-def test_smoke_grid_on_two_nodes_equals_local_and_resumes_after_losing_a_node(ray_cluster_factory, tmp_path):
+def test_smoke_grid_on_two_nodes_equals_local_and_resumes_after_losing_a_node(ray_cluster, tmp_path):
+    cluster = ray_cluster  # the session's (conftest.py), with a live worker node
     local, remote = tmp_path / "local" / "run", tmp_path / "ray" / "run"  # same folder name: same report title
     t0 = time.monotonic()
     assert main([*GRID, "--out", str(local)]) == 0
     t_local = time.monotonic() - t0
-    with ray_cluster_factory(env=HEALTH_CHECK) as cluster:
-        cluster.disconnect()  # `specloco run --address` makes its own connection
-        worker = cluster.worker_id
-        killer = KillWorkerAtFirstTraining(cluster)
-        killer.start()
-        t1 = time.monotonic()
-        try:
-            rc = main([*GRID, "--backend", "ray", "--address", cluster.address, "--out", str(remote)])
-        finally:
-            killer.done.set()
-            killer.join(30)
-        t_ray = time.monotonic() - t1
-        placed = cluster.task_nodes()
-        assert killer.killed is not None, f"no training started on the worker node: {placed}"
-        assert rc == 1  # a stage failed
-        assert {ip for ips in placed.values() for ip in ips} == {"127.0.0.2", WORKER_IP}, placed
-        first = _stages(remote)
-        lost = killer.killed
-        assert first[lost]["status"] == "failed" and "was lost" in first[lost]["reason"], first[lost]
-        assert [k for k, r in first.items() if r["status"] != "done"] == [lost], first  # the others went on
-        method_eval = "mg/eval/" + lost.split("/")[2] + "/H10"  # ran on the seed that trained
+    cluster.disconnect()  # `specloco run --address` makes its own connection
+    worker = cluster.worker_id
+    mark = cluster.log_mark()  # the tasks of the Ray tests before this one are not this run's
+    killer = KillWorkerAtFirstTraining(cluster, mark)
+    killer.start()
+    t1 = time.monotonic()
+    try:
+        rc = main([*GRID, "--backend", "ray", "--address", cluster.address, "--out", str(remote)])
+    finally:
+        killer.done.set()
+        killer.join(30)
+    t_ray = time.monotonic() - t1
+    placed = cluster.task_nodes(mark)
+    assert killer.killed is not None, f"no training started on the worker node: {placed}"
+    assert rc == 1  # a stage failed
+    assert {ip for ips in placed.values() for ip in ips} == {"127.0.0.2", WORKER_IP}, placed
+    first = _stages(remote)
+    lost = killer.killed
+    assert first[lost]["status"] == "failed" and "was lost" in first[lost]["reason"], first[lost]
+    method_eval = "mg/eval/" + lost.split("/")[2] + "/H10"  # its method's only seed: nothing to evaluate
+    not_done = {k: r["status"] for k, r in first.items() if r["status"] != "done"}
+    assert not_done == {lost: "failed", method_eval: "skipped"}, first  # the other method went on
+    other = [k for k in first if "/train/" in k and k != lost]
+    assert len(other) == 1 and first["mg/eval/" + other[0].split("/")[2] + "/H10"]["status"] == "done"
 
-        # the same command again, on a new worker node: only the lost seed and what reads it run
-        cluster.add_worker()
-        cluster.wait_dead(worker)
-        cluster.disconnect()
-        t2 = time.time()
-        t_start2 = time.monotonic()
-        assert main([*GRID, "--backend", "ray", "--address", cluster.address, "--out", str(remote)]) == 0
-        t_rerun = time.monotonic() - t_start2
+    # the same command again, on a new worker node: only the lost training and what reads it run
+    cluster.add_worker()
+    cluster.wait_dead(worker)
+    cluster.disconnect()
+    t2 = time.time()
+    t_start2 = time.monotonic()
+    assert main([*GRID, "--backend", "ray", "--address", cluster.address, "--out", str(remote)]) == 0
+    t_rerun = time.monotonic() - t_start2
     second = _stages(remote)
     assert all(r["status"] == "done" for r in second.values()), second
     rerun = sorted(k for k, r in second.items() if r["started_at"] >= t2)

@@ -48,11 +48,12 @@ def test_heuristic_smoke_then_resume(tmp_path, capsys):
     rows = _check_run_dir(run, 20_480)
     assert [int(r["step"]) for r in rows] == [0, 10_240, 20_480]
     assert any(c.startswith("eval/episode_reward/") for c in rows[0])  # heuristic terms, reward/*
-    assert main(["train", "--resume", str(run), "--steps", "40000", "--no-progress"]) == 0
-    rows = _check_run_dir(run, 40_960)
-    assert [int(r["step"]) for r in rows] == [0, 10_240, 20_480, 30_720, 40_960]
+    # resumed for one epoch more (two took 156 s on a loaded 2-core machine, the first segment 41 s)
+    assert main(["train", "--resume", str(run), "--steps", "30000", "--no-progress"]) == 0
+    rows = _check_run_dir(run, 30_720)
+    assert [int(r["step"]) for r in rows] == [0, 10_240, 20_480, 30_720]
     state = json.loads((run / "run.json").read_text())
-    assert [(s["start_step"], s["end_step"]) for s in state["segments"]] == [(0, 20_480), (20_480, 40_960)]
+    assert [(s["start_step"], s["end_step"]) for s in state["segments"]] == [(0, 20_480), (20_480, 30_720)]
 
     import jax
     from specloco.env.config import default_config
@@ -81,9 +82,9 @@ def test_heuristic_smoke_then_resume(tmp_path, capsys):
 
 def test_stl_smoke(tmp_path):
     run = tmp_path / "stl"
-    assert main(["train", "--reward", "stl:human-mg-fitted", "--setting", "mg", "--preset", "smoke", "--steps", "20000",
+    assert main(["train", "--reward", "stl:human-mg-fitted", "--setting", "mg", "--preset", "smoke", "--steps", "10000",
                  "--horizon", "10", "--reward-set", "termination_penalty=2.0", "--out", str(run), "--no-progress"]) == 0
-    rows = _check_run_dir(run, 20_480)
+    rows = _check_run_dir(run, 10_240)  # one epoch: the reward's own programs compile either way
     import yaml
 
     reward = yaml.safe_load((run / "config.yaml").read_text())["reward"]
@@ -99,9 +100,9 @@ def test_code_smoke(tmp_path):
 
     example = Path(str(resources.files("specloco").joinpath("rewards", "examples", "t2r_example_mg.py")))
     run = tmp_path / "code"
-    assert main(["train", "--reward", f"code:{example}", "--setting", "mg", "--preset", "smoke", "--steps", "20000",
+    assert main(["train", "--reward", f"code:{example}", "--setting", "mg", "--preset", "smoke", "--steps", "10000",
                  "--out", str(run), "--no-progress"]) == 0
-    rows = _check_run_dir(run, 20_480)
+    rows = _check_run_dir(run, 10_240)
     assert "eval/episode_t2r/reward" in rows[0]
 
 
