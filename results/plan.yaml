@@ -4,12 +4,13 @@
 # Results section from the ledger.
 campaign:
   preset: paper            # the paper code's PPO settings (8192 envs, batches of 245 760 env steps)
-  # Env-step budget of a job (the curriculum is spread over it). The paper trained 400 M; one call of
-  # the device tool (<= 10 min, install and evaluation included) reaches far less. First guess, to be
-  # set from the first call's campaign.json `suggested.steps` (measured steps/s x training time).
+  # Env-step budget of a job (the curriculum is spread over it). The paper trained 400 M; a job sized
+  # to wall_limit below (install and evaluation included) reaches far less. First guess, to be set from
+  # the first job's campaign.json `suggested.steps` (measured steps/s x training time).
   steps: 20000000
   eval_every: 2457600      # 10 PPO batches: the granularity at which the time budget stops training
   time_budget: 240         # s of training per job, compilation included (campaign.json suggests the next)
+  wall_limit: 600          # s one whole job may take (e.g. a batch job's --time); `suggested` fills it
   rollouts: 20             # the paper's protocol: 9 speeds (specloco.eval PAPER_SPEEDS) x 20 x 500 steps
   eval_steps: 500
 

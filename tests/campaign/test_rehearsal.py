@@ -1,7 +1,7 @@
-"""The device command rehearsed on the CPU: ``scripts/gpu_run.sh --rehearse`` end to end (slow).
+"""The GPU job script rehearsed on the CPU: ``scripts/gpu_run.sh --rehearse OUTDIR`` end to end (slow).
 
 Smoke preset, a temp ledger, training stopped by its time budget at the first evaluation, a short
-evaluation, the packed entry and campaign.json under $OUT; the pack then goes into a ledger here.
+evaluation, the packed entry and campaign.json in OUTDIR; the pack then goes into a ledger here.
 """
 
 from __future__ import annotations
@@ -22,17 +22,18 @@ REPO = Path(__file__).resolve().parents[2]
 
 def test_rehearsal_writes_a_whole_entry(tmp_path):
     out = tmp_path / "out"
-    env = dict(os.environ, OUT=str(out), PYTHON=sys.executable, SPECLOCO_SITE=str(tmp_path / "site"))
-    proc = subprocess.run(["bash", "scripts/gpu_run.sh", "--rehearse"], cwd=REPO, env=env, capture_output=True,
-                          text=True, timeout=1800)
+    env = dict(os.environ, PYTHON=sys.executable, SPECLOCO_SITE=str(tmp_path / "site"))
+    proc = subprocess.run(["bash", "scripts/gpu_run.sh", "--rehearse", str(out)], cwd=REPO, env=env,
+                          capture_output=True, text=True, timeout=1800)
     assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-4000:]
-    assert "== image facts" in proc.stdout and "== campaign next" in proc.stdout
+    assert "== machine facts" in proc.stdout and "== campaign next" in proc.stdout
     summary = json.loads((out / "campaign.json").read_text())
     assert summary["job"] == "mg/heuristic/0" and summary["status"] == "budget"
     assert summary["env_steps"] == 10_240 and summary["phases_s"]["train"] > 0
-    assert (out / "image-facts.txt").is_file() and (out / "gpu_run.log").is_file()
-    # what comes back from the device fits its limits: <= 8 files, none deeper than $OUT
-    assert len(list(out.iterdir())) <= 8 and all(p.is_file() for p in out.iterdir())
+    assert (out / "machine-facts.txt").is_file() and (out / "gpu_run.log").is_file()
+    # everything to copy back sits in OUTDIR itself: the log, the facts, campaign.json and the pack
+    assert sorted(p.name for p in out.iterdir()) == sorted(
+        ["gpu_run.log", "machine-facts.txt", "campaign.json", summary["pack"]])
     entry = lg.unpack_entry(out / summary["pack"], tmp_path / "results")
     assert lg.is_whole(entry)
     prov = lg.read_provenance(entry)

@@ -1,13 +1,13 @@
-"""The GPU results campaign: a plan of training jobs, a results ledger, one device command per job.
+"""The GPU results campaign: a plan of training jobs, a results ledger, one GPU job per policy.
 
 * :mod:`specloco.campaign.plan` — ``results/plan.yaml``: the ordered jobs, their gates, the next job;
-* :mod:`specloco.campaign.ledger` — ``results/<setting>/<method>/<seed>/``: whole entries, packed to
-  travel back from the device and unpacked here;
+* :mod:`specloco.campaign.ledger` — ``results/<setting>/<method>/<seed>/``: whole entries, packed as
+  one file each to be copied from the GPU machine and unpacked into the repository's ledger;
 * :mod:`specloco.campaign.run` — ``specloco campaign next``: train (``--time-budget``) + evaluate +
   record one job; ``--rehearse`` runs it on the CPU;
 * :mod:`specloco.campaign.report` — the README's Results section from the ledger;
 * :mod:`specloco.campaign.wheelhouse` — ``make wheelhouse``: the wheels for the offline install.
 
-``scripts/gpu_run.sh`` is the device command (docs/gpu.md, "The results campaign"). Importing this
-package loads no JAX.
+``scripts/gpu_run.sh OUTDIR`` runs one job on a GPU machine (docs/gpu.md, "The results campaign").
+Importing this package loads no JAX.
 """

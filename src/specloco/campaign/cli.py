@@ -1,5 +1,6 @@
 """``specloco campaign``: ``status``, ``next`` (one job: train + evaluate + ledger entry), ``unpack``
-(packed entries from the device into the ledger) and ``report`` (the README's Results section)."""
+(packed entries, e.g. copied back from a GPU machine, into the ledger) and ``report`` (the README's
+Results section)."""
 
 from __future__ import annotations
 
@@ -25,11 +26,16 @@ def register(subparsers) -> None:
     nx = add_command(group, "next", _next, "train and evaluate the next pending job into a ledger entry")
     _common(nx)
     nx.add_argument("--out", default=None, metavar="DIR",
-                    help="write the packed entry and campaign.json here (on the device: $OUT)")
+                    help="also write the entry packed as one file, and campaign.json, into this folder "
+                         "(to copy back from the GPU machine; default: none)")
     nx.add_argument("--job", default=None, metavar="SETTING/METHOD/SEED", help="run this job instead of the next")
     nx.add_argument("--time-budget", type=float, default=None, metavar="SECONDS",
                     help="training wall-clock budget, compilation included (default: the plan's campaign.time_budget)")
     nx.add_argument("--steps", type=int, default=None, help="env-step budget (default: the plan's campaign.steps)")
+    nx.add_argument("--wall-limit", type=float, default=None, metavar="SECONDS",
+                    help="wall-clock seconds the whole job may take where it runs (e.g. the batch job's time "
+                         "limit), which campaign.json's suggested budget fills (default: the plan's "
+                         "campaign.wall_limit)")
     nx.add_argument("--work", default=None, metavar="DIR", help="keep the training run and evaluation here "
                     "(default: a temp folder, removed)")
     nx.add_argument("--rehearse", action="store_true",
@@ -37,7 +43,8 @@ def register(subparsers) -> None:
                          "evaluation, a temp ledger unless --ledger is given")
     nx.add_argument("--progress", action="store_true", help="show the training progress bar")
 
-    up = add_command(group, "unpack", _unpack, "put packed entries (ledger-*.tar.gz from the device) into the ledger")
+    up = add_command(group, "unpack", _unpack, "put packed entries (ledger-*.tar.gz from `campaign next --out`) "
+                     "into the ledger")
     up.add_argument("packs", nargs="+", metavar="PACK")
     up.add_argument("--ledger", default=_LEDGER, help=f"ledger root (default {_LEDGER})")
     up.add_argument("--replace", action="store_true", help="replace an entry that exists already")
@@ -89,7 +96,8 @@ def _next(args: argparse.Namespace) -> int:
     install = os.environ.get("SPECLOCO_INSTALL_S")
     cfg = CampaignConfig(plan=Path(args.plan), ledger=Path(ledger), out=Path(args.out) if args.out else None,
                          work=Path(args.work) if args.work else None, job=args.job, rehearse=args.rehearse,
-                         time_budget=args.time_budget, steps=args.steps, progress=args.progress,
+                         time_budget=args.time_budget, steps=args.steps, wall_limit=args.wall_limit,
+                         progress=args.progress,
                          install_s=float(install) if install else None)
     _use_compile_cache()
     outcome = run_next(cfg)

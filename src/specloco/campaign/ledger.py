@@ -16,8 +16,8 @@ its place and renames it there in one step, so a crash or a killed command leave
 (only a ``.tmp-*`` folder, which readers ignore and the next write removes). The entry folder is a
 run directory too: ``specloco evaluate --policy results/mg/heuristic/0`` re-evaluates it.
 
-A device command brings files back only two folders deep, so an entry travels as one tar file
-(:func:`pack_entry`) and is put into the ledger here with :func:`unpack_entry`, atomically as well.
+An entry made on another machine (a cluster node, an offline GPU box) travels as one tar file
+(:func:`pack_entry`) and is put into the repository's ledger with :func:`unpack_entry`, atomically as well.
 Nothing here imports JAX.
 """
 

@@ -95,6 +95,9 @@ class CampaignSettings:
       eval_every: env steps between brax's evaluations and checkpoints: the granularity at which the
         time budget can stop training.
       time_budget: wall-clock seconds of training per job, compilation included.
+      wall_limit: wall-clock seconds one whole job may take where it runs (install, jax start, training,
+        evaluation, packing), e.g. a batch job's time limit; ``campaign.json``'s suggested
+        ``time_budget`` is sized to fill it.
       speeds, rollouts, eval_steps: the evaluation protocol (the paper's: 9 speeds × 20 × 500; speeds
         None: the protocol's, ``specloco.eval.rollout.PAPER_SPEEDS``).
     """
@@ -103,6 +106,7 @@ class CampaignSettings:
     steps: int = 20_000_000
     eval_every: int = 2_457_600
     time_budget: float = 240.0
+    wall_limit: float = 600.0
     speeds: tuple[float, ...] | None = None
     rollouts: int = 20
     eval_steps: int = 500
@@ -167,8 +171,8 @@ def parse_plan(doc: Any, path: Path | None = None) -> Plan:
     return Plan(settings=settings, gates=gates, jobs=tuple(jobs), path=path)
 
 
-_SETTING_FIELDS = {"preset": str, "steps": int, "eval_every": int, "time_budget": float, "speeds": tuple,
-                   "rollouts": int, "eval_steps": int}
+_SETTING_FIELDS = {"preset": str, "steps": int, "eval_every": int, "time_budget": float, "wall_limit": float,
+                   "speeds": tuple, "rollouts": int, "eval_steps": int}
 
 
 def _settings(raw: Any, path: Path | None) -> CampaignSettings:

@@ -1,7 +1,7 @@
 """What a ledger entry records of where it was made: device, driver / CUDA, packages, code, timings.
 
 Everything is read best-effort: a value that cannot be read is ``None``, never an error (a GPU image
-may lack ``nvidia-smi``; the device's copy of the tree has no ``.git``).
+may lack ``nvidia-smi``; a tree copied to an offline node may have no ``.git``).
 """
 
 from __future__ import annotations
@@ -58,7 +58,7 @@ def nvidia_smi() -> dict[str, Any]:
 
 
 def commit(repo_root: str | os.PathLike = ".") -> str | None:
-    """``$SPECLOCO_COMMIT`` if set (the device's copy has no .git), else ``git rev-parse HEAD``."""
+    """``$SPECLOCO_COMMIT`` if set (for a copied tree without .git), else ``git rev-parse HEAD``."""
     env = os.environ.get("SPECLOCO_COMMIT", "").strip()
     if env:
         return env

@@ -129,8 +129,8 @@ def render(plan: Plan, ledger_root: str | os.PathLike, repo_root: str | os.PathL
             else:
                 lines.append(f"| {st.job.label} | {h} | {_blocked(st)} | | | | |")
         lines.append("")
-    lines += ["How the ledger is filled (one job per GPU call, in `results/plan.yaml`'s order): docs/gpu.md, "
-              "\"The results campaign\"."]
+    lines += ["How the ledger is filled (`specloco campaign next`: one policy per GPU job, in `results/plan.yaml`'s "
+              "order): docs/gpu.md, \"The results campaign\"."]
     return "\n".join(lines).rstrip() + "\n"
 
 

@@ -8,8 +8,9 @@ One call does one job, in phases whose wall times the entry's provenance records
    (stopped at the first evaluation after the budget; compilation included in the budget);
 4. ``evaluate``: the full protocol (9 speeds × 20 rollouts × 500 steps) in the job's setting;
 5. ``ledger``: the entry, written whole (:mod:`specloco.campaign.ledger`), then packed as one file
-   under ``--out`` with ``campaign.json`` (the figures the next session sizes its budget from:
-   compile time, steps/s, phase times, a suggested ``steps`` for the budget).
+   under ``--out`` with ``campaign.json`` (the figures the next job's budget is sized from: compile
+   time, steps/s, phase times, and a suggested ``time_budget`` and ``steps`` that fill the plan's
+   ``wall_limit``).
 
 ``--rehearse`` runs the same path on the CPU with the ``smoke`` preset, a 20 000-step budget, a
 time budget that stops training at its first evaluation, a short evaluation protocol and (unless
@@ -36,8 +37,6 @@ from specloco.campaign import ledger as lg
 from specloco.campaign import provenance as pv
 from specloco.campaign.plan import PAPER_STEPS, CampaignError, Job, Plan, load_plan, next_job
 
-COMMAND_LIMIT_S = 600.0
-"""The device tool's limit on one command, s (docs/gpu.md)."""
 
 
 @dataclass(frozen=True)
@@ -61,11 +60,12 @@ class CampaignConfig:
       plan: the plan file.
       ledger: the ledger root the job is chosen against and its entry written to.
       repo_root: the repository root (``file:`` needs, the source hash).
-      out: where the packed entry and ``campaign.json`` are written (the device's ``$OUT``); None: nowhere.
+      out: where the packed entry and ``campaign.json`` are written (a folder to copy back from the GPU
+        machine); None: nowhere.
       work: folder for the training run and the evaluation (None: a temp folder, removed after).
       job: run this job (``mg/heuristic/0``) instead of the next pending one.
       rehearse: CPU rehearsal (see :class:`Rehearsal`).
-      time_budget, steps: override the plan's ``campaign`` values.
+      time_budget, steps, wall_limit: override the plan's ``campaign`` values.
       install_s: seconds the offline install took (measured by ``scripts/gpu_run.sh``), for the record.
       progress: show the training progress bar.
     """
@@ -79,6 +79,7 @@ class CampaignConfig:
     rehearse: bool = False
     time_budget: float | None = None
     steps: int | None = None
+    wall_limit: float | None = None
     install_s: float | None = None
     progress: bool = False
     rehearsal: Rehearsal = field(default_factory=Rehearsal)
@@ -89,6 +90,8 @@ class CampaignConfig:
         if self.steps is not None and (isinstance(self.steps, bool) or not isinstance(self.steps, int)
                                        or self.steps < 1):
             raise CampaignError(f"--steps {self.steps!r}: must be an integer >= 1")
+        if self.wall_limit is not None and not (self.wall_limit > 0 and math.isfinite(self.wall_limit)):
+            raise CampaignError(f"--wall-limit {self.wall_limit!r}: must be a number of seconds > 0")
 
 
 @dataclass(frozen=True)
@@ -160,17 +163,18 @@ def training_figures(run_dir: Path, train_wall_s: float, steps: int) -> dict[str
     }
 
 
-def suggest(figures: dict[str, Any], phases: dict[str, float], time_budget: float) -> dict[str, Any]:
-    """The budget the next call could use: the command's 600 s minus the measured non-training phases
-    and one epoch of overshoot, with 60 s of margin; and the env steps that reach at the steady rate
-    (the plan's ``steps``, so the curriculum spans the run)."""
+def suggest(figures: dict[str, Any], phases: dict[str, float], time_budget: float,
+            wall_limit: float = 600.0) -> dict[str, Any]:
+    """The training budget the next job could use: ``wall_limit`` (the plan's: what one whole job may
+    take) minus the measured non-training phases and one epoch of overshoot, with 60 s of margin; and
+    the env steps that reach at the steady rate (the plan's ``steps``, so the curriculum spans the run)."""
     other = sum(v for k, v in phases.items() if k != "train")
     epoch = figures.get("steady_epoch_s") or figures.get("first_epoch_s") or 0.0
-    budget = COMMAND_LIMIT_S - 60.0 - other - epoch
+    budget = wall_limit - 60.0 - other - epoch
     sps = figures.get("train_sps_steady") or figures.get("train_sps_brax")
     fixed = (figures.get("setup_and_first_eval_s") or 0.0) + (figures.get("compile_s") or 0.0)
     steps = int(sps * max(0.0, budget - fixed)) if sps else None
-    return {"time_budget_s": round(max(budget, 0.0), 0), "steps": steps,
+    return {"time_budget_s": round(max(budget, 0.0), 0), "steps": steps, "wall_limit_s": wall_limit,
             "note": "set campaign.time_budget / campaign.steps in results/plan.yaml to these (rounded down)"}
 
 
@@ -260,12 +264,13 @@ def run_next(cfg: CampaignConfig) -> JobOutcome:
         summary = {"job": job.key, "entry": str(entry), "pack": None if pack is None else pack.name,
                    "status": result.status, "env_steps": result.steps, "phases_s": phases, "training": figures,
                    "device": provenance["device"], "peak_gpu_memory_bytes": provenance["peak_gpu_memory_bytes"],
-                   "suggested": suggest(figures, phases, float(tcfg.time_budget))}
+                   "suggested": suggest(figures, phases, float(tcfg.time_budget),
+                                        cfg.wall_limit or plan.settings.wall_limit)}
         if cfg.out is not None:
             atomic_write_text(Path(cfg.out) / "campaign.json", json.dumps(summary, indent=2) + "\n")
         _say(f"ledger entry {entry} written" + (f", packed as {pack}" if pack else "")
              + f"; phases {json.dumps(phases)}")
-        _say(f"suggested for the next call: {json.dumps(summary['suggested'])}")
+        _say(f"suggested for the next job: {json.dumps(summary['suggested'])}")
         return JobOutcome(job=job, entry=entry, pack=pack, summary=summary)
     finally:
         if work_tmp is not None:
@@ -273,8 +278,8 @@ def run_next(cfg: CampaignConfig) -> JobOutcome:
 
 
 def _keep_training(run_dir: Path, job: Job, out: Path | None) -> None:
-    """After a failed evaluation: the trained policy travels back anyway (``train-<key>.tar.gz``), so a
-    CPU session can evaluate it; it is no ledger entry."""
+    """After a failed evaluation: the trained policy is packed anyway (``train-<key>.tar.gz`` under
+    ``--out``), so it can be evaluated elsewhere; it is no ledger entry."""
     if out is None or not (run_dir / "policy.msgpack").is_file():
         return
     import tarfile
