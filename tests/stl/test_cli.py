@@ -21,6 +21,44 @@ def test_check_formula_ok(capsys):
     assert code == 0 and out.startswith("ok: G[0,H](abs(vx - vx_cmd) <= eps)")
 
 
+def test_check_formula_lists_signals_and_parameters_apart(capsys):
+    code, out, err = run(["stl", "check", "--formula", "G_[0,H](abs(vx - vx_cmd) <= eps)"], capsys)
+    assert code == 0 and err == ""
+    assert out.splitlines() == ["ok: G[0,H](abs(vx - vx_cmd) <= eps)", "  signals (2): vx, vx_cmd",
+                                "  parameters (1): eps", "  window symbols (1): H"]
+
+
+def test_check_formula_warns_on_a_misspelled_signal(capsys):
+    code, out, err = run(["stl", "check", "--formula", "G[0,H](abs(vxx - vx_cmd) <= eps_vx)"], capsys)
+    assert code == 0
+    assert out.splitlines()[1:3] == ["  signals (1): vx_cmd", "  parameters (2): eps_vx, vxx"]
+    assert err.splitlines() == ["warning: vxx: not a signal; did you mean vx?"]
+
+
+@pytest.mark.parametrize("formula, warning", [
+    ("G[0,H](abs(pich) <= pitch_max)", "warning: pich: not a signal; did you mean pitch?"),
+    ("duty_factr <= d_max", "warning: duty_factr: not a signal; did you mean duty_factor?"),
+    ("vv <= 1", "warning: vv: not a signal; did you mean vx, vy or vz?"),
+    ("vx <= k and roll <= a1", None),  # short parameter names are no misspellings
+    ("tilt <= tilt_max", None),
+])
+def test_check_formula_warnings(capsys, formula, warning):
+    code, _, err = run(["stl", "check", "--formula", formula], capsys)
+    assert code == 0 and err.splitlines() == ([warning] if warning else [])
+
+
+def test_check_spec_set_lists_signals_and_parameters(tmp_path, capsys):
+    path = tmp_path / "s.yaml"
+    path.write_text("name: s\nsetting: ga\nspecs:\n"
+                    "  - {name: track, group: tracking, formula: 'G[0,H](abs(vx - vx_cmd) <= eps)',"
+                    " params: {eps: 0.2}}\n"
+                    "  - {name: upright, group: safety, formula: 'abs(roll) <= rol', params: {rol: 0.3}}\n")
+    code, out, err = run(["stl", "check", str(path)], capsys)
+    assert code == 0
+    assert out.splitlines()[1:] == ["  signals (3): roll, vx, vx_cmd", "  parameters (2): eps, rol"]
+    assert err.splitlines() == ["warning: spec 'upright': rol: not a signal; did you mean roll?"]
+
+
 def test_check_formula_error_exit_2(capsys):
     code, out, err = run(["stl", "check", "--formula", "G[0,H](vx <= "], capsys)
     assert code == 2 and "formula ends too early" in err and "^" in err and "Traceback" not in err
@@ -58,7 +96,7 @@ def test_robustness_to_file_with_spec_set(tmp_path, trace, capsys):
 @pytest.mark.parametrize(
     "extra, content, fragment",
     [
-        (["--formula", "vz <= 1"], None, "no value for parameter(s) 'vz'"),
+        (["--formula", "vz <= 1"], None, "formula f0: signal missing from the trace"),
         (["--formula", "vx <= eps"], None, "no value for parameter(s) 'eps'"),
         (["--formula", "vx <= 1"], "vx\n0.1\nnan\n", "line 3, column 'vx': value nan is not finite"),
         (["--formula", "vx <= 1"], "vx,vy\n0.1\n", "line 2 has 1 values"),
@@ -75,6 +113,43 @@ def test_robustness_errors_exit_2(tmp_path, trace, capsys, extra, content, fragm
         trace.write_text(content)
     code, _, err = run(["stl", "robustness", "--trace", str(trace)] + extra, capsys)
     assert code == 2 and fragment in err and "Traceback" not in err
+
+
+def test_robustness_tells_a_missing_signal_from_a_missing_parameter(tmp_path, trace, capsys):
+    code, _, err = run(["stl", "robustness", "--formula", "vz <= 1", "--trace", str(trace)], capsys)
+    assert code == 2 and err.strip() == (
+        f"error: formula f0: signal missing from the trace {trace}: 'vz' (its columns: vx, vx_cmd)")
+    code, _, err = run(["stl", "robustness", "--formula", "vxx <= 1", "--trace", str(trace)], capsys)
+    assert code == 2 and err.strip() == (
+        f"error: formula f0 (not a column of {trace}; pass --param): no value for parameter(s) 'vxx' "
+        "(vxx: not a signal; did you mean vx?)")
+    # a misspelled column: the signal is missing, and the column that looks like it is named
+    odd = tmp_path / "odd.csv"
+    odd.write_text("vx_cnd,vx\n0.5,0.1\n")
+    code, _, err = run(["stl", "robustness", "--formula", "vx <= vx_cmd", "--trace", str(odd)], capsys)
+    assert code == 2 and err.strip() == (
+        f"error: formula f0: signal missing from the trace {odd}: 'vx_cmd' (its columns: vx_cnd, vx); "
+        "did you mean column vx_cnd for vx_cmd?")
+    # a signal name given as --param is a parameter, as before
+    code, out, _ = run(["stl", "robustness", "--formula", "vx <= vz", "--trace", str(trace), "--param", "vz=1"],
+                       capsys)
+    assert code == 0 and out.splitlines()[1] == "0,0.9"
+
+
+def test_robustness_spec_set_missing_signal(tmp_path, capsys):
+    spec = tmp_path / "s.yaml"
+    spec.write_text("name: t\nsetting: ga\nhorizon: 1\nspecs:\n"
+                    "  - {name: upright, group: safety, formula: 'abs(roll) <= roll_max', params: {roll_max: 0.2}}\n"
+                    "  - {name: track, group: tracking, formula: 'abs(vx - vx_cmd) <= eps',"
+                    " params: {eps: {fit: upper}}}\n")
+    trace = tmp_path / "t.csv"
+    trace.write_text("vx,vx_cmd\n0.1,0.5\n")
+    code, _, err = run(["stl", "robustness", "--spec-set", str(spec), "--trace", str(trace)], capsys)
+    assert code == 2 and err.strip() == (
+        f"error: spec 'upright': signal missing from the trace {trace}: 'roll' (its columns: vx, vx_cmd)")
+    trace.write_text("vx,vx_cmd,roll\n0.1,0.5,0.0\n")
+    code, _, err = run(["stl", "robustness", "--spec-set", str(spec), "--trace", str(trace)], capsys)
+    assert code == 2 and "spec 'track' (fit the spec set or pass --param): no value for parameter(s) 'eps'" in err
 
 
 def test_missing_trace_file(capsys, tmp_path):

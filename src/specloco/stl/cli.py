@@ -1,4 +1,10 @@
-"""``specloco stl check`` and ``specloco stl robustness``."""
+"""``specloco stl check`` and ``specloco stl robustness``.
+
+In a formula every identifier that is not a signal is a parameter. ``check`` lists the two apart and
+warns on a parameter that is a few edits from a signal name (a likely misspelling, see
+:mod:`specloco.stl.identifiers`); ``robustness`` tells a signal missing from the trace from a
+parameter without a value.
+"""
 
 from __future__ import annotations
 
@@ -16,6 +22,7 @@ from specloco._io import atomic_write_text
 from specloco.catalog import SIGNALS
 from specloco.stl import ast
 from specloco.stl.errors import SpecError, TraceError, UnboundParameterError
+from specloco.stl.identifiers import classify, misspelling_note, near_signals
 from specloco.stl.parse import parse_formula
 from specloco.stl.printer import format_formula
 from specloco.stl.robustness import compile_formula, compile_spec
@@ -26,7 +33,8 @@ from specloco.vocab import GROUPS
 def register(subparsers) -> None:
     sub = command_group(subparsers, "stl", "parse, check and evaluate STL formulas and spec sets", "stl_command")
 
-    check = sub.add_parser("check", help="parse a formula or a spec set and report errors")
+    check = sub.add_parser("check", help="parse a formula or a spec set, list its signals and parameters, "
+                           "report errors and warn on likely misspelled signals")
     check.add_argument("spec_set", nargs="?", help="spec-set YAML path or bundled name")
     check.add_argument("--formula", help="a formula to parse instead of a spec set")
     check.set_defaults(func=_check)
@@ -43,12 +51,20 @@ def register(subparsers) -> None:
 
 
 def _check(args) -> int:
+    """Parse and check; print ``ok: ...`` with the signals and the parameters apart (standard output),
+    and one ``warning: NAME: not a signal; did you mean SIGNAL?`` per likely misspelling (standard
+    error; the exit code stays 0)."""
     if bool(args.formula) == bool(args.spec_set):
         raise SpecError("give exactly one of --formula TEXT or a SPECSET path/name")
     if args.formula is not None:
         f = parse_formula(args.formula)
-        names = sorted(ast.names_in(f))
-        print(f"ok: {format_formula(f)}  (identifiers: {', '.join(names) or 'none'})")
+        ids = classify(f, SIGNALS)
+        print(f"ok: {format_formula(f)}")
+        _print_names("signals", ids.signals)
+        _print_names("parameters", ids.parameters)
+        if ids.windows:
+            _print_names("window symbols", ids.windows)
+        _warn([misspelling_note(p, SIGNALS) for p in ids.parameters])
         return 0
     spec_set = load_spec_set(args.spec_set)
     validate_spec_set(spec_set, SIGNALS)
@@ -59,7 +75,23 @@ def _check(args) -> int:
         f"(safety {groups['safety']}, tracking {groups['tracking']}, pattern {groups['pattern']}), "
         f"{fitted} fully parameterised, {len(spec_set.active_specs)} active"
     )
+    signals = sorted({n for s in spec_set.specs for n in ast.variables_in(s.ast) if n in SIGNALS})
+    params = sorted({n for s in spec_set.specs for n in s.params})
+    _print_names("signals", signals)
+    _print_names("parameters", params)
+    _warn([(f"spec {s.name!r}: {note}" if (note := misspelling_note(p, SIGNALS)) else None)
+           for s in spec_set.specs for p in sorted(s.params)])
     return 0
+
+
+def _print_names(label: str, names) -> None:
+    print(f"  {label} ({len(names)}): {', '.join(names) or 'none'}")
+
+
+def _warn(notes) -> None:
+    for note in notes:
+        if note:
+            print(f"warning: {note}", file=sys.stderr)
 
 
 def read_trace_csv(path: str) -> dict[str, np.ndarray]:
@@ -105,8 +137,12 @@ def _robustness(args) -> int:
             c = compile_formula(f, list(trace), windows=windows, horizon=args.horizon, semantics=args.semantics,
                                 where=f"formula f{i}")
             missing = [p for p in c.params if p not in params]
+            _missing_signals([p for p in missing if p in SIGNALS], trace, args.trace, f"formula f{i}")
             if missing:
-                raise UnboundParameterError(missing, where=f"formula f{i} (not a column of {args.trace}; pass --param)")
+                notes = [n for p in missing if (n := misspelling_note(p, SIGNALS))]
+                raise UnboundParameterError(
+                    missing, where=f"formula f{i} (not a column of {args.trace}; pass --param)",
+                    note="; ".join(notes))
             columns.append((f"f{i}", c, params))
     else:
         spec_set = load_spec_set(args.spec_set)
@@ -116,6 +152,8 @@ def _robustness(args) -> int:
             values.update({k: v for k, v in params.items() if k in spec.params})
             c = compile_spec(spec, list(trace), horizon=horizon, semantics=args.semantics)
             missing = [p for p in c.params if p not in values]
+            # in a spec set, an identifier that is not a declared parameter is a signal
+            _missing_signals([p for p in missing if p not in spec.params], trace, args.trace, f"spec {spec.name!r}")
             if missing:
                 raise UnboundParameterError(missing, where=f"spec {spec.name!r} (fit the spec set or pass --param)")
             columns.append((spec.name, c, values))
@@ -132,6 +170,18 @@ def _robustness(args) -> int:
     else:
         sys.stdout.write(out.getvalue())
     return 0
+
+
+def _missing_signals(names: list[str], trace: dict, path: str, where: str) -> None:
+    """Raise a :class:`TraceError` naming the signals the formula reads and the trace lacks, with the
+    columns that look like them (a misspelled header: a column that is no known signal)."""
+    if not names:
+        return
+    odd = [c for c in trace if c not in SIGNALS]
+    hints = [f"column {', '.join(near)} for {n}?" for n in names if (near := near_signals(n, odd))]
+    listed = ", ".join(repr(n) for n in names)
+    raise TraceError(f"{where}: signal{'s' if len(names) > 1 else ''} missing from the trace {path}: {listed} "
+                     f"(its columns: {', '.join(trace)})" + (f"; did you mean {'; '.join(hints)}" if hints else ""))
 
 
 def _fmt(x) -> str:

@@ -48,11 +48,11 @@ class UnknownSignalError(SpecError):
 class UnboundParameterError(SpecError):
     """A parameter (or symbolic window bound) has no value at evaluation time."""
 
-    def __init__(self, names: Iterable[str], where: str = ""):
+    def __init__(self, names: Iterable[str], where: str = "", note: str = ""):
         self.names = tuple(sorted(set(names)))
         prefix = f"{where}: " if where else ""
         listed = ", ".join(repr(n) for n in self.names)
-        super().__init__(f"{prefix}no value for parameter(s) {listed}")
+        super().__init__(f"{prefix}no value for parameter(s) {listed}" + (f" ({note})" if note else ""))
 
 
 class WindowError(SpecError):
