@@ -58,7 +58,8 @@ lock: $(TOOLS)/bin/uv
 
 # The GPU campaign's offline install (docs/gpu.md): the locked wheels a GPU image with its own CUDA jax
 # lacks (brax, MuJoCo, MJX, flax, optax, orbax, ...; no jax, no CUDA), for Python $(WHEEL_PYTHONS), into
-# the ignored wheelhouse/ that the device command carries. Fails if it would exceed 64 MiB.
+# the ignored wheelhouse/, to copy to an air-gapped GPU node. Fails if it would exceed 64 MiB (a sanity
+# check: the set is about 33 MiB).
 WHEEL_PYTHONS ?= 3.12 3.11
 wheelhouse: $(STAMP)
 	$(BIN)/python -m specloco.campaign.wheelhouse --lock requirements/lock-cuda12.txt --out wheelhouse \
