@@ -84,6 +84,7 @@ def test_command_sampling_and_curriculum(env_ga):
     assert [int(level(jnp.int32(s))) for s in (0, spc - 1, spc, 3 * spc, 100 * spc)] == [0, 0, 1, 3, 7]
 
 
+@pytest.mark.slow  # 16 envs x 500 MJX steps: ~50 s on 2 cores
 def test_zero_action_stands_with_dr(env_mg):
     """500 steps of zero action (hold home) over 16 envs with friction and kp randomised."""
     res = rollout(env_mg, "zero", num_envs=16, steps=500, seed=0, dr=True)

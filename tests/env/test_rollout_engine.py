@@ -367,18 +367,18 @@ def scripted_mjx_values() -> dict[str, float]:
     return res
 
 
-# The evaluation, joystick and policy cases compile for 30-50 s each on 2 cores: they run in
-# `make test-slow` (CI runs both), which keeps `make test` under 10 minutes.
+# Every MJX case compiles for 30-50 s on 2 cores: they run in `make test-slow` (CI runs both), which
+# keeps `make test` inside its budget (pyproject.toml, suite_budgets); the MuJoCo C case stays fast.
 _NEEDS_DIR = (policy_eval_values, oracle_eval_values, collect_policy_values)  # they write a policy folder
 _SLOW = pytest.mark.slow
 
 
 @pytest.mark.parametrize("name, values", [
-    ("collect", collect_values),
+    pytest.param("collect", collect_values, marks=_SLOW),
     pytest.param("evaluate", eval_values, marks=_SLOW),
     pytest.param("evaluate_policy", policy_eval_values, marks=_SLOW),
     pytest.param("joystick", joystick_values, marks=_SLOW),
-    ("scripted_mjx", scripted_mjx_values),
+    pytest.param("scripted_mjx", scripted_mjx_values, marks=_SLOW),
     ("scripted_mujoco", scripted_mujoco_values),
     pytest.param("oracle_eval", oracle_eval_values, marks=_SLOW),
     pytest.param("collect_policy", collect_policy_values, marks=_SLOW),
