@@ -20,7 +20,7 @@ of ``unroll_length`` steps per PPO batch, 4 minibatches, 2 passes), and then:
 
    * physics: the MJX substeps of ``BarkourJoystick.physics_step`` (actions drawn like a freshly
      initialised policy's, tanh of N(0, 0.69²)).
-   * signals: ``BarkourJoystick.step_signals`` (every registry signal and the contact window).
+   * signals: ``BarkourJoystick.step_signals`` (every registry signal and the signal window).
    * reward: the reward source's update (the STL online monitor for ``stl:*``).
    * observation: the newest frame and the history shift of ``BarkourJoystick._observe``.
    * env bookkeeping: the whole training env step (brax's wrapper stack with DR, episode limit and

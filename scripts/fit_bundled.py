@@ -4,7 +4,8 @@
 
 For each setting it collects scripted-expert trajectories per regime, fits every bundled symbolic
 spec set of that setting (human-*, paper-gpt55-*, paper-qwen36-*; or only those named by ``--names``)
-and filters it (median robustness >= 0), then writes
+and filters it (median robustness >= 0; the tracking specs from step
+:data:`~specloco.fitting.expert_data.BUNDLED_TRACKING_WARMUP`, the others from step 50), then writes
 ``src/specloco/specs/<name>-fitted.yaml`` and the filter report beside it. The fitted files record the
 data hash, quantiles and sample counts in their provenance, and in place of the (temporary) data
 folder the command that reproduces them: the paper's 50 trajectories × 500 steps per regime.
@@ -27,6 +28,7 @@ from specloco.data import load_dataset
 from specloco.data.collect import CollectConfig, collect
 from specloco.eval.audit import AuditConfig, append_audit, audit_reward
 from specloco.fitting import FilterConfig, FitConfig, filter_spec_set, fit_spec_set, render_report
+from specloco.fitting.expert_data import BUNDLED_TRACKING_WARMUP
 from specloco.stl import bundled_spec_sets, load_spec_set, save_spec_set
 
 SPECS = Path(__file__).resolve().parents[1] / "src" / "specloco" / "specs"
@@ -61,8 +63,9 @@ def main() -> None:
                        f"--seed {args.seed}")
             source = f"scripted-expert data made by: {command}"
             for name in todo:
-                fitted = fit_spec_set(load_spec_set(name), dataset, FitConfig(skip_unfittable=True)).spec_set
-                result = filter_spec_set(fitted, dataset, FilterConfig())
+                fitted = fit_spec_set(load_spec_set(name), dataset, FitConfig(
+                    skip_unfittable=True, tracking_warmup=BUNDLED_TRACKING_WARMUP)).spec_set
+                result = filter_spec_set(fitted, dataset, FilterConfig(tracking_warmup=BUNDLED_TRACKING_WARMUP))
                 meta = {k: ({**v, "data_path": source} if isinstance(v, dict) and "data_path" in v else v)
                         for k, v in result.spec_set.metadata.items()}
                 result = dataclasses.replace(result, data_path=source,

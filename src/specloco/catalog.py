@@ -211,6 +211,16 @@ _INFOS: tuple[SignalInfo, ...] = (
      "contact of the front and of the hind pair per step (each minus its window mean), the circular lag k "
      "(0 <= k < n, n = steps in the window) that maximises sum_i f[i] * h[(i + k) mod n], divided by n. "
      "It is the delay of the hind pattern behind the front pattern; 0 when either pair's contact never changes."),
+    # stride-averaged forward speed (beyond the contract list)
+    SignalInfo("vx_window_mean", "m/s", (), "window",
+     f"Forward velocity (body frame) averaged over {_W}: about one stride at the regimes' step "
+     "frequencies, so the within-stride surge of a gait averages out and what is left is the speed the "
+     "robot keeps."),
+    SignalInfo("vx_window_rel_error", "1", (), "window",
+     f"Stride-averaged forward-velocity tracking error relative to the command (unitless): "
+     f"|vx_cmd - vx_window_mean| / max(|vx_cmd|, {VX_REL_FLOOR:g} m/s). Unlike vx_rel_error it does not "
+     "count the within-stride surge as error, so a threshold fitted on expert data is tight (it measures "
+     "how well the expert keeps its mean speed) and a robot that moves smoothly but too slowly violates it."),
 )
 
 
@@ -232,7 +242,7 @@ NONNEGATIVE: frozenset[str] = frozenset(
      "orientation_error", "max_abs_torque", "power", "contact_count", "foot_slip", "swing_clearance", "action_rate",
      "foot_speed")
     + tuple(f"contact_{f}" for f, _ in _FOOT_LABELS) + tuple(f"foot_force_{f}" for f, _ in _FOOT_LABELS)
-    + tuple(n for n, info in SIGNALS.items() if info.kind == "window")  # shares and phases in [0, 1]
+    + tuple(n for n, info in SIGNALS.items() if info.kind == "window" and n != "vx_window_mean")  # shares, phases, errors
 )
 """Signals that are never negative by definition (absolute errors, magnitudes, counts, shares, forces):
 ``abs`` of one of them is the signal itself."""

@@ -87,7 +87,7 @@ DEFAULT_HORIZON: int = 10
 """The robustness horizon H (control steps) of a spec set that names none."""
 
 DEFAULT_SIGNAL_WINDOW: int = 20
-"""W, control steps (0.4 s) of the contact window behind the window statistics (duty factor, flight
+"""W, control steps (0.4 s) of the signal window behind the window statistics (duty factor, flight
 share, sync errors, ...), unless the signal window is tied to the robustness horizon."""
 
 

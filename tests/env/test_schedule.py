@@ -68,7 +68,7 @@ def test_gait_aware_curriculum_off_samples_every_regime_from_the_start():
 
 
 # ------------------------------------------------------------------------------------------------
-# command resampling clears the contact window and the reward state
+# command resampling clears the signal window and the reward state
 
 
 class _StepsSinceInit:

@@ -32,10 +32,11 @@ def _or(*ps):
     return tuple(int(any(p[i] for p in ps)) for i in range(4))
 
 
-def window_of(rows, w=20) -> sig.ContactWindow:
-    win = sig.ContactWindow.empty(w)
-    for r in rows:
-        win = win.push(jnp.asarray(r, jnp.float32))
+def window_of(rows, w=20, vx=None) -> sig.SignalWindow:
+    """The window after pushing ``rows`` (contacts) and the forward velocities ``vx`` (default 0), in order."""
+    win = sig.SignalWindow.empty(w)
+    for r, v in zip(rows, [0.0] * len(rows) if vx is None else vx, strict=True):
+        win = win.push(jnp.asarray(r, jnp.float32), jnp.float32(v))
     return win
 
 
@@ -293,6 +294,30 @@ def test_window_drops_old_rows(compute):
     assert out["p_flight"] == 0.25  # W = 4 window: 1 flight row of 4
 
 
+def test_stride_averaged_forward_speed_and_its_relative_error(compute):
+    # a surging gait: vx alternates 0.3, 0.7 m/s; 25 pushes into W = 20 keep the last 20 (ten of each):
+    # mean 0.5; at command 0.5 the stride-averaged error is 0 where the per-step one is |0.5 - 0.7| / 0.5
+    surge = [0.3, 0.7] * 12 + [0.3]  # 25 pushes, newest 0.3; the window holds pushes 6..25
+    win = window_of([(1, 0, 0, 1)] * 25, vx=surge)
+    out = compute(make_inputs(window=win, lin_vel_body=[0.3, 0.0, 0.0], command=[0.5, 0.0, 0.0]))
+    assert float(out["vx_window_mean"]) == pytest.approx(0.5, abs=1e-6)
+    assert float(out["vx_window_rel_error"]) == pytest.approx(0.0, abs=1e-6)
+    assert float(out["vx_rel_error"]) == pytest.approx(0.4, abs=1e-6)  # |0.5 - 0.3| / 0.5
+    # smooth but slow: 0.4 m/s held, command 0.5: (0.5 - 0.4) / 0.5 = 0.2
+    out = compute(make_inputs(window=window_of([(1, 0, 0, 1)] * 20, vx=[0.4] * 20), command=[0.5, 0.0, 0.0]))
+    assert float(out["vx_window_rel_error"]) == pytest.approx(0.2, abs=1e-6)
+    # a partial window at episode start (3 steps: 0.1, 0.2, 0.6 -> mean 0.3) and the 0.10 m/s floor
+    # at a zero command: |0 - 0.3| / 0.10 = 3
+    out = compute(make_inputs(window=window_of([(1, 1, 1, 1)] * 3, vx=[0.1, 0.2, 0.6]), command=[0.0, 0.0, 0.0]))
+    assert float(out["vx_window_mean"]) == pytest.approx(0.3, abs=1e-6)
+    assert float(out["vx_window_rel_error"]) == pytest.approx(3.0, abs=1e-5)
+    # negative speeds average as they are (walking backwards)
+    out = compute(make_inputs(window=window_of([(1, 1, 1, 1)] * 2, vx=[-0.2, -0.4]), command=[0.5, 0.0, 0.0]))
+    assert float(out["vx_window_mean"]) == pytest.approx(-0.3, abs=1e-6)
+    assert float(out["vx_window_rel_error"]) == pytest.approx(1.6, abs=1e-6)  # (0.5 + 0.3) / 0.5
+    assert "vx_window_mean" not in catalog.NONNEGATIVE and "vx_window_rel_error" in catalog.NONNEGATIVE
+
+
 def test_inputs_from_mjx_data():
     m = load_model()
     mx = mjx.put_model(m)
@@ -308,7 +333,7 @@ def test_inputs_from_mjx_data():
     bodies = np.asarray(m.site_bodyid[foot_site_ids(m)])
     inputs, win = sig.inputs_from_data(
         dx, torso_body=1, foot_sites=foot_site_ids(m), foot_bodies=bodies, command=jnp.array([1.0, 0.0, 0.0]),
-        action=jnp.zeros(12), last_action=jnp.zeros(12), window=sig.ContactWindow.empty(20))
+        action=jnp.zeros(12), last_action=jnp.zeros(12), window=sig.SignalWindow.empty(20))
     out = sig.compute_signals(inputs)
     # yawed +90 deg: world +y is body +x
     assert float(out["vx"]) == pytest.approx(0.5, abs=1e-5) and float(out["vy"]) == pytest.approx(0.0, abs=1e-5)
@@ -316,6 +341,9 @@ def test_inputs_from_mjx_data():
     assert float(out["base_height"]) == pytest.approx(0.28)
     assert float(out["contact_count"]) == 4  # feet start 0.25 mm above the floor (< 1 mm)
     assert int(win.count) == 1
+    assert float(win.vx[-1]) == pytest.approx(0.5, abs=1e-5)  # the body-frame vx, pushed with the contacts
+    assert float(out["vx_window_mean"]) == pytest.approx(0.5, abs=1e-5)
+    assert float(out["vx_window_rel_error"]) == pytest.approx(0.5, abs=1e-5)  # |1.0 - 0.5| / 1.0
     # foot velocity from cvel equals the C API's site velocity
     for i, site in enumerate(foot_site_ids(m)):
         v = np.zeros(6)
@@ -345,7 +373,7 @@ def test_foot_force_against_mujoco_c():
     bodies = np.asarray(m.site_bodyid[foot_site_ids(m)])
     inputs, _ = sig.inputs_from_data(
         dx, torso_body=1, foot_sites=foot_site_ids(m), foot_bodies=bodies, command=jnp.zeros(3),
-        action=jnp.zeros(12), last_action=jnp.zeros(12), window=sig.ContactWindow.empty(20))
+        action=jnp.zeros(12), last_action=jnp.zeros(12), window=sig.SignalWindow.empty(20))
     out = sig.compute_signals(inputs)
     got = np.array([float(out[f"foot_force_{f}"]) for f in ("fl", "fr", "hl", "hr")])
     np.testing.assert_allclose(got, want, rtol=1e-4, atol=1e-3)

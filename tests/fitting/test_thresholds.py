@@ -140,6 +140,39 @@ def test_valid_times_skip_lookback_warmup_and_after_done(make_dataset):
     assert res.rows[0].samples == 81 + 20 and res.spec_set.horizon == 20
 
 
+def test_tracking_warmup_drops_the_start_up_of_tracking_specs_only(make_dataset):
+    from specloco.fitting import FilterConfig, filter_spec_set
+
+    x = _ramp(2, 101)  # 0..100 per trajectory
+    ds = make_dataset({"trot": {"x": x}})
+    specs = [{"name": "track", "group": "tracking", "formula": "G[0,H](x <= hi)", "params": {"hi": {"fit": "auto"}}},
+             {"name": "safe", "group": "safety", "formula": "G[0,H](x >= lo)", "params": {"lo": {"fit": "auto"}}}]
+    cfg = FitConfig(warmup=5, tracking_warmup=60, upper_q=1.0, lower_q=0.0)
+    res = fit_spec_set(_set(specs, horizon=0), ds, cfg)
+    rows = {r.spec: r for r in res.rows}
+    # tracking: steps 60..100 (41 per trajectory), min 60 max 100; safety: steps 5..100 (96), min 5
+    assert rows["track"].samples == 2 * 41 and rows["track"].value == pytest.approx(100.0)
+    assert rows["safe"].samples == 2 * 96 and rows["safe"].value == pytest.approx(5.0)
+    track = res.spec_set.spec("track")
+    assert track.params["hi"].provenance["warmup"] == 60 and track.params["hi"].provenance["from_step"] == 60
+    assert track.scale_provenance["warmup"] == 60 and res.spec_set.spec("safe").scale_provenance["warmup"] == 5
+    assert res.spec_set.metadata["fit"]["tracking_warmup"] == 60
+    # a tracking warm-up below the warm-up changes nothing; None (the default) is the warm-up
+    low = fit_spec_set(_set(specs, horizon=0), ds, dataclasses.replace(cfg, tracking_warmup=2))
+    assert {r.spec: r.samples for r in low.rows} == {"track": 2 * 96, "safe": 2 * 96}
+    assert "tracking_warmup" not in fit_spec_set(_set(specs, horizon=0), ds, FitConfig(warmup=5)).spec_set.metadata["fit"]
+    # the filter judges the tracking spec on the same steps: its robustness hi - x is 0..40 from step 60
+    flt = filter_spec_set(res.spec_set, ds, FilterConfig(warmup=5, tracking_warmup=60))
+    stats = {s.name: s for s in flt.stats}
+    assert stats["track"].samples == 2 * 41 and stats["track"].median == pytest.approx(20.0)
+    assert flt.spec_set.spec("track").filter["warmup"] == 60
+    for bad in (-1, 1.5, True):
+        with pytest.raises(FitError, match="tracking-warmup must be a non-negative integer"):
+            FitConfig(tracking_warmup=bad)
+        with pytest.raises(FitError, match="tracking-warmup must be a non-negative integer"):
+            FilterConfig(tracking_warmup=bad)
+
+
 def test_vector_signal_fits_the_worst_component(make_dataset):
     # tau[0, t, j] = (-1)^j * (3 t + j): |tau| takes every integer 0..299 once. The predicate holds
     # only when every joint does, so each step contributes its worst joint, max_j |tau| = 3 t + 2.

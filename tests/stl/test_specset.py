@@ -104,7 +104,7 @@ def test_bundled_human_sets_track_the_command_relative_errors(name):
     ss = load_spec_set(name)
     validate_spec_set(ss, CATALOGUE)
     vx, vy = ss.spec("vx_tracking"), ss.spec("vy_tracking")
-    assert (vx.formula, vy.formula) == ("G[0,H](vx_rel_error <= eps_vx)", "G[0,H](vy_rel_error <= eps_vy)")
+    assert (vx.formula, vy.formula) == ("G[0,H](vx_window_rel_error <= eps_vx)", "G[0,H](vy_rel_error <= eps_vy)")
     assert vx.group == vy.group == "tracking" and vx.mode is None and vy.mode is None
     # the descriptions state the catalogue's floors
     assert f"max(|vx_cmd|, {VX_REL_FLOOR:g} m/s)" in vx.description

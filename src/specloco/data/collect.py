@@ -91,7 +91,7 @@ class CollectConfig:
         seed: base seed.
         bands: per-regime overrides of :data:`DEFAULT_BANDS`.
         batch: trajectories simulated in parallel (None: all at once).
-        window: W, control steps of the contact window behind the window statistics (duty factor,
+        window: W, control steps of the signal window behind the window statistics (duty factor,
             flight share, sync errors); training must use the same W for fitted thresholds to apply.
     """
 

@@ -30,7 +30,7 @@ class CommandConfig:
         up to vmax). A regime is reachable when its lower edge is below vmax.
       bound_straight: bound commands have vy = wz = 0.
       fixed: if set, (vx, vy, wz) used for every episode, never resampled.
-      clear_windows_on_resample: a mid-episode resample resets the contact window and re-initialises
+      clear_windows_on_resample: a mid-episode resample resets the signal window and re-initialises
         the reward state as an episode start does (the paper's code zeroed its histories on a command
         reset).
     """

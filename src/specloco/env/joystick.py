@@ -20,7 +20,7 @@ One control step (``ctrl_dt`` = 0.02 s, 5 physics substeps of 0.004 s):
   bound (1.7, vmax] with probabilities (0.25, 0.35, 0.40) renormalised over the regimes reachable
   under the current vmax; bound commands are straight (vy = wz = 0). Resampled at every episode start
   and every ``command.resample_steps`` steps (500 = 10 s). A mid-episode resample also restarts the
-  contact window and the reward state exactly as an episode start does
+  signal window and the reward state exactly as an episode start does
   (``command.clear_windows_on_resample``, on by default), so window statistics and temporal rewards
   judge the new command only; the step counter, observation history and last action carry on.
 * **curriculum**: ``vmax = curriculum.vx_max_stages[level]`` with ``level = start_level +
@@ -33,12 +33,12 @@ One control step (``ctrl_dt`` = 0.02 s, 5 physics substeps of 0.004 s):
 
 State bookkeeping under ``AutoResetWrapper`` (which keeps ``info`` and swaps only
 ``pipeline_state``/``obs``): ``info["needs_reset"]`` is set on ``done``; the next ``step`` then starts a
-fresh episode (new command, zeroed step counter, cleared contact window, observation history and
+fresh episode (new command, zeroed step counter, cleared signal window, observation history and
 reward state) before stepping the physics. The same code path builds the first episode in ``reset``.
 
 ``state.info`` keys: ``rng``, ``command`` (3,), ``gait_mode`` () int32, ``command_fixed`` () float32,
 ``step`` () int32 (transitions in this episode), ``total_steps`` () int32, ``curriculum_level`` ()
-int32, ``last_act`` (12,), ``window`` (:class:`~specloco.env.signals.ContactWindow`),
+int32, ``last_act`` (12,), ``window`` (:class:`~specloco.env.signals.SignalWindow`),
 ``reward_state``, ``signals`` (dict name -> array), ``needs_reset`` () float32.
 
 The config lives in :mod:`specloco.env.config` (:func:`default_config` per setting), domain
@@ -238,13 +238,13 @@ class BarkourJoystick(Env):
         return state.replace(obs=obs, info=info)
 
     def step_signals(self, data: mjx.Data, command: jax.Array, action: jax.Array, last_action: jax.Array,
-                     window: sig.ContactWindow) -> tuple[dict[str, jax.Array], sig.ContactWindow]:
+                     window: sig.SignalWindow) -> tuple[dict[str, jax.Array], sig.SignalWindow]:
         """Every registry signal of one control step, as ``step`` computes them (non-finite values -> 0).
 
         Args:
           data: the MJX state after the step's physics (unbatched).
           command: (3,). action, last_action: (12,) normalised actions of this and the previous step.
-          window: the contact window before this step.
+          window: the signal window before this step.
 
         Returns:
           (signals: dict name -> array, the window with this step's contacts pushed).
@@ -322,11 +322,12 @@ class BarkourJoystick(Env):
         cmd = jnp.where(fixed, info["command"], self._sample_command(key, info["curriculum_level"]))
         mode = self._mode(cmd, info["gait_mode"])
         zeros12 = jnp.zeros(12, jnp.float32)
-        window = sig.ContactWindow.empty(self.config.window)
+        window = sig.SignalWindow.empty(self.config.window)
         if with_signals:
             signals, window = self.step_signals(data, cmd, zeros12, zeros12, window)
         else:
-            window = window.push(sig.foot_contact(data.site_xpos[self._foot_sites]))
+            vx_body = (sig.quat_to_mat(data.qpos[3:7]).T @ data.qvel[0:3])[0]
+            window = window.push(sig.foot_contact(data.site_xpos[self._foot_sites]), vx_body)
             signals = info["signals"]
         new = dict(info)
         new.update(

@@ -33,27 +33,31 @@ from specloco.vocab import DEFAULT_SIGNAL_WINDOW
 
 @jax.tree_util.register_dataclass
 @dataclass(frozen=True)
-class ContactWindow:
-    """Right-aligned buffer of the last W contact vectors.
+class SignalWindow:
+    """Right-aligned buffers of the last W contact vectors and body-frame forward velocities.
 
     Attributes:
       buf: (W, 4) contacts in FEET order, newest in the last row; rows older than ``count`` are 0.
+      vx: (W,) forward velocity of the torso in the body frame (m/s), aligned with ``buf``'s rows.
       count: () int32, number of valid (newest) rows, 0..W.
     """
 
     buf: jax.Array
+    vx: jax.Array
     count: jax.Array
 
     @staticmethod
-    def empty(window: int = DEFAULT_SIGNAL_WINDOW) -> "ContactWindow":
+    def empty(window: int = DEFAULT_SIGNAL_WINDOW) -> "SignalWindow":
         if window < 1:
             raise SignalError(f"window length must be >= 1, got {window}")
-        return ContactWindow(jnp.zeros((window, 4), jnp.float32), jnp.zeros((), jnp.int32))
+        return SignalWindow(jnp.zeros((window, 4), jnp.float32), jnp.zeros((window,), jnp.float32),
+                            jnp.zeros((), jnp.int32))
 
-    def push(self, contact: jax.Array) -> "ContactWindow":
-        """Append one (4,) contact vector (the oldest row drops out)."""
+    def push(self, contact: jax.Array, vx: jax.Array) -> "SignalWindow":
+        """Append one step: a (4,) contact vector and the () forward velocity (the oldest row drops out)."""
         buf = jnp.concatenate([self.buf[1:], contact[None].astype(self.buf.dtype)], axis=0)
-        return ContactWindow(buf, jnp.minimum(self.count + 1, self.buf.shape[0]).astype(jnp.int32))
+        vxs = jnp.concatenate([self.vx[1:], jnp.reshape(vx, (1,)).astype(self.vx.dtype)])
+        return SignalWindow(buf, vxs, jnp.minimum(self.count + 1, self.buf.shape[0]).astype(jnp.int32))
 
     @property
     def valid(self) -> jax.Array:
@@ -83,7 +87,7 @@ class SignalInputs:
       command: (3,) commanded (vx, vy, wz) in the body frame.
       action: (12,) normalised action applied at this step.
       last_action: (12,) normalised action of the previous step (0 at episode start).
-      window: the contact window, already including ``contact``.
+      window: the signal window, already including this step.
     """
 
     base_pos: jax.Array
@@ -101,7 +105,7 @@ class SignalInputs:
     command: jax.Array
     action: jax.Array
     last_action: jax.Array
-    window: ContactWindow
+    window: SignalWindow
 
 
 # ----------------------------------------------------------------------------------------------
@@ -169,7 +173,7 @@ def _rel_error(cmd: jax.Array, actual: jax.Array, floor: float) -> jax.Array:
     return jnp.abs(cmd - actual) / jnp.maximum(jnp.abs(cmd), floor)
 
 
-def _wmean(x: jax.Array, w: ContactWindow) -> jax.Array:
+def _wmean(x: jax.Array, w: SignalWindow) -> jax.Array:
     """Mean of a (W,) per-row quantity over the valid rows (0 for an empty window)."""
     v = w.valid.astype(jnp.float32)
     return jnp.sum(x * v) / jnp.maximum(jnp.sum(v), 1.0)
@@ -270,6 +274,8 @@ SIGNAL_FNS: Mapping[str, _SignalFn] = types.MappingProxyType({
     "front_sync_error": lambda s: _wmean(jnp.abs(_rows(s)[0] - _rows(s)[1]), s.window),
     "hind_sync_error": lambda s: _wmean(jnp.abs(_rows(s)[2] - _rows(s)[3]), s.window),
     "front_hind_phase": _front_hind_phase,
+    "vx_window_mean": lambda s: _wmean(s.window.vx, s.window),
+    "vx_window_rel_error": lambda s: _rel_error(s.command[0], _wmean(s.window.vx, s.window), VX_REL_FLOOR),
 })
 """Catalogued signal name -> pure function ``SignalInputs -> jax.Array`` of the signal's shape."""
 
@@ -305,9 +311,10 @@ def inputs_from_data(
     command: jax.Array,
     action: jax.Array,
     last_action: jax.Array,
-    window: ContactWindow,
-) -> tuple[SignalInputs, ContactWindow]:
-    """Build the step's inputs from an ``mjx.Data`` and push this step's contacts into the window.
+    window: SignalWindow,
+) -> tuple[SignalInputs, SignalWindow]:
+    """Build the step's inputs from an ``mjx.Data`` and push this step's contacts and forward velocity
+    into the window.
 
     Base pose and velocities come from qpos/qvel (current). Foot and CoM positions, foot velocities and
     foot contact forces come from the last physics substep (at most one ``sim_dt`` = 4 ms old).
@@ -318,7 +325,7 @@ def inputs_from_data(
       foot_sites: (4,) site ids of the feet in FEET order.
       foot_bodies: (4,) body ids of the lower legs carrying the feet, FEET order.
       command: (3,) command. action, last_action: (12,).
-      window: the contact window before this step.
+      window: the signal window before this step.
 
     Returns:
       (inputs, updated window).
@@ -331,7 +338,7 @@ def inputs_from_data(
     root_com = data.subtree_com[torso_body]
     foot_vel = cvel[:, 3:] + jnp.cross(cvel[:, :3], foot_pos - root_com)
     contact = foot_contact(foot_pos)
-    window = window.push(contact)
+    window = window.push(contact, lin_vel_body[0])
     inputs = SignalInputs(
         base_pos=data.qpos[0:3],
         base_rot=rot,

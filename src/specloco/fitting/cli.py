@@ -16,12 +16,16 @@ from specloco.stl.specset import SHARED_PARAMS, load_spec_set, save_spec_set
 
 _H = "robustness horizon H (default: the spec set's, or 10)"
 _WARMUP = "steps dropped at the start of each trajectory"
+_TRACKING_WARMUP = ("steps dropped at the start of each trajectory for the tracking specs, if more than --warmup "
+                    "(default: --warmup; the bundled fitted sets use 150: the experts start standing and need "
+                    "1-3 s to reach their speed; ours)")
 
 _FIT = ConfigFlags(FitConfig, {
     "upper_q": "quantile for ceilings",
     "lower_q": "quantile for floors",
     "horizon": _H,
     "warmup": _WARMUP,
+    "tracking_warmup": _TRACKING_WARMUP,
     "skip_unfittable": "leave specs whose regime has no valid expert samples unfitted (the filter then drops "
                        "them, with the reason) instead of failing",
     "shared_params": Flag("gait-aware sets: per-regime (a shared spec keeps one value per regime and the reward "
@@ -36,6 +40,7 @@ _FILTER = ConfigFlags(FilterConfig, {
     "rule": Flag("ge0: median >= 0; gt0: > 0", choices=sorted(RULES)),
     "horizon": _H,
     "warmup": _WARMUP,
+    "tracking_warmup": _TRACKING_WARMUP,
 }, error=FitError)
 
 

@@ -11,10 +11,38 @@ from specloco.data.dataset import Dataset
 from specloco.stl import compile_spec
 from specloco.stl.errors import SpecError, UnboundParameterError, UnknownSignalError
 from specloco.stl.specset import Spec, SpecSet, validate_spec_set
-from specloco.vocab import DEFAULT_HORIZON
+from specloco.vocab import DEFAULT_HORIZON, GROUPS
 
 DEFAULT_WARMUP = 50
 """Control steps dropped at the start of every trajectory (the paper drops the first 50 of 500)."""
+
+TRACKING = GROUPS[1]
+
+BUNDLED_TRACKING_WARMUP = 150
+"""The tracking warm-up the bundled fitted sets use (``scripts/fit_bundled.py``; ours): every expert
+trajectory starts standing, and the scripted experts take 1–3 s to reach their commanded speed.
+Measured on 8 trajectories per regime (seed 5): the window-mean speed error at steps 50 / 100 / 200 was
+0.03–0.23 / 0–0.14 / 0–0.06 of the command in walking trot, 0.40–0.53 / 0–0.14 / 0–0.10 in trot and
+0.71–0.73 / 0.19–0.21 / 0.01–0.05 in bound. Fitted from step 50, a tracking threshold measures the
+start-up, not how well the expert keeps its speed (the 95 % quantile of the bound's error was 0.53
+from step 50, 0.12 from step 100)."""
+
+
+def spec_warmup(spec: Spec, warmup: int, tracking_warmup: int | None) -> int:
+    """The steps dropped at the start of each trajectory for ``spec``: ``warmup``, or for a spec of
+    the tracking group the larger of it and ``tracking_warmup`` (None: no separate tracking warm-up)."""
+    if spec.group == TRACKING and tracking_warmup is not None:
+        return max(int(warmup), int(tracking_warmup))
+    return int(warmup)
+
+
+def check_warmups(warmup, tracking_warmup, error=None) -> None:
+    """Both warm-ups are non-negative integers (``tracking_warmup`` may be None), else FitError."""
+    for name, value, optional in (("warmup", warmup, False), ("tracking-warmup", tracking_warmup, True)):
+        if optional and value is None:
+            continue
+        if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+            raise FitError(f"{name} must be a non-negative integer, got {value!r}")
 
 
 class FitError(SpecError):

@@ -36,8 +36,10 @@ from specloco.fitting.expert_data import (
     DEFAULT_WARMUP,
     FitError,
     check_against_data,
+    check_warmups,
     resolve_horizon,
     spec_robustness,
+    spec_warmup,
 )
 from specloco.stl.specset import Spec, SpecSet
 from specloco.vocab import GAITS
@@ -53,12 +55,16 @@ class FilterConfig:
         rule: ``ge0`` (keep iff median ρ >= 0, the paper) or ``gt0`` (keep iff median ρ > 0).
         horizon: robustness horizon H; None uses the spec set's (or 10).
         warmup: steps dropped at the start of each trajectory.
+        tracking_warmup: steps dropped at the start of each trajectory for the specs of the tracking
+            group, if more than ``warmup`` (None: ``warmup``; ours): the experts start standing and
+            need seconds to reach their speed (:data:`~specloco.fitting.expert_data.BUNDLED_TRACKING_WARMUP`).
         data_label: how the outputs name the dataset (e.g. its path relative to them); default its path.
     """
 
     rule: str = "ge0"
     horizon: int | None = None
     warmup: int = DEFAULT_WARMUP
+    tracking_warmup: int | None = None
     data_label: str | None = None
 
     def __post_init__(self):
@@ -66,8 +72,7 @@ class FilterConfig:
             raise FitError(f"unknown filter rule {self.rule!r}; use 'ge0' (median >= 0) or 'gt0' (median > 0)")
         if self.horizon is not None and (not isinstance(self.horizon, int) or self.horizon < 0):
             raise FitError(f"horizon must be a non-negative integer, got {self.horizon!r}")
-        if not isinstance(self.warmup, int) or self.warmup < 0:
-            raise FitError(f"warmup must be a non-negative integer, got {self.warmup!r}")
+        check_warmups(self.warmup, self.tracking_warmup)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -122,6 +127,7 @@ class FilterResult:
     warmup: int
     data_hash: str
     data_path: str
+    tracking_warmup: int | None = None
 
 
 def _satisfied(rho: np.ndarray, rule: str) -> np.ndarray:
@@ -229,7 +235,8 @@ def filter_spec_set(spec_set: SpecSet, dataset: Dataset, config: FilterConfig = 
                 f"dropped: not fitted, {skipped}", {},
             )
         else:
-            stats = judge(spec, spec_robustness(spec, dataset, horizon, config.warmup), config.rule, spec_set.setting)
+            warmup = spec_warmup(spec, config.warmup, config.tracking_warmup)
+            stats = judge(spec, spec_robustness(spec, dataset, horizon, warmup), config.rule, spec_set.setting)
         all_stats.append(stats)
         record: dict[str, Any] = {
             "decision": "kept" if stats.kept else "dropped",
@@ -245,7 +252,7 @@ def filter_spec_set(spec_set: SpecSet, dataset: Dataset, config: FilterConfig = 
             },
             "data": dataset.data_hash,
             "horizon": horizon,
-            "warmup": config.warmup,
+            "warmup": spec_warmup(spec, config.warmup, config.tracking_warmup),
             "date": date,
         }
         if stats.flags:
@@ -259,6 +266,7 @@ def filter_spec_set(spec_set: SpecSet, dataset: Dataset, config: FilterConfig = 
         "data_path": config.data_label or str(dataset.path),
         "horizon": horizon,
         "warmup": config.warmup,
+        **({"tracking_warmup": config.tracking_warmup} if config.tracking_warmup is not None else {}),
         "kept": [s.name for s in all_stats if s.kept],
         "dropped": [s.name for s in all_stats if not s.kept],
         "date": date,
@@ -266,7 +274,7 @@ def filter_spec_set(spec_set: SpecSet, dataset: Dataset, config: FilterConfig = 
     out = dataclasses.replace(spec_set, specs=tuple(specs), horizon=horizon, metadata=metadata)
     return FilterResult(
         out, tuple(all_stats), config.rule, horizon, config.warmup, dataset.data_hash,
-        config.data_label or str(dataset.path),
+        config.data_label or str(dataset.path), config.tracking_warmup,
     )
 
 
@@ -308,7 +316,9 @@ def render_report(result: FilterResult, dataset: Dataset | None = None) -> str:
         lines.append(f"- Expert: `{expert}`; trajectories × steps per regime: {counts}")
     lines += [
         f"- Rule: keep a spec iff its {RULES[result.rule].replace('>=', '≥')} (exact robustness, horizon H = "
-        f"{result.horizon}, steps before max({result.warmup}, lookback) and after termination excluded)",
+        f"{result.horizon}, steps before max({result.warmup}, lookback) and after termination excluded"
+        + (f"; for the tracking specs, steps before max({max(result.warmup, result.tracking_warmup)}, lookback))"
+           if result.tracking_warmup is not None and result.tracking_warmup > result.warmup else ")"),
         f"- Kept {len(kept)} of {len(result.stats)} specs"
         + (f"; dropped: {', '.join(f'`{s.name}`' for s in dropped)}" if dropped else "; none dropped"),
         "- Scale: the unit of the spec's robustness in the reward (the interquartile range of its robustness on "

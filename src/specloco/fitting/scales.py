@@ -27,7 +27,7 @@ import datetime as _dt
 import numpy as np
 
 from specloco.data.dataset import Dataset
-from specloco.fitting.expert_data import FitError, spec_robustness
+from specloco.fitting.expert_data import FitError, spec_robustness, spec_warmup
 from specloco.stl.specset import Spec, SpecSet
 
 TINY = 1e-6
@@ -71,6 +71,9 @@ def fit_spec_scale(spec: Spec, dataset: Dataset, horizon: int, warmup: int) -> S
     return dataclasses.replace(spec, scale=scale, scale_provenance=provenance)
 
 
-def fit_scales(spec_set: SpecSet, dataset: Dataset, horizon: int, warmup: int) -> SpecSet:
-    """Every spec of ``spec_set`` (fitted parameters) with its robustness scale."""
-    return dataclasses.replace(spec_set, specs=tuple(fit_spec_scale(s, dataset, horizon, warmup) for s in spec_set.specs))
+def fit_scales(spec_set: SpecSet, dataset: Dataset, horizon: int, warmup: int,
+               tracking_warmup: int | None = None) -> SpecSet:
+    """Every spec of ``spec_set`` (fitted parameters) with its robustness scale, each at the steps its
+    fit used (:func:`~specloco.fitting.expert_data.spec_warmup`)."""
+    return dataclasses.replace(spec_set, specs=tuple(
+        fit_spec_scale(s, dataset, horizon, spec_warmup(s, warmup, tracking_warmup)) for s in spec_set.specs))

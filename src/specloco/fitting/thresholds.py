@@ -55,8 +55,10 @@ from specloco.fitting.expert_data import (
     DEFAULT_WARMUP,
     FitError,
     check_against_data,
+    check_warmups,
     resolve_horizon,
     spec_regimes,
+    spec_warmup,
     valid_start,
 )
 from specloco.fitting.scales import fit_scales
@@ -85,6 +87,9 @@ class FitConfig:
         data_label: how the fitted set names the dataset (e.g. its path relative to it); default its path.
         shared_params: ``per-regime`` (a shared spec of a gait-aware set keeps one value per regime)
             or ``loosest`` (only the loosest of them, the paper's code); module docstring, step 5.
+        tracking_warmup: steps dropped at the start of each trajectory for the specs of the tracking
+            group, if more than ``warmup`` (None: ``warmup``; ours): the experts start standing and
+            need seconds to reach their speed (:data:`~specloco.fitting.expert_data.BUNDLED_TRACKING_WARMUP`).
         quantile_over: ``window`` (the quantile of the bounded expression's worst value over the
             window the spec needs it to hold in; ours) or ``step`` (of its per-step values); module
             docstring, step 4.
@@ -94,6 +99,7 @@ class FitConfig:
     lower_q: float = 0.05
     horizon: int | None = None
     warmup: int = DEFAULT_WARMUP
+    tracking_warmup: int | None = None
     skip_unfittable: bool = False
     data_label: str | None = None
     shared_params: str = SHARED_PARAMS[0]
@@ -111,8 +117,7 @@ class FitConfig:
                 raise FitError(f"{name.replace('_', '-')} must be a number in [0, 1], got {q!r}")
         if self.horizon is not None and (not isinstance(self.horizon, int) or self.horizon < 0):
             raise FitError(f"horizon must be a non-negative integer, got {self.horizon!r}")
-        if not isinstance(self.warmup, int) or self.warmup < 0:
-            raise FitError(f"warmup must be a non-negative integer, got {self.warmup!r}")
+        check_warmups(self.warmup, self.tracking_warmup)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -521,7 +526,8 @@ def fit_spec(
     known = {n: float(r.value) for n, r in spec.params.items() if r.fit == "fixed"}
     uses = infer_bounds(spec.ast, free, known, where)
     shapes = dataset.signal_shapes()
-    start = valid_start(spec, horizon, config.warmup, shapes)
+    warmup = spec_warmup(spec, config.warmup, config.tracking_warmup)
+    start = valid_start(spec, horizon, warmup, shapes)
     params = dict(spec.params)
     rows: list[FitRow] = []
     warnings: list[str] = []
@@ -574,7 +580,7 @@ def fit_spec(
             "regimes": used,
             "samples": int(pooled.size),
             "horizon": horizon,
-            "warmup": config.warmup,
+            "warmup": warmup,
             "from_step": start,
             "over": _over_text(bounds, resolve, config.quantile_over),
             "date": _today(),
@@ -633,9 +639,10 @@ def fit_spec_set(spec_set: SpecSet, dataset: Dataset, config: FitConfig = FitCon
         "lower_q": config.lower_q,
         "horizon": horizon,
         "warmup": config.warmup,
+        **({"tracking_warmup": config.tracking_warmup} if config.tracking_warmup is not None else {}),
         "shared_params": config.shared_params,
         "date": _today(),
     }
     fitted_set = dataclasses.replace(spec_set, specs=tuple(specs), horizon=horizon, metadata=metadata)
-    fitted_set = fit_scales(fitted_set, dataset, horizon, config.warmup)
+    fitted_set = fit_scales(fitted_set, dataset, horizon, config.warmup, config.tracking_warmup)
     return FitResult(fitted_set, tuple(rows), tuple(warnings))

@@ -5,7 +5,8 @@ description: 'Hand-written gait-agnostic spec set (the paper''s Human-STL baseli
   of paper section III-A: motor torque limit (fixed at the 18 N·m actuator limit), roll and pitch bounds,
   minimum centre-of-mass height, minimum number of support contacts, forward and lateral velocity tracking
   relative to the command (the error divided by max(|command|, 0.1 m/s), so one threshold serves slow
-  and fast commands). Thresholds are symbolic and fitted from expert data (`specloco fit`).
+  and fast commands; the forward velocity averaged over the signal window, about one stride). Thresholds
+  are symbolic and fitted from expert data (`specloco fit`).
 
 
   Fitted and filtered from scripted-expert data (50 trajectories x 500 steps per regime, seed 2026) by
@@ -15,7 +16,7 @@ metadata:
   source: human
   author: specloco
   fit:
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     expert:
@@ -32,15 +33,17 @@ metadata:
     lower_q: 0.05
     horizon: 10
     warmup: 50
+    tracking_warmup: 150
     shared_params: per-regime
-    date: '2026-12-24T10:46:58+00:00'
+    date: '2026-12-24T13:38:57+00:00'
   filter:
     rule: median >= 0
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     horizon: 10
     warmup: 50
+    tracking_warmup: 150
     kept:
     - torque_limit
     - roll_limit
@@ -50,7 +53,7 @@ metadata:
     - vx_tracking
     - vy_tracking
     dropped: []
-    date: '2026-12-24T10:46:59+00:00'
+    date: '2026-12-24T13:38:59+00:00'
 specs:
 - name: torque_limit
   group: safety
@@ -71,10 +74,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:46:59+00:00'
+      date: '2026-12-24T13:38:59+00:00'
   status: active
   filter:
     decision: kept
@@ -100,10 +103,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:46:59+00:00'
+    date: '2026-12-24T13:38:59+00:00'
 - name: roll_limit
   group: safety
   mode: null
@@ -114,7 +117,7 @@ specs:
       value: 0.15149103105068207
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: abs(roll)
@@ -127,7 +130,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:46:58+00:00'
+        date: '2026-12-24T13:38:57+00:00'
         at_data_extreme: false
   scale:
     value: 0.05496544390916824
@@ -139,10 +142,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:46:59+00:00'
+      date: '2026-12-24T13:38:59+00:00'
   status: active
   filter:
     decision: kept
@@ -168,10 +171,10 @@ specs:
         q05: 0.12028834968805313
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:46:59+00:00'
+    date: '2026-12-24T13:38:59+00:00'
 - name: pitch_limit
   group: safety
   mode: null
@@ -182,7 +185,7 @@ specs:
       value: 0.12696179747581482
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -195,7 +198,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:46:58+00:00'
+        date: '2026-12-24T13:38:57+00:00'
         at_data_extreme: false
   scale:
     value: 0.08729941956698895
@@ -207,10 +210,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:46:59+00:00'
+      date: '2026-12-24T13:38:59+00:00'
   status: active
   filter:
     decision: kept
@@ -236,10 +239,10 @@ specs:
         q05: -0.011228904128074646
         satisfaction: 0.8507555555555556
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:46:59+00:00'
+    date: '2026-12-24T13:38:59+00:00'
 - name: com_height_min
   group: safety
   mode: null
@@ -250,7 +253,7 @@ specs:
       value: 0.23695100843906403
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: com_height
@@ -263,7 +266,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:46:58+00:00'
+        date: '2026-12-24T13:38:57+00:00'
         at_data_extreme: false
   scale:
     value: 0.010703012347221375
@@ -275,10 +278,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:46:59+00:00'
+      date: '2026-12-24T13:38:59+00:00'
   status: active
   filter:
     decision: kept
@@ -304,10 +307,10 @@ specs:
         q05: 0.0068521648645401
         satisfaction: 0.9783111111111111
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:46:59+00:00'
+    date: '2026-12-24T13:38:59+00:00'
 - name: support_contacts
   group: safety
   mode: null
@@ -318,7 +321,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: contact_count
@@ -331,7 +334,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:46:58+00:00'
+        date: '2026-12-24T13:38:57+00:00'
         at_data_extreme: true
   scale:
     value: 2.0
@@ -343,10 +346,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:46:59+00:00'
+      date: '2026-12-24T13:38:59+00:00'
   status: active
   filter:
     decision: kept
@@ -372,40 +375,43 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:46:59+00:00'
+    date: '2026-12-24T13:38:59+00:00'
     flags:
     - at_extreme
 - name: vx_tracking
   group: tracking
   mode: null
-  formula: G[0,H](vx_rel_error <= eps_vx)
-  description: 'The forward velocity follows the command within a share of it: the command-relative error
-    |vx_cmd - vx| / max(|vx_cmd|, 0.1 m/s), so one threshold serves slow and fast commands.'
+  formula: G[0,H](vx_window_rel_error <= eps_vx)
+  description: 'The forward speed the robot keeps follows the command within a share of it: the forward
+    velocity averaged over the signal window (about one stride), as an error relative to the command,
+    |vx_cmd - mean vx| / max(|vx_cmd|, 0.1 m/s). Averaged, the within-stride surge of a gait is not counted
+    as error, so the fitted share is tight and moving smoothly but too slowly (or too fast) violates it;
+    relative, one threshold serves slow and fast commands.'
   params:
     eps_vx:
-      value: 0.31929180771112364
+      value: 0.10135901719331741
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
-        expression: vx_rel_error
+        expression: vx_window_rel_error
         regimes:
         - walking_trot
         - trot
         - bound
-        samples: 67500
+        samples: 52500
         horizon: 10
-        warmup: 50
-        from_step: 50
+        warmup: 150
+        from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:46:58+00:00'
+        date: '2026-12-24T13:38:57+00:00'
         at_data_extreme: false
   scale:
-    value: 0.06416347622871399
+    value: 0.02635558694601059
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -413,40 +419,40 @@ specs:
       - walking_trot
       - trot
       - bound
-      samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      samples: 52500
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
-      warmup: 50
-      date: '2026-12-24T10:46:59+00:00'
+      warmup: 150
+      date: '2026-12-24T13:38:59+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.2088 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.06963 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.20883191376924515
-    q05: -7.45058054679303e-09
-    satisfaction: 0.95
-    samples: 67500
+    median: 0.06963353604078293
+    q05: 0.0
+    satisfaction: 0.9500571428571428
+    samples: 52500
     regimes:
       walking_trot:
-        median: 0.19549664855003357
-        q05: 0.08833083510398865
-        satisfaction: 0.9782222222222222
-        samples: 22500
+        median: 0.07405050098896027
+        q05: 0.04250572994351387
+        satisfaction: 0.9959428571428571
+        samples: 17500
       trot:
-        median: 0.20748883485794067
-        q05: 0.0636274516582489
-        satisfaction: 0.9684444444444444
-        samples: 22500
+        median: 0.054764777421951294
+        q05: -0.03255244344472885
+        satisfaction: 0.8542285714285714
+        samples: 17500
       bound:
-        median: 0.22751149535179138
-        q05: -0.1715703308582306
-        satisfaction: 0.9033333333333333
-        samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        median: 0.07140418142080307
+        q05: 0.04154784232378006
+        satisfaction: 1.0
+        samples: 17500
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
-    warmup: 50
-    date: '2026-12-24T10:46:59+00:00'
+    warmup: 150
+    date: '2026-12-24T13:38:59+00:00'
 - name: vy_tracking
   group: tracking
   mode: null
@@ -456,10 +462,10 @@ specs:
     data); below 0.1 m/s the error is divided by that floor instead.'
   params:
     eps_vy:
-      value: 1.960769772529602
+      value: 2.092112529277796
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: vy_rel_error
@@ -467,15 +473,15 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 67500
+        samples: 52500
         horizon: 10
-        warmup: 50
-        from_step: 50
+        warmup: 150
+        from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:46:58+00:00'
+        date: '2026-12-24T13:38:57+00:00'
         at_data_extreme: false
   scale:
-    value: 0.7613142132759094
+    value: 0.8868862390518188
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -483,37 +489,37 @@ specs:
       - walking_trot
       - trot
       - bound
-      samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      samples: 52500
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
-      warmup: 50
-      date: '2026-12-24T10:46:59+00:00'
+      warmup: 150
+      date: '2026-12-24T13:38:59+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 1.483 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 1.586 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 1.4825270175933838
-    q05: 0.0
-    satisfaction: 0.9500296296296297
-    samples: 67500
+    median: 1.5862535238265991
+    q05: 1.1920929286778938e-08
+    satisfaction: 0.95
+    samples: 52500
     regimes:
       walking_trot:
-        median: 1.3918178081512451
-        q05: 0.3125801086425781
-        satisfaction: 0.9994666666666666
-        samples: 22500
-      trot:
-        median: 1.0533972382545471
-        q05: -0.5095492601394653
-        satisfaction: 0.8506222222222222
-        samples: 22500
-      bound:
-        median: 1.7770432233810425
-        q05: 1.3367846012115479
+        median: 1.5338716506958008
+        q05: 0.4345717430114746
         satisfaction: 1.0
-        samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        samples: 17500
+      trot:
+        median: 1.0146456956863403
+        q05: -0.46668076515197754
+        satisfaction: 0.85
+        samples: 17500
+      bound:
+        median: 1.874203085899353
+        q05: 1.4169330596923828
+        satisfaction: 1.0
+        samples: 17500
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
-    warmup: 50
-    date: '2026-12-24T10:46:59+00:00'
+    warmup: 150
+    date: '2026-12-24T13:38:59+00:00'

@@ -6,7 +6,8 @@ description: >-
   paper section III-A: motor torque limit (fixed at the 18 N·m actuator limit), roll and pitch bounds,
   minimum centre-of-mass height, minimum number of support contacts, forward and lateral velocity
   tracking relative to the command (the error divided by max(|command|, 0.1 m/s), so one threshold
-  serves slow and fast commands). Thresholds are symbolic and fitted from expert data (`specloco fit`).
+  serves slow and fast commands; the forward velocity averaged over the signal window, about one
+  stride). Thresholds are symbolic and fitted from expert data (`specloco fit`).
 horizon: 10
 metadata:
   source: human
@@ -50,10 +51,13 @@ specs:
   - name: vx_tracking
     group: tracking
     mode: null
-    formula: G[0,H](vx_rel_error <= eps_vx)
+    formula: G[0,H](vx_window_rel_error <= eps_vx)
     description: >-
-      The forward velocity follows the command within a share of it: the command-relative error
-      |vx_cmd - vx| / max(|vx_cmd|, 0.1 m/s), so one threshold serves slow and fast commands.
+      The forward speed the robot keeps follows the command within a share of it: the forward
+      velocity averaged over the signal window (about one stride), as an error relative to the
+      command, |vx_cmd - mean vx| / max(|vx_cmd|, 0.1 m/s). Averaged, the within-stride surge of a
+      gait is not counted as error, so the fitted share is tight and moving smoothly but too slowly
+      (or too fast) violates it; relative, one threshold serves slow and fast commands.
     params:
       eps_vx: {fit: auto}
   - name: vy_tracking

@@ -4,10 +4,10 @@ setting: mg
 description: 'Hand-written gait-aware (multi-gait) spec set (the paper''s Human-STL baseline): the shared
   safety and tracking specs of human-ga (torque limit fixed at the 18 N·m actuator limit, roll and pitch
   bounds, minimum centre-of-mass height, minimum support contacts, vx/vy tracking relative to the command:
-  the error divided by max(|command|, 0.1 m/s)) plus contact-pattern specs per gait regime: walking-trot
-  (support and duty factor), trot (diagonal-pair support and synchronisation), bound (front-pair and hind-pair
-  synchronisation, front/hind alternation, flight share). Thresholds are symbolic and fitted per regime
-  from expert data (`specloco fit`).
+  the error divided by max(|command|, 0.1 m/s), vx averaged over the signal window) plus contact-pattern
+  specs per gait regime: walking-trot (support and duty factor), trot (diagonal-pair support and synchronisation),
+  bound (front-pair and hind-pair synchronisation, front/hind alternation, flight share). Thresholds are
+  symbolic and fitted per regime from expert data (`specloco fit`).
 
 
   Fitted and filtered from scripted-expert data (50 trajectories x 500 steps per regime, seed 2026) by
@@ -17,7 +17,7 @@ metadata:
   source: human
   author: specloco
   fit:
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     expert:
@@ -34,15 +34,17 @@ metadata:
     lower_q: 0.05
     horizon: 10
     warmup: 50
+    tracking_warmup: 150
     shared_params: per-regime
-    date: '2026-12-24T11:06:50+00:00'
+    date: '2026-12-24T13:46:33+00:00'
   filter:
     rule: median >= 0
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     horizon: 10
     warmup: 50
+    tracking_warmup: 150
     kept:
     - torque_limit
     - roll_limit
@@ -62,7 +64,7 @@ metadata:
     - bound_alternation
     - bound_flight
     dropped: []
-    date: '2026-12-24T11:06:51+00:00'
+    date: '2026-12-24T13:46:33+00:00'
 specs:
 - name: torque_limit
   group: safety
@@ -83,10 +85,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:06:50+00:00'
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
@@ -113,10 +115,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    date: '2026-12-24T13:46:33+00:00'
 - name: roll_limit
   group: safety
   mode: null
@@ -131,7 +133,7 @@ specs:
         bound: 0.031202681362628937
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: abs(roll)
@@ -144,7 +146,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         per_regime:
           walking_trot: 0.16805753111839294
           trot: 0.09782446920871735
@@ -165,10 +167,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:06:50+00:00'
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
@@ -195,10 +197,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9502222222222222
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    date: '2026-12-24T13:46:33+00:00'
 - name: pitch_limit
   group: safety
   mode: null
@@ -213,7 +215,7 @@ specs:
         bound: 0.13819070160388947
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -226,7 +228,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         per_regime:
           walking_trot: 0.08397644013166428
           trot: 0.06389036774635315
@@ -247,10 +249,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:06:50+00:00'
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
@@ -277,10 +279,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9504444444444444
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    date: '2026-12-24T13:46:33+00:00'
 - name: com_height_min
   group: safety
   mode: null
@@ -295,7 +297,7 @@ specs:
         bound: 0.24380317330360413
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: com_height
@@ -308,7 +310,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         per_regime:
           walking_trot: 0.2523273929953575
           trot: 0.2354348599910736
@@ -329,10 +331,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:06:50+00:00'
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
@@ -359,10 +361,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9501777777777778
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    date: '2026-12-24T13:46:33+00:00'
 - name: support_contacts
   group: safety
   mode: null
@@ -377,7 +379,7 @@ specs:
         bound: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: contact_count
@@ -390,7 +392,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         per_regime:
           walking_trot: 2.0
           trot: 1.0
@@ -411,10 +413,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:06:50+00:00'
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
@@ -441,53 +443,56 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    date: '2026-12-24T13:46:33+00:00'
     flags:
     - at_extreme
 - name: vx_tracking
   group: tracking
   mode: null
-  formula: G[0,H](vx_rel_error <= eps_vx)
-  description: 'The forward velocity follows the command within a share of it: the command-relative error
-    |vx_cmd - vx| / max(|vx_cmd|, 0.1 m/s), so one threshold serves slow and fast commands.'
+  formula: G[0,H](vx_window_rel_error <= eps_vx)
+  description: 'The forward speed the robot keeps follows the command within a share of it: the forward
+    velocity averaged over the signal window (about one stride), as an error relative to the command,
+    |vx_cmd - mean vx| / max(|vx_cmd|, 0.1 m/s). Averaged, the within-stride surge of a gait is not counted
+    as error, so the fitted share is tight and moving smoothly but too slowly (or too fast) violates it;
+    relative, one threshold serves slow and fast commands.'
   params:
     eps_vx:
-      value: 0.4908621311187744
+      value: 0.13391146063804626
       values:
-        walking_trot: 0.23096096515655518
-        trot: 0.2556643486022949
-        bound: 0.4908621311187744
+        walking_trot: 0.05885328724980354
+        trot: 0.13391146063804626
+        bound: 0.059811174869537354
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
-        expression: vx_rel_error
+        expression: vx_window_rel_error
         regimes:
         - walking_trot
         - trot
         - bound
-        samples: 67500
+        samples: 52500
         horizon: 10
-        warmup: 50
-        from_step: 50
+        warmup: 150
+        from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         per_regime:
-          walking_trot: 0.23096096515655518
-          trot: 0.2556643486022949
-          bound: 0.4908621311187744
+          walking_trot: 0.05885328724980354
+          trot: 0.13391146063804626
+          bound: 0.059811174869537354
         samples_per_regime:
-          walking_trot: 22500
-          trot: 22500
-          bound: 22500
+          walking_trot: 17500
+          trot: 17500
+          bound: 17500
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.2617776691913605
+    value: 0.03139424882829189
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -495,41 +500,41 @@ specs:
       - walking_trot
       - trot
       - bound
-      samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      samples: 52500
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
-      warmup: 50
-      date: '2026-12-24T11:06:50+00:00'
+      warmup: 150
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.14944180846214294
+    median: 0.036264318972826004
     q05: 0.0
-    satisfaction: 0.9501037037037037
-    samples: 67500
+    satisfaction: 0.950247619047619
+    samples: 52500
     regimes:
       walking_trot:
-        median: 0.10716582089662552
+        median: 0.03154476918280125
         q05: 0.0
-        satisfaction: 0.9500444444444445
-        samples: 22500
+        satisfaction: 0.9503428571428572
+        samples: 17500
       trot:
-        median: 0.14386138319969177
+        median: 0.08731722086668015
         q05: 0.0
-        satisfaction: 0.9501333333333334
-        samples: 22500
+        satisfaction: 0.9500571428571428
+        samples: 17500
       bound:
-        median: 0.399081826210022
+        median: 0.02985633723437786
         q05: 0.0
-        satisfaction: 0.9501333333333334
-        samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        satisfaction: 0.9503428571428572
+        samples: 17500
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
-    warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    warmup: 150
+    date: '2026-12-24T13:46:33+00:00'
 - name: vy_tracking
   group: tracking
   mode: null
@@ -539,14 +544,14 @@ specs:
     data); below 0.1 m/s the error is divided by that floor instead.'
   params:
     eps_vy:
-      value: 2.4703190326690674
+      value: 2.558793306350708
       values:
-        walking_trot: 1.648189663887024
-        trot: 2.4703190326690674
-        bound: 0.6239851117134094
+        walking_trot: 1.6575407981872559
+        trot: 2.558793306350708
+        bound: 0.6751794219017029
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: vy_rel_error
@@ -554,24 +559,24 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 67500
+        samples: 52500
         horizon: 10
-        warmup: 50
-        from_step: 50
+        warmup: 150
+        from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         per_regime:
-          walking_trot: 1.648189663887024
-          trot: 2.4703190326690674
-          bound: 0.6239851117134094
+          walking_trot: 1.6575407981872559
+          trot: 2.558793306350708
+          bound: 0.6751794219017029
         samples_per_regime:
-          walking_trot: 22500
-          trot: 22500
-          bound: 22500
+          walking_trot: 17500
+          trot: 17500
+          bound: 17500
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 1.0068891048431396
+    value: 1.0023205876350403
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -579,41 +584,41 @@ specs:
       - walking_trot
       - trot
       - bound
-      samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      samples: 52500
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
-      warmup: 50
-      date: '2026-12-24T11:06:50+00:00'
+      warmup: 150
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.6653591990470886
+    median: 0.6419456005096436
     q05: 0.0
-    satisfaction: 0.9504
-    samples: 67500
+    satisfaction: 0.9502857142857143
+    samples: 52500
     regimes:
       walking_trot:
-        median: 1.079237699508667
+        median: 1.0992999076843262
         q05: 0.0
-        satisfaction: 0.9503111111111111
-        samples: 22500
+        satisfaction: 0.9504
+        samples: 17500
       trot:
-        median: 1.5629464983940125
+        median: 1.4813264608383179
         q05: 0.0
-        satisfaction: 0.9504444444444444
-        samples: 22500
+        satisfaction: 0.9501714285714286
+        samples: 17500
       bound:
-        median: 0.4402585029602051
+        median: 0.45726996660232544
         q05: 0.0
-        satisfaction: 0.9504444444444444
-        samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        satisfaction: 0.9502857142857143
+        samples: 17500
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
-    warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    warmup: 150
+    date: '2026-12-24T13:46:33+00:00'
 - name: walk_duty
   group: pattern
   mode: walking_trot
@@ -624,7 +629,7 @@ specs:
       value: 0.675000011920929
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -635,13 +640,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         at_data_extreme: false
     duty_walk_max:
       value: 0.875
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: duty_factor
@@ -652,7 +657,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         at_data_extreme: false
   scale:
     value: 0.1625000238418579
@@ -664,10 +669,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:06:50+00:00'
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
@@ -683,10 +688,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9658222222222222
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    date: '2026-12-24T13:46:33+00:00'
 - name: walk_support
   group: pattern
   mode: walking_trot
@@ -697,7 +702,7 @@ specs:
       value: 0.5
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: p_3plus
@@ -708,7 +713,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         at_data_extreme: false
   scale:
     value: 0.3499999940395355
@@ -720,10 +725,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:06:51+00:00'
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
@@ -739,10 +744,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9888888888888889
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    date: '2026-12-24T13:46:33+00:00'
 - name: walk_no_flight
   group: pattern
   mode: walking_trot
@@ -753,7 +758,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: p_flight
@@ -764,7 +769,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -776,10 +781,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:06:51+00:00'
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
@@ -795,10 +800,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    date: '2026-12-24T13:46:33+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -812,7 +817,7 @@ specs:
       value: 0.550000011920929
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: p_diag2
@@ -823,7 +828,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -835,10 +840,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:06:51+00:00'
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
@@ -854,10 +859,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9866222222222222
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    date: '2026-12-24T13:46:33+00:00'
 - name: trot_diag_sync
   group: pattern
   mode: trot
@@ -868,7 +873,7 @@ specs:
       value: 0.2750000059604645
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: diag_sync_error
@@ -879,7 +884,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         at_data_extreme: false
   scale:
     value: 0.625
@@ -891,10 +896,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:06:51+00:00'
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
@@ -910,10 +915,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9862666666666666
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    date: '2026-12-24T13:46:33+00:00'
 - name: trot_duty
   group: pattern
   mode: trot
@@ -924,7 +929,7 @@ specs:
       value: 0.5249999761581421
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -935,13 +940,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         at_data_extreme: false
     duty_trot_max:
       value: 0.612500011920929
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: duty_factor
@@ -952,7 +957,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         at_data_extreme: false
   scale:
     value: 0.1875
@@ -964,10 +969,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:06:51+00:00'
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
@@ -983,10 +988,10 @@ specs:
         q05: -0.012499988079071045
         satisfaction: 0.9470666666666666
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    date: '2026-12-24T13:46:33+00:00'
 - name: bound_front_sync
   group: pattern
   mode: bound
@@ -997,7 +1002,7 @@ specs:
       value: 0.05000000074505806
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: front_sync_error
@@ -1008,7 +1013,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         at_data_extreme: false
   scale:
     value: 0.850000012665987
@@ -1020,10 +1025,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:06:51+00:00'
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
@@ -1039,10 +1044,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9851555555555556
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    date: '2026-12-24T13:46:33+00:00'
 - name: bound_hind_sync
   group: pattern
   mode: bound
@@ -1053,7 +1058,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: hind_sync_error
@@ -1064,7 +1069,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         at_data_extreme: false
   scale:
     value: 0.8500000238418579
@@ -1076,10 +1081,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:06:51+00:00'
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
@@ -1095,10 +1100,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9883555555555555
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    date: '2026-12-24T13:46:33+00:00'
     flags:
     - degenerate
 - name: bound_alternation
@@ -1111,7 +1116,7 @@ specs:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: p_front_pair
@@ -1122,13 +1127,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         at_data_extreme: false
     hind_pair_bound_min:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: p_hind_pair
@@ -1139,7 +1144,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         at_data_extreme: false
   scale:
     value: 0.20000000298023224
@@ -1151,10 +1156,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:06:51+00:00'
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
@@ -1170,10 +1175,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9622666666666667
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    date: '2026-12-24T13:46:33+00:00'
     flags:
     - degenerate
 - name: bound_flight
@@ -1186,7 +1191,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: p_flight
@@ -1197,7 +1202,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:06:50+00:00'
+        date: '2026-12-24T13:46:33+00:00'
         at_data_extreme: true
   scale:
     value: 0.05000000074505806
@@ -1209,10 +1214,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:06:51+00:00'
+      date: '2026-12-24T13:46:33+00:00'
   status: active
   filter:
     decision: kept
@@ -1228,9 +1233,9 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:06:51+00:00'
+    date: '2026-12-24T13:46:33+00:00'
     flags:
     - at_extreme

@@ -5,7 +5,7 @@ description: >-
   Hand-written gait-aware (multi-gait) spec set (the paper's Human-STL baseline): the shared safety
   and tracking specs of human-ga (torque limit fixed at the 18 N·m actuator limit, roll and pitch
   bounds, minimum centre-of-mass height, minimum support contacts, vx/vy tracking relative to the
-  command: the error divided by max(|command|, 0.1 m/s)) plus contact-pattern
+  command: the error divided by max(|command|, 0.1 m/s), vx averaged over the signal window) plus contact-pattern
   specs per gait regime: walking-trot (support and duty factor), trot (diagonal-pair support and
   synchronisation), bound (front-pair and hind-pair synchronisation, front/hind alternation, flight
   share). Thresholds are symbolic and fitted per regime from expert data (`specloco fit`).
@@ -52,10 +52,13 @@ specs:
   - name: vx_tracking
     group: tracking
     mode: null
-    formula: G[0,H](vx_rel_error <= eps_vx)
+    formula: G[0,H](vx_window_rel_error <= eps_vx)
     description: >-
-      The forward velocity follows the command within a share of it: the command-relative error
-      |vx_cmd - vx| / max(|vx_cmd|, 0.1 m/s), so one threshold serves slow and fast commands.
+      The forward speed the robot keeps follows the command within a share of it: the forward
+      velocity averaged over the signal window (about one stride), as an error relative to the
+      command, |vx_cmd - mean vx| / max(|vx_cmd|, 0.1 m/s). Averaged, the within-stride surge of a
+      gait is not counted as error, so the fitted share is tight and moving smoothly but too slowly
+      (or too fast) violates it; relative, one threshold serves slow and fast commands.
     params:
       eps_vx: {fit: auto}
   - name: vy_tracking

@@ -38,7 +38,7 @@ metadata:
     ga --name paper-gpt55-ga --out paper-gpt55-ga.yaml'
   importer: specloco 0.1.0 (specloco llm import)
   fit:
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     expert:
@@ -55,15 +55,17 @@ metadata:
     lower_q: 0.05
     horizon: 10
     warmup: 50
+    tracking_warmup: 150
     shared_params: per-regime
-    date: '2026-12-24T10:55:39+00:00'
+    date: '2026-12-24T13:44:13+00:00'
   filter:
     rule: median >= 0
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     horizon: 10
     warmup: 50
+    tracking_warmup: 150
     kept:
     - forward_velocity_tracking
     - lateral_velocity_tracking
@@ -72,7 +74,7 @@ metadata:
     - body_tilt_bound
     - stance_contact_count_bounds
     dropped: []
-    date: '2026-12-24T10:55:39+00:00'
+    date: '2026-12-24T13:44:13+00:00'
 specs:
 - name: forward_velocity_tracking
   group: tracking
@@ -82,10 +84,10 @@ specs:
     from stl_specifications.specification_group_1.predicates[0]: e_vx <= eps_vx]'
   params:
     eps_vx:
-      value: 0.38817405700683594
+      value: 0.23023438453674316
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: vx_error
@@ -93,15 +95,15 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 67500
+        samples: 52500
         horizon: 10
-        warmup: 50
-        from_step: 50
+        warmup: 150
+        from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:55:39+00:00'
+        date: '2026-12-24T13:44:13+00:00'
         at_data_extreme: false
   scale:
-    value: 0.09961673617362976
+    value: 0.08777770400047302
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -109,40 +111,40 @@ specs:
       - walking_trot
       - trot
       - bound
-      samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      samples: 52500
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
-      warmup: 50
-      date: '2026-12-24T10:55:39+00:00'
+      warmup: 150
+      date: '2026-12-24T13:44:13+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.2741 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.1246 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.27410566806793213
+    median: 0.12459397315979004
     q05: 0.0
-    satisfaction: 0.9500296296296297
-    samples: 67500
+    satisfaction: 0.9500571428571428
+    samples: 52500
     regimes:
       walking_trot:
-        median: 0.33171939849853516
-        q05: 0.27797508239746094
+        median: 0.1766524612903595
+        q05: 0.13325458765029907
         satisfaction: 1.0
-        samples: 22500
+        samples: 17500
       trot:
-        median: 0.26883819699287415
-        q05: 0.09060430526733398
-        satisfaction: 0.9742222222222222
-        samples: 22500
+        median: 0.12187027931213379
+        q05: -0.011072516441345215
+        satisfaction: 0.932
+        samples: 17500
       bound:
-        median: 0.22336256504058838
-        q05: -0.4984626770019531
-        satisfaction: 0.8758666666666667
-        samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        median: 0.08254903554916382
+        q05: -0.015674948692321777
+        satisfaction: 0.9181714285714285
+        samples: 17500
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
-    warmup: 50
-    date: '2026-12-24T10:55:39+00:00'
+    warmup: 150
+    date: '2026-12-24T13:44:13+00:00'
 - name: lateral_velocity_tracking
   group: tracking
   mode: null
@@ -151,10 +153,10 @@ specs:
     from stl_specifications.specification_group_1.predicates[1]: e_vy <= eps_vy]'
   params:
     eps_vy:
-      value: 0.19607697427272797
+      value: 0.20921125933527893
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: vy_error
@@ -162,15 +164,15 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 67500
+        samples: 52500
         horizon: 10
-        warmup: 50
-        from_step: 50
+        warmup: 150
+        from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:55:39+00:00'
+        date: '2026-12-24T13:44:13+00:00'
         at_data_extreme: false
   scale:
-    value: 0.076131422072649
+    value: 0.08868861943483353
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -178,40 +180,40 @@ specs:
       - walking_trot
       - trot
       - bound
-      samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      samples: 52500
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
-      warmup: 50
-      date: '2026-12-24T10:55:39+00:00'
+      warmup: 150
+      date: '2026-12-24T13:44:13+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1483 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.1586 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.1482526957988739
-    q05: 0.0
-    satisfaction: 0.9500296296296297
-    samples: 67500
+    median: 0.15862536430358887
+    q05: 7.450580928649035e-10
+    satisfaction: 0.95
+    samples: 52500
     regimes:
       walking_trot:
-        median: 0.13918177783489227
-        q05: 0.031258001923561096
-        satisfaction: 0.9994666666666666
-        samples: 22500
-      trot:
-        median: 0.10533972084522247
-        q05: -0.05095493793487549
-        satisfaction: 0.8506222222222222
-        samples: 22500
-      bound:
-        median: 0.1777043119072914
-        q05: 0.13367846608161926
+        median: 0.1533871591091156
+        q05: 0.04345718026161194
         satisfaction: 1.0
-        samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        samples: 17500
+      trot:
+        median: 0.10146457701921463
+        q05: -0.04666808247566223
+        satisfaction: 0.85
+        samples: 17500
+      bound:
+        median: 0.1874203085899353
+        q05: 0.1416933238506317
+        satisfaction: 1.0
+        samples: 17500
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
-    warmup: 50
-    date: '2026-12-24T10:55:39+00:00'
+    warmup: 150
+    date: '2026-12-24T13:44:13+00:00'
 - name: yaw_rate_tracking
   group: tracking
   mode: null
@@ -220,10 +222,10 @@ specs:
     e_wz <= eps_wz]'
   params:
     eps_wz:
-      value: 0.8915344476699829
+      value: 0.8994917273521423
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: wz_error
@@ -231,15 +233,15 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 67500
+        samples: 52500
         horizon: 10
-        warmup: 50
-        from_step: 50
+        warmup: 150
+        from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:55:39+00:00'
+        date: '2026-12-24T13:44:13+00:00'
         at_data_extreme: false
   scale:
-    value: 0.2512716054916382
+    value: 0.2520255446434021
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -247,40 +249,40 @@ specs:
       - walking_trot
       - trot
       - bound
-      samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      samples: 52500
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
-      warmup: 50
-      date: '2026-12-24T10:55:39+00:00'
+      warmup: 150
+      date: '2026-12-24T13:44:13+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.6752 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.6842 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.675190269947052
+    median: 0.6842390894889832
     q05: 0.0
-    satisfaction: 0.9501185185185185
-    samples: 67500
+    satisfaction: 0.9501714285714286
+    samples: 52500
     regimes:
       walking_trot:
-        median: 0.5243490934371948
-        q05: -0.09137547016143799
-        satisfaction: 0.8519555555555556
-        samples: 22500
+        median: 0.5389367341995239
+        q05: -0.08341819047927856
+        satisfaction: 0.8525714285714285
+        samples: 17500
       trot:
-        median: 0.6122648119926453
-        q05: 0.46272581815719604
-        satisfaction: 0.9984
-        samples: 22500
+        median: 0.6132383942604065
+        q05: 0.45589494705200195
+        satisfaction: 0.9979428571428571
+        samples: 17500
       bound:
-        median: 0.8281845152378082
-        q05: 0.6739002466201782
+        median: 0.8272138237953186
+        q05: 0.67398501932621
         satisfaction: 1.0
-        samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        samples: 17500
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
-    warmup: 50
-    date: '2026-12-24T10:55:39+00:00'
+    warmup: 150
+    date: '2026-12-24T13:44:13+00:00'
 - name: base_height_bounds
   group: safety
   mode: null
@@ -293,7 +295,7 @@ specs:
       value: 0.28126446902751917
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: base_height
@@ -306,13 +308,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:55:39+00:00'
+        date: '2026-12-24T13:44:13+00:00'
         at_data_extreme: false
     z_min:
       value: 0.23936322331428528
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: base_height
@@ -325,7 +327,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:55:39+00:00'
+        date: '2026-12-24T13:44:13+00:00'
         at_data_extreme: false
   scale:
     value: 0.008644670248031616
@@ -337,10 +339,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:55:39+00:00'
+      date: '2026-12-24T13:44:13+00:00'
   status: active
   filter:
     decision: kept
@@ -366,10 +368,10 @@ specs:
         q05: 0.004419925808906555
         satisfaction: 0.9734666666666667
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:55:39+00:00'
+    date: '2026-12-24T13:44:13+00:00'
 - name: body_tilt_bound
   group: safety
   mode: null
@@ -381,7 +383,7 @@ specs:
       value: 0.156950443983078
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: tilt
@@ -394,7 +396,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:55:39+00:00'
+        date: '2026-12-24T13:44:13+00:00'
         at_data_extreme: false
   scale:
     value: 0.07205754518508911
@@ -406,10 +408,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:55:39+00:00'
+      date: '2026-12-24T13:44:13+00:00'
   status: active
   filter:
     decision: kept
@@ -435,10 +437,10 @@ specs:
         q05: 0.018759742379188538
         satisfaction: 0.9726222222222223
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:55:39+00:00'
+    date: '2026-12-24T13:44:13+00:00'
 - name: stance_contact_count_bounds
   group: safety
   mode: null
@@ -451,7 +453,7 @@ specs:
       value: 4.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: contact_count
@@ -464,13 +466,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:55:39+00:00'
+        date: '2026-12-24T13:44:13+00:00'
         at_data_extreme: true
     n_contact_min:
       value: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: contact_count
@@ -483,7 +485,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T10:55:39+00:00'
+        date: '2026-12-24T13:44:13+00:00'
         at_data_extreme: true
   scale:
     value: 1.0
@@ -495,10 +497,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T10:55:39+00:00'
+      date: '2026-12-24T13:44:13+00:00'
   status: active
   filter:
     decision: kept
@@ -524,9 +526,9 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T10:55:39+00:00'
+    date: '2026-12-24T13:44:13+00:00'
     flags:
     - at_extreme

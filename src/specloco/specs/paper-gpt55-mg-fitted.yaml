@@ -96,7 +96,7 @@ metadata:
     --name paper-gpt55-mg --out paper-gpt55-mg.yaml'
   importer: specloco 0.1.0 (specloco llm import)
   fit:
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     expert:
@@ -113,15 +113,17 @@ metadata:
     lower_q: 0.05
     horizon: 10
     warmup: 50
+    tracking_warmup: 150
     shared_params: per-regime
-    date: '2026-12-24T11:15:06+00:00'
+    date: '2026-12-24T13:49:26+00:00'
   filter:
     rule: median >= 0
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     horizon: 10
     warmup: 50
+    tracking_warmup: 150
     kept:
     - bounded_roll
     - bounded_pitch
@@ -152,7 +154,7 @@ metadata:
     - bound_duty_factor_range
     - bound_swing_clearance
     dropped: []
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 specs:
 - name: bounded_roll
   group: safety
@@ -169,7 +171,7 @@ specs:
         bound: 0.031202681362628937
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: abs(roll)
@@ -182,7 +184,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         per_regime:
           walking_trot: 0.16805753111839294
           trot: 0.09782446920871735
@@ -203,10 +205,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:06+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -233,10 +235,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9502222222222222
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: bounded_pitch
   group: safety
   mode: null
@@ -252,7 +254,7 @@ specs:
         bound: 0.13819070160388947
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -265,7 +267,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         per_regime:
           walking_trot: 0.08397644013166428
           trot: 0.06389036774635315
@@ -286,10 +288,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:06+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -316,10 +318,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9504444444444444
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: bounded_base_height
   group: safety
   mode: null
@@ -336,7 +338,7 @@ specs:
         bound: 0.27423903346061707
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: base_height
@@ -349,7 +351,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         per_regime:
           walking_trot: 0.28424142450094225
           trot: 0.25864747166633606
@@ -368,7 +370,7 @@ specs:
         bound: 0.24803891777992249
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: base_height
@@ -381,7 +383,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         per_regime:
           walking_trot: 0.2573942244052887
           trot: 0.23774297535419464
@@ -402,10 +404,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:06+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -432,10 +434,10 @@ specs:
         q05: -0.002752840518951416
         satisfaction: 0.9130222222222222
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: bounded_joint_torque
   group: safety
   mode: null
@@ -451,7 +453,7 @@ specs:
         bound: 18.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: max_abs_torque
@@ -464,7 +466,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         per_regime:
           walking_trot: 14.125513076782227
           trot: 18.0
@@ -485,10 +487,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:06+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -515,10 +517,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
     flags:
     - at_extreme
 - name: bounded_slip
@@ -536,7 +538,7 @@ specs:
         bound: 2.630268049240112
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: foot_slip
@@ -549,7 +551,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         per_regime:
           walking_trot: 2.478148937225342
           trot: 2.7678629279136633
@@ -570,10 +572,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:06+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -600,10 +602,10 @@ specs:
         q05: 4.768371582807539e-08
         satisfaction: 0.95
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: bounded_smoothness
   group: safety
   mode: null
@@ -619,7 +621,7 @@ specs:
         bound: 15.107821464538574
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: action_rate
@@ -632,7 +634,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         per_regime:
           walking_trot: 2.6843080520629883
           trot: 8.787480354309082
@@ -653,10 +655,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:06+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -683,10 +685,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9501333333333334
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: bounded_velocity_tracking_error
   group: tracking
   mode: null
@@ -696,14 +698,14 @@ specs:
     <= e_vel_max]'
   params:
     e_vel_max:
-      value: 0.8866367936134338
+      value: 0.2782132625579834
       values:
-        walking_trot: 0.1720152199268341
-        trot: 0.3086766004562378
-        bound: 0.8866367936134338
+        walking_trot: 0.17103509604930878
+        trot: 0.2782132625579834
+        bound: 0.24715358018875122
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: vel_error_norm
@@ -711,24 +713,24 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 67500
+        samples: 52500
         horizon: 10
-        warmup: 50
-        from_step: 50
+        warmup: 150
+        from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         per_regime:
-          walking_trot: 0.1720152199268341
-          trot: 0.3086766004562378
-          bound: 0.8866367936134338
+          walking_trot: 0.17103509604930878
+          trot: 0.2782132625579834
+          bound: 0.24715358018875122
         samples_per_regime:
-          walking_trot: 22500
-          trot: 22500
-          bound: 22500
+          walking_trot: 17500
+          trot: 17500
+          bound: 17500
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.5668995454907417
+    value: 0.06387334316968918
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -736,41 +738,41 @@ specs:
       - walking_trot
       - trot
       - bound
-      samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      samples: 52500
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
-      warmup: 50
-      date: '2026-12-24T11:15:06+00:00'
+      warmup: 150
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.1297801434993744
+    median: 0.0990201085805893
     q05: 0.0
-    satisfaction: 0.9502814814814815
-    samples: 67500
+    satisfaction: 0.9503809523809523
+    samples: 52500
     regimes:
       walking_trot:
-        median: 0.09028735011816025
+        median: 0.09808791056275368
         q05: 0.0
-        satisfaction: 0.9504
-        samples: 22500
+        satisfaction: 0.9505714285714286
+        samples: 17500
       trot:
-        median: 0.13545222580432892
+        median: 0.1037968248128891
         q05: 0.0
-        satisfaction: 0.9503111111111111
-        samples: 22500
+        satisfaction: 0.9502285714285714
+        samples: 17500
       bound:
-        median: 0.7197559177875519
+        median: 0.09686984866857529
         q05: 0.0
-        satisfaction: 0.9501333333333334
-        samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        satisfaction: 0.9503428571428572
+        samples: 17500
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
-    warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    warmup: 150
+    date: '2026-12-24T13:49:26+00:00'
 - name: minimum_support_for_walk
   group: safety
   mode: walking_trot
@@ -782,7 +784,7 @@ specs:
       value: 2.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: contact_count
@@ -793,7 +795,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         at_data_extreme: true
   scale:
     value: 2.0
@@ -805,10 +807,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -824,10 +826,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -842,7 +844,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: p_flight
@@ -853,7 +855,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -865,10 +867,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -884,10 +886,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -902,7 +904,7 @@ specs:
       value: 0.5
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: p_3plus
@@ -913,7 +915,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         at_data_extreme: false
   scale:
     value: 0.3499999940395355
@@ -925,10 +927,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -944,10 +946,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9888888888888889
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: walk_duty_factor_range
   group: pattern
   mode: walking_trot
@@ -959,7 +961,7 @@ specs:
       value: 0.875
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: duty_factor
@@ -970,13 +972,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         at_data_extreme: false
     df_walk_min:
       value: 0.675000011920929
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -987,7 +989,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         at_data_extreme: false
   scale:
     value: 0.1625000238418579
@@ -999,10 +1001,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -1018,10 +1020,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9658222222222222
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: walk_swing_clearance
   group: pattern
   mode: walking_trot
@@ -1033,7 +1035,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: swing_clearance
@@ -1044,7 +1046,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         at_data_extreme: true
   scale:
     value: 9.926967322826385e-05
@@ -1056,10 +1058,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -1075,10 +1077,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -1093,7 +1095,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: p_flight
@@ -1104,7 +1106,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -1116,10 +1118,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -1135,10 +1137,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -1153,7 +1155,7 @@ specs:
       value: 0.550000011920929
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: p_diag2
@@ -1164,7 +1166,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -1176,10 +1178,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -1195,10 +1197,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9866222222222222
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: high_two_contact_fraction
   group: pattern
   mode: trot
@@ -1210,7 +1212,7 @@ specs:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: p_2contact
@@ -1221,7 +1223,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         at_data_extreme: false
   scale:
     value: 0.3999999761581421
@@ -1233,10 +1235,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -1252,10 +1254,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9790666666666666
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: low_diagonal_pair_sync_error
   group: pattern
   mode: trot
@@ -1267,7 +1269,7 @@ specs:
       value: 0.2750000059604645
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: diag_sync_error
@@ -1278,7 +1280,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:25+00:00'
         at_data_extreme: false
   scale:
     value: 0.625
@@ -1290,10 +1292,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -1309,10 +1311,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9862666666666666
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: trot_duty_factor_range
   group: pattern
   mode: trot
@@ -1324,7 +1326,7 @@ specs:
       value: 0.612500011920929
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: duty_factor
@@ -1335,13 +1337,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:26+00:00'
         at_data_extreme: false
     df_trot_min:
       value: 0.5249999761581421
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -1352,7 +1354,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:26+00:00'
         at_data_extreme: false
   scale:
     value: 0.1875
@@ -1364,10 +1366,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -1383,10 +1385,10 @@ specs:
         q05: -0.012499988079071045
         satisfaction: 0.9470666666666666
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: trot_swing_clearance
   group: pattern
   mode: trot
@@ -1398,7 +1400,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: swing_clearance
@@ -1409,7 +1411,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:26+00:00'
         at_data_extreme: true
   scale:
     value: 9.926967322826385e-05
@@ -1421,10 +1423,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -1440,10 +1442,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
     flags:
     - at_extreme
 - name: bounded_bound_pitch
@@ -1457,7 +1459,7 @@ specs:
       value: 0.13819070160388947
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -1468,7 +1470,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:26+00:00'
         at_data_extreme: false
   scale:
     value: 0.08729941956698895
@@ -1480,10 +1482,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -1499,10 +1501,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9504444444444444
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: bounded_bound_base_height
   group: safety
   mode: bound
@@ -1515,7 +1517,7 @@ specs:
       value: 0.27423903346061707
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: base_height
@@ -1526,13 +1528,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:26+00:00'
         at_data_extreme: false
     h_base_bound_min:
       value: 0.24803891777992249
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: base_height
@@ -1543,7 +1545,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:26+00:00'
         at_data_extreme: false
   scale:
     value: 0.009197406470775604
@@ -1555,10 +1557,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -1574,10 +1576,10 @@ specs:
         q05: -0.002752840518951416
         satisfaction: 0.9130222222222222
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: front_pair_synchronization
   group: pattern
   mode: bound
@@ -1589,7 +1591,7 @@ specs:
       value: 0.05000000074505806
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: front_sync_error
@@ -1600,7 +1602,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:26+00:00'
         at_data_extreme: false
   scale:
     value: 0.850000012665987
@@ -1612,10 +1614,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -1631,10 +1633,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9851555555555556
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: hind_pair_synchronization
   group: pattern
   mode: bound
@@ -1646,7 +1648,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: hind_sync_error
@@ -1657,7 +1659,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:26+00:00'
         at_data_extreme: false
   scale:
     value: 0.8500000238418579
@@ -1669,10 +1671,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -1688,10 +1690,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9883555555555555
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
     flags:
     - degenerate
 - name: front_hind_phase_offset
@@ -1706,7 +1708,7 @@ specs:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: front_hind_phase
@@ -1717,13 +1719,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:26+00:00'
         at_data_extreme: false
     phi_bound_min:
       value: 0.10000000149011612
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: front_hind_phase
@@ -1734,7 +1736,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:26+00:00'
         at_data_extreme: true
   scale:
     value: 0.15000000596046448
@@ -1746,10 +1748,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -1765,10 +1767,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9581777777777778
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
     flags:
     - at_extreme
 - name: front_pair_contact_fraction
@@ -1782,7 +1784,7 @@ specs:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: p_front_pair
@@ -1793,7 +1795,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:26+00:00'
         at_data_extreme: false
   scale:
     value: 0.20000000298023224
@@ -1805,10 +1807,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -1824,10 +1826,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9827555555555556
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: hind_pair_contact_fraction
   group: pattern
   mode: bound
@@ -1839,7 +1841,7 @@ specs:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: p_hind_pair
@@ -1850,7 +1852,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:26+00:00'
         at_data_extreme: false
   scale:
     value: 0.20000000298023224
@@ -1862,10 +1864,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -1881,10 +1883,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9790222222222222
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: bound_flight_fraction
   group: pattern
   mode: bound
@@ -1897,7 +1899,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: p_flight
@@ -1908,7 +1910,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:26+00:00'
         at_data_extreme: true
   scale:
     value: 0.05000000074505806
@@ -1920,10 +1922,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -1939,10 +1941,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
     flags:
     - at_extreme
 - name: bound_duty_factor_range
@@ -1956,7 +1958,7 @@ specs:
       value: 0.675000011920929
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: duty_factor
@@ -1967,13 +1969,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:26+00:00'
         at_data_extreme: false
     df_bound_min:
       value: 0.5249999761581421
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -1984,7 +1986,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:26+00:00'
         at_data_extreme: false
   scale:
     value: 0.13750004768371582
@@ -1996,10 +1998,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -2015,10 +2017,10 @@ specs:
         q05: -0.02499997615814209
         satisfaction: 0.9368
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
 - name: bound_swing_clearance
   group: pattern
   mode: bound
@@ -2030,7 +2032,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: swing_clearance
@@ -2041,7 +2043,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:15:06+00:00'
+        date: '2026-12-24T13:49:26+00:00'
         at_data_extreme: true
   scale:
     value: 9.926967322826385e-05
@@ -2053,10 +2055,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:15:07+00:00'
+      date: '2026-12-24T13:49:26+00:00'
   status: active
   filter:
     decision: kept
@@ -2072,10 +2074,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:15:07+00:00'
+    date: '2026-12-24T13:49:26+00:00'
     flags:
     - degenerate
     - at_extreme

@@ -52,7 +52,7 @@ metadata:
     paper-qwen36-mg.yaml'
   importer: specloco 0.1.0 (specloco llm import)
   fit:
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     expert:
@@ -69,15 +69,17 @@ metadata:
     lower_q: 0.05
     horizon: 10
     warmup: 50
+    tracking_warmup: 150
     shared_params: per-regime
-    date: '2026-12-24T11:27:17+00:00'
+    date: '2026-12-24T13:54:56+00:00'
   filter:
     rule: median >= 0
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     horizon: 10
     warmup: 50
+    tracking_warmup: 150
     kept:
     - roll_bound
     - pitch_bound
@@ -98,7 +100,7 @@ metadata:
     - front_hind_phase_offset
     - low_diagonal_support
     dropped: []
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
 specs:
 - name: roll_bound
   group: safety
@@ -115,7 +117,7 @@ specs:
         bound: 0.031202681362628937
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: abs(roll)
@@ -128,7 +130,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         per_regime:
           walking_trot: 0.16805753111839294
           trot: 0.09782446920871735
@@ -149,10 +151,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:17+00:00'
+      date: '2026-12-24T13:54:56+00:00'
   status: active
   filter:
     decision: kept
@@ -179,10 +181,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9502222222222222
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
 - name: pitch_bound
   group: safety
   mode: null
@@ -198,7 +200,7 @@ specs:
         bound: 0.13819070160388947
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -211,7 +213,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         per_regime:
           walking_trot: 0.08397644013166428
           trot: 0.06389036774635315
@@ -232,10 +234,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:17+00:00'
+      date: '2026-12-24T13:54:56+00:00'
   status: active
   filter:
     decision: kept
@@ -262,10 +264,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9504444444444444
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
 - name: base_height_bound
   group: safety
   mode: null
@@ -281,7 +283,7 @@ specs:
         bound: 0.27423903346061707
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: base_height
@@ -294,7 +296,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         per_regime:
           walking_trot: 0.28424142450094225
           trot: 0.25864747166633606
@@ -313,7 +315,7 @@ specs:
         bound: 0.24803891777992249
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: base_height
@@ -326,7 +328,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         per_regime:
           walking_trot: 0.2573942244052887
           trot: 0.23774297535419464
@@ -347,10 +349,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:17+00:00'
+      date: '2026-12-24T13:54:56+00:00'
   status: active
   filter:
     decision: kept
@@ -377,10 +379,10 @@ specs:
         q05: -0.002752840518951416
         satisfaction: 0.9130222222222222
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
 - name: slip_bound
   group: safety
   mode: null
@@ -396,7 +398,7 @@ specs:
         bound: 2.630268049240112
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: foot_slip
@@ -409,7 +411,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         per_regime:
           walking_trot: 2.478148937225342
           trot: 2.7678629279136633
@@ -430,10 +432,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:17+00:00'
+      date: '2026-12-24T13:54:56+00:00'
   status: active
   filter:
     decision: kept
@@ -460,10 +462,10 @@ specs:
         q05: 4.768371582807539e-08
         satisfaction: 0.95
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
 - name: swing_clearance_bound
   group: safety
   mode: null
@@ -479,7 +481,7 @@ specs:
         bound: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: swing_clearance
@@ -492,7 +494,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         per_regime:
           walking_trot: 0.0
           trot: 0.0
@@ -513,10 +515,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:17+00:00'
+      date: '2026-12-24T13:54:56+00:00'
   status: active
   filter:
     decision: kept
@@ -543,10 +545,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
     flags:
     - at_extreme
 - name: velocity_tracking_error_bound
@@ -557,14 +559,14 @@ specs:
     Velocity_tracking_error <= vel_err_max]'
   params:
     vel_err_max:
-      value: 0.8866367936134338
+      value: 0.2782132625579834
       values:
-        walking_trot: 0.1720152199268341
-        trot: 0.3086766004562378
-        bound: 0.8866367936134338
+        walking_trot: 0.17103509604930878
+        trot: 0.2782132625579834
+        bound: 0.24715358018875122
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: vel_error_norm
@@ -572,24 +574,24 @@ specs:
         - walking_trot
         - trot
         - bound
-        samples: 67500
+        samples: 52500
         horizon: 10
-        warmup: 50
-        from_step: 50
+        warmup: 150
+        from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         per_regime:
-          walking_trot: 0.1720152199268341
-          trot: 0.3086766004562378
-          bound: 0.8866367936134338
+          walking_trot: 0.17103509604930878
+          trot: 0.2782132625579834
+          bound: 0.24715358018875122
         samples_per_regime:
-          walking_trot: 22500
-          trot: 22500
-          bound: 22500
+          walking_trot: 17500
+          trot: 17500
+          bound: 17500
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.5668995454907417
+    value: 0.06387334316968918
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -597,41 +599,41 @@ specs:
       - walking_trot
       - trot
       - bound
-      samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      samples: 52500
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
-      warmup: 50
-      date: '2026-12-24T11:27:17+00:00'
+      warmup: 150
+      date: '2026-12-24T13:54:56+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.1297801434993744
+    median: 0.0990201085805893
     q05: 0.0
-    satisfaction: 0.9502814814814815
-    samples: 67500
+    satisfaction: 0.9503809523809523
+    samples: 52500
     regimes:
       walking_trot:
-        median: 0.09028735011816025
+        median: 0.09808791056275368
         q05: 0.0
-        satisfaction: 0.9504
-        samples: 22500
+        satisfaction: 0.9505714285714286
+        samples: 17500
       trot:
-        median: 0.13545222580432892
+        median: 0.1037968248128891
         q05: 0.0
-        satisfaction: 0.9503111111111111
-        samples: 22500
+        satisfaction: 0.9502285714285714
+        samples: 17500
       bound:
-        median: 0.7197559177875519
+        median: 0.09686984866857529
         q05: 0.0
-        satisfaction: 0.9501333333333334
-        samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        satisfaction: 0.9503428571428572
+        samples: 17500
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
-    warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    warmup: 150
+    date: '2026-12-24T13:54:57+00:00'
 - name: three_plus_contact_fraction
   group: pattern
   mode: walking_trot
@@ -643,7 +645,7 @@ specs:
       value: 0.5
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: p_3plus
@@ -654,7 +656,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         at_data_extreme: false
   scale:
     value: 0.3499999940395355
@@ -666,10 +668,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:17+00:00'
+      date: '2026-12-24T13:54:56+00:00'
   status: active
   filter:
     decision: kept
@@ -685,10 +687,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9888888888888889
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
 - name: no_flight_phase
   group: pattern
   mode: walking_trot
@@ -700,7 +702,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: p_flight
@@ -711,7 +713,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -723,10 +725,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:17+00:00'
+      date: '2026-12-24T13:54:56+00:00'
   status: active
   filter:
     decision: kept
@@ -742,10 +744,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -760,7 +762,7 @@ specs:
       value: 0.675000011920929
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -771,7 +773,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         at_data_extreme: false
   scale:
     value: 0.1625000238418579
@@ -783,10 +785,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:17+00:00'
+      date: '2026-12-24T13:54:56+00:00'
   status: active
   filter:
     decision: kept
@@ -802,10 +804,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9726666666666667
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
 - name: diagonal_pair_support
   group: pattern
   mode: trot
@@ -817,7 +819,7 @@ specs:
       value: 0.550000011920929
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: p_diag2
@@ -828,7 +830,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -840,10 +842,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:17+00:00'
+      date: '2026-12-24T13:54:56+00:00'
   status: active
   filter:
     decision: kept
@@ -859,10 +861,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9866222222222222
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
 - name: two_contact_dominance
   group: pattern
   mode: trot
@@ -874,7 +876,7 @@ specs:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: p_2contact
@@ -885,7 +887,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         at_data_extreme: false
   scale:
     value: 0.3999999761581421
@@ -897,10 +899,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:17+00:00'
+      date: '2026-12-24T13:54:56+00:00'
   status: active
   filter:
     decision: kept
@@ -916,10 +918,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9790666666666666
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
 - name: diagonal_sync_error_low
   group: pattern
   mode: trot
@@ -931,7 +933,7 @@ specs:
       value: 0.2750000059604645
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: diag_sync_error
@@ -942,7 +944,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         at_data_extreme: false
   scale:
     value: 0.625
@@ -954,10 +956,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:17+00:00'
+      date: '2026-12-24T13:54:56+00:00'
   status: active
   filter:
     decision: kept
@@ -973,10 +975,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9862666666666666
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
 - name: low_flight_time
   group: pattern
   mode: trot
@@ -988,7 +990,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: p_flight
@@ -999,7 +1001,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -1011,10 +1013,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:17+00:00'
+      date: '2026-12-24T13:54:56+00:00'
   status: active
   filter:
     decision: kept
@@ -1030,10 +1032,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -1048,7 +1050,7 @@ specs:
       value: 0.13819070160388947
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -1059,7 +1061,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         at_data_extreme: false
   scale:
     value: 0.08729941956698895
@@ -1071,10 +1073,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:17+00:00'
+      date: '2026-12-24T13:54:56+00:00'
   status: active
   filter:
     decision: kept
@@ -1090,10 +1092,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9504444444444444
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
 - name: front_hind_pair_support
   group: pattern
   mode: bound
@@ -1105,7 +1107,7 @@ specs:
       value: 0.550000011920929
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: p_front_pair + p_hind_pair
@@ -1116,7 +1118,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -1128,10 +1130,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:18+00:00'
+      date: '2026-12-24T13:54:57+00:00'
   status: active
   filter:
     decision: kept
@@ -1147,10 +1149,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9904
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
 - name: significant_flight_phase
   group: pattern
   mode: bound
@@ -1162,7 +1164,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: p_flight
@@ -1173,7 +1175,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         at_data_extreme: true
   scale:
     value: 0.05000000074505806
@@ -1185,10 +1187,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:18+00:00'
+      date: '2026-12-24T13:54:57+00:00'
   status: active
   filter:
     decision: kept
@@ -1204,10 +1206,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
     flags:
     - at_extreme
 - name: front_hind_phase_offset
@@ -1222,7 +1224,7 @@ specs:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: front_hind_phase
@@ -1233,13 +1235,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         at_data_extreme: false
     phase_offset_min:
       value: 0.10000000149011612
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.05
         side: lower
         expression: front_hind_phase
@@ -1250,7 +1252,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         at_data_extreme: true
   scale:
     value: 0.15000000596046448
@@ -1262,10 +1264,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:18+00:00'
+      date: '2026-12-24T13:54:57+00:00'
   status: active
   filter:
     decision: kept
@@ -1281,10 +1283,10 @@ specs:
         q05: 0.0
         satisfaction: 0.9581777777777778
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
     flags:
     - at_extreme
 - name: low_diagonal_support
@@ -1298,7 +1300,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
         quantile: 0.95
         side: upper
         expression: p_diag2
@@ -1309,7 +1311,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T11:27:17+00:00'
+        date: '2026-12-24T13:54:56+00:00'
         at_data_extreme: true
   scale:
     value: 0.699999988079071
@@ -1321,10 +1323,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T11:27:18+00:00'
+      date: '2026-12-24T13:54:57+00:00'
   status: active
   filter:
     decision: kept
@@ -1340,10 +1342,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b0c2998978147466e8cd62df213c197ae816f577aad00e15c86ae55de6d50c00
+    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T11:27:18+00:00'
+    date: '2026-12-24T13:54:57+00:00'
     flags:
     - degenerate
     - at_extreme
