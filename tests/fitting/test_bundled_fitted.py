@@ -45,3 +45,47 @@ def test_support_contacts_is_bound_consistent_in_human_mg_fitted():
     spec = load_spec_set("human-mg-fitted").spec("support_contacts")
     # either inactive in bound, or its threshold is one the bound expert (with flight phases) meets
     assert "bound" not in spec.modes or spec.filter["regimes"]["bound"]["median"] >= 0
+
+
+def _standing_record(cmd_vx: float, steps: int = 40):
+    """A robot standing still on four feet under a forward command: every registry signal per step,
+    computed by the env's own signal functions (a SpeedRecord of one rollout)."""
+    import jax.numpy as jnp
+    import numpy as np
+
+    from specloco.env import signals as sig
+    from specloco.eval.rollout import SpeedRecord
+    from specloco.robot import constants as C
+
+    foot_pos = jnp.asarray([[0.2, 0.1, 0.0175], [0.2, -0.1, 0.0175], [-0.2, 0.1, 0.0175], [-0.2, -0.1, 0.0175]])
+    contact = sig.foot_contact(foot_pos)
+    window = sig.SignalWindow.empty()
+    rows = []
+    for _ in range(steps):
+        window = window.push(contact, jnp.float32(0.0))
+        z3, z12 = jnp.zeros(3), jnp.zeros(12)
+        inputs = sig.SignalInputs(
+            base_pos=jnp.asarray([0.0, 0.0, 0.23]), base_rot=jnp.eye(3), lin_vel_body=z3, ang_vel_body=z3,
+            com_pos=jnp.asarray([0.0, 0.0, 0.22]), joint_pos=jnp.asarray(C.HOME_JOINTS, jnp.float32),
+            joint_vel=z12, joint_torque=jnp.full(12, 3.0), foot_pos=foot_pos, foot_vel=jnp.zeros((4, 3)),
+            contact=contact, foot_force=jnp.full(4, 40.0), command=jnp.asarray([cmd_vx, 0.0, 0.0]),
+            action=z12, last_action=z12, window=window)
+        rows.append({k: np.asarray(v) for k, v in sig.compute_signals(inputs).items()})
+    signals = {k: np.stack([r[k] for r in rows])[:, None] for k in rows[0]}  # [T, R=1, ...]
+    return SpeedRecord(cmd_vx=cmd_vx, signals=signals, qpos=np.zeros((steps, 1, 19)), done=np.zeros((steps, 1), bool),
+                       start_xy=np.zeros((1, 2)))
+
+
+@pytest.mark.parametrize("name", FITTED)
+def test_a_robot_standing_under_a_walking_command_violates_the_tracking_group(name):
+    """Issue 25's first criterion: standing still under a 0.5 or 1.0 m/s command must not satisfy the
+    tracking specs (it did with one loosest tolerance for every regime: vx_tracking +0.17 at 0.5 m/s)."""
+    from specloco.eval.rollout import SpecRobustness
+
+    ss = load_spec_set(name)
+    rob = SpecRobustness.load(name, ss.setting)
+    tracking = {s.name for s in ss.active_specs if s.group == "tracking"}
+    for cmd in (0.5, 1.0):
+        rho = rob.evaluate(_standing_record(cmd))
+        worst = min(float(rho[n][rob.horizon:].max()) for n in tracking if n in rho)  # its best step
+        assert worst < 0, (name, cmd, {n: float(rho[n][rob.horizon:].max()) for n in tracking if n in rho})
