@@ -632,6 +632,37 @@ def parse_lenient(text: str, *, default_window: tuple[ast.Bound, ast.Bound] = (0
     if len(text) > MAX_TEXT_CHARS:
         raise LenientParseError(f"formula text of {len(text)} characters is too long")
     source = text.strip()
+    plain, latex_notes = _from_latex(source)
+    if plain == source:
+        return _parse_plain(source, default_window, ())
+    try:
+        return _parse_plain(plain, default_window, latex_notes)
+    except LenientParseError as err:
+        raise LenientParseError(f"{err} (rewritten from the LaTeX {source!r})") from None
+
+
+def _from_latex(source: str) -> tuple[str, tuple[str, ...]]:
+    """``(plain text, rewrites)``: the LaTeX front end's output (:mod:`specloco.llm.latex`) for text
+    with a backslash or ``$``; other text unchanged.
+
+    Raises:
+        LenientParseError: the LaTeX cannot be rewritten (unknown macro, unbalanced ``\\left(`` ...),
+            naming the text and its position.
+    """
+    from specloco.llm import latex
+
+    if not latex.looks_like_latex(source):
+        return source, ()
+    try:
+        rw = latex.to_plain(source)
+    except latex.LatexError as err:
+        raise LenientParseError(str(err)) from None
+    if not rw.text:
+        raise LenientParseError(f"the LaTeX {source!r} holds no formula")
+    return rw.text, rw.notes
+
+
+def _parse_plain(source: str, default_window: tuple[ast.Bound, ast.Bound], first_notes: tuple[str, ...]) -> Parsed:
     front = _FrontEnd(source, default_window)
     pieces = front.run()
     starts = list(itertools.accumulate((len(p.text) + 1 for p in pieces[:-1]), initial=0))
@@ -651,13 +682,36 @@ def parse_lenient(text: str, *, default_window: tuple[ast.Bound, ast.Bound] = (0
     # notes in the order of the text: the front end's by output token, the tree's by text offset
     notes = [(starts[min(k, len(starts) - 1)], n) for k, n in front.notes]
     ordered = sorted(notes + to_ast.notes, key=lambda kn: kn[0])
-    return Parsed(node, tuple(dict.fromkeys(n for _, n in ordered)))
+    return Parsed(node, tuple(dict.fromkeys([*first_notes, *(n for _, n in ordered)])))
 
 
 def split_definition(text: str) -> tuple[str, str] | None:
-    """``"e_vx = |v_x - v_x_cmd|"`` → ``("e_vx", "|v_x - v_x_cmd|")``; ``None`` if not a definition."""
-    s = preprocess(str(text))
+    """``"e_vx = |v_x - v_x_cmd|"`` → ``("e_vx", "|v_x - v_x_cmd|")``; ``None`` if not a definition.
+    LaTeX (``e_{v} = \\left| v_x - v_x^{\\mathrm{cmd}} \\right|``) is rewritten first (and read as
+    before when the LaTeX front end cannot rewrite it)."""
+    s = str(text)
+    try:
+        s = _from_latex(s.strip())[0]
+    except LenientParseError:
+        pass
+    s = preprocess(s)
     m = re.match(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?::=|≔|=(?![=<>]))\s*(.+)$", s)
     if not m:
         return None
     return m.group(1), m.group(2).strip()
+
+
+def definition_of(text: str) -> tuple[str, str] | None:
+    """:func:`split_definition`, kept only where the right-hand side reads as an expression over some
+    name (``e_vx = |v_x - v_x_cmd|``); a description (``h_min = minimum trunk height [m]``) or a value
+    (``eps = 0.3``) is not a definition."""
+    sd = split_definition(text)
+    if sd is None:
+        return None
+    try:
+        node = parse_lenient(sd[1]).node
+    except LenientParseError:
+        return None
+    if isinstance(node, (ast.FORMULA_TYPES, PredRef)) or not any(isinstance(n, ast.Var) for n in ast.walk(node)):
+        return None
+    return sd

@@ -64,14 +64,14 @@ def import_llm_output(
         raise LLMConfigError(str(err)) from None
     data, label, digest = load_source(source)
     kinds = _signal_kinds(signals)
-    groups, warnings, file_defs = collect_groups(data)
+    groups, warnings, file_defs, described = collect_groups(data)
     if not groups:
         raise ImportFormatError(
             f"{label}: no predicates or formulas found (top-level keys: "
             f"{', '.join(map(str, data)) if isinstance(data, dict) else type(data).__name__})"
         )
     set_name = name or (snake_name(Path(label).stem).replace("_", "-") if not label.startswith("<") else f"imported-{setting}")
-    cands = file_candidates(groups, frozenset(kinds), file_defs)
+    cands = file_candidates(groups, frozenset(kinds), file_defs, described)
     decide = _Decisions(setting, kinds)
     for c in [c for c in cands if not c.combined] + [c for c in cands if c.combined]:
         decide(c)

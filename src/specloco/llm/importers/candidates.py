@@ -19,7 +19,9 @@ from specloco.llm.aliases import norm_key
 from specloco.llm.importers.formats import RawGroup, RawPredicate
 from specloco.llm.importers.normalise import has_temporal, node_text, orig_key, split_units, strip_temporal
 from specloco.llm.importers.resolve import Scope, Unmappable, map_bound, map_formula
-from specloco.llm.lenient import LenientParseError, PredRef, parse_lenient, split_definition
+from specloco.llm.lenient import LenientParseError, PredRef, definition_of, parse_lenient, split_definition
+from specloco.llm.latex import looks_like_latex
+from specloco.llm.notation import symbol_name
 from specloco.llm.schema import snake_name
 from specloco.stl import ast, format_node
 
@@ -84,12 +86,13 @@ def _operator_note(p: RawPredicate, node) -> list[str]:
     return []
 
 
-def file_candidates(groups: list[RawGroup], signals: frozenset[str], file_defs: dict[str, str]) -> list[ImportCandidate]:
+def file_candidates(groups: list[RawGroup], signals: frozenset[str], file_defs: dict[str, str],
+                    described: dict[str, str] | None = None) -> list[ImportCandidate]:
     """Candidates of every group: its predicates, then the atoms its formula adds. The predicates of the
     whole file are read first, so that a formula may name a predicate of another group (a combined
     formula naming the shared ones)."""
     known: dict[str, Any] = {}  # normalised predicate name -> mapped node or why unmapped, file-wide
-    readers = [_GroupReader(g, signals, file_defs, known) for g in groups]
+    readers = [_GroupReader(g, signals, file_defs, known, described or {}) for g in groups]
     for reader in readers:
         for i, p in enumerate(reader.g.preds):
             c = reader.read_predicate(i, p)
@@ -107,11 +110,13 @@ class _GroupReader:
     mapped node or the reason it is unmapped), their candidates, and the formula's own candidates.
     ``known`` holds the predicates of the whole file, by the same key (the group's own come first)."""
 
-    def __init__(self, g: RawGroup, signals: frozenset[str], file_defs: dict[str, str], known: dict[str, Any]):
+    def __init__(self, g: RawGroup, signals: frozenset[str], file_defs: dict[str, str], known: dict[str, Any],
+                 described: dict[str, str]):
         self.g = g
         self.signals = signals
         self.file_defs = file_defs
         self.known = known
+        self.described = described
         self.name = snake_name(g.explicit_name or g.key or "group", fallback="group")
         self.mapped_by_name: dict[str, Any] = {}
         self.pred_cands: list[ImportCandidate] = []
@@ -124,18 +129,25 @@ class _GroupReader:
         defs = dict(self.file_defs)
         declared: set[str] = set()
         hint = None
-        if p is not None:
-            for item in p.params:
+        described = {**self.described, **self.g.described, **(p.described if p is not None else {})}
+        for item in [*self.g.params, *(p.params if p is not None else [])]:
+            sd = definition_of(item)
+            if sd:
+                defs[sd[0]] = sd[1]
+            elif re.fullmatch(r"\s*[A-Za-z_][A-Za-z0-9_]*\s*", item or ""):
+                declared.add(item.strip())
+            else:  # a name in LaTeX (``\tau^{\max}``), or a name with its description (``h_min = lowest height``)
                 sd = split_definition(item)
-                if sd:
-                    defs[sd[0]] = sd[1]
-                elif re.fullmatch(r"\s*[A-Za-z_][A-Za-z0-9_]*\s*", item or ""):
-                    declared.add(item.strip())
-            if p.signal and re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", p.signal.strip()):
-                hint = p.signal.strip()
+                name = symbol_name(sd[0] if sd else item)
+                if name:
+                    declared.add(name)
+        if p is not None and p.signal and re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", p.signal.strip()):
+            hint = p.signal.strip()
+        for name in declared:
+            described.pop(name, None)  # a listed parameter is not a signal, whatever the signals field says
         return Scope(self.signals, defs, declared, hint, notes, approx, params, {**self.known, **self.mapped_by_name},
                      signal_field=p.signal if p is not None else None, reason=p.reason if p is not None else "",
-                     listed=frozenset(declared))
+                     listed=frozenset(declared), described=described)
 
     def read_predicate(self, i: int, p: RawPredicate) -> ImportCandidate:
         g = self.g
@@ -215,7 +227,8 @@ class _GroupReader:
             if matched is None:
                 g = self.g
                 name = self.name if n_units == 1 and not g.preds else f"{self.name}_{k + 1}"
-                c = ImportCandidate(name, g.formula_path, okey or g.formula, g.group, g.mode_raw, g.combined,
+                written = g.formula.strip() if n_units == 1 and looks_like_latex(g.formula) else okey or g.formula
+                c = ImportCandidate(name, g.formula_path, written, g.group, g.mode_raw, g.combined,
                                     g.description, atom=mapped, notes=notes, approx=approx, params=params, orig_key=okey)
                 if g.preds:
                     c.notes.append("appears only in the group formula")

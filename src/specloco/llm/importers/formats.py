@@ -20,7 +20,8 @@ from typing import Any, Iterable
 from specloco.llm.aliases import norm_key
 from specloco.llm.errors import ImportFormatError, LLMResponseError
 from specloco.llm.extract import extract_json
-from specloco.llm.lenient import split_definition
+from specloco.llm.lenient import definition_of
+from specloco.llm.notation import described_symbols
 from specloco.llm.schema import normalize_group, normalize_mode
 
 _COMBINED_WORDS = ("combined", "overall", "full_formula", "complete")
@@ -38,6 +39,7 @@ class RawPredicate:
     params: list[str]
     reason: str
     raw: Any
+    described: dict[str, str] = field(default_factory=dict)  # symbol -> the answer's description (a signal)
 
 
 @dataclass(frozen=True)
@@ -54,6 +56,8 @@ class RawGroup:
     preds: list[RawPredicate] = field(default_factory=list)
     explicit_name: str | None = None
     description: str = ""
+    params: list[str] = field(default_factory=list)  # the group's own parameters field (a spec's)
+    described: dict[str, str] = field(default_factory=dict)  # the group's own signals field, described
 
 
 def _nget(d: dict[str, Any], names: Iterable[str]) -> tuple[str | None, Any]:
@@ -71,6 +75,7 @@ _GROUP_FORMULA_KEYS = ("formula", "stl_formula", "stl", "symbolic_stl", "specifi
 _PRED_LIST_KEYS = ("predicates", "atomic_predicates", "atoms", "predicate_list", "constraints")
 _MODE_KEYS = ("gait_family", "gait", "mode", "gait_mode", "regime", "speed_regime", "gait_name")
 _GROUP_KEYS = ("group", "category", "spec_group", "type", "role", "kind")
+_PARAM_KEYS = ("symbolic_parameters", "parameters", "params", "thresholds", "symbols")
 
 
 def _pred_name(d: dict[str, Any]) -> str | None:
@@ -120,8 +125,9 @@ def _read_pred(d: Any, path: str) -> RawPredicate:
             break
     signal = _nget(d, ("signal", "signals", "variable", "quantity", "category"))[1]
     operator = _nget(d, ("operator", "op", "relation", "comparison", "comparator"))[1]
-    params = _as_str_list(_nget(d, ("symbolic_parameters", "parameters", "params", "thresholds", "symbols"))[1])
+    params = _as_str_list(_nget(d, _PARAM_KEYS)[1])
     reason = _nget(d, ("reason", "rationale", "description", "explanation", "why", "justification"))[1]
+    _, sig_field = _nget(d, _SIGNALS_KEYS)
     return RawPredicate(
         path=path,
         name=_pred_name(d),
@@ -131,6 +137,7 @@ def _read_pred(d: Any, path: str) -> RawPredicate:
         params=params,
         reason=str(reason or ""),
         raw=d,
+        described=described_symbols(sig_field) if isinstance(sig_field, (dict, list)) else {},
     )
 
 
@@ -142,11 +149,17 @@ def _is_structural(nk: str) -> bool:
     return any(w in nk for w in _STRUCTURAL)
 
 
-def collect_groups(data: Any) -> tuple[list[RawGroup], list[str], dict[str, str]]:
-    """Groups, the model's warnings/recommendations, and file-level definitions."""
+# fields that describe the answer's *signals* in words (parameters are described in the parameters field)
+_SIGNALS_KEYS = ("signals", "signal_definitions", "signal_descriptions", "signal_list", "signals_used")
+
+
+def collect_groups(data: Any) -> tuple[list[RawGroup], list[str], dict[str, str], dict[str, str]]:
+    """Groups, the model's warnings/recommendations, file-level definitions, and the signals the file
+    describes in words (symbol -> description)."""
     groups: list[RawGroup] = []
     warnings: list[str] = []
     defs: dict[str, str] = {}
+    described: dict[str, str] = {}
 
     def visit(node: Any, path: str, key: str, group: str | None, mode_raw: Any, combined: bool,
               in_gaits: bool = False) -> None:
@@ -175,9 +188,12 @@ def collect_groups(data: Any) -> tuple[list[RawGroup], list[str], dict[str, str]
             k2 = norm_key(k)
             if "warning" in k2 or "recommendation" in k2 or k2 in ("notes", "parameter_fitting_notes", "assumptions"):
                 warnings.extend(_as_str_list(v) if not isinstance(v, dict) else [json.dumps(v)])
-            if ("defin" in k2 or "derived" in k2) and isinstance(v, (dict, list)):
+            if k2 in _SIGNALS_KEYS and isinstance(v, (dict, list)):
+                for sym, text in described_symbols(v).items():
+                    described.setdefault(sym, text)
+            elif ("defin" in k2 or "derived" in k2) and isinstance(v, (dict, list)):
                 for item in _as_str_list(v):
-                    sd = split_definition(item)
+                    sd = definition_of(item)
                     if sd:
                         defs.setdefault(sd[0], sd[1])
         # the children of a dict such as "gait_specs" / "modes" are keyed by gait name
@@ -191,19 +207,27 @@ def collect_groups(data: Any) -> tuple[list[RawGroup], list[str], dict[str, str]
                 break
         is_pred_list = isinstance(preds, list) and any(isinstance(p, (dict, str)) for p in preds)
         if is_pred_list or formula is not None:
+            _, own_params = _nget(node, _PARAM_KEYS)
+            _, own_signals = _nget(node, _SIGNALS_KEYS)
             grp = RawGroup(
                 path=path or "$", key=key, group=g, mode_raw=m, combined=comb, formula=formula,
                 formula_path=f"{path}.{fk}" if fk else path, explicit_name=_pred_name(node),
                 description=str(_nget(node, ("reason", "rationale", "description"))[1] or ""),
+                params=_as_str_list(own_params) if formula is not None and not is_pred_list else [],
+                described=described_symbols(own_signals) if isinstance(own_signals, (dict, list)) else {},
             )
             if is_pred_list:
                 for i, p in enumerate(preds):
                     pr = _read_pred(p, f"{path}.{pk}[{i}]")
                     grp.preds.append(pr)
                     for item in pr.params:
-                        sd = split_definition(item)
+                        sd = definition_of(item)
                         if sd:
                             defs.setdefault(sd[0], sd[1])
+            for item in grp.params:
+                sd = definition_of(item)
+                if sd:
+                    defs.setdefault(sd[0], sd[1])
             groups.append(grp)
         for k, v in node.items():
             if (pk is not None and k == pk) or (fk is not None and k == fk):
@@ -212,7 +236,7 @@ def collect_groups(data: Any) -> tuple[list[RawGroup], list[str], dict[str, str]
                 visit(v, f"{path}.{k}" if path else k, k, g, m, comb, gait_container)
 
     visit(data, "", "", None, None, False)
-    return groups, list(dict.fromkeys(w for w in warnings if w.strip())), defs
+    return groups, list(dict.fromkeys(w for w in warnings if w.strip())), defs, described
 
 
 def load_source(source: Any) -> tuple[Any, str, str]:

@@ -28,9 +28,10 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from specloco.catalog import SIGNALS
-from specloco.llm.aliases import MAGNITUDE_OF, alias_table, lookup_alias, lookup_unmeasured, name_tokens, norm_key
+from specloco.llm.aliases import MAGNITUDE_OF, alias_table, lookup_unmeasured, name_tokens, norm_key
 from specloco.llm.importers.normalise import has_signal, node_text, simplify, var_names
 from specloco.llm.lenient import LenientParseError, PredRef, parse_lenient
+from specloco.llm.notation import greek_reading, greek_unmeasured, lookup, match_description
 from specloco.stl import ast, format_node, parse_formula
 
 _PARAM_TOKENS = {
@@ -66,6 +67,7 @@ class Scope:
     reason: str = ""  # the predicate's reason text (a tie-break hint only)
     listed: frozenset[str] = frozenset()  # the parameters the predicate lists
     readings: dict[str, ast.Expr] = field(default_factory=dict)  # symbol -> the declared signal it stands for
+    described: dict[str, str] = field(default_factory=dict)  # symbol -> the answer's description of it (a signal)
 
 
 class _Saved:
@@ -153,14 +155,21 @@ def resolve_name(name: str, scope: Scope):
             raise Unmappable(f"definition of {name!r} ({rhs!r}) uses no registry signal")
         scope.notes.append(f"{name} defined by the model as {rhs.strip()} → {format_node(expr)}")
         return _Resolved(expr, True)
-    alias = lookup_alias(name)
+    found = lookup(name)
+    alias, table = found if found is not None else (None, "")
     if alias is not None and all(s in scope.signals for s in var_names(_parse_canon(alias.expr))):
         expr = _parse_canon(alias.expr)
         if alias.expr != name:
-            scope.notes.append(f"{name} → {alias.expr} (alias)")
+            scope.notes.append(f"{name} → {alias.expr} ({table})")
         if alias.kind == "approximate":
             scope.approx.append(f"{name} → {alias.expr}: {alias.note}")
         return _Resolved(expr, True)
+    if name in scope.described:
+        match = match_description(name, scope.described[name], scope.signals)
+        if match.signal is None:
+            raise Unmappable(f"signal {match.text}")
+        scope.notes.append(match.text)
+        return _Resolved(ast.Var(match.signal), True)
     unmeasured = lookup_unmeasured(name)
     if unmeasured is not None:
         reason, closest = unmeasured
@@ -223,6 +232,9 @@ def _map_compare(node: ast.Compare, scope: Scope) -> ast.Compare:
     try:
         out = _map_compare_plain(node, scope)
     except Unmappable as err:
+        greek = _greek_reading(node, scope, saved)
+        if greek is not None:
+            return greek
         reading = _declared_reading(node, scope, saved)
         if reading is None:
             raise
@@ -231,6 +243,29 @@ def _map_compare(node: ast.Compare, scope: Scope) -> ast.Compare:
         saved.restore(scope)
         return _read_as(node, scope, *reading)
     return _check_declared(node, out, scope, saved)
+
+
+def _greek_reading(node: ast.Compare, scope: Scope, saved: _Saved) -> ast.Compare | None:
+    """The paper's notation (:data:`specloco.llm.notation.GREEK_SIGNALS`): ``|phi| <= phi_max`` with
+    ``phi`` neither a signal, a definition, an alias nor described, read as roll; ``None`` otherwise."""
+    names = var_names(node)
+    bare = {n for n in names if n not in scope.defs and n not in scope.described and lookup(n) is None}
+    why = greek_unmeasured(bare)
+    if why is not None:
+        raise Unmappable(f"signal {why}")
+    found = greek_reading(bare, scope.signals)
+    if found is None:
+        return None
+    letter, signal, note = found
+    saved.restore(scope)
+    scope.readings[letter] = ast.Var(signal)
+    scope.notes.append(note)
+    try:
+        return _map_compare_plain(node, scope)
+    except Unmappable:
+        del scope.readings[letter]
+        saved.restore(scope)
+        return None
 
 
 def _read_as(node: ast.Compare, scope: Scope, symbol: str, target: "_Target", note: str) -> ast.Compare:
@@ -262,7 +297,8 @@ def declared_targets(text: str | None, signals: Collection[str]) -> list[_Target
         if part in signals:
             out.setdefault(part, _Target(part, part))
             continue
-        alias = lookup_alias(part)
+        found = lookup(part)
+        alias = found[0] if found is not None else None
         if alias is not None and all(v in signals for v in var_names(_parse_canon(alias.expr))):
             out.setdefault(alias.expr, _Target(part, alias.expr, alias.kind, alias.note))
     return list(out.values())
