@@ -94,7 +94,8 @@ def register(subparsers) -> None:
     pr.set_defaults(func=_prompt)
 
     im = sub.add_parser("import", help="import a recorded LLM output (the paper's JSON format) as a spec set")
-    im.add_argument("file", help="JSON file (code fences and prose around the JSON are tolerated)")
+    im.add_argument("file", help="answer file: JSON (also in a Markdown fence or prose), YAML, or a list of "
+                                 "formulas; formulas plain, Unicode or LaTeX (docs/llm-notations.md)")
     im.add_argument("--setting", required=True, choices=SETTINGS)
     im.add_argument("--out", required=True, help="spec-set YAML to write (report written beside it)")
     im.add_argument("--name", default=None, help="spec-set name (default: from the file name)")

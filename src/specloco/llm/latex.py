@@ -401,6 +401,8 @@ class _Rewriter:
                 self.emit(self.name(base, subs, sups, tags, first))
                 self.emit("^" + text)  # x^2: a power
                 return
+            if re.fullmatch(r"[A-Za-z0-9]+\+", text):  # p_{3+}: three or more
+                text = text[:-1] + "plus"
             part = re.sub(r"[^A-Za-z0-9]+", "_", text.replace("(", " ").replace(")", " ")).strip("_")
             if not part or not re.fullmatch(r"[A-Za-z0-9_]+", part) or re.search(r"[=<>+\-/\[\]]", text):
                 raise self.ctx.fail("a sub- or superscript that is not a name", s, self.toks[self.i - 1].end)

@@ -1,8 +1,10 @@
 """Import recorded LLM outputs (the paper's JSON format and look-alikes) into a specloco spec set.
 
-What is read (:mod:`.formats`)
-    Any JSON (also fenced or inside prose) holding *groups*: objects with a ``predicates`` list
-    and/or a formula string. The paper's gait-agnostic file (``stl_specifications`` →
+What is read (:mod:`specloco.llm.answers`, :mod:`.formats`)
+    An answer's text: JSON (also fenced or inside prose, also with LaTeX backslashes left unescaped),
+    YAML, or a plain list of formulas with regime labels; in it, *groups*: objects with a
+    ``predicates`` list and/or a formula string, their fields named as :mod:`specloco.llm.fields`
+    lists. Formulas may be written in LaTeX (:mod:`specloco.llm.latex`). The paper's gait-agnostic file (``stl_specifications`` →
     ``specification_group_N``) and gait-aware file (``shared_specifications`` + ``gait_templates``)
     are two instances; specloco's own answer format (``{"specs": [...]}``) is another. A group's
     safety/tracking/pattern role comes from its key (``safety_specification``, ``gait_specification``,

@@ -16,6 +16,7 @@ from specloco.llm.aliases import norm_key
 from specloco.llm.errors import ImportFormatError, LLMConfigError
 from specloco.llm.importers.candidates import ImportCandidate, file_candidates
 from specloco.llm.importers.formats import collect_groups, load_source
+from specloco.llm.importers.per_regime import expand_regime_lists
 from specloco.llm.importers.normalise import var_names
 from specloco.llm.importers.report import ImportReport, ImportResult, PredicateReport
 from specloco.llm.schema import normalize_mode, snake_name
@@ -62,7 +63,7 @@ def import_llm_output(
         setting = normalize_setting(setting)
     except SettingError as err:
         raise LLMConfigError(str(err)) from None
-    data, label, digest = load_source(source)
+    data, label, digest, answer_notes = load_source(source)
     kinds = _signal_kinds(signals)
     groups, warnings, file_defs, described = collect_groups(data)
     if not groups:
@@ -72,10 +73,11 @@ def import_llm_output(
         )
     set_name = name or (snake_name(Path(label).stem).replace("_", "-") if not label.startswith("<") else f"imported-{setting}")
     cands = file_candidates(groups, frozenset(kinds), file_defs, described)
+    cands = expand_regime_lists(cands, setting)
     decide = _Decisions(setting, kinds)
     for c in [c for c in cands if not c.combined] + [c for c in cands if c.combined]:
         decide(c)
-    report = ImportReport(label, digest, setting, set_name, tuple(decide.reports), tuple(warnings))
+    report = ImportReport(label, digest, setting, set_name, tuple(decide.reports), tuple(warnings), answer_notes)
     if not decide.specs:
         return ImportResult(None, report)
     return ImportResult(_spec_set(report, tuple(decide.specs), metadata), report)
@@ -122,7 +124,8 @@ class _Decisions:
         ok, mode = normalize_mode(c.mode_raw)
         problem = c.problem
         if problem is None and not ok:
-            problem = f"gait family {c.mode_raw!r} is not one of walking_trot, trot, bound"
+            where = f" (the regime given at {c.mode_path})" if c.mode_path else ""
+            problem = f"gait family {c.mode_raw!r} is not one of walking_trot, trot, bound{where}"
         if problem is None and self.setting == "ga" and mode is not None:
             problem = f"gait-specific ({c.mode_raw}) predicate; the gait-agnostic setting has no gait modes"
         return (None if self.setting == "ga" else mode), problem

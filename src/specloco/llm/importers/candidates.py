@@ -51,6 +51,7 @@ class ImportCandidate:
     orig_key: str | None = None
     category: str | None = None
     repeats: str | None = None  # what this conjunct only repeats ("unmapped predicate x"): a duplicate
+    mode_path: str | None = None  # where the gait mode was read (a regime field, or the key naming the gait)
 
 
 def _form_from_fields(p: RawPredicate) -> tuple[str | None, list[str]]:
@@ -102,7 +103,12 @@ def file_candidates(groups: list[RawGroup], signals: frozenset[str], file_defs: 
     for reader in readers:
         if reader.g.formula:
             reader.read_formula(reader.g.formula)
-    return [c for reader in readers for c in reader.finish()]
+    out = []
+    for reader in readers:
+        for c in reader.finish():
+            c.mode_path = reader.g.mode_path
+            out.append(c)
+    return out
 
 
 class _GroupReader:

@@ -19,7 +19,8 @@ from typing import Any, Iterable
 
 from specloco.llm.aliases import norm_key
 from specloco.llm.errors import ImportFormatError, LLMResponseError
-from specloco.llm.extract import extract_json
+from specloco.llm.answers import decode_answer
+from specloco.llm.fields import names as field_names
 from specloco.llm.lenient import definition_of
 from specloco.llm.notation import described_symbols
 from specloco.llm.schema import normalize_group, normalize_mode
@@ -58,6 +59,7 @@ class RawGroup:
     description: str = ""
     params: list[str] = field(default_factory=list)  # the group's own parameters field (a spec's)
     described: dict[str, str] = field(default_factory=dict)  # the group's own signals field, described
+    mode_path: str | None = None  # where the gait mode was read: a regime field, or the key naming the gait
 
 
 def _nget(d: dict[str, Any], names: Iterable[str]) -> tuple[str | None, Any]:
@@ -68,14 +70,18 @@ def _nget(d: dict[str, Any], names: Iterable[str]) -> tuple[str | None, Any]:
     return None, None
 
 
-_NAME_KEYS = ("name", "predicate_name", "id", "spec_name", "label", "title")
-_FORM_KEYS = ("symbolic_form", "form", "expression", "predicate", "condition", "constraint", "stl", "formula",
-              "stl_formula", "symbolic", "inequality")
-_GROUP_FORMULA_KEYS = ("formula", "stl_formula", "stl", "symbolic_stl", "specification", "expression")
-_PRED_LIST_KEYS = ("predicates", "atomic_predicates", "atoms", "predicate_list", "constraints")
-_MODE_KEYS = ("gait_family", "gait", "mode", "gait_mode", "regime", "speed_regime", "gait_name")
-_GROUP_KEYS = ("group", "category", "spec_group", "type", "role", "kind")
-_PARAM_KEYS = ("symbolic_parameters", "parameters", "params", "thresholds", "symbols")
+# the field names of each role: the documented table in specloco.llm.fields
+_NAME_KEYS = field_names("name")
+_FORM_KEYS = field_names("predicate_form")
+_GROUP_FORMULA_KEYS = field_names("formula")
+_PRED_LIST_KEYS = field_names("predicates")
+_MODE_KEYS = field_names("regime")
+_GROUP_KEYS = field_names("category")
+_PARAM_KEYS = field_names("parameters")
+_SIGNALS_KEYS = field_names("signals")  # the answer's signals described in words (not its parameters)
+_SIGNAL_KEYS = field_names("signal")
+_OPERATOR_KEYS = field_names("operator")
+_REASON_KEYS = field_names("reason")
 
 
 def _pred_name(d: dict[str, Any]) -> str | None:
@@ -123,10 +129,10 @@ def _read_pred(d: Any, path: str) -> RawPredicate:
         if isinstance(v, str) and v.strip():
             form = v
             break
-    signal = _nget(d, ("signal", "signals", "variable", "quantity", "category"))[1]
-    operator = _nget(d, ("operator", "op", "relation", "comparison", "comparator"))[1]
+    signal = _nget(d, _SIGNAL_KEYS)[1]
+    operator = _nget(d, _OPERATOR_KEYS)[1]
     params = _as_str_list(_nget(d, _PARAM_KEYS)[1])
-    reason = _nget(d, ("reason", "rationale", "description", "explanation", "why", "justification"))[1]
+    reason = _nget(d, _REASON_KEYS)[1]
     _, sig_field = _nget(d, _SIGNALS_KEYS)
     return RawPredicate(
         path=path,
@@ -149,10 +155,6 @@ def _is_structural(nk: str) -> bool:
     return any(w in nk for w in _STRUCTURAL)
 
 
-# fields that describe the answer's *signals* in words (parameters are described in the parameters field)
-_SIGNALS_KEYS = ("signals", "signal_definitions", "signal_descriptions", "signal_list", "signals_used")
-
-
 def collect_groups(data: Any) -> tuple[list[RawGroup], list[str], dict[str, str], dict[str, str]]:
     """Groups, the model's warnings/recommendations, file-level definitions, and the signals the file
     describes in words (symbol -> description)."""
@@ -162,10 +164,10 @@ def collect_groups(data: Any) -> tuple[list[RawGroup], list[str], dict[str, str]
     described: dict[str, str] = {}
 
     def visit(node: Any, path: str, key: str, group: str | None, mode_raw: Any, combined: bool,
-              in_gaits: bool = False) -> None:
+              in_gaits: bool = False, mode_path: str | None = None) -> None:
         if isinstance(node, list):
             for i, item in enumerate(node):
-                visit(item, f"{path}[{i}]", key, group, mode_raw, combined)
+                visit(item, f"{path}[{i}]", key, group, mode_raw, combined, mode_path=mode_path)
             return
         if not isinstance(node, dict):
             return
@@ -174,13 +176,18 @@ def collect_groups(data: Any) -> tuple[list[RawGroup], list[str], dict[str, str]
         if nk in ("gait_templates", "templates", "gaits", "modes", "gait_specific", "shared_specifications"):
             g = group  # container names, not roles
         ok, mode_from_key = normalize_mode(key) if key else (False, None)
-        m = key if (ok and mode_from_key and nk not in ("gait_templates",) and normalize_group(key) is None) else mode_raw
+        from_key = bool(ok and mode_from_key and nk not in ("gait_templates",) and normalize_group(key) is None)
+        m = key if from_key else mode_raw
+        if from_key:
+            mode_path = path
         if in_gaits and key and not ok and normalize_group(key) is None and not _is_structural(nk):
             m = key  # a key inside a gait container names a gait, even one we do not know ("gallop")
+            mode_path = path
         comb = combined or any(w in nk for w in _COMBINED_WORDS)
-        _, mv = _nget(node, _MODE_KEYS)
+        mk, mv = _nget(node, _MODE_KEYS)
         if isinstance(mv, str):
             m = mv
+            mode_path = f"{path}.{mk}" if path else mk
         _, gv = _nget(node, _GROUP_KEYS)
         if isinstance(gv, str) and normalize_group(gv):
             g = normalize_group(gv)
@@ -206,6 +213,9 @@ def collect_groups(data: Any) -> tuple[list[RawGroup], list[str], dict[str, str]
                 fk, formula = k0, v0
                 break
         is_pred_list = isinstance(preds, list) and any(isinstance(p, (dict, str)) for p in preds)
+        if (is_pred_list or formula is not None) and isinstance(mv, list) and mv:
+            m = tuple(mv)  # a spec's list of regimes ([trot, bound]): one spec per regime, decided later
+            mode_path = f"{path}.{mk}" if path else mk
         if is_pred_list or formula is not None:
             _, own_params = _nget(node, _PARAM_KEYS)
             _, own_signals = _nget(node, _SIGNALS_KEYS)
@@ -215,6 +225,7 @@ def collect_groups(data: Any) -> tuple[list[RawGroup], list[str], dict[str, str]
                 description=str(_nget(node, ("reason", "rationale", "description"))[1] or ""),
                 params=_as_str_list(own_params) if formula is not None and not is_pred_list else [],
                 described=described_symbols(own_signals) if isinstance(own_signals, (dict, list)) else {},
+                mode_path=mode_path,
             )
             if is_pred_list:
                 for i, p in enumerate(preds):
@@ -233,21 +244,23 @@ def collect_groups(data: Any) -> tuple[list[RawGroup], list[str], dict[str, str]
             if (pk is not None and k == pk) or (fk is not None and k == fk):
                 continue
             if isinstance(v, (dict, list)):
-                visit(v, f"{path}.{k}" if path else k, k, g, m, comb, gait_container)
+                visit(v, f"{path}.{k}" if path else k, k, g, m, comb, gait_container, mode_path)
 
     visit(data, "", "", None, None, False)
     return groups, list(dict.fromkeys(w for w in warnings if w.strip())), defs, described
 
 
-def load_source(source: Any) -> tuple[Any, str, str]:
-    """``(data, label, sha256 of the bytes read)`` of a file path, JSON text or decoded data.
+def load_source(source: Any) -> tuple[Any, str, str, tuple[str, ...]]:
+    """``(data, label, sha256 of the bytes read, notes on the answer's shape)`` of a file path, answer
+    text or decoded data. Text is read by :func:`specloco.llm.answers.decode_answer`: JSON, JSON in a
+    Markdown fence or prose, YAML, or a list of formulas.
 
     Raises:
-        ImportFormatError: the file cannot be read, or holds no JSON value.
+        ImportFormatError: the file cannot be read, or no shape reads it.
     """
     if isinstance(source, (dict, list)):
         text = json.dumps(source, sort_keys=True)
-        return source, "<data>", hashlib.sha256(text.encode()).hexdigest()
+        return source, "<data>", hashlib.sha256(text.encode()).hexdigest(), ()
     is_text = isinstance(source, str) and ("\n" in source or source.lstrip()[:1] in "{[`" or len(source) > 1024)
     path = None if is_text else Path(str(source))
     if path is not None:
@@ -262,11 +275,7 @@ def load_source(source: Any) -> tuple[Any, str, str]:
     digest = hashlib.sha256(raw).hexdigest()
     text = raw.decode("utf-8", errors="replace").lstrip("\ufeff")
     try:
-        data = json.loads(text)
-    except ValueError:
-        try:
-            data = extract_json(text, want=dict)
-        except LLMResponseError as err:
-            raise ImportFormatError(f"{label}: not JSON ({err})") from None
-    return data, label, digest
-
+        decoded = decode_answer(text, has_specs=lambda data: bool(collect_groups(data)[0]))
+    except LLMResponseError as err:
+        raise ImportFormatError(f"{label}: {err}") from None
+    return decoded.data, label, digest, decoded.notes

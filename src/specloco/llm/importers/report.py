@@ -48,6 +48,7 @@ class ImportReport:
     spec_set_name: str
     predicates: tuple[PredicateReport, ...]
     llm_warnings: tuple[str, ...] = ()
+    answer_notes: tuple[str, ...] = ()  # how the answer's text was read (a fenced JSON block, YAML, a list ...)
 
     def counts(self) -> dict[str, int]:
         return {s: sum(1 for p in self.predicates if p.status == s) for s in STATUSES}
@@ -65,6 +66,7 @@ class ImportReport:
             "counts": self.counts(),
             "predicates": [dataclasses.asdict(p) for p in self.predicates],
             "llm_warnings": list(self.llm_warnings),
+            **({"answer": list(self.answer_notes)} if self.answer_notes else {}),
         }
 
     def to_markdown(self) -> str:
@@ -74,6 +76,7 @@ class ImportReport:
             "",
             f"- source: `{self.source_file}` (sha256 `{self.source_sha256[:16]}…`)",
             f"- setting: {self.setting}",
+            *([f"- answer: {_md('; '.join(self.answer_notes))}"] if self.answer_notes else []),
             f"- predicates: {c['mapped']} mapped, {c['approximate']} mapped approximately, "
             f"{c['unmapped']} not mapped, {c['duplicate']} duplicates skipped",
             "",
