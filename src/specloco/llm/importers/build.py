@@ -16,7 +16,7 @@ from specloco.llm.aliases import norm_key
 from specloco.llm.errors import ImportFormatError, LLMConfigError
 from specloco.llm.importers.candidates import ImportCandidate, file_candidates
 from specloco.llm.importers.formats import collect_groups, load_source
-from specloco.llm.importers.per_regime import expand_regime_lists
+from specloco.llm.importers.per_regime import apply_regime_tags, expand_regime_lists
 from specloco.llm.importers.normalise import var_names
 from specloco.llm.importers.report import ImportReport, ImportResult, PredicateReport
 from specloco.llm.schema import normalize_mode, snake_name
@@ -73,7 +73,7 @@ def import_llm_output(
         )
     set_name = name or (snake_name(Path(label).stem).replace("_", "-") if not label.startswith("<") else f"imported-{setting}")
     cands = file_candidates(groups, frozenset(kinds), file_defs, described)
-    cands = expand_regime_lists(cands, setting)
+    cands = apply_regime_tags(expand_regime_lists(cands, setting), setting, frozenset(kinds))
     decide = _Decisions(setting, kinds)
     for c in [c for c in cands if not c.combined] + [c for c in cands if c.combined]:
         decide(c)
@@ -109,6 +109,8 @@ class _Decisions:
         duplicate = f"repeats {c.repeats}" if c.repeats else self.duplicate_of(c, text, mode)
         if duplicate is not None:
             self.reports.append(PredicateReport(c.name, c.path, c.original, "duplicate", reason=duplicate))
+            if c.merged and c.orig_key:  # a per-regime variant: what repeats it later repeats the merged spec
+                self.seen_orig.setdefault(c.orig_key, c.repeats or "")
         elif problem is not None or text is None:
             self.reports.append(
                 PredicateReport(c.name, c.path, c.original, "unmapped", mode=mode, notes=tuple(c.notes),
@@ -149,7 +151,9 @@ class _Decisions:
         except SpecError as err:  # pragma: no cover - the printer's output always parses
             self.reports.append(PredicateReport(c.name, c.path, c.original, "unmapped", reason=f"internal: {err}"))
             return
-        self.specs.append(Spec(spec_name, group, text, mode, {p: ParamRule() for p in params}, description))
+        rules = {p: ParamRule(provenance=c.param_provenance[p]) if p in c.param_provenance else ParamRule()
+                 for p in params}
+        self.specs.append(Spec(spec_name, group, text, mode, rules, description))
         status = "approximate" if c.approx else "mapped"
         self.reports.append(
             PredicateReport(c.name, c.path, c.original, status, spec_name, text, group, mode,

@@ -52,6 +52,10 @@ class ImportCandidate:
     category: str | None = None
     repeats: str | None = None  # what this conjunct only repeats ("unmapped predicate x"): a duplicate
     mode_path: str | None = None  # where the gait mode was read (a regime field, or the key naming the gait)
+    per_regime: dict[str, dict[str, tuple[str, float | None]]] = field(default_factory=dict)  # declared per regime
+    param_provenance: dict[str, dict[str, Any]] = field(default_factory=dict)  # parameter -> what the answer said
+    merged: bool = False  # a per-regime variant folded into another candidate (reported as a duplicate)
+    source_text: str = ""  # the predicate's form or the group formula, as written (positions point into it)
 
 
 def _form_from_fields(p: RawPredicate) -> tuple[str | None, list[str]]:
@@ -105,8 +109,12 @@ def file_candidates(groups: list[RawGroup], signals: frozenset[str], file_defs: 
             reader.read_formula(reader.g.formula)
     out = []
     for reader in readers:
+        by_path = {p.path: p for p in reader.g.preds}
         for c in reader.finish():
             c.mode_path = reader.g.mode_path
+            pred = by_path.get(c.path)
+            c.per_regime = {**reader.g.per_regime, **(pred.per_regime if pred is not None else {})}
+            c.source_text = (pred.form if pred is not None else reader.g.formula) or c.original
             out.append(c)
     return out
 

@@ -23,6 +23,7 @@ from specloco.llm.answers import decode_answer
 from specloco.llm.fields import names as field_names
 from specloco.llm.lenient import definition_of
 from specloco.llm.notation import described_symbols
+from specloco.llm.regimes import declared_per_regime
 from specloco.llm.schema import normalize_group, normalize_mode
 
 _COMBINED_WORDS = ("combined", "overall", "full_formula", "complete")
@@ -41,6 +42,7 @@ class RawPredicate:
     reason: str
     raw: Any
     described: dict[str, str] = field(default_factory=dict)  # symbol -> the answer's description (a signal)
+    per_regime: dict[str, dict[str, tuple[str, float | None]]] = field(default_factory=dict)  # declared per regime
 
 
 @dataclass(frozen=True)
@@ -60,6 +62,7 @@ class RawGroup:
     params: list[str] = field(default_factory=list)  # the group's own parameters field (a spec's)
     described: dict[str, str] = field(default_factory=dict)  # the group's own signals field, described
     mode_path: str | None = None  # where the gait mode was read: a regime field, or the key naming the gait
+    per_regime: dict[str, dict[str, tuple[str, float | None]]] = field(default_factory=dict)  # declared per regime
 
 
 def _nget(d: dict[str, Any], names: Iterable[str]) -> tuple[str | None, Any]:
@@ -131,7 +134,8 @@ def _read_pred(d: Any, path: str) -> RawPredicate:
             break
     signal = _nget(d, _SIGNAL_KEYS)[1]
     operator = _nget(d, _OPERATOR_KEYS)[1]
-    params = _as_str_list(_nget(d, _PARAM_KEYS)[1])
+    params_field = _nget(d, _PARAM_KEYS)[1]
+    params = _as_str_list(params_field)
     reason = _nget(d, _REASON_KEYS)[1]
     _, sig_field = _nget(d, _SIGNALS_KEYS)
     return RawPredicate(
@@ -144,6 +148,7 @@ def _read_pred(d: Any, path: str) -> RawPredicate:
         reason=str(reason or ""),
         raw=d,
         described=described_symbols(sig_field) if isinstance(sig_field, (dict, list)) else {},
+        per_regime=declared_per_regime(params_field),
     )
 
 
@@ -226,6 +231,7 @@ def collect_groups(data: Any) -> tuple[list[RawGroup], list[str], dict[str, str]
                 params=_as_str_list(own_params) if formula is not None and not is_pred_list else [],
                 described=described_symbols(own_signals) if isinstance(own_signals, (dict, list)) else {},
                 mode_path=mode_path,
+                per_regime=declared_per_regime(own_params) if formula is not None and not is_pred_list else {},
             )
             if is_pred_list:
                 for i, p in enumerate(preds):
