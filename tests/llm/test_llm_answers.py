@@ -120,7 +120,7 @@ def test_a_whole_yaml_file(tmp_path):
 
 LIST_ANSWER = r"""Here are STL specifications for the three gait regimes.
 
-## Shared safety (all regimes)
+## Shared (all regimes)
 
 1. **Torque limit**: $\square_{[0,H]}\left(\bigwedge_{j=1}^{12} |\tau_j| \le \tau^{\max}\right)$ — below the peak.
 2. Upright: $\Box (\lvert\phi\rvert \le \phi_{\max} \wedge \lvert\theta\rvert \le \theta_{\max})$

@@ -92,7 +92,7 @@ def test_bad_latex_names_the_text_and_position(latex, why, fragment, position):
 def test_a_json_escape_accident_is_read_back():
     # "\tau" and "\frac" in a JSON string the model did not escape: a TAB and a form feed
     rw = to_plain("\\square(\tau_j \\le \frac{a}{b})")
-    assert rw.text.replace(" ", "") == "G(tau_j<=((a)/(b)))"
+    assert rw.text.replace(" ", "") == "G[0,H](tau_j<=((a)/(b)))"
     assert any("JSON escape" in n for n in rw.notes)
 
 
@@ -155,11 +155,11 @@ Hope this helps."""
         "yaw_tracking": "G[0,H](wz_error <= eps_psi)",
     }
     why = {p.name: p.reason for p in r.report.unmapped}
-    assert r"'\\foo' at position 11" in why["bad_macro_formula"]
+    assert r"'\foo' at position 11" in why["bad_macro_formula"]
     assert r"unbalanced \left(" in why["bad_left_formula"] and "position 9" in why["bad_left_formula"]
     md = r.report.to_markdown()
     assert r"LaTeX \mathbf{G}_{\mathcal{W}} → G[0,H]" in md and "matched by its description" in md
-    assert "by the paper's notation" in md and r"\dot{\psi}" in md  # the spec as written, not as rewritten
+    assert "the paper's φ: the torso's roll" in md and r"\dot{\psi}" in md  # the spec as written, not as rewritten
 
 
 def test_latex_front_end_never_crashes_on_garbage():

@@ -326,7 +326,7 @@ def _list_item(text: str, head_regime: str | None, head_category: str | None) ->
     reg = regime if regime is not None else head_regime
     if reg is not None:
         spec["regime"] = reg
-    cat = _category(name or "") or head_category
+    cat = head_category or _category(name or "")
     if cat is not None:
         spec["category"] = cat
     description = " ".join(rest.replace("**", "").split()).strip(" .:;—–-")

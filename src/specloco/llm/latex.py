@@ -50,7 +50,7 @@ class LatexError(LLMError):
 
     def __init__(self, why: str, fragment: str, position: int, text: str):
         self.fragment, self.position, self.text = fragment, position, text
-        super().__init__(f"{why}: {fragment!r} at position {position} in {text!r}")
+        super().__init__(f"{why}: '{fragment}' at position {position} in '{text}'")  # as written, unescaped
 
 
 @dataclass(frozen=True)
@@ -289,7 +289,7 @@ class _Rewriter:
             elif t.kind == "macro" and t.text in DECORATIONS:
                 r.next()
                 parts.append(r.decorated(t))
-            elif t.kind == "macro" and t.text in ("{", "}"):
+            elif t.kind == "macro" and t.text in ("{", "}", "_"):
                 r.next()
                 parts.append(t.text)
             elif t.kind == "macro" and t.text in ("in",):
@@ -470,9 +470,12 @@ class _Rewriter:
             s = self.peek()
             raise self.ctx.fail("a superscript on a temporal operator", s)
         written = self.ctx.text[start.pos:self.toks[self.i - 1].end]
-        text = op if window is None else f"{op}{window}"
-        self.ctx.note(f"LaTeX {written.strip()} → {text}")
-        self.emit(text)
+        if window is None:  # \Box \neg (...): the lenient reader wants a window or a bracket after G
+            self.ctx.note(f"LaTeX {written.strip()} without a window read as {op}[0,H]")
+            self.emit(f"{op}[0,H]")
+            return
+        self.ctx.note(f"LaTeX {written.strip()} → {op}{window}")
+        self.emit(f"{op}{window}")
 
     def window(self, arg: list[_T], s: _T) -> str:
         text = self.script_text(arg, s).replace(" ", "")
@@ -506,6 +509,9 @@ class _Rewriter:
         elif name in FONT_MACROS:
             arg = self.argument()
             inner = self.script_text(arg, t)
+            if inner == "U" and name in ("mathcal", "mathbf", "mathsf", "mathscr"):
+                raise self.ctx.fail(f"LaTeX \\{name}{{U}} is not expressible ({NOT_EXPRESSIBLE['until']})", t,
+                                    self.toks[self.i - 1].end)
             if re.fullmatch(r"[A-Za-z][A-Za-z0-9]*", inner):
                 if name in ("mathcal", "mathscr") and inner == "W":
                     self.ctx.note("LaTeX \\mathcal{W} read as the window symbol W")
@@ -742,7 +748,8 @@ class _Rewriter:
         self.skip_ws()
         nxt = self.peek()
         grouped = nxt.kind == "{" or (nxt.kind == "char" and nxt.text in "([") or _is_macro(nxt, "left")
-        body = self.operand_tokens() if grouped else self.rest_of_group()
+        # a sum adds the next term; a big and/or holds the rest of the group unless a bracket follows
+        body = self.operand_tokens() if grouped or op == "+" else self.rest_of_group()
         if not body:
             raise self.ctx.fail(f"\\{t.text} has no operand", t)
         if items is not None and var is not None:

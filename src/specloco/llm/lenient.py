@@ -638,7 +638,7 @@ def parse_lenient(text: str, *, default_window: tuple[ast.Bound, ast.Bound] = (0
     try:
         return _parse_plain(plain, default_window, latex_notes)
     except LenientParseError as err:
-        raise LenientParseError(f"{err} (rewritten from the LaTeX {source!r})") from None
+        raise LenientParseError(f"{err} (rewritten from the LaTeX '{source}')") from None
 
 
 def _from_latex(source: str) -> tuple[str, tuple[str, ...]]:
@@ -658,7 +658,7 @@ def _from_latex(source: str) -> tuple[str, tuple[str, ...]]:
     except latex.LatexError as err:
         raise LenientParseError(str(err)) from None
     if not rw.text:
-        raise LenientParseError(f"the LaTeX {source!r} holds no formula")
+        raise LenientParseError(f"the LaTeX '{source}' holds no formula")
     return rw.text, rw.notes
 
 

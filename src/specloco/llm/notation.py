@@ -47,8 +47,11 @@ NOTATION_ALIASES: list[tuple[str, tuple[str, ...], str, str]] = [
     ("contact_count", ("n_c_t", "n_contacts_t", "n_stance_t"), "exact", ""),
 ]
 
-#: The paper's notation: a bare Greek letter beside a threshold named from it is this signal.
-GREEK_SIGNALS: dict[str, str] = {"phi": "roll", "theta": "pitch"}
+#: The paper's notation (φ roll, θ pitch) and the gait literature's (β duty factor): a bare Greek letter
+#: beside a threshold named from it is this signal.
+GREEK_SIGNALS: dict[str, str] = {"phi": "roll", "theta": "pitch", "beta": "duty_factor"}
+_GREEK_WHAT = {"phi": "the paper's φ: the torso's roll", "theta": "the paper's θ: the torso's pitch",
+               "beta": "β: the duty factor, as in the gait literature"}
 #: Bare Greek letters of the same notation for quantities the registry does not measure.
 GREEK_UNMEASURED: dict[str, str] = {
     "psi": "ψ (yaw angle) is a heading; the registry has velocities, not positions or headings "
@@ -86,14 +89,23 @@ def lookup(name: str) -> tuple[Alias, str] | None:
     return (found, "notation alias") if found is not None else None
 
 
-def greek_reading(names: set[str], signals) -> tuple[str, str, str] | None:
-    """``(letter, signal, note)`` when a comparison's names hold a bare Greek letter of
-    :data:`GREEK_SIGNALS` and a threshold named from it (``phi`` and ``phi_max``)."""
+def greek_reading(names: set[str], signals) -> dict[str, tuple[str, str]]:
+    """``letter -> (signal, note)`` for the bare Greek letters of :data:`GREEK_SIGNALS` in a comparison's
+    names that stand beside a threshold named from them (``phi`` and ``phi_max``), or that stand
+    together (``max(|phi|, |theta|)``: roll and pitch)."""
+    out: dict[str, tuple[str, str]] = {}
+    together = "phi" in names and "theta" in names
     for letter, signal in GREEK_SIGNALS.items():
-        if letter in names and signal in signals and any(_threshold_of(n, letter) for n in names):
-            return letter, signal, (f"{letter} read as {signal} by the paper's notation (a bare φ/θ is the torso's "
-                                    f"roll/pitch beside its threshold {next(n for n in sorted(names) if _threshold_of(n, letter))})")
-    return None
+        if letter not in names or signal not in signals:
+            continue
+        threshold = next((n for n in sorted(names) if _threshold_of(n, letter)), None)
+        if threshold is not None:
+            out[letter] = (signal, f"{letter} read as {signal} ({_GREEK_WHAT[letter]}, beside its threshold "
+                                   f"{threshold})")
+        elif together and letter in ("phi", "theta"):
+            out[letter] = (signal, f"{letter} read as {signal} (the paper's bare φ and θ together: the torso's roll "
+                                   "and pitch)")
+    return out
 
 
 def greek_unmeasured(names: set[str]) -> str | None:
@@ -132,7 +144,9 @@ _SYNONYMS = {
     "errors": "error", "error": "error", "deviation": "error",
     "height": "height", "altitude": "height", "elevation": "height",
     "centre": "center", "center": "center", "diag": "diagonal", "diag2": "diagonal", "diagonal": "diagonal",
-    "sync": "synchronisation", "synchronization": "synchronisation", "synchronisation": "synchronisation",
+    "sync": "sync", "synchronization": "sync", "synchronisation": "sync", "desync": "sync",
+    "desynchronization": "sync", "desynchronisation": "sync", "desynchronised": "sync", "desynchronized": "sync",
+    "asynchrony": "sync", "synchrony": "sync",
 }
 _DESC_STOP = frozenset({"the", "of", "a", "an", "in", "at", "on", "to", "for", "and", "or", "is", "its", "it",
                         "per", "with", "from", "by", "as", "this", "that", "each", "step", "signal", "value",

@@ -198,5 +198,10 @@ def declared_per_regime(value: Any) -> dict[str, dict[str, tuple[str, float | No
                 add(m.group(1) if m else item, m.group(2) if m else None)
             elif isinstance(item, dict):
                 lowered = {_norm(k): v for k, v in item.items()}
-                add(lowered.get("name") or lowered.get("symbol") or lowered.get("parameter"), lowered.get("value"))
+                named = lowered.get("name") or lowered.get("symbol") or lowered.get("parameter")
+                if named is not None:
+                    add(named, lowered.get("value"))
+                elif len(item) == 1:  # - eps_vy_walk: 0.10
+                    (k, v), = item.items()
+                    add(k, v)
     return out

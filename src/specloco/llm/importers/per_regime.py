@@ -71,7 +71,7 @@ def expand_regime_lists(cands: list[ImportCandidate], setting: str) -> list[Impo
             c.mode_raw = None if read.modes is None else read.modes[0]
             out.append(c)
             continue
-        if setting == "ga":
+        if setting == "ga" or c.problem is not None:  # one row: gait-specific, or not imported anyway
             c.problem = c.problem or (f"gait-specific ({', '.join(read.modes)}) predicate; the gait-agnostic "
                                       "setting has no gait modes")
             c.mode_raw = None
@@ -126,7 +126,8 @@ def apply_regime_tags(cands: list[ImportCandidate], setting: str, signals) -> li
         tags = {t.name: t for t in (split_tag(p) for p in sorted(var_names(c.wrapped) - set(signals))) if t}
         if tags:
             _one_regime(c, tags)
-            if c.problem is None:
+            ok, mode = normalize_mode(c.mode_raw)
+            if c.problem is None and ok and mode is not None:  # an unknown regime field is reported later
                 tagged[id(c)] = tags
         if c.problem is None:
             _declared(c, setting)

@@ -254,16 +254,17 @@ def _greek_reading(node: ast.Compare, scope: Scope, saved: _Saved) -> ast.Compar
     if why is not None:
         raise Unmappable(f"signal {why}")
     found = greek_reading(bare, scope.signals)
-    if found is None:
+    if not found:
         return None
-    letter, signal, note = found
     saved.restore(scope)
-    scope.readings[letter] = ast.Var(signal)
-    scope.notes.append(note)
+    for letter, (signal, note) in found.items():
+        scope.readings[letter] = ast.Var(signal)
+        scope.notes.append(note)
     try:
         return _map_compare_plain(node, scope)
     except Unmappable:
-        del scope.readings[letter]
+        for letter in found:
+            del scope.readings[letter]
         saved.restore(scope)
         return None
 
