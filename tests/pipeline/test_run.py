@@ -234,14 +234,26 @@ def test_qwen_with_a_given_spec_source(tmp_path):
     assert _status(outcomes)["mg/eval/qwen/H10"] == "done"
 
 
-def test_qwen_uses_its_bundled_gait_aware_set_and_is_skipped_for_ga_with_the_reason(tmp_path):
+def test_qwen_uses_its_bundled_sets_in_both_settings(tmp_path):
+    """paper-qwen36-mg and paper-qwen36-ga (the released gait-agnostic output, issue 28) are bundled."""
     st = FakeStages()
     _, outcomes = run_pipeline(_cfg(tmp_path, settings=("mg", "ga"), methods=("qwen",)), stages=st)
     s = _status(outcomes)
-    assert s["mg/specs/qwen"] == "done" and s["mg/eval/qwen/H10"] == "done"
-    imported = load_spec_set(tmp_path / "run" / "mg" / "specs" / "qwen.yaml")
-    assert imported.name == "paper-qwen36-mg" and imported.setting == "mg"
-    assert s["ga/specs/qwen"] == "skipped"
+    for setting in ("mg", "ga"):
+        assert s[f"{setting}/specs/qwen"] == "done" and s[f"{setting}/eval/qwen/H10"] == "done"
+        imported = load_spec_set(tmp_path / "run" / setting / "specs" / "qwen.yaml")
+        assert imported.name == f"paper-qwen36-{setting}" and imported.setting == setting
+
+
+def test_a_method_without_a_bundled_set_for_a_setting_is_skipped_with_the_reason(tmp_path, monkeypatch):
+    from specloco.pipeline import config
+
+    bundled = config.bundled_spec_sets()
+    monkeypatch.setattr(config, "bundled_spec_sets", lambda: tuple(n for n in bundled if n != "paper-qwen36-ga"))
+    st = FakeStages()
+    _, outcomes = run_pipeline(_cfg(tmp_path, settings=("mg", "ga"), methods=("qwen",)), stages=st)
+    s = _status(outcomes)
+    assert s["mg/specs/qwen"] == "done" and s["ga/specs/qwen"] == "skipped"
     reason = next(o.reason for o in outcomes if o.key == "ga/specs/qwen")
     assert "paper-qwen36-ga" in reason and "paper-qwen36-mg" in reason and "--spec qwen=FILE" in reason
 

@@ -28,8 +28,8 @@ ALL_METHODS: tuple[str, ...] = ("heuristic", "human", "gpt55", "qwen", "t2r", "o
 STL_METHODS: tuple[str, ...] = ("human", "gpt55", "qwen")
 SOURCE_METHODS: tuple[str, ...] = STL_METHODS + ("t2r",)  # the methods ``--spec METHOD=FILE`` applies to
 BUNDLED_SPECS: dict[str, str] = {"human": "human-{s}", "gpt55": "paper-gpt55-{s}", "qwen": "paper-qwen36-{s}"}
-"""Bundled symbolic spec set of each STL method, per setting ``{s}``; a setting may have none (Qwen's
-recorded output is gait-aware only), see :func:`bundled_spec_name`."""
+"""Bundled symbolic spec set of each STL method, per setting ``{s}``; a setting may have none (then the
+method is skipped with the reason), see :func:`bundled_spec_name`."""
 _GENERATE_HINT = ("generate one with `specloco generate --provider dashscope|vllm|ollama --model ...` and pass it "
                   "with --spec {m}=FILE")
 VALIDATION_SEED_OFFSET = 1000

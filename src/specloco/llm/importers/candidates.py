@@ -221,6 +221,9 @@ class _GroupReader:
     def read_unit(self, k: int, unit, n_units: int, fnotes: list[str], by_text: dict[str, ImportCandidate]) -> None:
         """One conjunct ``(temporal type, lo, hi, atom)`` of the group formula."""
         kind, lo, hi, atom = unit
+        if kind is not None and has_temporal(atom):
+            self.read_nested_unit(k, unit, n_units, fnotes, by_text)
+            return
         notes, approx, params = list(fnotes), [], set()
         matched = None
         if isinstance(atom, PredRef):
@@ -255,6 +258,38 @@ class _GroupReader:
                                                                             matched.params))
             matched.notes += [n for n in fnotes if n not in matched.notes]
 
+    def read_nested_unit(self, k: int, unit, n_units: int, fnotes: list[str],
+                         by_text: dict[str, ImportCandidate]) -> None:
+        """A conjunct with a temporal operator inside (``G[0,H](F[0,h](contact_FL))``): the predicate it
+        holds, if any, takes the whole nesting as its formula (it is not imported as ``G[0,H](predicate)``
+        besides); otherwise it is a spec of its own."""
+        kind, lo, hi, atom = unit
+        notes, approx, params = list(fnotes), [], set()
+        scope = self.scope(None, notes, approx, params)
+        try:
+            mapped = map_formula(atom, scope)
+        except Unmappable as err:
+            self.add_unmappable(k, atom, notes, str(err))
+            return
+        wrapped = _wrap_outer(mapped, kind, lo, hi, scope)
+        matched = by_text.get(format_node(strip_temporal(mapped)))
+        if matched is not None and matched.wrapped is None:
+            self.consumed.add(self.pred_cands.index(matched))
+            matched.wrapped = wrapped
+            matched.approx += [a for a in approx if a not in matched.approx]
+            matched.notes += [n for n in notes if n not in matched.notes]
+            matched.notes.append(f"the group formula holds it as {format_node(wrapped)}")
+            return
+        g = self.g
+        okey = orig_key(atom)
+        name = self.name if n_units == 1 and not g.preds else f"{self.name}_{k + 1}"
+        c = ImportCandidate(name, g.formula_path, okey or g.formula, g.group, g.mode_raw, g.combined, g.description,
+                            atom=mapped, notes=notes, approx=approx, params=params, orig_key=okey)
+        if g.preds:
+            c.notes.append("appears only in the group formula")
+        c.wrapped = wrapped
+        self.formula_cands.append(c)
+
     def add_unmappable(self, k: int, atom, notes: list[str], problem: str) -> None:
         g = self.g
         okey = orig_key(atom)
@@ -278,6 +313,12 @@ class _GroupReader:
                 if self.g.formula and idx not in self.consumed:
                     pc.notes.append("not used in the group formula; imported as G[0,H](predicate)")
         return self.pred_cands + self.formula_cands
+
+
+def _wrap_outer(node, kind, lo, hi, scope: Scope):
+    """``kind[lo,hi](node)`` whatever ``node`` holds (its window symbols mapped as :func:`_wrap` does)."""
+    lo2, hi2 = map_bound(lo, scope), map_bound(hi, scope)
+    return kind(0 if isinstance(lo2, str) else lo2, hi2, node)
 
 
 def _wrap(atom, kind, lo, hi, scope: Scope):

@@ -160,6 +160,16 @@ def _is_structural(nk: str) -> bool:
     return any(w in nk for w in _STRUCTURAL)
 
 
+def _key_group(key: str) -> str | None:
+    """The group a key names (``safety_specification`` → safety), or ``None``; a key whose words name two
+    groups (``task_and_safety``: tracking and safety) names none, so each predicate's own category or
+    signals decide."""
+    if not key or normalize_group(key) is None:
+        return None
+    named = {normalize_group(w) for w in norm_key(key).split("_")} - {None}
+    return None if len(named) > 1 else normalize_group(key)
+
+
 def collect_groups(data: Any) -> tuple[list[RawGroup], list[str], dict[str, str], dict[str, str]]:
     """Groups, the model's warnings/recommendations, file-level definitions, and the signals the file
     describes in words (symbol -> description)."""
@@ -177,7 +187,7 @@ def collect_groups(data: Any) -> tuple[list[RawGroup], list[str], dict[str, str]
         if not isinstance(node, dict):
             return
         nk = norm_key(key)
-        g = normalize_group(key) if key and normalize_group(key) else group
+        g = _key_group(key) or group
         if nk in ("gait_templates", "templates", "gaits", "modes", "gait_specific", "shared_specifications"):
             g = group  # container names, not roles
         ok, mode_from_key = normalize_mode(key) if key else (False, None)

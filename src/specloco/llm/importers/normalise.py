@@ -88,15 +88,15 @@ def has_temporal(node) -> bool:
 
 
 def split_units(node) -> list[tuple[type | None, Any, Any, Any]]:
-    """Split a group formula into conjunct units ``(temporal type, lo, hi, atom)``."""
+    """Split a group formula into conjunct units ``(temporal type, lo, hi, atom)``. ``G`` distributes
+    over ``and`` whatever the conjuncts hold: ``G(a ∧ F(b))`` is ``G(a) ∧ G(F(b))``, whose second unit
+    keeps its inner ``F``."""
     if isinstance(node, ast.And):
         out = []
         for o in node.operands:
             out += split_units(o)
         return out
-    if isinstance(node, (ast.Always,)) and isinstance(node.operand, ast.And) and not any(
-        has_temporal(o) for o in node.operand.operands
-    ):
+    if isinstance(node, (ast.Always,)) and isinstance(node.operand, ast.And):
         return [(ast.Always, node.lo, node.hi, o) for o in node.operand.operands]
     if isinstance(node, (ast.Always, ast.Eventually)) and not has_temporal(node.operand):
         return [(type(node), node.lo, node.hi, node.operand)]
