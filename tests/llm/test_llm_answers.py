@@ -189,3 +189,17 @@ def test_the_field_table_is_the_one_the_importer_reads():
     table = fields_table_markdown()
     for role, (names, _what) in FIELDS.items():
         assert role in table and all(f"`{n}`" in table for n in names)
+
+
+def test_the_notation_docs_hold_the_tables_the_code_reads():
+    """docs/llm-notations.md carries the field, LaTeX and notation tables as the code renders them."""
+    from pathlib import Path
+
+    from specloco.llm.latex import notation_table_markdown as latex_table
+    from specloco.llm.notation import notation_table_markdown as names_table
+
+    docs = Path(__file__).resolve().parents[2] / "docs"
+    text = (docs / "llm-notations.md").read_text()
+    for table in (fields_table_markdown(), latex_table(), names_table()):
+        assert table in text
+    assert "(llm-notations.md)" in (docs / "spec-language.md").read_text()

@@ -14,7 +14,7 @@ from __future__ import annotations
 #: role -> (accepted names, what the field holds). The order of names is the order of lookup.
 FIELDS: dict[str, tuple[tuple[str, ...], str]] = {
     "name": (("name", "predicate_name", "id", "spec_name", "label", "title", "spec_id", "identifier"),
-             "the spec's or predicate's name (also ``predicate_<k>_name``)"),
+             "the spec's or predicate's name (also `predicate_<k>_name`)"),
     "predicate_form": (("symbolic_form", "form", "expression", "predicate", "condition", "constraint", "stl",
                         "formula", "stl_formula", "symbolic", "inequality", "latex", "stl_latex", "formula_latex",
                         "math"),
@@ -26,11 +26,11 @@ FIELDS: dict[str, tuple[tuple[str, ...], str]] = {
                    "the list of a group's predicates"),
     "regime": (("gait_family", "gait", "mode", "gait_mode", "regime", "speed_regime", "gait_name", "regimes",
                 "applies_to", "applicable_regimes", "for_regime", "for_regimes", "speed_regimes", "gaits_applied"),
-               "the gait regime: a name (``trot``, ``walk-like``), a list of names, or ``all``"),
+               "the gait regime: a name (`trot`, `walk-like`), a list of names, or `all`"),
     "category": (("group", "category", "spec_group", "type", "role", "kind", "class", "spec_type"),
-                 "safety | tracking | pattern (also ``gait``, ``task``, ``stability`` ...)"),
+                 "safety, tracking or pattern (also `gait`, `task`, `stability` ...)"),
     "parameters": (("symbolic_parameters", "parameters", "params", "thresholds", "symbols", "constants"),
-                   "the thresholds: names, names with a description or value, definitions (``e = |a - b|``), "
+                   "the thresholds: names, names with a description or value, definitions (`e = abs(a - b)`), "
                    "or per-regime values"),
     "signals": (("signals", "signal_definitions", "signal_descriptions", "signal_list", "signals_used"),
                 "the signals used, each with a description in words (matched to the registry by it)"),
@@ -52,5 +52,5 @@ def fields_table_markdown() -> str:
     """The field table as Markdown."""
     lines = ["| Field | Names accepted (normalised, in lookup order) | Holds |", "|---|---|---|"]
     for role, (accepted, what) in FIELDS.items():
-        lines.append(f"| {role} | {', '.join(f'`{n}`' for n in accepted)} | {what} |")
+        lines.append(f"| {role} | {', '.join(f'`{n}`' for n in accepted)} | {what.replace('|', chr(92) + '|')} |")
     return "\n".join(lines) + "\n"

@@ -112,8 +112,8 @@ NOT_EXPRESSIBLE = {
     "arccos": "a trigonometric function", "mod": "a modulo", "pmod": "a modulo", "bmod": "a modulo",
     "mp": "a minus-plus", "setminus": "a set difference", "cup": "a set union", "cap": "a set intersection",
     "subset": "a set relation", "subseteq": "a set relation", "mid": "a set-builder bar",
-    "until": "an until operator (the grammar has past-time G and F only)",
 }
+_UNTIL_WHY = "an until operator (the grammar has past-time G and F only)"
 _BRACKET_DELIMS = {"(": "(", ")": ")", "[": "[", "]": "]", ".": "", "lbrack": "[", "rbrack": "]",
                    "{": "(", "}": ")", "lbrace": "(", "rbrace": ")", "langle": "(", "rangle": ")"}
 _BAR_DELIMS = {"|", "vert", "lvert", "rvert", "Vert", "lVert", "rVert", "\\|"}
@@ -510,7 +510,7 @@ class _Rewriter:
             arg = self.argument()
             inner = self.script_text(arg, t)
             if inner == "U" and name in ("mathcal", "mathbf", "mathsf", "mathscr"):
-                raise self.ctx.fail(f"LaTeX \\{name}{{U}} is not expressible ({NOT_EXPRESSIBLE['until']})", t,
+                raise self.ctx.fail(f"LaTeX \\{name}{{U}} is not expressible ({_UNTIL_WHY})", t,
                                     self.toks[self.i - 1].end)
             if re.fullmatch(r"[A-Za-z][A-Za-z0-9]*", inner):
                 if name in ("mathcal", "mathscr") and inner == "W":
@@ -844,14 +844,18 @@ def notation_table_markdown() -> str:
     for target, names in by_target.items():
         lines.append(f"| {macros(names)} | {target} |")
     lines.append(f"| {macros(GREEK)} | the letter's name (`\\epsilon`, `\\varepsilon` → `eps`) |")
-    lines.append(f"| {macros(FONT_MACROS)} | their content (`\\mathbf{{G}}`, `\\mathbf{{F}}`: temporal operators) |")
+    lines.append(f"| {macros(sorted(FONT_MACROS))} | their content (`\\mathbf{{G}}`, `\\mathbf{{F}}`: temporal operators; "
+                 "`\\mathcal{{W}}` as a window: `[0, H]`) |")
     lines.append(f"| {macros(DECORATIONS)} | the name with a suffix (`\\dot{{q}}` → `q_dot`; `\\vec`: none) |")
-    lines.append(f"| {macros(sorted(SIZE_MACROS))} | the delimiter; `\\left| … \\right|` → `abs(…)` |")
+    lines.append(f"| {macros(sorted(SIZE_MACROS))} | the delimiter; `\\left\\| … \\right\\|` → `abs(…)` |")
     lines.append(f"| {macros(BIG_OPERATORS)} | over `_{{i \\in \\{{…\\}}}}`: expanded; `\\bigwedge_{{j=1}}^{{n}}`: every "
                  "component of the indexed vector signal |")
     lines.append(f"| {macros(sorted(IGNORED_MACROS | _IGNORED_WITH_ARG))} | removed |")
     lines += ["", "| Not expressible (reported with the reason) | Why |", "|---|---|"]
+    by_why: dict[str, list[str]] = {}
     for name, why in NOT_EXPRESSIBLE.items():
-        if "_" not in name:
-            lines.append(f"| `\\{name}` | {why} |")
+        by_why.setdefault(why, []).append(f"`\\{name}`")
+    by_why.setdefault(_UNTIL_WHY, []).append("`\\mathcal{U}`")
+    for why, names in by_why.items():
+        lines.append(f"| {', '.join(names)} | {why} |")
     return "\n".join(lines) + "\n"
