@@ -46,6 +46,11 @@ READS = [
     (r"\[ \square_{[0,H]} \, (a \;\le\; b) \]", "G[0,H](a <= b)"),
     (r"\square_{[0,H]} (F_z \ge f_{\min})", "G[0,H](F_z >= f_min)"),  # F_z is a name, not eventually
     (r"\square (x^2 \le c)", "G[0,H](x * x <= c)"),
+    # plain spellings inside LaTeX text
+    (r"$G[0,H](x <= y \wedge z >= 1)$", "G[0,H](x <= y and z >= 1)"),
+    (r"$\square_[0,H](x <= 1 -> y >= 2)$", "G[0,H](x <= 1 -> y >= 2)"),
+    (r"G_[0,H](a <= b /\ c >= d \/ e <= f)", "G[0,H](a <= b and c >= d or e <= f)"),
+    (r"\square(a/\lambda <= 1)", "G[0,H](a / lambda <= 1)"),
 ]
 
 
@@ -175,7 +180,8 @@ def test_latex_front_end_never_crashes_on_garbage():
         r"\right)", r"\left|", r"\right|", r"\lvert", r"\rvert", r"\le", r"\geq", r"\wedge", r"\vee", r"\neg",
         r"\rightarrow", r"\tau", r"\phi", "^{\\max}", "_{\\min}", "_j", "^{wt}", r"\bigwedge_{j=1}^{12}",
         r"\bigvee_{i \in \{FL, FR\}}", r"\frac{a}{b}", r"\dot{q}", r"\text{body}", "$", "{", "}", "(", ")", "|",
-        "x", "v_x", "0.5", " ", r"\foo", r"\max_j", "^2", "_", "^", r"\,", "\t", "\f",
+        "x", "v_x", "0.5", " ", r"\foo", r"\max_j", "^2", "_", "^", r"\,", "\t", "\f", "<=", ">=", "G[0,H]",
+        "G_[0,H]", "/\\", "\\/", "[", "]", "->",
     ])
 
     @settings(max_examples=300, deadline=None)
@@ -189,3 +195,11 @@ def test_latex_front_end_never_crashes_on_garbage():
         assert isinstance(parsed.node, (*ast.FORMULA_TYPES, *ast.EXPR_TYPES))
 
     run()
+
+
+def test_a_temporal_letter_before_a_power_is_a_typed_error():
+    # found by the fuzz above: 'F' read as a name, then '0.5^2' expanded into a bracket after it
+    with pytest.raises(LenientParseError, match="used as a formula"):
+        parse_lenient("\\mathbf{F}\f0.5^2$")
+    with pytest.raises(LenientParseError):
+        parse_lenient("F 0.5 ^2")

@@ -156,8 +156,8 @@ class _T:
 
 
 _TOKEN = re.compile(
-    r"(?P<macro>\\(?:[A-Za-z]+\*?|.))|(?P<dollar>\$\$?)|(?P<brace>[{}])|(?P<script>[\^_])"
-    r"|(?P<num>\d+(?:\.\d+)?)|(?P<word>[A-Za-z][A-Za-z0-9]*)|(?P<ws>\s+)|(?P<char>.)",
+    r"(?P<char>/\\(?![A-Za-z])|\\/|<->|<=>|<=|>=|=<|=>|==|!=|->|~=|\+/-|\*\*)|(?P<macro>\\(?:[A-Za-z]+\*?|.))|(?P<dollar>\$\$?)|(?P<brace>[{}])|(?P<script>[\^_])"
+    r"|(?P<num>\d+(?:\.\d+)?)|(?P<word>[A-Za-z][A-Za-z0-9]*)|(?P<ws>\s+)|(?P<other>.)",
     re.DOTALL,
 )
 
@@ -169,6 +169,7 @@ def _tokens(text: str) -> list[_T]:
         value = m.group()
         if kind == "macro":
             value = value[1:].rstrip("*") if len(value) > 2 or value[1:].isalpha() else value[1:]
+        kind = "char" if kind == "other" else kind  # ASCII /\ and \/ (and, or) are characters too
         out.append(_T({"dollar": "$", "brace": value, "script": value}.get(kind, kind), value, m.start(), m.end()))
     out.append(_T("end", "", len(text), len(text)))
     return out
@@ -256,6 +257,17 @@ class _Rewriter:
                 if depth == 0:
                     return body
             body.append(t)
+
+    def bracket_tokens(self) -> list[_T]:
+        """``[ … ]`` as written after ``_`` (``G_[0,H]``), the brackets included."""
+        out = [self.next()]
+        while True:
+            t = self.next()
+            if t.kind == "end":
+                raise self.ctx.fail("unbalanced '[' (no matching ']')", out[0])
+            out.append(t)
+            if t.kind == "char" and t.text == "]":
+                return out
 
     def argument(self) -> list[_T]:
         """A macro argument: a ``{…}`` group, else one token."""
@@ -359,7 +371,10 @@ class _Rewriter:
             self.macro()
         elif k == "char":
             self.next()
-            if t.text == "&":
+            if t.text in ("/\\", "\\/"):  # the ASCII spellings of and, or
+                self.emit("and" if t.text == "/\\" else "or")
+                self.ctx.rewrite("operators", f"{t.text} → {'and' if t.text == '/' + chr(92) else 'or'}")
+            elif t.text == "&":
                 self.ctx.note("LaTeX alignment '&' removed")
             elif t.text == "~":
                 pass
@@ -429,6 +444,8 @@ class _Rewriter:
         save = self.i
         try:
             s = self.next()
+            if self.peek().kind == "char" and self.peek().text == "[":
+                return True  # G_[0,H]
             text = self.script_text(self.argument(), s).replace(" ", "")
             after = self.next_non_ws()
         except LatexError:
@@ -464,12 +481,15 @@ class _Rewriter:
         start = first
         if self.peek().kind == "_":
             s = self.next()
-            arg = self.argument()
+            arg = self.bracket_tokens() if self.peek().kind == "char" and self.peek().text == "[" else self.argument()
             window = self.window(arg, s)
         elif self.peek().kind == "^":
             s = self.peek()
             raise self.ctx.fail("a superscript on a temporal operator", s)
         written = self.ctx.text[start.pos:self.toks[self.i - 1].end]
+        if window is None and self.next_non_ws().kind == "char" and self.next_non_ws().text == "[":
+            self.emit(op)  # a plain window follows: G[0,H](...) inside LaTeX text
+            return
         if window is None:  # \Box \neg (...): the lenient reader wants a window or a bracket after G
             self.ctx.note(f"LaTeX {written.strip()} without a window read as {op}[0,H]")
             self.emit(f"{op}[0,H]")

@@ -592,7 +592,8 @@ class _ToAst(lark.Transformer):
     def _interval(self, lo, _sep, hi):
         return lo, hi
 
-    def _temporal(self, tok, window, operand):
+    def _temporal(self, tok, *rest):
+        window, operand = rest if len(rest) == 2 else ((0, "H"), rest[0])  # G(f) is G[0,H](f)
         return (ast.Always if str(tok) == "G" else ast.Eventually)(*window, self.need_formula(operand))
 
 
