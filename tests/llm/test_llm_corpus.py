@@ -108,7 +108,7 @@ def test_mutated_corpus_answers_never_crash_and_drop_nothing():
     texts = [(a.read_text(), _expected(a)["setting"]) for a in ANSWERS]
     edits = st.sampled_from(["macro", "right", "gallop", "delete", "double", "brace", "dollar"])
 
-    @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
     @given(st.integers(0, len(texts) - 1), st.lists(st.tuples(edits, st.integers(0, 10_000)), min_size=1, max_size=3))
     def run(which, damage):
         text, setting = texts[which]

@@ -80,6 +80,7 @@ def expand_regime_lists(cands: list[ImportCandidate], setting: str) -> list[Impo
         for mode in read.modes:
             one = copy.copy(c)
             one.notes, one.approx, one.params = list(c.notes), list(c.approx), set(c.params)
+            one.param_provenance = dict(c.param_provenance)
             one.name, one.mode_raw = f"{c.name}_{mode}", mode
             one.notes.append(f"regime list {raw!r}: one spec per regime ({', '.join(read.modes)})")
             out.append(one)
