@@ -89,3 +89,16 @@ def test_a_robot_standing_under_a_walking_command_violates_the_tracking_group(na
         rho = rob.evaluate(_standing_record(cmd))
         worst = min(float(rho[n][rob.horizon:].max()) for n in tracking if n in rho)  # its best step
         assert worst < 0, (name, cmd, {n: float(rho[n][rob.horizon:].max()) for n in tracking if n in rho})
+
+
+@pytest.mark.parametrize("name", FITTED)
+def test_a_fitted_set_keeps_its_symbolic_sets_reward_choices_and_the_reward_uses_them(name):
+    from specloco.rewards.registry import reward_config
+    from specloco.rewards.stl import REWARD_DEFAULTS_KEY
+
+    chosen = load_spec_set(name.removesuffix("-fitted")).metadata.get(REWARD_DEFAULTS_KEY)
+    assert load_spec_set(name).metadata.get(REWARD_DEFAULTS_KEY) == chosen
+    config = reward_config(f"stl:{name}")
+    assert config.alphas["tracking"] == (chosen or {}).get("alphas.tracking", 1.0)
+    # --reward-set overrides the set's choice
+    assert reward_config(f"stl:{name}", {"alphas.tracking": 2.0}).alphas["tracking"] == 2.0

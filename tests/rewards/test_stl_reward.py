@@ -262,3 +262,17 @@ def test_every_bundled_spec_set_builds_and_steps(name):
     for _ in range(3):
         state, r, m = call(state, sig)
     assert np.isfinite(float(r)) and set(m) == set(reward.metric_names)
+
+
+def test_a_spec_sets_reward_defaults_must_be_a_mapping(tmp_path):
+    from specloco.rewards.registry import reward_config
+    from specloco.stl import save_spec_set
+
+    bad = dataclasses.replace(small_set(), metadata={"reward_defaults": [1, 2]})
+    path = tmp_path / "bad.yaml"
+    save_spec_set(bad, path)
+    with pytest.raises(RewardError, match=r"metadata.reward_defaults must be a mapping of reward options"):
+        reward_config(f"stl:{path}")
+    save_spec_set(dataclasses.replace(small_set(), metadata={"reward_defaults": {"alphas.trackin": 3}}), path)
+    with pytest.raises(RewardError, match="trackin"):
+        reward_config(f"stl:{path}")

@@ -109,10 +109,12 @@ def test_cli_dry_run_prints_the_resolved_stl_reward_config(capsys):
     assert doc["train"]["reward_overrides"] == {"termination_penalty": 2.5, "weights.pattern": 0.5,
                                                 "reward_clip": [-10, 10]}
     rc = doc["reward"]["config"]
-    # the paper code's defaults where not overridden: step scale 0.02, weights/alphas 1
+    # the paper code's defaults where not overridden: step scale 0.02, weights 1; alphas 1 but the
+    # tracking group's 10, the human set's own choice (metadata.reward_defaults)
     assert rc["step_scale"] == 0.02 and rc["termination_penalty"] == 2.5 and rc["reward_clip"] == [-10.0, 10.0]
     assert rc["weights"] == {"safety": 1.0, "tracking": 1.0, "pattern": 0.5} and rc["horizon"] == 20
     assert rc["group_semantics"] == "softmin:5" and rc["spec_scale"] == "fitted"
+    assert rc["alphas"] == {"safety": 1.0, "tracking": 10.0, "pattern": 1.0}
     # what the reward uses per spec: the resolved horizon, each scale and the per-regime values
     assert doc["reward"]["horizon"] == 20
     spec = {s["spec"]: s for s in doc["reward"]["specs"]}["vx_tracking"]

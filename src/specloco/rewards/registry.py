@@ -15,7 +15,7 @@ from specloco._overrides import coerce, kind_of
 from specloco.rewards.base import RewardError
 from specloco.rewards.code import load_code_reward
 from specloco.rewards.heuristic import HeuristicConfig, HeuristicReward
-from specloco.rewards.stl import STLReward, STLRewardConfig
+from specloco.rewards.stl import REWARD_DEFAULTS_KEY, STLReward, STLRewardConfig
 from specloco.stl import load_spec_set
 
 
@@ -57,13 +57,19 @@ def apply_overrides(config: Any, overrides: Mapping[str, Any], where: str = "rew
 
 
 def reward_config(ref: str, overrides: Mapping[str, Any] | None = None, *, horizon: int | None = None) -> Any:
-    """The resolved config dataclass of the reward ``ref`` (None for ``code:`` rewards), without building it."""
-    kind, _ = _kind(ref)
+    """The resolved config dataclass of the reward ``ref`` (None for ``code:`` rewards), without building it:
+    the config's defaults, then an STL spec set's own choices (its ``metadata.reward_defaults``), then
+    ``overrides``."""
+    kind, target = _kind(ref)
     overrides = dict(overrides or {})
     if kind == "heuristic":
         return apply_overrides(HeuristicConfig(), overrides, f"reward {ref!r}")
     if kind == "stl":
-        config = apply_overrides(STLRewardConfig(), overrides, f"reward {ref!r}")
+        chosen = load_spec_set(target).metadata.get(REWARD_DEFAULTS_KEY) or {}
+        if not isinstance(chosen, Mapping):
+            raise RewardError(f"reward {ref!r}: the spec set's metadata.{REWARD_DEFAULTS_KEY} must be a mapping of "
+                              f"reward options (e.g. {{alphas.tracking: 10}}), got {chosen!r}")
+        config = apply_overrides(STLRewardConfig(), {**chosen, **overrides}, f"reward {ref!r}")
         return config if horizon is None else dataclasses.replace(config, horizon=horizon)
     if overrides:
         raise RewardError(f"reward {ref!r}: reward code takes no options (got {', '.join(overrides)})")

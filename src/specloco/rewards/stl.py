@@ -9,7 +9,8 @@ g ∈ {safety, tracking, pattern}::
 
 The defaults (:class:`STLRewardConfig`) come from the paper where its text says, from the paper's
 code where the text is silent (step scale 0.02, termination penalty 1.6 on a physical failure, clip
-[−100, 1000], α = w = 1), and are ours otherwise (soft-min β = 5); README "STL reward defaults" lists
+[−100, 1000], α = w = 1), and are ours otherwise (soft-min β = 5); a spec set may choose its own
+(:data:`REWARD_DEFAULTS_KEY`: the human sets' α_tracking = 10); README "STL reward defaults" lists
 each with its source. The termination penalty is what makes staying alive worth more than falling:
 a step's STL term is at worst −step_scale·Σw, so with discount γ falling early gains nothing while
 ``termination_penalty ≥ step_scale·Σw / (1 − γ)`` (1.33 at γ = 0.955 with three groups);
@@ -53,6 +54,21 @@ from specloco.vocab import DEFAULT_HORIZON, GAITS, GROUPS
 _LOG_CLIP = 1e3
 SPEC_SCALES = ("fitted", "none")
 
+REWARD_DEFAULTS_KEY = "reward_defaults"
+"""The spec-set metadata key of the reward options its authors chose (dotted keys of
+:class:`STLRewardConfig`, e.g. ``{"alphas.tracking": 10.0}``): they replace the defaults for that
+set's reward, and ``--reward-set`` overrides them (:func:`specloco.rewards.registry.reward_config`).
+The human sets set α_tracking = 10: their tracking spec's fitted scale is the expert's spread, 3 % of
+the command in human-mg-fitted (tolerance 6 % in walking trot), so at α = 1 the term reached −0.96 at
+a 12 % speed error and every wrong speed scored alike; fine-tuned with it the distilled policy drifted
+off the command (success 0 % at 4 of 6 speeds), at α = 10 it kept ≥ 90 % (README, fine-tuning). The
+LLM sets' per-step absolute tolerances are loose (0.28 m/s in GPT-MG) and did worse at α = 10."""
+
+
+def default_alphas() -> dict[str, float]:
+    """α_g per group: 1 (the paper's code)."""
+    return {g: 1.0 for g in GROUPS}
+
 
 @dataclasses.dataclass(frozen=True)
 class STLRewardConfig:
@@ -65,7 +81,8 @@ class STLRewardConfig:
             ``exact``, ``softmin:BETA`` or ``lse:TEMP``.
         group_semantics: how a group aggregates its specs (the paper's soft-min by default).
         weights: w_g per group (default 1).
-        alphas: α_g per group (default 1).
+        alphas: α_g per group: the scaled robustness at which the group's tanh reaches 0.76 (default 1;
+            a spec set may choose others, :data:`REWARD_DEFAULTS_KEY`).
         step_scale: multiplies the summed group terms (the paper's code: 0.02).
         termination_penalty: subtracted (unscaled) on a terminating step (the paper's code: 1.6).
         reward_clip: (low, high) bounds of the per-step reward (the paper's code: −100, 1000).
@@ -78,7 +95,7 @@ class STLRewardConfig:
     spec_semantics: str = "exact"
     group_semantics: str = "softmin:5"
     weights: Mapping[str, float] = dataclasses.field(default_factory=lambda: {g: 1.0 for g in GROUPS})
-    alphas: Mapping[str, float] = dataclasses.field(default_factory=lambda: {g: 1.0 for g in GROUPS})
+    alphas: Mapping[str, float] = dataclasses.field(default_factory=default_alphas)
     step_scale: float = 0.02
     termination_penalty: float = 1.6
     reward_clip: tuple[float, float] = (-100.0, 1000.0)
@@ -89,7 +106,7 @@ class STLRewardConfig:
         if self.spec_scale not in SPEC_SCALES:
             raise RewardError(f"STL reward spec_scale must be one of {', '.join(SPEC_SCALES)}, got {self.spec_scale!r}")
         object.__setattr__(self, "weights", {**{g: 1.0 for g in GROUPS}, **dict(self.weights)})
-        object.__setattr__(self, "alphas", {**{g: 1.0 for g in GROUPS}, **dict(self.alphas)})
+        object.__setattr__(self, "alphas", {**default_alphas(), **dict(self.alphas)})
         object.__setattr__(self, "reward_clip", tuple(float(x) for x in self.reward_clip))
         if len(self.reward_clip) != 2 or not self.reward_clip[0] < self.reward_clip[1]:
             raise RewardError(f"STL reward reward_clip must be (low, high) with low < high, got {self.reward_clip}")

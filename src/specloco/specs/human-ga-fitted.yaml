@@ -15,6 +15,8 @@ horizon: 10
 metadata:
   source: human
   author: specloco
+  reward_defaults:
+    alphas.tracking: 10.0
   fit:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
@@ -35,7 +37,7 @@ metadata:
     warmup: 50
     tracking_warmup: 150
     shared_params: per-regime
-    date: '2026-12-24T13:38:57+00:00'
+    date: '2026-12-24T14:19:29+00:00'
   filter:
     rule: median >= 0
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
@@ -53,7 +55,7 @@ metadata:
     - vx_tracking
     - vy_tracking
     dropped: []
-    date: '2026-12-24T13:38:59+00:00'
+    date: '2026-12-24T14:19:31+00:00'
 specs:
 - name: torque_limit
   group: safety
@@ -77,7 +79,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:38:59+00:00'
+      date: '2026-12-24T14:19:31+00:00'
   status: active
   filter:
     decision: kept
@@ -106,7 +108,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:38:59+00:00'
+    date: '2026-12-24T14:19:31+00:00'
 - name: roll_limit
   group: safety
   mode: null
@@ -130,7 +132,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:38:57+00:00'
+        date: '2026-12-24T14:19:29+00:00'
         at_data_extreme: false
   scale:
     value: 0.05496544390916824
@@ -145,7 +147,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:38:59+00:00'
+      date: '2026-12-24T14:19:31+00:00'
   status: active
   filter:
     decision: kept
@@ -174,7 +176,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:38:59+00:00'
+    date: '2026-12-24T14:19:31+00:00'
 - name: pitch_limit
   group: safety
   mode: null
@@ -198,7 +200,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:38:57+00:00'
+        date: '2026-12-24T14:19:29+00:00'
         at_data_extreme: false
   scale:
     value: 0.08729941956698895
@@ -213,7 +215,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:38:59+00:00'
+      date: '2026-12-24T14:19:31+00:00'
   status: active
   filter:
     decision: kept
@@ -242,7 +244,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:38:59+00:00'
+    date: '2026-12-24T14:19:31+00:00'
 - name: com_height_min
   group: safety
   mode: null
@@ -266,7 +268,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:38:57+00:00'
+        date: '2026-12-24T14:19:29+00:00'
         at_data_extreme: false
   scale:
     value: 0.010703012347221375
@@ -281,7 +283,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:38:59+00:00'
+      date: '2026-12-24T14:19:31+00:00'
   status: active
   filter:
     decision: kept
@@ -310,7 +312,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:38:59+00:00'
+    date: '2026-12-24T14:19:31+00:00'
 - name: support_contacts
   group: safety
   mode: null
@@ -334,7 +336,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:38:57+00:00'
+        date: '2026-12-24T14:19:29+00:00'
         at_data_extreme: true
   scale:
     value: 2.0
@@ -349,7 +351,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:38:59+00:00'
+      date: '2026-12-24T14:19:31+00:00'
   status: active
   filter:
     decision: kept
@@ -378,7 +380,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:38:59+00:00'
+    date: '2026-12-24T14:19:31+00:00'
     flags:
     - at_extreme
 - name: vx_tracking
@@ -408,7 +410,7 @@ specs:
         warmup: 150
         from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:38:57+00:00'
+        date: '2026-12-24T14:19:29+00:00'
         at_data_extreme: false
   scale:
     value: 0.02635558694601059
@@ -423,7 +425,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 150
-      date: '2026-12-24T13:38:59+00:00'
+      date: '2026-12-24T14:19:31+00:00'
   status: active
   filter:
     decision: kept
@@ -452,7 +454,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 150
-    date: '2026-12-24T13:38:59+00:00'
+    date: '2026-12-24T14:19:31+00:00'
 - name: vy_tracking
   group: tracking
   mode: null
@@ -478,7 +480,7 @@ specs:
         warmup: 150
         from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:38:57+00:00'
+        date: '2026-12-24T14:19:29+00:00'
         at_data_extreme: false
   scale:
     value: 0.8868862390518188
@@ -493,7 +495,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 150
-      date: '2026-12-24T13:38:59+00:00'
+      date: '2026-12-24T14:19:31+00:00'
   status: active
   filter:
     decision: kept
@@ -522,4 +524,4 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 150
-    date: '2026-12-24T13:38:59+00:00'
+    date: '2026-12-24T14:19:31+00:00'

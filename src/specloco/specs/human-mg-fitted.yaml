@@ -16,6 +16,8 @@ horizon: 10
 metadata:
   source: human
   author: specloco
+  reward_defaults:
+    alphas.tracking: 10.0
   fit:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
@@ -36,7 +38,7 @@ metadata:
     warmup: 50
     tracking_warmup: 150
     shared_params: per-regime
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:01+00:00'
   filter:
     rule: median >= 0
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
@@ -64,7 +66,7 @@ metadata:
     - bound_alternation
     - bound_flight
     dropped: []
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
 specs:
 - name: torque_limit
   group: safety
@@ -88,7 +90,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:01+00:00'
   status: active
   filter:
     decision: kept
@@ -118,7 +120,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
 - name: roll_limit
   group: safety
   mode: null
@@ -146,7 +148,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         per_regime:
           walking_trot: 0.16805753111839294
           trot: 0.09782446920871735
@@ -170,7 +172,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:01+00:00'
   status: active
   filter:
     decision: kept
@@ -200,7 +202,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
 - name: pitch_limit
   group: safety
   mode: null
@@ -228,7 +230,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         per_regime:
           walking_trot: 0.08397644013166428
           trot: 0.06389036774635315
@@ -252,7 +254,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:01+00:00'
   status: active
   filter:
     decision: kept
@@ -282,7 +284,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
 - name: com_height_min
   group: safety
   mode: null
@@ -310,7 +312,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         per_regime:
           walking_trot: 0.2523273929953575
           trot: 0.2354348599910736
@@ -334,7 +336,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:01+00:00'
   status: active
   filter:
     decision: kept
@@ -364,7 +366,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
 - name: support_contacts
   group: safety
   mode: null
@@ -392,7 +394,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         per_regime:
           walking_trot: 2.0
           trot: 1.0
@@ -416,7 +418,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:02+00:00'
   status: active
   filter:
     decision: kept
@@ -446,7 +448,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
     flags:
     - at_extreme
 - name: vx_tracking
@@ -480,7 +482,7 @@ specs:
         warmup: 150
         from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         per_regime:
           walking_trot: 0.05885328724980354
           trot: 0.13391146063804626
@@ -504,7 +506,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 150
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:02+00:00'
   status: active
   filter:
     decision: kept
@@ -534,7 +536,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 150
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
 - name: vy_tracking
   group: tracking
   mode: null
@@ -564,7 +566,7 @@ specs:
         warmup: 150
         from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         per_regime:
           walking_trot: 1.6575407981872559
           trot: 2.558793306350708
@@ -588,7 +590,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 150
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:02+00:00'
   status: active
   filter:
     decision: kept
@@ -618,7 +620,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 150
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
 - name: walk_duty
   group: pattern
   mode: walking_trot
@@ -640,7 +642,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         at_data_extreme: false
     duty_walk_max:
       value: 0.875
@@ -657,7 +659,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         at_data_extreme: false
   scale:
     value: 0.1625000238418579
@@ -672,7 +674,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:02+00:00'
   status: active
   filter:
     decision: kept
@@ -691,7 +693,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
 - name: walk_support
   group: pattern
   mode: walking_trot
@@ -713,7 +715,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         at_data_extreme: false
   scale:
     value: 0.3499999940395355
@@ -728,7 +730,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:02+00:00'
   status: active
   filter:
     decision: kept
@@ -747,7 +749,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
 - name: walk_no_flight
   group: pattern
   mode: walking_trot
@@ -769,7 +771,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -784,7 +786,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:02+00:00'
   status: active
   filter:
     decision: kept
@@ -803,7 +805,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -828,7 +830,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -843,7 +845,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:02+00:00'
   status: active
   filter:
     decision: kept
@@ -862,7 +864,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
 - name: trot_diag_sync
   group: pattern
   mode: trot
@@ -884,7 +886,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         at_data_extreme: false
   scale:
     value: 0.625
@@ -899,7 +901,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:02+00:00'
   status: active
   filter:
     decision: kept
@@ -918,7 +920,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
 - name: trot_duty
   group: pattern
   mode: trot
@@ -940,7 +942,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         at_data_extreme: false
     duty_trot_max:
       value: 0.612500011920929
@@ -957,7 +959,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         at_data_extreme: false
   scale:
     value: 0.1875
@@ -972,7 +974,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:02+00:00'
   status: active
   filter:
     decision: kept
@@ -991,7 +993,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
 - name: bound_front_sync
   group: pattern
   mode: bound
@@ -1013,7 +1015,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         at_data_extreme: false
   scale:
     value: 0.850000012665987
@@ -1028,7 +1030,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:02+00:00'
   status: active
   filter:
     decision: kept
@@ -1047,7 +1049,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
 - name: bound_hind_sync
   group: pattern
   mode: bound
@@ -1069,7 +1071,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         at_data_extreme: false
   scale:
     value: 0.8500000238418579
@@ -1084,7 +1086,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:02+00:00'
   status: active
   filter:
     decision: kept
@@ -1103,7 +1105,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
     flags:
     - degenerate
 - name: bound_alternation
@@ -1127,7 +1129,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         at_data_extreme: false
     hind_pair_bound_min:
       value: 0.20000000298023224
@@ -1144,7 +1146,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         at_data_extreme: false
   scale:
     value: 0.20000000298023224
@@ -1159,7 +1161,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:02+00:00'
   status: active
   filter:
     decision: kept
@@ -1178,7 +1180,7 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
     flags:
     - degenerate
 - name: bound_flight
@@ -1202,7 +1204,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:46:33+00:00'
+        date: '2026-12-24T14:27:01+00:00'
         at_data_extreme: true
   scale:
     value: 0.05000000074505806
@@ -1217,7 +1219,7 @@ specs:
       data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:46:33+00:00'
+      date: '2026-12-24T14:27:02+00:00'
   status: active
   filter:
     decision: kept
@@ -1236,6 +1238,6 @@ specs:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:46:33+00:00'
+    date: '2026-12-24T14:27:02+00:00'
     flags:
     - at_extreme

@@ -13,6 +13,11 @@ horizon: 10
 metadata:
   source: human
   author: specloco
+  # the reward options this set's authors chose (specloco.rewards.stl.REWARD_DEFAULTS_KEY; ours):
+  # the tracking spec's fitted scale is the expert's spread (a few % of the command), so at alpha 1 its
+  # tanh saturated at a ~12 % speed error; --reward-set overrides it
+  reward_defaults:
+    alphas.tracking: 10.0
 specs:
   - name: torque_limit
     group: safety
