@@ -90,6 +90,7 @@ def short_collection():
     return config, regimes, again, env
 
 
+@pytest.mark.slow  # its fixture collects 3 regimes x 8 x 50 steps twice: ~60 s of compiling on 2 cores
 def test_short_collection_content(short_collection):
     config, regimes, again, _ = short_collection
     assert list(regimes) == ["walking_trot", "trot", "bound"]

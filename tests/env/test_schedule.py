@@ -113,6 +113,7 @@ def _run(clear: bool | None):
     return jax.device_get(run(jax.random.PRNGKey(0)))
 
 
+@pytest.mark.slow  # a stepping program per case: ~25 s each on 2 cores
 @pytest.mark.parametrize("clear", [None, False])
 def test_resample_restarts_window_and_reward_state(clear):
     step, rstate, reward, count, buf, cmd = _run(clear)

@@ -39,6 +39,7 @@ def test_evaluate_needs_a_setting_for_experts(tmp_path, capsys):
     assert code == 2 and "--setting is needed" in capsys.readouterr().err
 
 
+@pytest.mark.slow  # the scripted expert's evaluation at two speeds compiles for ~50 s on 2 cores
 def test_evaluate_scripted_writes_the_eval_dir(tmp_path, capsys):
     out = tmp_path / "ev"
     assert main(EVAL + ["--policy", "expert:scripted", "--method", "Scripted", "--out", str(out)]) == 0

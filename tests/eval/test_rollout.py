@@ -222,6 +222,7 @@ def policy_dirs(tmp_path_factory):
     return [_policy_dir(root / f"p{k}", k) for k in range(2)]
 
 
+@pytest.mark.slow  # a pooled two-policy evaluation: ~45 s of compiling on 2 cores
 def test_hoisted_policy_matches_the_policy_and_shares_one_compile(policy_dirs, env):
     a0 = policy_actor(policy_dirs[0], obs_size=env.observation_size, rollouts=2)
     a1 = policy_actor(policy_dirs[1], obs_size=env.observation_size, rollouts=2)

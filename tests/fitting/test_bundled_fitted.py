@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import re
 from importlib import resources
 
@@ -47,6 +48,16 @@ def test_support_contacts_is_bound_consistent_in_human_mg_fitted():
     assert "bound" not in spec.modes or spec.filter["regimes"]["bound"]["median"] >= 0
 
 
+@functools.lru_cache(maxsize=None)
+def _compute_signals():
+    import jax
+
+    from specloco.env import signals as sig
+
+    return jax.jit(sig.compute_signals)
+
+
+@functools.lru_cache(maxsize=None)
 def _standing_record(cmd_vx: float, steps: int = 40):
     """A robot standing still on four feet under a forward command: every registry signal per step,
     computed by the env's own signal functions (a SpeedRecord of one rollout)."""
@@ -70,7 +81,7 @@ def _standing_record(cmd_vx: float, steps: int = 40):
             joint_vel=z12, joint_torque=jnp.full(12, 3.0), foot_pos=foot_pos, foot_vel=jnp.zeros((4, 3)),
             contact=contact, foot_force=jnp.full(4, 40.0), command=jnp.asarray([cmd_vx, 0.0, 0.0]),
             action=z12, last_action=z12, window=window)
-        rows.append({k: np.asarray(v) for k, v in sig.compute_signals(inputs).items()})
+        rows.append({k: np.asarray(v) for k, v in _compute_signals()(inputs).items()})
     signals = {k: np.stack([r[k] for r in rows])[:, None] for k in rows[0]}  # [T, R=1, ...]
     return SpeedRecord(cmd_vx=cmd_vx, signals=signals, qpos=np.zeros((steps, 1, 19)), done=np.zeros((steps, 1), bool),
                        start_xy=np.zeros((1, 2)))

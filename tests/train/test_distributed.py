@@ -54,6 +54,7 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
+@pytest.mark.slow  # two training processes, each compiling PPO: ~35 s on 2 cores
 def test_two_processes_train_one_run_with_the_same_parameters(tmp_path):
     run, port = tmp_path / "run", _free_port()
     procs = [subprocess.Popen([sys.executable, str(HERE / "train_toy_distributed.py"), str(run), str(port), str(i)],

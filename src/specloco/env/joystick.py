@@ -326,8 +326,7 @@ class BarkourJoystick(Env):
         if with_signals:
             signals, window = self.step_signals(data, cmd, zeros12, zeros12, window)
         else:
-            vx_body = (sig.quat_to_mat(data.qpos[3:7]).T @ data.qvel[0:3])[0]
-            window = window.push(sig.foot_contact(data.site_xpos[self._foot_sites]), vx_body)
+            window = window.push(sig.foot_contact(data.site_xpos[self._foot_sites]), sig.body_linear_velocity(data)[0])
             signals = info["signals"]
         new = dict(info)
         new.update(

@@ -112,6 +112,13 @@ class SignalInputs:
 # helpers
 
 
+def body_linear_velocity(data, rot: jax.Array | None = None) -> jax.Array:
+    """(3,) torso-origin linear velocity in the body frame from an ``mjx.Data``'s qvel; ``rot``: the
+    torso's (3, 3) body-to-world rotation if already computed."""
+    rot = quat_to_mat(data.qpos[3:7]) if rot is None else rot
+    return rot.T @ data.qvel[0:3]
+
+
 def foot_contact(foot_pos: jax.Array) -> jax.Array:
     """(4, 3) foot centres -> (4,) float contacts: sphere bottom below 1 mm."""
     return (foot_pos[:, 2] - C.FOOT_RADIUS < CONTACT_THRESHOLD).astype(jnp.float32)
@@ -331,7 +338,7 @@ def inputs_from_data(
       (inputs, updated window).
     """
     rot = quat_to_mat(data.qpos[3:7])
-    lin_vel_body = rot.T @ data.qvel[0:3]
+    lin_vel_body = body_linear_velocity(data, rot)
     ang_vel_body = data.qvel[3:6]
     foot_pos = data.site_xpos[foot_sites]
     cvel = data.cvel[foot_bodies]  # (4, 6) [angular; linear] at the subtree CoM of the root body
