@@ -16,7 +16,12 @@ from specloco.vocab import DEFAULT_HORIZON, GROUPS
 DEFAULT_WARMUP = 50
 """Control steps dropped at the start of every trajectory (the paper drops the first 50 of 500)."""
 
-TRACKING = GROUPS[1]
+
+class FitError(SpecError):
+    """A spec whose parameters cannot be fitted (not monotone, no data, ...); names spec and parameter."""
+
+
+TRACKING = GROUPS[1]  # (safety, tracking, pattern)
 
 BUNDLED_TRACKING_WARMUP = 150
 """The tracking warm-up the bundled fitted sets use (``scripts/fit_bundled.py``; ours): every expert
@@ -36,17 +41,13 @@ def spec_warmup(spec: Spec, warmup: int, tracking_warmup: int | None) -> int:
     return int(warmup)
 
 
-def check_warmups(warmup, tracking_warmup, error=None) -> None:
+def check_warmups(warmup, tracking_warmup) -> None:
     """Both warm-ups are non-negative integers (``tracking_warmup`` may be None), else FitError."""
     for name, value, optional in (("warmup", warmup, False), ("tracking-warmup", tracking_warmup, True)):
         if optional and value is None:
             continue
         if isinstance(value, bool) or not isinstance(value, int) or value < 0:
             raise FitError(f"{name} must be a non-negative integer, got {value!r}")
-
-
-class FitError(SpecError):
-    """A spec whose parameters cannot be fitted (not monotone, no data, ...); names spec and parameter."""
 
 
 def spec_regimes(spec: Spec, dataset: Dataset) -> tuple[str, ...]:
