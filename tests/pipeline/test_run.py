@@ -364,7 +364,8 @@ def test_audit_runs_once_per_stl_set_before_training_and_is_cached(tmp_path):
     trained = next(c for c in _calls(run) if c["reward"].startswith("stl:"))
     assert tcfg["reward"] == trained["reward"] == f"stl:{run / 'mg' / 'specs' / 'gpt55.H10.filtered.yaml'}"
     assert (tcfg["horizon"], tcfg["signal_window"], tcfg["setting"]) == (10, "fixed", "mg")
-    assert protocol == {"speeds": [1.0], "rollouts": 2, "steps": 150, "warmup": 50, "seed": 0}
+    assert protocol == {"speeds": [1.0], "rollouts": 2, "steps": 150, "warmup": 50, "seed": 0,
+                        "behaviours": ["stand", "slow_0.5x", "fast_1.5x"]}
     for ext in ("json", "md", "png"):
         assert (run / "mg" / "specs" / f"gpt55.H10.audit.{ext}").is_file()
     text = report.read_text()
@@ -448,6 +449,10 @@ def test_strict_audit_flag_and_the_audit_protocol_of_each_preset(tmp_path, monke
     assert (tuple(paper["speeds"]), paper["rollouts"], paper["steps"], paper["warmup"]) == (
         default.speeds, default.rollouts, default.steps, default.warmup)
     assert RunConfig(out="x", speeds=(0.7,)).audit_protocol()["speeds"] == [1.0]  # smoke: one speed, always
+    # smoke: three counterfactuals beside the expert; paper: every behaviour (the key is absent)
+    assert RunConfig(out="x").audit_protocol()["behaviours"] == ["stand", "slow_0.5x", "fast_1.5x"]
+    assert "behaviours" not in paper and AuditConfig(**{**RunConfig(out="x").audit_protocol(),
+                                                         "behaviours": ("stand",)}).behaviours == ("stand",)
 
 
 def test_the_audit_stage_asks_for_the_accelerator_as_evaluation_does(tmp_path):

@@ -114,6 +114,8 @@ class PipelinePreset:
       audit_rollouts, audit_steps: the reward audit's rollouts per behaviour and speed and their
         length (:class:`specloco.eval.audit.AuditConfig`), run on every STL spec set before training.
       audit_speeds: the audit's commanded speeds; None: the run's evaluation speeds (``--speeds``).
+      audit_behaviours: the counterfactual behaviours audited beside the expert; None: all of the
+        setting's (:func:`specloco.eval.audit.behaviour_names`).
     """
 
     name: str
@@ -131,6 +133,7 @@ class PipelinePreset:
     audit_rollouts: int
     audit_steps: int
     audit_speeds: tuple[float, ...] | None
+    audit_behaviours: tuple[str, ...] | None = None
 
 
 PRESETS: dict[str, PipelinePreset] = {
@@ -139,8 +142,10 @@ PRESETS: dict[str, PipelinePreset] = {
         name="smoke", collect_trajectories=4, collect_steps=200, fit_warmup=50, train_preset="smoke",
         train_overrides={"num_timesteps": 3000, "eval_every": 1500, "run_evals": False},
         eval_speeds=(0.5, 1.0, 1.9), eval_rollouts=4, eval_steps=200, eval_warmup=50, val_rollouts=2,
-        # one audit speed: each audited speed and gait compiles and rolls out (make demo's 10 minutes)
-        video_speeds=(1.0,), audit_rollouts=2, audit_steps=150, audit_speeds=(1.0,)),
+        # one audit speed and three behaviours: each audited speed and behaviour compiles and rolls out
+        # (all nine behaviours took 165 s per spec set of make demo's 10 minutes, cold cache, 2 cores)
+        video_speeds=(1.0,), audit_rollouts=2, audit_steps=150, audit_speeds=(1.0,),
+        audit_behaviours=("stand", "slow_0.5x", "fast_1.5x")),
     # GPU: the paper's protocol (50 x 500 expert steps per regime, 9 speeds x 20 rollouts x 500 steps).
     "paper": PipelinePreset(
         name="paper", collect_trajectories=50, collect_steps=500, fit_warmup=50, train_preset="paper",
@@ -298,11 +303,14 @@ class RunConfig:
 
     def audit_protocol(self) -> dict[str, Any]:
         """The reward audit's protocol in this run (:class:`specloco.eval.audit.AuditConfig` fields):
-        the preset's rollouts and steps, its speeds (else the run's evaluation speeds), the evaluation
-        warm-up and the run's seed."""
+        the preset's rollouts, steps and behaviours, its speeds (else the run's evaluation speeds), the
+        evaluation warm-up and the run's seed."""
         sc = self.scale
-        return {"speeds": list(sc.audit_speeds if sc.audit_speeds is not None else sc.eval_speeds),
-                "rollouts": sc.audit_rollouts, "steps": sc.audit_steps, "warmup": sc.eval_warmup, "seed": self.seed}
+        out = {"speeds": list(sc.audit_speeds if sc.audit_speeds is not None else sc.eval_speeds),
+               "rollouts": sc.audit_rollouts, "steps": sc.audit_steps, "warmup": sc.eval_warmup, "seed": self.seed}
+        if sc.audit_behaviours is not None:
+            out["behaviours"] = list(sc.audit_behaviours)
+        return out
 
     def to_dict(self) -> dict[str, Any]:
         d = dataclasses.asdict(self)

@@ -158,7 +158,10 @@ class Stages:
         from specloco.train import config as tconfig
 
         base = tconfig.from_dict(dict(train_config), where=f"{out.name} (training config)")
-        result = audit_reward(None, None, AuditConfig(**dict(config)), base_config=base, progress=True)
+        config = dict(config)
+        if config.get("behaviours") is not None:
+            config["behaviours"] = tuple(config["behaviours"])
+        result = audit_reward(None, None, AuditConfig(**config), base_config=base, progress=True)
         kind, sep, target = result.reward.partition(":")
         if sep and Path(target).is_absolute():  # no machine path in the run folder
             ref = f"{kind}:{_relative(Path(target), out.parent)}"
