@@ -132,3 +132,24 @@ def test_multiline_positions():
     with pytest.raises(SpecSyntaxError) as info:
         parse_formula("G[0,H](\n  roll <= r and\n  pitch <=)")
     assert info.value.line == 3
+
+
+@given(any_formula())
+def test_map_children_rebuilds_every_node_type(formula):
+    # Identity: a rebuilt tree equals the original; renaming every variable through map_children
+    # reaches each Var exactly where walk() finds one.
+    def same(node):
+        return ast.map_children(node, same)
+
+    def upper(node):
+        return ast.Var(node.name.upper()) if isinstance(node, ast.Var) else ast.map_children(node, upper)
+
+    assert same(formula) == formula
+    renamed = upper(formula)
+    assert sorted(n.name for n in ast.walk(renamed) if isinstance(n, ast.Var)) == sorted(
+        n.name.upper() for n in ast.walk(formula) if isinstance(n, ast.Var))
+
+
+def test_map_children_rejects_a_foreign_object():
+    with pytest.raises(TypeError, match="not an STL AST node"):
+        ast.map_children("x <= 1", lambda n: n)

@@ -12,7 +12,7 @@ ranges over the samples t-hi .. t-lo that exist. A bound is an ``int`` or a symb
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from typing import Union
 
 Bound = Union[int, str]
@@ -114,6 +114,28 @@ def children(node: Node) -> tuple[Node, ...]:
         return node.terms
     if isinstance(node, (And, Or)):
         return node.operands
+    raise TypeError(f"not an STL AST node: {node!r}")
+
+
+def map_children(node: Node, fn: Callable[[Node], Node]) -> Node:
+    """``node`` with each direct sub-node ``c`` replaced by ``fn(c)`` (leaves come back unchanged); the
+    one place that knows how to rebuild each node type, for rewrites such as renaming variables."""
+    if isinstance(node, (Num, Var)):
+        return node
+    if isinstance(node, (Neg, Not)):
+        return type(node)(fn(node.operand))
+    if isinstance(node, (Always, Eventually)):
+        return type(node)(node.lo, node.hi, fn(node.operand))
+    if isinstance(node, BinOp):
+        return BinOp(node.op, fn(node.left), fn(node.right))
+    if isinstance(node, Implies):
+        return Implies(fn(node.left), fn(node.right))
+    if isinstance(node, Call):
+        return Call(node.fn, tuple(fn(a) for a in node.args))
+    if isinstance(node, Compare):
+        return Compare(tuple(fn(t) for t in node.terms), node.ops)
+    if isinstance(node, (And, Or)):
+        return type(node)(tuple(fn(o) for o in node.operands))
     raise TypeError(f"not an STL AST node: {node!r}")
 
 

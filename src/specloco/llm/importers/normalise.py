@@ -44,9 +44,11 @@ def has_signal(node, signals: Collection[str]) -> bool:
 def simplify(node):
     """abs(abs(x)) → abs(x); abs of a never-negative signal → the signal; |vx - vx_cmd| → vx_error (and vy, wz); max(|roll|, |pitch|) → tilt; the
     sum of the four foot contacts → contact_count."""
+    if not isinstance(node, (ast.Call, ast.BinOp, ast.Neg)):
+        return node
+    node = ast.map_children(node, simplify)
     if isinstance(node, ast.Call):
-        args = tuple(simplify(a) for a in node.args)
-        node = ast.Call(node.fn, args)
+        args = node.args
         if node.fn == "abs" and isinstance(args[0], ast.Call) and args[0].fn == "abs":
             return args[0]
         if node.fn == "abs" and isinstance(args[0], ast.Var) and args[0].name in NONNEGATIVE:
@@ -61,15 +63,10 @@ def simplify(node):
             names = {a.args[0].name for a in args if isinstance(a, ast.Call) and a.fn == "abs" and isinstance(a.args[0], ast.Var)}
             if names == {"roll", "pitch"}:
                 return ast.Var("tilt")
-        return node
     if isinstance(node, ast.BinOp):
-        node = ast.BinOp(node.op, simplify(node.left), simplify(node.right))
         leaves = _sum_leaves(node)
         if leaves is not None and sorted(leaves) == ["contact_fl", "contact_fr", "contact_hl", "contact_hr"]:
             return ast.Var("contact_count")
-        return node
-    if isinstance(node, ast.Neg):
-        return ast.Neg(simplify(node.operand))
     return node
 
 

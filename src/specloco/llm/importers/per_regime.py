@@ -97,25 +97,7 @@ def _rename(node, names: dict[str, str]):
     """``node`` with the variables in ``names`` renamed."""
     if isinstance(node, ast.Var):
         return ast.Var(names.get(node.name, node.name))
-    if isinstance(node, ast.Num):
-        return node
-    if isinstance(node, ast.Neg):
-        return ast.Neg(_rename(node.operand, names))
-    if isinstance(node, ast.BinOp):
-        return ast.BinOp(node.op, _rename(node.left, names), _rename(node.right, names))
-    if isinstance(node, ast.Call):
-        return ast.Call(node.fn, tuple(_rename(a, names) for a in node.args))
-    if isinstance(node, ast.Compare):
-        return ast.Compare(tuple(_rename(t, names) for t in node.terms), node.ops)
-    if isinstance(node, ast.Not):
-        return ast.Not(_rename(node.operand, names))
-    if isinstance(node, (ast.And, ast.Or)):
-        return type(node)(tuple(_rename(o, names) for o in node.operands))
-    if isinstance(node, ast.Implies):
-        return ast.Implies(_rename(node.left, names), _rename(node.right, names))
-    if isinstance(node, (ast.Always, ast.Eventually)):
-        return type(node)(node.lo, node.hi, _rename(node.operand, names))
-    raise TypeError(node)
+    return ast.map_children(node, lambda child: _rename(child, names))
 
 
 def apply_regime_tags(cands: list[ImportCandidate], setting: str, signals) -> list[ImportCandidate]:

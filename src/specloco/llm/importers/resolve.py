@@ -192,12 +192,8 @@ def map_expr(node, scope: Scope):
         if r is None:
             raise _Undecided(node.name)
         return r.expr
-    if isinstance(node, ast.Neg):
-        return ast.Neg(map_expr(node.operand, scope))
-    if isinstance(node, ast.BinOp):
-        return ast.BinOp(node.op, map_expr(node.left, scope), map_expr(node.right, scope))
-    if isinstance(node, ast.Call):
-        return ast.Call(node.fn, tuple(map_expr(a, scope) for a in node.args))
+    if isinstance(node, ast.EXPR_TYPES):
+        return ast.map_children(node, lambda child: map_expr(child, scope))
     raise Unmappable(f"unexpected expression {node!r}")
 
 
