@@ -12,7 +12,7 @@ TOOLS  := .venv-tools
 export JAX_COMPILATION_CACHE_DIR ?= $(CURDIR)/.cache/jax
 export JAX_PLATFORMS ?= cpu
 
-.PHONY: demo test test-slow test-latest bench lock clean wheelhouse browser
+.PHONY: demo test test-slow test-latest bench lock clean wheelhouse browser docs
 
 # --no-deps + `pip check`: the lock is the whole set; anything it lacks fails here, not at run time.
 $(STAMP): $(LOCK) pyproject.toml
@@ -39,6 +39,11 @@ test-slow: $(STAMP)
 	-@$(MAKE) --no-print-directory browser
 	$(BIN)/python -m pytest -q -m slow -n $(TEST_WORKERS) --durations=10 tests
 
+# The documentation site (mkdocs.yml, docs/) into the ignored site/; `--strict` fails on a broken link
+# or a missing API reference, as tests/test_docs.py does.
+docs: $(STAMP)
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --site-dir site
+
 bench: $(STAMP)
 	@for b in benchmarks/[!_]*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
 
@@ -53,8 +58,8 @@ $(TOOLS)/bin/uv:
 LOCK_FLAGS = requirements/build.in --universal --python-version 3.11 --custom-compile-command "make lock" \
 	--quiet $(if $(UPGRADE),--upgrade)
 lock: $(TOOLS)/bin/uv
-	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra bench --extra tune --extra ray $(LOCK_FLAGS) -o requirements.txt
-	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra bench --extra tune --extra ray --extra cuda12 $(LOCK_FLAGS) -o requirements/lock-cuda12.txt
+	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra bench --extra tune --extra ray --extra docs $(LOCK_FLAGS) -o requirements.txt
+	$(TOOLS)/bin/uv pip compile pyproject.toml --extra test --extra bench --extra tune --extra ray --extra docs --extra cuda12 $(LOCK_FLAGS) -o requirements/lock-cuda12.txt
 
 # The GPU campaign's offline install (docs/gpu.md): the locked wheels a GPU image with its own CUDA jax
 # lacks (brax, MuJoCo, MJX, flax, optax, orbax, ...; no jax, no CUDA), for Python $(WHEEL_PYTHONS), into
@@ -70,7 +75,7 @@ test-latest:
 	rm -rf .venv-latest
 	$(PYTHON) -m venv .venv-latest
 	.venv-latest/bin/python -m pip install --quiet --upgrade pip
-	.venv-latest/bin/python -m pip install --quiet --upgrade -r requirements/build.in -e '.[test,bench,tune,ray]'
+	.venv-latest/bin/python -m pip install --quiet --upgrade -r requirements/build.in -e '.[test,bench,tune,ray,docs]'
 	@echo "differences from $(LOCK):"
 	@.venv-latest/bin/python -c "from specloco.versions import lock_differences as d; \
 	  print('\n'.join(d('$(LOCK)')) or '  none')"
@@ -90,4 +95,4 @@ browser:
 	fi
 
 clean:
-	rm -rf $(VENV) .venv-latest $(TOOLS) .cache runs
+	rm -rf $(VENV) .venv-latest $(TOOLS) .cache runs site

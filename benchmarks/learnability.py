@@ -16,15 +16,16 @@ protocol at 0.5 and 1.0 m/s (4 rollouts × 500 steps) on every checkpoint: mean 
 against env steps.
 
 Each protocol writes its raw output (commit, date, machine, command, every figure) to
-``results/bench/learnability-<protocol>-<setting>.json``; ``render`` writes the README's tables from
-those files between the ``<!-- learnability:<protocol>:begin/end -->`` markers. Last line:
+``results/bench/learnability-<protocol>-<setting>.json``; ``render`` writes the tables of the benchmarks
+docs page (``docs/benchmarks.md``) from those files between the ``<!-- learnability:<protocol>:begin/end -->``
+markers, each with the commit, date, machine and command it was measured with. Last line:
 
     RESULT <name>_min_success=<lowest success over the speeds> ...            (finetune)
     RESULT <name>_vx_<speed>=<mean vx at the last checkpoint> ...             (scratch)
 
 Usage: python benchmarks/learnability.py finetune [--setting mg] [--rewards A,B,...] [--steps 100000]
        python benchmarks/learnability.py scratch [--setting mg] [--rewards A,B] [--steps 3000000]
-       python benchmarks/learnability.py render [--readme README.md]
+       python benchmarks/learnability.py render [--page docs/benchmarks.md]
 """
 
 from __future__ import annotations
@@ -56,6 +57,7 @@ from specloco.train import preset  # noqa: E402
 from specloco.train.ppo import train  # noqa: E402
 
 RESULTS = ROOT / "results" / "bench"
+PAGE = ROOT / "docs" / "benchmarks.md"  # where `render` writes the tables
 DEFAULT_REWARDS = {
     ("finetune", "mg"): ("heuristic", "stl:human-mg-fitted", "stl:paper-gpt55-mg-fitted", "stl:paper-qwen36-mg-fitted"),
     ("scratch", "mg"): ("heuristic", "stl:human-mg-fitted"),
@@ -154,7 +156,7 @@ def report(label: str, fig: dict[str, dict[str, float]]) -> None:
 
 
 # ------------------------------------------------------------------------------------------
-# README tables from the raw output
+# The benchmarks page's tables from the raw output
 
 
 def _pct(x: float) -> str:
@@ -190,8 +192,9 @@ def scratch_table(data: dict) -> str:
 TABLES = {"finetune": finetune_table, "scratch": scratch_table}
 
 
-def render(readme: Path, setting: str) -> None:
-    text = readme.read_text(encoding="utf-8")
+def render(page: Path, setting: str) -> None:
+    """Rewrite the learnability blocks of ``page`` (default :data:`PAGE`) from the raw outputs."""
+    text = page.read_text(encoding="utf-8")
     for name, table in TABLES.items():
         path = RESULTS / f"learnability-{name}-{setting}.json"
         begin, end = f"<!-- learnability:{name}:begin", f"<!-- learnability:{name}:end -->"
@@ -206,7 +209,7 @@ def render(readme: Path, setting: str) -> None:
         head, _, rest = text.partition(begin)
         _, _, tail = rest.partition(end)
         text = head + body + tail
-    atomic_write_text(readme, text)
+    atomic_write_text(page, text)
 
 
 def main() -> None:
@@ -221,10 +224,10 @@ def main() -> None:
     p.add_argument("--eval-steps", type=int, default=500, help="control steps per protocol rollout")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", default="runs/learnability", help="folder of the training runs (replaced)")
-    p.add_argument("--readme", default=str(ROOT / "README.md"), help="render: the README to update")
+    p.add_argument("--page", default=str(PAGE), help="render: the Markdown page to update (default docs/benchmarks.md)")
     args = p.parse_args()
     if args.protocol == "render":
-        render(Path(args.readme), args.setting)
+        render(Path(args.page), args.setting)
         return
     args.rewards = tuple(args.rewards.split(",")) if args.rewards else DEFAULT_REWARDS[(args.protocol, args.setting)]
     args.steps = args.steps or (100_000 if args.protocol == "finetune" else 3_000_000)

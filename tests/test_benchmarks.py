@@ -28,23 +28,27 @@ def _learnability():
     return module
 
 
-def test_readme_learnability_tables_are_what_the_raw_outputs_give(tmp_path):
-    """The README's learnability blocks are generated (`benchmarks/learnability.py render`) from the
-    committed raw outputs under results/bench/: a hand edit, or a raw output changed without
-    re-rendering, fails here."""
+def test_learnability_tables_are_what_the_raw_outputs_give(tmp_path):
+    """The benchmarks page's learnability blocks (docs/benchmarks.md) are generated (`benchmarks/learnability.py
+    render`) from the committed raw outputs under results/bench/, each with its provenance (commit, date)
+    beside it: a hand edit, or a raw output changed without re-rendering, fails here."""
     lb = _learnability()
-    readme = BENCHMARKS.parent / "README.md"
+    page = lb.PAGE
+    assert page == BENCHMARKS.parent / "docs" / "benchmarks.md"
     raw = sorted(lb.RESULTS.glob("learnability-*-mg.json"))
     if not raw:
         pytest.skip("no learnability raw output committed yet")
-    copy = tmp_path / "README.md"
-    copy.write_text(readme.read_text(encoding="utf-8"), encoding="utf-8")
+    text = page.read_text(encoding="utf-8")
+    copy = tmp_path / "benchmarks.md"
+    copy.write_text(text, encoding="utf-8")
     lb.render(copy, "mg")
-    assert copy.read_text(encoding="utf-8") == readme.read_text(encoding="utf-8"), (
-        "README's learnability tables differ from results/bench/: run python benchmarks/learnability.py render")
+    assert copy.read_text(encoding="utf-8") == text, (
+        "docs/benchmarks.md's learnability tables differ from results/bench/: run python benchmarks/learnability.py render")
     for path in raw:
         name = path.stem.split("-")[1]
-        assert f"<!-- learnability:{name}:begin (generated" in readme.read_text(encoding="utf-8"), name
+        assert f"<!-- learnability:{name}:begin (generated" in text, name
+        block = text.partition(f"<!-- learnability:{name}:begin")[2].partition(f"<!-- learnability:{name}:end -->")[0]
+        assert "Measured 20" in block and "at commit `" in block, f"{name}: no provenance beside the table"
 
 
 def test_learnability_tables_from_a_hand_made_raw_output():

@@ -14,7 +14,7 @@ class DistillError(SpeclocoError):
 @dataclass(frozen=True)
 class DaggerConfig:
     """The DAgger loop's settings. The defaults are the measured recipe of the bundled gait-aware policy
-    (README, "Distillation"): about 12 minutes on 2 CPU cores.
+    (docs/distillation.md): about 12 minutes on 2 CPU cores.
 
     Attributes:
       iterations: K, rollout + regression rounds.

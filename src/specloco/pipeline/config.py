@@ -50,9 +50,9 @@ def refine_dir(k: int) -> str:
 INIT_DISTILLED = "distilled"
 """``--init distilled``: fine-tune from the bundled distilled policy of each setting."""
 FINE_TUNE_OVERRIDES: Mapping[str, Any] = {"learning_rate": 3e-5, "env_overrides": {"curriculum.enabled": False}}
-"""TrainConfig changes for a run started with ``--init``: measured on the bundled distilled policy (README,
-"Fine-tuning"), the preset's 3e-4 and its speed curriculum (slow commands first) lost the trot and
-bound within 10⁵ steps; 3e-5 with every speed from the start kept them."""
+"""TrainConfig changes for a run started with ``--init``: measured on the bundled distilled policy
+(docs/distillation.md, "Fine-tuning from it"), the preset's 3e-4 and its speed curriculum (slow commands
+first) lost the trot and bound within 10⁵ steps; 3e-5 with every speed from the start kept them."""
 UNTRAINED_METHODS: tuple[str, ...] = ("oracle", "distilled")
 """Methods evaluated as they are, never trained (``--init`` does not apply to them)."""
 

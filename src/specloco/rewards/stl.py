@@ -10,8 +10,8 @@ g ∈ {safety, tracking, pattern}::
 The defaults (:class:`STLRewardConfig`) come from the paper where its text says, from the paper's
 code where the text is silent (step scale 0.02, termination penalty 1.6 on a physical failure, clip
 [−100, 1000], α = w = 1), and are ours otherwise (soft-min β = 5); a spec set may choose its own
-(:data:`REWARD_DEFAULTS_KEY`: the human sets' α_tracking = 10); README "STL reward defaults" lists
-each with its source. The termination penalty is what makes staying alive worth more than falling:
+(:data:`REWARD_DEFAULTS_KEY`: the human sets' α_tracking = 10); docs/training.md "STL reward defaults"
+lists each with its source. The termination penalty is what makes staying alive worth more than falling:
 a step's STL term is at worst −step_scale·Σw, so with discount γ falling early gains nothing while
 ``termination_penalty ≥ step_scale·Σw / (1 − γ)`` (1.33 at γ = 0.955 with three groups);
 :func:`survival_margin` computes that margin and training warns when it is negative. Without a
@@ -61,7 +61,7 @@ set's reward, and ``--reward-set`` overrides them (:func:`specloco.rewards.regis
 The human sets set α_tracking = 10: their tracking spec's fitted scale is the expert's spread, 3 % of
 the command in human-mg-fitted (tolerance 6 % in walking trot), so at α = 1 the term reached −0.96 at
 a 12 % speed error and every wrong speed scored alike; fine-tuned with it the distilled policy drifted
-off the command (success 0 % at 4 of 6 speeds), at α = 10 it kept ≥ 90 % (README, fine-tuning). The
+off the command (success 0 % at 4 of 6 speeds), at α = 10 it kept ≥ 90 % (docs/benchmarks.md, fine-tuning). The
 LLM sets' per-step absolute tolerances are loose (0.28 m/s in GPT-MG) and did worse at α = 10."""
 
 
