@@ -1,7 +1,9 @@
-# The GPU results campaign (docs/gpu.md, "The results campaign"). `specloco campaign next` takes the
-# first job below whose ledger entry results/<setting>/<method>/<seed>/ is not there yet and whose
-# needs hold; `specloco campaign status` lists them; `specloco campaign report` writes the README's
-# Results section from the ledger.
+# The results campaign (docs/gpu.md, "The results campaign"). `specloco campaign next` takes the
+# first GPU job below whose ledger entry results/<setting>/<method>/<seed>/ is not there yet and whose
+# needs hold (`--device cpu`: the first such CPU job); `specloco campaign status` lists them;
+# `specloco campaign report` writes the README's Results section from the ledger, the CPU entries in
+# tables of their own. A job's `device` (gpu, the default, or cpu) says where it trains, its
+# `protocol` (scratch, the default, or finetune; src/specloco/campaign/protocol.py) how.
 campaign:
   preset: paper            # the paper code's PPO settings (8192 envs, batches of 245 760 env steps)
   # Env-step budget of a job (the curriculum is spread over it). The paper trained 400 M; a job sized
@@ -13,6 +15,11 @@ campaign:
   wall_limit: 600          # s one whole job may take (e.g. a batch job's --time); `suggested` fills it
   rollouts: 20             # the paper's protocol: 9 speeds (specloco.eval PAPER_SPEEDS) x 20 x 500 steps
   eval_steps: 500
+  # CPU jobs evaluate with the same protocol. A `cpu:` block here (or in one job) may set rollouts,
+  # eval_steps and time_budget for CPU jobs only. The full protocol was measured on the 2-core CPU
+  # machine of this project (2026-12-24, the bundled distilled MG policy, jax on the CPU): 81 s wall
+  # (90 s CPU) for one policy with a warm compilation cache, 141 s wall (99 s CPU) with a cold one and
+  # the machine loaded by other jobs, so CPU jobs keep all 20 rollouts.
 
 gates:
   stl-learnability-mg:
@@ -36,13 +43,13 @@ gates:
       RESULT paper_qwen36_mg_fitted_end_over_start=1.282 paper_qwen36_mg_fitted_vs_heuristic=1.902.
 
 jobs:
-  # Tables I (MG)
+  # Table II of the paper (MG, gait-aware)
   - {setting: mg, method: heuristic, seed: 0, reward: heuristic, label: Heuristic}
   - {setting: mg, method: human, seed: 0, reward: "stl:human-mg-fitted", label: Human-MG,
      needs: ["gate:stl-learnability-mg"]}
   - {setting: mg, method: gpt55, seed: 0, reward: "stl:paper-gpt55-mg-fitted", label: GPT-MG,
      needs: ["gate:stl-learnability-mg"]}
-  # Table II (GA)
+  # Table I of the paper (GA, gait-agnostic)
   - {setting: ga, method: heuristic, seed: 0, reward: heuristic, label: Heuristic}
   - {setting: ga, method: human, seed: 0, reward: "stl:human-ga-fitted", label: Human-GA,
      needs: ["gate:stl-learnability-ga"]}
@@ -58,7 +65,8 @@ jobs:
      needs: ["gate:stl-learnability-qwen-mg"]}
   - {setting: ga, method: qwen, seed: 0, reward: "stl:paper-qwen36-ga-fitted", label: Qwen-GA,
      needs: ["file:src/specloco/specs/paper-qwen36-ga-fitted.yaml", "gate:stl-learnability-ga"]}
-  # Tables III/IV: the robustness horizon H (Human-MG at the spec set's own H = 10 is the main job)
+  # The robustness horizon H (the paper's Table IV, MG, ablates GPT-MG and Qwen-MG; Table III is GA);
+  # here Human-MG, whose H = 10 (the spec set's own) is the main job
   - {setting: mg, method: human-h1, seed: 0, reward: "stl:human-mg-fitted", horizon: 1, label: Human-MG,
      group: ablation, needs: ["gate:stl-learnability-mg"]}
   - {setting: mg, method: human-h5, seed: 0, reward: "stl:human-mg-fitted", horizon: 5, label: Human-MG,
@@ -67,3 +75,32 @@ jobs:
      group: ablation, needs: ["gate:stl-learnability-mg"]}
   - {setting: mg, method: human-h30, seed: 0, reward: "stl:human-mg-fitted", horizon: 30, label: Human-MG,
      group: ablation, needs: ["gate:stl-learnability-mg"]}
+  # CPU jobs: the MG table (the paper's Table II) fine-tuned from the bundled distilled MG policy
+  # (protocol finetune: smoke preset, FINE_TUNE_OVERRIDES, i.e. lr 3e-5 and no speed curriculum),
+  # 100 000 env steps each, three seeds, on a CPU (`specloco campaign next --device cpu`). Their
+  # method is the GPU job's with `-ft` (fine-tuned), so their entries results/mg/<method>-ft/<seed>/
+  # never meet the GPU jobs' results/mg/<method>/0/; the report shows them in CPU tables of their own.
+  - {setting: mg, method: heuristic-ft, seed: 0, reward: heuristic, label: Heuristic, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: mg, method: heuristic-ft, seed: 1, reward: heuristic, label: Heuristic, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: mg, method: heuristic-ft, seed: 2, reward: heuristic, label: Heuristic, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: mg, method: human-ft, seed: 0, reward: "stl:human-mg-fitted", label: Human-MG, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: mg, method: human-ft, seed: 1, reward: "stl:human-mg-fitted", label: Human-MG, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: mg, method: human-ft, seed: 2, reward: "stl:human-mg-fitted", label: Human-MG, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: mg, method: gpt55-ft, seed: 0, reward: "stl:paper-gpt55-mg-fitted", label: GPT-MG, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: mg, method: gpt55-ft, seed: 1, reward: "stl:paper-gpt55-mg-fitted", label: GPT-MG, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: mg, method: gpt55-ft, seed: 2, reward: "stl:paper-gpt55-mg-fitted", label: GPT-MG, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: mg, method: qwen-ft, seed: 0, reward: "stl:paper-qwen36-mg-fitted", label: Qwen-MG, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: mg, method: qwen-ft, seed: 1, reward: "stl:paper-qwen36-mg-fitted", label: Qwen-MG, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: mg, method: qwen-ft, seed: 2, reward: "stl:paper-qwen36-mg-fitted", label: Qwen-MG, device: cpu,
+     protocol: finetune, steps: 100000}

@@ -37,10 +37,11 @@ def _fake_entry(root: Path, key: str, *, rehearsal: bool = False) -> Path:
 
 def test_the_plan_is_in_the_issue_order():
     plan = load_plan(PLAN)
-    keys = [j.key for j in plan.jobs]
+    gpu = [j for j in plan.jobs if j.device == "gpu"]  # the CPU jobs: test_cpu_jobs.py
+    keys = [j.key for j in gpu]
     assert keys[:6] == ["mg/heuristic/0", "mg/human/0", "mg/gpt55/0", "ga/heuristic/0", "ga/human/0", "ga/gpt55/0"]
     assert {k.split("/")[1] for k in keys[6:10]} == {"t2r", "qwen"}
-    assert all(j.group == "ablation" and j.horizon for j in plan.jobs[10:])
+    assert all(j.group == "ablation" and j.horizon for j in gpu[10:])
     assert plan.settings.preset == "paper"
 
 
@@ -152,7 +153,7 @@ def test_report_shows_entries_and_says_what_is_missing(tmp_path):
     plan = load_plan(PLAN)
     root = tmp_path / "results"
     empty = render(plan, root, REPO)
-    assert empty.count(NOT_TRAINED) >= len(plan.jobs) and "H100" not in empty
+    assert empty.count(NOT_TRAINED) >= sum(j.device == "gpu" for j in plan.jobs) and "H100" not in empty
     _fake_entry(root, "mg/heuristic/0")
     _fake_entry(root, "mg/human/0", rehearsal=True)  # a rehearsal is never a result
     text = render(plan, root, REPO)

@@ -2,14 +2,17 @@
 
 A plan has three sections::
 
-    campaign:   settings shared by every job (preset, env-step budget, time budget, evaluation protocol)
+    campaign:   settings shared by every job (preset, env-step budget, time budget, evaluation protocol),
+                and a ``cpu:`` block of what CPU jobs do differently (rollouts, eval_steps, time_budget)
     gates:      named conditions with a recorded verdict, e.g. "the STL reward is learnable on the CPU"
     jobs:       the jobs, in the order they are run; each names its setting, method, seed, reward and
-                what it needs (``gate:<name>`` holding, ``file:<repo path>`` existing)
+                what it needs (``gate:<name>`` holding, ``file:<repo path>`` existing), and where and how
+                it trains: ``device`` (``gpu``, the default, or ``cpu``) and ``protocol`` (``scratch``,
+                the default, or ``finetune``; :mod:`specloco.campaign.protocol`)
 
 A job is *done* when its ledger entry is whole (:mod:`specloco.campaign.ledger`), *blocked* while one
-of its needs is unmet, else *pending*; :func:`next_job` is the first pending job in plan order.
-Nothing here imports JAX.
+of its needs is unmet, else *pending*; :func:`next_job` is the first pending job of a device in plan
+order. Nothing here imports JAX.
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ from typing import Any
 
 import yaml
 
+from specloco.campaign.protocol import DEFAULT_DEVICE, DEFAULT_PROTOCOL, DEVICES, PROTOCOLS, Protocol
 from specloco.errors import SpeclocoError
 from specloco.vocab import SETTINGS
 
@@ -52,6 +56,30 @@ class Gate:
 
 
 @dataclass(frozen=True)
+class CpuSettings:
+    """What CPU jobs do differently from the plan's GPU-sized settings (a ``cpu:`` block of the
+    ``campaign`` section, or of one job, which overrides the campaign's field by field).
+
+    Attributes:
+      rollouts: rollouts per speed of the evaluation (None: ``campaign.rollouts``).
+      eval_steps: control steps per rollout (None: ``campaign.eval_steps``).
+      time_budget: training seconds per ``campaign next`` call, after which the job stops at an
+        evaluation and the next call resumes it (None: train to the end in one call).
+    """
+
+    rollouts: int | None = None
+    eval_steps: int | None = None
+    time_budget: float | None = None
+
+    def over(self, other: CpuSettings | None) -> CpuSettings:
+        """These settings with every field ``other`` sets replaced by ``other``'s."""
+        if other is None:
+            return self
+        return CpuSettings(**{k: getattr(other, k) if getattr(other, k) is not None else getattr(self, k)
+                              for k in ("rollouts", "eval_steps", "time_budget")})
+
+
+@dataclass(frozen=True)
 class Job:
     """One training + evaluation job, whose result is the ledger entry ``<setting>/<method>/<seed>``.
 
@@ -66,6 +94,12 @@ class Job:
       needs: ``gate:<name>`` or ``file:<path relative to the repository root>`` conditions.
       train: extra training-config fields (``TrainConfig`` names) for this job only.
       group: the table the job belongs to: ``main`` (Tables I/II) or ``ablation`` (Tables III/IV).
+      device: where it trains, ``gpu`` or ``cpu`` (:data:`~specloco.campaign.protocol.DEVICES`);
+        ``campaign next --device`` takes the jobs of one device.
+      protocol: how it trains, a name of :data:`~specloco.campaign.protocol.PROTOCOLS`.
+      steps: env-step budget (None: ``campaign.steps``; required for CPU jobs).
+      preset: training preset of a ``scratch`` job (None: ``campaign.preset``); ``finetune`` fixes its own.
+      cpu: this job's :class:`CpuSettings` over the campaign's (CPU jobs only).
     """
 
     setting: str
@@ -77,11 +111,21 @@ class Job:
     needs: tuple[str, ...] = ()
     train: Mapping[str, Any] = field(default_factory=dict)
     group: str = "main"
+    device: str = DEFAULT_DEVICE
+    protocol: str = DEFAULT_PROTOCOL
+    steps: int | None = None
+    preset: str | None = None
+    cpu: CpuSettings | None = None
 
     @property
     def key(self) -> str:
         """``<setting>/<method>/<seed>``: the job's name and its ledger entry's path."""
         return f"{self.setting}/{self.method}/{self.seed}"
+
+    @property
+    def training(self) -> Protocol:
+        """The job's :class:`~specloco.campaign.protocol.Protocol`."""
+        return PROTOCOLS[self.protocol]
 
 
 @dataclass(frozen=True)
@@ -100,6 +144,7 @@ class CampaignSettings:
         ``time_budget`` is sized to fill it.
       speeds, rollouts, eval_steps: the evaluation protocol (the paper's: 9 speeds × 20 × 500; speeds
         None: the protocol's, ``specloco.eval.rollout.PAPER_SPEEDS``).
+      cpu: what CPU jobs do differently (:class:`CpuSettings`).
     """
 
     preset: str = "paper"
@@ -110,6 +155,7 @@ class CampaignSettings:
     speeds: tuple[float, ...] | None = None
     rollouts: int = 20
     eval_steps: int = 500
+    cpu: CpuSettings = field(default_factory=CpuSettings)
 
 
 @dataclass(frozen=True)
@@ -172,18 +218,24 @@ def parse_plan(doc: Any, path: Path | None = None) -> Plan:
 
 
 _SETTING_FIELDS = {"preset": str, "steps": int, "eval_every": int, "time_budget": float, "wall_limit": float,
-                   "speeds": tuple, "rollouts": int, "eval_steps": int}
+                   "speeds": tuple, "rollouts": int, "eval_steps": int, "cpu": CpuSettings}
+_CPU_FIELDS = {"rollouts": int, "eval_steps": int, "time_budget": float}
 
 
-def _settings(raw: Any, path: Path | None) -> CampaignSettings:
+def _typed_fields(raw: Any, kinds: Mapping[str, type], path: Path | None, where: str) -> dict[str, Any]:
+    """The fields of the mapping ``raw`` (the plan's ``where``), each checked against its kind in
+    ``kinds``: text, a number > 0, an integer >= 1, a list of numbers, or a nested ``cpu:`` block."""
     if not isinstance(raw, Mapping):
-        raise _err(path, f"'campaign' must be a mapping, got {raw!r}")
-    unknown = sorted(set(raw) - set(_SETTING_FIELDS))
+        raise _err(path, f"'{where}' must be a mapping, got {raw!r}")
+    unknown = sorted(set(raw) - set(kinds))
     if unknown:
-        raise _err(path, f"campaign: unknown field(s) {unknown}; valid: {', '.join(_SETTING_FIELDS)}")
+        raise _err(path, f"{where}: unknown field(s) {unknown}; valid: {', '.join(kinds)}")
     values: dict[str, Any] = {}
     for name, value in raw.items():
-        kind = _SETTING_FIELDS[name]
+        kind = kinds[name]
+        if kind is CpuSettings:
+            values[name] = _cpu(value, path, f"{where}: cpu")
+            continue
         if kind is tuple:
             ok = isinstance(value, list) and value and all(isinstance(v, (int, float)) for v in value)
             value = tuple(float(v) for v in value) if ok else value
@@ -195,13 +247,22 @@ def _settings(raw: Any, path: Path | None) -> CampaignSettings:
         else:
             ok = isinstance(value, str) and bool(value)
         if not ok:
-            raise _err(path, f"campaign: {name}={value!r} is not a valid {kind.__name__}"
+            raise _err(path, f"{where}: {name}={value!r} is not a valid {kind.__name__}"
                              + (" (> 0)" if kind in (int, float) else ""))
         values[name] = value
-    return CampaignSettings(**values)
+    return values
 
 
-_JOB_FIELDS = ("setting", "method", "seed", "reward", "label", "horizon", "needs", "train", "group")
+def _cpu(raw: Any, path: Path | None, where: str) -> CpuSettings:
+    return CpuSettings(**_typed_fields(raw, _CPU_FIELDS, path, where))
+
+
+def _settings(raw: Any, path: Path | None) -> CampaignSettings:
+    return CampaignSettings(**_typed_fields(raw, _SETTING_FIELDS, path, "campaign"))
+
+
+_JOB_FIELDS = ("setting", "method", "seed", "reward", "label", "horizon", "needs", "train", "group", "device",
+               "protocol", "steps", "preset", "cpu")
 
 
 def _job(raw: Any, index: int, path: Path | None, gates: Mapping[str, Gate]) -> Job:
@@ -243,8 +304,32 @@ def _job(raw: Any, index: int, path: Path | None, gates: Mapping[str, Gate]) -> 
     if group not in ("main", "ablation"):
         raise _err(path, f"{where}: group {group!r}: use 'main' or 'ablation'")
     label = raw.get("label") or method
+    device = raw.get("device", DEFAULT_DEVICE)
+    if device not in DEVICES:
+        raise _err(path, f"{where} ({setting}/{method}/{seed}): device {device!r}: use one of {', '.join(DEVICES)}")
+    protocol = raw.get("protocol", DEFAULT_PROTOCOL)
+    if protocol not in PROTOCOLS:
+        raise _err(path, f"{where} ({setting}/{method}/{seed}): protocol {protocol!r}: use one of "
+                         f"{', '.join(PROTOCOLS)}")
+    steps = raw.get("steps")
+    if steps is not None and (not isinstance(steps, int) or isinstance(steps, bool) or steps < 1):
+        raise _err(path, f"{where} ({setting}/{method}/{seed}): steps {steps!r}: must be an integer >= 1 or absent")
+    if device == "cpu" and steps is None:
+        raise _err(path, f"{where} ({setting}/{method}/{seed}): steps is required for a CPU job (campaign.steps "
+                         "is sized for a GPU)")
+    preset = raw.get("preset")
+    fixed = PROTOCOLS[protocol].preset
+    if preset is not None and (not isinstance(preset, str) or not preset):
+        raise _err(path, f"{where} ({setting}/{method}/{seed}): preset {preset!r}: expected a preset name")
+    if preset is not None and fixed is not None and preset != fixed:
+        raise _err(path, f"{where} ({setting}/{method}/{seed}): preset {preset!r}: protocol {protocol!r} trains on "
+                         f"the {fixed!r} preset; leave preset out")
+    cpu = raw.get("cpu")
+    if cpu is not None and device != "cpu":
+        raise _err(path, f"{where} ({setting}/{method}/{seed}): cpu: a cpu block applies to device: cpu jobs only")
     return Job(setting=setting, method=method, seed=seed, reward=raw["reward"], label=str(label), horizon=horizon,
-               needs=tuple(needs), train=dict(train), group=group)
+               needs=tuple(needs), train=dict(train), group=group, device=device, protocol=protocol, steps=steps,
+               preset=preset, cpu=None if cpu is None else _cpu(cpu, path, f"{where}: cpu"))
 
 
 def load_plan(path: str | Path) -> Plan:
@@ -285,9 +370,15 @@ def job_states(plan: Plan, ledger_root: Path, repo_root: Path) -> list[JobState]
     return states
 
 
-def next_job(plan: Plan, ledger_root: Path, repo_root: Path) -> Job | None:
-    """The first pending job in plan order (None: every job is done or blocked)."""
+def next_job(plan: Plan, ledger_root: Path, repo_root: Path, device: str = DEFAULT_DEVICE) -> Job | None:
+    """The first pending job of ``device`` in plan order (None: every such job is done or blocked).
+
+    Raises:
+      CampaignError: ``device`` is not one of :data:`~specloco.campaign.protocol.DEVICES`.
+    """
+    if device not in DEVICES:
+        raise CampaignError(f"device {device!r}: use one of {', '.join(DEVICES)}")
     for st in job_states(plan, ledger_root, repo_root):
-        if st.state == "pending":
+        if st.state == "pending" and st.job.device == device:
             return st.job
     return None

@@ -97,3 +97,23 @@ def jax_device() -> dict[str, Any]:
 def host() -> dict[str, Any]:
     """Python version, platform and CPU count."""
     return {"python": sys.version.split()[0], "platform": platform.platform(), "cpus": os.cpu_count()}
+
+
+def cpu_model(cpuinfo: str | os.PathLike = "/proc/cpuinfo") -> str | None:
+    """The CPU's ``model name`` from ``cpuinfo`` (Linux), else :func:`platform.processor` (None if empty)."""
+    try:
+        text = Path(cpuinfo).read_text(encoding="utf-8", errors="replace")
+    except OSError:
+        text = ""
+    m = re.search(r"^model name\s*:\s*(.+?)\s*$", text, flags=re.M)
+    return m.group(1) if m else (platform.processor() or None)
+
+
+def cpu() -> dict[str, Any]:
+    """The CPU a job ran on: its model, the machine's core count (``os.cpu_count``) and the cores this
+    process may use (its affinity; fewer in a container or under ``taskset``)."""
+    try:
+        usable = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        usable = os.cpu_count()
+    return {"cpu_model": cpu_model(), "cores": os.cpu_count(), "usable_cores": usable}
