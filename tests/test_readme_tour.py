@@ -74,3 +74,19 @@ def test_readme_tour_runs_verbatim(tmp_path):
         assert proc.returncode == 0, (
             f"tour command failed (exit {proc.returncode}): {cmd}\n{(proc.stdout + proc.stderr)[-4000:]}")
     print("\n".join(f"{s:5d} s  {c}" for s, c in timings))
+
+
+def test_the_shipped_example_answer_imports_whole_and_says_who_wrote_it(tmp_path):
+    """The tour's first import: the example answer ships in the package, maps every predicate, and says
+    that it is an example we wrote, not a model's output."""
+    import json
+
+    from specloco.llm.examples import NAMES, copy_example, example_path
+    from specloco.llm.importers import import_llm_output
+
+    path = example_path(NAMES[0])
+    assert "not the output of any model" in json.loads(path.read_text(encoding="utf-8"))["about"]
+    result = import_llm_output(copy_example(NAMES[0], tmp_path), "mg")
+    counts = result.report.counts()
+    assert counts["unmapped"] == 0 and counts["mapped"] == len(result.spec_set.specs) >= 10
+    assert {s.mode for s in result.spec_set.specs} == {None, "walking_trot", "trot", "bound"}
