@@ -21,9 +21,35 @@ from specloco._io import atomic_write
 from specloco.eval.gait_classifier import FOOT_NAMES, smooth_contacts
 from specloco.eval.metrics import EvalResult
 from specloco.eval.tables import block_names
+from specloco.vocab import GROUPS
 
 DPI = 120
 MAX_PANELS = 16
+
+# One style per method, shared by every line plot of the report (speed plots, seed bands): its own
+# colour, marker and dash (see method_style), so a method whose line lies exactly on another's (the
+# oracle and the policy distilled from it) still shows.
+METHOD_STYLES: tuple[dict, ...] = (
+    {"color": "tab:blue", "marker": "o", "linestyle": "-"},
+    {"color": "tab:orange", "marker": "s", "linestyle": "--"},
+    {"color": "tab:green", "marker": "^", "linestyle": ":"},
+    {"color": "tab:red", "marker": "D", "linestyle": "-."},
+    {"color": "tab:purple", "marker": "v", "linestyle": (0, (5, 1, 1, 1, 1, 1))},
+    {"color": "tab:brown", "marker": "P", "linestyle": (0, (1, 3))},
+    {"color": "tab:pink", "marker": "X", "linestyle": (0, (8, 2))},
+    {"color": "tab:gray", "marker": "*", "linestyle": (0, (3, 1, 1, 1))},
+    {"color": "tab:olive", "marker": "<", "linestyle": (0, (1, 1))},
+    {"color": "tab:cyan", "marker": ">", "linestyle": (0, (4, 2, 1, 2))},
+)
+
+
+def method_style(index: int) -> dict:
+    """Line keywords of the ``index``-th method of a plot: colour, marker and dash from
+    :data:`METHOD_STYLES` (cycled), hollow markers, the earlier methods' larger and their lines wider,
+    so where lines coincide each later one is drawn inside the earlier ones."""
+    k = index % len(METHOD_STYLES)
+    return dict(METHOD_STYLES[k], markerfacecolor="none", markeredgewidth=1.6, markersize=max(4.0, 11.0 - 1.6 * k),
+                linewidth=max(1.0, 3.0 - 0.45 * k))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -60,10 +86,10 @@ def plot_cot_vs_speed(results: Sequence[EvalResult], path: str | os.PathLike, *,
         return PlotResult(None, "no evaluation results to plot")
     fig = Figure(figsize=(6.4, 4.0))
     ax = fig.subplots()
-    for name, res, vx in _method_series(results):
+    for k, (name, res, vx) in enumerate(_method_series(results)):
         m = np.array([s.cot_mean for s in res.speeds])
         sd = np.nan_to_num(np.array([s.cot_std for s in res.speeds]))
-        ax.errorbar(vx, m, yerr=sd, marker="o", capsize=3, label=name)
+        ax.errorbar(vx, m, yerr=sd, capsize=3, label=name, **method_style(k))
     ax.set_xlabel("commanded $v_x$ (m/s)")
     ax.set_ylabel("cost of transport")
     ax.set_title(title or "Cost of transport vs speed (lower is better)")
@@ -79,9 +105,10 @@ def plot_rates_vs_speed(results: Sequence[EvalResult], path: str | os.PathLike, 
         return PlotResult(None, "no evaluation results to plot")
     fig = Figure(figsize=(10.0, 4.0))
     axs = fig.subplots(1, 2, sharey=True)
-    for name, res, vx in _method_series(results):
-        axs[0].plot(vx, [100 * s.survival_rate for s in res.speeds], marker="o", label=name)
-        axs[1].plot(vx, [100 * s.success_rate for s in res.speeds], marker="o", label=name)
+    for k, (name, res, vx) in enumerate(_method_series(results)):
+        style = method_style(k)
+        axs[0].plot(vx, [100 * s.survival_rate for s in res.speeds], label=name, **style)
+        axs[1].plot(vx, [100 * s.success_rate for s in res.speeds], label=name, **style)
     for ax, what in zip(axs, ("Survival", "Success")):
         ax.set_xlabel("commanded $v_x$ (m/s)")
         ax.set_title(f"{what} (%)")
@@ -221,9 +248,81 @@ def read_metrics_csv(path: str | os.PathLike) -> tuple[dict[str, np.ndarray], st
     return cols, None
 
 
+# Columns of metrics.csv that are never a panel of their own: the bookkeeping (segment, wall-clock
+# seconds) and the spreads, which are drawn as a band around their mean instead (:func:`std_column`).
+BOOKKEEPING_COLUMNS: tuple[str, ...] = ("step", "segment", "wall_s")
+EPISODE_REWARD, EPISODE_LENGTH = "eval/episode_reward", "eval/avg_episode_length"
+GROUP_PREFIX, SPEC_PREFIX, TERM_PREFIX = "eval/episode_stl_group/", "eval/episode_stl/", "eval/episode_reward/"
+
+
+def is_panel_column(name: str) -> bool:
+    """Whether a metrics.csv column may be a training-curve panel (not bookkeeping, not a spread)."""
+    return name not in BOOKKEEPING_COLUMNS and not name.endswith("_std") and "/std_" not in name
+
+
+def std_column(name: str, columns) -> str | None:
+    """The spread logged beside a mean column (``X_std``; ``eval/std_episode_length`` for the length)."""
+    for cand in (f"{name}_std", "eval/std_episode_length" if name == EPISODE_LENGTH else None):
+        if cand is not None and cand in columns:
+            return cand
+    return None
+
+
+def training_metrics(columns: Sequence[str], *, tracking_specs: Sequence[str] | None = None) -> list[str]:
+    """The training-curve panels of a report, in order, among ``columns`` (a metrics.csv header).
+
+    1. the evaluation episode reward and episode length;
+    2. each reward group's term: ``eval/episode_stl_group/<group>`` for an STL reward (safety, tracking,
+       pattern), or the heuristic reward's components ``eval/episode_reward/<term>`` (CSV order);
+    3. the robustness ``eval/episode_stl/<spec>`` of each tracking spec in ``tracking_specs`` (none when
+       they are not known).
+
+    Everything else (losses, learning rate, throughput, the other specs) stays in the CSV. Never a
+    bookkeeping column or a spread (:func:`is_panel_column`).
+    """
+    cols = [c for c in columns if is_panel_column(c)]
+    chosen = [c for c in (EPISODE_REWARD, EPISODE_LENGTH) if c in cols]
+    groups = [c for c in cols if c.startswith(GROUP_PREFIX)]
+    rank = {g: i for i, g in enumerate(GROUPS)}
+    groups.sort(key=lambda c: rank.get(c[len(GROUP_PREFIX):], len(rank)))
+    chosen += groups or [c for c in cols if c.startswith(TERM_PREFIX)]
+    for spec in tracking_specs or ():
+        c = SPEC_PREFIX + spec
+        if c in cols and c not in chosen:
+            chosen.append(c)
+    return chosen
+
+
+def panel_title(name: str) -> str:
+    """A training-curve panel's title: what it shows, then the column."""
+    if name == EPISODE_REWARD:
+        what = "episode reward (eval)"
+    elif name == EPISODE_LENGTH:
+        what = "episode length (eval, steps)"
+    elif name.startswith(GROUP_PREFIX):
+        what = f"STL group {name[len(GROUP_PREFIX):]} (eval)"
+    elif name.startswith(TERM_PREFIX):
+        what = f"heuristic term {name[len(TERM_PREFIX):]} (eval)"
+    elif name.startswith(SPEC_PREFIX):
+        what = f"robustness of {name[len(SPEC_PREFIX):]} (eval)"
+    else:
+        return name
+    return f"{what}\n{name}"
+
+
+def _select_ordered(names: list[str], patterns: Sequence[str]) -> list[str]:
+    """The names matching each pattern, pattern by pattern (each name once)."""
+    out: list[str] = []
+    for p in patterns:
+        out += [n for n in names if fnmatch.fnmatchcase(n, p) and n not in out]
+    return out
+
+
 def plot_training_curves(metrics_csv: str | os.PathLike, path: str | os.PathLike, *,
-                         metrics: Sequence[str] | None = None, title: str | None = None) -> PlotResult:
-    """Training curves from a ``metrics.csv`` (columns ``step`` plus metric names), one panel each.
+                         metrics: Sequence[str] | None = None, title: str | None = None,
+                         tracking_specs: Sequence[str] | None = None) -> PlotResult:
+    """Training curves from a ``metrics.csv`` (columns ``step`` plus metric names), one panel each,
+    the logged spread (``X_std``) as a band of ± one std around its mean.
 
     Never raises on bad data: a missing, empty or header-only file gives a PlotResult without a path
     and a message saying so.
@@ -231,8 +330,11 @@ def plot_training_curves(metrics_csv: str | os.PathLike, path: str | os.PathLike
     Args:
       metrics_csv: the CSV file.
       path: PNG to write.
-      metrics: column names or glob patterns (e.g. ``["eval/episode_reward", "stl/*"]``); default all.
+      metrics: column names or glob patterns (e.g. ``["eval/episode_reward", "eval/episode_stl/*"]``),
+        panels in this order; default :func:`training_metrics` (or, for a CSV with none of its
+        columns, every column). Bookkeeping columns and spreads are never panels.
       title: figure title.
+      tracking_specs: the reward's tracking specs, for the default panels.
     """
     cols, msg = read_metrics_csv(metrics_csv)
     if msg:
@@ -245,18 +347,29 @@ def plot_training_curves(metrics_csv: str | os.PathLike, path: str | os.PathLike
         step = np.arange(len(next(iter(cols.values()))), dtype=np.float64)
         xlabel = "row"
         notes.append(f"{metrics_csv} has no 'step' column; plotted against the row number")
-    names = [n for n in _select(list(cols), metrics) if np.isfinite(cols[n]).any()]
+    candidates = [n for n in cols if is_panel_column(n) and np.isfinite(cols[n]).any()]
+    if metrics is not None:
+        names = _select_ordered(candidates, metrics)
+    else:  # a CSV with none of the known columns: all of its panel columns
+        names = [n for n in training_metrics(list(cols), tracking_specs=tracking_specs) if n in candidates] or candidates
     if not names:
         return PlotResult(None, f"no numeric metric columns to plot in {metrics_csv}"
                           + (f" matching {list(metrics)}" if metrics else ""))
     names, note = _at_most_panels(names, "metrics")
     notes += [note] if note else []
-    fig, axs = _panels(len(names), 2.6)
+    fig, axs = _panels(len(names), 2.8)
     for ax, name in zip(axs, names):
         y = cols[name]
         ok = np.isfinite(y) & np.isfinite(step)
-        ax.plot(step[ok], y[ok], marker="." if ok.sum() < 30 else None, lw=1.0)
-        ax.set_title(name, fontsize=9)
+        ax.plot(step[ok], y[ok], marker="." if ok.sum() < 30 else None, lw=1.0, color="tab:blue")
+        sd_name = std_column(name, cols)
+        if sd_name is not None:
+            sd = cols[sd_name]
+            band = ok & np.isfinite(sd)
+            if band.any():
+                ax.fill_between(step[band], (y - sd)[band], (y + sd)[band], color="tab:blue", alpha=0.2,
+                                linewidth=0, label="± 1 std")
+        ax.set_title(panel_title(name), fontsize=8)
         ax.set_xlabel(xlabel, fontsize=8)
         ax.grid(alpha=0.3)
     if title:

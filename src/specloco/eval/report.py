@@ -15,7 +15,7 @@ rollout of each speed under ``traces/``) and, optionally, training run directori
     plots/seeds_vs_speed_<s>.png      seed means vs speed, the 95 % CI as a band
     plots/gait_<method>_<vx>.png      footfall diagram of the saved rollout (after the warm-up)
     plots/robustness_<method>_<vx>.png  per-spec robustness over the saved rollout (if evaluated)
-    plots/training_<run>.png          training curves
+    plots/training_<run>.png          training curves (eval reward and length, reward groups, tracking specs)
     plots/audit_<method>.png          reward audit heat map of each audited spec set (copied)
     videos/<method>_<vx>.mp4          the saved rollout rendered offscreen (if GL is available)
 
@@ -38,6 +38,7 @@ import numpy as np
 from specloco._io import atomic_write_text
 from specloco.eval import html
 from specloco.eval.errors import EvalError
+from specloco.eval import gait_classifier as gc
 from specloco.eval.gait_classifier import classify_gait
 from specloco.eval.metrics import EvalResult
 from specloco.eval.rollout import load_example, speed_tag
@@ -46,6 +47,7 @@ from specloco.eval.tables import (
 )
 from specloco.robot.model import load_model
 from specloco.train.rundir import METRICS_FILE, read_config
+from specloco.vocab import DEFAULT_HORIZON, GAITS, REGIME_THRESHOLDS
 
 SETTING_TITLES = {"ga": "gait-agnostic", "mg": "gait-aware (multi-gait)"}
 MAIN_TABLES = {"ga": "table1_ga", "mg": "table2_mg"}
@@ -158,19 +160,94 @@ class PathNames:
         return text
 
 
-def _reward_config_lines(run_dir: Path) -> list[str]:
-    """The reward and its resolved config, as the run's config.yaml records them (nothing if absent)."""
-    reward = read_config(run_dir, required=False).get("reward") or {}
+@dataclasses.dataclass(frozen=True)
+class RunReward:
+    """What a training run's config.yaml says of its reward, resolved as the reward resolves it.
+
+    Attributes:
+      record: the ``reward`` block of config.yaml (empty when absent).
+      horizon: the robustness horizon H the STL reward used (None: not an STL reward, or unknown).
+      horizon_source: where H comes from ("set for the run", "the spec set's", "the default ...").
+      specs: (spec, group) of the reward's specs, from config.yaml or else its spec set.
+      tracking: names of the tracking group's specs.
+    """
+
+    record: Mapping
+    horizon: int | None = None
+    horizon_source: str = ""
+    specs: tuple[tuple[str, str], ...] = ()
+
+    @property
+    def tracking(self) -> tuple[str, ...]:
+        return tuple(name for name, group in self.specs if group == "tracking")
+
+
+def _spec_set_of(ref: str):
+    """The spec set an ``stl:`` reference names, or None when it cannot be read now."""
+    from specloco.errors import SpeclocoError
+    from specloco.stl import load_spec_set
+
+    try:
+        return load_spec_set(ref.removeprefix("stl:"))
+    except (SpeclocoError, OSError, ValueError, TypeError, AttributeError):
+        return None
+
+
+def run_reward(run_dir: str | os.PathLike) -> RunReward:
+    """The reward of a training run directory, from its config.yaml (:class:`RunReward`).
+
+    H as :class:`specloco.rewards.stl.STLReward` resolves it: the run's ``horizon`` when set, else the
+    spec set's, else :data:`specloco.vocab.DEFAULT_HORIZON`; the value config.yaml recorded (``reward.
+    horizon``) is the one training used.
+    """
+    record = read_config(Path(run_dir), required=False).get("reward") or {}
+    ref = str(record.get("ref") or "")
+    if not ref.startswith("stl:"):
+        return RunReward(record)
+    config = record.get("config") or {}
+    listed = tuple((str(sp["spec"]), str(sp.get("group", ""))) for sp in record.get("specs") or [] if "spec" in sp)
+    spec_set = None
+    if config.get("horizon") is None or not listed:
+        spec_set = _spec_set_of(ref)
+    specs = listed or (tuple((sp.name, sp.group) for sp in spec_set.active_specs) if spec_set is not None else ())
+    specs = tuple(dict.fromkeys(specs))  # a spec listed once per mode counts once
+    if config.get("horizon") is not None:
+        return RunReward(record, int(config["horizon"]), "set for the run", specs)
+    set_h = spec_set.horizon if spec_set is not None else None
+    recorded = record.get("horizon")
+    if recorded is not None:
+        source = ("the spec set's" if set_h == recorded else
+                  "the default, the spec set has none" if spec_set is not None and set_h is None
+                  and recorded == DEFAULT_HORIZON else "as the run recorded it")
+        return RunReward(record, int(recorded), source, specs)
+    if spec_set is not None:
+        return RunReward(record, set_h if set_h is not None else DEFAULT_HORIZON,
+                         "the spec set's" if set_h is not None else "the default, the spec set has none", specs)
+    return RunReward(record, None, "unknown: the spec set cannot be read and config.yaml records none", specs)
+
+
+def _reward_config_lines(run_dir: Path, info: RunReward | None = None) -> list[str]:
+    """The reward and its resolved config, as the run's config.yaml records them (nothing if absent);
+    an STL reward's horizon is the one it used (:func:`run_reward`), not the config's ``None``."""
+    info = info if info is not None else run_reward(run_dir)
+    reward = info.record
     if not reward.get("ref"):
         return []
     config = reward.get("config") or {}
-    shown = ", ".join(f"{k} = {v}" for k, v in config.items() if k != "max_window") or "no options"
+
+    def value(k, v):
+        if k == "horizon" and v is None and str(reward["ref"]).startswith("stl:"):
+            return f"{info.horizon} ({info.horizon_source})" if info.horizon is not None else f"? ({info.horizon_source})"
+        return v
+
+    shown = ", ".join(f"{k} = {value(k, v)}" for k, v in config.items() if k != "max_window") or "no options"
     kind, sep, target = str(reward["ref"]).partition(":")
     ref = f"{kind}:{Path(target).name}" if sep and ("/" in target or "\\" in target) else reward["ref"]
     lines = [f"Reward of `{run_dir.name}`: `{ref}` ({shown}).", ""]
     specs = reward.get("specs") or []
     if specs:
-        lines += [f"Specs it uses (H = {reward.get('horizon')}; robustness divided by the scale; a per-regime "
+        h = info.horizon if info.horizon is not None else reward.get("horizon")
+        lines += [f"Specs it uses (H = {h}; robustness divided by the scale; a per-regime "
                   "parameter takes the commanded regime's value):", "",
                   "| Spec | Group | Modes | Scale | Parameters |", "|---|---|---|---:|---|"]
         for sp in specs:
@@ -178,6 +255,62 @@ def _reward_config_lines(run_dir: Path) -> list[str]:
             lines.append(f"| `{sp['spec']}` | {sp['group']} | {', '.join(sp['modes'])} | {sp['scale']:.4g} | {params} |")
         lines.append("")
     return lines
+
+
+def _training_panels(metrics_csv: Path, info: RunReward, names: PathNames) -> tuple[list[str] | None, str | None]:
+    """The training-curve panels of a run (:func:`specloco.eval.plots.training_metrics`, None when its
+    CSV has none of them: then the plot draws every column) and a caption saying what they are."""
+    from specloco.eval import plots
+
+    cols, msg = plots.read_metrics_csv(metrics_csv)
+    if msg:
+        return None, None
+    panels = plots.training_metrics(list(cols), tracking_specs=info.tracking)
+    if not panels:
+        return None, None
+    kinds = ["the evaluation episodes' reward and length"]
+    if any(p.startswith(plots.GROUP_PREFIX) for p in panels):
+        kinds.append("each STL group's term")
+    elif any(p.startswith(plots.TERM_PREFIX) for p in panels):
+        kinds.append("the heuristic reward's terms")
+    tracking = [p.removeprefix(plots.SPEC_PREFIX) for p in panels if p.startswith(plots.SPEC_PREFIX)]
+    if tracking:
+        kinds.append("the robustness of the tracking specs (" + ", ".join(f"`{t}`" for t in tracking) + ")")
+    elif str(info.record.get("ref", "")).startswith("stl:"):
+        kinds.append("no tracking spec (" + ("none in its metrics.csv" if info.tracking else
+                                             "the reward's tracking specs are not known") + ")")
+    bands = {plots.std_column(p, cols) for p in panels} - {None}
+    rest = sum(1 for c in cols if c != "step" and c not in panels and c not in bands)
+    banded = bool(bands)
+    caption = (f"Panels: {', '.join(kinds)}" + ("; shaded: ± 1 std over the evaluation episodes" if banded else "")
+               + f". The other {rest} columns are in [{names.show(metrics_csv)}]({names.link(metrics_csv)}).")
+    return panels, caption
+
+
+def gait_match_legend(config: gc.GaitConfig = gc.GaitConfig()) -> list[tuple[str, str]]:
+    """(label, meaning) of each gait-match value a table shows (see :func:`specloco.eval.gait_match`)."""
+    lo, hi = REGIME_THRESHOLDS
+    succ, part = f"{100 * config.success_share:.0f} %", f"{100 * config.partial_share:.0f} %"
+    trot_family = (f", or {GAITS[0]} where {GAITS[1]} is prescribed (or the reverse) with the two together in "
+                   f"≥ {succ}") if config.trot_family_partial else ""
+    return [
+        (gc.MATCH_SUCCESS, f"the prescribed gait ({GAITS[0]} up to {lo} m/s, {GAITS[1]} up to {hi} m/s, {GAITS[2]} "
+                           f"above) is the dominant gait of the survived rollouts, in ≥ {succ} of their strides"),
+        (gc.MATCH_PARTIAL, f"the prescribed gait is dominant in fewer strides, or holds ≥ {part} of them without "
+                           f"being dominant{trot_family}"),
+        (gc.MATCH_FAIL, "another gait dominates"),
+        (gc.MATCH_NA, "not judged: no rollout survived to be classified, or none tracked the command "
+                      "(success 0 %), as in the paper's Table II"),
+        (gc.NO_GAIT, "no gait prescribed (gait-agnostic setting)"),
+    ]
+
+
+GAIT_MATCH_INTRO = ("Gait match (automatic classifier on the survived rollouts' foot contacts after the warm-up, "
+                    "against the gait the commanded speed prescribes):")
+
+
+def _legend_lines() -> list[str]:
+    return [f"**{label}**: {meaning}" for label, meaning in gait_match_legend()]
 
 
 def _param_value(value) -> str:
@@ -331,6 +464,10 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
         t = html.speed_table(res, dominant_column=True)
         t.files = [(f"{stem}{e}", f"tables/{stem}{e}") for e in (".md", ".tex", ".csv")]
         page.table(t)
+        if any(r.setting == "mg" for r in res):  # the table has the gait-match column
+            md += [GAIT_MATCH_INTRO, "", *[f"- {line}" for line in _legend_lines()], ""]
+            page.para(GAIT_MATCH_INTRO)
+            page.bullets(_legend_lines())
     for s in settings:
         res = [x.result for x in (abl if abl else main) if x.result.setting == s and x.result.window is not None]
         if not abl:  # from the main evaluations, only methods evaluated with several windows form an ablation
@@ -444,16 +581,21 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
     for run in runs:
         rd = Path(run)
         stem = slug(rd.name if rd.name not in ("", ".") else str(rd))
+        info = run_reward(rd)
+        panels, caption = _training_panels(rd / METRICS_FILE, info, names)
         r = plots.plot_training_curves(rd / METRICS_FILE, out / "plots" / f"training_{stem}.png",
-                                       title=f"training: {names.show(rd)}")
+                                       title=f"training: {names.show(rd)}", metrics=panels,
+                                       tracking_specs=info.tracking)
         if r.ok:
-            md += [f"![training {rd.name}](plots/training_{stem}.png)", ""]
+            md += [f"![training {rd.name}](plots/training_{stem}.png)", ""] + ([caption, ""] if caption else [])
             page.image(f"plots/training_{stem}.png", f"training: {names.show(rd)}")
+            if caption:
+                page.para(caption)
             if r.message:
                 problems.append(names.scrub(r.message))
         else:
             problems.append(f"training curves of {names.show(rd)}: {names.scrub(str(r.message))}")
-        reward_lines = _reward_config_lines(rd)
+        reward_lines = _reward_config_lines(rd, info)
         md += reward_lines
         if reward_lines:
             page.para(reward_lines[0])
@@ -658,7 +800,8 @@ def _seed_sections(main: Sequence[Loaded], settings: Sequence[str], out: Path, p
                f"Files: [{stem}.md](tables/{stem}.md), [{stem}.csv](tables/{stem}.csv), "
                f"[{stem}.json](tables/{stem}.json)", ""]
         try:
-            _plot_seed_bands(computed, out / "plots" / f"seeds_vs_speed_{s}.png", title=SETTING_TITLES[s])
+            _plot_seed_bands(computed, out / "plots" / f"seeds_vs_speed_{s}.png", title=SETTING_TITLES[s],
+                             styles={name: k for k, name in enumerate(block_names(res))})
             md += [f"![Seed means and 95 % intervals ({s})](plots/seeds_vs_speed_{s}.png)", ""]
             page.image(f"plots/seeds_vs_speed_{s}.png", f"Seed means and 95 % intervals ({SETTING_TITLES[s]})")
         except (OSError, ValueError) as err:
@@ -674,21 +817,24 @@ def _csv_cell(text: str) -> str:
     return f'"{text}"' if any(c in text for c in ',"') else text
 
 
-def _plot_seed_bands(computed, path: Path, *, title: str) -> Path:
-    """One panel per metric: each method's mean over seeds vs speed, its interval as a shaded band."""
+def _plot_seed_bands(computed, path: Path, *, title: str, styles: Mapping[str, int] | None = None) -> Path:
+    """One panel per metric: each method's mean over seeds vs speed, its interval as a shaded band;
+    ``styles``: method name → its index in :func:`specloco.eval.plots.method_style` (default: its
+    position), so a method keeps the style of the other plots when another one could not be computed."""
     from matplotlib.figure import Figure
 
     from specloco.eval import plots, stats
 
     fig = Figure(figsize=(12.0, 3.8))
     axs = fig.subplots(1, len(stats.METRICS))
-    for name, st in computed:
+    for k, (name, st) in enumerate(computed):
         vx = np.asarray(st.speeds)
+        style = plots.method_style(styles.get(name, k) if styles else k)
         for ax, m in zip(axs, stats.METRICS):
             scale = 1.0 if m == "cot" else 100.0
             ivs = st.per_speed[m]
             mean = scale * np.array([i.estimate for i in ivs])
-            (line,) = ax.plot(vx, mean, marker="o", label=name if st.n_seeds > 1 else f"{name} (1 seed)")
+            (line,) = ax.plot(vx, mean, label=name if st.n_seeds > 1 else f"{name} (1 seed)", **style)
             if st.n_seeds > 1:
                 ax.fill_between(vx, scale * np.array([i.low for i in ivs]), scale * np.array([i.high for i in ivs]),
                                 color=line.get_color(), alpha=0.25, linewidth=0)
