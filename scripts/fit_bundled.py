@@ -1,6 +1,7 @@
 """Regenerate the bundled fitted spec sets (``<name>-fitted``) from scripted-expert data.
 
     python scripts/fit_bundled.py [--trajectories 50] [--steps 500] [--seed 2026] [--names NAME ...] [--no-audit]
+    python scripts/fit_bundled.py --audit-only [--names NAME ...]
 
 For each setting it collects scripted-expert trajectories per regime, fits every bundled symbolic
 spec set of that setting (human-*, paper-gpt55-*, paper-qwen36-*; or only those named by ``--names``)
@@ -34,6 +35,16 @@ from specloco.stl import bundled_spec_sets, load_spec_set, save_spec_set
 SPECS = Path(__file__).resolve().parents[1] / "src" / "specloco" / "specs"
 
 
+def audited(report: str, name: str) -> str:
+    """The filter report of ``<name>-fitted`` with that file's reward audit appended (or replaced)."""
+    fitted = load_spec_set(SPECS / f"{name}-fitted.yaml")
+    audit = audit_reward(f"stl:{SPECS / f'{name}-fitted.yaml'}", fitted.setting, AuditConfig())
+    # the report names the bundled set, not this machine's path to it
+    audit = dataclasses.replace(audit, reward=f"stl:{name}-fitted")
+    print(f"{name}-fitted: reward audit {audit.summary}")
+    return append_audit(report, audit)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--trajectories", type=int, default=50)
@@ -44,6 +55,9 @@ def main() -> None:
     parser.add_argument("--audit", action=argparse.BooleanOptionalAction, default=True,
                         help="audit each fitted set's reward and append the audit to its filter report "
                              "(default: on)")
+    parser.add_argument("--audit-only", action="store_true",
+                        help="keep the fitted files; only re-run each one's audit and replace it in its filter "
+                             "report (after a change of the reward's defaults)")
     args = parser.parse_args()
     names = [n for n in bundled_spec_sets() if not n.endswith("-fitted")]
     if args.names:
@@ -51,6 +65,11 @@ def main() -> None:
         if unknown:
             parser.error(f"not bundled symbolic spec sets: {', '.join(unknown)} (bundled: {', '.join(names)})")
         names = [n for n in names if n in args.names]
+    if args.audit_only:
+        for name in names:
+            report_path = SPECS / f"{name}-fitted.filter-report.md"
+            atomic_write_text(report_path, audited(report_path.read_text(encoding="utf-8"), name))
+        return
     with tempfile.TemporaryDirectory() as tmp:
         for setting in ("ga", "mg"):
             todo = [n for n in names if load_spec_set(n).setting == setting]
@@ -83,11 +102,7 @@ def main() -> None:
                 kept = sum(s.active for s in out.specs)
                 print(f"{name}-fitted: {kept}/{len(out.specs)} specs kept")
                 if args.audit:
-                    audit = audit_reward(f"stl:{fitted_path}", setting, AuditConfig())
-                    # the report names the bundled set, not this machine's path to it
-                    audit = dataclasses.replace(audit, reward=f"stl:{name}-fitted")
-                    report = append_audit(report, audit)
-                    print(f"{name}-fitted: reward audit {audit.summary}")
+                    report = audited(report, name)
                 atomic_write_text(SPECS / f"{name}-fitted.filter-report.md", report)
 
 
