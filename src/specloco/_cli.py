@@ -1,5 +1,19 @@
-"""Command-line plumbing shared by the stage CLIs: flags built from a config dataclass, KEY=VALUE
-pairs, comma-separated lists and command groups.
+"""Command-line plumbing shared by the stage CLIs: the parser and its help format, flags built from a
+config dataclass, ``--setting``, output paths, the rich console, KEY=VALUE pairs, comma-separated
+lists and command groups.
+
+The conventions every subcommand follows, each defined once here:
+
+* startup: this module and the stage ``cli`` modules import no JAX, MJX, numpy or rich, so
+  ``specloco --help`` is quick; a subcommand whose flags need a heavy module (a config dataclass
+  that lives beside JAX code) adds them on first use (``add_command(..., arguments=...)``), after
+  the version check;
+* ``--help`` shows every default (:class:`HelpFormatter`), and descriptions and epilogs as written;
+* ``--setting`` takes every spelling :func:`specloco.vocab.normalize_setting` knows (:func:`setting`);
+* an error about a config field given by its flag names the flag (:func:`name_flags`);
+* an output goes into a folder that is created if missing, whose parent must exist
+  (:func:`output_path`); an input folder must exist (:func:`input_dir`);
+* rich output is not cut to 80 columns when it goes to a pipe or a file (:func:`console`).
 
 A stage's ``cli`` module names the config fields it exposes once (:class:`ConfigFlags`): a flag's
 type comes from the field's annotation and the default that ``--help`` shows from the dataclass (or
@@ -16,16 +30,82 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import inspect
+import os
+import re
 import types
 import typing
 from collections.abc import Callable, Iterable, Mapping, Sequence
+from pathlib import Path
 from typing import Any, Literal, Union, get_args, get_origin
 
-import yaml
-
 from specloco.errors import SpeclocoError
+from specloco.vocab import SETTINGS, SettingError, normalize_setting
 
 _MISSING = dataclasses.MISSING
+
+
+class UsageError(SpeclocoError):
+    """A command-line value the command cannot use (a missing input folder, an output whose parent
+    folder does not exist); the message names the flag and the value. Exit 2."""
+
+
+class HelpFormatter(argparse.HelpFormatter):
+    """The help format of every command: a one-paragraph description or epilog is wrapped, one of
+    several lines (examples) is kept as written; each option's default is appended as ``(default X)``
+    unless its help names it already (a switch, an unset default and an empty repeatable list show
+    none)."""
+
+    def _fill_text(self, text: str, width: int, indent: str) -> str:
+        if "\n" in text.strip("\n"):
+            return "".join(indent + line for line in text.splitlines(keepends=True))
+        return super()._fill_text(text, width, indent)
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        text = action.help or ""
+        default = action.default
+        shown = (action.option_strings or action.nargs in (argparse.OPTIONAL, argparse.ZERO_OR_MORE))
+        if (not shown or "default" in text or default is None or default is argparse.SUPPRESS
+                or isinstance(default, bool) or (isinstance(default, (list, tuple)) and not default)):
+            return text
+        return f"{text} (default %(default)s)" if text else "default %(default)s"
+
+
+class Parser(argparse.ArgumentParser):
+    """The parser of ``specloco`` and of every subcommand (argparse gives subparsers their parent's
+    class): :class:`HelpFormatter`, and arguments that may be added on first use.
+
+    Args:
+      arguments: adds the command's arguments when the command is parsed or its help or usage is
+        shown, not when the parser is built: for flags whose defaults come from a module that loads
+        JAX or MJX. The installed versions are checked (:func:`specloco.versions.require_supported`)
+        before it runs.
+    """
+
+    def __init__(self, *args: Any, arguments: Callable[[argparse.ArgumentParser], None] | None = None,
+                 **kwargs: Any) -> None:
+        kwargs.setdefault("formatter_class", HelpFormatter)
+        super().__init__(*args, **kwargs)
+        self._add_later = arguments
+
+    def _complete(self) -> None:
+        add, self._add_later = self._add_later, None
+        if add is not None:
+            from specloco.versions import require_supported
+
+            require_supported()
+            add(self)
+
+    def parse_known_args(self, args=None, namespace=None):  # argparse calls it for a subcommand's words too
+        self._complete()
+        return super().parse_known_args(args, namespace)
+
+    def format_usage(self) -> str:
+        self._complete()
+        return super().format_usage()
+
+    def format_help(self) -> str:
+        self._complete()
+        return super().format_help()
 
 
 @dataclasses.dataclass(frozen=True)
@@ -42,6 +122,8 @@ class Flag:
         stage's typed error; needed for a field that is not a bool, number, text, ``Literal`` or
         tuple of numbers or text. Tuples are read from comma-separated text by default.
       repeat: the flag may be given several times (``tuple[str, ...]`` fields get the tuple of them).
+      type: argparse's conversion of the text (a bad value is a usage error naming the flag), e.g.
+        :func:`setting`; its result is the field's value.
     """
 
     help: str = ""
@@ -50,6 +132,7 @@ class Flag:
     choices: Sequence[str] | None = None
     parse: Callable[[Any], Any] | None = None
     repeat: bool = False
+    type: Callable[[str], Any] | None = None
 
 
 @dataclasses.dataclass(frozen=True)
@@ -90,6 +173,8 @@ class ConfigFlags:
                 "metavar": spec.metavar or (None if choices else option[2:].replace("-", "_").upper())}
             if spec.repeat:
                 kw["action"] = "append"
+            elif spec.type is not None:
+                kw["type"] = spec.type
             elif spec.parse is None and kind in (int, float):
                 kw["type"] = kind
             elif spec.parse is None and kind is not str and not choices and _item_of(kind) is None:
@@ -98,18 +183,22 @@ class ConfigFlags:
 
     def values(self, args: argparse.Namespace) -> dict[str, Any]:
         """The fields given on the command line (field name -> value, converted); a flag this command
-        does not have counts as not given."""
+        does not have counts as not given. The given fields' flags are noted in ``args`` for
+        :func:`name_flags`."""
         hints = typing.get_type_hints(self.config)
         out: dict[str, Any] = {}
         for name in self.flags:
             raw = getattr(args, name, None)
             if raw is None:
                 continue
+            vars(args).setdefault(_GIVEN, {})[name] = self._option(name)
             spec, item = self._flag(name), _item_of(_optional_of(hints[name]))
             if spec.parse is not None:
                 out[name] = spec.parse(raw)
             elif spec.repeat:
                 out[name] = tuple(raw)
+            elif spec.type is not None:
+                out[name] = raw
             elif item is not None:
                 out[name] = _parse_list(raw, self._option(name), item, error=self.error)
             else:
@@ -223,6 +312,8 @@ def parse_pairs(items: Iterable[str], flag: str, *, error: type[Exception], what
 def yaml_value(text: str) -> Any:
     """A value written in YAML (number, true/false, null, list, mapping, text); text that is not
     valid YAML stays text, and ``1e-4`` is a number (YAML 1.1 reads it as text)."""
+    import yaml
+
     try:
         value = yaml.safe_load(text)
     except yaml.YAMLError:
@@ -238,7 +329,7 @@ def yaml_value(text: str) -> Any:
 def add_command(subparsers, name: str, func: Callable[[argparse.Namespace], int], help: str,
                 **options: Any) -> argparse.ArgumentParser:
     """Subcommand ``name`` that runs ``func(args)``; its ``--help`` description is ``func``'s docstring
-    (as one paragraph)."""
+    (as one paragraph). ``options`` go to the :class:`Parser` (``epilog``, ``arguments``, ...)."""
     doc = inspect.getdoc(func)
     parser = subparsers.add_parser(name, help=help, description=doc and " ".join(doc.split()), **options)
     parser.set_defaults(func=func)
@@ -250,3 +341,114 @@ def command_group(subparsers, name: str, help: str, dest: str, metavar: str = "C
     parser = subparsers.add_parser(name, help=help)
     parser.set_defaults(func=lambda args: (parser.print_help(), 2)[1])
     return parser.add_subparsers(dest=dest, metavar=metavar)
+
+
+# ------------------------------------------------------------------------------------------------
+# --setting
+
+SETTING_METAVAR = "ga|mg"
+SETTING_HELP = "ga (gait-agnostic, also gait_agnostic) or mg (gait-aware, also gait_aware)"
+
+
+def setting(text: str) -> str:
+    """argparse type of every ``--setting``: ``ga`` or ``mg`` for any spelling
+    :func:`specloco.vocab.normalize_setting` accepts (``gait_agnostic``, ``gait-aware``, ``MG``, ...)."""
+    try:
+        return normalize_setting(text)
+    except SettingError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
+
+
+def settings_or_both(text: str) -> tuple[str, ...]:
+    """argparse type of a ``--setting`` that also takes ``both``: the settings as a tuple."""
+    return SETTINGS if text.strip().lower() == "both" else (setting(text),)
+
+
+def setting_flag(help: str = SETTING_HELP, **options: Any) -> Flag:
+    """The :class:`Flag` of a config's ``setting`` field."""
+    return Flag(help, type=setting, metavar=SETTING_METAVAR, **options)
+
+
+def add_setting(parser: argparse.ArgumentParser, help: str = SETTING_HELP, **options: Any) -> None:
+    """Add ``--setting`` (``default``, ``required``, ... as argparse takes them) to ``parser``."""
+    parser.add_argument("--setting", type=setting, metavar=SETTING_METAVAR, help=help, **options)
+
+
+# ------------------------------------------------------------------------------------------------
+# errors in the user's words
+
+_GIVEN = "_specloco_given_flags"
+
+
+def name_flags(message: str, args: argparse.Namespace | None) -> str:
+    """``message`` with a config field the command line gave by its flag named as the flag:
+    ``training config num_timesteps=-5: must be ...`` and ``num_timesteps must be ..., got -5``
+    read ``--steps -5: must be ...``; a message that starts with the field's name starts with the
+    flag. Fields set otherwise (a preset, ``--set``) keep their names."""
+    given: dict[str, str] = vars(args).get(_GIVEN, {}) if args is not None else {}
+    for name, flag in given.items():
+        names = f"(?:{re.escape(name)}|{re.escape(flag)})"
+        found = re.match(rf"(?:[\w ]*config )?{names}=(.+?): (.+)\Z", message, re.S)
+        if found:
+            return f"{flag} {found[1]}: {found[2]}"
+        found = re.match(rf"{names} (must .+?), got (.+)\Z", message, re.S)
+        if found:
+            return f"{flag} {found[2]}: {found[1]}"
+        if re.match(rf"{re.escape(name)}\b(?!-)", message):
+            return flag + message[len(name):]
+    return message
+
+
+# ------------------------------------------------------------------------------------------------
+# paths
+
+
+def output_path(path: str | os.PathLike, flag: str, *, folder: bool = False) -> Path:
+    """Check an output path the one way every command does: the output goes into a folder (for a
+    folder output: the output itself) that need not exist, but whose parent must. A file output's
+    folder is created here; a folder output is created by the command.
+
+    Raises:
+      UsageError: the parent folder does not exist, or something that is not a folder is in the way.
+    """
+    out = Path(path).expanduser()
+    leaf = out if folder else out.parent
+    if leaf.exists() and not leaf.is_dir():
+        raise UsageError(f"{flag} {path}: {leaf} is not a folder")
+    if not leaf.exists():
+        if not leaf.parent.is_dir():
+            raise UsageError(f"{flag} {path}: the folder {leaf.parent} does not exist (create it first)")
+        if not folder:
+            leaf.mkdir(exist_ok=True)
+    return out
+
+
+def input_dir(path: str | os.PathLike, flag: str) -> Path:
+    """An input folder, which must exist.
+
+    Raises:
+      UsageError: it does not exist or is not a folder.
+    """
+    p = Path(path).expanduser()
+    if not p.is_dir():
+        raise UsageError(f"{flag} {path}: {'not a folder' if p.exists() else 'no such folder'}")
+    return p
+
+
+# ------------------------------------------------------------------------------------------------
+# rich output
+
+PIPE_WIDTH = 1000
+"""Columns of rich output that goes to a pipe or a file (not a terminal, no ``COLUMNS`` set): wide
+enough that no table is cut or folded (rich's own default there is 80)."""
+
+
+def console(*, stderr: bool = False):
+    """The rich console every command prints through (no highlighting; :data:`PIPE_WIDTH` columns
+    when not writing to a terminal)."""
+    from rich.console import Console
+
+    out = Console(highlight=False, stderr=stderr)
+    if not out.is_terminal and "COLUMNS" not in os.environ:
+        out = Console(highlight=False, stderr=stderr, width=PIPE_WIDTH)
+    return out

@@ -1,7 +1,9 @@
 """The ``specloco`` command: one subcommand per pipeline stage.
 
 Each stage package contributes its subcommands through a ``register(subparsers)`` function in its
-``cli`` module, listed here in the order ``--help`` shows them.
+``cli`` module, listed here in the order ``--help`` shows them. The ``cli`` modules import no JAX,
+MJX or numpy (the handlers do), so building the parser, ``--help`` and ``--version`` are quick; the
+conventions they share are in :mod:`specloco._cli`.
 """
 
 from __future__ import annotations
@@ -10,16 +12,18 @@ import argparse
 import sys
 
 from specloco import __version__
+from specloco._cli import Parser, name_flags
 from specloco.errors import SpeclocoError
-from specloco.versions import require_supported
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="specloco",
         description="Specification-driven locomotion learning (PSTL specs -> STL rewards -> PPO in MJX).",
     )
     parser.add_argument("--version", action="version", version=f"specloco {__version__}")
+    # the commands of a lower part (train) take the bundled policies of a higher one (experts) through this
+    parser.set_defaults(policy_path=policy_path)
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     for stage in _stages():
         stage.register(subparsers)
@@ -27,9 +31,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _stages():
-    """The stage CLI modules, in ``--help`` order. They load JAX and MJX, so they are imported after the
-    version check, which then reports a mismatched install as an error instead of a traceback."""
-    require_supported()
+    """The stage CLI modules, in ``--help`` order."""
     from specloco.campaign import cli as campaign_cli
     from specloco.data import cli as data_cli
     from specloco.distill import cli as distill_cli
@@ -46,16 +48,37 @@ def _stages():
             pipeline_cli, campaign_cli)
 
 
+def policy_path(ref: str, setting: str) -> str:
+    """A policy to start from (``train --init``) as a path: ``distilled`` (the bundled policy of
+    ``setting``) and ``distilled:SETTING`` are the bundled policy's folder, as ``evaluate --policy``
+    takes them (:mod:`specloco.experts.reference`); ``policy:RUN_DIR`` is ``RUN_DIR``; other text is
+    the path as given."""
+    head, sep, rest = str(ref).strip().partition(":")
+    if head == "distilled":
+        from specloco.experts.reference import distilled_policy, parse_actor_ref
+
+        return str(distilled_policy(parse_actor_ref(ref).setting if sep else setting).resolve())
+    if head == "policy" and rest:
+        return rest
+    return str(ref)
+
+
 def main(argv: list[str] | None = None) -> int:
+    args = None
     try:
         parser = build_parser()
         args = parser.parse_args(argv)
         if not getattr(args, "func", None):
             parser.print_help()
             return 2
+        # before any stage work (a subcommand whose flags load JAX checked it while parsing), so a
+        # mismatched install is one error naming the versions, not a traceback from deep inside MJX
+        from specloco.versions import require_supported
+
+        require_supported()
         code = args.func(args)
     except SpeclocoError as err:
-        print(f"error: {err}", file=sys.stderr)
+        print(f"error: {name_flags(str(err), args)}", file=sys.stderr)
         return err.exit_code
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)

@@ -155,7 +155,7 @@ def test_cli_bad_reward_options_are_typed_errors(option, message, capsys):
 @pytest.mark.parametrize("argv, message", [
     (["train", "--preset", "smoke"], "--out RUN_DIR is required"),
     (["train", "--preset", "tiny", "--out", "x"], "unknown preset"),
-    (["train", "--envs", "7", "--out", "x"], "num_envs"),
+    (["train", "--envs", "7", "--out", "x"], "--envs 7: must divide"),  # the flag, not the field num_envs
     (["train", "--set", "learning_rate", "--out", "x"], "--set expects KEY=VALUE"),
     (["train", "--reward", "magic", "--out", "x"], "reward"),
     (["train", "--coordinator", "10.0.0.1", "--num-processes", "2", "--process-id", "0", "--out", "x"],

@@ -9,7 +9,7 @@ import json
 import os
 from pathlib import Path
 
-from specloco._cli import add_command, command_group
+from specloco._cli import add_command, command_group, output_path
 from specloco.campaign.protocol import DEVICES
 
 _PLAN = "results/plan.yaml"
@@ -132,6 +132,9 @@ def _next(args: argparse.Namespace) -> int:
 
     from specloco.campaign.run import CampaignConfig, run_next
 
+    for flag, path in (("--out", args.out), ("--work", args.work)):
+        if path:
+            output_path(path, flag, folder=True)
     ledger = args.ledger
     if ledger is None:
         ledger = os.path.join(tempfile.mkdtemp(prefix="specloco-ledger-"), "results") if args.rehearse else _LEDGER

@@ -6,28 +6,15 @@ Public API::
     ds = load_dataset("data/scripted-mg")       # Dataset: .regimes[r].signals[name] -> [N, T, *shape]
 
 The format is documented in :mod:`specloco.data.dataset`; collection (``specloco collect``) lives in
-:mod:`specloco.data.collect`, which imports the env lazily so reading data never needs MJX.
+:mod:`specloco.data.collect`, which imports the env lazily so reading data never needs MJX. The names
+load on first use (:mod:`specloco._lazy`), so importing a submodule stays cheap.
 """
 
-from specloco.data.dataset import (
-    FORMAT,
-    FORMAT_VERSION,
-    REGIMES,
-    Dataset,
-    DatasetError,
-    RegimeData,
-    SignalInfo,
-    build_meta,
-    content_sha256,
-    data_hash_of,
-    load_dataset,
-    summarize_dataset,
-    validate_dataset,
-    write_dataset,
-)
+from specloco._lazy import lazy_exports
 
-__all__ = [
-    "FORMAT", "FORMAT_VERSION", "REGIMES", "Dataset", "DatasetError", "RegimeData", "SignalInfo", "build_meta",
-    "content_sha256", "data_hash_of", "load_dataset", "summarize_dataset", "validate_dataset",
-    "write_dataset",
-]
+__all__, __getattr__, __dir__ = lazy_exports(__name__, {
+    "specloco.data.dataset": (
+        "FORMAT", "FORMAT_VERSION", "REGIMES", "Dataset", "DatasetError", "RegimeData", "SignalInfo", "build_meta",
+        "content_sha256", "data_hash_of", "load_dataset", "summarize_dataset", "validate_dataset",
+        "write_dataset"),
+})

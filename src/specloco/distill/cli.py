@@ -5,9 +5,8 @@ from __future__ import annotations
 import argparse
 import json
 
-from specloco._cli import ConfigFlags, add_command
+from specloco._cli import ConfigFlags, add_command, add_setting, output_path
 from specloco.distill.config import DaggerConfig, DistillConfig, DistillError
-from specloco.vocab import SETTINGS
 
 _EPILOG = """\
 examples:
@@ -46,8 +45,8 @@ LOOP_FLAGS = ConfigFlags(DaggerConfig, {
 def register(subparsers) -> None:
     p = add_command(subparsers, "distill", _distill,
                     "distil an expert (scripted | oracle | RUN_DIR) into a policy network with DAgger",
-                    epilog=_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--setting", choices=SETTINGS, default="mg", help="mg (gait-aware, default) | ga (gait-agnostic)")
+                    epilog=_EPILOG)
+    add_setting(p, default="mg")
     STAGE_FLAGS.add_to(p)
     LOOP_FLAGS.add_to(p)
     p.add_argument("--out", default=None, metavar="RUN_DIR", help="run directory to write")
@@ -66,6 +65,8 @@ def _distill(args: argparse.Namespace) -> int:
                         dagger=DaggerConfig(**LOOP_FLAGS.values(args)))
     from specloco.distill.run import distill, summary  # JAX and MJX load when the command runs, not for --help
 
+    if args.out is not None:
+        output_path(args.out, "--out", folder=True)
     run_dir = args.resume or args.out
     results = distill(cfg, run_dir, resume=args.resume is not None, progress=not args.no_progress)
     if args.json:

@@ -8,9 +8,8 @@ import os
 import tempfile
 from pathlib import Path
 
-from specloco._cli import command_group, parse_pairs
+from specloco._cli import add_setting, command_group, console, output_path, parse_pairs
 from specloco.env import EnvConfigError
-from specloco.env.config import default_config, override_config
 
 
 def register(subparsers) -> None:
@@ -18,25 +17,26 @@ def register(subparsers) -> None:
 
     info = sub.add_parser("info", help="print the robot model's numbers (mass, joints, actuators, feet, timing)")
     info.add_argument("--json", action="store_true", help="print JSON instead of a table")
-    info.add_argument("--model-path", default=None, help="MJCF to load instead of the bundled model (e.g. menagerie's scene_mjx.xml)")
+    info.add_argument("--model-path", default=None,
+                      help="MJCF to load instead of the bundled model (e.g. menagerie's scene_mjx.xml)")
     info.set_defaults(func=_info)
 
     sigs = sub.add_parser("signals", help="print the signal registry")
-    sigs.add_argument("--format", choices=("table", "markdown", "json"), default="table")
+    sigs.add_argument("--format", choices=("table", "markdown", "json"), default="table", help="output format")
     sigs.set_defaults(func=_signals)
 
     ro = sub.add_parser("rollout", help="run K envs for N steps with a zero or random policy and summarise")
-    ro.add_argument("--policy", choices=("zero", "random"), default="zero")
-    ro.add_argument("--setting", default="mg", help="mg | gait_aware | ga | gait_agnostic")
-    ro.add_argument("--envs", type=int, default=16)
-    ro.add_argument("--steps", type=int, default=500)
+    ro.add_argument("--policy", choices=("zero", "random"), default="zero", help="the actions: zeros or uniform random")
+    add_setting(ro, default="mg")
+    ro.add_argument("--envs", type=int, default=16, help="parallel envs")
+    ro.add_argument("--steps", type=int, default=500, help="control steps")
     ro.add_argument("--vx", type=float, default=None, help="fix the command to (vx, 0, 0) instead of sampling")
-    ro.add_argument("--seed", type=int, default=0)
+    ro.add_argument("--seed", type=int, default=0, help="PRNG seed")
     ro.add_argument("--no-dr", action="store_true", help="disable domain randomisation")
     ro.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="env config override by dotted key, e.g. --set noise.obs=0 (repeatable; VALUE is JSON or text)")
-    ro.add_argument("--model-path", default=None)
-    ro.add_argument("--out", default=None, help="write the trajectories to this .npz")
+    ro.add_argument("--model-path", default=None, help="MJCF to load instead of the bundled model")
+    ro.add_argument("--out", default=None, metavar="FILE.npz", help="write the trajectories to this .npz")
     ro.add_argument("--json", action="store_true", help="print the summary as JSON")
     ro.set_defaults(func=_rollout)
 
@@ -51,10 +51,9 @@ def _info(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(info, indent=2))
         return 0
-    from rich.console import Console
     from rich.table import Table
 
-    con = Console()
+    con = console()
     t = Table(title=f"Barkour vB model ({args.model_path or 'bundled'})", show_header=False)
     rows = [
         ("total mass", f"{info['total_mass_kg']:.6f} kg"),
@@ -97,15 +96,15 @@ def _signals(args: argparse.Namespace) -> int:
         print(json.dumps([{"name": s.name, "unit": s.unit, "shape": list(s.shape), "kind": s.kind,
                            "description": s.description} for s in SIGNALS.values()], indent=2))
     else:
-        from rich.console import Console
+        from rich.markup import escape
         from rich.table import Table
 
         t = Table(title="signals")
         for c in ("name", "kind", "unit", "shape", "description"):
             t.add_column(c, overflow="fold")
         for s in SIGNALS.values():
-            t.add_row(s.name, s.kind, s.unit, str(s.shape or "scalar"), s.description)
-        Console().print(t)
+            t.add_row(s.name, s.kind, s.unit, str(s.shape or "scalar"), escape(s.description))  # "[a != b]" is text
+        console().print(t)
     return 0
 
 
@@ -117,14 +116,15 @@ def _json_or_text(text: str):
 
 
 def _rollout(args: argparse.Namespace) -> int:
-    from rich.console import Console
-
-    con = Console()
+    con = console()
     if args.envs < 1 or args.steps < 1:
         raise EnvConfigError(f"--envs and --steps must be >= 1, got {args.envs} and {args.steps}")
     out_path = Path(args.out) if args.out else None
     if out_path is not None and out_path.suffix != ".npz":
         raise EnvConfigError(f"--out must end in .npz, got {out_path}")
+    if out_path is not None:
+        output_path(out_path, "--out")
+    from specloco.env.config import default_config, override_config
     from specloco.env.joystick import BarkourJoystick, rollout
 
     overrides = parse_pairs(args.set, "--set", error=EnvConfigError, value=_json_or_text)
@@ -151,7 +151,6 @@ def _rollout(args: argparse.Namespace) -> int:
         arrays = {f"signals/{k}": v for k, v in res.signals.items()}
         arrays.update(qpos=res.qpos, done=res.done, alive=res.alive, command=res.command, gait_mode=res.gait_mode,
                       reward=res.reward)
-        out_path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=out_path.parent, suffix=".npz.tmp")
         try:
             with os.fdopen(fd, "wb") as f:

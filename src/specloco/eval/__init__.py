@@ -9,9 +9,10 @@ Typical use by an evaluation loop::
     result.write_json(out / "metrics.json"); result.write_csv(out / "metrics.csv")
     ev.write_speed_tables([result, ...], report_dir, "table2_mg")
 
-``plots`` (matplotlib) and ``video`` (mujoco, GL) are loaded on first use, as are the MJX evaluation
-protocol (``rollout``: ``EvalConfig``, ``evaluate``, ``write_eval_dir``) and the report builder
-(``report``: ``build_report``, ``ReportConfig``). The controllers are actors of
+Every name is loaded on first use (:mod:`specloco._lazy`): ``plots`` (matplotlib), ``video`` (mujoco,
+GL), the metrics and gait classifier (numpy), the MJX evaluation protocol (``rollout``:
+``EvalConfig``, ``evaluate``, ``write_eval_dir``) and the report builder (``report``:
+``build_report``, ``ReportConfig``). The controllers are actors of
 :mod:`specloco.experts`::
 
     from specloco.experts import resolve_actor
@@ -23,69 +24,21 @@ protocol (``rollout``: ``EvalConfig``, ``evaluate``, ``write_eval_dir``) and the
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from specloco._lazy import lazy_exports
 
-from specloco.eval.errors import EvalError
-from specloco.eval.gait_classifier import (
-    GAIT_LABELS,
-    GaitAnalysis,
-    GaitConfig,
-    classify_gait,
-    gait_match,
-    pool_gaits,
-    prescribed_gait,
-    synthesize_contacts,
-)
-from specloco.eval.metrics import (
-    EvalResult,
-    MetricsConfig,
-    RolloutMetrics,
-    RolloutTrace,
-    SpeedResult,
-    aggregate_speed,
-    evaluate_speed,
-    robot_mass,
-    rollout_metrics,
-    traces_from_batch,
-    write_results_csv,
-)
-from specloco.eval.tables import speed_table, window_table, write_speed_tables, write_window_tables
-
-_LAZY = {
-    "PlotResult": "specloco.eval.plots",
-    "plot_cot_vs_speed": "specloco.eval.plots",
-    "plot_rates_vs_speed": "specloco.eval.plots",
-    "plot_gait_diagram": "specloco.eval.plots",
-    "plot_robustness": "specloco.eval.plots",
-    "plot_training_curves": "specloco.eval.plots",
-    "VideoResult": "specloco.eval.video",
-    "render_video": "specloco.eval.video",
-    "gl_backend": "specloco.eval.video",
-    "PAPER_SPEEDS": "specloco.eval.rollout",
-    "EvalConfig": "specloco.eval.rollout",
-    "EvalRun": "specloco.eval.rollout",
-    "evaluate": "specloco.eval.rollout",
-    "make_env": "specloco.eval.rollout",
-    "write_eval_dir": "specloco.eval.rollout",
-    "ReportConfig": "specloco.eval.report",
-    "build_report": "specloco.eval.report",
-}
-
-__all__ = [
-    "EvalError", "GAIT_LABELS", "GaitAnalysis", "GaitConfig", "classify_gait", "gait_match", "pool_gaits",
-    "prescribed_gait", "synthesize_contacts", "EvalResult", "MetricsConfig", "RolloutMetrics", "RolloutTrace",
-    "SpeedResult", "aggregate_speed", "evaluate_speed", "robot_mass", "rollout_metrics", "traces_from_batch",
-    "write_results_csv", "speed_table", "window_table", "write_speed_tables", "write_window_tables", *_LAZY,
-]
-
-
-def __getattr__(name: str) -> Any:
-    mod = _LAZY.get(name)
-    if mod is None:
-        raise AttributeError(f"module 'specloco.eval' has no attribute {name!r}")
-    return getattr(importlib.import_module(mod), name)
-
-
-def __dir__() -> list[str]:
-    return sorted(__all__)
+__all__, __getattr__, __dir__ = lazy_exports(__name__, {
+    "specloco.eval.errors": ("EvalError",),
+    "specloco.eval.gait_classifier": (
+        "GAIT_LABELS", "GaitAnalysis", "GaitConfig", "classify_gait", "gait_match", "pool_gaits", "prescribed_gait",
+        "synthesize_contacts"),
+    "specloco.eval.metrics": (
+        "EvalResult", "MetricsConfig", "RolloutMetrics", "RolloutTrace", "SpeedResult", "aggregate_speed",
+        "evaluate_speed", "robot_mass", "rollout_metrics", "traces_from_batch", "write_results_csv"),
+    "specloco.eval.tables": ("speed_table", "window_table", "write_speed_tables", "write_window_tables"),
+    "specloco.eval.plots": (
+        "PlotResult", "plot_cot_vs_speed", "plot_rates_vs_speed", "plot_gait_diagram", "plot_robustness",
+        "plot_training_curves"),
+    "specloco.eval.video": ("VideoResult", "render_video", "gl_backend"),
+    "specloco.eval.rollout": ("PAPER_SPEEDS", "EvalConfig", "EvalRun", "evaluate", "make_env", "write_eval_dir"),
+    "specloco.eval.report": ("ReportConfig", "build_report"),
+})

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import functools
 import sys
 
-from specloco._cli import ConfigFlags, Flag, add_command, parse_pairs, yaml_value
-from specloco.eval.audit import AuditConfig, AuditError
-from specloco.vocab import SETTINGS, parse_signal_window
+from specloco._cli import ConfigFlags, Flag, add_command, add_setting, console, output_path, parse_pairs, yaml_value
+from specloco.vocab import parse_signal_window
 
 _EPILOG = """\
 examples:
@@ -22,35 +22,44 @@ setting other_gait:walking_trot|trot|bound. Exit 0 on pass; on a failed ranking 
 or exit 1 with --strict; bad input exits 2.
 """
 
-_FLAGS = ConfigFlags(AuditConfig, {
-    "speeds": "commanded forward speeds in m/s, comma-separated",
-    "behaviours": "behaviours to roll out, comma-separated (default: all of the setting; expert is always added)",
-    "rollouts": "rollouts per behaviour and speed",
-    "steps": "control steps (0.02 s each) per rollout: the budget the return per step is taken over",
-    "warmup": "steps left out of the expert's tracking check",
-    "seed": "base seed of the rollouts",
-    "init_noise": "initial joint-angle perturbation U[-x, x] rad",
-    "track_min_success": "the expert tracks a speed when this share of its rollouts succeed (±15 %%)",
-    "preset": "training preset the reward's config starts from (its discount gives discounted_return)",
-    "horizon": "STL robustness horizon H, as train --horizon (default: the spec set's)",
-    "signal_window": Flag("W of the window statistics, as train --signal-window", metavar="fixed|tied|N",
-                          parse=parse_signal_window),
-}, error=AuditError)
+@functools.cache
+def _flags() -> ConfigFlags:
+    """``audit``'s flags (:class:`~specloco.eval.audit.AuditConfig` lives beside the rollouts: loaded
+    when ``audit`` is parsed)."""
+    from specloco.eval.audit import AuditConfig, AuditError
+
+    return ConfigFlags(AuditConfig, {
+        "speeds": "commanded forward speeds in m/s, comma-separated",
+        "behaviours": "behaviours to roll out, comma-separated (default: all of the setting; expert is always added)",
+        "rollouts": "rollouts per behaviour and speed",
+        "steps": "control steps (0.02 s each) per rollout: the budget the return per step is taken over",
+        "warmup": "steps left out of the expert's tracking check",
+        "seed": "base seed of the rollouts",
+        "init_noise": "initial joint-angle perturbation U[-x, x] rad",
+        "track_min_success": "the expert tracks a speed when this share of its rollouts succeed (±15 %%)",
+        "preset": "training preset the reward's config starts from (its discount gives discounted_return)",
+        "horizon": "STL robustness horizon H, as train --horizon (default: the spec set's)",
+        "signal_window": Flag("W of the window statistics, as train --signal-window", metavar="fixed|tied|N",
+                              parse=parse_signal_window),
+    }, error=AuditError)
 
 
 def register(subparsers) -> None:
-    p = add_command(subparsers, "audit", _audit,
-                    "score the expert and counterfactual behaviours with a training reward: does it rank them right?",
-                    epilog=_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    add_command(subparsers, "audit", _audit,
+                "score the expert and counterfactual behaviours with a training reward: does it rank them right?",
+                epilog=_EPILOG, arguments=_arguments)
+
+
+def _arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("spec_set", nargs="?", default=None, metavar="SPECSET",
                    help="a spec set (bundled name or path) whose STL reward is audited; or use --reward")
     p.add_argument("--reward", default=None, metavar="REF",
                    help="the reward as train takes it: stl:SPECSET | heuristic | code:REWARD.py")
-    p.add_argument("--setting", choices=SETTINGS, default=None,
-                   help="ga (gait-agnostic) or mg (gait-aware); default: the spec set's")
+    add_setting(p, help="ga (gait-agnostic, also gait_agnostic) or mg (gait-aware, also gait_aware); default: the "
+                "spec set's")
     p.add_argument("--run", default=None, metavar="RUN_DIR",
                    help="audit the reward of this training run (its config.yaml: reward, setting, horizon, overrides)")
-    _FLAGS.add_to(p, "speeds", "behaviours", "rollouts", "steps", "warmup", "seed", "init_noise", "track_min_success",
+    _flags().add_to(p, "speeds", "behaviours", "rollouts", "steps", "warmup", "seed", "init_noise", "track_min_success",
                   "horizon", "signal_window", "preset")
     p.add_argument("--reward-set", action="append", default=[], metavar="KEY=VALUE",
                    help="reward option by dotted key, as train --reward-set (repeatable)")
@@ -69,9 +78,9 @@ def _audit(args: argparse.Namespace) -> int:
     specloco train builds it (DR and pushes off). Reports the value (which ranks), the return per step and every reward term,
     and per speed whether the expert ranks first and by what margin; speeds the expert cannot track
     itself are listed, not judged."""
-    from specloco.eval.audit import audit_reward, write_audit_dir
+    from specloco.eval.audit import AuditConfig, AuditError, audit_reward, write_audit_dir
 
-    values = _FLAGS.values(args)
+    values = _flags().values(args)
     if "behaviours" in values:
         values["behaviours"] = tuple(b for b in values["behaviours"] if b)
     rew = parse_pairs(args.reward_set, "--reward-set", error=AuditError, value=yaml_value)
@@ -91,6 +100,8 @@ def _audit(args: argparse.Namespace) -> int:
             if value:
                 raise AuditError(f"{flag} cannot be combined with --run (the run's config.yaml fixes the reward)")
     config = AuditConfig(**values, reward_overrides=rew, env_overrides=env)
+    if args.out:
+        output_path(args.out, "--out", folder=True)
     result = audit_reward(args.reward or args.spec_set, args.setting, config, base_config=base,
                           progress=not args.no_progress and not args.json)
     paths = write_audit_dir(result, args.out) if args.out else {}
@@ -110,15 +121,11 @@ def _audit(args: argparse.Namespace) -> int:
 
 
 def _print(result) -> None:
-    from rich.console import Console
     from rich.table import Table
 
     from specloco.eval.audit import EXPERT, _fmt
 
-    console = Console(highlight=False)
-    needed = 4 + max(len(b) for b in result.behaviours) + 10 * len(result.speeds)
-    if not console.is_terminal and console.width < needed:  # a pipe or file: no need to fit 80 columns
-        console = Console(highlight=False, width=needed)
+    out = console()
     p = result.protocol
     m = result.matrix("value")
     table = Table(title=f"{result.reward_name} ({result.setting}): value (mean discounted return-to-go, which ranks), "
@@ -138,7 +145,7 @@ def _print(result) -> None:
                 text = f"[{colour}]{text}[/{colour}]"
             cells.append(text)
         table.add_row(b, *cells)
-    console.print(table)
+    out.print(table)
     vt = Table(title="verdict per speed")
     for col in ("vx", "status", "expert", "best other", "margin", "expert vx", "expert success"):
         vt.add_column(col, justify="left" if col in ("status", "best other") else "right")
@@ -147,8 +154,8 @@ def _print(result) -> None:
         colour = {"pass": "green", "fail": "red"}.get(v.status, "yellow")
         vt.add_row(f"{v.cmd_vx:g}", f"[{colour}]{v.status}[/{colour}]", _fmt(v.expert_value), v.runner_up,
                    _fmt(v.margin), "—" if ex.mean_vx != ex.mean_vx else f"{ex.mean_vx:.2f}", f"{ex.success_rate:.0%}")
-    console.print(vt)
+    out.print(vt)
     for v in result.verdicts:
         if v.status == "untracked":
-            console.print(f"[yellow]{v.cmd_vx:g} m/s not judged:[/] {v.reason}")
-    console.print(f"[{'green' if result.passed else 'red'}]{result.summary}[/] ({result.wall_s:.0f} s of rollouts)")
+            out.print(f"[yellow]{v.cmd_vx:g} m/s not judged:[/] {v.reason}")
+    out.print(f"[{'green' if result.passed else 'red'}]{result.summary}[/] ({result.wall_s:.0f} s of rollouts)")

@@ -2,17 +2,11 @@
 
 from __future__ import annotations
 
+import functools
 import os
 import tempfile
-from pathlib import Path
 
-from specloco._cli import ConfigFlags, Flag, add_command
-from specloco._io import default_mode
-from specloco.data.dataset import load_dataset
-from specloco.fitting.filtering import RULES, FilterConfig, filter_spec_set, render_report
-from specloco.fitting.thresholds import QUANTILE_OVER, FitConfig, FitError, fit_spec_set
-from specloco.stl.specset import SHARED_PARAMS, load_spec_set, save_spec_set
-
+from specloco._cli import ConfigFlags, Flag, add_command, console, output_path
 
 _H = "robustness horizon H (default: the spec set's, or 10)"
 _WARMUP = "steps dropped at the start of each trajectory"
@@ -20,65 +14,83 @@ _TRACKING_WARMUP = ("steps dropped at the start of each trajectory for the track
                     "(default: --warmup; the bundled fitted sets use 150: the experts start standing and need "
                     "1-3 s to reach their speed; ours)")
 
-_FIT = ConfigFlags(FitConfig, {
-    "upper_q": "quantile for ceilings",
-    "lower_q": "quantile for floors",
-    "horizon": _H,
-    "warmup": _WARMUP,
-    "tracking_warmup": _TRACKING_WARMUP,
-    "skip_unfittable": "leave specs whose regime has no valid expert samples unfitted (the filter then drops "
-                       "them, with the reason) instead of failing",
-    "shared_params": Flag("gait-aware sets: per-regime (a shared spec keeps one value per regime and the reward "
-                          "uses the commanded regime's; ours) or loosest (one value, the loosest over the regimes: "
-                          "the paper's code)", choices=list(SHARED_PARAMS)),
-    "quantile_over": Flag("window: the quantile of a bounded expression's worst value over the spec's G window, "
-                          "so the expert meets the spec (not each step) at the quantile's share of steps (ours); "
-                          "step: of its per-step values (the paper)", choices=list(QUANTILE_OVER)),
-}, error=FitError)
 
-_FILTER = ConfigFlags(FilterConfig, {
-    "rule": Flag("ge0: median >= 0; gt0: > 0", choices=sorted(RULES)),
-    "horizon": _H,
-    "warmup": _WARMUP,
-    "tracking_warmup": _TRACKING_WARMUP,
-}, error=FitError)
+@functools.cache
+def _fit_flags() -> ConfigFlags:
+    """``fit``'s flags (the fitting modules load JAX: loaded when ``fit`` is parsed)."""
+    from specloco.fitting.thresholds import QUANTILE_OVER, FitConfig, FitError
+    from specloco.stl.specset import SHARED_PARAMS
+
+    return ConfigFlags(FitConfig, {
+        "upper_q": "quantile for ceilings",
+        "lower_q": "quantile for floors",
+        "horizon": _H,
+        "warmup": _WARMUP,
+        "tracking_warmup": _TRACKING_WARMUP,
+        "skip_unfittable": "leave specs whose regime has no valid expert samples unfitted (the filter then drops "
+                           "them, with the reason) instead of failing",
+        "shared_params": Flag("gait-aware sets: per-regime (a shared spec keeps one value per regime and the reward "
+                              "uses the commanded regime's; ours) or loosest (one value, the loosest over the "
+                              "regimes: the paper's code)", choices=list(SHARED_PARAMS)),
+        "quantile_over": Flag("window: the quantile of a bounded expression's worst value over the spec's G window, "
+                              "so the expert meets the spec (not each step) at the quantile's share of steps (ours); "
+                              "step: of its per-step values (the paper)", choices=list(QUANTILE_OVER)),
+    }, error=FitError)
+
+
+@functools.cache
+def _filter_flags() -> ConfigFlags:
+    from specloco.fitting.filtering import RULES, FilterConfig
+    from specloco.fitting.thresholds import FitError
+
+    return ConfigFlags(FilterConfig, {
+        "rule": Flag("ge0: median >= 0; gt0: > 0", choices=sorted(RULES)),
+        "horizon": _H,
+        "warmup": _WARMUP,
+        "tracking_warmup": _TRACKING_WARMUP,
+    }, error=FitError)
 
 
 def register(subparsers) -> None:
-    fit = _stage(subparsers, "fit", _fit, "SPECSET", "spec-set YAML path or bundled name (e.g. human-mg)",
-                 "FITTED.yaml", "fit a spec set's thresholds to expert data (upper quantile for ceilings, lower for floors)")
-    _FIT.add_to(fit)
-    flt = _stage(subparsers, "filter", _filter, "FITTED.yaml", "fitted spec set (path or bundled name)",
-                 "FILTERED.yaml", "expert-consistency filter: drop specs whose median robustness on expert data is "
-                 "negative")
+    _stage(subparsers, "fit", _fit, "SPECSET", "spec-set YAML path or bundled name (e.g. human-mg)",
+           "FITTED.yaml", "fit a spec set's thresholds to expert data (upper quantile for ceilings, lower for floors)",
+           lambda p: _fit_flags().add_to(p))
+    _stage(subparsers, "filter", _filter, "FITTED.yaml", "fitted spec set (path or bundled name)",
+           "FILTERED.yaml", "expert-consistency filter: drop specs whose median robustness on expert data is "
+           "negative", _filter_arguments)
+
+
+def _filter_arguments(flt) -> None:
     flt.add_argument("--report", metavar="REPORT.md", help="Markdown report (default: next to --out)")
-    _FILTER.add_to(flt)
+    _filter_flags().add_to(flt)
 
 
-def _stage(subparsers, name: str, func, spec_metavar: str, spec_help: str, out_metavar: str, help: str):
-    """A subcommand reading a spec set and an expert dataset and writing a spec set."""
-    p = add_command(subparsers, name, func, help)
-    p.add_argument("spec_set", metavar=spec_metavar, help=spec_help)
-    p.add_argument("--data", required=True, metavar="DATA_DIR", help="expert dataset folder (specloco collect)")
-    p.add_argument("--out", required=True, metavar=out_metavar, help="output spec set")
-    return p
+def _stage(subparsers, name: str, func, spec_metavar: str, spec_help: str, out_metavar: str, help: str, more):
+    """A subcommand reading a spec set and an expert dataset and writing a spec set; ``more`` adds its
+    own flags."""
+    def arguments(p) -> None:
+        p.add_argument("spec_set", metavar=spec_metavar, help=spec_help)
+        p.add_argument("--data", required=True, metavar="DATA_DIR", help="expert dataset folder (specloco collect)")
+        p.add_argument("--out", required=True, metavar=out_metavar, help="output spec set")
+        more(p)
 
-
-def _console():
-    from rich.console import Console
-
-    return Console(highlight=False)
+    return add_command(subparsers, name, func, help, arguments=arguments)
 
 
 def _fit(args) -> int:
     """Set every free parameter of SPECSET to a quantile of the expression it bounds on the expert data:
     upper for ceilings (e <= p), lower for floors (e >= p); per regime for mode-specific specs, pooled
     for shared ones."""
-    config = FitConfig(**_FIT.values(args))
+    from specloco.data.dataset import load_dataset
+    from specloco.fitting.thresholds import FitConfig, fit_spec_set
+    from specloco.stl.specset import load_spec_set, save_spec_set
+
+    config = FitConfig(**_fit_flags().values(args))
+    out = output_path(args.out, "--out")
     spec_set = load_spec_set(args.spec_set)
     dataset = load_dataset(args.data)
     result = fit_spec_set(spec_set, dataset, config)
-    save_spec_set(result.spec_set, args.out)
+    save_spec_set(result.spec_set, out)
     from rich.table import Table
 
     table = Table(title=f"fitted {spec_set.name!r} on {args.data} (H = {result.spec_set.horizon})")
@@ -87,11 +99,11 @@ def _fit(args) -> int:
     for r in result.rows:
         table.add_row(r.spec, r.param, "ceiling" if r.side == "upper" else "floor", f"{r.quantile:g}",
                       f"{r.value:.4g}", str(r.samples), ",".join(r.regimes), r.expression)
-    console = _console()
-    console.print(table)
+    shown = console()
+    shown.print(table)
     for w in result.warnings:
-        console.print(f"warning: {w}")
-    console.print(f"wrote {args.out} ({len(result.rows)} value(s) fitted)")
+        shown.print(f"warning: {w}")
+    shown.print(f"wrote {args.out} ({len(result.rows)} value(s) fitted)")
     return 0
 
 
@@ -99,9 +111,15 @@ def _filter(args) -> int:
     """Evaluate each spec's exact robustness on the expert data at valid times and keep it iff the
     median is >= 0 (--rule ge0, the paper) or > 0 (--rule gt0). Dropped specs stay in the output,
     marked status: dropped."""
-    config = FilterConfig(**_FILTER.values(args))
-    out = Path(args.out)
-    report = Path(args.report) if args.report else out.with_suffix(".md")
+    from specloco._io import default_mode
+    from specloco.data.dataset import load_dataset
+    from specloco.fitting.filtering import FilterConfig, filter_spec_set, render_report
+    from specloco.fitting.thresholds import FitError
+    from specloco.stl.specset import load_spec_set, save_spec_set
+
+    config = FilterConfig(**_filter_flags().values(args))
+    out = output_path(args.out, "--out")
+    report = output_path(args.report, "--report") if args.report else out.with_suffix(".md")
     if report.resolve() == out.resolve():
         raise FitError(f"--report and --out are the same file ({out})")
     spec_set = load_spec_set(args.spec_set)
@@ -109,7 +127,6 @@ def _filter(args) -> int:
     result = filter_spec_set(spec_set, dataset, config)
     text = render_report(result, dataset)
     # Both outputs or neither: the report goes to a temp file that is renamed after the spec set is saved.
-    report.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=report.parent, prefix=f".{report.name}.", suffix=".tmp")
     try:
         os.fchmod(fd, default_mode())
@@ -121,14 +138,14 @@ def _filter(args) -> int:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
-    console = _console()
+    shown = console()
     for s in result.stats:
         mark = "[green]kept   [/green]" if s.kept else "[red]dropped[/red]"
         if s.median is None:
-            console.print(f"{mark} {s.name:<28} {s.reason}")
+            shown.print(f"{mark} {s.name:<28} {s.reason}")
         else:
-            console.print(f"{mark} {s.name:<28} median {s.median:+.4g}  q05 {s.q05:+.4g}  "
-                          f"sat {100 * s.satisfaction:5.1f} %")
+            shown.print(f"{mark} {s.name:<28} median {s.median:+.4g}  q05 {s.q05:+.4g}  "
+                        f"sat {100 * s.satisfaction:5.1f} %")
     kept = sum(s.kept for s in result.stats)
-    console.print(f"kept {kept} of {len(result.stats)} specs; wrote {out} and {report}")
+    shown.print(f"kept {kept} of {len(result.stats)} specs; wrote {out} and {report}")
     return 0

@@ -15,34 +15,7 @@ on first use of one of its names here.
 
 from __future__ import annotations
 
-import importlib
-from typing import TYPE_CHECKING, Any
-
-from specloco.stl.ast import names_in, variables_in, window_symbols
-from specloco.stl.errors import (
-    SpecError,
-    SpecSetError,
-    SpecSyntaxError,
-    TraceError,
-    UnboundParameterError,
-    UnknownSignalError,
-    WindowError,
-)
-from specloco.stl.parse import parse_formula
-from specloco.stl.printer import format_formula, format_node
-from specloco.stl.specset import (
-    GROUPS,
-    MODES,
-    ParamRule,
-    Spec,
-    SpecSet,
-    bundled_spec_sets,
-    load_spec_set,
-    normalize_setting,
-    resolve_spec_set_path,
-    save_spec_set,
-    validate_spec_set,
-)
+from specloco._lazy import lazy_exports
 
 GRAMMAR_DOC = """\
 Formulas (past-time STL over control steps of 0.02 s):
@@ -59,30 +32,19 @@ Precedence, loosest first: ->, or, and, not/G/F, comparisons, + -, * /, unary -.
 """
 
 
-# why lazy: the evaluator imports JAX, which parsing and spec sets must not need
-_EVALUATOR = {
-    "CompiledFormula": "robustness", "MonitorState": "robustness", "compile_formula": "robustness",
-    "compile_spec": "robustness", "lookback": "robustness", "resolve_windows": "robustness",
-    "Semantics": "semantics",
-}
-
-if TYPE_CHECKING:
-    from specloco.stl.robustness import (
-        CompiledFormula, MonitorState, compile_formula, compile_spec, lookback, resolve_windows,
-    )
-    from specloco.stl.semantics import Semantics
-
-
-def __getattr__(name: str) -> Any:
-    if name in _EVALUATOR:
-        return getattr(importlib.import_module(f"specloco.stl.{_EVALUATOR[name]}"), name)
-    raise AttributeError(f"module 'specloco.stl' has no attribute {name!r}")
-
-
-__all__ = [
-    "GRAMMAR_DOC", "GROUPS", "MODES", "CompiledFormula", "MonitorState", "ParamRule", "Semantics", "Spec",
-    "SpecError", "SpecSet", "SpecSetError", "SpecSyntaxError", "TraceError", "UnboundParameterError",
-    "UnknownSignalError", "WindowError", "bundled_spec_sets", "compile_formula", "compile_spec", "format_formula",
-    "format_node", "load_spec_set", "lookback", "names_in", "normalize_setting", "parse_formula", "resolve_spec_set_path",
-    "resolve_windows", "save_spec_set", "validate_spec_set", "variables_in", "window_symbols",
-]
+# every name loads on first use: the evaluator imports JAX, which parsing and spec sets must not need,
+# and the parser builds its grammar, which `specloco --help` (its CLI module is in this package) need not
+__all__, __getattr__, __dir__ = lazy_exports(__name__, {
+    "specloco.stl.ast": ("names_in", "variables_in", "window_symbols"),
+    "specloco.stl.errors": (
+        "SpecError", "SpecSetError", "SpecSyntaxError", "TraceError", "UnboundParameterError", "UnknownSignalError",
+        "WindowError"),
+    "specloco.stl.parse": ("parse_formula",),
+    "specloco.stl.printer": ("format_formula", "format_node"),
+    "specloco.stl.specset": (
+        "GROUPS", "MODES", "ParamRule", "Spec", "SpecSet", "bundled_spec_sets", "load_spec_set", "normalize_setting",
+        "resolve_spec_set_path", "save_spec_set", "validate_spec_set"),
+    "specloco.stl.robustness": (
+        "CompiledFormula", "MonitorState", "compile_formula", "compile_spec", "lookback", "resolve_windows"),
+    "specloco.stl.semantics": ("Semantics",),
+}, also=("GRAMMAR_DOC",))

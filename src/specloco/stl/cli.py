@@ -13,21 +13,14 @@ import io
 import math
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import jax
-import numpy as np
-
-from specloco._cli import command_group, parse_pairs
-from specloco._io import atomic_write_text
-from specloco.catalog import SIGNALS
-from specloco.stl import ast
+from specloco._cli import command_group, output_path, parse_pairs
 from specloco.stl.errors import SpecError, TraceError, UnboundParameterError
-from specloco.stl.identifiers import classify, misspelling_note, near_signals
-from specloco.stl.parse import parse_formula
-from specloco.stl.printer import format_formula
-from specloco.stl.robustness import compile_formula, compile_spec
-from specloco.stl.specset import load_spec_set, validate_spec_set
 from specloco.vocab import GROUPS
+
+if TYPE_CHECKING:
+    import numpy as np
 
 
 def register(subparsers) -> None:
@@ -45,7 +38,7 @@ def register(subparsers) -> None:
     rob.add_argument("--trace", required=True, help="CSV: one row per control step, one column per signal")
     rob.add_argument("--param", action="append", default=[], metavar="NAME=NUMBER", help="parameter value")
     rob.add_argument("--horizon", type=int, default=None, help="value of the window symbol H")
-    rob.add_argument("--semantics", default="exact", help="exact | softmin:BETA | lse:TEMP (default exact)")
+    rob.add_argument("--semantics", default="exact", help="exact | softmin:BETA | lse:TEMP")
     rob.add_argument("--out", help="output CSV (default: standard output)")
     rob.set_defaults(func=_robustness)
 
@@ -54,6 +47,13 @@ def _check(args) -> int:
     """Parse and check; print ``ok: ...`` with the signals and the parameters apart (standard output),
     and one ``warning: NAME: not a signal; did you mean SIGNAL?`` per likely misspelling (standard
     error; the exit code stays 0)."""
+    from specloco.catalog import SIGNALS
+    from specloco.stl import ast
+    from specloco.stl.identifiers import classify, misspelling_note
+    from specloco.stl.parse import parse_formula
+    from specloco.stl.printer import format_formula
+    from specloco.stl.specset import load_spec_set, validate_spec_set
+
     if bool(args.formula) == bool(args.spec_set):
         raise SpecError("give exactly one of --formula TEXT or a SPECSET path/name")
     if args.formula is not None:
@@ -96,6 +96,8 @@ def _warn(notes) -> None:
 
 def read_trace_csv(path: str) -> dict[str, np.ndarray]:
     """Read a trace CSV (header row of signal names, one row per step) into name -> [T] float64."""
+    import numpy as np
+
     try:
         text = Path(path).read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
@@ -125,8 +127,20 @@ def read_trace_csv(path: str) -> dict[str, np.ndarray]:
 
 
 def _robustness(args) -> int:
+    import jax
+    import numpy as np
+
+    from specloco._io import atomic_write_text
+    from specloco.catalog import SIGNALS
+    from specloco.stl import ast
+    from specloco.stl.identifiers import misspelling_note
+    from specloco.stl.parse import parse_formula
+    from specloco.stl.robustness import compile_formula, compile_spec
+    from specloco.stl.specset import load_spec_set
+
     if bool(args.formula) == bool(args.spec_set):
         raise SpecError("give --formula (one or more) or --spec-set, not both and not neither")
+    out_csv = output_path(args.out, "--out") if args.out else None
     trace = read_trace_csv(args.trace)
     params = parse_pairs(args.param, "--param", error=SpecError, what="NAME=NUMBER", value=float)
     columns: list[tuple[str, object, dict]] = []
@@ -165,8 +179,8 @@ def _robustness(args) -> int:
     writer.writerow(["t"] + [name for name, _ in results])
     for i, t in enumerate(steps):
         writer.writerow([_fmt(t)] + [_fmt(r[i]) for _, r in results])
-    if args.out:
-        atomic_write_text(Path(args.out), out.getvalue())
+    if out_csv is not None:
+        atomic_write_text(out_csv, out.getvalue())
     else:
         sys.stdout.write(out.getvalue())
     return 0
@@ -175,6 +189,9 @@ def _robustness(args) -> int:
 def _missing_signals(names: list[str], trace: dict, path: str, where: str) -> None:
     """Raise a :class:`TraceError` naming the signals the formula reads and the trace lacks, with the
     columns that look like them (a misspelled header: a column that is no known signal)."""
+    from specloco.catalog import SIGNALS
+    from specloco.stl.identifiers import near_signals
+
     if not names:
         return
     odd = [c for c in trace if c not in SIGNALS]

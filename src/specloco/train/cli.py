@@ -9,8 +9,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from specloco._cli import ConfigFlags, Flag, add_command, parse_pairs, yaml_value
-from specloco.train.config import TrainConfig, TrainConfigError, normalize_setting, to_dict
+from specloco._cli import ConfigFlags, Flag, add_command, output_path, parse_pairs, setting_flag, yaml_value
+from specloco.train.config import TrainConfig, TrainConfigError, to_dict
 from specloco.train.distributed import DistributedConfig, from_environment, is_primary
 from specloco.train.distributed import initialize as initialize_distributed
 from specloco.train.distributed import validate as validate_distributed
@@ -24,6 +24,7 @@ examples:
   specloco train --reward stl:human-mg-fitted --reward-set termination_penalty=2 --reward-set weights.pattern=0.5 ...
   specloco train --reward code:my_reward.py --setting ga --preset paper --steps 100000000 --out runs/t2r
   specloco train --init runs/distilled --reward stl:human-mg-fitted --set learning_rate=3e-5 --env-set curriculum.enabled=false --out runs/ft
+  specloco train --init distilled --reward stl:human-mg-fitted --out runs/ft   # from the bundled distilled policy
   specloco train --resume runs/heur --steps 40000          # continue to 40 000 env steps
   specloco train --preset paper --time-budget 240 --out runs/gpu   # stop at the first evaluation after 4 min
   specloco train --preset paper --out runs/x --dry-run      # print the resolved config only
@@ -36,7 +37,7 @@ continues from the last one with the step counter intact.
 
 _FLAGS = ConfigFlags(TrainConfig, {
     "reward": "heuristic | stl:<spec set name or path> | code:<reward.py>",
-    "setting": Flag("mg (gait-aware) | ga (gait-agnostic)", parse=normalize_setting),
+    "setting": setting_flag(),
     "num_timesteps": Flag("total env-step budget (brax rounds up to whole epochs)", flag="--steps"),
     "num_envs": Flag("parallel training envs (must divide batch_size*num_minibatches)", flag="--envs"),
     "seed": "PRNG seed",
@@ -48,15 +49,16 @@ _FLAGS = ConfigFlags(TrainConfig, {
     "time_budget": Flag("wall-clock seconds for this call, compilation included: training stops at the next "
                         "evaluation after them, writes its checkpoint and policy (status 'budget'; --resume "
                         "continues)", flag="--time-budget", metavar="SECONDS"),
-    "init": Flag("start from this run's policy (a specloco distill or train run directory, a checkpoint "
-                 "folder or a policy file) instead of fresh parameters", metavar="RUN_DIR"),
+    "init": Flag("start from this policy instead of fresh parameters: distilled (the bundled distilled policy of "
+                 "the setting; distilled:SETTING), a specloco distill or train run directory (also policy:RUN_DIR), "
+                 "a checkpoint folder or a policy file", metavar="distilled|RUN_DIR"),
 }, error=TrainConfigError, presets=PRESETS)
 
 
 def register(subparsers) -> None:
     p = add_command(subparsers, "train", _train,
                     "train a policy with brax PPO (heuristic | stl:SPECSET | code:REWARD.py reward)",
-                    epilog=_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+                    epilog=_EPILOG)
     _FLAGS.add_to(p, "reward", "setting")
     p.add_argument("--preset", default=None,
                    help=f"smoke (CPU check) | cpu (CPU training, 128 envs) | paper (GPU, the paper's PPO settings) "
@@ -125,6 +127,8 @@ def _train(args: argparse.Namespace) -> int:
         from specloco.train.rundir import read_run_config
 
         stored = read_run_config(args.resume)
+        if "init" in ov:
+            ov["init"] = _policy_path(args, ov["init"], stored.setting)
         if args.preset is not None and args.preset != stored.preset:
             raise TrainConfigError(f"--preset {args.preset} does not match the run's preset {stored.preset!r}; "
                                    "a resumed run keeps its config (only --steps may change)")
@@ -139,6 +143,8 @@ def _train(args: argparse.Namespace) -> int:
         if args.dry_run:
             _print_resolved(stored.replace(**changes) if changes else stored)
             return 0
+        if args.out:
+            output_path(args.out, "--out", folder=True)
         _use_compile_cache()
         result = resume(args.resume, num_timesteps=budget, time_budget=changes.get("time_budget"), out=args.out,
                         progress=not args.no_progress)
@@ -146,9 +152,12 @@ def _train(args: argparse.Namespace) -> int:
         if not args.out:
             raise TrainConfigError("--out RUN_DIR is required (or --resume RUN_DIR to continue a run)")
         cfg = preset(args.preset or TrainConfig.preset, **ov)
+        if cfg.init is not None:
+            cfg = cfg.replace(init=_policy_path(args, cfg.init, cfg.setting))
         if args.dry_run:
             _print_resolved(cfg)
             return 0
+        output_path(args.out, "--out", folder=True)
         from specloco.train.ppo import train
 
         initialize_distributed(hosts)  # before the first JAX computation
@@ -179,6 +188,13 @@ def _train(args: argparse.Namespace) -> int:
               f"specloco train --resume {result.run_dir}", file=sys.stderr)
         return 130
     return 0
+
+
+def _policy_path(args: argparse.Namespace, ref: str, setting: str) -> str:
+    """``--init`` as a path: the bundled policy names (``distilled``) are resolved by the parser's
+    ``policy_path`` (:func:`specloco.cli.policy_path`; the experts they live in sit above training)."""
+    resolve = getattr(args, "policy_path", None)
+    return resolve(ref, setting) if resolve is not None else ref
 
 
 def _print_resolved(cfg) -> None:
