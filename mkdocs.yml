@@ -79,4 +79,5 @@ nav:
       - Benchmarks: benchmarks.md
   - Reference:
       - Python API: api.md
+      - Python API examples: examples.md
       - Package layout: layout.md
