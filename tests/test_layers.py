@@ -46,25 +46,29 @@ def _targets(node: ast.AST, module: str, is_package: bool) -> list[str]:
     return [f"{base}.{a.name}" for a in node.names] if base == ROOT else [base]
 
 
+def import_edges():
+    """``(path, module, target module, line)`` of every specloco import statement (any nesting level:
+    module top, functions, ``TYPE_CHECKING`` blocks)."""
+    for path in sorted(SRC.rglob("*.py")):
+        module = _module_name(path)
+        tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
+        for node in ast.walk(tree):
+            if isinstance(node, (ast.Import, ast.ImportFrom)):
+                for target in _targets(node, module, path.name == "__init__.py"):
+                    yield path, module, target, node.lineno
+
+
 def import_graph() -> dict[str, dict[str, list[str]]]:
-    """part -> imported part -> ``file:line`` of every import statement making that edge (any nesting
-    level: module top, functions, ``TYPE_CHECKING`` blocks)."""
+    """part -> imported part -> ``file:line`` of every import statement making that edge."""
     parts = {p.stem if p.is_file() else p.name for p in SRC.iterdir()
              if (p.suffix == ".py" or (p / "__init__.py").is_file()) and p.name != "__init__.py"}
     graph: dict[str, dict[str, list[str]]] = defaultdict(lambda: defaultdict(list))
-    for path in sorted(SRC.rglob("*.py")):
-        module = _module_name(path)
-        src_part = _part(module)
-        tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
-        for node in ast.walk(tree):
-            if not isinstance(node, (ast.Import, ast.ImportFrom)):
-                continue
-            for target in _targets(node, module, path.name == "__init__.py"):
-                dst = _part(target)
-                if target.count(".") == 1 and dst not in parts:
-                    dst = ROOT  # a name defined in specloco/__init__.py
-                if dst != src_part:
-                    graph[src_part][dst].append(f"{path.relative_to(SRC.parent)}:{node.lineno}")
+    for path, module, target, line in import_edges():
+        src_part, dst = _part(module), _part(target)
+        if target.count(".") == 1 and dst not in parts:
+            dst = ROOT  # a name defined in specloco/__init__.py
+        if dst != src_part:
+            graph[src_part][dst].append(f"{path.relative_to(SRC.parent)}:{line}")
     return graph
 
 
@@ -140,6 +144,32 @@ def test_no_import_cycle_between_parts():
         edges = "\n".join(f"    {a} -> {b}: {', '.join(graph[a][b][:3])}" for a, b in zip(cycle, cycle[1:]))
         report.append(f"  {' -> '.join(cycle)} (parts importing each other: {', '.join(sorted(group))})\n{edges}")
     assert not report, "import cycle(s) between specloco's parts:\n" + "\n".join(report)
+
+
+def module_graph() -> dict[str, dict[str, list[str]]]:
+    """module -> imported module -> lines of the imports making that edge; a name imported from a
+    package's ``__init__`` counts as that package, and a module's own package (or its ancestors) is not
+    an edge (importing a submodule runs its package's ``__init__`` anyway)."""
+    modules = {_module_name(p) for p in SRC.rglob("*.py")}
+    graph: dict[str, dict[str, list[str]]] = defaultdict(lambda: defaultdict(list))
+    for _, module, target, line in import_edges():
+        while target not in modules and "." in target:
+            target = target.rsplit(".", 1)[0]
+        if target != module and not module.startswith(target + "."):
+            graph[module][target].append(str(line))
+    return graph
+
+
+def test_no_import_cycle_between_modules():
+    """Inside a part too, modules do not import each other (a deferred import inside a function counts:
+    it hides a cycle, it does not remove it)."""
+    graph = module_graph()
+    assert graph["specloco.campaign.run"], "no module-level imports found: the walker is broken"
+    report = []
+    for group in tangles(graph):
+        cycle = find_cycle(graph, group)
+        report.append("  " + " -> ".join(cycle))
+    assert not report, "import cycle(s) between specloco's modules:\n" + "\n".join(report)
 
 
 def test_catalogue_and_stl_import_without_jax():

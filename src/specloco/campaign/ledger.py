@@ -33,7 +33,7 @@ from pathlib import Path
 from typing import Any
 
 from specloco._io import atomic_write, default_mode
-from specloco.campaign.plan import CampaignError
+from specloco.campaign.errors import CampaignError
 
 ENTRY_FILES: tuple[str, ...] = ("config.yaml", "run.json", "metrics.csv", "policy.msgpack", "eval/metrics.json",
                                 "eval/metrics.csv", "provenance.json")

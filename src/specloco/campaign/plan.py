@@ -25,8 +25,9 @@ from typing import Any
 
 import yaml
 
+from specloco.campaign.ledger import is_whole
 from specloco.campaign.protocol import DEFAULT_DEVICE, DEFAULT_PROTOCOL, DEVICES, PROTOCOLS, Protocol
-from specloco.errors import SpeclocoError
+from specloco.campaign.errors import CampaignError
 from specloco.vocab import SETTINGS
 
 PAPER_STEPS = 400_000_000
@@ -34,10 +35,6 @@ PAPER_STEPS = 400_000_000
 
 _METHOD = re.compile(r"^[a-z0-9][a-z0-9_-]*$")
 _GATE = re.compile(r"^[a-z0-9][a-z0-9_.-]*$")
-
-
-class CampaignError(SpeclocoError):
-    """A campaign plan, ledger or run is invalid (the message names the value and the file)."""
 
 
 @dataclass(frozen=True)
@@ -358,8 +355,6 @@ def unmet_needs(job: Job, plan: Plan, root: Path) -> tuple[str, ...]:
 
 def job_states(plan: Plan, ledger_root: Path, repo_root: Path) -> list[JobState]:
     """Every job of ``plan`` with its state against the ledger at ``ledger_root``."""
-    from specloco.campaign.ledger import is_whole
-
     states = []
     for job in plan.jobs:
         if is_whole(Path(ledger_root) / job.key):

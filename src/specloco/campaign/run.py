@@ -45,7 +45,8 @@ from typing import Any
 from specloco._io import atomic_write_text
 from specloco.campaign import ledger as lg
 from specloco.campaign import provenance as pv
-from specloco.campaign.plan import PAPER_STEPS, CampaignError, CpuSettings, Job, Plan, load_plan, next_job
+from specloco.campaign.errors import CampaignError
+from specloco.campaign.plan import PAPER_STEPS, CpuSettings, Job, Plan, load_plan, next_job
 from specloco.campaign.protocol import DEFAULT_DEVICE, DEVICES, train_overrides
 
 CPU_WORK = Path("runs") / "campaign-cpu"

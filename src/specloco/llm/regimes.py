@@ -81,6 +81,12 @@ def _one(item: Any) -> tuple[str | None, bool]:
     return None, False
 
 
+def regime_name(item: Any) -> str | None:
+    """The one regime ``item`` names (``trot``, ``wt``, ``walking-trot``), else None (not a regime, or all)."""
+    mode, ok = _one(item)
+    return mode if ok else None
+
+
 def read_regimes(value: Any) -> Regimes:
     """Read a regime field: a name, a list of names, or ``all``.
 
@@ -152,56 +158,3 @@ def split_tag(name: str) -> Tag | None:
                 return None
             return Tag(name, base, tag, REGIME_TAGS.get(key))
     return None
-
-
-def declared_per_regime(value: Any) -> dict[str, dict[str, tuple[str, float | None]]]:
-    """Parameters a parameters field gives per regime: ``base name -> {regime: (as written, value or None)}``.
-
-    Read from tagged names (``eps_v^{wt}``, ``eps_v_trot``; with ``= 0.3`` or a number as the value) and
-    from a mapping of regimes (``eps_v: {walking_trot: 0.2, trot: 0.3, bound: 0.5}``). Numbers are kept
-    for the report and the parameter's provenance only: thresholds are fitted from expert data.
-    """
-    from specloco.llm.notation import symbol_name
-
-    out: dict[str, dict[str, tuple[str, float | None]]] = {}
-
-    def number(v: Any) -> float | None:
-        if isinstance(v, bool):
-            return None
-        if isinstance(v, (int, float)):
-            return float(v)
-        if isinstance(v, str) and re.fullmatch(r"\s*-?\d+(\.\d*)?([eE][+-]?\d+)?\s*", v):
-            return float(v)
-        return None
-
-    def add(written: Any, v: Any) -> None:
-        if not isinstance(written, str):
-            return
-        name = symbol_name(written)
-        tag = split_tag(name) if name else None
-        if tag is not None and tag.regime is not None:
-            out.setdefault(tag.base, {})[tag.regime] = (written.strip(), number(v))
-
-    if isinstance(value, dict):
-        for k, v in value.items():
-            if isinstance(v, dict) and v and all(isinstance(rk, str) and _one(rk)[1] and _one(rk)[0] for rk in v):
-                name = symbol_name(str(k)) if isinstance(k, str) else None
-                if name:
-                    for rk, rv in v.items():
-                        out.setdefault(name, {})[_one(rk)[0]] = (str(k), number(rv))
-            else:
-                add(k, v)
-    elif isinstance(value, list):
-        for item in value:
-            if isinstance(item, str):
-                m = re.match(r"^\s*(.+?)\s*(?:=|:)\s*(.+)$", item)
-                add(m.group(1) if m else item, m.group(2) if m else None)
-            elif isinstance(item, dict):
-                lowered = {_norm(k): v for k, v in item.items()}
-                named = lowered.get("name") or lowered.get("symbol") or lowered.get("parameter")
-                if named is not None:
-                    add(named, lowered.get("value"))
-                elif len(item) == 1:  # - eps_vy_walk: 0.10
-                    (k, v), = item.items()
-                    add(k, v)
-    return out

@@ -22,8 +22,7 @@ from specloco.llm.errors import ImportFormatError, LLMResponseError
 from specloco.llm.answers import decode_answer
 from specloco.llm.fields import names as field_names
 from specloco.llm.lenient import definition_of
-from specloco.llm.notation import described_symbols
-from specloco.llm.regimes import declared_per_regime
+from specloco.llm.notation import declared_per_regime, described_symbols
 from specloco.llm.schema import normalize_group, normalize_mode
 
 _COMBINED_WORDS = ("combined", "overall", "full_formula", "complete")
