@@ -149,6 +149,40 @@ def _hand_made(passed: bool) -> AuditResult:
                        protocol={"rollouts": 2, "steps": 60, "seed": 0})
 
 
+def test_tracking_weight_options_scale_the_termination_penalty_with_the_weights():
+    # defaults w = (1, 1, 1), penalty 1.6: w_tracking 3 -> sum 5, penalty 1.6 * 5 / 3 = 2.667
+    assert au.tracking_weight_options("stl:human-mg-fitted", 3.0) == {"weights.tracking": 3.0,
+                                                                      "termination_penalty": 2.667}
+    # w_tracking 1 changes nothing; other chosen options are kept and enter the sum (pattern 0.5:
+    # sum 2.5 -> 4.5 at w 3, penalty 2 * 4.5 / 2.5 = 3.6)
+    assert au.tracking_weight_options("stl:human-mg-fitted", 1.0)["termination_penalty"] == 1.6
+    got = au.tracking_weight_options("stl:human-mg-fitted", 3.0, {"weights.pattern": 0.5, "termination_penalty": 2.0})
+    assert got == {"weights.pattern": 0.5, "weights.tracking": 3.0, "termination_penalty": 3.6}
+
+
+def test_calibration_takes_the_smallest_weight_that_passes(monkeypatch):
+    seen = []
+
+    def fake_audit(ref, setting, config, progress=False):
+        w = config.reward_overrides["weights.tracking"]
+        seen.append((ref, setting, w, config.reward_overrides["termination_penalty"]))
+        return _hand_made(passed=w >= 2.0)
+
+    monkeypatch.setattr(au, "audit_reward", fake_audit)
+    cal = au.calibrate_tracking_weight("paper-qwen36-ga-fitted", "ga")
+    assert [s[2] for s in seen] == [1.0, 2.0] and cal.weight == 2.0 and cal.passed
+    assert seen[0][:2] == ("stl:paper-qwen36-ga-fitted", "ga") and seen[1][3] == pytest.approx(1.6 * 4 / 3, abs=1e-3)
+    assert "w = 1: fail; w = 2: pass" in cal.note() and "`weights.tracking: 2`" in cal.note()
+    monkeypatch.setattr(au, "audit_reward", lambda *a, **k: _hand_made(passed=False))
+    none = au.calibrate_tracking_weight("stl:paper-qwen36-ga-fitted", "ga")
+    assert not none.passed and none.weight == 3.0 and len(none.tried) == 3 and "no weight tried passes" in none.note()
+    monkeypatch.setattr(au, "audit_reward", lambda *a, **k: _hand_made(passed=True))
+    first = au.calibrate_tracking_weight("stl:human-mg-fitted", "mg")
+    assert first.weight == 1.0 and first.note().startswith("Tracking weight: the default")
+    with pytest.raises(AuditError, match="needs an STL reward, got 'heuristic'"):
+        au.calibrate_tracking_weight("heuristic", "mg")
+
+
 def test_result_json_markdown_and_plot(tmp_path):
     res = _hand_made(passed=False)
     paths = au.write_audit_dir(res, tmp_path / "a")

@@ -718,6 +718,84 @@ def audit_reward(reward_ref: str | None, setting: str | None, config: AuditConfi
                   reward_record(cfg, reward), progress=progress)
 
 
+TRACKING_WEIGHTS: tuple[float, ...] = (1.0, 2.0, 3.0)
+"""The tracking-group weights :func:`calibrate_tracking_weight` tries, in order: the paper code's 1,
+then 2 and 3 — 3 outweighs the two other groups together, so that no gain in safety and pattern can
+pay for missing the commanded speed."""
+
+
+def tracking_weight_options(reward_ref: str, weight: float, overrides: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    """The reward options of an STL reward with tracking weight ``weight``: ``weights.tracking`` and the
+    termination penalty scaled with Σw (the resolved penalty · Σw_new / Σw_old), so that falling costs
+    as much against a step's best and worst reward as before (the survival margin of
+    :func:`specloco.rewards.stl.survival_margin` keeps its sign at the same γ). ``overrides``: the
+    options already chosen (the spec set's own ``reward_defaults`` are read by the registry)."""
+    from specloco.rewards.registry import reward_config
+
+    cfg = reward_config(reward_ref, overrides)
+    total = sum(cfg.weights.values())
+    new_total = total - cfg.weights["tracking"] + weight
+    return {**dict(overrides or {}), "weights.tracking": float(weight),
+            "termination_penalty": round(cfg.termination_penalty * new_total / total, 3)}
+
+
+@dataclasses.dataclass(frozen=True)
+class Calibration:
+    """What :func:`calibrate_tracking_weight` found.
+
+    Attributes:
+      weight: the chosen tracking weight (the last tried when none passed).
+      options: the reward options of that weight (``reward_defaults`` for the spec file).
+      audit: the audit with those options; passed: whether it passes.
+      tried: (weight, passed, summary) of every audit run, in order.
+    """
+
+    weight: float
+    options: Mapping[str, Any]
+    audit: AuditResult
+    passed: bool
+    tried: tuple[tuple[float, bool, str], ...]
+
+    def note(self) -> str:
+        """One paragraph for the filter report: what was tried and chosen."""
+        steps = "; ".join(f"w = {w:g}: {'pass' if ok else 'fail'}" for w, ok, _ in self.tried)
+        if len(self.tried) == 1 and self.passed:
+            return f"Tracking weight: the default (w_tracking = {self.weight:g}) passes the audit."
+        chosen = ", ".join(f"`{k}: {v:g}`" if isinstance(v, (int, float)) else f"`{k}: {v}`"
+                           for k, v in self.options.items())
+        verdict = "chosen" if self.passed else "no weight tried passes; kept the last"
+        return (f"Tracking weight calibrated by the audit ({steps}): {verdict}, written to the spec set's "
+                f"`metadata.reward_defaults` as {chosen} (the termination penalty scaled with Σw).")
+
+
+def calibrate_tracking_weight(reward_ref: str, setting: str | None = None, config: AuditConfig = AuditConfig(), *,
+                              weights: tuple[float, ...] = TRACKING_WEIGHTS, progress: bool = False) -> Calibration:
+    """The smallest tracking weight of ``weights`` whose audit passes (an STL reward).
+
+    The audit checks that the reward ranks the expert above moving at the wrong speed, standing and
+    falling; where safety and pattern specs fitted on one expert outweigh tracking for another
+    behaviour (the gait-agnostic sets' pooled thresholds at a bound's speeds), a heavier tracking
+    group restores the order. Each try is one :func:`audit_reward` (about 2.5 min on 2 CPU cores at
+    the default protocol).
+
+    Raises:
+      AuditError: not an STL reward, or no weights; and :func:`audit_reward`'s errors.
+    """
+    ref = reward_reference(reward_ref)
+    if not ref.startswith("stl:"):
+        raise AuditError(f"calibrating the tracking weight needs an STL reward, got {reward_ref!r}")
+    if not weights:
+        raise AuditError("no tracking weights to try")
+    tried = []
+    for w in weights:
+        options = tracking_weight_options(ref, w, config.reward_overrides)
+        audit = audit_reward(ref, setting, dataclasses.replace(config, reward_overrides=options), progress=progress)
+        tried.append((float(w), audit.passed, audit.summary))
+        if audit.passed:
+            break
+    return Calibration(float(w), options, audit, audit.passed, tuple(tried))
+
+
 def default_setting(ref: str) -> str:
     """The setting of an STL reward's spec set (others need one given)."""
     if not ref.startswith("stl:"):
@@ -912,7 +990,8 @@ def append_audit(report_text: str, result: AuditResult) -> str:
 
 
 __all__ = [
-    "AUDIT_HEADING", "AuditConfig", "AuditError", "AuditResult", "BASE_BEHAVIOURS", "COMMAND_SCALES", "FALL_ACTION",
+    "AUDIT_HEADING", "AuditConfig", "AuditError", "AuditResult", "BASE_BEHAVIOURS", "COMMAND_SCALES", "Calibration",
+    "FALL_ACTION", "TRACKING_WEIGHTS", "calibrate_tracking_weight", "tracking_weight_options",
     "Score", "SpeedVerdict", "append_audit", "audit_files", "audit_reward", "behaviour_names", "judge", "judge_speed",
     "plot_audit", "resolve_behaviours", "reward_reference", "score_rollouts", "train_config", "write_audit_dir",
     "write_audit_files",
