@@ -14,7 +14,11 @@ folder the command that reproduces them: the paper's 50 trajectories × 500 step
 With ``--audit`` (the default) each fitted file's reward is then audited (``specloco audit
 stl:<the fitted file>`` at the audit's defaults: 4 rollouts × 300 steps at the protocol's nine
 speeds, :func:`specloco.eval.audit.audit_reward`) and the audit is appended to its filter report
-under "## Reward audit" (:func:`specloco.eval.audit.append_audit`), beside the filter decisions.
+under "## Reward audit" (:func:`specloco.eval.audit.append_audit`), beside the filter decisions. The
+tracking group's weight is calibrated by the audit: where the default (1) fails, 2 and then 3 are
+tried, and the first that passes goes into the fitted file's ``metadata.reward_defaults`` with the
+termination penalty scaled to it (:func:`specloco.eval.audit.calibrate_tracking_weight`); the report
+says what was tried.
 """
 
 from __future__ import annotations
@@ -27,22 +31,39 @@ from pathlib import Path
 from specloco._io import atomic_write_text
 from specloco.data import load_dataset
 from specloco.data.collect import CollectConfig, collect
-from specloco.eval.audit import AuditConfig, append_audit, audit_reward
+from specloco.eval.audit import CALIBRATED_OPTIONS, AuditConfig, append_audit, calibrate_tracking_weight
 from specloco.fitting import FilterConfig, FitConfig, filter_spec_set, fit_spec_set, render_report
 from specloco.fitting.expert_data import BUNDLED_TRACKING_WARMUP
+from specloco.rewards.stl import REWARD_DEFAULTS_KEY
 from specloco.stl import bundled_spec_sets, load_spec_set, save_spec_set
 
 SPECS = Path(__file__).resolve().parents[1] / "src" / "specloco" / "specs"
 
 
+
 def audited(report: str, name: str) -> str:
-    """The filter report of ``<name>-fitted`` with that file's reward audit appended (or replaced)."""
-    fitted = load_spec_set(SPECS / f"{name}-fitted.yaml")
-    audit = audit_reward(f"stl:{SPECS / f'{name}-fitted.yaml'}", fitted.setting, AuditConfig())
+    """The filter report of ``<name>-fitted`` with that file's reward audit appended (or replaced).
+
+    The tracking weight is calibrated by the audit (:func:`calibrate_tracking_weight`: the paper's 1,
+    else the smallest of 2, 3 that passes); a weight other than 1 is written, with the termination
+    penalty scaled to it, into the fitted file's ``metadata.reward_defaults``."""
+    path = SPECS / f"{name}-fitted.yaml"
+    fitted = load_spec_set(path)
+    chosen = dict(fitted.metadata.get(REWARD_DEFAULTS_KEY) or {})
+    for key in CALIBRATED_OPTIONS:  # calibrated afresh from the set's other choices
+        chosen.pop(key, None)
+    cal = calibrate_tracking_weight(f"stl:{path}", fitted.setting, AuditConfig(reward_overrides=chosen))
+    if cal.weight != 1.0:
+        chosen.update({k: cal.options[k] for k in CALIBRATED_OPTIONS})
+    meta = {k: v for k, v in fitted.metadata.items() if k != REWARD_DEFAULTS_KEY}
+    if chosen:
+        meta[REWARD_DEFAULTS_KEY] = chosen
+    if meta != dict(fitted.metadata):
+        save_spec_set(dataclasses.replace(fitted, metadata=meta), path)
     # the report names the bundled set, not this machine's path to it
-    audit = dataclasses.replace(audit, reward=f"stl:{name}-fitted")
-    print(f"{name}-fitted: reward audit {audit.summary}")
-    return append_audit(report, audit)
+    audit = dataclasses.replace(cal.audit, reward=f"stl:{name}-fitted")
+    print(f"{name}-fitted: reward audit {audit.summary} ({cal.note()})")
+    return append_audit(report, audit).rstrip() + "\n\n" + cal.note() + "\n"
 
 
 def main() -> None:

@@ -107,9 +107,17 @@ def test_a_fitted_set_keeps_its_symbolic_sets_reward_choices_and_the_reward_uses
     from specloco.rewards.registry import reward_config
     from specloco.rewards.stl import REWARD_DEFAULTS_KEY
 
-    chosen = load_spec_set(name.removesuffix("-fitted")).metadata.get(REWARD_DEFAULTS_KEY)
-    assert load_spec_set(name).metadata.get(REWARD_DEFAULTS_KEY) == chosen
+    from specloco.eval.audit import CALIBRATED_OPTIONS
+
+    chosen = load_spec_set(name.removesuffix("-fitted")).metadata.get(REWARD_DEFAULTS_KEY) or {}
+    fitted = load_spec_set(name).metadata.get(REWARD_DEFAULTS_KEY) or {}
+    # the authors' choices carried over; beside them only what the audit calibrated, said in the report
+    assert {k: v for k, v in fitted.items() if k not in CALIBRATED_OPTIONS} == chosen
+    calibrated = {k: v for k, v in fitted.items() if k in CALIBRATED_OPTIONS}
+    report = (resources.files("specloco") / "specs" / f"{name}.filter-report.md").read_text(encoding="utf-8")
+    assert ("Tracking weight calibrated by the audit" in report) == bool(calibrated), name
     config = reward_config(f"stl:{name}")
-    assert config.alphas["tracking"] == (chosen or {}).get("alphas.tracking", 1.0)
+    assert config.alphas["tracking"] == chosen.get("alphas.tracking", 1.0)
+    assert config.weights["tracking"] == calibrated.get("weights.tracking", 1.0)
     # --reward-set overrides the set's choice
     assert reward_config(f"stl:{name}", {"alphas.tracking": 2.0}).alphas["tracking"] == 2.0

@@ -724,6 +724,11 @@ then 2 and 3 — 3 outweighs the two other groups together, so that no gain in s
 pay for missing the commanded speed."""
 
 
+CALIBRATED_OPTIONS: tuple[str, ...] = ("weights.tracking", "termination_penalty")
+"""The reward options :func:`calibrate_tracking_weight` sets (a spec set's other ``reward_defaults`` are
+its authors' choices)."""
+
+
 def tracking_weight_options(reward_ref: str, weight: float, overrides: Mapping[str, Any] | None = None) -> dict[str, Any]:
     """The reward options of an STL reward with tracking weight ``weight``: ``weights.tracking`` and the
     termination penalty scaled with Σw (the resolved penalty · Σw_new / Σw_old), so that falling costs
@@ -990,8 +995,8 @@ def append_audit(report_text: str, result: AuditResult) -> str:
 
 
 __all__ = [
-    "AUDIT_HEADING", "AuditConfig", "AuditError", "AuditResult", "BASE_BEHAVIOURS", "COMMAND_SCALES", "Calibration",
-    "FALL_ACTION", "TRACKING_WEIGHTS", "calibrate_tracking_weight", "tracking_weight_options",
+    "AUDIT_HEADING", "AuditConfig", "AuditError", "AuditResult", "BASE_BEHAVIOURS", "COMMAND_SCALES", "CALIBRATED_OPTIONS",
+    "Calibration", "FALL_ACTION", "TRACKING_WEIGHTS", "calibrate_tracking_weight", "tracking_weight_options",
     "Score", "SpeedVerdict", "append_audit", "audit_files", "audit_reward", "behaviour_names", "judge", "judge_speed",
     "plot_audit", "resolve_behaviours", "reward_reference", "score_rollouts", "train_config", "write_audit_dir",
     "write_audit_files",
