@@ -88,11 +88,11 @@ class Parser(argparse.ArgumentParser):
         self._add_later = arguments
 
     def _complete(self) -> None:
-        add, self._add_later = self._add_later, None
-        if add is not None:
+        if self._add_later is not None:
             from specloco.versions import require_supported
 
             require_supported()
+            add, self._add_later = self._add_later, None
             add(self)
 
     def parse_known_args(self, args=None, namespace=None):  # argparse calls it for a subcommand's words too

@@ -10,11 +10,14 @@ The format is documented in :mod:`specloco.data.dataset`; collection (``specloco
 load on first use (:mod:`specloco._lazy`), so importing a submodule stays cheap.
 """
 
+from typing import TYPE_CHECKING
+
 from specloco._lazy import lazy_exports
 
-__all__, __getattr__, __dir__ = lazy_exports(__name__, {
-    "specloco.data.dataset": (
-        "FORMAT", "FORMAT_VERSION", "REGIMES", "Dataset", "DatasetError", "RegimeData", "SignalInfo", "build_meta",
-        "content_sha256", "data_hash_of", "load_dataset", "summarize_dataset", "validate_dataset",
-        "write_dataset"),
-})
+if TYPE_CHECKING:  # the public names: read by lazy_exports, loaded on first use
+    from specloco.data.dataset import (
+        FORMAT, FORMAT_VERSION, REGIMES, Dataset, DatasetError, RegimeData, SignalInfo, build_meta, content_sha256,
+        data_hash_of, load_dataset, summarize_dataset, validate_dataset, write_dataset,
+    )
+
+__all__, __getattr__, __dir__ = lazy_exports(__name__, __file__)

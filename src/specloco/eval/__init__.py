@@ -24,21 +24,26 @@ GL), the metrics and gait classifier (numpy), the MJX evaluation protocol (``rol
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from specloco._lazy import lazy_exports
 
-__all__, __getattr__, __dir__ = lazy_exports(__name__, {
-    "specloco.eval.errors": ("EvalError",),
-    "specloco.eval.gait_classifier": (
-        "GAIT_LABELS", "GaitAnalysis", "GaitConfig", "classify_gait", "gait_match", "pool_gaits", "prescribed_gait",
-        "synthesize_contacts"),
-    "specloco.eval.metrics": (
-        "EvalResult", "MetricsConfig", "RolloutMetrics", "RolloutTrace", "SpeedResult", "aggregate_speed",
-        "evaluate_speed", "robot_mass", "rollout_metrics", "traces_from_batch", "write_results_csv"),
-    "specloco.eval.tables": ("speed_table", "window_table", "write_speed_tables", "write_window_tables"),
-    "specloco.eval.plots": (
-        "PlotResult", "plot_cot_vs_speed", "plot_rates_vs_speed", "plot_gait_diagram", "plot_robustness",
-        "plot_training_curves"),
-    "specloco.eval.video": ("VideoResult", "render_video", "gl_backend"),
-    "specloco.eval.rollout": ("PAPER_SPEEDS", "EvalConfig", "EvalRun", "evaluate", "make_env", "write_eval_dir"),
-    "specloco.eval.report": ("ReportConfig", "build_report"),
-})
+if TYPE_CHECKING:  # the public names: read by lazy_exports, loaded on first use
+    from specloco.eval.errors import EvalError
+    from specloco.eval.gait_classifier import (
+        GAIT_LABELS, GaitAnalysis, GaitConfig, classify_gait, gait_match, pool_gaits, prescribed_gait,
+        synthesize_contacts,
+    )
+    from specloco.eval.metrics import (
+        EvalResult, MetricsConfig, RolloutMetrics, RolloutTrace, SpeedResult, aggregate_speed, evaluate_speed,
+        robot_mass, rollout_metrics, traces_from_batch, write_results_csv,
+    )
+    from specloco.eval.plots import (
+        PlotResult, plot_cot_vs_speed, plot_gait_diagram, plot_rates_vs_speed, plot_robustness, plot_training_curves,
+    )
+    from specloco.eval.report import ReportConfig, build_report
+    from specloco.eval.rollout import PAPER_SPEEDS, EvalConfig, EvalRun, evaluate, make_env, write_eval_dir
+    from specloco.eval.tables import speed_table, window_table, write_speed_tables, write_window_tables
+    from specloco.eval.video import VideoResult, gl_backend, render_video
+
+__all__, __getattr__, __dir__ = lazy_exports(__name__, __file__)

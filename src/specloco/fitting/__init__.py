@@ -11,15 +11,19 @@ Neither needs the env: they read only a dataset folder (:mod:`specloco.data.data
 load on first use (:mod:`specloco._lazy`), so importing a submodule stays cheap.
 """
 
+from typing import TYPE_CHECKING
+
 from specloco._lazy import lazy_exports
 
-__all__, __getattr__, __dir__ = lazy_exports(__name__, {
-    "specloco.vocab": ("DEFAULT_HORIZON",),
-    "specloco.fitting.expert_data": ("DEFAULT_WARMUP", "FitError", "spec_robustness"),
-    "specloco.fitting.filtering": (
-        "RULES", "FilterConfig", "FilterResult", "RegimeStats", "SpecStats", "filter_spec_set", "judge",
-        "render_report"),
-    "specloco.fitting.scales": ("fit_scales",),
-    "specloco.fitting.thresholds": (
-        "Bound", "FitConfig", "FitResult", "FitRow", "eval_expr", "fit_spec", "fit_spec_set", "infer_bounds"),
-})
+if TYPE_CHECKING:  # the public names: read by lazy_exports, loaded on first use
+    from specloco.fitting.expert_data import DEFAULT_WARMUP, FitError, spec_robustness
+    from specloco.fitting.filtering import (
+        RULES, FilterConfig, FilterResult, RegimeStats, SpecStats, filter_spec_set, judge, render_report,
+    )
+    from specloco.fitting.scales import fit_scales
+    from specloco.fitting.thresholds import (
+        Bound, FitConfig, FitResult, FitRow, eval_expr, fit_spec, fit_spec_set, infer_bounds,
+    )
+    from specloco.vocab import DEFAULT_HORIZON
+
+__all__, __getattr__, __dir__ = lazy_exports(__name__, __file__)

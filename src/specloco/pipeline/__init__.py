@@ -10,11 +10,15 @@ so importing the config or the CLI loads no JAX.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from specloco._lazy import lazy_exports
 
-__all__, __getattr__, __dir__ = lazy_exports(__name__, {
-    "specloco.pipeline.config": (
-        "ALL_METHODS", "PRESETS", "STL_METHODS", "PipelineError", "PipelinePreset", "RunConfig", "display_name"),
-    "specloco.pipeline.run": ("Outcome", "Runner", "run_pipeline"),
-    "specloco.pipeline.stages": ("Stages",),
-})
+if TYPE_CHECKING:  # the public names: read by lazy_exports, loaded on first use
+    from specloco.pipeline.config import (
+        ALL_METHODS, PRESETS, STL_METHODS, PipelineError, PipelinePreset, RunConfig, display_name,
+    )
+    from specloco.pipeline.run import Outcome, Runner, run_pipeline
+    from specloco.pipeline.stages import Stages
+
+__all__, __getattr__, __dir__ = lazy_exports(__name__, __file__)

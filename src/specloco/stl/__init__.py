@@ -15,7 +15,26 @@ on first use of one of its names here.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from specloco._lazy import lazy_exports
+
+if TYPE_CHECKING:  # the public names: read by lazy_exports, loaded on first use (the evaluator imports JAX,
+    # which parsing and spec sets must not need; the parser builds its grammar, which `specloco --help` need not)
+    from specloco.stl.ast import names_in, variables_in, window_symbols
+    from specloco.stl.errors import (
+        SpecError, SpecSetError, SpecSyntaxError, TraceError, UnboundParameterError, UnknownSignalError, WindowError,
+    )
+    from specloco.stl.parse import parse_formula
+    from specloco.stl.printer import format_formula, format_node
+    from specloco.stl.robustness import (
+        CompiledFormula, MonitorState, compile_formula, compile_spec, lookback, resolve_windows,
+    )
+    from specloco.stl.semantics import Semantics
+    from specloco.stl.specset import (
+        GROUPS, MODES, ParamRule, Spec, SpecSet, bundled_spec_sets, load_spec_set, normalize_setting,
+        resolve_spec_set_path, save_spec_set, validate_spec_set,
+    )
 
 GRAMMAR_DOC = """\
 Formulas (past-time STL over control steps of 0.02 s):
@@ -32,19 +51,4 @@ Precedence, loosest first: ->, or, and, not/G/F, comparisons, + -, * /, unary -.
 """
 
 
-# every name loads on first use: the evaluator imports JAX, which parsing and spec sets must not need,
-# and the parser builds its grammar, which `specloco --help` (its CLI module is in this package) need not
-__all__, __getattr__, __dir__ = lazy_exports(__name__, {
-    "specloco.stl.ast": ("names_in", "variables_in", "window_symbols"),
-    "specloco.stl.errors": (
-        "SpecError", "SpecSetError", "SpecSyntaxError", "TraceError", "UnboundParameterError", "UnknownSignalError",
-        "WindowError"),
-    "specloco.stl.parse": ("parse_formula",),
-    "specloco.stl.printer": ("format_formula", "format_node"),
-    "specloco.stl.specset": (
-        "GROUPS", "MODES", "ParamRule", "Spec", "SpecSet", "bundled_spec_sets", "load_spec_set", "normalize_setting",
-        "resolve_spec_set_path", "save_spec_set", "validate_spec_set"),
-    "specloco.stl.robustness": (
-        "CompiledFormula", "MonitorState", "compile_formula", "compile_spec", "lookback", "resolve_windows"),
-    "specloco.stl.semantics": ("Semantics",),
-}, also=("GRAMMAR_DOC",))
+__all__, __getattr__, __dir__ = lazy_exports(__name__, __file__, also=("GRAMMAR_DOC",))
