@@ -65,15 +65,20 @@ def reward_config(ref: str, overrides: Mapping[str, Any] | None = None, *, horiz
     if kind == "heuristic":
         return apply_overrides(HeuristicConfig(), overrides, f"reward {ref!r}")
     if kind == "stl":
-        chosen = load_spec_set(target).metadata.get(REWARD_DEFAULTS_KEY) or {}
-        if not isinstance(chosen, Mapping):
-            raise RewardError(f"reward {ref!r}: the spec set's metadata.{REWARD_DEFAULTS_KEY} must be a mapping of "
-                              f"reward options (e.g. {{alphas.tracking: 10}}), got {chosen!r}")
-        config = apply_overrides(STLRewardConfig(), {**chosen, **overrides}, f"reward {ref!r}")
-        return config if horizon is None else dataclasses.replace(config, horizon=horizon)
+        return _stl_config(load_spec_set(target), ref, overrides, horizon)
     if overrides:
         raise RewardError(f"reward {ref!r}: reward code takes no options (got {', '.join(overrides)})")
     return None
+
+
+def _stl_config(spec_set, ref: str, overrides: Mapping[str, Any], horizon: int | None) -> STLRewardConfig:
+    """The STL reward's config: defaults, then ``spec_set``'s own choices, then ``overrides``."""
+    chosen = spec_set.metadata.get(REWARD_DEFAULTS_KEY) or {}
+    if not isinstance(chosen, Mapping):
+        raise RewardError(f"reward {ref!r}: the spec set's metadata.{REWARD_DEFAULTS_KEY} must be a mapping of "
+                          f"reward options (e.g. {{alphas.tracking: 10}}), got {chosen!r}")
+    config = apply_overrides(STLRewardConfig(), {**chosen, **dict(overrides or {})}, f"reward {ref!r}")
+    return config if horizon is None else dataclasses.replace(config, horizon=horizon)
 
 
 def config_dict(config: Any) -> dict[str, Any] | None:
@@ -101,9 +106,10 @@ def make_reward(ref: str, setting: str, *, horizon: int | None = None, overrides
         RewardError and the STL engine's typed errors, naming the bad reference, option or spec.
     """
     kind, target = _kind(ref)
+    if kind == "stl":
+        spec_set = load_spec_set(target)
+        return STLReward(spec_set, _stl_config(spec_set, ref, overrides, horizon), setting=setting)
     config = reward_config(ref, overrides, horizon=horizon)
     if kind == "heuristic":
         return HeuristicReward(config)
-    if kind == "stl":
-        return STLReward(load_spec_set(target), config, setting=setting)
     return load_code_reward(target)
