@@ -202,13 +202,16 @@ def test_output_path_rule(tmp_path):
     assert (tmp_path / "new").is_dir()  # a file output's folder is made
     assert output_path(tmp_path / "run", "--out", folder=True) == tmp_path / "run"
     assert not (tmp_path / "run").exists()  # a folder output is made by its command
-    for path, folder in ((tmp_path / "a" / "b" / "f.yaml", False), (tmp_path / "a" / "b", True)):
-        with pytest.raises(UsageError, match=rf"--out {re.escape(str(path))}: the folder .*a does not exist"):
-            output_path(path, "--out", folder=folder)
+    # missing folders on the way are made, as `--out runs/demo` needs in a fresh clone
+    assert output_path(tmp_path / "a" / "b" / "f.yaml", "--out") == tmp_path / "a" / "b" / "f.yaml"
+    assert (tmp_path / "a" / "b").is_dir()
+    assert output_path(tmp_path / "c" / "d", "--out", folder=True) == tmp_path / "c" / "d"
+    assert (tmp_path / "c").is_dir() and not (tmp_path / "c" / "d").exists()
     (tmp_path / "file").write_text("x")
-    with pytest.raises(UsageError, match="is not a folder"):
-        output_path(tmp_path / "file" / "f.yaml", "--out")
-    assert not (tmp_path / "a").exists()
+    for path in (tmp_path / "file" / "f.yaml", tmp_path / "file" / "x" / "f.yaml"):
+        with pytest.raises(UsageError, match=rf"--out {re.escape(str(path))}: .*file is not a folder"):
+            output_path(path, "--out")
+    assert not (tmp_path / "file").is_dir()
 
 
 @pytest.mark.parametrize("words", [
@@ -220,13 +223,14 @@ def test_output_path_rule(tmp_path):
     ["llm", "import", "ANSWER", "--setting", "mg", "--out", "{missing}/s.yaml"],
     ["stl", "robustness", "--formula", "vx <= 1", "--trace", "TRACE", "--out", "{missing}/r.csv"],
 ])
-def test_an_output_under_a_missing_folder_is_refused(words, tmp_path, capsys):
-    missing = tmp_path / "nonexistent" / "dir"
+def test_an_output_behind_a_file_is_refused(words, tmp_path, capsys):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x")
+    missing = blocker / "dir"
     argv = [w.format(missing=missing) for w in words]
     assert main(argv) == 2
     err = capsys.readouterr().err
-    assert f"--out {missing}" in err and "does not exist" in err, err
-    assert not (tmp_path / "nonexistent").exists()
+    assert f"--out {missing}" in err and "is not a folder" in err, err
 
 
 def test_report_refuses_a_missing_runs_folder(tmp_path, capsys):

@@ -11,7 +11,7 @@ The conventions every subcommand follows, each defined once here:
 * ``--help`` shows every default (:class:`HelpFormatter`), and descriptions and epilogs as written;
 * ``--setting`` takes every spelling :func:`specloco.vocab.normalize_setting` knows (:func:`setting`);
 * an error about a config field given by its flag names the flag (:func:`name_flags`);
-* an output goes into a folder that is created if missing, whose parent must exist
+* the folders on the way to an output are created if missing, a file in the way is an error
   (:func:`output_path`); an input folder must exist (:func:`input_dir`);
 * rich output is not cut to 80 columns when it goes to a pipe or a file (:func:`console`).
 
@@ -404,22 +404,19 @@ def name_flags(message: str, args: argparse.Namespace | None) -> str:
 
 
 def output_path(path: str | os.PathLike, flag: str, *, folder: bool = False) -> Path:
-    """Check an output path the one way every command does: the output goes into a folder (for a
-    folder output: the output itself) that need not exist, but whose parent must. A file output's
-    folder is created here; a folder output is created by the command.
+    """Check an output path the one way every command does: the folders on the way to it are created
+    when missing (``--out runs/x`` works in a fresh clone, as every example writes it); a folder output
+    itself is created by its command (which may refuse one that holds a run already).
 
     Raises:
-      UsageError: the parent folder does not exist, or something that is not a folder is in the way.
+      UsageError: something that is not a folder is in the way.
     """
     out = Path(path).expanduser()
     leaf = out if folder else out.parent
-    if leaf.exists() and not leaf.is_dir():
-        raise UsageError(f"{flag} {path}: {leaf} is not a folder")
-    if not leaf.exists():
-        if not leaf.parent.is_dir():
-            raise UsageError(f"{flag} {path}: the folder {leaf.parent} does not exist (create it first)")
-        if not folder:
-            leaf.mkdir(exist_ok=True)
+    blocker = next((p for p in (leaf, *leaf.parents) if p.exists()), None)
+    if blocker is not None and not blocker.is_dir():
+        raise UsageError(f"{flag} {path}: {blocker} is not a folder")
+    (leaf.parent if folder else leaf).mkdir(parents=True, exist_ok=True)
     return out
 
 

@@ -137,7 +137,6 @@ def _stages(run: Path) -> dict[str, dict]:
 def test_smoke_grid_on_two_nodes_equals_local_and_resumes_after_losing_a_node(ray_cluster, tmp_path):
     cluster = ray_cluster  # the session's (conftest.py), with a live worker node
     local, remote = tmp_path / "local" / "run", tmp_path / "ray" / "run"  # same folder name: same report title
-    local.parent.mkdir(), remote.parent.mkdir()  # an output's parent folder must exist (specloco._cli.output_path)
     t0 = time.monotonic()
     assert main([*GRID, "--out", str(local)]) == 0
     t_local = time.monotonic() - t0
