@@ -27,12 +27,32 @@ first of them to run puts in the persistent compilation cache for the others (tw
 the same minutes-long program at once would each compile it)."""
 
 
+LONG_FIRST = (
+    "tests/pipeline/test_ray_run.py", "tests/pipeline/test_ray_smoke.py",  # one worker, ~25 min of the slow suite
+    "tests/test_readme_tour.py",  # the README's tour, ~13 min from a cold cache
+    "tests/test_examples.py", "tests/campaign/test_cpu_rehearsal.py",  # ~4-5 min each, cold
+)
+"""Modules started first, longest first: a worker takes the next module when it is free, so a long
+module started last decides the suite's wall time alone (measured: the README tour, started last,
+ran ~13 min after the other worker had finished its modules)."""
+
+
+def pytest_collection_modifyitems(config, items):
+    """Put the modules of :data:`LONG_FIRST` first, in that order; the rest keep their order."""
+    rank = {m: i for i, m in enumerate(LONG_FIRST)}
+    order = {id(it): i for i, it in enumerate(items)}
+    items.sort(key=lambda it: (rank.get(it.nodeid.split("::", 1)[0], len(rank)), order[id(it)]))
+
+
 @pytest.hookimpl(optionalhook=True)
 def pytest_xdist_make_scheduler(config, log):
     """``make test`` / ``make test-slow`` run on 2 xdist workers (``-n 2``): each module runs whole in
     one worker, so its module-scoped fixtures (compiled programs, trained runs) are built once, and the
-    modules of :data:`SHARED_WORKER` share a worker. A worker takes the next module when it is free."""
+    modules of :data:`SHARED_WORKER` share a worker. A worker takes the next module when it is free,
+    in collection order (:data:`LONG_FIRST` first), not xdist's default of the most tests first."""
     from xdist.scheduler import LoadScopeScheduling
+
+    config.option.loadscopereorder = False
 
     class ModuleScheduling(LoadScopeScheduling):
         def _split_scope(self, nodeid: str) -> str:
