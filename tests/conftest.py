@@ -28,13 +28,15 @@ the same minutes-long program at once would each compile it)."""
 
 
 LONG_FIRST = (
-    "tests/pipeline/test_ray_run.py", "tests/pipeline/test_ray_smoke.py",  # one worker, ~25 min of the slow suite
-    "tests/test_readme_tour.py",  # the README's tour, ~13 min from a cold cache
-    "tests/test_examples.py", "tests/campaign/test_cpu_rehearsal.py",  # ~4-5 min each, cold
+    "tests/pipeline/test_ray_run.py", "tests/pipeline/test_ray_smoke.py",  # the Ray group: ~25 min
+    "tests/train/test_smoke_cli.py",  # first of the smoke-training group (SHARED_WORKER): ~28 min in all
+    "tests/test_readme_tour.py",  # the README's tour: ~5.5 min
+    "tests/campaign/test_cpu_rehearsal.py", "tests/test_examples.py",  # ~5 and ~3 min
 )
 """Modules started first, longest first: a worker takes the next module when it is free, so a long
-module started last decides the suite's wall time alone (measured: the README tour, started last,
-ran ~13 min after the other worker had finished its modules)."""
+module started late decides the suite's wall time alone. Times: the slow suite on a fresh clone,
+2 workers, the first half beside other jobs (3045 s of pytest in all; the README tour, started last,
+ran after the other worker had finished)."""
 
 
 def pytest_collection_modifyitems(config, items):
