@@ -36,7 +36,7 @@ from specloco._io import atomic_write_text
 
 RAW = RESULTS / "setup-times.json"
 BLOCK = "setup-times"
-_SUMMARY = re.compile(r"=+ (?P<body>.*?\b(?:passed|failed|error)\b.*?) in (?P<seconds>[\d.]+)s")
+_SUMMARY = re.compile(r"^(?:=+ )?(?P<body>\d+ (?:passed|failed|error)\b.*?) in (?P<seconds>[\d.]+)s", re.M)
 
 
 def pytest_summary(output: str) -> dict | None:
@@ -98,11 +98,14 @@ def block(data: dict) -> str:
              "`python benchmarks/setup_times.py measure --demo`, raw output `results/bench/setup-times.json`):", ""]
     test = f.get("make_test")
     if test:
-        py = test.get("pytest") or {}
-        counts = ", ".join(f"{py[k]} {k}" for k in ("passed", "skipped", "failed") if py.get(k))
+        py = test.get("pytest")
         status = "" if test["exit"] == 0 else f", **exit {test['exit']}**"
-        lines.append(f"- `make test`: {test['wall_s']:.0f} s (the install from the lock, then "
-                     f"{py.get('seconds', float('nan')):.0f} s of pytest: {counts}){status}; "
+        if py:
+            counts = ", ".join(f"{py[k]} {k}" for k in ("passed", "skipped", "failed") if py.get(k))
+            inside = f"the install from the lock, then {py['seconds']:.0f} s of pytest: {counts}"
+        else:  # measured before the parser read pytest's -q summary line
+            inside = "the install from the lock and the fast suite; pytest's own summary was not recorded"
+        lines.append(f"- `make test`: {test['wall_s']:.0f} s ({inside}){status}; "
                      f"1-minute load {test['load_1min_before']:g} before.")
     d = f.get("make_demo")
     if d:

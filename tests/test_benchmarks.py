@@ -71,9 +71,12 @@ def test_learnability_tables_from_a_hand_made_raw_output():
 
 def test_pytest_summary_reads_the_last_summary_line():
     st = _benchmark("setup_times")
-    out = ("... 3 passed in 1.00s\n"
+    out = ("3 passed in 1.00s\n"
            "==== 1226 passed, 19 skipped, 2 deselected, 1 warning in 393.12s (0:06:33) ====\n")
     assert st.pytest_summary(out) == {"passed": 1226, "skipped": 19, "deselected": 2, "seconds": 393.12}
+    # pytest -q (make test) writes the summary without the rules
+    assert st.pytest_summary("..\n1233 passed, 19 skipped, 1 warning in 401.50s (0:06:41)\n") == {
+        "passed": 1233, "skipped": 19, "seconds": 401.5}
     assert st.pytest_summary("== 2 failed, 10 passed in 5.50s ==") == {"failed": 2, "passed": 10, "seconds": 5.5}
     assert st.pytest_summary("no summary here") is None
 
@@ -88,6 +91,8 @@ def test_setup_times_block_from_a_hand_made_raw_output():
     assert "fresh clone of commit `abc1234` on 2026-12-24 (x86_64, 2 cores;" in text
     assert "- `make test`: 512 s (the install from the lock, then 401 s of pytest: 1200 passed, 19 skipped)" in text
     assert "- `make demo` after it (the same venv and compilation cache): 590 s, **exit 2**" in text
+    data["figures"]["make_test"]["pytest"] = None
+    assert "pytest's own summary was not recorded" in st.block(data)
 
 
 def test_readme_setup_times_are_what_the_raw_output_gives(tmp_path):
