@@ -238,7 +238,7 @@ def test_report_finds_the_audit_beside_the_evaluated_spec_set(tmp_path):
                         success_rate=1.0, vx_mean=1.0, vx_std=0.0, energy_mean=1.0, distance_mean=1.0, steps_mean=60.0)
     ev = tmp_path / "run" / "mg" / "eval" / "gpt55-H10"
     ev.mkdir(parents=True)
-    EvalResult("GPT-MG", "mg", (speed,), window=10, spec_set=str(specs / "gpt55.H10.filtered.yaml")).write_json(
+    EvalResult("GPT-MG", "mg", (speed,), horizon=10, spec_set=str(specs / "gpt55.H10.filtered.yaml")).write_json(
         ev / "metrics.json")
     out = tmp_path / "run" / "report"
     md = build_report([ev], out, config=ReportConfig(gait_speeds=(), video=False)).read_text()

@@ -52,7 +52,7 @@ def test_evaluate_scripted_writes_the_eval_dir(tmp_path, capsys):
     assert "wrote" in capsys.readouterr().out
 
 
-def _fake_eval_dir(path, method="Fake-MG", window=None, setting="mg"):
+def _fake_eval_dir(path, method="Fake-MG", horizon=None, setting="mg"):
     """An evaluation directory with hand-made metrics and one saved trace per speed (trot-like contacts)."""
     speeds = []
     for vx in (0.5, 1.0):
@@ -66,14 +66,14 @@ def _fake_eval_dir(path, method="Fake-MG", window=None, setting="mg"):
                           vx_body=np.full(120, vx), contacts=contacts, done=np.zeros(120, bool),
                           robustness={"track": np.linspace(-1, 1, 120)})
         tr.save_npz(path / "traces" / f"vx{vx:.2f}.npz")
-    EvalResult(method=method, setting=setting, speeds=tuple(speeds), window=window,
+    EvalResult(method=method, setting=setting, speeds=tuple(speeds), horizon=horizon,
                protocol={"rollouts": 2, "steps": 120, "warmup": 10, "seed": 0}).write_json(path / "metrics.json")
     return path
 
 
 def test_report_from_eval_dirs(tmp_path, capsys):
-    a = _fake_eval_dir(tmp_path / "a", "Fake-MG", window=1)
-    b = _fake_eval_dir(tmp_path / "b", "Fake-MG", window=5)
+    a = _fake_eval_dir(tmp_path / "a", "Fake-MG", horizon=1)
+    b = _fake_eval_dir(tmp_path / "b", "Fake-MG", horizon=5)
     c = _fake_eval_dir(tmp_path / "c", "Other-GA", setting="ga")
     run = tmp_path / "run"
     run.mkdir()
@@ -85,7 +85,7 @@ def test_report_from_eval_dirs(tmp_path, capsys):
     out = tmp_path / "rep"
     assert main(["report", str(a), str(b), str(c), "--runs", str(run), "--no-video", "--out", str(out)]) == 0
     text = (out / "report.md").read_text()
-    for f in ("table2_mg.md", "table2_mg.tex", "table2_mg.csv", "table1_ga.md", "table4_mg_windows.md"):
+    for f in ("table2_mg.md", "table2_mg.tex", "table2_mg.csv", "table1_ga.md", "table4_mg_horizons.md"):
         assert (out / "tables" / f).is_file(), f
     assert "Fake-MG (H=1)" in (out / "tables" / "table2_mg.md").read_text()
     pngs = sorted(p.name for p in (out / "plots").glob("*.png"))

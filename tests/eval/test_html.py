@@ -35,12 +35,12 @@ FILTER_REPORT = """# Expert-consistency filter: `fake` (mg)
 """
 
 
-def _eval_dir(d: Path, method: str, *, spec_set: Path | None, window: int | None, qpos0: np.ndarray | None) -> Path:
+def _eval_dir(d: Path, method: str, *, spec_set: Path | None, horizon: int | None, qpos0: np.ndarray | None) -> Path:
     rolls = [RolloutMetrics(energy=10.0, distance=2.0, cot=1.0 + 0.1 * i, cot_valid=True, survived=True, steps=150,
                             mean_vx=1.0, success=i % 2 == 0) for i in range(4)]
     speeds = tuple(aggregate_speed(vx, rolls, setting="mg") for vx in SPEEDS)
     d.mkdir(parents=True)
-    EvalResult(method=method, setting="mg", speeds=speeds, window=window, spec_set=None if spec_set is None else
+    EvalResult(method=method, setting="mg", speeds=speeds, horizon=horizon, spec_set=None if spec_set is None else
                str(spec_set), protocol={"rollouts": 4, "steps": 150, "warmup": 50, "seed": 0},
                meta={"refs": [str(d.parent.parent / "train" / "x")]}).write_json(d / "metrics.json")
     t = 150
@@ -71,8 +71,8 @@ def make_run(root: Path, *, video: bool = False) -> Path:
     (run / "metrics.csv").write_text("step,eval/episode_reward\n0,1.0\n1000,2.0\n2000,3.5\n")
     (run / "config.yaml").write_text(f"train:\n  seed: 0\nreward:\n  ref: stl:{spec}\n  config:\n    horizon: 10\n")
     (root / "pipeline.json").write_text(json.dumps({"out": str(root), "methods": ["gpt55", "oracle"]}, indent=1))
-    evals = [_eval_dir(root / "mg" / "eval" / "gpt55-H10", "GPT-MG", spec_set=spec, window=10, qpos0=qpos0),
-             _eval_dir(root / "mg" / "eval" / "oracle", "Expert Oracle", spec_set=None, window=None, qpos0=qpos0)]
+    evals = [_eval_dir(root / "mg" / "eval" / "gpt55-H10", "GPT-MG", spec_set=spec, horizon=10, qpos0=qpos0),
+             _eval_dir(root / "mg" / "eval" / "oracle", "Expert Oracle", spec_set=None, horizon=None, qpos0=qpos0)]
     cfg = ReportConfig(title="test run", gait_speeds=SPEEDS, video=video, video_speeds=(1.0,), video_every=4,
                        video_size=(160, 128), notes=(f"`mg/filter` failed: see {specs}/gpt55.H10.filtered.md",),
                        preset_note="Produced by a test.")

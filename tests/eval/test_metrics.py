@@ -267,7 +267,7 @@ def test_robot_mass_skips_world():
 def _result():
     s1 = aggregate_speed(0.3, [_rm(1.0, rob={"safe": 0.5}), _rm(math.nan)])
     s2 = aggregate_speed(1.9, [_rm(2.0, survived=False, success=False)], setting="mg")
-    return EvalResult(method="GPT-MG", setting="mg", speeds=(s1, s2), window=5,
+    return EvalResult(method="GPT-MG", setting="mg", speeds=(s1, s2), horizon=5,
                       protocol={"rollouts": 2, "steps": 500}, meta={"policy": "runs/x"})
 
 
@@ -276,7 +276,7 @@ def test_eval_result_json_roundtrip_is_strict(tmp_path):
     text = res.to_json()
     json.loads(text, parse_constant=lambda c: pytest.fail(f"non-strict JSON constant {c}"))
     back = EvalResult.read_json(res.write_json(tmp_path / "metrics.json"))
-    assert back.method == "GPT-MG" and back.window == 5 and back.protocol["rollouts"] == 2
+    assert back.method == "GPT-MG" and back.horizon == 5 and back.protocol["rollouts"] == 2
     assert back.speed(0.3).cot_mean == pytest.approx(1.0) and math.isnan(back.speed(0.3).cot_std) is False
     assert math.isnan(back.speed(0.3).rollouts[1].cot)
     assert back.speed(1.9).gait_match == gc.MATCH_NA
@@ -285,6 +285,16 @@ def test_eval_result_json_roundtrip_is_strict(tmp_path):
     assert back.averaged()["survival_rate"] == pytest.approx(0.5)
     with pytest.raises(EvalError, match="no result at cmd_vx = 1"):
         back.speed(1.0)
+
+
+def test_eval_result_reads_the_old_window_key(tmp_path):
+    """metrics.json written before H was renamed ``horizon`` stored it as ``window``: still read."""
+    doc = _result().to_dict()
+    assert doc["horizon"] == 5 and "window" not in doc
+    doc["window"] = doc.pop("horizon")
+    assert EvalResult.from_dict(doc).horizon == 5
+    (tmp_path / "metrics.json").write_text(json.dumps({**doc, "window": None}, allow_nan=True))
+    assert EvalResult.read_json(tmp_path / "metrics.json").horizon is None
 
 
 def test_eval_result_bad_inputs(tmp_path):
@@ -301,7 +311,7 @@ def test_eval_result_bad_inputs(tmp_path):
 def test_eval_result_csv(tmp_path):
     p = _result().write_csv(tmp_path / "metrics.csv")
     lines = p.read_text().splitlines()
-    assert lines[0] == ("method,setting,window,cmd_vx,n_rollouts,cot_mean,cot_std,n_cot_valid,n_cot_flagged,"
+    assert lines[0] == ("method,setting,horizon,cmd_vx,n_rollouts,cot_mean,cot_std,n_cot_valid,n_cot_flagged,"
                         "cot_flagged,survival_rate,success_rate,vx_mean,vx_std,energy_mean,distance_mean,steps_mean,"
                         "prescribed_gait,dominant_gait,gait_share,gait_match,rob/safe")
     # 0.3 m/s: CoT 1.0 ± 0.0 from one valid rollout, none flagged; ga-prescribed gait empty; rob/safe 0.5.

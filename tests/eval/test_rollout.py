@@ -134,7 +134,7 @@ def test_write_and_reload_eval_dir(scripted_run, tmp_path):
     assert back.protocol["rollouts"] == 2 and back.protocol["deterministic"] is True
     trace, qpos = ro.load_example(tmp_path / "ev", 1.9)
     assert qpos.shape == (60, 19) and trace.steps == 60
-    assert (tmp_path / "ev" / "metrics.csv").read_text().startswith("method,setting,window,cmd_vx")
+    assert (tmp_path / "ev" / "metrics.csv").read_text().startswith("method,setting,horizon,cmd_vx")
 
 
 SPEC_SET = """\

@@ -78,7 +78,7 @@ def test_speed_table_latex():
 def test_speed_table_csv():
     rows = list(csv.DictReader(io.StringIO(tables.speed_table(mg_results(), "csv"))))
     assert len(rows) == 4
-    assert rows[0] == {"method": "Expert Oracle", "window": "", "setting": "mg", "cmd_vx": "0.3", "cot_mean": "0.92",
+    assert rows[0] == {"method": "Expert Oracle", "horizon": "", "setting": "mg", "cmd_vx": "0.3", "cot_mean": "0.92",
                        "cot_std": "0.02", "cot_flagged": "0", "cot_flagged_pct": "0.0", "survival_pct": "100.0", "success_pct": "100.0", "gait_match": "Success",
                        "prescribed_gait": "", "dominant_gait": "walking_trot", "gait_share_pct": "90.0"}
     assert rows[3]["cot_mean"] == "" and rows[3]["gait_match"] == "NA"
@@ -87,14 +87,14 @@ def test_speed_table_csv():
 def ablation():
     def res(method, w, cots, survs, succs):
         return EvalResult(method, "ga", tuple(sp(v, c, 0.0, s, u) for v, c, s, u in
-                                              zip((0.3, 1.0, 2.0), cots, survs, succs)), window=w)
+                                              zip((0.3, 1.0, 2.0), cots, survs, succs)), horizon=w)
     return [res("GPT-GA", 5, (1.0, 1.0, 1.0), (1, 1, 1), (1, 1, 1)),
             res("GPT-GA", 1, (0.9, 1.0, 1.1), (1, 1, 1), (1, 1, 0)),
             res("Qwen-GA", 1, (1.2, 1.1, math.nan), (1, 1, 0), (1, 0, 0))]
 
 
-def test_window_table_markdown_exact():
-    assert tables.window_table(ablation()).splitlines() == [
+def test_horizon_table_markdown_exact():
+    assert tables.horizon_table(ablation()).splitlines() == [
         "| Method | H | CoT ↓ | Survival ↑ | Success ↑ |",
         "|:---|---:|---:|---:|---:|",
         # GPT-GA, H=1: CoT (0.9 + 1.0 + 1.1)/3 = 1.00; success 2 of 3 speeds = 66.7 %
@@ -105,16 +105,16 @@ def test_window_table_markdown_exact():
     ]
 
 
-def test_window_table_latex_and_csv():
-    tex = tables.window_table(ablation(), "latex").splitlines()
+def test_horizon_table_latex_and_csv():
+    tex = tables.horizon_table(ablation(), "latex").splitlines()
     assert r"\multirow{2}{*}{GPT-GA} & 1 & $1.00$ & $100\%$ & $66.7\%$ \\" in tex
     assert r" & 5 & $1.00$ & $100\%$ & $100\%$ \\" in tex
-    rows = list(csv.DictReader(io.StringIO(tables.window_table(ablation(), "csv"))))
-    assert [(r["method"], r["window"]) for r in rows] == [("GPT-GA", "1"), ("GPT-GA", "5"), ("Qwen-GA", "1")]
+    rows = list(csv.DictReader(io.StringIO(tables.horizon_table(ablation(), "csv"))))
+    assert [(r["method"], r["horizon"]) for r in rows] == [("GPT-GA", "1"), ("GPT-GA", "5"), ("Qwen-GA", "1")]
     assert rows[2]["cot"] == "1.15" and rows[2]["n_speeds"] == "3"
 
 
-def test_block_names_disambiguate_windows():
+def test_block_names_disambiguate_horizons():
     assert tables.block_names(ablation()) == ["GPT-GA (H=5)", "GPT-GA (H=1)", "Qwen-GA"]
 
 
@@ -129,14 +129,14 @@ def test_table_errors():
     with pytest.raises(EvalError, match="format 'html'"):
         tables.speed_table(mg_results(), "html")
     with pytest.raises(EvalError, match="no evaluation results"):
-        tables.window_table([])
+        tables.horizon_table([])
 
 
 def test_write_tables(tmp_path):
     paths = tables.write_speed_tables(mg_results(), tmp_path, "table2_mg", caption="c")
     assert sorted(p.name for p in paths.values()) == ["table2_mg.csv", "table2_mg.md", "table2_mg.tex"]
     assert r"\caption{c}" in paths["latex"].read_text() and "caption" not in paths["markdown"].read_text()
-    wpaths = tables.write_window_tables(ablation(), tmp_path, "table3_ga")
+    wpaths = tables.write_horizon_tables(ablation(), tmp_path, "table3_ga")
     assert wpaths["markdown"].read_text().startswith("| Method | H |")
 
 
@@ -210,7 +210,7 @@ def flagged_results():
 
     return [EvalResult("Standing", "ga", (
         dataclasses.replace(sp(0.5, 3.46, 0.5, 1.0, 0.0), n_cot_flagged=12),
-        dataclasses.replace(sp(1.0, 1.48, 0.1, 1.0, 1.0), n_cot_flagged=10)), window=5)]
+        dataclasses.replace(sp(1.0, 1.48, 0.1, 1.0, 1.0), n_cot_flagged=10)), horizon=5)]
 
 
 def test_speed_table_marks_a_cot_that_is_not_comparable():
@@ -231,14 +231,14 @@ def test_speed_table_marks_a_cot_that_is_not_comparable():
     assert "dagger" not in tables.speed_table(mg_results(), "latex")
 
 
-def test_window_table_marks_an_average_over_a_marked_speed():
+def test_horizon_table_marks_an_average_over_a_marked_speed():
     # CoT (3.46 + 1.48) / 2 = 2.47, one of the two speeds marked.
-    lines = tables.window_table(flagged_results()).splitlines()
+    lines = tables.horizon_table(flagged_results()).splitlines()
     assert lines[2] == "| Standing | 5 | 2.47† | 100% | 50% |"
     assert lines[-1] == tables.COT_FLAG_NOTE
-    rows = list(csv.DictReader(io.StringIO(tables.window_table(flagged_results(), "csv"))))
+    rows = list(csv.DictReader(io.StringIO(tables.horizon_table(flagged_results(), "csv"))))
     assert rows[0]["cot_flagged_pct"] == "50.0"
-    assert tables.COT_FLAG_NOTE not in tables.window_table(ablation())
+    assert tables.COT_FLAG_NOTE not in tables.horizon_table(ablation())
 
 
 def test_html_tables_mark_and_explain_the_flag():
@@ -247,7 +247,7 @@ def test_html_tables_mark_and_explain_the_flag():
     t = html.speed_table(flagged_results())
     assert t.rows[0][2] == ("3.46 ± 0.50†", 3.46) and t.rows[1][2] == ("1.48 ± 0.10", 1.48)
     assert t.footnote == tables.COT_FLAG_NOTE
-    assert html.window_table(flagged_results()).footnote == tables.COT_FLAG_NOTE
+    assert html.horizon_table(flagged_results()).footnote == tables.COT_FLAG_NOTE
     assert html.speed_table(mg_results()).footnote is None
     page = html.Page("p")
     page.table(t)

@@ -1,5 +1,5 @@
 """``specloco run`` orchestration: manifest, up-to-date skipping, resume after a killed training stage,
-failure isolation, skipped methods, window selection, T2R labels and supplied code, the reward audit
+failure isolation, skipped methods, horizon selection, T2R labels and supplied code, the reward audit
 before training (``--strict-audit``), CLI errors.
 
 Collection, fitting, filtering, the reward audit and evaluation are replaced by fast fakes (they have
@@ -81,18 +81,18 @@ class FakeStages(Stages):
         paths["markdown"].write_text(res.to_markdown(level=1))
         return passed
 
-    def evaluate(self, refs, setting, out, *, method, speeds, rollouts, steps, warmup, seed, spec_set, window):
+    def evaluate(self, refs, setting, out, *, method, speeds, rollouts, steps, warmup, seed, spec_set, horizon):
         self.calls["evaluate"] += 1
         kind = "val" if seed >= 1000 else "test"
-        rate = self.success.get((method, window, kind), 0.5)
+        rate = self.success.get((method, horizon, kind), 0.5)
         speeds_res = []
         for vx in speeds:
             n_ok = round(rate * rollouts)
-            rolls = [RolloutMetrics(energy=10.0, distance=2.0, cot=1.0 + 0.1 * (window or 0), cot_valid=True,
+            rolls = [RolloutMetrics(energy=10.0, distance=2.0, cot=1.0 + 0.1 * (horizon or 0), cot_valid=True,
                                     survived=True, steps=steps, mean_vx=vx, success=i < n_ok) for i in range(rollouts)]
             speeds_res.append(aggregate_speed(vx, rolls, setting=setting))
         out.mkdir(parents=True, exist_ok=True)
-        EvalResult(method=method, setting=setting, speeds=tuple(speeds_res), window=window,
+        EvalResult(method=method, setting=setting, speeds=tuple(speeds_res), horizon=horizon,
                    protocol={"rollouts": rollouts, "steps": steps, "warmup": warmup, "seed": seed},
                    meta={"refs": [str(r) for r in refs]}).write_json(out / "metrics.json")
 
@@ -191,27 +191,27 @@ def test_failure_of_one_method_does_not_stop_the_others(tmp_path):
     assert {c["reward"].split(":")[0] for c in calls} == {"stl", "heuristic"}
 
 
-def test_window_selection_on_validation_seeds(tmp_path):
+def test_horizon_selection_on_validation_seeds(tmp_path):
     success = {("GPT-MG", 1, "val"): 0.5, ("GPT-MG", 5, "val"): 1.0, ("GPT-MG", 10, "val"): 1.0,
                ("GPT-MG", 1, "test"): 1.0, ("GPT-MG", 5, "test"): 0.25, ("GPT-MG", 10, "test"): 0.0}
     st = FakeStages(success=success)
-    cfg = _cfg(tmp_path, methods=("gpt55",), windows=(1, 5, 10), seeds=2)
+    cfg = _cfg(tmp_path, methods=("gpt55",), horizons=(1, 5, 10), seeds=2)
     report, outcomes = run_pipeline(cfg, stages=st)
     run = Path(cfg.out)
     sel = json.loads((run / "mg" / "selection" / "gpt55.json").read_text())
     # H=5 and H=10 tie on success and survival; H=5 has the lower CoT (fake CoT grows with H)
-    assert sel["chosen_window"] == 5 and sel["validation_seed"] == 1000
-    assert len(_calls(run)) == 6  # 3 windows x 2 seeds
+    assert sel["chosen_horizon"] == 5 and sel["validation_seed"] == 1000
+    assert len(_calls(run)) == 6  # 3 horizons x 2 seeds
     main = (run / "report" / "tables" / "table2_mg.md").read_text()
     assert "25%" in main  # the test result of the chosen H=5, not the better test result of H=1
-    windows = (run / "report" / "tables" / "table4_mg_windows.md").read_text()
-    assert "| GPT-MG | 1 |" in windows and "|  | 10 |" in windows
+    horizons = (run / "report" / "tables" / "table4_mg_horizons.md").read_text()
+    assert "| GPT-MG | 1 |" in horizons and "|  | 10 |" in horizons
     assert "H = 5 chosen on validation seeds" in report.read_text()
 
 
 def test_tied_signal_windows_collect_fit_and_train_with_w_equal_h_plus_1(tmp_path):
     st = FakeStages()
-    cfg = _cfg(tmp_path, methods=("gpt55", "heuristic"), windows=(1, 5), signal_window="tied")
+    cfg = _cfg(tmp_path, methods=("gpt55", "heuristic"), horizons=(1, 5), signal_window="tied")
     report, outcomes = run_pipeline(cfg, stages=st)
     run = Path(cfg.out)
     assert sorted(st.windows_collected) == [2, 6]  # one dataset per W = H + 1
@@ -299,7 +299,7 @@ def test_t2r_with_supplied_code(tmp_path, monkeypatch):
 @pytest.mark.parametrize("kw, match", [
     ({"methods": ("gpt55", "nope")}, "unknown method"),
     ({"preset": "huge"}, "unknown preset"),
-    ({"windows": (0, 5)}, "windows"),
+    ({"horizons": (0, 5)}, "horizons"),
     ({"settings": ("xx",)}, "setting"),
     ({"seeds": 0}, "seeds"),
     ({"specs": {"heuristic": "x.yaml"}}, "STL methods"),
@@ -312,7 +312,7 @@ def test_config_errors(tmp_path, kw, match):
 def test_cli_errors_exit_2(tmp_path, capsys):
     assert main(["run", "--methods", "gpt55,bogus", "--out", str(tmp_path / "r")]) == 2
     assert "unknown method" in capsys.readouterr().err
-    assert main(["run", "--windows", "1,x", "--out", str(tmp_path / "r")]) == 2
+    assert main(["run", "--horizons", "1,x", "--out", str(tmp_path / "r")]) == 2
     assert "not an integer" in capsys.readouterr().err
     assert main(["run", "--spec", "qwen", "--out", str(tmp_path / "r")]) == 2
     assert "METHOD=FILE" in capsys.readouterr().err

@@ -127,3 +127,17 @@ def test_compile_spec_uses_fixed_window_params_and_horizon():
     assert c.lookback == 5 and c.params == ("d",)
     rho = c.robustness({"p_diag2": np.array([1.0, 0.9, 0.7])}, s.spec("trot_pairs").param_values())
     np.testing.assert_allclose(np.asarray(rho), [0.2, 0.1, -0.1], atol=1e-6)
+
+
+def test_resolved_horizon_given_then_the_spec_sets_then_10():
+    import dataclasses
+
+    from specloco.stl import resolved_horizon
+    from specloco.vocab import DEFAULT_HORIZON
+
+    s = spec_set_from_dict(BASE)
+    own = dataclasses.replace(s, horizon=7)
+    none = dataclasses.replace(s, horizon=None)
+    assert resolved_horizon(3, own) == 3 and resolved_horizon(0, own) == 0
+    assert resolved_horizon(None, own) == 7
+    assert resolved_horizon(None, none) == resolved_horizon(None) == DEFAULT_HORIZON == 10

@@ -134,6 +134,15 @@ def test_bad_signal_window_is_a_typed_error(overrides, message):
         preset("smoke", **overrides)
 
 
+@pytest.mark.parametrize("reward", ["heuristic", "stl:human-mg-fitted"])
+def test_cli_dry_run_shows_the_horizon_used_not_null(capsys, reward):
+    assert main(["train", "--reward", reward, "--out", "unused", "--dry-run"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["train"]["horizon"] == 10  # the spec set's H (human-mg-fitted: 10), else the default 10
+    if reward.startswith("stl:"):
+        assert doc["reward"]["config"]["horizon"] == doc["reward"]["horizon"] == 10
+
+
 def test_cli_signal_window_reaches_the_config(capsys):
     assert main(["train", "--signal-window", "tied", "--horizon", "5", "--out", "unused", "--dry-run"]) == 0
     assert json.loads(capsys.readouterr().out)["train"]["signal_window"] == "tied"

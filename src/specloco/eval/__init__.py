@@ -43,7 +43,7 @@ if TYPE_CHECKING:  # the public names: read by lazy_exports, loaded on first use
     )
     from specloco.eval.report import ReportConfig, build_report
     from specloco.eval.rollout import PAPER_SPEEDS, EvalConfig, EvalRun, evaluate, make_env, write_eval_dir
-    from specloco.eval.tables import speed_table, window_table, write_speed_tables, write_window_tables
+    from specloco.eval.tables import horizon_table, speed_table, write_horizon_tables, write_speed_tables
     from specloco.eval.video import VideoResult, gl_backend, render_video
 
 __all__, __getattr__, __dir__ = lazy_exports(__name__, __file__)

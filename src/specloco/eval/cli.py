@@ -27,7 +27,8 @@ def _eval_flags() -> ConfigFlags:
         "dr": "domain randomisation (friction, kp) per rollout",
         "init_noise": "initial joint-angle perturbation U[-x, x] rad",
         "obs_noise": "observation noise U[-x, x] (default: env's 0.05)",
-        "horizon": "robustness horizon H for --spec-set (default: its own)",
+        "horizon": "robustness horizon H of --spec-set (default: its own), also recorded as the H the policy was "
+                   "trained with for Tables III/IV (default: the policy's)",
     }, error=EvalError)
 
 
@@ -67,14 +68,13 @@ def _evaluate_arguments(ev: argparse.ArgumentParser) -> None:
     ev.add_argument("--oracle-experts", default=None, metavar="walking_trot=RUN,trot=RUN,bound=RUN",
                     help="with --policy oracle: the expert per regime (scripted or a run directory; default scripted)")
     ev.add_argument("--method", default=None, help="display name in tables (default: from the policy)")
-    ev.add_argument("--window", type=int, default=None, help="horizon H the policy was trained with (for Tables III/IV)")
     ev.add_argument("--out", required=True, metavar="EVAL_DIR", help="output directory")
 
 
 def _report_arguments(rp: argparse.ArgumentParser) -> None:
     rp.add_argument("eval_dirs", nargs="*", metavar="EVAL_DIR", help="evaluation directories (specloco evaluate)")
     rp.add_argument("--ablation", nargs="*", default=[], metavar="EVAL_DIR",
-                    help="window-ablation evaluations for Tables III/IV (default: the EVAL_DIRs that carry a window)")
+                    help="horizon-ablation evaluations for Tables III/IV (default: the EVAL_DIRs that carry a horizon H)")
     rp.add_argument("--runs", nargs="*", default=[], metavar="RUN_DIR", help="training runs for training curves")
     rp.add_argument("--out", required=True, metavar="REPORT_DIR", help="output directory")
     _report_flags().add_to(rp)
@@ -104,7 +104,7 @@ def _evaluate(args: argparse.Namespace) -> int:
     actors = [resolve_actor(f"oracle:{args.oracle_experts}" if args.oracle_experts else p,
                             obs_size=env.observation_size, rollouts=config.rollouts, stochastic=config.stochastic)
               for p in args.policy]
-    run = ro.evaluate(actors, config, method=args.method, spec_set=args.spec_set, window=args.window, env=env,
+    run = ro.evaluate(actors, config, method=args.method, spec_set=args.spec_set, env=env,
                       progress=True)
     ro.write_eval_dir(run, args.out)
     from rich.table import Table
@@ -127,7 +127,7 @@ def _evaluate(args: argparse.Namespace) -> int:
 
 def _report(args: argparse.Namespace) -> int:
     """Tables I/II shape (method blocks × speeds), Tables III/IV shape (method × H, when evaluations
-    carry a window), CoT / survival / success vs speed, gait diagrams, per-spec robustness, training
+    carry a horizon H), CoT / survival / success vs speed, gait diagrams, per-spec robustness, training
     curves (--runs) and offscreen MP4 videos; REPORT_DIR/report.md links everything."""
     if not args.eval_dirs and not args.ablation:
         raise EvalError("give at least one EVAL_DIR (a directory written by `specloco evaluate`)")

@@ -26,7 +26,7 @@ from specloco._io import atomic_write_text
 from specloco.eval.metrics import EvalResult
 from specloco.eval.tables import (
     COT_FLAG_NOTE, DASH, any_averaged_cot_flagged, any_cot_flagged, averaged_cot, block_names, fmt_dominant, fmt_pct,
-    fmt_speed, speed_cot, window_groups,
+    fmt_speed, speed_cot, horizon_groups,
 )
 
 # A cell is its text, or (text, value to sort by) where the text is a formatted number.
@@ -74,13 +74,13 @@ def speed_table(results: Sequence[EvalResult], *, dominant_column: bool = False)
     return Table(heads, rows, footnote=COT_FLAG_NOTE if any_cot_flagged(results) else None)
 
 
-def window_table(results: Sequence[EvalResult]) -> Table:
-    """Tables III/IV as one sortable table: a row per method and window H, metrics averaged over speeds."""
+def horizon_table(results: Sequence[EvalResult]) -> Table:
+    """Tables III/IV as one sortable table: a row per method and horizon H, metrics averaged over speeds."""
     rows = []
-    for m, group in window_groups(results):
+    for m, group in horizon_groups(results):
         for r in group:
             a = r.averaged()
-            rows.append([m, DASH if r.window is None else _num(str(r.window), r.window), _num(averaged_cot(a), a["cot"]),
+            rows.append([m, DASH if r.horizon is None else _num(str(r.horizon), r.horizon), _num(averaged_cot(a), a["cot"]),
                          _num(fmt_pct(a["survival_rate"]), a["survival_rate"]),
                          _num(fmt_pct(a["success_rate"]), a["success_rate"])])
     return Table(["Method", "H", "CoT ↓", "Survival ↑", "Success ↑"], rows,

@@ -549,7 +549,7 @@ def evaluate_speed(cmd_vx: float, traces: Sequence[RolloutTrace], mass_kg: float
 
 
 CSV_COLUMNS: tuple[str, ...] = (
-    "method", "setting", "window", "cmd_vx", "n_rollouts", "cot_mean", "cot_std", "n_cot_valid",
+    "method", "setting", "horizon", "cmd_vx", "n_rollouts", "cot_mean", "cot_std", "n_cot_valid",
     "n_cot_flagged", "cot_flagged", "survival_rate", "success_rate", "vx_mean", "vx_std", "energy_mean", "distance_mean", "steps_mean",
     "prescribed_gait", "dominant_gait", "gait_share", "gait_match")
 
@@ -562,7 +562,8 @@ class EvalResult:
       method: display name of the method (e.g. "GPT-MG", "Expert Oracle").
       setting: "ga" (gait-agnostic) or "mg" (multi-gait / gait-aware).
       speeds: per-speed results, in command order.
-      window: robustness horizon H the policy was trained with (None if not applicable).
+      horizon: robustness horizon H the policy was trained with (None if not applicable). Stored as
+        ``horizon`` in ``metrics.json``; files written before the rename, with ``window``, still read.
       protocol: how it was evaluated (rollouts, steps, warm-up, deterministic, DR, seed, ...).
       spec_set: name or path of the spec set whose robustness is reported, if any.
       meta: free-form provenance (policy path, checkpoint step, software version, ...).
@@ -571,7 +572,7 @@ class EvalResult:
     method: str
     setting: str
     speeds: tuple[SpeedResult, ...]
-    window: int | None = None
+    horizon: int | None = None
     protocol: Mapping[str, Any] = dataclasses.field(default_factory=dict)
     spec_set: str | None = None
     meta: Mapping[str, Any] = dataclasses.field(default_factory=dict)
@@ -603,7 +604,7 @@ class EvalResult:
                 "success_rate": float(np.mean([s.success_rate for s in self.speeds]))}
 
     def to_dict(self, *, with_rollouts: bool = True) -> dict[str, Any]:
-        return {"schema": SCHEMA, "method": self.method, "setting": self.setting, "window": self.window,
+        return {"schema": SCHEMA, "method": self.method, "setting": self.setting, "horizon": self.horizon,
                 "spec_set": self.spec_set, "protocol": dict(self.protocol), "meta": dict(self.meta),
                 "speeds": [s.to_dict(with_rollouts=with_rollouts) for s in self.speeds]}
 
@@ -615,7 +616,7 @@ class EvalResult:
         try:
             return cls(method=str(d["method"]), setting=str(d["setting"]),
                        speeds=tuple(SpeedResult.from_dict(s) for s in d["speeds"]),
-                       window=None if d.get("window") is None else int(d["window"]),
+                       horizon=_stored_horizon(d),
                        protocol=dict(d.get("protocol") or {}), spec_set=d.get("spec_set"),
                        meta=dict(d.get("meta") or {}))
         except KeyError as err:
@@ -652,7 +653,7 @@ class EvalResult:
         rows = []
         for s in self.speeds:
             row: dict[str, Any] = {"method": self.method, "setting": self.setting,
-                                   "window": "" if self.window is None else self.window}
+                                   "horizon": "" if self.horizon is None else self.horizon}
             for c in CSV_COLUMNS[3:]:
                 v = getattr(s, c)
                 row[c] = "" if v is None or (isinstance(v, float) and not math.isfinite(v)) else v
@@ -665,6 +666,12 @@ class EvalResult:
     def write_csv(self, path: str | os.PathLike) -> Path:
         """Write ``metrics.csv`` atomically."""
         return write_results_csv([self], path)
+
+
+def _stored_horizon(d: Mapping[str, Any]) -> int | None:
+    """H of a stored result: its ``horizon``, or ``window`` in files written before the rename."""
+    h = d.get("horizon", d.get("window"))
+    return None if h is None else int(h)
 
 
 def results_csv_text(results: Sequence[EvalResult]) -> str:

@@ -7,8 +7,8 @@ rollout of each speed under ``traces/``) and, optionally, training run directori
     report.md                         links everything below, lists what could not be made and why
     tables/table1_ga.{md,tex,csv}     Table I shape: gait-agnostic methods × speeds
     tables/table2_mg.{md,tex,csv}     Table II shape: gait-aware methods × speeds (with gait match)
-    tables/table3_ga_windows.*        Table III shape: method × H, averaged over speeds (if windows)
-    tables/table4_mg_windows.*        Table IV shape
+    tables/table3_ga_horizons.*       Table III shape: method × H, averaged over speeds (if several H)
+    tables/table4_mg_horizons.*       Table IV shape
     tables/seeds_<s>.{md,csv,json}    mean over training seeds per speed, 95 % stratified-bootstrap CI, IQM
     plots/cot_vs_speed_<s>.png        CoT mean ± std vs commanded speed
     plots/rates_vs_speed_<s>.png      survival and success vs commanded speed
@@ -19,8 +19,8 @@ rollout of each speed under ``traces/``) and, optionally, training run directori
     plots/audit_<method>.png          reward audit heat map of each audited spec set (copied)
     videos/<method>_<vx>.mp4          the saved rollout rendered offscreen (if GL is available)
 
-Main tables hold the evaluations given as EVAL_DIR; the window tables hold ``ablation`` evaluations
-(or, when none are given, the main evaluations of methods that were evaluated with several windows H).
+Main tables hold the evaluations given as EVAL_DIR; the horizon tables hold ``ablation`` evaluations
+(or, when none are given, the main evaluations of methods that were evaluated with several horizons H).
 """
 
 from __future__ import annotations
@@ -43,15 +43,16 @@ from specloco.eval.gait_classifier import classify_gait
 from specloco.eval.metrics import EvalResult
 from specloco.eval.rollout import load_example, speed_tag
 from specloco.eval.tables import (
-    block_names, fmt_speed, speed_table, window_table, write_speed_tables, write_window_tables,
+    block_names, fmt_speed, horizon_table, speed_table, write_horizon_tables, write_speed_tables,
 )
 from specloco.robot.model import load_model
+from specloco.stl import resolved_horizon
 from specloco.train.rundir import METRICS_FILE, read_config
 from specloco.vocab import DEFAULT_HORIZON, GAITS, REGIME_THRESHOLDS
 
 SETTING_TITLES = {"ga": "gait-agnostic", "mg": "gait-aware (multi-gait)"}
 MAIN_TABLES = {"ga": "table1_ga", "mg": "table2_mg"}
-WINDOW_TABLES = {"ga": "table3_ga_windows", "mg": "table4_mg_windows"}
+HORIZON_TABLES = {"ga": "table3_ga_horizons", "mg": "table4_mg_horizons"}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -196,8 +197,8 @@ def _spec_set_of(ref: str):
 def run_reward(run_dir: str | os.PathLike) -> RunReward:
     """The reward of a training run directory, from its config.yaml (:class:`RunReward`).
 
-    H as :class:`specloco.rewards.stl.STLReward` resolves it: the run's ``horizon`` when set, else the
-    spec set's, else :data:`specloco.vocab.DEFAULT_HORIZON`; the value config.yaml recorded (``reward.
+    H as :class:`specloco.rewards.stl.STLReward` resolves it (:func:`specloco.stl.resolved_horizon`):
+    the run's ``horizon`` when set, else the spec set's, else :data:`specloco.vocab.DEFAULT_HORIZON`; the value config.yaml recorded (``reward.
     horizon``) is the one training used.
     """
     record = read_config(Path(run_dir), required=False).get("reward") or {}
@@ -221,7 +222,7 @@ def run_reward(run_dir: str | os.PathLike) -> RunReward:
                   and recorded == DEFAULT_HORIZON else "as the run recorded it")
         return RunReward(record, int(recorded), source, specs)
     if spec_set is not None:
-        return RunReward(record, set_h if set_h is not None else DEFAULT_HORIZON,
+        return RunReward(record, resolved_horizon(None, spec_set),
                          "the spec set's" if set_h is not None else "the default, the spec set has none", specs)
     return RunReward(record, None, "unknown: the spec set cannot be read and config.yaml records none", specs)
 
@@ -246,7 +247,7 @@ def _reward_config_lines(run_dir: Path, info: RunReward | None = None) -> list[s
     lines = [f"Reward of `{run_dir.name}`: `{ref}` ({shown}).", ""]
     specs = reward.get("specs") or []
     if specs:
-        h = info.horizon if info.horizon is not None else reward.get("horizon")
+        h = info.horizon if info.horizon is not None else reward.get("horizon", "?")
         lines += [f"Specs it uses (H = {h}; robustness divided by the scale; a per-regime "
                   "parameter takes the commanded regime's value):", "",
                   "| Spec | Group | Modes | Scale | Parameters |", "|---|---|---|---:|---|"]
@@ -469,24 +470,24 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
             page.para(GAIT_MATCH_INTRO)
             page.bullets(_legend_lines())
     for s in settings:
-        res = [x.result for x in (abl if abl else main) if x.result.setting == s and x.result.window is not None]
-        if not abl:  # from the main evaluations, only methods evaluated with several windows form an ablation
-            n_windows: dict[str, set] = {}
+        res = [x.result for x in (abl if abl else main) if x.result.setting == s and x.result.horizon is not None]
+        if not abl:  # from the main evaluations, only methods evaluated with several horizons form an ablation
+            n_horizons: dict[str, set] = {}
             for r in res:
-                n_windows.setdefault(r.method, set()).add(r.window)
-            res = [r for r in res if len(n_windows[r.method]) > 1]
+                n_horizons.setdefault(r.method, set()).add(r.horizon)
+            res = [r for r in res if len(n_horizons[r.method]) > 1]
         if not res:
             continue
-        stem = WINDOW_TABLES[s]
-        write_window_tables(res, out / "tables", stem, caption=f"Effect of the robustness horizon H, "
+        stem = HORIZON_TABLES[s]
+        write_horizon_tables(res, out / "tables", stem, caption=f"Effect of the robustness horizon H, "
                             f"{SETTING_TITLES[s]} setting (averaged over speeds).", label=f"tab:{stem}")
         which = "validation-seed ablation" if abl else "evaluations"
         heading = f"{'Table III' if s == 'ga' else 'Table IV'} shape — horizon H, {SETTING_TITLES[s]} ({which})"
-        md += [f"### {heading}", "", window_table(res, "markdown").rstrip(), "",
+        md += [f"### {heading}", "", horizon_table(res, "markdown").rstrip(), "",
                f"Files: [{stem}.md](tables/{stem}.md), [{stem}.tex](tables/{stem}.tex), "
                f"[{stem}.csv](tables/{stem}.csv)", ""]
         page.heading(heading, 3)
-        t = html.window_table(res)
+        t = html.horizon_table(res)
         t.files = [(f"{stem}{e}", f"tables/{stem}{e}") for e in (".md", ".tex", ".csv")]
         page.table(t)
 
@@ -660,7 +661,7 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
         spec, rep = _filter_report_of(r.spec_set)
         if spec is None:
             continue
-        extra = f", H = {r.window}" if r.window is not None else ""
+        extra = f", H = {r.horizon}" if r.horizon is not None else ""
         kept = _kept_line(rep)
         spec_lines.append(f"- {r.method} ({r.setting}{extra}): [{names.show(spec)}]({names.link(spec)})"
                           + (f", filter report [{names.show(rep)}]({names.link(rep)})" if rep else "")
@@ -683,7 +684,7 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
         for x in main + abl:
             a = _audit_of(x.result.spec_set)
             if a is not None:
-                extra = f", H = {x.result.window}" if x.result.window is not None else ""
+                extra = f", H = {x.result.horizon}" if x.result.horizon is not None else ""
                 found.setdefault(a, f"{x.result.method} ({x.result.setting}{extra})")
         audits = [(label, a) for a, label in found.items()]
     md += _audit_section([(label, Path(a)) for label, a in audits], out, names, page, problems)
@@ -702,11 +703,11 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
     sources = []
     for x in main:
         r = x.result
-        extra = f", H = {r.window}" if r.window is not None else ""
+        extra = f", H = {r.horizon}" if r.horizon is not None else ""
         sources.append(f"{r.method} ({r.setting}{extra}): `{names.show(x.path)}`"
                        + (f", robustness of `{names.show(r.spec_set)}`" if r.spec_set else ""))
     for x in abl:
-        sources.append(f"ablation {x.result.method} ({x.result.setting}, H = {x.result.window}): "
+        sources.append(f"ablation {x.result.method} ({x.result.setting}, H = {x.result.horizon}): "
                        f"`{names.show(x.path)}`")
     md += [f"- {line}" for line in sources] + ["", f"Paths are relative to the run folder `{names.root.name}`.", ""]
     page.heading("Sources")

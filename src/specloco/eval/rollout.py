@@ -62,9 +62,9 @@ from specloco.eval.metrics import (
     EvalResult, MetricsConfig, RolloutTrace, SpeedResult, evaluate_speed, robot_mass, traces_from_batch,
 )
 from specloco.experts.actors import Actor
-from specloco.stl import compile_spec, load_spec_set, validate_spec_set
+from specloco.stl import compile_spec, load_spec_set, resolved_horizon, validate_spec_set
 from specloco.stl.errors import UnboundParameterError
-from specloco.vocab import DEFAULT_HORIZON, GAITS, SETTINGS, regime_of
+from specloco.vocab import GAITS, SETTINGS, regime_of
 
 PAPER_SPEEDS: tuple[float, ...] = (0.3, 0.5, 0.7, 1.0, 1.3, 1.6, 1.9, 2.0, 2.1)
 """The paper's commanded forward speeds (m/s)."""
@@ -231,7 +231,7 @@ class SpecRobustness:
             raise EvalError(f"--spec-set {ref}: a spec set for setting {ss.setting!r}, but the evaluation is {setting!r}")
         shapes = {n: tuple(s.shape) for n, s in SIGNALS.items()}
         validate_spec_set(ss, shapes)
-        h = int(horizon) if horizon is not None else (int(ss.horizon) if ss.horizon is not None else DEFAULT_HORIZON)
+        h = resolved_horizon(horizon, ss)
         specs = []
         for sp in ss.active_specs:
             try:
@@ -280,9 +280,9 @@ def _traces(record: SpeedRecord, rob: Mapping[str, np.ndarray], dt: float) -> li
 
 
 def evaluate(actors: Actor | Sequence[Actor], config: EvalConfig, *, method: str | None = None,
-             spec_set: str | os.PathLike | None = None, window: int | None = None, env=None,
+             spec_set: str | os.PathLike | None = None, horizon: int | None = None, env=None,
              progress: bool = True, metrics_config: MetricsConfig | None = None,
-             meta: Mapping[str, Any] | None = None) -> EvalRun:
+             meta: Mapping[str, Any] | None = None, window: int | None = None) -> EvalRun:
     """Evaluate one controller (or pool several, e.g. the seeds of one method) with the protocol.
 
     Args:
@@ -291,15 +291,21 @@ def evaluate(actors: Actor | Sequence[Actor], config: EvalConfig, *, method: str
       config: protocol settings.
       method: display name (default: the first actor's name).
       spec_set: a fitted spec set whose per-spec robustness is reported.
-      window: robustness horizon the method was trained with (default: the actors' own).
+      horizon: robustness horizon H the method was trained with, recorded as ``EvalResult.horizon``
+        (default: ``config.horizon``, the H of the reported robustness, else the actors' own).
       env: an env from :func:`make_env` to reuse.
       progress: show a rich progress bar over speeds.
       metrics_config: protocol constants of the metrics (default: warm-up from ``config``).
       meta: extra provenance.
+      window: the old name of ``horizon``, kept for callers not renamed yet (``campaign/run.py``).
 
     Returns:
       An :class:`EvalRun`.
     """
+    if window is not None:
+        if horizon is not None and horizon != window:
+            raise EvalError(f"evaluate: horizon={horizon!r} and its old name window={window!r} disagree")
+        horizon = window
     actors = [actors] if isinstance(actors, Actor) else list(actors)
     if not actors:
         raise EvalError("nothing to evaluate: no controller given")
@@ -342,15 +348,16 @@ def evaluate(actors: Actor | Sequence[Actor], config: EvalConfig, *, method: str
                                {k: v[:, 0] for k, v in rec.signals.items()})
             speeds.append(evaluate_speed(vx, traces, mass, setting=config.setting, config=mcfg))
             examples.append(example)
-    windows = {a.window for a in actors}
-    win = window if window is not None else (windows.pop() if len(windows) == 1 else None)
+    own = {a.horizon for a in actors}
+    h = horizon if horizon is not None else config.horizon if config.horizon is not None else (
+        own.pop() if len(own) == 1 else None)
     info = {"controllers": [dict(a.meta, name=a.name, kind=a.kind) for a in actors], "robot_mass_kg": mass,
             **(dict(meta) if meta else {}), "specloco_version": __version__}
     protocol = dict(config.protocol(), speeds=list(config.speeds), pooled_controllers=len(actors))
     if rob_eval is not None:
         protocol["robustness"] = {"semantics": "exact", "horizon": rob_eval.horizon,
                                   "mode_specific_specs": "judged only at speeds of their regime"}
-    result = EvalResult(method=name, setting=config.setting, speeds=tuple(speeds), window=win, protocol=protocol,
+    result = EvalResult(method=name, setting=config.setting, speeds=tuple(speeds), horizon=h, protocol=protocol,
                         spec_set=None if rob_eval is None else str(spec_set), meta=info)
     return EvalRun(result, tuple(examples))
 

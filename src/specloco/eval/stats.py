@@ -203,7 +203,7 @@ class SeedStats:
     """Seed statistics of one evaluation (one method, one H).
 
     Attributes:
-      method, setting, window: as the evaluation's.
+      method, setting, horizon: as the evaluation's.
       n_seeds: training seeds pooled in it.
       speeds: the commanded speeds, (n_speeds,).
       per_speed: metric -> one :class:`Interval` per speed (mean over seeds).
@@ -212,14 +212,14 @@ class SeedStats:
 
     method: str
     setting: str
-    window: int | None
+    horizon: int | None
     n_seeds: int
     speeds: tuple[float, ...]
     per_speed: Mapping[str, tuple[Interval, ...]]
     iqm: Mapping[str, Interval]
 
     def to_dict(self) -> dict:
-        return {"method": self.method, "setting": self.setting, "window": self.window, "n_seeds": self.n_seeds,
+        return {"method": self.method, "setting": self.setting, "horizon": self.horizon, "n_seeds": self.n_seeds,
                 "speeds": list(self.speeds),
                 "per_speed": {k: [i.to_dict() for i in v] for k, v in self.per_speed.items()},
                 "iqm": {k: v.to_dict() for k, v in self.iqm.items()}}
@@ -236,5 +236,5 @@ def seed_stats(result: EvalResult, *, reps: int = DEFAULT_REPS, confidence: floa
         per_speed[metric] = tuple(mean_interval(scores[:, j], reps=reps, confidence=confidence, seed=seed)
                                   for j in range(scores.shape[1]))
         iqms[metric] = iqm_interval(scores, reps=reps, confidence=confidence, seed=seed)
-    return SeedStats(result.method, result.setting, result.window, n, tuple(s.cmd_vx for s in result.speeds),
+    return SeedStats(result.method, result.setting, result.horizon, n, tuple(s.cmd_vx for s in result.speeds),
                      per_speed, iqms)

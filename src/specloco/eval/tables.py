@@ -10,7 +10,7 @@ Formatting rules: CoT with two decimals (``—`` when undefined), followed by ``
 comparable (:data:`COT_FLAG_NOTE`: a speed where most rollouts covered less than half the commanded
 distance, or a speed average that includes such a speed); rates as percentages, whole numbers
 when they are whole (``95%``) and one decimal otherwise (``55.6%``); speeds with at least one decimal.
-The LaTeX output needs ``\\usepackage{booktabs}`` (and ``multirow`` for window tables).
+The LaTeX output needs ``\\usepackage{booktabs}`` (and ``multirow`` for horizon tables).
 """
 
 from __future__ import annotations
@@ -77,7 +77,7 @@ def any_cot_flagged(results: Sequence[EvalResult]) -> bool:
 
 
 def any_averaged_cot_flagged(results: Sequence[EvalResult]) -> bool:
-    """Whether a window table of these results marks some averaged CoT †."""
+    """Whether a horizon table of these results marks some averaged CoT †."""
     return any(math.isfinite(a["cot"]) and a["cot_flagged"] > 0 for a in (r.averaged() for r in results))
 
 
@@ -111,11 +111,11 @@ def _check_fmt(fmt: str) -> None:
 
 def block_names(results: Sequence[EvalResult]) -> list[str]:
     """Display names of the method blocks: the method, plus "(H=…)" when a method appears with
-    several windows."""
+    several horizons."""
     counts: dict[str, int] = {}
     for r in results:
         counts[r.method] = counts.get(r.method, 0) + 1
-    return [f"{r.method} (H={r.window})" if counts[r.method] > 1 and r.window is not None else r.method
+    return [f"{r.method} (H={r.horizon})" if counts[r.method] > 1 and r.horizon is not None else r.method
             for r in results]
 
 
@@ -184,11 +184,11 @@ def _csv_num(v: float | None) -> str:
 def _speed_csv(results: Sequence[EvalResult], names: Sequence[str]) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["method", "window", "setting", "cmd_vx", "cot_mean", "cot_std", "cot_flagged", "cot_flagged_pct",
+    w.writerow(["method", "horizon", "setting", "cmd_vx", "cot_mean", "cot_std", "cot_flagged", "cot_flagged_pct",
                 "survival_pct", "success_pct", "gait_match", "prescribed_gait", "dominant_gait", "gait_share_pct"])
     for res, name in zip(results, names):
         for s in res.speeds:
-            w.writerow([name, "" if res.window is None else res.window, res.setting, fmt_speed(s.cmd_vx),
+            w.writerow([name, "" if res.horizon is None else res.horizon, res.setting, fmt_speed(s.cmd_vx),
                         _csv_num(s.cot_mean), _csv_num(s.cot_std), int(s.cot_flagged),
                         _csv_num(100 * s.cot_flagged_share), _csv_num(100 * s.survival_rate),
                         _csv_num(100 * s.success_rate), s.gait_match, s.prescribed_gait or "",
@@ -196,37 +196,37 @@ def _speed_csv(results: Sequence[EvalResult], names: Sequence[str]) -> str:
     return buf.getvalue()
 
 
-def window_groups(results: Sequence[EvalResult]) -> list[tuple[str, list[EvalResult]]]:
-    """Results grouped by method (first-appearance order), each group sorted by window H."""
+def horizon_groups(results: Sequence[EvalResult]) -> list[tuple[str, list[EvalResult]]]:
+    """Results grouped by method (first-appearance order), each group sorted by horizon H."""
     groups: dict[str, list[EvalResult]] = {}
     for r in results:
         groups.setdefault(r.method, []).append(r)
     big = 10 ** 9
-    return [(m, sorted(g, key=lambda r: big if r.window is None else r.window)) for m, g in groups.items()]
+    return [(m, sorted(g, key=lambda r: big if r.horizon is None else r.horizon)) for m, g in groups.items()]
 
 
-def window_table(results: Sequence[EvalResult], fmt: str = "markdown", *, caption: str | None = None,
+def horizon_table(results: Sequence[EvalResult], fmt: str = "markdown", *, caption: str | None = None,
                  label: str | None = None) -> str:
     """Tables III/IV: method × H, metrics averaged over speeds.
 
     Args:
-      results: EvalResults of the window ablation (one per method and H).
+      results: EvalResults of the horizon ablation (one per method and H).
       fmt: "markdown", "latex" or "csv".
       caption, label: LaTeX caption and label (LaTeX only).
     """
     _check_fmt(fmt)
     if not results:
         raise EvalError("no evaluation results to tabulate")
-    groups = window_groups(results)
+    groups = horizon_groups(results)
     if fmt == "csv":
         buf = io.StringIO()
         w = csv.writer(buf, lineterminator="\n")
-        w.writerow(["method", "window", "setting", "n_speeds", "cot", "cot_flagged_pct", "survival_pct",
+        w.writerow(["method", "horizon", "setting", "n_speeds", "cot", "cot_flagged_pct", "survival_pct",
                     "success_pct"])
         for m, g in groups:
             for r in g:
                 a = r.averaged()
-                w.writerow([m, "" if r.window is None else r.window, r.setting, len(r.speeds), _csv_num(a["cot"]),
+                w.writerow([m, "" if r.horizon is None else r.horizon, r.setting, len(r.speeds), _csv_num(a["cot"]),
                             _csv_num(100 * a["cot_flagged"]), _csv_num(100 * a["survival_rate"]),
                             _csv_num(100 * a["success_rate"])])
         return buf.getvalue()
@@ -235,7 +235,7 @@ def window_table(results: Sequence[EvalResult], fmt: str = "markdown", *, captio
         for m, g in groups:
             for k, r in enumerate(g):
                 a = r.averaged()
-                lines.append(f"| {m if k == 0 else ''} | {DASH if r.window is None else r.window} | "
+                lines.append(f"| {m if k == 0 else ''} | {DASH if r.horizon is None else r.horizon} | "
                              f"{averaged_cot(a)} | {fmt_pct(a['survival_rate'])} | {fmt_pct(a['success_rate'])} |")
         return "\n".join(lines + _flag_note(any_averaged_cot_flagged(results))) + "\n"
     out = [r"\begin{table}[t]", r"\centering"]
@@ -251,7 +251,7 @@ def window_table(results: Sequence[EvalResult], fmt: str = "markdown", *, captio
         for k, r in enumerate(g):
             a = r.averaged()
             first = rf"\multirow{{{len(g)}}}{{*}}{{{latex_escape(m)}}}" if k == 0 else ""
-            out.append(f"{first} & {DASH if r.window is None else r.window} & {averaged_cot(a, latex=True)} & "
+            out.append(f"{first} & {DASH if r.horizon is None else r.horizon} & {averaged_cot(a, latex=True)} & "
                        f"{fmt_pct(a['survival_rate'], latex=True)} & {fmt_pct(a['success_rate'], latex=True)} \\\\")
     out += [r"\bottomrule", r"\end{tabular}", *_flag_note(any_averaged_cot_flagged(results), latex=True),
             r"\end{table}"]
@@ -271,11 +271,11 @@ def write_speed_tables(results: Sequence[EvalResult], out_dir: str | os.PathLike
     return out
 
 
-def write_window_tables(results: Sequence[EvalResult], out_dir: str | os.PathLike, stem: str, *,
+def write_horizon_tables(results: Sequence[EvalResult], out_dir: str | os.PathLike, stem: str, *,
                         caption: str | None = None, label: str | None = None) -> dict[str, Path]:
-    """Write ``<stem>.md``, ``<stem>.tex`` and ``<stem>.csv`` of the window table (atomic)."""
+    """Write ``<stem>.md``, ``<stem>.tex`` and ``<stem>.csv`` of the horizon table (atomic)."""
     out = {}
     for fmt in FORMATS:
         opts = {"caption": caption, "label": label} if fmt == "latex" else {}
-        out[fmt] = atomic_write_text(Path(out_dir) / f"{stem}{_SUFFIX[fmt]}", window_table(results, fmt, **opts))
+        out[fmt] = atomic_write_text(Path(out_dir) / f"{stem}{_SUFFIX[fmt]}", horizon_table(results, fmt, **opts))
     return out

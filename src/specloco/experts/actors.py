@@ -48,7 +48,7 @@ class Actor:
       signature: hashable description of the code of ``init``/``act``: actors with equal signatures
         share a compiled rollout (their consts may differ).
       meta: provenance recorded in ``metrics.json``.
-      window: robustness horizon H the controller was trained with, if any.
+      horizon: robustness horizon H the controller was trained with, if any.
       setting: the observation layout it needs (``ga``/``mg``), None if any.
       for_speed: optional ``cmd_vx -> Actor``: the controller to run at a commanded speed (the oracle
         picks its regime's expert this way, on the host, when a rollout's command is fixed).
@@ -61,7 +61,7 @@ class Actor:
     consts: Any = None
     signature: Any = None
     meta: Mapping[str, Any] = dataclasses.field(default_factory=dict)
-    window: int | None = None
+    horizon: int | None = None
     setting: str | None = None
     for_speed: Callable[[float], Actor] | None = None
 
@@ -173,12 +173,12 @@ def policy_actor(run_dir: str | os.PathLike, *, obs_size: int, rollouts: int, st
 
     train_cfg = read_train_section(rd)
     meta = fn.meta
-    window = train_cfg.get("horizon")
+    horizon = train_cfg.get("horizon")
     setting = meta.setting or train_cfg.get("setting")
     setting = normalize_setting(setting, default=None) if setting else None
     reward = meta.reward or train_cfg.get("reward")
     return Actor(name=name or rd.name, kind="policy", init=init, act=act, consts=consts,
                  signature=("policy", apply.signature, stochastic), setting=setting,
-                 window=int(window) if isinstance(window, (int, float)) and not isinstance(window, bool) else None,
+                 horizon=int(horizon) if isinstance(horizon, (int, float)) and not isinstance(horizon, bool) else None,
                  meta={"policy": str(rd.resolve()), "deterministic": not stochastic,
                        **({"reward": str(reward)} if reward is not None else {}), "policy_step": int(meta.step)})

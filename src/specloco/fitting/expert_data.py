@@ -11,7 +11,7 @@ from specloco.data.dataset import Dataset
 from specloco.stl import compile_spec
 from specloco.stl.errors import SpecError, UnboundParameterError, UnknownSignalError
 from specloco.stl.specset import Spec, SpecSet, validate_spec_set
-from specloco.vocab import DEFAULT_HORIZON, GROUPS
+from specloco.vocab import GROUPS
 
 DEFAULT_WARMUP = 50
 """Control steps dropped at the start of every trajectory (the paper drops the first 50 of 500)."""
@@ -69,13 +69,6 @@ def check_against_data(spec_set: SpecSet, dataset: Dataset) -> None:
         validate_spec_set(spec_set, dataset.signal_info)
     except UnknownSignalError as exc:
         raise FitError(f"{exc} — the dataset {dataset.path} has no such signal") from None
-
-
-def resolve_horizon(spec_set: SpecSet, horizon: int | None) -> int:
-    """The robustness horizon H: ``horizon`` if given, else the spec set's, else the default."""
-    if horizon is not None:
-        return int(horizon)
-    return int(spec_set.horizon) if spec_set.horizon is not None else DEFAULT_HORIZON
 
 
 def valid_start(spec: Spec, horizon: int, warmup: int, shapes) -> int:

@@ -37,11 +37,10 @@ from specloco.fitting.expert_data import (
     FitError,
     check_against_data,
     check_warmups,
-    resolve_horizon,
     spec_robustness,
     spec_warmup,
 )
-from specloco.stl.specset import Spec, SpecSet
+from specloco.stl.specset import Spec, SpecSet, resolved_horizon
 from specloco.vocab import GAITS
 
 RULES = {"ge0": "median >= 0", "gt0": "median > 0"}
@@ -223,7 +222,7 @@ def filter_spec_set(spec_set: SpecSet, dataset: Dataset, config: FilterConfig = 
     Raises:
         FitError: a spec is not fitted, its regime is missing from the data, or its robustness is NaN.
     """
-    horizon = resolve_horizon(spec_set, config.horizon)
+    horizon = resolved_horizon(config.horizon, spec_set)
     check_against_data(spec_set, dataset)
     date = _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
     all_stats, specs = [], []

@@ -56,7 +56,6 @@ from specloco.fitting.expert_data import (
     FitError,
     check_against_data,
     check_warmups,
-    resolve_horizon,
     spec_regimes,
     spec_warmup,
     valid_start,
@@ -65,7 +64,7 @@ from specloco.fitting.scales import fit_scales
 from specloco.stl import ast
 from specloco.stl.parse import parse_formula
 from specloco.stl.printer import format_node
-from specloco.stl.specset import SHARED_PARAMS, ParamRule, Spec, SpecSet
+from specloco.stl.specset import SHARED_PARAMS, ParamRule, Spec, SpecSet, resolved_horizon
 from specloco.vocab import GAITS
 
 QUANTILE_OVER = ("window", "step")
@@ -617,7 +616,7 @@ def fit_spec_set(spec_set: SpecSet, dataset: Dataset, config: FitConfig = FitCon
         FitError: naming the spec and parameter (non-monotone use, signal missing from the data,
             no data for a spec's regime, no valid samples, NaN).
     """
-    horizon = resolve_horizon(spec_set, config.horizon)
+    horizon = resolved_horizon(config.horizon, spec_set)
     check_against_data(spec_set, dataset)
     for spec in spec_set.specs:
         if spec.mode is not None and spec.mode not in GAITS:

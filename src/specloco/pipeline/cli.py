@@ -26,10 +26,10 @@ def _flags() -> ConfigFlags:
         "settings": Flag("ga (gait-agnostic, also gait_agnostic), mg (gait-aware, also gait_aware) or both",
                          flag="--setting", metavar="ga|mg|both", type=settings_or_both),
         "methods": f"comma-separated subset of {','.join(ALL_METHODS)}",
-        "windows": Flag("train each STL method per robustness horizon H (e.g. 1,5,10,20,30) and report the H chosen "
+        "horizons": Flag("train each STL method per robustness horizon H (e.g. 1,5,10,20,30) and report the H chosen "
                         "on validation seeds; default: each spec set's own H", metavar="H,H,..."),
         "signal_window": Flag("window of the window statistics (duty factor, flight share, sync errors) for the STL "
-                              "methods: fixed (20 steps), tied (H + 1 per window H: expert data collected, fitted "
+                              "methods: fixed (20 steps), tied (H + 1 per horizon H: expert data collected, fitted "
                               "and trained with it, as the paper's code sized them by H) or N steps",
                               metavar="fixed|tied|N", parse=parse_signal_window),
         "shared_params": Flag("gait-aware STL sets: fit a shared spec per regime (the reward uses the commanded "

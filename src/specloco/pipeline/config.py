@@ -21,7 +21,7 @@ from specloco.vocab import SettingError, resolve_signal_window
 
 
 class PipelineError(SpeclocoError):
-    """Bad ``specloco run`` settings (unknown method, preset, window, spec source)."""
+    """Bad ``specloco run`` settings (unknown method, preset, horizon, spec source)."""
 
 
 ALL_METHODS: tuple[str, ...] = ("heuristic", "human", "gpt55", "qwen", "t2r", "oracle", "distilled")
@@ -109,7 +109,7 @@ class PipelinePreset:
       train_preset: the training preset (``specloco.train.PRESETS``).
       train_overrides: TrainConfig fields changed from that preset.
       eval_speeds, eval_rollouts, eval_steps, eval_warmup: the test protocol.
-      val_rollouts: rollouts per speed of the validation evaluations (window selection).
+      val_rollouts: rollouts per speed of the validation evaluations (horizon selection).
       video_speeds: speeds rendered to video per method in the report.
       audit_rollouts, audit_steps: the reward audit's rollouts per behaviour and speed and their
         length (:class:`specloco.eval.audit.AuditConfig`), run on every STL spec set before training.
@@ -165,7 +165,7 @@ class RunConfig:
       preset: ``smoke`` or ``paper`` (see :data:`PRESETS`).
       settings: ``ga`` and/or ``mg``.
       methods: subset of :data:`ALL_METHODS`, in table order.
-      windows: robustness horizons H to train each STL method with (None: the spec set's own H, else 10).
+      horizons: robustness horizons H to train each STL method with (None: the spec set's own H, else 10).
       signal_window: W of the window statistics for the STL methods: ``fixed`` (20), ``tied`` (H + 1 for
         each H: the expert data is collected, fitted and trained with that W) or an integer N.
       shared_params: how the fit stage fits a gait-aware set's shared specs: ``per-regime`` (one value per
@@ -206,7 +206,7 @@ class RunConfig:
     preset: str = "smoke"
     settings: tuple[str, ...] = ("mg",)
     methods: tuple[str, ...] = ALL_METHODS
-    windows: tuple[int, ...] | None = None
+    horizons: tuple[int, ...] | None = None
     signal_window: str | int = "fixed"
     shared_params: str = SHARED_PARAMS[0]
     seeds: int = 1
@@ -255,11 +255,11 @@ class RunConfig:
             raise PipelineError(f"unknown method(s) {', '.join(bad) or '(none given)'}; choose from {', '.join(ALL_METHODS)}")
         if len(set(self.methods)) != len(self.methods):
             raise PipelineError(f"--methods lists a method twice: {','.join(self.methods)}")
-        if self.windows is not None:
-            if not self.windows or any(isinstance(h, bool) or not isinstance(h, int) or h < 1 for h in self.windows):
-                raise PipelineError(f"--windows must be integers >= 1, got {list(self.windows)}")
-            if len(set(self.windows)) != len(self.windows):
-                raise PipelineError(f"--windows lists a value twice: {list(self.windows)}")
+        if self.horizons is not None:
+            if not self.horizons or any(isinstance(h, bool) or not isinstance(h, int) or h < 1 for h in self.horizons):
+                raise PipelineError(f"--horizons must be integers >= 1, got {list(self.horizons)}")
+            if len(set(self.horizons)) != len(self.horizons):
+                raise PipelineError(f"--horizons lists a value twice: {list(self.horizons)}")
         if isinstance(self.seeds, bool) or not isinstance(self.seeds, int) or self.seeds < 1:
             raise PipelineError(f"--seeds must be an integer >= 1, got {self.seeds!r}")
         for m in self.specs:

@@ -30,11 +30,11 @@ at least as high as the expert at a speed the expert tracks is flagged: a warnin
 the report's notes; with ``--strict-audit`` its training and evaluation stages are skipped with the
 reason "audit failed: ...". The report has a "Reward audit" section with every audit.
 
-Window selection (``--windows``): for each STL method, a policy is trained per H; each is evaluated
+Horizon selection (``--horizons``): for each STL method, a policy is trained per H; each is evaluated
 on *validation* rollouts (evaluation seed ``seed + 1000``, disjoint from the test seed ``seed``) and
 the reported H is the one with the highest mean success rate over the speeds, ties broken by higher
 mean survival, then lower mean CoT, then the smaller H. The main tables report the selected H on the
-test rollouts; the window tables (Tables III/IV) report every H on the test rollouts.
+test rollouts; the horizon tables (Tables III/IV) report every H on the test rollouts.
 
 Refinement (``--refine K``): ``gpt55`` and ``qwen`` get K more rounds, each starting with the LLM's
 revision of the previous round's spec structure from its measured evidence (stage
@@ -49,7 +49,7 @@ Layout of RUN::
     <setting>/specs/t2r.py, t2r.llm-log.json, t2r.provenance.json   generated Text2Reward code
     <setting>/data/                 expert dataset
     <setting>/train/<method>[-H<h>]-s<seed>/   training runs
-    <setting>/val/<method>-H<h>/    validation evaluations (only with several windows)
+    <setting>/val/<method>-H<h>/    validation evaluations (only with several horizons)
     <setting>/eval/<method>[-H<h>]/ test evaluations
     <setting>/selection/<method>.json  the H chosen and the scores
     <setting>/refine-<k>/           refinement round k (``--refine K``, LLM methods): specs/ (the revised set,
@@ -94,10 +94,10 @@ from specloco.pipeline.executor import Executor, StageCall, make_executor
 from specloco.pipeline.manifest import Manifest, content_hash, hash_inputs
 from specloco.pipeline.refine import ROUNDS_FILE, RefineRequest, RoundEvidence, round_key, rounds_table
 from specloco.pipeline.stages import Stages
-from specloco.stl import load_spec_set, resolve_spec_set_path
+from specloco.stl import load_spec_set, resolve_spec_set_path, resolved_horizon
 from specloco.train import config as train_config
 from specloco.train import preset, rundir
-from specloco.vocab import DEFAULT_HORIZON, DEFAULT_SIGNAL_WINDOW, resolve_signal_window
+from specloco.vocab import DEFAULT_SIGNAL_WINDOW, resolve_signal_window
 
 ORACLE = "oracle"
 """The oracle's method name and actor reference (:mod:`specloco.experts.reference`)."""
@@ -367,7 +367,7 @@ class Runner:
         if m == ORACLE:
             out = base / "eval" / "oracle"
             o = self._evaluate(f"{s}/eval/oracle", out, s, name, [ORACLE], rollouts=sc.eval_rollouts, seed=cfg.seed,
-                               spec_set=None, window=None, label=f"{name}: evaluate")
+                               spec_set=None, horizon=None, label=f"{name}: evaluate")
             return (out if o.ok else None), [], []
         if m == DISTILLED:
             ref = f"{DISTILLED}:{s}"
@@ -381,7 +381,7 @@ class Runner:
                               "(DAgger from the scripted expert), not trained in this run")
             out = base / "eval" / m
             o = self._evaluate(f"{s}/eval/{m}", out, s, name, [ref], rollouts=sc.eval_rollouts, seed=cfg.seed,
-                               spec_set=None, window=None, label=f"{name}: evaluate")
+                               spec_set=None, horizon=None, label=f"{name}: evaluate")
             return (out if o.ok else None), [], []
 
         # --- the reward (and, for STL methods, specs -> fit -> filter per H)
@@ -418,8 +418,8 @@ class Runner:
                                label=f"{name}: import specs from {src}")
             if not o.ok:
                 return None, [], []
-            windows = list(cfg.windows) if cfg.windows else [_spec_horizon(spec_yaml)]
-            for h in windows:
+            horizons = list(cfg.horizons) if cfg.horizons else [_spec_horizon(spec_yaml)]
+            for h in horizons:
                 data, collect_key = self._collect(s, resolve_signal_window(cfg.signal_window, h))
                 fitted = base / "specs" / f"{m}.H{h}.fitted.yaml"
                 filtered = base / "specs" / f"{m}.H{h}.filtered.yaml"
@@ -493,14 +493,14 @@ class Runner:
                 vd = base / "val" / tag
                 vk = f"{s}/val/{mk}{hsfx}"
                 self._evaluate(vk, vd, s, name, ok_runs, rollouts=sc.val_rollouts,
-                               seed=cfg.seed + VALIDATION_SEED_OFFSET, spec_set=spec_set, window=h, needs=okeys,
+                               seed=cfg.seed + VALIDATION_SEED_OFFSET, spec_set=spec_set, horizon=h, needs=okeys,
                                label=f"{name} (H={h}): validation evaluation")
                 if self.outcomes[vk].ok:
                     vals[h] = vd
             ed = base / "eval" / tag
             ek = f"{s}/eval/{mk}{hsfx}"
             self._evaluate(ek, ed, s, name, ok_runs, rollouts=sc.eval_rollouts, seed=cfg.seed, spec_set=spec_set,
-                           window=h, needs=okeys, label=f"{name}{'' if h is None else f' (H={h})'}: evaluate")
+                           horizon=h, needs=okeys, label=f"{name}{'' if h is None else f' (H={h})'}: evaluate")
             if self.outcomes[ek].ok:
                 evals[h] = ed
                 eval_keys[h], first_runs[h] = ek, ok_runs[0]
@@ -516,7 +516,7 @@ class Runner:
         main = evals.get(chosen) if chosen is not None else None
         if main is None:
             self._note(f"{name}: no validation result to choose H from; the main table omits it "
-                              "(see the window table)")
+                              "(see the horizon table)")
         return main, list(evals.values()), all_runs
 
     def _t2r_code(self, s: str, name: str) -> tuple[Path, str, dict[str, Any], dict[str, Any], list[str]] | None:
@@ -664,16 +664,16 @@ class Runner:
                          accelerator=True)
 
     def _evaluate(self, key: str, out: Path, s: str, name: str, controllers: Sequence[Path | str], *, rollouts: int,
-                  seed: int, spec_set: Path | None, window: int | None, needs: Sequence[str] = (),
+                  seed: int, spec_set: Path | None, horizon: int | None, needs: Sequence[str] = (),
                   label: str) -> Outcome:
         """The evaluation stage ``key`` of ``controllers`` (training run directories, pooled, or
         :data:`ORACLE`) into ``out``."""
         sc = self.cfg.scale
         refs = [c if _is_reference(c) else f"policy:{c}" for c in controllers]
-        return self.stage(key, self._eval_inputs(s, name, controllers, rollouts, seed, spec_set, window), [out],
+        return self.stage(key, self._eval_inputs(s, name, controllers, rollouts, seed, spec_set, horizon), [out],
                           lambda same: StageCall("evaluate", (refs, s, out), dict(
                               method=name, speeds=sc.eval_speeds, rollouts=rollouts, steps=sc.eval_steps,
-                              warmup=sc.eval_warmup, seed=seed, spec_set=spec_set, window=window), accelerator=True),
+                              warmup=sc.eval_warmup, seed=seed, spec_set=spec_set, horizon=horizon), accelerator=True),
                           needs=needs, label=label)
 
     def _eval_inputs(self, s: str, name: str, controllers: Sequence[Path | str], rollouts: int, seed: int,
@@ -684,7 +684,7 @@ class Runner:
                else content_hash(rundir.policy_path(c)) for c in controllers]
         # the display name is written into metrics.json, so a relabelled method is evaluated again
         return {"setting": s, "method": name, "policies": pol, "speeds": list(sc.eval_speeds), "rollouts": rollouts,
-                "steps": sc.eval_steps, "warmup": sc.eval_warmup, "seed": seed, "window": h,
+                "steps": sc.eval_steps, "warmup": sc.eval_warmup, "seed": seed, "horizon": h,
                 "spec_set": content_hash(spec_set) if spec_set else None, "version": __version__}
 
     def _select(self, s: str, m: str, name: str, vals: Mapping[int | None, Path], base: Path) -> int | None:
@@ -702,7 +702,7 @@ class Runner:
         if not scores:
             return None
         best = min(scores, key=lambda h: scores[h]["_key"])
-        doc = {"method": m, "setting": s, "chosen_window": best,
+        doc = {"method": m, "setting": s, "chosen_horizon": best,
                "criterion": "max mean success over speeds on validation seeds; ties: max survival, min CoT, "
                             "smaller H",
                "validation_seed": self.cfg.seed + VALIDATION_SEED_OFFSET,
@@ -792,11 +792,12 @@ def _source_hash(src: str) -> str | None:
 
 
 def _spec_horizon(path: Path) -> int:
+    """H of the spec set at ``path`` (:func:`~specloco.stl.resolved_horizon`; the default when it cannot be read)."""
     try:
-        h = load_spec_set(path).horizon
+        spec_set = load_spec_set(path)
     except SpeclocoError:
-        return DEFAULT_HORIZON
-    return int(h) if h is not None else DEFAULT_HORIZON
+        spec_set = None
+    return resolved_horizon(None, spec_set)
 
 
 def run_pipeline(config: RunConfig, *, stages: Stages | None = None, console=None,

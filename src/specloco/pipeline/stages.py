@@ -131,13 +131,14 @@ class Stages:
                                 f"[log: {log}]")
 
     def evaluate(self, refs: Sequence[str], setting: str, out: Path, *, method: str, speeds: Sequence[float],
-                 rollouts: int, steps: int, warmup: int, seed: int, spec_set: Path | None, window: int | None) -> None:
-        """Evaluate the actors of ``refs`` (references of :mod:`specloco.experts.reference`, pooled) into ``out``."""
+                 rollouts: int, steps: int, warmup: int, seed: int, spec_set: Path | None, horizon: int | None) -> None:
+        """Evaluate the actors of ``refs`` (references of :mod:`specloco.experts.reference`, pooled) into ``out``;
+        ``horizon``: H of the robustness and the H recorded in the result (None: the spec set's / the actors')."""
         config = ro.EvalConfig(setting=setting, speeds=tuple(speeds), rollouts=rollouts, steps=steps, warmup=warmup,
-                               seed=seed, horizon=window)
+                               seed=seed, horizon=horizon)
         env = ro.make_env(setting)  # cached per setting: compiled rollouts are reused across methods
         actors = [resolve_actor(r, obs_size=env.observation_size, rollouts=rollouts) for r in refs]
-        run = ro.evaluate(actors, config, method=method, spec_set=spec_set, window=window, env=env, progress=True)
+        run = ro.evaluate(actors, config, method=method, spec_set=spec_set, env=env, progress=True)
         tmp = out.with_name(f".{out.name}.partial")
         if tmp.exists():
             shutil.rmtree(tmp)

@@ -48,8 +48,8 @@ import jax.numpy as jnp
 
 from specloco.catalog import SIGNALS
 from specloco.rewards.base import RewardError
-from specloco.stl import Semantics, SpecSet, compile_spec, normalize_setting, validate_spec_set
-from specloco.vocab import DEFAULT_HORIZON, GAITS, GROUPS
+from specloco.stl import Semantics, SpecSet, compile_spec, normalize_setting, resolved_horizon, validate_spec_set
+from specloco.vocab import GAITS, GROUPS
 
 _LOG_CLIP = 1e3
 SPEC_SCALES = ("fitted", "none")
@@ -154,7 +154,7 @@ class STLReward:
         specs = spec_set.active_specs
         if not specs:
             raise RewardError(f"spec set {spec_set.name!r} has no active specs (all were dropped by the filter)")
-        horizon = config.horizon if config.horizon is not None else (spec_set.horizon if spec_set.horizon is not None else DEFAULT_HORIZON)
+        horizon = resolved_horizon(config.horizon, spec_set)
         self.horizon = horizon
         self.spec_set = spec_set
         self.specs = specs

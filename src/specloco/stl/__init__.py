@@ -33,7 +33,7 @@ if TYPE_CHECKING:  # the public names: read by lazy_exports, loaded on first use
     from specloco.stl.semantics import Semantics
     from specloco.stl.specset import (
         GROUPS, MODES, ParamRule, Spec, SpecSet, bundled_spec_sets, load_spec_set, normalize_setting,
-        resolve_spec_set_path, save_spec_set, validate_spec_set,
+        resolve_spec_set_path, resolved_horizon, save_spec_set, validate_spec_set,
     )
 
 GRAMMAR_DOC = """\

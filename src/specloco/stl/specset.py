@@ -221,6 +221,24 @@ class SpecSet:
         return out
 
 
+def resolved_horizon(horizon: int | None, spec_set: SpecSet | None = None) -> int:
+    """The robustness horizon H a run uses: ``horizon`` if given, else ``spec_set``'s own, else
+    :data:`specloco.vocab.DEFAULT_HORIZON` (10).
+
+    The one place this rule is written: the STL reward, the fitting, the evaluation's robustness, the
+    training's tied signal window and the pipeline resolve H through it.
+
+    Args:
+      horizon: H as given (a config field, a command-line option); None: not given.
+      spec_set: the spec set whose ``horizon`` applies when none is given (None: no spec set).
+    """
+    if horizon is not None:
+        return int(horizon)
+    if spec_set is not None and spec_set.horizon is not None:
+        return int(spec_set.horizon)
+    return vocab.DEFAULT_HORIZON
+
+
 def _plain(value):
     """Mappings/tuples -> dicts/lists so that yaml.safe_dump accepts them."""
     if isinstance(value, Mapping):

@@ -198,10 +198,17 @@ def _policy_path(args: argparse.Namespace, ref: str, setting: str) -> str:
 
 
 def _print_resolved(cfg) -> None:
-    """``--dry-run``: the training config and the reward's resolved config, as ``config.yaml`` records them."""
+    """``--dry-run``: the training config and the reward's resolved config, as ``config.yaml`` records them,
+    but with the robustness horizon H the run uses (the STL reward's, else
+    :func:`~specloco.stl.resolved_horizon`'s default) where the config leaves it open (``horizon: null``)."""
+    from specloco.stl import resolved_horizon
     from specloco.train.ppo import reward_record
 
-    print(json.dumps({"train": to_dict(cfg), "reward": reward_record(cfg)}, indent=2))
+    reward = reward_record(cfg)
+    horizon = reward.get("horizon", resolved_horizon(cfg.horizon))
+    if isinstance(reward.get("config"), dict) and "horizon" in reward["config"]:
+        reward["config"]["horizon"] = horizon
+    print(json.dumps({"train": {**to_dict(cfg), "horizon": horizon}, "reward": reward}, indent=2))
 
 
 def _fmt(v) -> str:

@@ -112,6 +112,15 @@ def reward_record(cfg: TrainConfig, reward=None) -> dict[str, Any]:
     return record
 
 
+def used_horizon(cfg: TrainConfig, reward=None) -> int:
+    """The robustness horizon H of a run: its STL reward's (which resolved it from ``cfg.horizon`` and
+    the spec set), else :func:`specloco.stl.resolved_horizon` of ``cfg.horizon`` (no spec set)."""
+    from specloco.stl import resolved_horizon
+
+    h = getattr(reward, "horizon", None)
+    return int(h) if h is not None else resolved_horizon(cfg.horizon)
+
+
 def window_warning(reward, window: int) -> str | None:
     """A warning when an STL spec set's window statistics were fitted with another W than training uses."""
     from specloco.catalog import SIGNALS
@@ -161,8 +170,8 @@ def make_env(cfg: TrainConfig, step_offset: int = 0, reward=None) -> EnvBundle:
     if not cfg.domain_randomization:
         env_cfg = dataclasses.replace(env_cfg, dr=dataclasses.replace(env_cfg.dr, enabled=False))
     if cfg.signal_window != "fixed":
-        horizon = getattr(reward, "horizon", None) or cfg.horizon or vocab.DEFAULT_HORIZON
-        env_cfg = dataclasses.replace(env_cfg, window=vocab.resolve_signal_window(cfg.signal_window, horizon))
+        env_cfg = dataclasses.replace(env_cfg, window=vocab.resolve_signal_window(cfg.signal_window,
+                                                                                  used_horizon(cfg, reward)))
     cu = env_cfg.curriculum
     offset = 0
     eval_cfg = env_cfg
