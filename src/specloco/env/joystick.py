@@ -68,6 +68,7 @@ from specloco.env import rollout as engine
 from specloco.env import signals as sig
 from specloco.env.config import EnvConfig, default_config, validate_config
 from specloco.env.reward import RewardSource, ZeroReward, check_reward_source
+from specloco.env.termination import terminated
 from specloco.robot import constants as C
 from specloco.robot.model import foot_site_ids, home_key_id, load_model
 
@@ -357,17 +358,8 @@ class BarkourJoystick(Env):
         return jnp.concatenate([frame, hist[: -self._frame_size]]) if self.config.history > 1 else frame
 
     def _terminated(self, data: mjx.Data, mode: jax.Array) -> jax.Array:
-        t = self.config.termination
-        rot = sig.quat_to_mat(data.qpos[3:7])
-        upside_down = rot[2, 2] < 0.0
-        q = data.qpos[7:19]
-        out_of_window = jnp.any(q < self._lower) | jnp.any(q > self._upper)
-        min_h = t.min_height
-        if t.min_height_bound is not None:
-            min_h = jnp.where(mode == gaits.BOUND, t.min_height_bound, t.min_height)
-        low = data.qpos[2] < min_h
-        nonfinite = ~(jnp.all(jnp.isfinite(data.qpos)) & jnp.all(jnp.isfinite(data.qvel)))
-        return (upside_down | out_of_window | low | nonfinite).astype(jnp.float32)
+        up_z = sig.quat_to_mat(data.qpos[3:7])[2, 2]
+        return terminated(data.qpos, data.qvel, up_z, mode, self.config.termination).astype(jnp.float32)
 
     def _push(self, data: mjx.Data, key: jax.Array, step: jax.Array) -> mjx.Data:
         p = self.config.push

@@ -4,8 +4,9 @@ The tuner (``scripts/tune_scripted.py``), the expert's tests and its protocol ta
 of :mod:`specloco.experts.scripted` on the raw robot model, without the joystick env: no observation
 noise, domain randomisation or pushes, every rollout starting at ``home`` with its joint angles
 perturbed by U(-perturb, perturb) rad. Joint targets are ``home + action_scale * action`` clipped to
-the env's joint window, and a rollout ends by the env's termination rule (upside down, a joint outside
-the window, torso below the env's minimum height, a non-finite state).
+the env's joint window, and a rollout ends by the env's termination rule,
+:func:`specloco.env.termination.terminated` (upside down, a joint outside the window, torso below the
+env's minimum height, a non-finite qpos or qvel).
 
 Two engines run the same loop (:func:`rollout`): ``c``, MuJoCo C stepped from Python with the
 controller jit-called once per control step for all rollouts, and ``mjx``, the MJX physics on the
@@ -29,7 +30,8 @@ from mujoco import mjx
 
 from specloco.catalog import CONTACT_THRESHOLD
 from specloco.env import rollout as engine
-from specloco.env.config import TerminationConfig
+from specloco.env import signals as sig
+from specloco.env.termination import terminated
 from specloco.experts.actors import scripted_actor
 from specloco.experts.errors import ExpertError
 from specloco.experts.scripted import ScriptedExpert, controller_step, init_state
@@ -39,28 +41,9 @@ from specloco.robot.model import foot_geom_ids, home_key_id
 ENGINES: tuple[str, ...] = ("c", "mjx")
 """The engines of :func:`rollout`: MuJoCo C from Python, or MJX on the rollout engine."""
 
-MIN_HEIGHT: float = TerminationConfig().min_height
-"""Torso height (m) below which a rollout terminates: the env's default."""
-
 CONTACT_PATTERNS: tuple[str, ...] = (
     "flight", "front_only", "hind_only", "diagonal_only", "lateral_only", "single_diag_mix", "three_plus",
 )
-
-
-def termination(qpos: np.ndarray, R_zz: np.ndarray) -> np.ndarray:
-    """The env's termination rule on a batch: upside down, joint outside the window, torso below
-    :data:`MIN_HEIGHT`, or a non-finite state.
-
-    Args:
-        qpos: (N, 19).
-        R_zz: (N,) z-component of the torso's z axis in the world frame.
-
-    Returns:
-        (N,) bool.
-    """
-    joints = qpos[:, 7:]
-    out = np.any(joints < C.ENV_JOINT_LOWER, axis=1) | np.any(joints > C.ENV_JOINT_UPPER, axis=1)
-    return (R_zz < 0.0) | out | (qpos[:, 2] < MIN_HEIGHT) | ~np.all(np.isfinite(qpos), axis=1)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -218,7 +201,7 @@ def _run_c(model, act, state, cmd, steps, seed, perturb, action_scale, stop_on_d
             out["pitch"][i, t] = float(np.arcsin(np.clip(-Rm[2, 0], -1.0, 1.0)))
             out["power"][i, t] = float(np.sum(np.abs(d.actuator_force * d.qvel[6:])))
             out["contacts"][i, t] = d.geom_xpos[foot_ids, 2] - C.FOOT_RADIUS <= CONTACT_THRESHOLD
-            if termination(d.qpos[None], np.array([Rm[2, 2]]))[0]:
+            if terminated(d.qpos, d.qvel, Rm[2, 2]):
                 alive[i] = False
         out["alive"][:, t] = alive
     out["path"] = path
@@ -230,7 +213,7 @@ def _run_c(model, act, state, cmd, steps, seed, perturb, action_scale, stop_on_d
 class _PhysicsLoop:
     """The closed loop of the ``c`` engine in MJX, as an env of the rollout engine: raw physics of
     ``model``, joint targets ``home + action_scale * action`` clipped to the joint window (actions
-    themselves unclipped), :func:`termination`'s rule, and the planar path length in
+    themselves unclipped), the env's :func:`~specloco.env.termination.terminated`, and the planar path length in
     ``info["path"]``. ``reset`` takes the initial joint offsets (12,) where an env takes a key."""
 
     def __init__(self, model, action_scale: float):
@@ -257,23 +240,24 @@ class _PhysicsLoop:
         d = state.pipeline_state
         ctrl = jnp.clip(self._home_j + self._scale * action, self._lower, self._upper)
         d2 = jax.lax.fori_loop(0, self._substeps, lambda _, dd: mjx.step(self.sys, dd), d.replace(ctrl=ctrl))
-        rm = d2.xmat[self.torso]
-        joints = d2.qpos[7:]
-        done = ((rm[2, 2] < 0.0) | jnp.any(joints < self._lower) | jnp.any(joints > self._upper)
-                | (d2.qpos[2] < MIN_HEIGHT) | ~jnp.all(jnp.isfinite(d2.qpos)))
+        done = terminated(d2.qpos, d2.qvel, d2.xmat[self.torso][2, 2])
         path = state.info["path"] + jnp.linalg.norm(d2.qpos[:2] - d.qpos[:2])
         return state.replace(pipeline_state=d2, done=done.astype(jnp.float32), info={**state.info, "path": path})
 
     def record(self, state):
+        """What the ``c`` loop records, through :mod:`specloco.env.signals` where that gives the same
+        numbers: the body-frame velocity and the pitch of the torso's ``xmat`` (the ``c`` loop's frame,
+        not the env's quaternion), and the ``c`` loop's own contact rule (foot geoms, ``<=``)."""
         d = state.pipeline_state
         rm = d.xmat[self.torso]
+        v = sig.body_linear_velocity(d, rm)
         return {
-            "vx_body": rm[:, 0] @ d.qvel[:3],
-            "vy_body": rm[:, 1] @ d.qvel[:3],
+            "vx_body": v[0],
+            "vy_body": v[1],
             "wz": d.qvel[5],
             "contacts": d.geom_xpos[self.foot_ids, 2] - C.FOOT_RADIUS <= CONTACT_THRESHOLD,
             "height": d.qpos[2],
-            "pitch": jnp.arcsin(jnp.clip(-rm[2, 0], -1.0, 1.0)),
+            "pitch": sig.roll_pitch(rm)[1],
             "power": jnp.sum(jnp.abs(d.actuator_force * d.qvel[6:])),
         }
 
