@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import re
 from collections.abc import Mapping
 from typing import Any, Literal
 
 import pytest
 
 from specloco._cli import ConfigFlags, Flag, parse_pairs, yaml_value
-from specloco._overrides import coerce, kind_of
+from specloco._overrides import coerce, kind_of, override
 from specloco.errors import SpeclocoError
 from specloco.vocab import parse_signal_window
 
@@ -155,3 +156,28 @@ def test_every_stage_registers_its_commands():
     assert {"stl", "env", "llm", "generate", "refine", "generate-reward", "reward", "collect", "data", "fit", "filter",
             "train", "distill",
             "evaluate", "report", "audit", "run", "campaign"} == set(sub.choices)
+
+
+@dataclasses.dataclass(frozen=True)
+class _Inner:
+    rate: float = 1.0
+    limits: tuple[float, ...] = (0.0,)
+
+
+@dataclasses.dataclass(frozen=True)
+class _Outer:
+    inner: _Inner = _Inner()
+    weights: Mapping[str, float] = dataclasses.field(default_factory=lambda: {"a": 1.0})
+    name: str = "x"
+
+
+def test_dotted_key_override_of_sections_fields_and_mapping_entries():
+    Outer, Inner = _Outer, _Inner
+    got = override(Outer(), {"inner.rate": 2, "inner.limits": [1, 2], "weights.a": 3, "name": "y"}, error=_Bad)
+    assert got == Outer(Inner(2.0, (1.0, 2.0)), {"a": 3.0}, "y") and isinstance(got.inner.rate, float)
+    for over, message in [({"inner.rat": 1}, "unknown config key 'inner.rat': inner has no 'rat'; valid: rate"),
+                          ({"inner": 1}, "'inner' is a section"), ({"weights.b": 1}, "'b' is not one of a"),
+                          ({"inner.rate": "fast"}, "config key inner.rate expects a number, got 'fast'"),
+                          ({"name.x": 1}, "'name' is not a section or a mapping")]:
+        with pytest.raises(_Bad, match=re.escape(message)):
+            override(Outer(), over, error=_Bad)

@@ -1,13 +1,18 @@
-"""One rule set for override values: a plain value (from YAML, JSON or a command line) checked
-against, and converted to, the type of the config field it replaces.
+"""One rule set for config overrides: a plain value (from YAML, JSON or a command line) checked
+against, and converted to, the type of the config field it replaces (:func:`coerce`), and the one
+dotted-key override of a frozen config dataclass (:func:`override`).
 
-Used for the training config's fields (:mod:`specloco.train.config`) and a reward's dotted-key
-options (:mod:`specloco.rewards.registry`).
+Used for the training config's fields (:mod:`specloco.train.config`), the env config's dotted keys
+(:func:`specloco.env.config.override_config`) and a reward's dotted-key options
+(:mod:`specloco.rewards.registry`).
 """
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import types
+import typing
 from collections.abc import Mapping
 from typing import Any, Literal, Union, get_args, get_origin
 
@@ -42,6 +47,66 @@ def coerce(value: Any, kind: Any, what: str, *, error: type[Exception]) -> Any:
         return _fit(value, kind)
     except _Mismatch as m:
         raise error(f"{what} expects {m.expected}, got {m.value!r}") from None
+
+
+def override(config: Any, overrides: Mapping[str, Any], *, error: type[Exception], where: str = "config",
+             noun: str = "config key") -> Any:
+    """``config`` (a frozen dataclass) with dotted-key ``overrides`` applied in order (not validated).
+
+    ``"a"`` replaces field ``a``; ``"a.b"`` field ``b`` of the section ``a`` (a nested dataclass) or,
+    when ``a`` is a mapping, its existing entry ``b``. A field's value is checked against and converted
+    to its annotated type, a mapping entry's to the kind of the value it replaces (:func:`coerce`).
+
+    Args:
+      config: the config dataclass instance.
+      overrides: dotted key -> plain value.
+      error: the typed error to raise.
+      where: names the config in messages, e.g. ``"reward 'stl:human-mg'"``.
+      noun: what a key is called in messages, e.g. ``"reward option"``.
+
+    Raises:
+      error: an unknown key (naming the valid ones), a section given a value, or a value of the wrong
+        type (naming the key and the value).
+    """
+    for key, value in overrides.items():
+        config = _override_one(config, str(key), value, error, where, noun)
+    return config
+
+
+def _override_one(config: Any, key: str, value: Any, error: type[Exception], where: str, noun: str) -> Any:
+    parts = key.split(".")
+    chain = [config]  # the dataclasses from the config down to the one holding the replaced field
+    for i, p in enumerate(parts):
+        node = chain[-1]
+        names = [f.name for f in dataclasses.fields(node)]
+        if p not in names:
+            section = ".".join(parts[:i]) or "the config"
+            raise error(f"{where}: unknown {noun} {key!r}: {section} has no {p!r}; valid: {', '.join(names)}")
+        current = getattr(node, p)
+        if i == len(parts) - 1:
+            if dataclasses.is_dataclass(current):
+                raise error(f"{where}: {noun} {key!r} is a section; override its fields, e.g. {key}.<field>")
+            new = coerce(value, _hints(type(node))[p], f"{noun} {key}", error=error)
+            break
+        if dataclasses.is_dataclass(current):
+            chain.append(current)
+            continue
+        if isinstance(current, Mapping) and i == len(parts) - 2:
+            sub = parts[-1]
+            if sub not in current:
+                raise error(f"{where}: {noun} {key!r}: {sub!r} is not one of {', '.join(current)}")
+            new = {**current, sub: coerce(value, kind_of(current[sub]), f"{noun} {key}", error=error)}
+            break
+        raise error(f"{where}: {noun} {'.'.join(parts[: i + 1])!r} is not a section or a mapping, so {key!r} "
+                    "has no meaning")
+    for node, p in zip(reversed(chain), reversed(parts[: len(chain)])):
+        new = dataclasses.replace(node, **{p: new})
+    return new
+
+
+@functools.cache
+def _hints(cls: type) -> dict[str, Any]:
+    return typing.get_type_hints(cls)
 
 
 def kind_of(example: Any) -> Any:

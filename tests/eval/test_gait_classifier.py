@@ -52,7 +52,7 @@ def test_trot_duty_rule():
     ph = (0, 0.5, 0.5, 0)
     assert gc.classify_gait(gc.synthesize_contacts(ph, 0.55, 0.5, T)).label == gc.TROT
     assert gc.classify_gait(gc.synthesize_contacts(ph, 0.7, 0.5, T)).label == gc.WALKING_TROT
-    cfg = gc.GaitConfig(walking_trot_min_duty=0.5)
+    cfg = gc.GaitClassifierConfig(walking_trot_min_duty=0.5)
     assert gc.classify_gait(gc.synthesize_contacts(ph, 0.55, 0.5, T), config=cfg).label == gc.WALKING_TROT
 
 
@@ -106,7 +106,7 @@ def test_feet_at_different_frequencies_are_irregular():
 def test_phases_and_touchdowns_of_an_ideal_trot():
     # period 0.4 s = 20 samples; FL lands at 0, 20, 40, ...; FR and HL half a stride later.
     c = gc.synthesize_contacts((0, 0.5, 0.5, 0), 0.5, 0.4, 200)
-    a = gc.classify_gait(c, config=gc.GaitConfig(smooth_steps=1, max_gap_steps=0))
+    a = gc.classify_gait(c, config=gc.GaitClassifierConfig(smooth_steps=1, max_gap_steps=0))
     np.testing.assert_array_equal(a.touchdowns[0], np.arange(20, 200, 20))
     np.testing.assert_array_equal(a.touchdowns[1], np.arange(10, 200, 20))
     s = a.strides[0]
@@ -122,7 +122,7 @@ def test_match_template_and_circular_distance():
     assert gc.match_template((0.0, 0.0, 0.5, 0.5))[0] == gc.BOUND  # 4 phases with FL first
     assert gc.match_template((0.98, 0.02, 0.0))[0] == gc.PRONK
     label, dist = gc.match_template((0.5, 0.25, 0.25))  # halfway between trot, pace and bound
-    assert dist > gc.GaitConfig().max_phase_distance
+    assert dist > gc.GaitClassifierConfig().max_phase_distance
     with pytest.raises(EvalError, match="3 or 4 phases"):
         gc.match_template((0.1, 0.2))
 
@@ -145,7 +145,7 @@ def test_input_errors():
     with pytest.raises(EvalError, match="dt"):
         gc.classify_gait(np.zeros((10, 4)), dt=0.0)
     with pytest.raises(EvalError, match="odd"):
-        gc.GaitConfig(smooth_steps=2)
+        gc.GaitClassifierConfig(smooth_steps=2)
 
 
 @pytest.mark.parametrize("vx,setting,want", [
@@ -181,7 +181,7 @@ def test_gait_match(prescribed, dominant, share, shares, want):
 
 
 def test_gait_match_strict_trot_family():
-    cfg = gc.GaitConfig(trot_family_partial=False)
+    cfg = gc.GaitClassifierConfig(trot_family_partial=False)
     assert gc.gait_match(gc.TROT, gc.WALKING_TROT, 0.8, config=cfg) == gc.MATCH_FAIL
 
 
@@ -223,7 +223,7 @@ SHORT_SWING = dict(duty=0.85, period_s=0.2, steps=T)
 def test_high_duty_stepping_is_not_stand(duty, want_duty):
     c = gc.synthesize_contacts((0, 0.5, 0.5, 0), duty, 0.2, T)
     # The denoising alone (the rhythm rule off) erases every step: what classified this as stand.
-    off = gc.GaitConfig(rhythm_min_touchdowns=10 ** 6)
+    off = gc.GaitClassifierConfig(rhythm_min_touchdowns=10 ** 6)
     assert gc.classify_gait(c, config=off).label == gc.STAND
     a = gc.classify_gait(c)
     assert a.label != gc.STAND
@@ -314,7 +314,7 @@ def test_has_rhythm():
     # Intervals 10, 10, 30, 10, 40, 10: median 10, tolerance max(1, 2) samples, 4 of 6 regular ≥ 0.6.
     td = np.cumsum([0, 10, 10, 30, 10, 40, 10])
     assert gc.has_rhythm(td)
-    assert not gc.has_rhythm(td, config=gc.GaitConfig(rhythm_min_share=0.7))
+    assert not gc.has_rhythm(td, config=gc.GaitClassifierConfig(rhythm_min_share=0.7))
 
 
 def test_denoise_keeps_raw_feet_only_where_the_denoising_erased_a_rhythm():
@@ -347,4 +347,4 @@ def test_shuffle_label_reaches_every_consumer():
 ])
 def test_gait_config_errors(kw, match):
     with pytest.raises(EvalError, match=match):
-        gc.GaitConfig(**kw)
+        gc.GaitClassifierConfig(**kw)

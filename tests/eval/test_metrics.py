@@ -209,7 +209,7 @@ def test_evaluate_speed_with_gait_mg():
     s3 = evaluate_speed(0.5, traces, MASS, setting="mg", config=MetricsConfig(gait_na_without_success=False))
     assert s3.gait_match == gc.MATCH_PARTIAL
     # ... and Fail under the strict rule.
-    strict = MetricsConfig(gait_na_without_success=False, gait=gc.GaitConfig(trot_family_partial=False))
+    strict = MetricsConfig(gait_na_without_success=False, gait=gc.GaitClassifierConfig(trot_family_partial=False))
     assert evaluate_speed(0.5, traces, MASS, setting="mg", config=strict).gait_match == gc.MATCH_FAIL
     # Gait-agnostic: dominant gait still reported, no match label.
     s4 = evaluate_speed(1.0, traces, MASS, setting="ga")

@@ -1,5 +1,5 @@
 """The joystick env's configuration: the config dataclasses, :func:`default_config` per setting,
-dotted-key overrides and validation (MuJoCo Playground's ``default_config()`` beside the env).
+dotted-key overrides (:func:`specloco._overrides.override`) and validation (MuJoCo Playground's ``default_config()`` beside the env).
 
 What each section means for the env's dynamics, commands and curriculum is described in
 :mod:`specloco.env.joystick`.
@@ -11,6 +11,7 @@ import dataclasses
 from dataclasses import dataclass, field
 from typing import Any
 
+from specloco._overrides import override
 from specloco.env import EnvConfigError
 from specloco.robot import constants as C
 from specloco.vocab import DEFAULT_SIGNAL_WINDOW, ENV_SETTING_NAMES, REGIME_THRESHOLDS, SettingError, normalize_setting
@@ -174,56 +175,17 @@ def default_config(setting: str = "gait_aware") -> EnvConfig:
     return cfg
 
 
-def _coerce(value: Any, target: Any, key: str) -> Any:
-    """Coerce an override value to the type of the current value (lists -> tuples, ints -> floats)."""
-    if dataclasses.is_dataclass(target):
-        raise EnvConfigError(f"config key {key!r} is a section; override its fields, e.g. {key}.<field>")
-    if isinstance(value, list):
-        value = tuple(value)
-    if target is None or value is None:
-        return value
-    if isinstance(target, bool):
-        if not isinstance(value, bool):
-            raise EnvConfigError(f"config key {key!r} expects true/false, got {value!r}")
-        return value
-    if isinstance(target, float) and isinstance(value, (int, float)) and not isinstance(value, bool):
-        return float(value)
-    if isinstance(target, int) and isinstance(value, int) and not isinstance(value, bool):
-        return value
-    if isinstance(target, str) and isinstance(value, str):
-        return value
-    if isinstance(target, tuple) and isinstance(value, tuple):
-        return tuple(float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) and
-                     (not target or isinstance(target[0], float)) else v for v in value)
-    raise EnvConfigError(f"config key {key!r} expects {type(target).__name__}, got {value!r}")
-
-
 def override_config(cfg: EnvConfig, overrides: dict[str, Any]) -> EnvConfig:
-    """Return ``cfg`` with dotted-key overrides applied, e.g. ``{"command.vx_max": 1.0}``.
+    """Return ``cfg`` with dotted-key overrides applied, e.g. ``{"command.vx_max": 1.0}``
+    (:func:`specloco._overrides.override`: values checked against the fields' types), then validated.
 
     Raises:
-      EnvConfigError: unknown key (the message lists the valid keys of that section) or bad type.
+      EnvConfigError: unknown key (the message lists the valid keys of that section), a section given
+        a value, a bad type or an invalid result.
     """
-    for key, value in overrides.items():
-        parts = key.split(".")
-        chain = [cfg]
-        for i, p in enumerate(parts):
-            node = chain[-1]
-            names = [f.name for f in dataclasses.fields(node)]
-            if p not in names:
-                where = ".".join(parts[:i]) or "env config"
-                raise EnvConfigError(f"unknown config key {key!r}: {where} has no {p!r}; valid: {', '.join(names)}")
-            if i < len(parts) - 1:
-                child = getattr(node, p)
-                if not dataclasses.is_dataclass(child):
-                    raise EnvConfigError(f"unknown config key {key!r}: {'.'.join(parts[: i + 1])} is not a section")
-                chain.append(child)
-        new = _coerce(value, getattr(chain[-1], parts[-1]), key)
-        if parts[-1] == "setting":
-            new = _normalise_setting(new)
-        for node, p in zip(reversed(chain), reversed(parts)):
-            new = dataclasses.replace(node, **{p: new})
-        cfg = new
+    cfg = override(cfg, overrides, error=EnvConfigError, where="env config")
+    if "setting" in overrides:
+        cfg = dataclasses.replace(cfg, setting=_normalise_setting(cfg.setting))
     validate_config(cfg)
     return cfg
 

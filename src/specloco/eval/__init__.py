@@ -31,7 +31,7 @@ from specloco._lazy import lazy_exports
 if TYPE_CHECKING:  # the public names: read by lazy_exports, loaded on first use
     from specloco.eval.errors import EvalError
     from specloco.eval.gait_classifier import (
-        GAIT_LABELS, GaitAnalysis, GaitConfig, classify_gait, gait_match, pool_gaits, prescribed_gait,
+        GAIT_LABELS, GaitAnalysis, GaitClassifierConfig, classify_gait, gait_match, pool_gaits, prescribed_gait,
         synthesize_contacts,
     )
     from specloco.eval.metrics import (

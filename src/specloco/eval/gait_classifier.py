@@ -117,7 +117,7 @@ SYMMETRIC_COUPLET_WIDTH = 0.1875
 
 
 @dataclasses.dataclass(frozen=True)
-class GaitConfig:
+class GaitClassifierConfig:
     """Thresholds of the classifier and of the gait-match rule.
 
     Attributes:
@@ -168,22 +168,23 @@ class GaitConfig:
 
     def __post_init__(self) -> None:
         if self.smooth_steps < 1 or self.smooth_steps % 2 == 0:
-            raise EvalError(f"GaitConfig.smooth_steps must be a positive odd integer, got {self.smooth_steps}")
+            raise EvalError(
+                f"GaitClassifierConfig.smooth_steps must be a positive odd integer, got {self.smooth_steps}")
         if not 0.0 < self.min_stride_s < self.max_stride_s:
-            raise EvalError(f"GaitConfig needs 0 < min_stride_s < max_stride_s, got "
+            raise EvalError(f"GaitClassifierConfig needs 0 < min_stride_s < max_stride_s, got "
                             f"{self.min_stride_s} and {self.max_stride_s}")
         if not 0.0 <= self.partial_share <= self.success_share <= 1.0:
-            raise EvalError(f"GaitConfig needs 0 <= partial_share <= success_share <= 1, got "
+            raise EvalError(f"GaitClassifierConfig needs 0 <= partial_share <= success_share <= 1, got "
                             f"{self.partial_share} and {self.success_share}")
         if self.stand_max_touchdowns < 0:
-            raise EvalError(f"GaitConfig.stand_max_touchdowns must be >= 0, got {self.stand_max_touchdowns}")
+            raise EvalError(f"GaitClassifierConfig.stand_max_touchdowns must be >= 0, got {self.stand_max_touchdowns}")
         if self.rhythm_min_touchdowns < 3:
-            raise EvalError("GaitConfig.rhythm_min_touchdowns must be >= 3 (a rhythm needs two intervals), got "
-                            f"{self.rhythm_min_touchdowns}")
+            raise EvalError("GaitClassifierConfig.rhythm_min_touchdowns must be >= 3 (a rhythm needs two intervals), "
+                            f"got {self.rhythm_min_touchdowns}")
         for name in ("rhythm_tolerance", "rhythm_min_share", "rhythm_max_kept", "shuffle_min_duty"):
             v = getattr(self, name)
             if not 0.0 <= v <= 1.0:
-                raise EvalError(f"GaitConfig.{name} must be in [0, 1], got {v}")
+                raise EvalError(f"GaitClassifierConfig.{name} must be in [0, 1], got {v}")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -361,7 +362,8 @@ def touchdowns(contacts) -> tuple[np.ndarray, ...]:
     return tuple(np.flatnonzero(rise[:, i]) + 1 for i in range(4))
 
 
-def has_rhythm(foot_touchdowns: np.ndarray, dt: float = 0.02, config: GaitConfig = GaitConfig()) -> bool:
+def has_rhythm(foot_touchdowns: np.ndarray, dt: float = 0.02,
+               config: GaitClassifierConfig = GaitClassifierConfig()) -> bool:
     """Whether one foot's touchdowns recur at a stride rhythm (module docstring, step 1).
 
     Args:
@@ -380,7 +382,7 @@ def has_rhythm(foot_touchdowns: np.ndarray, dt: float = 0.02, config: GaitConfig
     return bool(np.mean(np.abs(gaps - median) <= tol) >= config.rhythm_min_share)
 
 
-def denoise_contacts(contacts, dt: float = 0.02, config: GaitConfig = GaitConfig()
+def denoise_contacts(contacts, dt: float = 0.02, config: GaitClassifierConfig = GaitClassifierConfig()
                      ) -> tuple[np.ndarray, tuple[bool, ...]]:
     """Step 1 of the classifier: smoothed, gap-closed contacts, except rhythmic short-swing feet.
 
@@ -405,7 +407,7 @@ def denoise_contacts(contacts, dt: float = 0.02, config: GaitConfig = GaitConfig
     return out, tuple(kept)
 
 
-def stand_touchdown_limit(steps: int, dt: float = 0.02, config: GaitConfig = GaitConfig()) -> int:
+def stand_touchdown_limit(steps: int, dt: float = 0.02, config: GaitClassifierConfig = GaitClassifierConfig()) -> int:
     """Most touchdowns per foot a stride-less sequence of ``steps`` samples may have and be ``stand``:
     ``stand_max_touchdowns``, or one per ``max_stride_s`` when the window holds more of those."""
     return max(config.stand_max_touchdowns, int(np.floor(steps * dt / config.max_stride_s + 1e-9)))
@@ -428,7 +430,7 @@ def _typical_phases(tds: tuple[np.ndarray, ...]) -> np.ndarray:
     return out
 
 
-def classify_gait(contacts, dt: float = 0.02, config: GaitConfig = GaitConfig()) -> GaitAnalysis:
+def classify_gait(contacts, dt: float = 0.02, config: GaitClassifierConfig = GaitClassifierConfig()) -> GaitAnalysis:
     """Classify a contact sequence into a dominant gait.
 
     Args:
@@ -543,7 +545,7 @@ def prescribed_gait(cmd_vx: float, setting: str) -> str | None:
 
 
 def gait_match(prescribed: str | None, dominant: str | None, share: float,
-               shares: Mapping[str, float] | None = None, config: GaitConfig = GaitConfig()) -> str:
+               shares: Mapping[str, float] | None = None, config: GaitClassifierConfig = GaitClassifierConfig()) -> str:
     """Success / Partial / Fail label of a dominant gait against the prescribed one.
 
     Args:

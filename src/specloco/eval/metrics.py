@@ -85,7 +85,7 @@ class MetricsConfig:
     min_distance: float = 0.0
     cot_min_distance_share: float = 0.5
     gait_na_without_success: bool = True
-    gait: gc.GaitConfig = gc.GaitConfig()
+    gait: gc.GaitClassifierConfig = gc.GaitClassifierConfig()
 
     def __post_init__(self) -> None:
         if self.warmup_steps < 0:

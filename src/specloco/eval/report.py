@@ -198,8 +198,8 @@ def run_reward(run_dir: str | os.PathLike) -> RunReward:
     """The reward of a training run directory, from its config.yaml (:class:`RunReward`).
 
     H as :class:`specloco.rewards.stl.STLReward` resolves it (:func:`specloco.stl.resolved_horizon`):
-    the run's ``horizon`` when set, else the spec set's, else :data:`specloco.vocab.DEFAULT_HORIZON`; the value config.yaml recorded (``reward.
-    horizon``) is the one training used.
+    the run's ``horizon`` when set, else the spec set's, else :data:`specloco.vocab.DEFAULT_HORIZON`;
+    the value config.yaml recorded (``reward.horizon``) is the one training used.
     """
     record = read_config(Path(run_dir), required=False).get("reward") or {}
     ref = str(record.get("ref") or "")
@@ -288,7 +288,7 @@ def _training_panels(metrics_csv: Path, info: RunReward, names: PathNames) -> tu
     return panels, caption
 
 
-def gait_match_legend(config: gc.GaitConfig = gc.GaitConfig()) -> list[tuple[str, str]]:
+def gait_match_legend(config: gc.GaitClassifierConfig = gc.GaitClassifierConfig()) -> list[tuple[str, str]]:
     """(label, meaning) of each gait-match value a table shows (see :func:`specloco.eval.gait_match`)."""
     lo, hi = REGIME_THRESHOLDS
     succ, part = f"{100 * config.success_share:.0f} %", f"{100 * config.partial_share:.0f} %"

@@ -11,7 +11,7 @@ import dataclasses
 from collections.abc import Mapping
 from typing import Any
 
-from specloco._overrides import coerce, kind_of
+from specloco._overrides import override
 from specloco.rewards.base import RewardError
 from specloco.rewards.code import load_code_reward
 from specloco.rewards.heuristic import HeuristicConfig, HeuristicReward
@@ -30,30 +30,15 @@ def _kind(ref: str) -> tuple[str, str]:
 
 
 def apply_overrides(config: Any, overrides: Mapping[str, Any], where: str = "reward") -> Any:
-    """``config`` (a frozen dataclass) with dotted-key ``overrides`` applied and validated.
+    """``config`` (a frozen dataclass) with dotted-key ``overrides`` applied
+    (:func:`specloco._overrides.override`).
 
     ``"a"`` replaces field ``a``; ``"a.b"`` replaces entry ``b`` of the mapping field ``a``.
 
     Raises:
         RewardError: an unknown key (naming the valid ones) or a value of the wrong type.
     """
-    fields = {f.name for f in dataclasses.fields(config)}
-    changes: dict[str, Any] = {}
-    for key, value in overrides.items():
-        head, dot, sub = str(key).partition(".")
-        if head not in fields:
-            raise RewardError(f"{where}: unknown reward option {key!r}; valid: {', '.join(sorted(fields))}")
-        current = changes.get(head, getattr(config, head))
-        if dot:
-            if not isinstance(current, Mapping):
-                raise RewardError(f"{where}: reward option {head!r} is not a mapping, so {key!r} has no meaning")
-            if sub not in current:
-                raise RewardError(f"{where}: reward option {key!r}: {sub!r} is not one of {', '.join(current)}")
-            changes[head] = {**current, sub: coerce(value, kind_of(current[sub]), f"reward option {key}",
-                                                    error=RewardError)}
-        else:
-            changes[head] = coerce(value, kind_of(current), f"reward option {key}", error=RewardError)
-    return dataclasses.replace(config, **changes)
+    return override(config, overrides, error=RewardError, where=where, noun="reward option")
 
 
 def reward_config(ref: str, overrides: Mapping[str, Any] | None = None, *, horizon: int | None = None) -> Any:
