@@ -430,7 +430,7 @@ def _evaluate(job: Job, ecfg, run_dir: Path, eval_dir: Path, out: Path | None, p
     try:
         env = ro.make_env(job.setting, ecfg.obs_noise)
         actor = policy_actor(run_dir, obs_size=env.observation_size, rollouts=ecfg.rollouts, name=job.label)
-        ev = ro.evaluate(actor, ecfg, method=job.label, window=job.horizon, env=env, progress=False,
+        ev = ro.evaluate(actor, ecfg, method=job.label, horizon=job.horizon, env=env, progress=False,
                          meta={"ledger_key": job.key})
         ro.write_eval_dir(ev, eval_dir)
     except BaseException:

@@ -282,7 +282,7 @@ def _traces(record: SpeedRecord, rob: Mapping[str, np.ndarray], dt: float) -> li
 def evaluate(actors: Actor | Sequence[Actor], config: EvalConfig, *, method: str | None = None,
              spec_set: str | os.PathLike | None = None, horizon: int | None = None, env=None,
              progress: bool = True, metrics_config: MetricsConfig | None = None,
-             meta: Mapping[str, Any] | None = None, window: int | None = None) -> EvalRun:
+             meta: Mapping[str, Any] | None = None) -> EvalRun:
     """Evaluate one controller (or pool several, e.g. the seeds of one method) with the protocol.
 
     Args:
@@ -297,15 +297,10 @@ def evaluate(actors: Actor | Sequence[Actor], config: EvalConfig, *, method: str
       progress: show a rich progress bar over speeds.
       metrics_config: protocol constants of the metrics (default: warm-up from ``config``).
       meta: extra provenance.
-      window: the old name of ``horizon``, kept for callers not renamed yet (``campaign/run.py``).
 
     Returns:
       An :class:`EvalRun`.
     """
-    if window is not None:
-        if horizon is not None and horizon != window:
-            raise EvalError(f"evaluate: horizon={horizon!r} and its old name window={window!r} disagree")
-        horizon = window
     actors = [actors] if isinstance(actors, Actor) else list(actors)
     if not actors:
         raise EvalError("nothing to evaluate: no controller given")
