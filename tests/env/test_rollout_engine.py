@@ -241,7 +241,7 @@ def _policy_dir(tmp_dir):
     from specloco.train import preset
     from specloco.train.checkpoints import save_policy_file
     from specloco.train.policy import network_meta
-    from specloco.train.ppo import initial_params
+    from specloco.train.networks import initial_params
 
     cfg = preset("smoke")
     meta = {"network": network_meta(510, 12, cfg.policy_hidden_layer_sizes, cfg.value_hidden_layer_sizes,

@@ -21,7 +21,7 @@ from specloco.experts import ExpertError, oracle_actor, policy_actor, resolve_ac
 from specloco.train import load_policy, preset
 from specloco.train.checkpoints import save_policy_file
 from specloco.train.policy import network_meta
-from specloco.train.ppo import initial_params
+from specloco.train.networks import initial_params
 
 SPEEDS = (0.5, 1.9)
 CFG = ro.EvalConfig(setting="mg", speeds=SPEEDS, rollouts=2, steps=60, warmup=10, seed=3)

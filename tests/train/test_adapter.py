@@ -18,8 +18,9 @@ import numpy as np
 import pytest
 
 from specloco.train import RunDirError, load_policy, preset, read_policy_meta, resume, train
-from specloco.train import ppo
+from specloco.train import wrappers
 from specloco.train.checkpoints import list_checkpoints, load_checkpoint_params
+from specloco.train.logging import MetricsLog
 
 from train_toy import ToyEnv, toy_factory, without_device_put_replicated
 
@@ -114,18 +115,18 @@ def test_nan_rewards_never_reach_ppo(toy_run):
 
 
 def test_guard_replaces_non_finite_reward_obs_and_metrics():
-    env = ppo.wrap_for_training(ToyEnv(nan_every=1), episode_length=5)
+    env = wrappers.wrap_for_training(ToyEnv(nan_every=1), episode_length=5)
     state = jax.jit(env.reset)(jax.random.split(jax.random.PRNGKey(0), 3))
     state = jax.jit(env.step)(state, jnp.ones((3, 2)))
     assert np.all(np.asarray(state.reward) == 0.0)  # NaN -> 0
     assert np.all(np.asarray(state.metrics["stl/toy"]) == 1.0)  # step 1
-    assert np.all(np.asarray(state.metrics["stl/huge"]) == ppo.METRIC_CLIP)  # 3e38 clipped
+    assert np.all(np.asarray(state.metrics["stl/huge"]) == wrappers.METRIC_CLIP)  # 3e38 clipped
     state = jax.jit(env.step)(state, jnp.ones((3, 2)))
     assert np.all(np.asarray(state.metrics["stl/huge"]) == 0.0)  # +inf -> 0
 
 
 def test_curriculum_offset_wrapper_sets_total_steps():
-    env = ppo.wrap_for_training(ToyEnv(), episode_length=5, total_steps_offset=37)
+    env = wrappers.wrap_for_training(ToyEnv(), episode_length=5, total_steps_offset=37)
     state = jax.jit(env.reset)(jax.random.split(jax.random.PRNGKey(0), 2))
     np.testing.assert_array_equal(np.asarray(state.info["total_steps"]), [37, 37])
 
@@ -197,7 +198,7 @@ def test_run_dir_errors(toy_run, tmp_path):
 
 def test_ctrl_c_writes_a_final_checkpoint_and_resume_continues(tmp_path, monkeypatch):
     run = tmp_path / "run"
-    real_add = ppo.MetricsLog.add
+    real_add = MetricsLog.add
     calls = {"n": 0}
 
     def interrupting_add(self, step, *a, **k):
@@ -206,7 +207,7 @@ def test_ctrl_c_writes_a_final_checkpoint_and_resume_continues(tmp_path, monkeyp
         if calls["n"] == 2:  # after the first epoch's evaluation (step 240)
             raise KeyboardInterrupt
 
-    monkeypatch.setattr(ppo.MetricsLog, "add", interrupting_add)
+    monkeypatch.setattr(MetricsLog, "add", interrupting_add)
     res = train(tiny_config(), run, env_factory=toy_factory(), progress=False)
     assert res.status == "interrupted" and res.steps == 240
     meta = json.loads((res.checkpoint / "meta.json").read_text())
@@ -214,7 +215,7 @@ def test_ctrl_c_writes_a_final_checkpoint_and_resume_continues(tmp_path, monkeyp
     state = json.loads((run / "run.json").read_text())
     assert state["status"] == "interrupted" and state["steps"] == 240
     assert read_policy_meta(run).step == 240
-    monkeypatch.setattr(ppo.MetricsLog, "add", real_add)
+    monkeypatch.setattr(MetricsLog, "add", real_add)
     # continue into a copy: the original stays as it was
     again = resume(run, out=tmp_path / "copy", env_factory=toy_factory(), progress=False)
     assert again.status == "complete" and again.steps == 240 + 160  # 160 remain: 2 epochs of 1 batch

@@ -7,7 +7,8 @@ import numpy as np
 
 from specloco.env.reward import ZeroReward
 from specloco.train import preset
-from specloco.train.ppo import _fixed_key_randomization, make_env
+from specloco.train.envs import make_env
+from specloco.train.ppo import _fixed_key_randomization
 
 
 def test_gait_agnostic_curriculum_follows_the_budget():
@@ -76,7 +77,7 @@ def test_signal_window_tied_to_the_horizon_or_given():
 
 def test_window_warning_when_the_spec_set_was_fitted_with_another_window():
     from specloco.rewards.registry import make_reward
-    from specloco.train.ppo import window_warning
+    from specloco.train.envs import window_warning
 
     reward = make_reward("stl:human-mg-fitted", "mg", horizon=10)
     assert reward.spec_set.metadata["fit"]["signal_window"] == 20

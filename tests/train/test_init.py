@@ -42,7 +42,7 @@ def test_a_policy_file_of_another_setting_is_refused(tmp_path):
     from specloco.train import presets
     from specloco.train.checkpoints import save_policy_file
     from specloco.train.policy import network_meta
-    from specloco.train.ppo import initial_params
+    from specloco.train.networks import initial_params
 
     cfg = presets.preset("smoke", setting="gait_agnostic")
     env = _env("gait_agnostic")

@@ -8,7 +8,7 @@ import jax
 import jax.numpy as jnp
 from brax.envs.base import Env, State
 
-from specloco.train.ppo import EnvBundle
+from specloco.train.envs import EnvBundle
 
 
 class ToyEnv(Env):

@@ -34,10 +34,11 @@ from specloco.experts.reference import resolve_actor
 from specloco.train import presets
 from specloco.train.checkpoints import load_checkpoint_params, save_checkpoint, save_policy_file, to_device, write_json
 from specloco.train.config import RunDirError, normalize_setting, to_dict
+from specloco.train.logging import MetricsLog, Progress
+from specloco.train.networks import initial_params, network_factory
 from specloco.train.policy import network_meta
-from specloco.train.ppo import MetricsLog, Progress, initial_params, network_factory, package_versions
-from specloco.train.rundir import (CONFIG_FILE, RUN_FILE, latest_checkpoint, policy_path, read_config, read_json,
-                                   write_config)
+from specloco.train.rundir import (CONFIG_FILE, RUN_FILE, latest_checkpoint, package_versions, policy_path, read_config,
+                                   read_json, write_config)
 
 DATA_DIR = "dagger"
 REWARD_PREFIX = "distill:"

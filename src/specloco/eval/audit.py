@@ -3,7 +3,7 @@
 ``specloco audit SPECSET --setting ga|mg`` (or :func:`audit_reward`) rolls out, per commanded speed,
 the scripted expert and a few counterfactual behaviours, and scores each with the **training reward
 exactly as** ``specloco train`` **builds it**: the reward object comes from
-:func:`specloco.train.ppo.build_reward` and the env from :func:`specloco.train.ppo.make_env` for a
+:func:`specloco.train.envs.build_reward` and the env from :func:`specloco.train.envs.make_env` for a
 :class:`~specloco.train.config.TrainConfig` of the same reward reference, setting, horizon, reward
 and env overrides and signal window (horizon, windows, termination penalty, spec scales, per-regime
 parameters, group semantics: whatever the reward does in training, it does here). Only domain
@@ -504,7 +504,7 @@ class AuditResult:
       verdicts: one :class:`SpeedVerdict` per speed; passed: the overall verdict; summary: its sentence.
       term_names: the reward metrics reported as terms.
       protocol: :meth:`AuditConfig.protocol`; reward_config: what ``config.yaml`` would record of the
-        reward (:func:`specloco.train.ppo.reward_record`); train: the TrainConfig fields that shape
+        reward (:func:`specloco.train.envs.reward_record`); train: the TrainConfig fields that shape
         the env and reward.
       wall_s: seconds the rollouts took (compilation included); meta: provenance.
     """
@@ -710,7 +710,7 @@ def audit_reward(reward_ref: str | None, setting: str | None, config: AuditConfi
         ref, setting = cfg.reward, _setting(cfg.setting)
     behaviours = resolve_behaviours(config.behaviours, setting)
 
-    from specloco.train.ppo import build_reward, make_env, reward_record
+    from specloco.train.envs import build_reward, make_env, reward_record
 
     reward = build_reward(cfg)  # typed errors for the reference and its options, before any JAX
     bundle = make_env(cfg, 0, reward=reward)

@@ -202,7 +202,7 @@ def _print_resolved(cfg) -> None:
     but with the robustness horizon H the run uses (the STL reward's, else
     :func:`~specloco.stl.resolved_horizon`'s default) where the config leaves it open (``horizon: null``)."""
     from specloco.stl import resolved_horizon
-    from specloco.train.ppo import reward_record
+    from specloco.train.envs import reward_record
 
     reward = reward_record(cfg)
     horizon = reward.get("horizon", resolved_horizon(cfg.horizon))

@@ -4,7 +4,10 @@
 with the env-step counter intact. Both go through :func:`run_ppo`, the only place that calls brax.
 
 The run directory it writes (config.yaml, run.json, metrics.csv, tb/, checkpoints/, policy.msgpack) is
-described, named and read by :mod:`specloco.train.rundir`.
+described, named and read by :mod:`specloco.train.rundir`. The env comes from
+:mod:`specloco.train.envs`, its wrappers from :mod:`specloco.train.wrappers`, the networks and their
+initial parameters from :mod:`specloco.train.networks`, and metrics.csv, TensorBoard and the progress
+bar are written by :mod:`specloco.train.logging`; this module is the loop.
 
 How brax is driven (and why):
 
@@ -25,10 +28,8 @@ How brax is driven (and why):
 
 from __future__ import annotations
 
-import csv
 import dataclasses
 import functools
-import io
 import math
 import os
 import shutil
@@ -40,8 +41,6 @@ from typing import Any, Callable
 
 import numpy as np
 
-from specloco import vocab
-from specloco._io import atomic_write_text
 from specloco.train import compat, distributed
 from specloco.train.checkpoints import (
     load_checkpoint_params, read_policy_file, save_checkpoint, save_policy_file, to_device, write_json,
@@ -49,241 +48,22 @@ from specloco.train.checkpoints import (
 from specloco.train.config import (
     RunDirError, TrainConfig, TrainConfigError, TrainError, normalize_setting, resolved_stage_steps, to_dict, validate,
 )
+from specloco.train.envs import (  # noqa: F401  (names re-exported for callers of ppo)
+    EnvBundle, build_reward, make_env, reward_record, survival_warning, window_warning,
+)
 from specloco.train.init import load_init_params
+from specloco.train.logging import MetricsLog, Progress
+from specloco.train.networks import initial_params, network_factory
 from specloco.train.policy import network_meta
 from specloco.train.rundir import (  # noqa: F401  (names re-exported for callers of ppo)
-    CHECKPOINT_META, CONFIG_FILE, METRICS_FILE, RUN_FILE, TB_DIR, latest_checkpoint, policy_path, read_config,
-    read_json, read_run_config, read_run_state, write_config,
+    CHECKPOINT_META, CONFIG_FILE, METRICS_FILE, RUN_FILE, TB_DIR, latest_checkpoint, package_versions, policy_path,
+    read_config, read_json, read_run_config, read_run_state, write_config,
 )
-
-
-# ------------------------------------------------------------------------------------------------
-# env construction
-
-
-@dataclass
-class EnvBundle:
-    """What :func:`run_ppo` trains on.
-
-    Attributes:
-      env: the (unwrapped, unbatched) training env.
-      eval_env: env for evaluation episodes (None: ``env``).
-      randomization_fn: brax-style ``fn(sys, rng) -> (sys_v, in_axes)`` or None (no DR).
-      total_steps_offset: per-env step count each env starts at (curriculum continuation; 0 = none).
-      env_config: the env config as a plain dict (recorded in config.yaml), or None.
-      reward_name: the reward source's name.
-      metric_names: the reward source's metric names.
-    """
-
-    env: Any
-    eval_env: Any = None
-    randomization_fn: Callable | None = None
-    total_steps_offset: int = 0
-    env_config: dict[str, Any] | None = None
-    reward_name: str = ""
-    metric_names: tuple[str, ...] = ()
-
-
-def build_reward(cfg: TrainConfig):
-    """The reward source named by ``cfg.reward`` (typed errors for broken references, before any JAX)."""
-    from specloco.rewards.registry import make_reward
-
-    return make_reward(cfg.reward, normalize_setting(cfg.setting), horizon=cfg.horizon,
-                       overrides=cfg.reward_overrides)
-
-
-def reward_record(cfg: TrainConfig, reward=None) -> dict[str, Any]:
-    """What ``config.yaml`` and ``--dry-run`` say of the reward: its reference and resolved config.
-
-    ``reward``: the reward object in use when it was not built from ``cfg`` (its own ``config``).
-    """
-    from specloco.rewards.registry import config_dict, reward_config
-
-    if reward is None:
-        config = reward_config(cfg.reward, cfg.reward_overrides, horizon=cfg.horizon)
-        if cfg.reward.startswith("stl:"):
-            reward = build_reward(cfg)
-    else:
-        config = getattr(reward, "config", None)
-    record = {"ref": cfg.reward, "config": config_dict(config) if dataclasses.is_dataclass(config) else None}
-    if hasattr(reward, "describe"):  # an STL reward: the horizon, scales and per-regime values it uses
-        record["horizon"] = reward.horizon
-        record["specs"] = reward.describe()
-    return record
-
-
-def used_horizon(cfg: TrainConfig, reward=None) -> int:
-    """The robustness horizon H of a run: its STL reward's (which resolved it from ``cfg.horizon`` and
-    the spec set), else :func:`specloco.stl.resolved_horizon` of ``cfg.horizon`` (no spec set)."""
-    from specloco.stl import resolved_horizon
-
-    h = getattr(reward, "horizon", None)
-    return int(h) if h is not None else resolved_horizon(cfg.horizon)
-
-
-def window_warning(reward, window: int) -> str | None:
-    """A warning when an STL spec set's window statistics were fitted with another W than training uses."""
-    from specloco.catalog import SIGNALS
-    from specloco.rewards.stl import STLReward
-
-    if not isinstance(reward, STLReward):
-        return None
-    fitted = (reward.spec_set.metadata.get("fit") or {}).get("signal_window")
-    uses = sorted({n for c in reward.compiled for n in c.signals if n in SIGNALS and SIGNALS[n].kind == "window"})
-    if fitted is None or int(fitted) == int(window) or not uses:
-        return None
-    return (f"spec set {reward.spec_set.name!r} was fitted on window statistics over W = {fitted} steps "
-            f"({', '.join(uses)}), but training computes them over W = {window}: their thresholds may not "
-            f"hold; collect the expert data with --signal-window {window} and fit again")
-
-
-def survival_warning(cfg: TrainConfig, reward) -> str | None:
-    """A warning when the STL reward lets PPO gain by falling (see :func:`~specloco.rewards.stl.survival_margin`)."""
-    from specloco.rewards.stl import STLReward, survival_margin
-
-    if not isinstance(reward, STLReward):
-        return None
-    worst, _ = reward.step_bounds()
-    margin = survival_margin(worst, reward.config.termination_penalty, cfg.discounting)
-    if margin >= 0:
-        return None
-    return (f"termination_penalty {reward.config.termination_penalty:g} is below the worst discounted value of staying "
-            f"alive ({-worst:g} / (1 - {cfg.discounting:g}) = {-worst / (1 - cfg.discounting):.3g}): the policy can gain "
-            "by falling; raise it with --reward-set termination_penalty=...")
-
-
-def make_env(cfg: TrainConfig, step_offset: int = 0, reward=None) -> EnvBundle:
-    """The Barkour joystick env for ``cfg``, with the curriculum placed at global env step ``step_offset``.
-
-    The env's curriculum counts per-env steps; brax spreads ``num_timesteps`` over ``num_envs``, so a
-    stage of ``S`` env steps is ``S // num_envs`` per-env steps (at least 1).
-    """
-    from specloco.env.config import config_dict, default_config, override_config
-    from specloco.env.joystick import BarkourJoystick
-    from specloco.env.randomize import make_randomization_fn
-
-    if reward is None:
-        reward = build_reward(cfg)
-    env_cfg = default_config(normalize_setting(cfg.setting))
-    if cfg.env_overrides:
-        env_cfg = override_config(env_cfg, dict(cfg.env_overrides))
-    if not cfg.domain_randomization:
-        env_cfg = dataclasses.replace(env_cfg, dr=dataclasses.replace(env_cfg.dr, enabled=False))
-    if cfg.signal_window != "fixed":
-        env_cfg = dataclasses.replace(env_cfg, window=vocab.resolve_signal_window(cfg.signal_window,
-                                                                                  used_horizon(cfg, reward)))
-    cu = env_cfg.curriculum
-    offset = 0
-    eval_cfg = env_cfg
-    if cu.enabled:
-        # The stage follows from each env's total_steps alone; a resumed segment starts that counter
-        # where the run stands (a reset-time constant), so the step program stays the same.
-        per_env_stage = max(1, resolved_stage_steps(cfg, len(cu.vx_max_stages)) // cfg.num_envs)
-        offset = int(step_offset) // cfg.num_envs
-        env_cfg = dataclasses.replace(env_cfg, curriculum=dataclasses.replace(cu, steps_per_stage=per_env_stage))
-        eval_cfg = dataclasses.replace(
-            env_cfg, curriculum=dataclasses.replace(env_cfg.curriculum, enabled=False),
-            command=dataclasses.replace(env_cfg.command, vx_max=float(cu.vx_max_stages[-1])))
-    env = BarkourJoystick(env_cfg, reward, model_path=cfg.model_path)
-    eval_env = BarkourJoystick(eval_cfg, reward, model_path=cfg.model_path) if eval_cfg is not env_cfg else None
-    return EnvBundle(
-        env=env, eval_env=eval_env, randomization_fn=make_randomization_fn(env_cfg), total_steps_offset=offset,
-        env_config=config_dict(env_cfg), reward_name=getattr(reward, "name", type(reward).__name__),
-        metric_names=tuple(reward.metric_names),
-    )
-
-
-# ------------------------------------------------------------------------------------------------
-# wrappers
-
-
-def _finite(x):
-    import jax.numpy as jnp
-
-    return jnp.nan_to_num(x, nan=0.0, posinf=0.0, neginf=0.0)
-
-
-METRIC_CLIP = 1e9  # logged metrics are clipped so that their episode sums stay finite in float32
-
-
-def _guard(state):
-    import jax
-    import jax.numpy as jnp
-
-    return state.replace(
-        reward=_finite(state.reward), obs=jax.tree_util.tree_map(_finite, state.obs),
-        metrics={k: jnp.clip(_finite(v), -METRIC_CLIP, METRIC_CLIP) for k, v in state.metrics.items()})
-
-
-def _wrappers():
-    from brax.envs.base import Wrapper
-
-    class FiniteGuard(Wrapper):
-        """Replaces non-finite rewards, observations and metrics by 0 (batched states); clips metrics."""
-
-        def reset(self, rng):
-            return _guard(self.env.reset(rng))
-
-        def step(self, state, action):
-            return _guard(self.env.step(state, action))
-
-    class TotalStepsOffset(Wrapper):
-        """Starts ``info['total_steps']`` of every env at ``offset`` (batched states)."""
-
-        def __init__(self, env, offset: int):
-            super().__init__(env)
-            self.offset = int(offset)
-
-        def reset(self, rng):
-            import jax.numpy as jnp
-
-            state = self.env.reset(rng)
-            if "total_steps" not in state.info:
-                return state
-            info = dict(state.info)
-            info["total_steps"] = jnp.full_like(info["total_steps"], self.offset)
-            return state.replace(info=info)
-
-    return FiniteGuard, TotalStepsOffset
-
-
-def wrap_for_training(env, episode_length: int = 1000, action_repeat: int = 1, randomization_fn=None, *,
-                      total_steps_offset: int = 0):
-    """Brax's training wrapper stack with the NaN guard (and the curriculum offset when non-zero)."""
-    from brax.envs.wrappers.training import AutoResetWrapper, DomainRandomizationVmapWrapper, EpisodeWrapper, VmapWrapper
-
-    finite_guard, total_steps = _wrappers()
-    env = VmapWrapper(env) if randomization_fn is None else DomainRandomizationVmapWrapper(env, randomization_fn)
-    if total_steps_offset:
-        env = total_steps(env, total_steps_offset)
-    env = finite_guard(env)
-    env = EpisodeWrapper(env, episode_length, action_repeat)
-    return AutoResetWrapper(env)
+from specloco.train.wrappers import wrap_for_training
 
 
 # ------------------------------------------------------------------------------------------------
 # the brax call
-
-
-def network_factory(cfg: TrainConfig):
-    from brax.training.agents.ppo import networks as ppo_networks
-
-    return functools.partial(ppo_networks.make_ppo_networks,
-                             policy_hidden_layer_sizes=tuple(cfg.policy_hidden_layer_sizes),
-                             value_hidden_layer_sizes=tuple(cfg.value_hidden_layer_sizes))
-
-
-def initial_params(cfg: TrainConfig, observation_size: int, action_size: int, seed: int):
-    """Fresh (normalizer, policy, value) parameters, as brax's ``ppo.train`` would make them for ``seed``."""
-    import jax
-    import jax.numpy as jnp
-    from brax.training.acme import running_statistics, specs
-
-    net = network_factory(cfg)(observation_size, action_size)
-    global_key, _ = jax.random.split(jax.random.PRNGKey(seed))
-    key_policy, key_value = jax.random.split(global_key)
-    norm = running_statistics.init_state(specs.Array((observation_size,), jnp.dtype("float32")))
-    return to_device((norm, net.policy_network.init(key_policy), net.value_network.init(key_value)))
 
 
 def num_evals_for(cfg: TrainConfig, num_timesteps: int) -> int:
@@ -391,119 +171,12 @@ class TrainResult:
     params_digest: str | None = None
 
 
-def package_versions() -> dict[str, str]:
-    """Installed versions of specloco and the packages a run depends on (config.yaml `versions`)."""
-    import importlib.metadata as md
-
-    out = {}
-    for pkg in ("specloco", "jax", "jaxlib", "brax", "mujoco", "mujoco-mjx", "flax", "optax", "orbax-checkpoint"):
-        try:
-            out[pkg] = md.version(pkg)
-        except md.PackageNotFoundError:
-            pass
-    return out
-
-
 def _float(v: Any) -> float | None:
     try:
         a = np.asarray(v, dtype=np.float64)
     except (TypeError, ValueError):
         return None
     return float(a.mean()) if a.size else None
-
-
-class MetricsLog:
-    """metrics.csv (rewritten atomically with the union of columns) and TensorBoard events."""
-
-    def __init__(self, run_dir: Path):
-        self.path = run_dir / METRICS_FILE
-        self.rows: list[dict[str, Any]] = []
-        if self.path.exists():
-            with self.path.open(newline="", encoding="utf-8") as fh:
-                self.rows = [dict(r) for r in csv.DictReader(fh)]
-        self.tb = None
-        try:
-            from tensorboardX import SummaryWriter
-
-            self.tb = SummaryWriter(str(run_dir / TB_DIR))
-        except Exception:  # TensorBoard is a convenience; the CSV is the record
-            self.tb = None
-
-    def add(self, step: int, segment: int, wall_s: float, metrics: dict[str, float]) -> None:
-        row = {"step": int(step), "segment": int(segment), "wall_s": round(float(wall_s), 3)}
-        row.update({k: v for k, v in sorted(metrics.items())})
-        self.rows.append(row)
-        cols = ["step", "segment", "wall_s"]
-        for r in self.rows:
-            cols.extend(k for k in r if k not in cols)
-        buf = io.StringIO()
-        w = csv.DictWriter(buf, fieldnames=cols, extrasaction="ignore", lineterminator="\n")
-        w.writeheader()
-        for r in self.rows:
-            w.writerow(r)
-        atomic_write_text(self.path, buf.getvalue())
-        if self.tb is not None:
-            for k, v in metrics.items():
-                if v is not None and math.isfinite(v):
-                    self.tb.add_scalar(k, v, int(step))
-            self.tb.flush()
-
-    def close(self) -> None:
-        if self.tb is not None:
-            self.tb.close()
-
-
-class Progress:
-    """Rich progress bar on stderr: steps done of ``total``, steps/s and named text fields.
-
-    Args:
-      enabled: False: every method does nothing.
-      total, start: the bar's length and where it starts.
-      label: its description.
-      fields: (field, column template) pairs shown after the steps/s, e.g. ``("loss", "loss {}")``.
-    """
-
-    def __init__(self, enabled: bool, total: int, start: int, label: str,
-                 fields: tuple[tuple[str, str], ...] = (("reward", "ep reward {}"), ("length", "ep len {}"),
-                                                        ("eval", "eval {}"))):
-        self.bar = None
-        self.last = (time.monotonic(), start)
-        self.done = start
-        if not enabled:
-            return
-        from rich.console import Console
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress as RichProgress, TextColumn, TimeElapsedColumn
-
-        columns = [TextColumn(t.replace("{}", "{task.fields[%s]}" % f)) for f, t in fields]
-        self.bar = RichProgress(
-            TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
-            TextColumn("{task.fields[sps]} steps/s"), *columns, TimeElapsedColumn(),
-            console=Console(stderr=True), refresh_per_second=4,
-        )
-        self.task = self.bar.add_task(label, total=total, completed=start, sps="-", **{f: "-" for f, _ in fields})
-        self.bar.start()
-
-    def update(self, step: int, **fields: Any) -> None:
-        self.done = step
-        if self.bar is None:
-            return
-        now = time.monotonic()
-        t0, s0 = self.last
-        if step > s0 and now > t0:
-            fields.setdefault("sps", f"{(step - s0) / (now - t0):,.0f}")
-            self.last = (now, step)
-        self.bar.update(self.task, completed=step, **{k: v for k, v in fields.items() if v is not None})
-
-    def advance(self, steps: int, **fields: Any) -> None:
-        self.update(self.done + steps, **fields)
-
-    def note(self, text: str) -> None:
-        if self.bar is not None:
-            self.bar.console.print(text)
-
-    def stop(self) -> None:
-        if self.bar is not None:
-            self.bar.stop()
 
 
 def _fmt(v: float | None, digits: int = 3) -> str | None:

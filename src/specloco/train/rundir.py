@@ -194,9 +194,23 @@ def latest_checkpoint(run_dir: str | os.PathLike, *, required: bool = True) -> C
     raise RunDirError(f"{run_dir}: no complete checkpoint under {CHECKPOINT_DIR}/ (nothing to resume from)")
 
 
+
+def package_versions() -> dict[str, str]:
+    """Installed versions of specloco and the packages a run depends on (config.yaml `versions`)."""
+    import importlib.metadata as md
+
+    out = {}
+    for pkg in ("specloco", "jax", "jaxlib", "brax", "mujoco", "mujoco-mjx", "flax", "optax", "orbax-checkpoint"):
+        try:
+            out[pkg] = md.version(pkg)
+        except md.PackageNotFoundError:
+            pass
+    return out
+
+
 __all__ = [
     "CHECKPOINT_DIR", "CHECKPOINT_META", "CHECKPOINT_PARAMS", "CONFIG_FILE", "METRICS_FILE", "POLICY_FILE",
     "RUN_FILE", "TB_DIR", "Checkpoint", "RunDirError", "checkpoint_path", "is_checkpoint", "latest_checkpoint",
-    "list_checkpoints", "policy_path", "read_config", "read_json", "read_run_config", "read_run_state",
+    "list_checkpoints", "package_versions", "policy_path", "read_config", "read_json", "read_run_config", "read_run_state",
     "read_train_section", "write_config",
 ]
