@@ -295,7 +295,8 @@ def _refine(args) -> int:
     """Build the feedback prompt from the spec set and its evidence, ask for a revised structure
     (validated, repaired, cached and logged as by ``generate``; no thresholds taken from the model),
     and write the new set, its refine report (diff with reasons) and the attempt log."""
-    from specloco.llm.refine import RefineConfig, gather_evidence, load_for_refine, refine_spec_set, write_refinement
+    from specloco.llm.evidence import gather_evidence
+    from specloco.llm.refine import RefineConfig, load_for_refine, refine_spec_set, write_refinement
 
     old = load_for_refine(args.specs)
     evidence = gather_evidence(old, filter_report=args.filter_report, train_run=args.train_run,

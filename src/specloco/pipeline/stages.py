@@ -63,7 +63,8 @@ class Stages:
         :class:`specloco.pipeline.refine.RefineRequest` says -> ``out`` (+ refine report, attempt log)."""
         import dataclasses
 
-        from specloco.llm.refine import gather_evidence, load_for_refine, refine_spec_set, write_refinement
+        from specloco.llm.evidence import gather_evidence
+        from specloco.llm.refine import load_for_refine, refine_spec_set, write_refinement
 
         old = load_for_refine(evidence.filtered)
         found = gather_evidence(old, filter_report=evidence.report, train_run=evidence.train_run,
