@@ -386,6 +386,23 @@ def _audit_section(audits: Sequence[tuple[str, Path]], out: Path, names: PathNam
     return md
 
 
+@dataclasses.dataclass
+class _Build:
+    """What the sections of one report read (the evaluations, the config, the output folder) and write
+    to besides their report.md lines (the HTML page, the list of what could not be made)."""
+
+    main: list[Loaded]
+    abl: list[Loaded]
+    settings: list[str]
+    out: Path
+    names: PathNames
+    page: html.Page
+    problems: list[str]
+    config: ReportConfig
+    runs: Sequence[str | os.PathLike]
+    gait_speeds: tuple[float, ...]  # the speeds of the gait diagrams (and, by default, of the videos)
+
+
 def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathLike, *,
                  runs: Sequence[str | os.PathLike] = (), ablation: Sequence[str | os.PathLike] = (),
                  config: ReportConfig = ReportConfig(), progress: bool = False,
@@ -403,8 +420,6 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
     Raises:
       EvalError: no evaluation directory given, or one that cannot be read.
     """
-    from specloco.eval import plots  # matplotlib, loaded only when a report is built
-
     main = load_eval_dirs(eval_dirs)
     abl = load_eval_dirs(ablation)
     if not main and not abl:
@@ -420,8 +435,33 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
         page.para(config.preset_note, cls="note")
     problems: list[str] = []
     settings = [s for s in ("ga", "mg") if any(x.result.setting == s for x in main + abl)]
+    gait_speeds = config.gait_speeds if config.gait_speeds is not None else _default_speeds([x.result for x in main])
+    b = _Build(main, abl, settings, out, names, page, problems, config, runs, gait_speeds)
+    md += _protocol_section(b)
+    md += _results_section(b)
+    md += _horizon_section(b)
+    md += _seed_sections(main, settings, out, problems, page)
+    md += _plots_section(b)
+    md += _gait_section(b)
+    md += _training_section(b)
+    md += _video_section(b)
+    md += _spec_sets_section(b)
+    if audits is None:
+        audits = _audits_beside(main + abl)
+    md += _audit_section([(label, Path(a)) for label, a in audits], out, names, page, problems)
+    md += _configs_section(b)
+    md += _sources_section(b)
+    md += ["The same report as one page: [report.html](report.html).", ""]
+    page.para("The same report in Markdown: [report.md](report.md).")
+    page.write(out / "report.html")
+    path = atomic_write_text(out / "report.md", "\n".join(md).rstrip() + "\n")
+    return path
 
-    # --- protocol
+
+def _protocol_section(b: _Build) -> list[str]:
+    """## Protocol: the evaluation protocol of each setting and what CoT, survival, success and gait mean."""
+    main, abl, page = b.main, b.abl, b.page
+    md: list[str] = []
     md += ["## Protocol", ""]
     page.heading("Protocol")
     seen = set()
@@ -446,8 +486,13 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
                     "`specloco.eval.gait_classifier`).")
     md += [f"- {line}" for line in protocol] + [""]
     page.bullets(protocol)
+    return md
 
-    # --- tables
+
+def _results_section(b: _Build) -> list[str]:
+    """## Results: the Table I / II shape tables of the main evaluations, per setting (and their files)."""
+    main, settings, out, page = b.main, b.settings, b.out, b.page
+    md: list[str] = []
     md += ["## Results", ""]
     page.heading("Results")
     for s in settings:
@@ -469,6 +514,14 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
             md += [GAIT_MATCH_INTRO, "", *[f"- {line}" for line in _legend_lines()], ""]
             page.para(GAIT_MATCH_INTRO)
             page.bullets(_legend_lines())
+    return md
+
+
+def _horizon_section(b: _Build) -> list[str]:
+    """The Table III / IV shape tables (horizon H) of the ablation evaluations, or of the main ones
+    evaluated with several H, per setting."""
+    main, abl, settings, out, page = b.main, b.abl, b.settings, b.out, b.page
+    md: list[str] = []
     for s in settings:
         res = [x.result for x in (abl if abl else main) if x.result.setting == s and x.result.horizon is not None]
         if not abl:  # from the main evaluations, only methods evaluated with several horizons form an ablation
@@ -490,11 +543,15 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
         t = html.horizon_table(res)
         t.files = [(f"{stem}{e}", f"tables/{stem}{e}") for e in (".md", ".tex", ".csv")]
         page.table(t)
+    return md
 
-    # --- seed statistics
-    md += _seed_sections(main, settings, out, problems, page)
 
-    # --- speed plots
+def _plots_section(b: _Build) -> list[str]:
+    """## Plots: CoT and survival/success against the commanded speed, per setting."""
+    from specloco.eval import plots  # matplotlib, loaded only when a report is built
+
+    main, settings, out, page, problems = b.main, b.settings, b.out, b.page, b.problems
+    md: list[str] = []
     md += ["## Plots", ""]
     page.heading("Plots")
     for s in settings:
@@ -509,9 +566,15 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
                 page.image(f"plots/{kind}_{s}.png", f"{label} ({SETTING_TITLES[s]})")
             else:
                 problems.append(f"{kind}_{s}: {r.message}")
+    return md
 
-    # --- gait diagrams and robustness, per method
-    gait_speeds = config.gait_speeds if config.gait_speeds is not None else _default_speeds([x.result for x in main])
+
+def _gait_section(b: _Build) -> list[str]:
+    """Gait diagrams and per-spec robustness plots of the saved rollouts, per method and speed."""
+    from specloco.eval import plots  # matplotlib, loaded only when a report is built
+
+    main, out, names, page, problems, gait_speeds = b.main, b.out, b.names, b.page, b.problems, b.gait_speeds
+    md: list[str] = []
     gait_lines, rob_lines = [], []
     gait_rows: list[tuple[list[str], str]] = []
     rob_figs: list[tuple[str, str]] = []
@@ -574,8 +637,15 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
         page.heading("Per-spec robustness over an episode", 3)
         for src, cap in rob_figs:
             page.image(src, cap)
+    return md
 
-    # --- training curves
+
+def _training_section(b: _Build) -> list[str]:
+    """Training curves and the reward config of each training run."""
+    from specloco.eval import plots  # matplotlib, loaded only when a report is built
+
+    out, names, page, problems, runs = b.out, b.names, b.page, b.problems, b.runs
+    md: list[str] = []
     if runs:
         md += ["### Training curves", ""]
         page.heading("Training curves", 3)
@@ -602,8 +672,14 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
             page.para(reward_lines[0])
         if len(reward_lines) > 2:
             page.details(f"specs of {rd.name}'s reward", markdown="\n".join(reward_lines[2:]))
+    return md
 
-    # --- videos
+
+def _video_section(b: _Build) -> list[str]:
+    """## Videos: the saved rollouts rendered offscreen (or why none were)."""
+    main, out, names, page, problems = b.main, b.out, b.names, b.page, b.problems
+    config, gait_speeds = b.config, b.gait_speeds
+    md: list[str] = []
     video_speeds = config.video_speeds if config.video_speeds is not None else gait_speeds
     video_lines = []
     if config.video and video_speeds:
@@ -652,8 +728,13 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
         md += ["## Videos", "", "Videos were not requested (--no-video).", ""]
         page.heading("Videos")
         page.para("Videos were not requested (--no-video).")
+    return md
 
-    # --- spec sets and their filter decisions
+
+def _spec_sets_section(b: _Build) -> list[str]:
+    """## Spec sets: each STL method's filtered spec set and its filter report."""
+    main, names, page = b.main, b.names, b.page
+    md: list[str] = []
     spec_lines = []
     page_specs: list[tuple[str, Path | None, Path | None]] = []
     for x in main:
@@ -677,19 +758,13 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
             page.para(f"**{label}**: [{names.show(spec)}]({names.link(spec)})" + (f" — {kept}" if kept else ""))
             if rep is not None:
                 page.details(f"Filter report of {label}", markdown=names.scrub(rep.read_text(encoding="utf-8")))
+    return md
 
-    # --- reward audits of the spec sets
-    if audits is None:
-        found: dict[Path, str] = {}
-        for x in main + abl:
-            a = _audit_of(x.result.spec_set)
-            if a is not None:
-                extra = f", H = {x.result.horizon}" if x.result.horizon is not None else ""
-                found.setdefault(a, f"{x.result.method} ({x.result.setting}{extra})")
-        audits = [(label, a) for a, label in found.items()]
-    md += _audit_section([(label, Path(a)) for label, a in audits], out, names, page, problems)
 
-    # --- run configs
+def _configs_section(b: _Build) -> list[str]:
+    """## Run configs: the pipeline's and the training runs' configs."""
+    names, page, runs = b.names, b.page, b.runs
+    md: list[str] = []
     configs = [(names.show(p), p) for p in ([names.root / "pipeline.json"] + [Path(r) / "config.yaml" for r in runs])
                if p.is_file()]
     if configs:
@@ -697,8 +772,13 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
         page.heading("Run configs")
         for shown, p in configs:
             page.details(shown, text=names.scrub(p.read_text(encoding="utf-8")))
+    return md
 
-    # --- sources and notes
+
+def _sources_section(b: _Build) -> list[str]:
+    """## Sources, ## Notes and ## Not produced: where each result comes from, the notes, what could not be made."""
+    main, abl, names, page, problems, config = b.main, b.abl, b.names, b.page, b.problems, b.config
+    md: list[str] = []
     md += ["## Sources", ""]
     sources = []
     for x in main:
@@ -723,11 +803,18 @@ def build_report(eval_dirs: Sequence[str | os.PathLike], out_dir: str | os.PathL
         md += ["## Not produced", "", *[f"- {p}" for p in problems], ""]
         page.heading("Not produced")
         page.bullets(problems)
-    md += ["The same report as one page: [report.html](report.html).", ""]
-    page.para("The same report in Markdown: [report.md](report.md).")
-    page.write(out / "report.html")
-    path = atomic_write_text(out / "report.md", "\n".join(md).rstrip() + "\n")
-    return path
+    return md
+
+
+def _audits_beside(loaded: Sequence[Loaded]) -> list[tuple[str, Path]]:
+    """(label, audit.json) of the reward audits found beside the evaluated spec sets."""
+    found: dict[Path, str] = {}
+    for x in loaded:
+        a = _audit_of(x.result.spec_set)
+        if a is not None:
+            extra = f", H = {x.result.horizon}" if x.result.horizon is not None else ""
+            found.setdefault(a, f"{x.result.method} ({x.result.setting}{extra})")
+    return [(label, a) for a, label in found.items()]
 
 
 def _kept_line(filter_report: Path | None) -> str | None:
