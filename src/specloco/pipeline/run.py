@@ -141,6 +141,27 @@ class _Trace:
         self.notes += other.notes
 
 
+@dataclasses.dataclass
+class _Rewards:
+    """What a trained method trains on, per H (None: a method without H).
+
+    Attributes:
+      name: the method's display name (t2r's says which code it trains on).
+      rewards: H -> (reward reference, training-stage inputs, stages it needs, spec set or None).
+      reports: H -> the filter report (STL methods).
+      refused: H -> why --strict-audit refuses to train it (None: it does not).
+      spec_yaml: the imported (or refined) spec set (STL methods).
+      reward_code: provenance of t2r code, kept with each training stage.
+    """
+
+    name: str
+    rewards: dict[int | None, tuple[str, Mapping[str, Any], list[str], Path | None]]
+    reports: dict[int | None, Path] = dataclasses.field(default_factory=dict)
+    refused: dict[int | None, str | None] = dataclasses.field(default_factory=dict)
+    spec_yaml: Path | None = None
+    reward_code: dict[str, Any] | None = None
+
+
 class Runner:
     """Runs the stages of one :class:`RunConfig` (see the module docstring)."""
 
@@ -360,90 +381,124 @@ class Runner:
 
     def _method(self, s: str, m: str, name: str, rnd: int = 0):
         """Run one method's chain (refinement round ``rnd``, see :mod:`specloco.pipeline.refine`); returns
-        (main eval dir or None, ablation eval dirs, training run dirs)."""
-        cfg, sc = self.cfg, self.cfg.scale
-        base = self.root / s / refine_dir(rnd) if rnd else self.root / s
-        mk = round_key(m, rnd)  # the method part of the stage keys
-        if m == ORACLE:
-            out = base / "eval" / "oracle"
-            o = self._evaluate(f"{s}/eval/oracle", out, s, name, [ORACLE], rollouts=sc.eval_rollouts, seed=cfg.seed,
-                               spec_set=None, horizon=None, label=f"{name}: evaluate")
-            return (out if o.ok else None), [], []
-        if m == DISTILLED:
-            ref = f"{DISTILLED}:{s}"
-            try:
-                folder = distilled_policy(s)
-            except SpeclocoError as err:
-                self.skip(f"{s}/eval/{m}", str(err), label=name)
-                return None, [], []
-            self._note(f"{name}: the policy bundled in `experts/distilled/{s}/`, made by "
-                              f"`{json.loads((folder / 'provenance.json').read_text())['command']}` "
-                              "(DAgger from the scripted expert), not trained in this run")
-            out = base / "eval" / m
-            o = self._evaluate(f"{s}/eval/{m}", out, s, name, [ref], rollouts=sc.eval_rollouts, seed=cfg.seed,
-                               spec_set=None, horizon=None, label=f"{name}: evaluate")
-            return (out if o.ok else None), [], []
+        (main eval dir or None, ablation eval dirs, training run dirs).
 
-        # --- the reward (and, for STL methods, specs -> fit -> filter per H)
+        One function per method kind: :meth:`_oracle` and :meth:`_distilled` are evaluated only; the
+        trained methods' rewards come from :meth:`_heuristic_rewards`, :meth:`_t2r_rewards` or
+        :meth:`_stl_rewards` (spec-set methods), and :meth:`_train_and_evaluate` trains and evaluates each."""
+        base = self.root / s / refine_dir(rnd) if rnd else self.root / s
+        if m == ORACLE:
+            return self._oracle(s, name, base)
+        if m == DISTILLED:
+            return self._distilled(s, m, name, base)
+        if m == "heuristic":
+            plan = self._heuristic_rewards(name)
+        elif m == "t2r":
+            plan = self._t2r_rewards(s, name)
+        else:
+            plan = self._stl_rewards(s, m, name, rnd, base)
+        if plan is None:
+            return None, [], []
+        return self._train_and_evaluate(s, m, rnd, base, plan)
+
+    def _oracle(self, s: str, name: str, base: Path):
+        """``oracle``: the expert-switching oracle, evaluated only."""
+        cfg, sc = self.cfg, self.cfg.scale
+        out = base / "eval" / "oracle"
+        o = self._evaluate(f"{s}/eval/oracle", out, s, name, [ORACLE], rollouts=sc.eval_rollouts, seed=cfg.seed,
+                           spec_set=None, horizon=None, label=f"{name}: evaluate")
+        return (out if o.ok else None), [], []
+
+    def _distilled(self, s: str, m: str, name: str, base: Path):
+        """``distilled``: the policy bundled for setting ``s``, evaluated only (skipped when none is bundled)."""
+        cfg, sc = self.cfg, self.cfg.scale
+        ref = f"{DISTILLED}:{s}"
+        try:
+            folder = distilled_policy(s)
+        except SpeclocoError as err:
+            self.skip(f"{s}/eval/{m}", str(err), label=name)
+            return None, [], []
+        self._note(f"{name}: the policy bundled in `experts/distilled/{s}/`, made by "
+                          f"`{json.loads((folder / 'provenance.json').read_text())['command']}` "
+                          "(DAgger from the scripted expert), not trained in this run")
+        out = base / "eval" / m
+        o = self._evaluate(f"{s}/eval/{m}", out, s, name, [ref], rollouts=sc.eval_rollouts, seed=cfg.seed,
+                           spec_set=None, horizon=None, label=f"{name}: evaluate")
+        return (out if o.ok else None), [], []
+
+    @staticmethod
+    def _heuristic_rewards(name: str) -> _Rewards:
+        """``heuristic``: the hand-written reward, no horizon."""
+        return _Rewards(name, {None: ("heuristic", {"reward": "heuristic"}, [], None)})
+
+    def _t2r_rewards(self, s: str, name: str) -> _Rewards | None:
+        """``t2r``: the Text2Reward code of :meth:`_t2r_code`, no horizon; None when there is none."""
+        planned = self._t2r_code(s, name)
+        if planned is None:
+            return None
+        code, name, reward_code, code_inputs, code_needs = planned
+        return _Rewards(name, {None: (f"code:{code}", code_inputs, code_needs, None)}, reward_code=reward_code)
+
+    def _stl_rewards(self, s: str, m: str, name: str, rnd: int, base: Path) -> _Rewards | None:
+        """A spec-set method: specs (imported, or refined in round ``rnd``) -> fit -> filter -> audit per H,
+        the STL reward of each filtered set; None when the specs cannot be had."""
+        cfg, sc = self.cfg, self.cfg.scale
+        mk = round_key(m, rnd)  # the method part of the stage keys
         rewards: dict[int | None, tuple[str, Mapping[str, Any], list[str], Path | None]] = {}
         reports: dict[int | None, Path] = {}  # the filter report of each H (STL methods)
         refused: dict[int | None, str | None] = {}  # why --strict-audit refuses to train an H (None: it does not)
-        spec_yaml: Path | None = None
-        reward_code: dict[str, Any] | None = None  # provenance of t2r code, kept with each training stage
-        if m == "heuristic":
-            rewards[None] = ("heuristic", {"reward": "heuristic"}, [], None)
-        elif m == "t2r":
-            planned = self._t2r_code(s, name)
-            if planned is None:
-                return None, [], []
-            code, name, reward_code, code_inputs, code_needs = planned
-            rewards[None] = (f"code:{code}", code_inputs, code_needs, None)
+        spec_yaml = base / "specs" / f"{m}.yaml"
+        src = cfg.specs.get(m)
+        if src is None:
+            try:
+                src = bundled_spec_name(m, s)
+            except PipelineError as err:
+                self.skip(f"{s}/specs/{m}", str(err), label=f"{name}: specs")
+                return None
+        src_hash = _source_hash(src)
+        imp_key = f"{s}/specs/{mk}"
+        if rnd:
+            o = self._refine_specs(s, m, name, rnd, imp_key, spec_yaml)
         else:
-            spec_yaml = base / "specs" / f"{m}.yaml"
-            src = cfg.specs.get(m)
-            if src is None:
-                try:
-                    src = bundled_spec_name(m, s)
-                except PipelineError as err:
-                    self.skip(f"{s}/specs/{m}", str(err), label=f"{name}: specs")
-                    return None, [], []
-            src_hash = _source_hash(src)
-            imp_key = f"{s}/specs/{mk}"
-            if rnd:
-                o = self._refine_specs(s, m, name, rnd, imp_key, spec_yaml)
-            else:
-                o = self.stage(imp_key, {"source": src if src_hash is None else Path(src).name,
-                                         "source_hash": src_hash, "setting": s, "version": __version__},
-                               [spec_yaml], lambda same: StageCall("import_specs", (src, s, spec_yaml)),
-                               label=f"{name}: import specs from {src}")
-            if not o.ok:
-                return None, [], []
-            horizons = list(cfg.horizons) if cfg.horizons else [_spec_horizon(spec_yaml)]
-            for h in horizons:
-                data, collect_key = self._collect(s, resolve_signal_window(cfg.signal_window, h))
-                fitted = base / "specs" / f"{m}.H{h}.fitted.yaml"
-                filtered = base / "specs" / f"{m}.H{h}.filtered.yaml"
-                report = base / "specs" / f"{m}.H{h}.filtered.md"
-                fk, flk = f"{s}/fit/{mk}/H{h}", f"{s}/filter/{mk}/H{h}"
-                self.stage(fk, {"spec": content_hash(spec_yaml), "data": content_hash(data), "horizon": h,
-                                "warmup": sc.fit_warmup, "shared_params": cfg.shared_params, "version": __version__},
-                           [fitted],
-                           lambda same, f=fitted, d=data, h=h: StageCall(
-                               "fit", (spec_yaml, d, f),
-                               dict(horizon=h, warmup=sc.fit_warmup, shared_params=cfg.shared_params)),
-                           needs=[imp_key, collect_key], label=f"{name}: fit thresholds (H={h})")
-                self.stage(flk, {"fitted": content_hash(fitted), "data": content_hash(data), "horizon": h,
-                                 "warmup": sc.fit_warmup, "version": __version__}, [filtered, report],
-                           lambda same, f=fitted, d=data, o2=filtered, r=report, h=h: StageCall(
-                               "filter", (f, d, o2, r), dict(horizon=h, warmup=sc.fit_warmup)),
-                           needs=[fk], label=f"{name}: expert-consistency filter (H={h})")
-                ak = f"{s}/audit/{mk}/H{h}"
-                refused[h] = self._audit(ak, base / "specs" / f"{m}.H{h}.audit", s, name, h, filtered, flk)
-                rewards[h] = (f"stl:{filtered}", {"reward": "stl", "spec": content_hash(filtered)},
-                              [flk] + ([ak] if cfg.strict_audit else []), filtered)
-                reports[h] = report
+            o = self.stage(imp_key, {"source": src if src_hash is None else Path(src).name,
+                                     "source_hash": src_hash, "setting": s, "version": __version__},
+                           [spec_yaml], lambda same: StageCall("import_specs", (src, s, spec_yaml)),
+                           label=f"{name}: import specs from {src}")
+        if not o.ok:
+            return None
+        horizons = list(cfg.horizons) if cfg.horizons else [_spec_horizon(spec_yaml)]
+        for h in horizons:
+            data, collect_key = self._collect(s, resolve_signal_window(cfg.signal_window, h))
+            fitted = base / "specs" / f"{m}.H{h}.fitted.yaml"
+            filtered = base / "specs" / f"{m}.H{h}.filtered.yaml"
+            report = base / "specs" / f"{m}.H{h}.filtered.md"
+            fk, flk = f"{s}/fit/{mk}/H{h}", f"{s}/filter/{mk}/H{h}"
+            self.stage(fk, {"spec": content_hash(spec_yaml), "data": content_hash(data), "horizon": h,
+                            "warmup": sc.fit_warmup, "shared_params": cfg.shared_params, "version": __version__},
+                       [fitted],
+                       lambda same, f=fitted, d=data, h=h: StageCall(
+                           "fit", (spec_yaml, d, f),
+                           dict(horizon=h, warmup=sc.fit_warmup, shared_params=cfg.shared_params)),
+                       needs=[imp_key, collect_key], label=f"{name}: fit thresholds (H={h})")
+            self.stage(flk, {"fitted": content_hash(fitted), "data": content_hash(data), "horizon": h,
+                             "warmup": sc.fit_warmup, "version": __version__}, [filtered, report],
+                       lambda same, f=fitted, d=data, o2=filtered, r=report, h=h: StageCall(
+                           "filter", (f, d, o2, r), dict(horizon=h, warmup=sc.fit_warmup)),
+                       needs=[fk], label=f"{name}: expert-consistency filter (H={h})")
+            ak = f"{s}/audit/{mk}/H{h}"
+            refused[h] = self._audit(ak, base / "specs" / f"{m}.H{h}.audit", s, name, h, filtered, flk)
+            rewards[h] = (f"stl:{filtered}", {"reward": "stl", "spec": content_hash(filtered)},
+                          [flk] + ([ak] if cfg.strict_audit else []), filtered)
+            reports[h] = report
+        return _Rewards(name, rewards, reports, refused, spec_yaml)
 
-        # --- train per (H, seed), evaluate per H
+    def _train_and_evaluate(self, s: str, m: str, rnd: int, base: Path, plan: _Rewards):
+        """Train per (H, seed), evaluate per H (validation evaluations and the choice of H when there are
+        several); returns what :meth:`_method` returns."""
+        cfg, sc = self.cfg, self.cfg.scale
+        mk = round_key(m, rnd)  # the method part of the stage keys
+        name, rewards, reports, refused = plan.name, plan.rewards, plan.reports, plan.refused
+        spec_yaml, reward_code = plan.spec_yaml, plan.reward_code
         evals: dict[int | None, Path] = {}
         eval_keys: dict[int | None, str] = {}
         first_runs: dict[int | None, Path] = {}
