@@ -63,6 +63,7 @@ nav:
   - Getting started:
       - Installing and upgrading: installing.md
       - The pipeline: pipeline.md
+      - Architecture: architecture.md
   - Specifications:
       - Spec language: spec-language.md
       - Signals: signals.md

@@ -1,9 +1,11 @@
-"""The package's layering: no import cycle between specloco's top-level parts, and the signal
-catalogue and the STL parser/spec sets import without JAX."""
+"""The package's layering: no import cycle between specloco's top-level parts, the layers import only
+downwards (stl -> env -> rewards -> train -> eval -> pipeline), no stage reads another stage's Markdown,
+and the signal catalogue and the STL parser/spec sets import without JAX."""
 
 from __future__ import annotations
 
 import ast
+import re
 import subprocess
 import sys
 import textwrap
@@ -189,3 +191,91 @@ def test_catalogue_and_stl_import_without_jax():
     """)
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0 and out.stdout.strip() == "ok", out.stderr
+
+
+LAYERS = ("stl", "env", "rewards", "train", "eval", "pipeline")
+"""The pipeline's layers, lowest first: each imports only the ones before it (docs/architecture.md)."""
+
+
+def test_layers_import_only_downwards():
+    graph = import_graph()
+    upward = [f"  {a} -> {b}: {', '.join(graph[a][b][:3])}" for i, a in enumerate(LAYERS) for b in LAYERS[i + 1:]
+              if graph.get(a, {}).get(b)]
+    assert not upward, "a layer imports one above it (order: " + " -> ".join(LAYERS) + "):\n" + "\n".join(upward)
+
+
+MARKDOWN_READERS_ALLOWED = ("specloco.eval.report",)
+"""Modules that may read Markdown: eval's report writing shows the filter reports it links."""
+
+MARKDOWN_READERS_TO_REPLACE = {
+    "specloco.llm.evidence.read_filter_report": "issue 29 item 4: refine parses the filter report's Markdown "
+                                                "table until filtering writes its statistics as data",
+}
+"""Known readers of another stage's Markdown, each with the reason it is still here. The test fails when
+one is gone (remove it from this list) or when a new one appears."""
+
+_MARKDOWN_TEXT = re.compile(r"\.md\b")
+
+
+def _reads_a_file(call: ast.Call) -> bool:
+    """``x.read_text()``, ``x.read_bytes()``, ``x.readlines()``, or ``open(...)`` / ``x.open(...)`` not
+    for writing."""
+    f = call.func
+    if isinstance(f, ast.Attribute) and f.attr in ("read_text", "read_bytes", "readlines"):
+        return True
+    if not ((isinstance(f, ast.Name) and f.id == "open") or (isinstance(f, ast.Attribute) and f.attr == "open")):
+        return False
+    args = call.args[1:] if isinstance(f, ast.Name) else call.args
+    mode = next((kw.value for kw in call.keywords if kw.arg == "mode"), args[0] if args else None)
+    return not (isinstance(mode, ast.Constant) and isinstance(mode.value, str) and re.search(r"[wax+]", mode.value))
+
+
+def markdown_readers(tree: ast.AST, module: str) -> list[str]:
+    """``module.function`` of each function that reads a file and names Markdown: a ``.md`` path or a
+    Markdown table row (a string starting with ``|``)."""
+    found = []
+    for fn in ast.walk(tree):
+        if not isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            continue
+        nodes = list(ast.walk(fn))
+        reads = any(isinstance(n, ast.Call) and _reads_a_file(n) for n in nodes)
+        names_md = any(isinstance(n, ast.Constant) and isinstance(n.value, str)
+                       and (_MARKDOWN_TEXT.search(n.value) or n.value.startswith("|")) for n in nodes)
+        if reads and names_md:
+            found.append(f"{module}.{fn.name}")
+    return found
+
+
+def test_markdown_reader_finder_fails_on_a_planted_reader():
+    planted = ast.parse(textwrap.dedent('''
+        def read_summary(run_dir):
+            return (run_dir / "filter-report.md").read_text(encoding="utf-8")
+
+        def parse_table(path):
+            with open(path, encoding="utf-8") as fh:
+                return [ln for ln in fh if ln.startswith("| Spec |")]
+
+        def write_report(out, text):
+            (out / "report.md").write_text(text)
+            with open(out / "notes.md", "w") as fh:
+                fh.write(text)
+            with (out / "more.md").open(mode="a") as fh:
+                fh.write(text)
+
+        def read_config(path):
+            return path.read_text()
+    '''))
+    assert markdown_readers(planted, "specloco.x") == ["specloco.x.read_summary", "specloco.x.parse_table"]
+
+
+def test_no_stage_reads_another_stages_markdown():
+    """Stages hand each other structured data (YAML, JSON, CSV, npz); Markdown is for people."""
+    found = set()
+    for path in sorted(SRC.rglob("*.py")):
+        module = _module_name(path)
+        if module not in MARKDOWN_READERS_ALLOWED:
+            found.update(markdown_readers(ast.parse(path.read_text(encoding="utf-8")), module))
+    new = sorted(found - set(MARKDOWN_READERS_TO_REPLACE))
+    assert not new, ("reads another stage's Markdown (hand the data over as YAML/JSON instead): " + ", ".join(new))
+    gone = sorted(set(MARKDOWN_READERS_TO_REPLACE) - found)
+    assert not gone, f"no longer reads Markdown, remove from MARKDOWN_READERS_TO_REPLACE: {', '.join(gone)}"
