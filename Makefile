@@ -45,7 +45,8 @@ docs: $(STAMP)
 	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --site-dir site
 
 bench: $(STAMP)
-	@for b in benchmarks/[!_]*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
+	@for b in benchmarks/[!_]*.py; do [ $$b = benchmarks/render.py ] && continue; echo "== $$b"; $(BIN)/python $$b || exit 1; done
+	$(BIN)/python benchmarks/render.py
 
 # Regenerate the lock from pyproject.toml's ranges. Versions already in the lock are kept where the
 # ranges still allow them, so an unchanged pyproject gives an unchanged lock; `make lock UPGRADE=1`

@@ -4,6 +4,7 @@ blocks of Markdown pages that quote those figures."""
 from __future__ import annotations
 
 import datetime as _dt
+import json
 import os
 import platform
 import shlex
@@ -40,14 +41,49 @@ def machine(backend: str | None = None) -> str:
     return ", ".join(parts)
 
 
+def load_average() -> list[float] | None:
+    """The 1-, 5- and 15-minute load averages (None where the OS has none): how busy the machine was."""
+    try:
+        return [round(x, 2) for x in os.getloadavg()]
+    except (AttributeError, OSError):
+        return None
+
+
 def provenance(script: str, argv: list[str], *, backend: str | None = None, commit: str | None = None) -> dict:
-    """Commit, date, machine and the command of this run of ``benchmarks/<script>``."""
+    """Commit, date, machine (with its load average now) and the command of this run of ``benchmarks/<script>``."""
     return {
         "commit": commit or git_commit(),
         "date": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
         "machine": machine(backend),
+        "load_avg_start": load_average(),
         "command": shlex.join(["python", f"benchmarks/{script}", *argv]),
     }
+
+
+def write_raw(name: str, meta: dict, figures: dict, **extra) -> Path:
+    """Write ``results/bench/<name>.json``: ``meta`` (from :func:`provenance`, taken when the run started,
+    completed here with the load average at the end), ``figures`` and any ``extra`` keys (sizes, settings)."""
+    from specloco._io import atomic_write_text
+
+    data = {"provenance": {**meta, "load_avg_end": load_average()}, **extra, "figures": figures}
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    path = RESULTS / f"{name}.json"
+    atomic_write_text(path, json.dumps(data, indent=2, allow_nan=True) + "\n")
+    print(f"wrote {path.relative_to(ROOT)}")
+    return path
+
+
+def read_raw(name: str, results: Path = RESULTS) -> dict | None:
+    """The raw output ``<results>/<name>.json`` (None when it was not measured yet)."""
+    path = results / f"{name}.json"
+    return json.loads(path.read_text(encoding="utf-8")) if path.is_file() else None
+
+
+def measured(p: dict) -> str:
+    """``commit `abc1234`, 2026-12-24, x86_64, 2 cores, ..., load 3.1``: where and when a raw output was measured."""
+    load = p.get("load_avg_start")
+    return (f"commit `{p['commit']}`, {p['date'][:10]}, {p['machine']}"
+            + (f", 1-min load {load[0]:g} at the start" if load else ""))
 
 
 class BlockError(ValueError):

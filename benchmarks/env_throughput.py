@@ -8,7 +8,8 @@ commands and every registry signal); "heuristic" adds the heuristic reward.
 Prints one line per (variant, env count) and a final
 ``RESULT signals_over_physics=<x> heuristic_over_physics=<y>`` (ratios of steps/s at the largest
 env count; on the CPU backend measured in process CPU time, which other load on a shared machine
-barely disturbs, on accelerators in wall time; ``--clock`` overrides).
+barely disturbs, on accelerators in wall time; ``--clock`` overrides). The raw output (every rate, the
+RESULT ratios, commit, date, machine and its load, command) goes to ``results/bench/env-throughput.json``.
 
 Usage: python benchmarks/env_throughput.py [--envs 128 512] [--calls 10] [--unroll 20]
 """
@@ -17,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 from pathlib import Path
 
 os.environ.setdefault("JAX_PLATFORMS", "cpu")
@@ -25,6 +27,7 @@ os.environ.setdefault("JAX_COMPILATION_CACHE_DIR", str(Path(__file__).resolve().
 
 import jax  # noqa: E402
 from _envbench import interleaved_rates, make_runner  # noqa: E402
+from _provenance import provenance, write_raw  # noqa: E402
 
 from specloco.env.joystick import BarkourJoystick, default_config  # noqa: E402
 from specloco.env.reward import ZeroReward  # noqa: E402
@@ -41,6 +44,7 @@ def main() -> None:
                    help="clock of the RESULT ratios: process CPU time (steady on a shared CPU), wall time, or "
                         "auto = cpu on the CPU backend, wall on accelerators")
     args = p.parse_args()
+    meta = provenance("env_throughput.py", sys.argv[1:], backend=jax.devices()[0].platform)
     cfg = default_config(args.setting)
     variants = {
         "physics": (BarkourJoystick(cfg, reward=ZeroReward()), True),
@@ -63,6 +67,12 @@ def main() -> None:
         print(f"ratio {name}_over_physics wall={res[(name, n)] / res[('physics', n)]:.3f} "
               f"cpu={res[(name, n, 'cpu')] / res[('physics', n, 'cpu')]:.3f}")
     print(f"clock {clock}")
+    rates = {f"{name} envs={m}": {"steps_per_s": res[(name, m)], "steps_per_cpu_s": res[(name, m, "cpu")]}
+             for name in variants for m in args.envs}
+    write_raw("env-throughput", meta, {"result": {f"{name}_over_physics": r(name) / r("physics")
+                                                  for name in ("signals", "heuristic")}, "rates": rates},
+              clock=clock, sizes={"envs": args.envs, "ratio_envs": n, "calls": args.calls, "unroll": args.unroll},
+              setting=args.setting)
     print(f"RESULT signals_over_physics={r('signals') / r('physics'):.3f} "
           f"heuristic_over_physics={r('heuristic') / r('physics'):.3f}")
 

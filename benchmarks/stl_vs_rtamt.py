@@ -3,7 +3,10 @@
 (a) offline throughput: specloco batched over 256 traces vs RTAMT offline, samples/s;
 (b) online per-step cost: specloco at 4096 parallel streams vs RTAMT's ``update`` per sample;
 each for three formulas at H in {1, 10, 30}. Last line:
-``RESULT offline_speedup=<min> online_speedup=<min> h30_over_h1=<max online cost ratio>``.
+``RESULT offline_speedup=<min> online_speedup=<min> h30_over_h1=<max online cost ratio>``. The raw
+output (every cell, the RESULT figures, commit, date, machine and its load, command) goes to
+``results/bench/stl-vs-rtamt.json`` (``stl-vs-rtamt-all-cores.json`` with ``--cores all``), which
+``python benchmarks/render.py`` quotes in the README and the benchmarks page.
 
 Times are process CPU time by default (``--clock cpu``), which other load on a shared machine barely
 disturbs and which charges specloco for every thread XLA uses; ``--clock wall`` uses wall time.
@@ -16,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 import time
 
 os.environ.setdefault("JAX_PLATFORMS", "cpu")
@@ -25,6 +29,8 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 import rtamt
+
+from _provenance import provenance, write_raw  # noqa: E402
 
 from specloco.stl import compile_formula
 
@@ -88,6 +94,7 @@ def main() -> None:
         help="'one' (default) pins the process to one core, as RTAMT runs; 'all' lets XLA split kernels across cores",
     )
     args = parser.parse_args()
+    meta = provenance("stl_vs_rtamt.py", sys.argv[1:], backend="cpu")
     CLOCK = time.process_time if args.clock == "cpu" else time.perf_counter
     cores = "all (pinning needs Linux)"
     if hasattr(os, "sched_setaffinity"):
@@ -101,6 +108,7 @@ def main() -> None:
     device_data = {s: jnp.asarray(v) for s, v in data.items()}  # traces live on the device, as in fitting
     online_data = jnp.asarray(rng.normal(size=(ONLINE_STEPS, N_ONLINE, len(SIGNALS))).astype(np.float32))
     offline_ratios, online_ratios, h_ratios = [], [], []
+    cells: dict[str, dict] = {}
     for name, (ours_text, rtamt_text) in FORMULAS.items():
         online_fns = {}
         for h in HORIZONS:
@@ -118,6 +126,8 @@ def main() -> None:
 
             rt_rate = traces * T / best_time(run_rtamt, repeats=3)
             offline_ratios.append(ours_rate / rt_rate)
+            cells[f"{name} H={h}"] = {"offline_specloco_samples_per_s": ours_rate, "offline_rtamt_samples_per_s": rt_rate,
+                                      "offline_speedup": ours_rate / rt_rate}
             print(f"offline {name:7s} H={h:2d}: specloco {ours_rate:12.0f} samples/s  rtamt {rt_rate:9.0f} samples/s  "
                   f"speedup {ours_rate / rt_rate:9.0f}x")
 
@@ -147,10 +157,18 @@ def main() -> None:
             t_on = online_cost[h]
             ratio = t_rt_sample / (t_on / N_ONLINE)
             online_ratios.append(ratio)
+            cells[f"{name} H={h}"].update(online_specloco_s_per_step=t_on, online_rtamt_s_per_sample=t_rt_sample,
+                                          online_speedup=ratio)
             print(f"online  {name:7s} H={h:2d}: specloco {t_on * 1e6:9.1f} us/step at {N_ONLINE} envs "
                   f"({t_on / N_ONLINE * 1e9:7.1f} ns/sample)  rtamt {t_rt_sample * 1e6:8.1f} us/sample  speedup {ratio:9.0f}x")
         h_ratios.append(online_cost[30] / online_cost[1])
+        cells[f"{name} H=30"]["online_cost_h30_over_h1"] = online_cost[30] / online_cost[1]
         print(f"online  {name:7s} cost H=30 / H=1: {online_cost[30] / online_cost[1]:.2f}")
+    result = {"offline_speedup": min(offline_ratios), "online_speedup": min(online_ratios),
+              "h30_over_h1": max(h_ratios)}
+    write_raw("stl-vs-rtamt" + ("-all-cores" if args.cores == "all" else ""), meta, {"result": result, "cells": cells},
+              clock=args.clock, cores=cores, sizes={"offline_traces": N_OFFLINE, "steps": T, "online_streams": N_ONLINE,
+                                                    "online_steps": ONLINE_STEPS, "horizons": list(HORIZONS)})
     print(f"RESULT offline_speedup={min(offline_ratios):.0f} online_speedup={min(online_ratios):.0f} "
           f"h30_over_h1={max(h_ratios):.2f}")
 

@@ -36,6 +36,10 @@ How the two definitions are made to coincide:
   the trace, and the run checks that specloco's values there equal its values on the data alone: the
   comparison is of the definitions on plain traces.
 
+The raw output (every cell's times, speedup and largest difference, the RESULT figures, commit, date,
+machine and its load, command) goes to ``results/bench/stl-vs-stljax.json`` (``stl-vs-stljax-all-cores.json``
+with ``--cores all``); ``python benchmarks/render.py`` writes the benchmarks page's table from it.
+
 A disagreement (exact: |Δ| > 1e-6; smooth: > 1e-5 + 1e-5 |value|; gradient: > 1e-4 + 1e-4 |grad|)
 stops the run with exit status 1.
 
@@ -62,6 +66,8 @@ os.environ.setdefault("TF_CPP_MIN_LOG_LEVEL", "3")  # see specloco/__init__.py
 import jax  # noqa: E402
 import jax.numpy as jnp  # noqa: E402
 import numpy as np  # noqa: E402
+
+from _provenance import provenance, write_raw  # noqa: E402
 
 from specloco.stl import compile_formula  # noqa: E402
 
@@ -164,6 +170,7 @@ def main() -> int:
                         help="smooth sharpness: softmin:β, lse:1/β, stljax temperature β (default 10)")
     parser.add_argument("--formulas", nargs="+", choices=tuple(FORMULAS), default=list(FORMULAS))
     args = parser.parse_args()
+    meta = provenance("stl_vs_stljax.py", sys.argv[1:], backend="cpu")
     try:
         import stljax  # noqa: F401
         import stljax.formula as stl
@@ -189,6 +196,7 @@ def main() -> int:
     data = rng.normal(size=(n, t_total, len(SIGNALS))).astype(np.float32)
 
     offline_ratios, grad_ratios = [], []
+    results: dict[str, dict] = {}
     for name in args.formulas:
         text = FORMULAS[name]
         for h in args.horizons:
@@ -249,10 +257,17 @@ def main() -> int:
                     fastest = min(times["stljax"], times["stljax-rec"])
                     ratio = fastest / times["specloco"]
                     (offline_ratios if what == "offline" else grad_ratios).append(ratio)
+                    results[f"{what} {kind} {name} H={h}"] = {
+                        "what": what, "semantics": kind, "specloco_semantics": sem, "formula": name, "horizon": h,
+                        "seconds": times, "compile_s": compile_s, "speedup": ratio, "max_abs_diff": max(diffs)}
                     print(f"{label}: specloco {times['specloco'] * 1e3:8.3f}  stljax {times['stljax'] * 1e3:8.2f}  "
                           f"stljax-rec {times['stljax-rec'] * 1e3:8.2f}  speedup {ratio:8.2f}x  "
                           f"max|Δ| {max(diffs):.1e}  compile s {compile_s['specloco']:.2f} "
                           f"{compile_s['stljax']:.2f} {compile_s['stljax-rec']:.2f}", flush=True)
+    write_raw("stl-vs-stljax" + ("-all-cores" if args.cores == "all" else ""), meta,
+              {"result": {"offline_speedup": min(offline_ratios), "grad_speedup": min(grad_ratios)}, "cells": results},
+              clock=args.clock, cores=cores, versions={"jax": jax.__version__, "stljax": version("stljax")},
+              sizes={"traces": n, "steps": t_total, "horizons": args.horizons, "beta": beta, "formulas": args.formulas})
     print(f"RESULT offline_speedup={min(offline_ratios):.2f} grad_speedup={min(grad_ratios):.2f}")
     return 0
 

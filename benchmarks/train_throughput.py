@@ -24,6 +24,9 @@ thresholds (values do not change the cost; the output says which was used). On t
 ratios use process CPU time, which other load on a shared machine barely disturbs (``--clock``).
 
 Last line: ``RESULT stl_over_heuristic=<x> stl_env_over_physics=<y> h30_over_h1=<z> ppo_over_physics=<w>``.
+The raw output (every rate, those ratios and the env step with the STL reward over the env step with a
+zero reward, commit, date, machine and its load, command) goes to ``results/bench/train-throughput.json``
+(``train-throughput-<preset>.json`` for another preset than ``cpu``).
 
 Usage: python benchmarks/train_throughput.py [--preset cpu] [--envs N] [--epochs 3] [--epoch-batches 4]
        [--ppo-repeats 2] [--ppo-physics-steps 20000] [--env-envs 128] [--env-calls 20] [--unroll 20] [--skip-ppo]
@@ -33,6 +36,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 import time
 from pathlib import Path
 
@@ -42,6 +46,7 @@ os.environ.setdefault("JAX_COMPILATION_CACHE_DIR", str(Path(__file__).resolve().
 
 import jax  # noqa: E402
 from _envbench import interleaved_rates, make_runner  # noqa: E402
+from _provenance import provenance, write_raw  # noqa: E402
 
 from specloco.env.joystick import BarkourJoystick, default_config  # noqa: E402
 from specloco.env.reward import ZeroReward  # noqa: E402
@@ -91,6 +96,7 @@ def main() -> None:
     p.add_argument("--skip-ppo", action="store_true", help="only the env-step figures")
     args = p.parse_args()
     platform = jax.devices()[0].platform
+    meta = provenance("train_throughput.py", sys.argv[1:], backend=platform)
     clock = args.clock if args.clock != "auto" else ("cpu" if platform == "cpu" else "wall")
     pick = (lambda wc: wc[1]) if clock == "cpu" else (lambda wc: wc[0])
 
@@ -100,6 +106,8 @@ def main() -> None:
     print(f"stl specs={len(stl30.specs)} groups={','.join(stl30.groups)} device={platform} clock={clock}", flush=True)
 
     ratio_train = ppo_over_physics = float("nan")
+    ppo_rates: dict = {}
+    ppo_sizes: dict = {}
     if not args.skip_ppo:
         over = {"setting": "mg"}
         if args.envs:
@@ -126,6 +134,9 @@ def main() -> None:
             print(f"ppo preset={args.preset} envs={cfg.num_envs} {'variant' if name == 'physics' else 'reward'}={name} "
                   f"best steps_per_s={w:.0f} steps_per_cpu_s={c:.0f} device={platform}", flush=True)
         ratio_train = pick(rates["stl_h30"]) / pick(rates["heuristic"])
+        ppo_rates = {name: {"steps_per_s": w, "steps_per_cpu_s": c} for name, (w, c) in rates.items()}
+        ppo_sizes = {"preset": args.preset, "envs": cfg.num_envs, "epochs": args.epochs, "epoch_steps": epoch,
+                     "ppo_repeats": args.ppo_repeats, "ppo_physics_steps": args.ppo_physics_steps}
         ppo_over_physics = pick(rates["stl_h30"]) / pick(rates["physics"])
         print(f"ratio stl_over_heuristic wall={rates['stl_h30'][0] / rates['heuristic'][0]:.3f} "
               f"cpu={rates['stl_h30'][1] / rates['heuristic'][1]:.3f}")
@@ -148,6 +159,14 @@ def main() -> None:
     print(f"ratio stl_env_over_zero_reward_env={r['stl_h30'] / r['env_zero_reward']:.3f} "
           f"zero_reward_env_over_physics={r['env_zero_reward'] / r['physics']:.3f}")
     print(f"clock {clock}")
+    result = {"stl_over_heuristic": ratio_train, "stl_env_over_physics": r["stl_h30"] / r["physics"],
+              "h30_over_h1": r["stl_h30"] / r["stl_h1"], "ppo_over_physics": ppo_over_physics,
+              "stl_env_over_zero_reward_env": r["stl_h30"] / r["env_zero_reward"]}
+    env_rates = {name: {"steps_per_s": w, "steps_per_cpu_s": c} for name, (w, c) in best.items()}
+    write_raw("train-throughput" + ("" if args.preset == "cpu" else f"-{args.preset}"), meta,
+              {"result": result, "ppo_rates": ppo_rates, "env_rates": env_rates}, clock=clock, spec_set=ref,
+              sizes={"ppo": ppo_sizes or "skipped (--skip-ppo)", "env_envs": args.env_envs, "env_calls": args.env_calls,
+                     "unroll": args.unroll})
     print(f"RESULT stl_over_heuristic={ratio_train:.3f} stl_env_over_physics={r['stl_h30'] / r['physics']:.3f} "
           f"h30_over_h1={r['stl_h30'] / r['stl_h1']:.3f} ppo_over_physics={ppo_over_physics:.3f}")
 

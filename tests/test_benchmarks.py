@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+import json
 import sys
 from pathlib import Path
 
@@ -108,3 +109,68 @@ def test_readme_setup_times_are_what_the_raw_output_gives(tmp_path):
     copy.write_text(text, encoding="utf-8")
     st.render(copy)
     assert copy.read_text(encoding="utf-8") == text, "README's set-up times differ: python benchmarks/setup_times.py render"
+
+
+def test_measured_figures_are_what_the_raw_outputs_give(tmp_path):
+    """The README's and the benchmarks page's blocks of measured figures (`benchmarks/render.py`) are
+    generated from the committed raw outputs under results/bench/ (and the bundled distilled policy's
+    provenance.json), with the commit and date beside the figures: a hand edit, or a raw output
+    changed without re-rendering, fails here."""
+    rd = _benchmark("render")
+    copies = {}
+    for page in rd.BLOCKS:
+        copies[page] = tmp_path / page.name
+        copies[page].write_text(page.read_text(encoding="utf-8"), encoding="utf-8")
+    rd.render(copies)
+    for page, copy in copies.items():
+        assert copy.read_text(encoding="utf-8") == page.read_text(encoding="utf-8"), (
+            f"{page.name}'s measured figures differ from results/bench/: run python benchmarks/render.py")
+    for page, blocks in rd.BLOCKS.items():
+        text = page.read_text(encoding="utf-8")
+        for name in blocks:
+            assert f"<!-- {name}:begin (generated" in text, f"{page.name}: no generated {name} block"
+            body = text.partition(f"<!-- {name}:begin")[2].partition(f"<!-- {name}:end -->")[0]
+            assert "commit `" in body or "not measured yet" in body, f"{name}: no provenance beside the figures"
+
+
+def test_measured_figures_from_hand_made_raw_outputs(tmp_path):
+    rd = _benchmark("render")
+    prov = {"commit": "abc1234", "date": "2026-12-24T18:00:00+00:00", "machine": "x86_64, 2 cores",
+            "load_avg_start": [3.5, 3.0, 2.5], "load_avg_end": [4.0, 3.0, 2.5], "command": "python benchmarks/x.py"}
+    cell = {"offline_speedup": 3000.0, "online_speedup": 2500.0}
+    raw = {
+        "expert-eval-mg": {"provenance": prov, "protocol": {"rollouts": 20, "steps": 500, "seed": 777},
+                           "figures": {"0.3": {"survival": 1.0, "success": 1.0, "vx": 0.3, "gait": "walking_trot"},
+                                       "1.6": {"survival": 1.0, "success": 0.95, "vx": 1.58, "gait": "trot"},
+                                       "2.0": {"survival": 1.0, "success": 0.8, "vx": 1.75, "gait": "bound"},
+                                       "2.1": {"survival": 0.5, "success": 0.0, "vx": 1.76, "gait": None}}},
+        "stl-vs-rtamt": {"provenance": prov, "clock": "cpu",
+                         "sizes": {"offline_traces": 256, "steps": 500, "online_streams": 4096},
+                         "figures": {"result": {"offline_speedup": 2075.4, "online_speedup": 1561.2, "h30_over_h1": 1.15},
+                                     "cells": {"a H=1": cell, "a H=30": {**cell, "online_cost_h30_over_h1": 1.15}}}},
+        "train-throughput": {"provenance": prov, "clock": "cpu", "spec_set": "human-mg-fitted",
+                             "sizes": {"ppo": "skipped (--skip-ppo)", "env_envs": 128},
+                             "figures": {"result": {"stl_env_over_physics": 0.92, "stl_env_over_zero_reward_env": 0.96,
+                                                    "h30_over_h1": 0.99}}},
+    }
+    for name, data in raw.items():
+        (tmp_path / f"{name}.json").write_text(json.dumps(data), encoding="utf-8")
+    experts = " ".join(rd.experts_block(tmp_path).split())
+    assert "The scripted expert tracks 0.3–1.6 m/s (success 95–100 % at 2 speeds, 20 rollouts × 500 steps" in experts
+    assert "its bound tops out at 1.76 m/s; commit `abc1234`, 2026-12-24" in experts
+    assert "succeeds at 100 % at 0.3–1.6 m/s" in experts  # the bundled policy's provenance.json
+    stl = " ".join(rd.stl_block(tmp_path).split())
+    assert "2075× faster than RTAMT's offline and 1561× online (the slowest of 2 formula × H cells" in stl
+    assert "costs 4 % of an env step at 128 envs (commit `abc1234`, 2026-12-24)" in stl
+    summary = rd.summary_block(tmp_path)
+    flat = " ".join(summary.split())
+    assert "| online cost H = 30 / H = 1 (worst of 1 formulas) | 1.15 | ≤ 1.2 |" in summary
+    assert "| `train_throughput` | env step with STL reward / physics only (128 envs) | 0.920 | ≥ 0.90 |" in summary
+    assert "1-min load 3.5 at the start, 4 at the end" in flat
+    assert "not measured yet" in rd.stljax_block(tmp_path)
+    assert "not measured yet" in rd.stl_block(tmp_path / "none")
+    head, _, table = rd.expert_table_block(tmp_path).partition("\n\n")
+    assert "commit `abc1234`, 2026-12-24" in " ".join(head.split())
+    assert table.splitlines() == ["| vx cmd | 0.3 | 1.6 | 2.0 | 2.1 |", "|---|---|---|---|---|", "| survival % | 100 | 100 | 100 | 50 |",
+                         "| success % | 100 | 95 | 80 | 0 |", "| mean vx | 0.300 | 1.580 | 1.750 | 1.760 |",
+                         "| gait (classifier) | walking-trot | trot | bound | – |"]
