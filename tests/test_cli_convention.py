@@ -19,6 +19,7 @@ import pytest
 from specloco import _cli
 from specloco._cli import HelpFormatter, UsageError, name_flags, output_path, setting, settings_or_both
 from specloco.cli import build_parser, main, policy_path
+from specloco.vocab import Setting
 
 SRC = Path(__file__).resolve().parents[1] / "src" / "specloco"
 HEAVY = ("jax", "mujoco", "brax", "matplotlib", "numpy")
@@ -111,13 +112,15 @@ def test_every_setting_flag_takes_the_same_spellings():
 def test_long_and_short_setting_names_parse_alike(words):
     parser = build_parser()
     for text, want in (("gait_aware", "mg"), ("mg", "mg"), ("gait-agnostic", "ga"), ("GA", "ga")):
-        assert parser.parse_args([*words, "--setting", text]).setting == want, (words, text)
+        parsed = parser.parse_args([*words, "--setting", text]).setting
+        assert parsed == want and isinstance(parsed, Setting), (words, text)  # parsed once, here
 
 
 def test_run_takes_both_and_the_long_names(capsys):
     parser = build_parser()
     assert parser.parse_args(["run", "--out", "r", "--setting", "gait_aware"]).settings == ("mg",)
     assert parser.parse_args(["run", "--out", "r", "--setting", "both"]).settings == ("ga", "mg")
+    assert all(isinstance(s, Setting) for s in parser.parse_args(["run", "--out", "r", "--setting", "both"]).settings)
     with pytest.raises(SystemExit) as exit_:
         parser.parse_args(["evaluate", "--policy", "x", "--out", "e", "--setting", "walking"])
     assert exit_.value.code == 2 and "--setting: unknown setting 'walking'" in capsys.readouterr().err

@@ -40,6 +40,37 @@ def test_normalize_setting_error_names_the_value(value):
     assert vocab.normalize_setting(value, default=None) is None
 
 
+@pytest.mark.parametrize("value, expected", [
+    ("ga", vocab.Setting.GA), (" Gait_Agnostic ", vocab.Setting.GA), ("gait-aware", vocab.Setting.MG),
+    ("MG", vocab.Setting.MG), ("multi_gait", vocab.Setting.MG), (vocab.Setting.MG, vocab.Setting.MG),
+])
+def test_setting_parses_every_spelling_normalize_setting_accepts(value, expected):
+    parsed = vocab.Setting.parse(value)
+    assert parsed is expected and vocab.normalize_setting(value) == parsed.value
+    assert type(vocab.normalize_setting(value)) is str  # plain: a dataclass field that holds it dumps to YAML
+
+
+def test_setting_is_its_plain_spelling_in_comparisons_files_and_messages():
+    import json
+
+    import yaml
+
+    mg = vocab.Setting.MG
+    assert mg == "mg" and hash(mg) == hash("mg") and {"mg": 1}[mg] == 1 and mg in vocab.SETTINGS
+    assert f"{mg}" == str(mg) == "mg" and repr(mg) == repr("mg") and f"{mg!r}" == "'mg'"
+    assert json.dumps({"setting": mg}) == '{"setting": "mg"}'
+    assert yaml.safe_dump({"setting": mg.value}) == "setting: mg\n"
+    assert tuple(vocab.Setting) == vocab.SETTINGS
+    assert {s.value: s.env_name for s in vocab.Setting} == vocab.ENV_SETTING_NAMES
+
+
+@pytest.mark.parametrize("value", ["both", "", "gait", None, 3])
+def test_setting_parse_error_names_the_value(value):
+    with pytest.raises(SettingError, match=re.escape(f"unknown setting {value!r}")):
+        vocab.Setting.parse(value)
+    assert vocab.Setting.parse(value, default=None) is None
+
+
 def test_stage_normalisers_raise_their_stage_error():
     from specloco.stl import normalize_setting as stl_normalize
     from specloco.stl.errors import SpecSetError

@@ -9,7 +9,8 @@ The conventions every subcommand follows, each defined once here:
   that lives beside JAX code) adds them on first use (``add_command(..., arguments=...)``), after
   the version check;
 * ``--help`` shows every default (:class:`HelpFormatter`), and descriptions and epilogs as written;
-* ``--setting`` takes every spelling :func:`specloco.vocab.normalize_setting` knows (:func:`setting`);
+* ``--setting`` takes every spelling :meth:`specloco.vocab.Setting.parse` knows and gives a parsed
+  :class:`~specloco.vocab.Setting` (:func:`setting`): the one place a command-line setting is parsed;
 * an error about a config field given by its flag names the flag (:func:`name_flags`);
 * the folders on the way to an output are created if missing, a file in the way is an error
   (:func:`output_path`); an input folder must exist (:func:`input_dir`);
@@ -39,7 +40,7 @@ from pathlib import Path
 from typing import Any, Literal, Union, get_args, get_origin
 
 from specloco.errors import SpeclocoError
-from specloco.vocab import SETTINGS, SettingError, normalize_setting
+from specloco.vocab import Setting, SettingError
 
 _MISSING = dataclasses.MISSING
 
@@ -350,18 +351,19 @@ SETTING_METAVAR = "ga|mg"
 SETTING_HELP = "ga (gait-agnostic, also gait_agnostic) or mg (gait-aware, also gait_aware)"
 
 
-def setting(text: str) -> str:
-    """argparse type of every ``--setting``: ``ga`` or ``mg`` for any spelling
-    :func:`specloco.vocab.normalize_setting` accepts (``gait_agnostic``, ``gait-aware``, ``MG``, ...)."""
+def setting(text: str) -> Setting:
+    """argparse type of every ``--setting``: :class:`~specloco.vocab.Setting` ``GA`` or ``MG`` (equal to
+    ``"ga"``/``"mg"``) for any spelling :meth:`specloco.vocab.Setting.parse` accepts (``gait_agnostic``,
+    ``gait-aware``, ``MG``, ...). The commands pass it on as parsed; nothing after them parses it again."""
     try:
-        return normalize_setting(text)
+        return Setting.parse(text)
     except SettingError as err:
         raise argparse.ArgumentTypeError(str(err)) from None
 
 
-def settings_or_both(text: str) -> tuple[str, ...]:
+def settings_or_both(text: str) -> tuple[Setting, ...]:
     """argparse type of a ``--setting`` that also takes ``both``: the settings as a tuple."""
-    return SETTINGS if text.strip().lower() == "both" else (setting(text),)
+    return tuple(Setting) if text.strip().lower() == "both" else (setting(text),)
 
 
 def setting_flag(help: str = SETTING_HELP, **options: Any) -> Flag:

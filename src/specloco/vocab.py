@@ -7,6 +7,7 @@ these terms without importing each other.
 
 from __future__ import annotations
 
+import enum
 import math
 from typing import Any
 
@@ -62,8 +63,56 @@ def regime_of(vx: float) -> str:
     return GAITS[0] if s <= lo else GAITS[1] if s <= hi else GAITS[2]
 
 
+class Setting(enum.StrEnum):
+    """A training setting, parsed: ``Setting.GA`` (gait-agnostic) or ``Setting.MG`` (gait-aware, multi-gait).
+
+    A ``str`` enum: a member equals, hashes, formats and JSON-encodes as its canonical spelling
+    (``Setting.MG == "mg"``, ``f"{Setting.MG}"`` is ``mg``, ``json.dumps`` writes ``"mg"``), and its
+    ``repr`` is that of the plain string, so messages read as before. ``yaml.safe_dump`` does not
+    take an enum: write :attr:`value` (or :func:`normalize_setting`'s plain string) to YAML.
+
+    Parse a setting once where it enters (the ``--setting`` option, a file, a public function's
+    argument) with :meth:`parse`; code that receives a parsed setting compares it with ``"ga"``/``"mg"``
+    and does not parse it again.
+    """
+
+    GA = "ga"
+    MG = "mg"
+
+    @classmethod
+    def parse(cls, value: object, default: Any = _RAISE) -> Setting:
+        """The setting a name means: ``ga``/``gait_agnostic`` or ``mg``/``gait_aware``/``multi_gait``,
+        in any case, with ``-`` for ``_`` and surrounding whitespace ignored.
+
+        Args:
+          value: the setting as given (a :class:`Setting`, config value, CLI option, spec-set field).
+          default: returned for an unknown name instead of raising.
+
+        Raises:
+          SettingError: an unknown name (and no ``default``); the message names the value.
+        """
+        if isinstance(value, cls):
+            return value
+        key = str(value).strip().lower().replace("-", "_")
+        if key in _SETTING_ALIASES:
+            return cls(_SETTING_ALIASES[key])
+        if default is not _RAISE:
+            return default
+        raise SettingError(f"unknown setting {value!r}; use 'ga' (gait-agnostic) or 'mg' (gait-aware)")
+
+    @property
+    def env_name(self) -> str:
+        """The env's name for the setting (:attr:`specloco.env.config.EnvConfig.setting`):
+        ``gait_agnostic`` or ``gait_aware``."""
+        return ENV_SETTING_NAMES[self.value]
+
+    def __repr__(self) -> str:
+        return repr(self.value)
+
+
 def normalize_setting(value: object, default: Any = _RAISE) -> str:
-    """The canonical spelling (``ga`` or ``mg``) of a setting name.
+    """The canonical spelling (``ga`` or ``mg``) of a setting name, as a plain ``str``:
+    :meth:`Setting.parse`'s value (a plain string can be written to YAML as it is).
 
     Accepts ``ga``/``gait_agnostic`` and ``mg``/``gait_aware``/``multi_gait``, in any case and with
     ``-`` for ``_``.
@@ -75,12 +124,10 @@ def normalize_setting(value: object, default: Any = _RAISE) -> str:
     Raises:
       SettingError: an unknown name (and no ``default``).
     """
-    key = str(value).strip().lower().replace("-", "_")
-    if key in _SETTING_ALIASES:
-        return _SETTING_ALIASES[key]
-    if default is not _RAISE:
-        return default
-    raise SettingError(f"unknown setting {value!r}; use 'ga' (gait-agnostic) or 'mg' (gait-aware)")
+    if default is _RAISE:
+        return Setting.parse(value).value
+    parsed = Setting.parse(value, default=None)
+    return default if parsed is None else parsed.value
 
 
 DEFAULT_HORIZON: int = 10

@@ -71,6 +71,14 @@ def _fake_eval_dir(path, method="Fake-MG", horizon=None, setting="mg"):
     return path
 
 
+def test_metrics_json_holds_a_parsed_setting_as_its_plain_spelling(tmp_path):
+    from specloco.vocab import Setting
+
+    path = _fake_eval_dir(tmp_path / "ev", setting=Setting.GA)
+    assert json.loads((path / "metrics.json").read_text())["setting"] == "ga"
+    assert EvalResult.read_json(path / "metrics.json").setting == "ga"
+
+
 def test_report_from_eval_dirs(tmp_path, capsys):
     a = _fake_eval_dir(tmp_path / "a", "Fake-MG", horizon=1)
     b = _fake_eval_dir(tmp_path / "b", "Fake-MG", horizon=5)

@@ -76,6 +76,25 @@ def test_fresh_run_writes_the_run_directory(toy_run):
         assert (run / name).stat().st_mode & 0o777 == default_mode(), name  # not mkstemp's 0600
 
 
+def test_a_parsed_setting_is_written_as_its_plain_spelling(tmp_path):
+    """`--setting` gives a Setting enum; config.yaml, run.json and the checkpoint meta hold plain ga/mg."""
+    import yaml
+
+    from specloco.vocab import Setting
+
+    run = tmp_path / "run"
+    train(tiny_config(setting=Setting.GA, num_timesteps=80, eval_every=80), run, env_factory=toy_factory(),
+          progress=False)
+    text = (run / "config.yaml").read_text()
+    assert "setting: ga\n" in text and "Setting" not in text
+    assert yaml.safe_load(text)["train"]["setting"] == "ga"
+    for path in (run / "run.json", *sorted(run.glob("checkpoints/*/meta.json"))):
+        assert "Setting" not in path.read_text(), path
+    metas = [json.loads(p.read_text()) for p in run.glob("checkpoints/*/meta.json")]
+    assert metas and all(m.get("setting", "ga") == "ga" for m in metas), metas
+    assert read_policy_meta(run).setting == "ga"
+
+
 def test_metrics_csv_has_every_eval_metric_and_no_nan(toy_run):
     rows = _rows(toy_run["run"] / "metrics.csv")
     assert [int(r["step"]) for r in rows] == [0, 240, 480, 640, 800]

@@ -46,13 +46,13 @@ REWARD_PREFIX = "distill:"
 
 
 def _train_config(cfg: DistillConfig):
-    return presets.preset(cfg.preset, setting=normalize_setting(cfg.setting),
+    return presets.preset(cfg.preset, setting=cfg.setting,
                           domain_randomization=cfg.domain_randomization)
 
 
 def make_env(cfg: DistillConfig):
     """The setting's training env with the curriculum off and forward commands up to ``vx_max``."""
-    env_cfg = default_config(normalize_setting(cfg.setting))
+    env_cfg = default_config(cfg.setting)
     env_cfg = dataclasses.replace(
         env_cfg, curriculum=dataclasses.replace(env_cfg.curriculum, enabled=False),
         command=dataclasses.replace(env_cfg.command, vx_max=float(cfg.vx_max)),
@@ -123,7 +123,7 @@ def distill(cfg: DistillConfig, run_dir: str | os.PathLike, *, resume: bool = Fa
         state = read_json(run_dir / RUN_FILE)
     elif (run_dir / CONFIG_FILE).exists() or (run_dir / RUN_FILE).exists():
         raise RunDirError(f"{run_dir} already holds a run; continue it with --resume {run_dir} or choose another --out")
-    cfg = dataclasses.replace(cfg, setting=normalize_setting(cfg.setting))
+    cfg = dataclasses.replace(cfg, setting=normalize_setting(cfg.setting))  # parsed once, a plain "ga"/"mg"
     train_cfg = _train_config(cfg)
     env = make_env(cfg)
     expert = resolve_actor(cfg.expert, obs_size=env.observation_size, rollouts=cfg.dagger.envs)

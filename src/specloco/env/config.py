@@ -14,7 +14,7 @@ from typing import Any
 from specloco._overrides import override
 from specloco.env import EnvConfigError
 from specloco.robot import constants as C
-from specloco.vocab import DEFAULT_SIGNAL_WINDOW, ENV_SETTING_NAMES, REGIME_THRESHOLDS, SettingError, normalize_setting
+from specloco.vocab import DEFAULT_SIGNAL_WINDOW, REGIME_THRESHOLDS, Setting, SettingError
 
 
 @dataclass(frozen=True)
@@ -149,8 +149,10 @@ class EnvConfig:
 
 
 def _normalise_setting(setting: str) -> str:
+    """The env's name (``gait_agnostic``/``gait_aware``) of a setting in any spelling (the env's own,
+    ``ga``/``mg`` or a :class:`~specloco.vocab.Setting`); :class:`EnvConfigError` for an unknown one."""
     try:
-        return ENV_SETTING_NAMES[normalize_setting(setting)]
+        return Setting.parse(setting).env_name
     except SettingError as err:
         raise EnvConfigError(str(err)) from None
 

@@ -17,7 +17,7 @@ from specloco.llm.client import ChatClient, ClientConfig
 from specloco.llm.errors import LLMConfigError
 from specloco.stl import bundled_spec_sets
 from specloco.stl.specset import SHARED_PARAMS
-from specloco.vocab import SettingError, resolve_signal_window
+from specloco.vocab import SETTINGS, SettingError, resolve_signal_window
 
 
 class PipelineError(SpeclocoError):
@@ -248,7 +248,7 @@ class RunConfig:
             resolve_signal_window(self.signal_window, 0)
         except SettingError as err:
             raise PipelineError(f"--signal-window: {err}") from None
-        if not self.settings or any(s not in ("ga", "mg") for s in self.settings):
+        if not self.settings or any(s not in SETTINGS for s in self.settings):
             raise PipelineError(f"--setting must be ga, mg or both, got {','.join(self.settings) or 'nothing'}")
         bad = [m for m in self.methods if m not in ALL_METHODS]
         if bad or not self.methods:

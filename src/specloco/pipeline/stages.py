@@ -24,7 +24,7 @@ from specloco.fitting.filtering import FilterConfig, filter_spec_set, render_rep
 from specloco.fitting.thresholds import FitConfig, fit_spec_set
 from specloco.llm.importers import import_llm_output, write_import
 from specloco.pipeline.config import PipelineError
-from specloco.stl import load_spec_set, normalize_setting, save_spec_set
+from specloco.stl import load_spec_set, save_spec_set
 from specloco.vocab import DEFAULT_SIGNAL_WINDOW
 
 
@@ -53,7 +53,7 @@ class Stages:
                 raise PipelineError(f"{src}: no predicate of the LLM output could be mapped to a spec")
             return
         ss = load_spec_set(source)
-        if normalize_setting(ss.setting) != setting:
+        if ss.setting != setting:  # both parsed: load_spec_set's and the run's
             raise PipelineError(f"spec source {source}: a spec set for setting {ss.setting!r}, not {setting!r}")
         save_spec_set(ss, out)
 

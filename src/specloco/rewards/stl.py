@@ -145,10 +145,11 @@ class STLReward:
         if signal_shapes is None:
             signal_shapes = {name: tuple(sig.shape) for name, sig in SIGNALS.items()}
         if setting is not None:
-            if normalize_setting(setting) != spec_set.setting:
+            setting = normalize_setting(setting)  # parsed once here (a public entry point)
+            if setting != spec_set.setting:
                 raise RewardError(
                     f"spec set {spec_set.name!r} is for setting {spec_set.setting!r}, "
-                    f"but the reward is built for {normalize_setting(setting)!r}"
+                    f"but the reward is built for {setting!r}"
                 )
         validate_spec_set(spec_set, signal_shapes, require_values=True)
         specs = spec_set.active_specs

@@ -48,6 +48,7 @@ reward counts it only while the commanded gait mode is one of them. Absent means
 from __future__ import annotations
 
 import dataclasses
+import enum
 import math
 import os
 import re
@@ -212,7 +213,7 @@ class SpecSet:
         return dataclasses.replace(self, specs=tuple(spec if s.name == spec.name else s for s in self.specs))
 
     def to_dict(self) -> dict:
-        out: dict[str, Any] = {"specloco_spec_set": FORMAT_VERSION, "name": self.name, "setting": self.setting}
+        out: dict[str, Any] = {"specloco_spec_set": FORMAT_VERSION, "name": self.name, "setting": _plain(self.setting)}
         if self.description:
             out["description"] = self.description
         out["horizon"] = self.horizon
@@ -240,7 +241,10 @@ def resolved_horizon(horizon: int | None, spec_set: SpecSet | None = None) -> in
 
 
 def _plain(value):
-    """Mappings/tuples -> dicts/lists so that yaml.safe_dump accepts them."""
+    """Mappings/tuples -> dicts/lists and ``str`` enums (a parsed setting) -> their plain string, so
+    that yaml.safe_dump accepts them."""
+    if isinstance(value, enum.Enum) and isinstance(value, str):
+        return value.value
     if isinstance(value, Mapping):
         return {str(k): _plain(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):

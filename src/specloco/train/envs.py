@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from typing import Any, Callable
 
 from specloco import vocab
-from specloco.train.config import TrainConfig, normalize_setting, resolved_stage_steps
+from specloco.train.config import TrainConfig, resolved_stage_steps
 
 
 @dataclass
@@ -38,7 +38,7 @@ def build_reward(cfg: TrainConfig):
     """The reward source named by ``cfg.reward`` (typed errors for broken references, before any JAX)."""
     from specloco.rewards.registry import make_reward
 
-    return make_reward(cfg.reward, normalize_setting(cfg.setting), horizon=cfg.horizon,
+    return make_reward(cfg.reward, cfg.setting, horizon=cfg.horizon,
                        overrides=cfg.reward_overrides)
 
 
@@ -114,7 +114,7 @@ def make_env(cfg: TrainConfig, step_offset: int = 0, reward=None) -> EnvBundle:
 
     if reward is None:
         reward = build_reward(cfg)
-    env_cfg = default_config(normalize_setting(cfg.setting))
+    env_cfg = default_config(cfg.setting)
     if cfg.env_overrides:
         env_cfg = override_config(env_cfg, dict(cfg.env_overrides))
     if not cfg.domain_randomization:

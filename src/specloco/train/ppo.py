@@ -194,7 +194,7 @@ def _run_segment(cfg: TrainConfig, run_dir: Path, bundle: EnvBundle, *, offset: 
     remaining = cfg.num_timesteps - offset
     net = network_meta(bundle.env.observation_size, bundle.env.action_size, cfg.policy_hidden_layer_sizes,
                        cfg.value_hidden_layer_sizes, cfg.normalize_observations)
-    common_meta = {"segment": segment, "setting": normalize_setting(cfg.setting), "reward": cfg.reward,
+    common_meta = {"segment": segment, "setting": cfg.setting, "reward": cfg.reward,
                    "reward_name": bundle.reward_name, "network": net, "env_config": bundle.env_config}
     log = MetricsLog(run_dir)
     bar = Progress(progress, total=offset + realised_steps(cfg, remaining), start=offset,
@@ -318,6 +318,7 @@ def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Ca
       TrainConfigError, RunDirError, and the reward registry's typed errors — all before any compilation.
     """
     validate(cfg)
+    cfg = cfg.replace(setting=normalize_setting(cfg.setting))  # parsed once, a plain "ga"/"mg" from here on
     run_dir = Path(run_dir)
     if cfg.time_budget is not None and distributed.process_count() > 1:
         raise TrainConfigError("--time-budget stops process 0 alone (brax reports progress there only), which would "
@@ -336,7 +337,7 @@ def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Ca
     from specloco.env.config import default_config
 
     if cfg.curriculum_stage_steps is None:
-        stages = len(default_config(normalize_setting(cfg.setting)).curriculum.vx_max_stages)
+        stages = len(default_config(cfg.setting).curriculum.vx_max_stages)
         cfg = cfg.replace(curriculum_stage_steps=resolved_stage_steps(cfg, stages))
     bundle = env_factory(cfg, 0) if env_factory is not None else make_env(cfg, 0, reward=reward)
     restore = None
@@ -397,6 +398,7 @@ def resume(run_dir: str | Path, *, num_timesteps: int | None = None, out: str | 
     """
     run_dir = Path(run_dir)
     cfg = read_run_config(run_dir)
+    cfg = cfg.replace(setting=normalize_setting(cfg.setting))  # parsed once, a plain "ga"/"mg" from here on
     state = read_run_state(run_dir)
     ckpt = latest_checkpoint(run_dir)
     if num_timesteps is not None:

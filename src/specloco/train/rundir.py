@@ -20,6 +20,7 @@ written by :mod:`specloco.train.checkpoints`.
 
 from __future__ import annotations
 
+import enum
 import json
 import os
 from dataclasses import dataclass
@@ -101,8 +102,20 @@ def read_train_section(run_dir: str | os.PathLike) -> dict[str, Any]:
 
 
 def write_config(run_dir: str | os.PathLike, doc: dict[str, Any]) -> Path:
-    """Write the ``config.yaml`` document atomically (keys in the given order)."""
-    return atomic_write_text(Path(run_dir) / CONFIG_FILE, yaml.safe_dump(doc, sort_keys=False, width=100))
+    """Write the ``config.yaml`` document atomically (keys in the given order); a ``str`` enum such as
+    :class:`specloco.vocab.Setting` is written as its plain value (``mg``)."""
+    return atomic_write_text(Path(run_dir) / CONFIG_FILE, yaml.safe_dump(_plain(doc), sort_keys=False, width=100))
+
+
+def _plain(value: Any) -> Any:
+    """``value`` with every ``str`` enum (a parsed setting) replaced by its plain string, for yaml.safe_dump."""
+    if isinstance(value, enum.Enum) and isinstance(value, str):
+        return value.value
+    if isinstance(value, dict):
+        return {_plain(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return type(value)(_plain(v) for v in value)
+    return value
 
 
 def read_run_config(run_dir: str | os.PathLike) -> TrainConfig:
