@@ -2,12 +2,15 @@
 
     python scripts/fit_bundled.py [--trajectories 50] [--steps 500] [--seed 2026] [--names NAME ...] [--no-audit]
     python scripts/fit_bundled.py --audit-only [--names NAME ...]
+    python scripts/fit_bundled.py --json-only [--names NAME ...]
 
 For each setting it collects scripted-expert trajectories per regime, fits every bundled symbolic
 spec set of that setting (human-*, paper-gpt55-*, paper-qwen36-*; or only those named by ``--names``)
 and filters it (median robustness >= 0; the tracking specs from step
 :data:`~specloco.fitting.expert_data.BUNDLED_TRACKING_WARMUP`, the others from step 50), then writes
-``src/specloco/specs/<name>-fitted.yaml`` and the filter report beside it. The fitted files record the
+``src/specloco/specs/<name>-fitted.yaml`` and the filter report beside it (``<name>-fitted.filter-report.md``
+for people and ``<name>-fitted.filter-report.json``, its statistics as data, which ``specloco refine``
+reads; :mod:`specloco.fitting.filter_report`). The fitted files record the
 data hash, quantiles and sample counts in their provenance, and in place of the (temporary) data
 folder the command that reproduces them: the paper's 50 trajectories × 500 steps per regime.
 
@@ -19,6 +22,9 @@ tracking group's weight is calibrated by the audit: where the default (1) fails,
 tried, and the first that passes goes into the fitted file's ``metadata.reward_defaults`` with the
 termination penalty scaled to it (:func:`specloco.eval.audit.calibrate_tracking_weight`); the report
 says what was tried.
+
+``--json-only`` rewrites each fitted file's filter-report JSON from the statistics the fitted file
+records (no data is collected and nothing is fitted, so the numbers are the file's).
 """
 
 from __future__ import annotations
@@ -33,6 +39,7 @@ from specloco.data import load_dataset
 from specloco.data.collect import CollectConfig, collect
 from specloco.eval.audit import CALIBRATED_OPTIONS, AuditConfig, append_audit, calibrate_tracking_weight
 from specloco.fitting import FilterConfig, FitConfig, filter_spec_set, fit_spec_set, render_report
+from specloco.fitting.filter_report import json_path, report_json, write_report
 from specloco.fitting.expert_data import BUNDLED_TRACKING_WARMUP
 from specloco.rewards.stl import REWARD_DEFAULTS_KEY
 from specloco.stl import bundled_spec_sets, load_spec_set, save_spec_set
@@ -79,6 +86,9 @@ def main() -> None:
     parser.add_argument("--audit-only", action="store_true",
                         help="keep the fitted files; only re-run each one's audit and replace it in its filter "
                              "report (after a change of the reward's defaults)")
+    parser.add_argument("--json-only", action="store_true",
+                        help="keep the fitted files and Markdown reports; only rewrite each filter report's JSON "
+                             "from the statistics its fitted file records")
     args = parser.parse_args()
     names = [n for n in bundled_spec_sets() if not n.endswith("-fitted")]
     if args.names:
@@ -86,6 +96,11 @@ def main() -> None:
         if unknown:
             parser.error(f"not bundled symbolic spec sets: {', '.join(unknown)} (bundled: {', '.join(names)})")
         names = [n for n in names if n in args.names]
+    if args.json_only:
+        for name in names:
+            report_path = SPECS / f"{name}-fitted.filter-report.md"
+            atomic_write_text(json_path(report_path), report_json(load_spec_set(SPECS / f"{name}-fitted.yaml")))
+        return
     if args.audit_only:
         for name in names:
             report_path = SPECS / f"{name}-fitted.filter-report.md"
@@ -124,7 +139,7 @@ def main() -> None:
                 print(f"{name}-fitted: {kept}/{len(out.specs)} specs kept")
                 if args.audit:
                     report = audited(report, name)
-                atomic_write_text(SPECS / f"{name}-fitted.filter-report.md", report)
+                write_report(SPECS / f"{name}-fitted.filter-report.md", report, out)
 
 
 if __name__ == "__main__":

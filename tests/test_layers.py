@@ -208,8 +208,9 @@ MARKDOWN_READERS_ALLOWED = ("specloco.eval.report",)
 """Modules that may read Markdown: eval's report writing shows the filter reports it links."""
 
 MARKDOWN_READERS_TO_REPLACE = {
-    "specloco.llm.evidence.read_filter_report": "issue 29 item 4: refine parses the filter report's Markdown "
-                                                "table until filtering writes its statistics as data",
+    "specloco.llm.evidence._read_markdown_filter_report": "the fallback for filter reports written before "
+                                                          "filtering wrote its statistics as JSON (issue 29 item 4); "
+                                                          "read_filter_report reads the JSON beside a newer report",
 }
 """Known readers of another stage's Markdown, each with the reason it is still here. The test fails when
 one is gone (remove it from this list) or when a new one appears."""

@@ -16,7 +16,7 @@ _MACHINE_PATH = re.compile(r"(/tmp/|/home/|/root/|/work/|/Users/|[A-Za-z]:\\)")
 
 def _files():
     specs = resources.files("specloco") / "specs"
-    return [p for p in specs.iterdir() if p.name.endswith((".yaml", ".md"))]
+    return [p for p in specs.iterdir() if p.name.endswith((".yaml", ".md", ".json"))]
 
 
 @pytest.mark.parametrize("path", _files(), ids=lambda p: p.name)
@@ -24,6 +24,17 @@ def test_no_machine_path_in_bundled_spec_files(path):
     text = path.read_text(encoding="utf-8")
     found = _MACHINE_PATH.search(text)
     assert found is None, f"{path.name} names a machine path: ...{text[max(0, found.start() - 40):found.end() + 40]}..."
+
+
+@pytest.mark.parametrize("name", FITTED)
+def test_the_filter_report_json_holds_the_statistics_the_fitted_file_records(name):
+    from specloco.fitting.filter_report import report_json
+
+    specs = resources.files("specloco") / "specs"
+    js = specs / f"{name}.filter-report.json"
+    assert (specs / f"{name}.filter-report.md").is_file() and js.is_file(), name
+    assert js.read_text(encoding="utf-8") == report_json(load_spec_set(name)), (
+        f"{js.name} differs from {name}.yaml's filter records: python scripts/fit_bundled.py --json-only")
 
 
 @pytest.mark.parametrize("name", FITTED)

@@ -166,6 +166,15 @@ def test_cli_fit_and_filter(make_dataset, tmp_path, capsys):
     for name in ("walk_x", "shared_floor", "too_strict"):
         assert f"`{name}`" in text
     assert "kept 2 of 3" in capsys.readouterr().out
+    # the statistics as data beside the Markdown: the filtered set's own records, in its order
+    doc = json.loads((tmp_path / "r.json").read_text())
+    assert doc["format"] == "specloco-filter-report" and doc["setting"] == "mg" and doc["filter"]["horizon"] == 3
+    assert [e["name"] for e in doc["specs"]] == ["walk_x", "shared_floor", "too_strict"]
+    for e in doc["specs"]:
+        spec = out.spec(e["name"])
+        assert {k: e[k] for k in spec.filter} == json.loads(json.dumps(dict(spec.filter)))
+        assert e["status"] == spec.status and e["scale"] == spec.scale and set(e["params"]) == set(spec.params)
+    assert doc["specs"][2]["decision"] == "dropped" and doc["specs"][1]["regimes"].keys() == {"walking_trot", "trot"}
 
 
 def test_cli_errors_leave_no_output(make_dataset, tmp_path, capsys):
@@ -184,7 +193,7 @@ def test_cli_errors_leave_no_output(make_dataset, tmp_path, capsys):
         {"name": "u", "group": "safety", "formula": "G[0,H](x <= p)", "params": {"p": {"fit": "auto"}}}]}))
     out, report = tmp_path / "o.yaml", tmp_path / "o.md"
     assert main(["filter", str(spec_file), "--data", str(ds.path), "--out", str(out), "--report", str(report)]) == 2
-    assert not out.exists() and not report.exists()
+    assert not out.exists() and not report.exists() and not (tmp_path / "o.json").exists()
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
 
 
@@ -308,3 +317,18 @@ def test_degenerate_spec_is_flagged(make_dataset):
     assert st.kept and st.flags == ("degenerate",)
     assert res.spec_set.spec("no_flight").filter["flags"] == ["degenerate"]
     assert "**kept** (degenerate)" in render_report(res, ds)
+
+
+def test_the_filter_reports_json_sits_beside_the_markdown_and_is_written_with_it(tmp_path):
+    from specloco.fitting.filter_report import json_path, report_data, write_report
+
+    assert json_path(tmp_path / "x.filter-report.md") == tmp_path / "x.filter-report.json"
+    assert json_path(tmp_path / "gpt55.H10.filtered.md") == tmp_path / "gpt55.H10.filtered.json"
+    assert json_path(tmp_path / "r.json") == tmp_path / "r.json.json"  # never the report itself
+    filtered = load_spec_set("human-mg-fitted")
+    md, js = write_report(tmp_path / "r.md", "# report\n", filtered)
+    assert md.read_text() == "# report\n" and js == tmp_path / "r.json"
+    assert json.loads(js.read_text()) == report_data(filtered)
+    assert [e["name"] for e in report_data(filtered)["specs"]] == [s.name for s in filtered.specs]
+    assert report_data(spec_set_from_dict({"name": "u", "setting": "ga", "specs": [
+        {"name": "u", "group": "safety", "formula": "G[0,H](x <= p)", "params": {"p": {"fit": "auto"}}}]}))["specs"] == []

@@ -170,6 +170,33 @@ def test_filter_report_reads_as_the_fitted_sets_own_records():
     assert "median robustness 0.02734, 5 % quantile 0, satisfied at 95 % of the expert steps" in prompt
 
 
+def test_the_filter_reports_json_is_read_and_an_old_markdown_only_report_still_parses(tmp_path):
+    ss = load_spec_set(FITTED)
+    from_json = read_filter_report(REPORT)  # the bundled report has its JSON beside it: that is what is read
+    assert from_json == read_filter_report(REPORT.with_suffix(".json"))
+    for s in ss.specs:
+        e = from_json[s.name]
+        assert (e.decision, e.median, e.q05, e.satisfaction) == (s.filter["decision"], s.filter["median"],
+                                                                 s.filter["q05"], s.filter["satisfaction"])
+        assert set(e.regimes) == set(s.filter["regimes"]) and e.reason == s.filter["reason"]
+    found = gather_evidence(ss, filter_report=REPORT)
+    assert found.sources["filter report"][0] == str(REPORT.with_suffix(".json"))
+    # a report written before filtering wrote JSON: the Markdown table is parsed
+    old = tmp_path / "old.filter-report.md"
+    old.write_text(REPORT.read_text(encoding="utf-8"), encoding="utf-8")
+    from_md = read_filter_report(old)
+    assert set(from_md) == set(from_json)
+    for name, e in from_md.items():
+        j = from_json[name]
+        assert (e.decision, e.flags) == (j.decision, j.flags) and e.regimes == {}
+        assert e.median == pytest.approx(j.median, rel=1e-3, abs=1e-6)
+    assert gather_evidence(ss, filter_report=old).sources["filter report"][0] == str(old)
+    # a JSON beside the report that is not a filter report's
+    (tmp_path / "old.filter-report.json").write_text(json.dumps({"specs": []}))
+    with pytest.raises(RefineEvidenceError, match="old.filter-report.json is not a filter report's JSON"):
+        read_filter_report(old)
+
+
 def test_structural_diff_matches_by_name_or_by_what_a_spec_replaces():
     old = load_spec_set("paper-gpt55-mg")
     keep, pitch = old.spec("bounded_roll"), old.spec("bounded_pitch")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import functools
 import os
 import tempfile
+from pathlib import Path
 
 from specloco._cli import ConfigFlags, Flag, add_command, console, output_path
 
@@ -61,7 +62,8 @@ def register(subparsers) -> None:
 
 
 def _filter_arguments(flt) -> None:
-    flt.add_argument("--report", metavar="REPORT.md", help="Markdown report (default: next to --out)")
+    flt.add_argument("--report", metavar="REPORT.md", help="Markdown report (default: next to --out); its statistics "
+                     "also go to the JSON beside it (REPORT.json), which specloco refine reads")
     _filter_flags().add_to(flt)
 
 
@@ -113,6 +115,7 @@ def _filter(args) -> int:
     marked status: dropped."""
     from specloco._io import default_mode
     from specloco.data.dataset import load_dataset
+    from specloco.fitting.filter_report import json_path, report_json
     from specloco.fitting.filtering import FilterConfig, filter_spec_set, render_report
     from specloco.fitting.thresholds import FitError
     from specloco.stl.specset import load_spec_set, save_spec_set
@@ -120,23 +123,29 @@ def _filter(args) -> int:
     config = FilterConfig(**_filter_flags().values(args))
     out = output_path(args.out, "--out")
     report = output_path(args.report, "--report") if args.report else out.with_suffix(".md")
-    if report.resolve() == out.resolve():
-        raise FitError(f"--report and --out are the same file ({out})")
+    report_js = json_path(report)
+    if report.resolve() == out.resolve() or report_js.resolve() == out.resolve():
+        raise FitError(f"--report and --out are the same file ({out})" if report.resolve() == out.resolve()
+                       else f"--out {out} is the filter report's JSON (beside --report {report}); choose another")
     spec_set = load_spec_set(args.spec_set)
     dataset = load_dataset(args.data)
     result = filter_spec_set(spec_set, dataset, config)
-    text = render_report(result, dataset)
-    # Both outputs or neither: the report goes to a temp file that is renamed after the spec set is saved.
-    fd, tmp = tempfile.mkstemp(dir=report.parent, prefix=f".{report.name}.", suffix=".tmp")
+    texts = {report_js: report_json(result.spec_set), report: render_report(result, dataset)}
+    # All outputs or none: the report and its JSON go to temp files that are renamed after the spec set is saved.
+    tmps: dict[Path, str] = {}
     try:
-        os.fchmod(fd, default_mode())
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
+        for path, text in texts.items():
+            fd, tmps[path] = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+            os.fchmod(fd, default_mode())
+            with os.fdopen(fd, "w", encoding="utf-8") as fh:
+                fh.write(text)
         save_spec_set(result.spec_set, out)
-        os.replace(tmp, report)
+        for path, tmp in tmps.items():
+            os.replace(tmp, path)
     except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+        for tmp in tmps.values():
+            if os.path.exists(tmp):
+                os.unlink(tmp)
         raise
     shown = console()
     for s in result.stats:
@@ -147,5 +156,5 @@ def _filter(args) -> int:
             shown.print(f"{mark} {s.name:<28} median {s.median:+.4g}  q05 {s.q05:+.4g}  "
                         f"sat {100 * s.satisfaction:5.1f} %")
     kept = sum(s.kept for s in result.stats)
-    shown.print(f"kept {kept} of {len(result.stats)} specs; wrote {out} and {report}")
+    shown.print(f"kept {kept} of {len(result.stats)} specs; wrote {out}, {report} and {report_js}")
     return 0

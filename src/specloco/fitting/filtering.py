@@ -40,6 +40,7 @@ from specloco.fitting.expert_data import (
     spec_robustness,
     spec_warmup,
 )
+from specloco.fitting.filter_report import param_values
 from specloco.stl.specset import Spec, SpecSet, resolved_horizon
 from specloco.vocab import GAITS
 
@@ -195,12 +196,8 @@ def judge(spec: Spec, per_regime: Mapping[str, np.ndarray], rule: str, setting: 
         flags += (AT_EXTREME,)
     return SpecStats(
         spec.name, spec.group, spec.mode, tuple(per_regime), total.samples, total.median, total.q05,
-        total.satisfaction, stats, kept, reason, _param_display(spec), active_modes, flags, spec.scale,
+        total.satisfaction, stats, kept, reason, param_values(spec), active_modes, flags, spec.scale,
     )
-
-
-def _param_display(spec: Spec) -> dict[str, float | dict[str, float]]:
-    return {n: dict(r.values) if r.values else float(r.value) for n, r in spec.params.items()}
 
 
 def _skipped_reason(spec: Spec) -> str:

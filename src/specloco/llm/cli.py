@@ -184,7 +184,9 @@ def _refine_arguments(rf: argparse.ArgumentParser) -> None:
     client = _client_flags()
     rf.add_argument("--specs", required=True, help="the spec set to revise (YAML or bundled name; a filtered set "
                                                    "carries its filter statistics)")
-    rf.add_argument("--filter-report", default=None, help="filter report (Markdown) with the expert robustness")
+    rf.add_argument("--filter-report", default=None,
+                    help="filter report with the expert robustness: its JSON, or the Markdown report (the JSON "
+                         "beside it is read; an old report without one has its table parsed)")
     rf.add_argument("--train-run", default=None, help="training run directory (per-spec robustness in metrics.csv)")
     rf.add_argument("--eval", default=None, dest="eval_dir", help="evaluation folder (metrics.json)")
     client.add_to(rf, "model", "provider", "base_url", "api_key_env")

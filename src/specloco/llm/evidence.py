@@ -118,11 +118,58 @@ def _cells(line: str) -> list[str]:
 
 
 def read_filter_report(path: str | Path) -> dict[str, ExpertStats]:
-    """Spec name -> :class:`ExpertStats` from the main table of a filter report (Markdown).
+    """Spec name -> :class:`ExpertStats` from a filter report's statistics.
+
+    Filtering writes its statistics as data, in the JSON beside the Markdown report
+    (:mod:`specloco.fitting.filter_report`: ``REPORT.md`` -> ``REPORT.json``); ``path`` may name the
+    Markdown report or the JSON, and the JSON is what is read (with the per-regime statistics). Only a
+    report written before filtering wrote the JSON (no JSON beside it) falls back to parsing the
+    Markdown report's main table (:func:`_read_markdown_filter_report`; no per-regime statistics there).
 
     Raises:
-        RefineEvidenceError: the file is unreadable or has no filter table.
+        RefineEvidenceError: the file is unreadable, not a filter report, or has no specs.
     """
+    path = Path(path)
+    source = _filter_report_file(path)
+    if source.suffix.lower() == ".json":
+        return _read_json_filter_report(source, path)
+    return _read_markdown_filter_report(path)
+
+
+def _filter_report_file(path: Path) -> Path:
+    """The file :func:`read_filter_report` reads for ``path``: the JSON beside a Markdown report when
+    there is one, else ``path`` itself."""
+    from specloco.fitting.filter_report import json_path
+
+    if path.suffix.lower() == ".json":
+        return path
+    js = json_path(path)
+    return js if js.is_file() else path
+
+
+def _read_json_filter_report(path: Path, given: Path) -> dict[str, ExpertStats]:
+    """Spec name -> :class:`ExpertStats` from a filter report's JSON (:mod:`specloco.fitting.filter_report`)."""
+    import json
+
+    from specloco.fitting.filter_report import FORMAT
+
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, ValueError) as err:
+        raise RefineEvidenceError(f"--filter-report {given}: cannot read {path.name}: {err}") from None
+    if not isinstance(doc, Mapping) or doc.get("format") != FORMAT or not isinstance(doc.get("specs"), list):
+        raise RefineEvidenceError(f"--filter-report {given}: {path.name} is not a filter report's JSON "
+                                  f"(format {FORMAT!r}, as `specloco filter` writes beside its report)")
+    out = {str(rec["name"]): stats for rec in doc["specs"]
+           if isinstance(rec, Mapping) and "name" in rec and (stats := _expert_from_record(rec)) is not None}
+    if not out:
+        raise RefineEvidenceError(f"--filter-report {given}: {path.name} lists no filtered specs")
+    return out
+
+
+def _read_markdown_filter_report(path: Path) -> dict[str, ExpertStats]:
+    """Spec name -> :class:`ExpertStats` from the main table of a Markdown filter report: only for a
+    report written before filtering wrote its JSON (:func:`read_filter_report`)."""
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
@@ -222,7 +269,8 @@ def gather_evidence(spec_set: SpecSet, *, filter_report: str | Path | None = Non
     expert: dict[str, ExpertStats] = {}
     if filter_report is not None:
         expert = read_filter_report(filter_report)
-        sources["filter report"] = (str(filter_report), sha256_file(filter_report))
+        read = _filter_report_file(Path(filter_report))  # the JSON beside the report, when there is one
+        sources["filter report"] = (str(read), sha256_file(read))
     else:
         expert = {s.name: e for s in spec_set.specs if (e := _expert_from_record(s.filter)) is not None}
         if expert:

@@ -4,8 +4,9 @@ Evidence (each part optional; what is missing is said so in the prompt and the r
 
 * the expert-consistency filter: per spec its decision, median and 5 % quantile robustness and
   satisfaction rate on the expert data (per regime in the gait-aware setting), read from a filter
-  report (``*.filter-report.md`` / the pipeline's ``*.filtered.md``) or from a filtered spec set's own
-  ``filter`` records;
+  report's JSON (``*.filter-report.json`` / the pipeline's ``*.filtered.json``, beside the Markdown;
+  an old report with no JSON has its Markdown table parsed: :func:`specloco.llm.evidence.read_filter_report`)
+  or from a filtered spec set's own ``filter`` records;
 * a training run: per spec the mean per-step robustness at the run's last evaluation
   (``eval/episode_stl/<spec>`` ÷ ``eval/avg_episode_length`` in ``metrics.csv``; logged only when the
   run made training evaluations);

@@ -44,7 +44,8 @@ folder; every round is a row of the tables (see :mod:`specloco.pipeline.refine`)
 Layout of RUN::
 
     manifest.json  pipeline.json (the resolved run config)  logs/ (one log per training stage)
-    <setting>/specs/<method>.yaml, <method>.H<h>.fitted.yaml, <method>.H<h>.filtered.{yaml,md}
+    <setting>/specs/<method>.yaml, <method>.H<h>.fitted.yaml, <method>.H<h>.filtered.{yaml,md,json}
+                                    (the .json: the filter report's statistics, read by refine)
     <setting>/specs/<method>.H<h>.audit.{json,md,png}   the reward audit of the filtered set
     <setting>/specs/t2r.py, t2r.llm-log.json, t2r.provenance.json   generated Text2Reward code
     <setting>/data/                 expert dataset
@@ -82,6 +83,7 @@ from specloco.eval.metrics import EvalResult
 from specloco.eval.report import ReportConfig
 from specloco.experts.reference import distilled_policy
 from specloco.experts.scripted import PARAMS_PATH
+from specloco.fitting.filter_report import json_path as filter_report_json
 from specloco.pipeline import t2r
 from specloco.pipeline.config import (  # noqa: F401  (ALL_METHODS, PRESETS, PipelineError: the CLI's names here)
     ALL_METHODS, FINE_TUNE_OVERRIDES, INIT_DISTILLED, PRESETS, REFINE_DIR, REFINE_METHODS, VALIDATION_SEED_OFFSET,
@@ -481,7 +483,8 @@ class Runner:
                            dict(horizon=h, warmup=sc.fit_warmup, shared_params=cfg.shared_params)),
                        needs=[imp_key, collect_key], label=f"{name}: fit thresholds (H={h})")
             self.stage(flk, {"fitted": content_hash(fitted), "data": content_hash(data), "horizon": h,
-                             "warmup": sc.fit_warmup, "version": __version__}, [filtered, report],
+                             "warmup": sc.fit_warmup, "version": __version__},
+                       [filtered, report, filter_report_json(report)],
                        lambda same, f=fitted, d=data, o2=filtered, r=report, h=h: StageCall(
                            "filter", (f, d, o2, r), dict(horizon=h, warmup=sc.fit_warmup)),
                        needs=[fk], label=f"{name}: expert-consistency filter (H={h})")

@@ -14,12 +14,12 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from specloco._io import atomic_write_text
 from specloco.data.collect import CollectConfig, collect
 from specloco.data.dataset import load_dataset
 from specloco.eval import rollout as ro
 from specloco.eval.report import ReportConfig, build_report
 from specloco.experts.reference import resolve_actor
+from specloco.fitting.filter_report import write_report
 from specloco.fitting.filtering import FilterConfig, filter_spec_set, render_report
 from specloco.fitting.thresholds import FitConfig, fit_spec_set
 from specloco.llm.importers import import_llm_output, write_import
@@ -90,7 +90,7 @@ class Stages:
         result = filter_spec_set(load_spec_set(fitted), ds,
                                  FilterConfig(horizon=horizon, warmup=warmup, data_label=_relative(data, out.parent)))
         kept = sum(s.kept for s in result.stats)
-        atomic_write_text(report, render_report(result, ds))
+        write_report(report, render_report(result, ds), result.spec_set)  # the Markdown and its JSON beside it
         save_spec_set(result.spec_set, out)
         if kept == 0:
             raise PipelineError(f"the filter dropped every spec of {fitted.name} (see {report}); nothing to train with")
