@@ -7,6 +7,7 @@ import datetime as _dt
 import json
 import os
 import platform
+import re
 import shlex
 import subprocess
 from pathlib import Path
@@ -80,10 +81,14 @@ def read_raw(name: str, results: Path = RESULTS) -> dict | None:
 
 
 def measured(p: dict) -> str:
-    """``commit `abc1234`, 2026-12-24, x86_64, 2 cores, ..., load 3.1``: where and when a raw output was measured."""
+    """``commit `abc1234`, 2026-12-24, x86_64, 2 cores, ..., 1-min load 3.1 at the start (...)``: where and when a
+    raw output was measured, and whether the load average says other processes shared the machine."""
     load = p.get("load_avg_start")
+    cores = re.search(r"(\d+) cores", p["machine"])
+    shared = load and cores and load[0] > int(cores.group(1))
     return (f"commit `{p['commit']}`, {p['date'][:10]}, {p['machine']}"
-            + (f", 1-min load {load[0]:g} at the start" if load else ""))
+            + (f", 1-min load {load[0]:g} at the start" if load else "")
+            + (" (more than its cores: shared with other processes)" if shared else ""))
 
 
 class BlockError(ValueError):

@@ -185,7 +185,7 @@ def summary_block(results: Path = RESULTS) -> str:
                         f"{r['stl_over_heuristic']:.3f} | ≥ 0.95 |")
             rows.append(f"| | PPO steps/s (STL) / physics-only steps/s (`ppo_over_physics`) | "
                         f"{r['ppo_over_physics']:.3f} | ≥ 0.6 |")
-        rows += [f"| {'' if isinstance(ppo, dict) else '`train_throughput`'} | env step with STL reward / physics "
+        rows += [("| |" if isinstance(ppo, dict) else "| `train_throughput` |") + " env step with STL reward / physics "
                  f"only ({s['env_envs']} envs) | {r['stl_env_over_physics']:.3f} | ≥ 0.90 |",
                  f"| | env step with STL reward / with a zero reward | {r['stl_env_over_zero_reward_env']:.3f} | |",
                  f"| | env step with STL reward, H = 30 / H = 1 | {r['h30_over_h1']:.3f} | ≥ 0.95 |"]

@@ -153,6 +153,14 @@ def test_measured_figures_from_hand_made_raw_outputs(tmp_path):
                              "figures": {"result": {"stl_env_over_physics": 0.92, "stl_env_over_zero_reward_env": 0.96,
                                                     "h30_over_h1": 0.99}}},
     }
+    sj = lambda what, kind, h, x: {"what": what, "semantics": kind, "horizon": h, "speedup": x}  # noqa: E731
+    raw["stl-vs-stljax"] = {
+        "provenance": prov, "clock": "cpu", "cores": "one (1 usable)", "versions": {"stljax": "1.0", "jax": "0.10"},
+        "sizes": {"traces": 256, "steps": 500, "horizons": [1, 30], "beta": 10.0, "formulas": ["single", "conj6"]},
+        "figures": {"result": {"offline_speedup": 4.5, "grad_speedup": 3.1},
+                    "cells": {"a": sj("offline", "exact", 1, 13.0), "b": sj("offline", "exact", 30, 35.2),
+                              "c": sj("offline", "exact", 1, 25.0), "d": sj("offline", "lse", 1, 4.5),
+                              "e": sj("grad", "lse", 30, 3.1)}}}
     for name, data in raw.items():
         (tmp_path / f"{name}.json").write_text(json.dumps(data), encoding="utf-8")
     experts = " ".join(rd.experts_block(tmp_path).split())
@@ -166,8 +174,13 @@ def test_measured_figures_from_hand_made_raw_outputs(tmp_path):
     flat = " ".join(summary.split())
     assert "| online cost H = 30 / H = 1 (worst of 1 formulas) | 1.15 | ≤ 1.2 |" in summary
     assert "| `train_throughput` | env step with STL reward / physics only (128 envs) | 0.920 | ≥ 0.90 |" in summary
-    assert "1-min load 3.5 at the start, 4 at the end" in flat
-    assert "not measured yet" in rd.stljax_block(tmp_path)
+    assert "1-min load 3.5 at the start (more than its cores: shared with other processes), 4 at the end" in flat
+    assert "| `stl_vs_stljax` | offline speedup vs stljax (256 × 500, exact and smooth, min over 4 cells) | 4.5× " \
+           "(exact alone: 13× – 35.2×) | ≥ 10 |" in summary
+    stljax = rd.stljax_block(tmp_path)
+    assert "| exact, offline | 13× – 25× | 35.2× |" in stljax and "| `lse`, gradient | – | 3.1× |" in stljax
+    assert "met in 3 of 4 forward cells and 0 of 1 gradient cells" in " ".join(stljax.split())
+    assert "not measured yet" in rd.stljax_block(tmp_path / "none")
     assert "not measured yet" in rd.stl_block(tmp_path / "none")
     head, _, table = rd.expert_table_block(tmp_path).partition("\n\n")
     assert "commit `abc1234`, 2026-12-24" in " ".join(head.split())
