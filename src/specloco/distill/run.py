@@ -26,6 +26,7 @@ from brax.training import types
 from brax.training.acme import running_statistics
 
 from specloco._io import atomic_write_bytes
+from specloco._lock import run_lock
 from specloco.distill.config import DaggerConfig, DistillConfig, DistillError
 from specloco.distill.dagger import IterationResult, Student, dagger, steps_per_iteration
 from specloco.env.config import config_dict, default_config
@@ -116,8 +117,17 @@ def distill(cfg: DistillConfig, run_dir: str | os.PathLike, *, resume: bool = Fa
 
     Returns:
       The results of the iterations run by this call.
+
+    Raises:
+      RunLockedError: another process writes ``run_dir``.
     """
     run_dir = Path(run_dir)
+    with run_lock(run_dir):  # one writer per run directory
+        return _distill_here(cfg, run_dir, resume=resume, progress=progress)
+
+
+def _distill_here(cfg: DistillConfig, run_dir: Path, *, resume: bool, progress: bool) -> list[IterationResult]:
+    """:func:`distill`'s work, in the process that holds ``run_dir``'s lock."""
     if resume:
         cfg = _config_from_run(run_dir)
         state = read_json(run_dir / RUN_FILE)

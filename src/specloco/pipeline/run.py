@@ -44,6 +44,7 @@ folder; every round is a row of the tables (see :mod:`specloco.pipeline.refine`)
 Layout of RUN::
 
     manifest.json  pipeline.json (the resolved run config)  logs/ (one log per training stage)
+    .lock          while a `specloco run` writes RUN: its pid, host and start; a second one is refused
     <setting>/specs/<method>.yaml, <method>.H<h>.fitted.yaml, <method>.H<h>.filtered.{yaml,md,json}
                                     (the .json: the filter report's statistics, read by refine)
     <setting>/specs/<method>.H<h>.audit.{json,md,png}   the reward audit of the filtered set
@@ -78,6 +79,7 @@ from rich.console import Console
 import specloco.rewards
 from specloco import __version__
 from specloco._io import atomic_write_text
+from specloco._lock import run_lock
 from specloco.errors import SpeclocoError
 from specloco.eval.metrics import EvalResult
 from specloco.eval.report import ReportConfig
@@ -308,8 +310,20 @@ class Runner:
     # --- the experiment
 
     def run(self) -> tuple[Path | None, list[Outcome]]:
-        """Run everything; returns (report.md or None, outcomes)."""
-        self.root.mkdir(parents=True, exist_ok=True)
+        """Run everything; returns (report.md or None, outcomes).
+
+        Raises:
+          RunLockedError: another process runs in the same folder (one writer per run folder).
+        """
+        try:
+            lock = run_lock(self.root).acquire()
+        except BaseException:
+            self.executor.close()
+            raise
+        with lock:
+            return self._run_locked()
+
+    def _run_locked(self) -> tuple[Path | None, list[Outcome]]:
         atomic_write_text(self.root / "pipeline.json", json.dumps(self.cfg.to_dict(), indent=1, default=str) + "\n")
         main_evals: list[Path] = []
         ablation: list[Path] = []

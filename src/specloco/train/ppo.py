@@ -41,6 +41,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from specloco._lock import LOCK_FILE, run_lock
 from specloco.train import compat, distributed
 from specloco.train.checkpoints import (
     load_checkpoint_params, read_policy_file, save_checkpoint, save_policy_file, to_device, write_json,
@@ -327,6 +328,12 @@ def train(cfg: TrainConfig, run_dir: str | Path, *, reward=None, env_factory: Ca
         steps = realised_steps(cfg, cfg.num_timesteps)  # brax reports progress on process 0 alone
         return _as_secondary(run_dir, steps, lambda scratch: train(cfg, scratch, reward=reward, env_factory=env_factory,
                                                                    progress=False, _scratch=True))
+    with run_lock(run_dir):  # one writer per run directory (RunLockedError names the other)
+        return _train_here(cfg, run_dir, reward=reward, env_factory=env_factory, progress=progress)
+
+
+def _train_here(cfg: TrainConfig, run_dir: Path, *, reward, env_factory: Callable | None, progress: bool) -> TrainResult:
+    """:func:`train`'s work in this process, which holds the run directory's lock."""
     if (run_dir / CONFIG_FILE).exists() or (run_dir / RUN_FILE).exists():
         raise RunDirError(f"{run_dir} already holds a run; continue it with --resume {run_dir} or choose another --out")
     if reward is None and env_factory is None:
@@ -395,8 +402,19 @@ def resume(run_dir: str | Path, *, num_timesteps: int | None = None, out: str | 
 
     Raises:
       RunDirError: not a run, no checkpoint, or the budget is already reached.
+      RunLockedError: another process writes the run (or ``out``).
     """
     run_dir = Path(run_dir)
+    if out is not None and Path(out).resolve() == run_dir.resolve():
+        out = None
+    with run_lock(run_dir if out is None else out):  # one writer per run directory
+        return _resume_here(run_dir, num_timesteps=num_timesteps, out=out, reward=reward, env_factory=env_factory,
+                            progress=progress, time_budget=time_budget)
+
+
+def _resume_here(run_dir: Path, *, num_timesteps: int | None, out: str | Path | None, reward,
+                 env_factory: Callable | None, progress: bool, time_budget: float | None) -> TrainResult:
+    """:func:`resume`'s work in this process, which holds the lock of the run it writes."""
     cfg = read_run_config(run_dir)
     cfg = cfg.replace(setting=normalize_setting(cfg.setting))  # parsed once, a plain "ga"/"mg" from here on
     state = read_run_state(run_dir)
@@ -408,13 +426,11 @@ def resume(run_dir: str | Path, *, num_timesteps: int | None = None, out: str | 
     if ckpt.step >= cfg.num_timesteps:
         raise RunDirError(f"{run_dir} already reached {ckpt.step} env steps of its {cfg.num_timesteps}-step budget; "
                           f"pass a larger --steps to continue")
-    if out is not None and Path(out).resolve() != run_dir.resolve():
+    if out is not None:
         out = Path(out)
-        if out.exists() and any(out.iterdir()):
+        if any(p.name != LOCK_FILE for p in out.iterdir()):  # out exists: its lock is held
             raise RunDirError(f"--out {out} is not empty; give a new folder (the run is copied there) or the run itself")
-        if out.exists():
-            out.rmdir()
-        shutil.copytree(run_dir, out)
+        shutil.copytree(run_dir, out, dirs_exist_ok=True, ignore=shutil.ignore_patterns(LOCK_FILE))
         run_dir = out
         ckpt = latest_checkpoint(run_dir)
     if reward is None and env_factory is None:

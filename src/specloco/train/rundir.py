@@ -12,6 +12,8 @@
       tb/                TensorBoard events of the same metrics (tensorboardX)
       checkpoints/<step:012d>/{params/, meta.json}    at every evaluation and at the end
       policy.msgpack     the latest policy (normaliser + policy parameters + meta), for load_policy
+      .lock              while train / resume / distill writes the run: the writer (pid, host, since);
+                         a second writer is refused (specloco._lock)
 
 This module names those files and reads them; it imports no JAX, so the pipeline, the evaluator and the
 report can look at a run cheaply. Parameters (checkpoint ``params/``, the policy file) are read and
