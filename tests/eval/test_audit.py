@@ -70,7 +70,8 @@ def test_score_counts_the_terminating_step_and_nothing_after():
 
 
 def test_behaviour_names_and_errors():
-    assert au.behaviour_names("ga") == ("expert", "stand", "slow_0.5x", "fast_1.5x", "backwards", "fall")
+    assert au.behaviour_names("ga") == ("expert", "stand", "slow_0.5x", "fast_1.5x", "slow_0.8x", "fast_1.2x",
+                                         "backwards", "fall")
     assert au.behaviour_names("mg")[-3:] == ("other_gait:walking_trot", "other_gait:trot", "other_gait:bound")
     assert au.resolve_behaviours(["stand", "fall"], "mg") == ("expert", "stand", "fall")
     with pytest.raises(AuditError, match=r"unknown behaviour 'jump'.*valid in setting 'mg': expert, stand"):
@@ -315,3 +316,16 @@ def test_small_audit_structure_and_ranking(small_audit, tmp_path):
     assert expert.terminated == 0 and stand.terminated == 0 and expert.alive_fraction == 1
     # the crouch falls at once, reproducibly
     assert fall.terminated == 1 and fall.steps_to_termination <= 10
+
+
+def test_a_wrong_speed_that_moves_within_the_band_is_not_ranked():
+    # at 1.9 m/s the scripted bound tops out below 1.8: fast_1.2x (commanded 2.28) moves inside the band
+    # (success 1.0) and is left out; slow_0.8x moves outside it (success 0.0) and is ranked, as are stand
+    # and backwards whatever their success
+    here = [_score("expert", 1.9, 0.01), _score("fast_1.2x", 1.9, 0.02, success_rate=1.0),
+            _score("slow_0.8x", 1.9, 0.005, success_rate=0.0), _score("stand", 1.9, -0.01, success_rate=0.0),
+            _score("backwards", 1.9, -0.02, success_rate=0.0)]
+    ranked = au.ranked_values(here, track_min_success=0.5)
+    assert ranked == {"expert": 0.2, "slow_0.8x": 0.1, "stand": -0.2, "backwards": -0.4}
+    assert au.ranked_values([*here[:1], _score("fast_1.2x", 1.9, 0.02, success_rate=0.25)], 0.5) == {
+        "expert": 0.2, "fast_1.2x": 0.4}  # a quarter of its rollouts in the band: below 0.5, ranked

@@ -18,6 +18,11 @@ Behaviours (their names are part of the interface):
 * ``slow_0.5x``, ``fast_1.5x``: the expert (same gait) whose controller is commanded at 0.5× and
   1.5× the speed, while the env, its gait mode and the reward keep the speed: moving at the wrong
   speed.
+* ``slow_0.8x``, ``fast_1.2x``: the near misses, the expert commanded just outside the ±15 %
+  success band. PPO moves a policy towards what its reward's value prefers: a reward that ranks a
+  near miss above the expert has its optimum outside the band, and fine-tuning drifts there (a
+  tracking term flat at zero error, as exp(−e²/σ), loses to effort penalties that are not; the
+  heuristic reward's audit in docs/fitting.md shows it).
 * ``backwards``: the expert (same gait) commanded at −speed.
 * ``fall``: a fixed action (every hip +1, every knee −1: ±0.3 rad from home) that drops the torso
   below the termination height: it terminates after 8 steps in every rollout at every speed
@@ -56,6 +61,9 @@ Scores (per behaviour and speed, means over rollouts):
 * ``value``: the mean, over the steps before termination, of the discounted return-to-go
   G_t = Σ_{k≥0} γ^k r_{t+k} (training γ; truncated at the budget's end): the value of the states the
   behaviour visits, which is what PPO improves. It ranks the behaviours.
+
+A wrong-speed behaviour (``slow_*``, ``fast_*``) that moves within the success band at a speed anyway
+(at least ``track_min_success`` of its rollouts succeed) is left out of that speed's ranking.
 
 Verdict per speed (:func:`judge`): the expert *passes* when its ``value`` is strictly above every
 other behaviour's. Why the value and not the reward per step: with a reward whose steps are
@@ -104,11 +112,13 @@ EXPERT = "expert"
 STAND = "stand"
 SLOW = "slow_0.5x"
 FAST = "fast_1.5x"
+SLOW_NEAR = "slow_0.8x"
+FAST_NEAR = "fast_1.2x"
 BACKWARDS = "backwards"
 FALL = "fall"
 OTHER_GAIT = "other_gait"
 
-COMMAND_SCALES: dict[str, float] = {EXPERT: 1.0, SLOW: 0.5, FAST: 1.5, BACKWARDS: -1.0}
+COMMAND_SCALES: dict[str, float] = {EXPERT: 1.0, SLOW: 0.5, FAST: 1.5, SLOW_NEAR: 0.8, FAST_NEAR: 1.2, BACKWARDS: -1.0}
 """Behaviour -> the factor on the command its (expert) controller sees; the env keeps the command."""
 
 FALL_ACTION: tuple[float, ...] = (0.0, 1.0, -1.0) * 4
@@ -116,7 +126,7 @@ FALL_ACTION: tuple[float, ...] = (0.0, 1.0, -1.0) * 4
 home, the full action range; the torso sinks below the termination height within 8 steps (a crouch
 with hips and knees both at +1 takes 40–45 steps, too slow to tell falling from standing)."""
 
-BASE_BEHAVIOURS: tuple[str, ...] = (EXPERT, STAND, SLOW, FAST, BACKWARDS, FALL)
+BASE_BEHAVIOURS: tuple[str, ...] = (EXPERT, STAND, SLOW, FAST, SLOW_NEAR, FAST_NEAR, BACKWARDS, FALL)
 
 
 class AuditError(EvalError):
@@ -453,6 +463,16 @@ def judge_speed(cmd_vx: float, rewards: Mapping[str, float], *, expert_tracks: b
         status, reason = "fail", (f"{best} scores {-margin:.3g} above the expert" if margin < 0
                                   else f"{best} ties with the expert")
     return SpeedVerdict(float(cmd_vx), status, mine, rank, best, others[best], margin, reason)
+
+
+def ranked_values(scores: Sequence[Score], track_min_success: float) -> dict[str, float]:
+    """behaviour -> value of the scores of one speed that are ranked: all but the wrong-speed behaviours
+    (``slow_*``, ``fast_*``) that move within the success band anyway (at least ``track_min_success``
+    of their rollouts succeed), which are not a wrong speed there (the scripted bound tops out below
+    1.8 m/s, so ``fast_1.2x`` at 1.9 m/s runs as fast as the expert)."""
+    return {s.behaviour: s.value for s in scores
+            if not (s.behaviour in COMMAND_SCALES and s.behaviour not in (EXPERT, BACKWARDS)
+                    and s.success_rate >= track_min_success)}
 
 
 def judge(table: Mapping[float, Mapping[str, float]], tracks: Mapping[float, bool] | None = None,
@@ -864,7 +884,7 @@ def _audit(ref: str, setting: str, behaviours: tuple[str, ...], config: AuditCon
     band = MetricsConfig().success_tolerance
     for v in config.speeds:
         here = [s for s in scores if abs(s.cmd_vx - v) < 1e-9]
-        table[v] = {s.behaviour: s.value for s in here}
+        table[v] = ranked_values(here, config.track_min_success)
         ex = next(s for s in here if s.behaviour == EXPERT)
         tracks[v] = ex.success_rate >= config.track_min_success
         vx_text = "no speed after the warm-up" if not math.isfinite(ex.mean_vx) else f"mean vx {ex.mean_vx:.2f} m/s"
@@ -995,7 +1015,7 @@ def append_audit(report_text: str, result: AuditResult) -> str:
 
 
 __all__ = [
-    "AUDIT_HEADING", "AuditConfig", "AuditError", "AuditResult", "BASE_BEHAVIOURS", "COMMAND_SCALES", "CALIBRATED_OPTIONS",
+    "AUDIT_HEADING", "AuditConfig", "ranked_values", "AuditError", "AuditResult", "BASE_BEHAVIOURS", "COMMAND_SCALES", "CALIBRATED_OPTIONS",
     "Calibration", "FALL_ACTION", "TRACKING_WEIGHTS", "calibrate_tracking_weight", "tracking_weight_options",
     "Score", "SpeedVerdict", "append_audit", "audit_files", "audit_reward", "behaviour_names", "judge", "judge_speed",
     "plot_audit", "resolve_behaviours", "reward_reference", "score_rollouts", "train_config", "write_audit_dir",
