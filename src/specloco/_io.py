@@ -8,6 +8,7 @@ the usual permissions (0666 minus the umask), not mkstemp's 0600.
 from __future__ import annotations
 
 import hashlib
+import json
 import os
 import tempfile
 from collections.abc import Callable
@@ -57,3 +58,45 @@ def sha256_file(path: str | os.PathLike) -> str:
         for block in iter(lambda: fh.read(1 << 20), b""):
             h.update(block)
     return h.hexdigest()
+
+
+def sha256_tree(folder: str | os.PathLike, *, skip_names: tuple[str, ...] = ()) -> str:
+    """Hex SHA-256 of a folder's files: their relative names and contents, sorted. Hidden files and
+    folders (temp files of atomic writes) and those named in ``skip_names`` are left out."""
+    root = Path(folder)
+    h = hashlib.sha256()
+    for f in sorted(q for q in root.rglob("*") if q.is_file()):
+        rel = f.relative_to(root)
+        if any(part.startswith(".") or part in skip_names for part in rel.parts):
+            continue
+        h.update(str(rel).replace(os.sep, "/").encode())
+        h.update(b"\0")
+        h.update(sha256_file(f).encode())
+    return h.hexdigest()
+
+
+SEAL = "self_sha256"
+"""The key of a JSON document's own content hash (:func:`seal`)."""
+
+
+def _canonical(doc: dict[str, Any]) -> str:
+    return json.dumps({k: v for k, v in doc.items() if k != SEAL}, sort_keys=True, separators=(",", ":"),
+                      ensure_ascii=False, default=str)
+
+
+def seal(doc: dict[str, Any]) -> dict[str, Any]:
+    """``doc`` (JSON-able) with :data:`SEAL` set to the SHA-256 of its other keys' canonical JSON, for
+    formats with no checksum of their own: a truncated file does not parse, an edited or bit-flipped
+    one that still parses fails :func:`seal_problem`."""
+    plain = json.loads(json.dumps(doc, default=str))
+    return {**plain, SEAL: hashlib.sha256(_canonical(plain).encode("utf-8")).hexdigest()}
+
+
+def seal_problem(doc: Any) -> str | None:
+    """Why a document read back does not match its :data:`SEAL` (None: it matches, or it has none: a
+    file written before seals existed still loads)."""
+    if not isinstance(doc, dict) or SEAL not in doc:
+        return None
+    if doc[SEAL] != hashlib.sha256(_canonical(doc).encode("utf-8")).hexdigest():
+        return "its content does not match its self_sha256 (changed or damaged after it was written)"
+    return None

@@ -149,7 +149,10 @@ def test_cache_key_covers_request(tmp_path):
     k = request_key(base.payload(cfg))
     cache.path_for(k).parent.mkdir(parents=True)
     cache.path_for(k).write_text("{corrupt")
-    assert cache.get(k) is None  # a corrupt entry is a miss, not a crash
+    from specloco.llm.cache import LLMCacheError
+
+    with pytest.raises(LLMCacheError, match=str(cache.path_for(k))):  # a typed error naming the file, not a crash
+        cache.get(k)
 
 
 def test_bad_body_and_refusal(client_factory, fake_server):

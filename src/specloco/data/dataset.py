@@ -507,7 +507,8 @@ def load_dataset(path: str | os.PathLike, signals: Sequence[str] | None = None) 
     """
     dataset, problems = _load(path, signals)
     if problems:
-        raise DatasetError(f"{path}: the dataset is invalid ({len(problems)} problem(s))", problems)
+        raise DatasetError(f"{path}: the dataset is invalid ({len(problems)} problem(s)); collect it again "
+                           f"(specloco collect ... --out {path} --force) or restore it from a backup", problems)
     assert dataset is not None
     return dataset
 

@@ -18,6 +18,7 @@ import dataclasses
 import io
 import os
 import time
+import zipfile
 from pathlib import Path
 from typing import Any
 
@@ -89,8 +90,9 @@ def _load_data(run_dir: Path, iterations: int) -> tuple[np.ndarray, np.ndarray]:
             with np.load(path) as f:
                 obs.append(f["obs"])
                 label.append(f["label"])
-        except (OSError, KeyError, ValueError) as err:
-            raise RunDirError(f"cannot read the DAgger data of iteration {i} ({path}): {err}") from None
+        except (OSError, KeyError, ValueError, EOFError, zipfile.BadZipFile) as err:  # truncated, bit-flipped (CRC)
+            raise RunDirError(f"cannot read the DAgger data of iteration {i} ({path}): {err}; the aggregate is "
+                              f"needed to resume: distil again into a new --out") from None
     return np.concatenate(obs), np.concatenate(label)
 
 

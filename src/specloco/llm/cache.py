@@ -14,7 +14,8 @@ import os
 from pathlib import Path
 from typing import Any
 
-from specloco._io import atomic_write_text
+from specloco._io import atomic_write_text, seal, seal_problem
+from specloco.llm.errors import LLMError
 
 #: Bump when the meaning of a cached record changes; old entries then simply stop matching.
 CACHE_SCHEMA_VERSION = 1
@@ -43,6 +44,15 @@ def request_key(payload: dict[str, Any]) -> str:
     return sha256_text(canonical_json({"cache_schema": CACHE_SCHEMA_VERSION, **payload}))
 
 
+class LLMCacheError(LLMError):
+    """A cache entry that is truncated or damaged (exit 2); the message names its file and what to do."""
+
+    def __init__(self, path: Path, problem: str):
+        self.path = path
+        super().__init__(f"LLM cache entry {path} {problem}; delete it to ask the model again (or, offline, "
+                         f"restore the cache folder from where the answers were recorded)")
+
+
 class ResponseCache:
     """A folder of cached chat completions keyed by :func:`request_key`.
 
@@ -57,21 +67,34 @@ class ResponseCache:
         return self.root / key[:2] / f"{key}.json"
 
     def get(self, key: str) -> dict[str, Any] | None:
-        """The stored record, or ``None`` when absent or unreadable (a corrupt entry is a miss)."""
+        """The stored record, or ``None`` when there is none.
+
+        Raises:
+          LLMCacheError: the entry is truncated, damaged (its ``self_sha256`` does not match; entries
+            written before the hash was recorded load without the check) or not this key's.
+        """
         path = self.path_for(key)
         try:
             with open(path, encoding="utf-8") as fh:
                 record = json.load(fh)
-        except (OSError, ValueError):
+        except FileNotFoundError:
             return None
-        if not isinstance(record, dict) or record.get("key") != key or "response" not in record:
-            return None
+        except (OSError, ValueError) as err:  # ValueError: bad JSON or bad UTF-8 (truncated, bit-flipped)
+            raise LLMCacheError(path, f"cannot be read ({err})") from None
+        if not isinstance(record, dict) or "response" not in record:
+            raise LLMCacheError(path, "is not a cached response")
+        if record.get("key") != key:
+            raise LLMCacheError(path, f"holds the entry of key {str(record.get('key'))[:16]}…, not of {key[:16]}…")
+        problem = seal_problem(record)
+        if problem:
+            raise LLMCacheError(path, problem)
         return record
 
     def put(self, key: str, record: dict[str, Any]) -> Path:
-        """Store ``record`` (must be JSON-able) under ``key``; returns the file written."""
+        """Store ``record`` (must be JSON-able) under ``key`` with its SHA-256 (``self_sha256``);
+        returns the file written."""
         path = self.path_for(key)
-        atomic_write_text(path, json.dumps({**record, "key": key}, indent=1, ensure_ascii=False, default=str))
+        atomic_write_text(path, json.dumps(seal({**record, "key": key}), indent=1, ensure_ascii=False, default=str))
         return path
 
     def __contains__(self, key: str) -> bool:

@@ -22,7 +22,8 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from specloco._io import atomic_write_text, sha256_file
+from specloco._io import atomic_write_text, seal, seal_problem, sha256_file, sha256_tree
+from specloco.errors import SpeclocoError
 from specloco.train.rundir import TB_DIR
 
 FORMAT = "specloco-run-manifest/1"
@@ -39,21 +40,23 @@ def content_hash(path: str | os.PathLike) -> str | None:
         return sha256_file(p)
     if not p.is_dir():
         return None
-    h = hashlib.sha256()
-    for f in sorted(q for q in p.rglob("*") if q.is_file()):
-        rel = f.relative_to(p)
-        if any(part.startswith(".") or part in _SKIP_NAMES for part in rel.parts):
-            continue
-        h.update(str(rel).replace(os.sep, "/").encode())
-        h.update(b"\0")
-        h.update(sha256_file(f).encode())
-    return h.hexdigest()
+    return sha256_tree(p, skip_names=_SKIP_NAMES)
 
 
 def hash_inputs(inputs: Mapping[str, Any]) -> str:
     """sha256 of a JSON-serialisable description (keys sorted)."""
     text = json.dumps(inputs, sort_keys=True, default=str, ensure_ascii=True)
     return hashlib.sha256(text.encode()).hexdigest()
+
+
+class ManifestError(SpeclocoError):
+    """``RUN/manifest.json`` is truncated or damaged (exit 2); the message names it and what to do."""
+
+    def __init__(self, path: Path, problem: str):
+        self.path = path
+        super().__init__(f"{path} {problem}. It records which stages are done; to go on, move it away "
+                         f"(e.g. mv {path} {path}.damaged) and run the same command again: every stage is then "
+                         f"redone, training from scratch, and the manifest is written anew")
 
 
 def _now() -> str:
@@ -70,12 +73,24 @@ class Manifest:
         self.path = self.root / "manifest.json"
         self.stages: dict[str, dict[str, Any]] = {}
         if self.path.is_file():
-            try:
-                data = json.loads(self.path.read_text(encoding="utf-8"))
-                if isinstance(data, dict) and data.get("format") == FORMAT and isinstance(data.get("stages"), dict):
-                    self.stages = data["stages"]
-            except (OSError, json.JSONDecodeError):
-                self.stages = {}  # a corrupt manifest means: nothing is known to be up to date
+            self.stages = self._read()
+
+    def _read(self) -> dict[str, dict[str, Any]]:
+        """The stages of the manifest on disk.
+
+        Raises:
+          ManifestError: it is truncated, damaged (its self_sha256 does not match) or not a manifest.
+        """
+        try:
+            data = json.loads(self.path.read_text(encoding="utf-8"))
+        except (OSError, ValueError) as err:  # ValueError: bad JSON or bad UTF-8 (truncated, bit-flipped)
+            raise ManifestError(self.path, f"cannot be read ({err})") from None
+        if not (isinstance(data, dict) and data.get("format") == FORMAT and isinstance(data.get("stages"), dict)):
+            raise ManifestError(self.path, f"is not a {FORMAT} manifest")
+        problem = seal_problem(data)
+        if problem:
+            raise ManifestError(self.path, problem)
+        return data["stages"]
 
     def get(self, key: str) -> dict[str, Any] | None:
         return self.stages.get(key)
@@ -108,5 +123,5 @@ class Manifest:
     def save(self) -> None:
         with self._lock:
             self.root.mkdir(parents=True, exist_ok=True)
-            text = json.dumps({"format": FORMAT, "stages": self.stages}, indent=1, sort_keys=True)
+            text = json.dumps(seal({"format": FORMAT, "stages": self.stages}), indent=1, sort_keys=True)
             atomic_write_text(self.path, text + "\n")

@@ -22,9 +22,11 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import sys
 import tempfile
 import time
 import uuid
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -36,10 +38,11 @@ from flax import serialization
 from flax.training import orbax_utils
 from orbax import checkpoint as ocp
 
-from specloco._io import atomic_write_bytes, atomic_write_text, default_mode
+from specloco._io import atomic_write_bytes, atomic_write_text, default_mode, seal, sha256_tree
 from specloco.train.config import RunDirError
 from specloco.train.rundir import (  # noqa: F401  (list_checkpoints, latest_checkpoint re-exported)
-    CHECKPOINT_META, CHECKPOINT_PARAMS, Checkpoint, checkpoint_path, latest_checkpoint, list_checkpoints,
+    CHECKPOINT_META, CHECKPOINT_PARAMS, Checkpoint, CheckpointError, checkpoint_path, latest_checkpoint,
+    list_checkpoints, read_json, scan_checkpoints,
 )
 
 POLICY_FORMAT = "specloco-policy"
@@ -47,7 +50,10 @@ FORMAT_VERSION = 1
 
 
 def write_json(path: Path, obj: Any) -> None:
-    atomic_write_text(path, json.dumps(obj, indent=2, sort_keys=False, default=_json_default) + "\n")
+    """Write a run's JSON document (``run.json``, a checkpoint's ``meta.json``) atomically, with its
+    SHA-256 (``self_sha256``, :func:`specloco._io.seal`), which :func:`specloco.train.rundir.read_json` checks."""
+    doc = seal(json.loads(json.dumps(obj, default=_json_default)))
+    atomic_write_text(path, json.dumps(doc, indent=2, sort_keys=False) + "\n")
 
 
 def _json_default(o: Any) -> Any:
@@ -119,7 +125,8 @@ def save_checkpoint(run_dir: Path, step: int, params: Any, meta: dict[str, Any])
         _this_process_checkpointer().save(tmp / CHECKPOINT_PARAMS, host,
                                           save_args=orbax_utils.save_args_from_target(host))
         meta = {"format": "specloco-checkpoint", "version": FORMAT_VERSION, **meta, "step": int(step),
-                "time": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+                "time": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+                "params_sha256": sha256_tree(tmp / CHECKPOINT_PARAMS)}  # orbax's files carry no checksum
         write_json(tmp / CHECKPOINT_META, meta)
         old = None
         if folder.exists():
@@ -135,13 +142,61 @@ def save_checkpoint(run_dir: Path, step: int, params: Any, meta: dict[str, Any])
 
 
 def load_checkpoint_params(ckpt: Checkpoint | Path) -> Any:
-    """(normalizer, policy, value) parameters of a checkpoint, as numpy arrays."""
+    """(normalizer, policy, value) parameters of a checkpoint (or of a ``params/`` folder), as numpy
+    arrays, after checking them against the ``params_sha256`` of the checkpoint's ``meta.json`` (a
+    checkpoint written before that hash existed loads unchecked).
+
+    Raises:
+      CheckpointError: the meta or the parameters are truncated, damaged or unreadable.
+    """
     path = ckpt.params_path if isinstance(ckpt, Checkpoint) else Path(ckpt)
+    folder = path.parent
+    meta_path = folder / CHECKPOINT_META
+    if meta_path.is_file():
+        try:
+            meta = read_json(meta_path)
+        except RunDirError as err:
+            raise CheckpointError(folder, str(err)) from None
+        want = meta.get("params_sha256") if isinstance(meta, dict) else None
+        if want is not None and path.is_dir() and sha256_tree(path) != want:
+            raise CheckpointError(folder, f"the files of {path} do not match the params_sha256 of {meta_path} "
+                                          "(changed or damaged after they were written)")
     try:
         params = brax_checkpoint.load(path.absolute())
     except Exception as err:  # orbax raises many kinds for a damaged folder
-        raise RunDirError(f"cannot read checkpoint {path}: {err}") from None
+        raise CheckpointError(folder, f"cannot read {path}: {err}") from None
     return tuple(params)
+
+
+def load_latest_intact(run_dir: Path, *, say: Callable[[str], None] | None = None) -> tuple[Checkpoint, Any]:
+    """The newest checkpoint of ``run_dir`` that loads intact, and its parameters, for ``--resume``.
+
+    A damaged newer checkpoint is said in the log (``say``, default stderr), set aside as
+    ``checkpoints/.<step>.damaged-<id>`` (kept, but no longer listed), and the previous complete one is
+    used: the run loses the steps after it, not the run.
+
+    Raises:
+      RunDirError: no checkpoint at all, or none intact.
+    """
+    say = say or (lambda text: print(text, file=sys.stderr))
+    found, damaged = scan_checkpoints(run_dir)
+    for ck in reversed(found):
+        try:
+            params = load_checkpoint_params(ck)
+        except CheckpointError as err:
+            damaged.append(err)
+            continue
+        for err in damaged:
+            aside = err.folder.parent / f".{err.folder.name}.damaged-{uuid.uuid4().hex[:8]}"
+            err.folder.rename(aside)
+            say(f"warning: checkpoint {err.folder} is damaged ({err.problem}); set aside as {aside.name}")
+        if damaged:
+            say(f"resuming from the previous complete checkpoint {ck.path} (step {ck.step})")
+        return ck, params
+    if not damaged:
+        latest_checkpoint(run_dir)  # raises its "no complete checkpoint" error
+    raise RunDirError(f"{run_dir}: no intact checkpoint to resume from; every one is damaged: "
+                      + "; ".join(str(e) for e in damaged))
 
 
 # ------------------------------------------------------------------------------------------------

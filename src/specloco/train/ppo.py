@@ -44,7 +44,7 @@ import numpy as np
 from specloco._lock import LOCK_FILE, run_lock
 from specloco.train import compat, distributed
 from specloco.train.checkpoints import (
-    load_checkpoint_params, read_policy_file, save_checkpoint, save_policy_file, to_device, write_json,
+    load_latest_intact, read_policy_file, save_checkpoint, save_policy_file, to_device, write_json,
 )
 from specloco.train.config import (
     RunDirError, TrainConfig, TrainConfigError, TrainError, normalize_setting, resolved_stage_steps, to_dict, validate,
@@ -432,10 +432,9 @@ def _resume_here(run_dir: Path, *, num_timesteps: int | None, out: str | Path | 
             raise RunDirError(f"--out {out} is not empty; give a new folder (the run is copied there) or the run itself")
         shutil.copytree(run_dir, out, dirs_exist_ok=True, ignore=shutil.ignore_patterns(LOCK_FILE))
         run_dir = out
-        ckpt = latest_checkpoint(run_dir)
     if reward is None and env_factory is None:
         reward = build_reward(cfg)
-    params = load_checkpoint_params(ckpt)
+    ckpt, params = load_latest_intact(run_dir)  # a damaged newest checkpoint: the one before, said on stderr
     write_config(run_dir, {**read_config(run_dir), "train": to_dict(cfg)})
     state["num_timesteps"] = cfg.num_timesteps
     state["steps"] = ckpt.step

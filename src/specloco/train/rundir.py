@@ -31,7 +31,7 @@ from typing import Any
 
 import yaml
 
-from specloco._io import atomic_write_text
+from specloco._io import atomic_write_text, seal_problem
 from specloco.train.config import RunDirError, TrainConfig, from_dict
 
 CONFIG_FILE = "config.yaml"
@@ -55,11 +55,20 @@ def checkpoint_path(run_dir: str | os.PathLike, step: int) -> Path:
 
 
 def read_json(path: str | os.PathLike) -> Any:
-    """Parse a JSON file (RunDirError if unreadable)."""
+    """Parse a JSON file and check its ``self_sha256`` when it has one (written by
+    :func:`specloco.train.checkpoints.write_json`; older files have none and load unchecked).
+
+    Raises:
+      RunDirError: unreadable (missing, truncated, not JSON) or damaged (the hash does not match).
+    """
     try:
-        return json.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, ValueError) as err:  # ValueError: bad JSON or bad UTF-8
+        doc = json.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, ValueError) as err:  # ValueError: bad JSON or bad UTF-8 (truncated, bit-flipped)
         raise RunDirError(f"cannot read {path}: {err}") from None
+    problem = seal_problem(doc)
+    if problem:
+        raise RunDirError(f"{path}: {problem}")
+    return doc
 
 
 # ------------------------------------------------------------------------------------------------
@@ -143,9 +152,14 @@ def read_run_state(run_dir: str | os.PathLike) -> dict[str, Any]:
     path = Path(run_dir) / RUN_FILE
     if not path.exists():
         raise RunDirError(f"{run_dir} is not a run directory: {RUN_FILE} is missing")
-    state = read_json(path)
-    if not isinstance(state, dict):
-        raise RunDirError(f"{path}: expected a JSON object")
+    try:
+        state = read_json(path)
+        if not isinstance(state, dict):
+            raise RunDirError(f"{path}: expected a JSON object")
+    except RunDirError as err:
+        raise RunDirError(f"{err}. The run's state is lost but its checkpoints are not: start a new run from the "
+                          f"last one with specloco train --init {Path(run_dir) / CHECKPOINT_DIR}/<step> --out NEW_RUN "
+                          f"(or restore {RUN_FILE} from a backup)") from None
     return state
 
 
@@ -176,23 +190,46 @@ def is_checkpoint(folder: str | os.PathLike) -> bool:
     return (folder / CHECKPOINT_META).is_file() and (folder / CHECKPOINT_PARAMS).is_dir()
 
 
-def list_checkpoints(run_dir: str | os.PathLike) -> list[Checkpoint]:
-    """Complete checkpoints of a run, oldest (lowest step) first; incomplete or unreadable ones are skipped."""
+class CheckpointError(RunDirError):
+    """A checkpoint that is truncated or damaged; the message names its folder and what to do."""
+
+    def __init__(self, folder: Path, problem: str):
+        self.folder, self.problem = Path(folder), problem
+        super().__init__(f"checkpoint {folder} is damaged: {problem}. specloco train --resume falls back to the "
+                         f"previous complete checkpoint by itself; elsewhere move this folder out of "
+                         f"{CHECKPOINT_DIR}/ to use the one before it")
+
+
+def scan_checkpoints(run_dir: str | os.PathLike) -> tuple[list[Checkpoint], list[CheckpointError]]:
+    """(complete checkpoints, oldest (lowest step) first; the damaged ones: a ``meta.json`` that does
+    not parse or fails its ``self_sha256``). Incomplete ones (no ``meta.json`` yet: a save that was cut
+    short) are neither; the parameters themselves are checked when they are loaded
+    (:func:`specloco.train.checkpoints.load_checkpoint_params`)."""
     root = Path(run_dir) / CHECKPOINT_DIR
-    out = []
+    out: list[Checkpoint] = []
+    damaged: list[CheckpointError] = []
     if not root.is_dir():
-        return out
+        return out, damaged
     for d in sorted(root.iterdir()):
-        # hidden folders are saves in progress or replaced checkpoints being deleted
+        # hidden folders are saves in progress, replaced checkpoints being deleted or damaged ones set aside
         if not (d.is_dir() and d.name.isdigit() and is_checkpoint(d)):
             continue
         try:
-            meta = json.loads((d / CHECKPOINT_META).read_text(encoding="utf-8"))
-        except (OSError, json.JSONDecodeError):
+            meta = read_json(d / CHECKPOINT_META)
+            if not isinstance(meta, dict):
+                raise RunDirError(f"{d / CHECKPOINT_META}: expected a JSON object")
+            step = int(meta.get("step", int(d.name)))
+        except (RunDirError, TypeError, ValueError) as err:
+            damaged.append(CheckpointError(d, str(err)))
             continue
-        out.append(Checkpoint(d, int(meta.get("step", int(d.name))), meta))
+        out.append(Checkpoint(d, step, meta))
     out.sort(key=lambda c: c.step)
-    return out
+    return out, damaged
+
+
+def list_checkpoints(run_dir: str | os.PathLike) -> list[Checkpoint]:
+    """Complete checkpoints of a run, oldest (lowest step) first; incomplete or damaged ones are skipped."""
+    return scan_checkpoints(run_dir)[0]
 
 
 def latest_checkpoint(run_dir: str | os.PathLike, *, required: bool = True) -> Checkpoint | None:
@@ -201,12 +238,13 @@ def latest_checkpoint(run_dir: str | os.PathLike, *, required: bool = True) -> C
     Raises:
       RunDirError: (``required``) the run has none.
     """
-    found = list_checkpoints(run_dir)
+    found, damaged = scan_checkpoints(run_dir)
     if found:
         return found[-1]
     if not required:
         return None
-    raise RunDirError(f"{run_dir}: no complete checkpoint under {CHECKPOINT_DIR}/ (nothing to resume from)")
+    why = f"; damaged: {'; '.join(e.problem for e in damaged)}" if damaged else ""
+    raise RunDirError(f"{run_dir}: no complete checkpoint under {CHECKPOINT_DIR}/ (nothing to resume from{why})")
 
 
 
@@ -225,7 +263,7 @@ def package_versions() -> dict[str, str]:
 
 __all__ = [
     "CHECKPOINT_DIR", "CHECKPOINT_META", "CHECKPOINT_PARAMS", "CONFIG_FILE", "METRICS_FILE", "POLICY_FILE",
-    "RUN_FILE", "TB_DIR", "Checkpoint", "RunDirError", "checkpoint_path", "is_checkpoint", "latest_checkpoint",
-    "list_checkpoints", "package_versions", "policy_path", "read_config", "read_json", "read_run_config", "read_run_state",
+    "RUN_FILE", "TB_DIR", "Checkpoint", "CheckpointError", "RunDirError", "checkpoint_path", "is_checkpoint", "latest_checkpoint",
+    "list_checkpoints", "package_versions", "scan_checkpoints", "policy_path", "read_config", "read_json", "read_run_config", "read_run_state",
     "read_train_section", "write_config",
 ]
