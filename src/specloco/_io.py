@@ -7,6 +7,7 @@ the usual permissions (0666 minus the umask), not mkstemp's 0600.
 
 from __future__ import annotations
 
+import errno
 import hashlib
 import json
 import os
@@ -14,6 +15,8 @@ import tempfile
 from collections.abc import Callable
 from pathlib import Path
 from typing import IO, Any
+
+from specloco.errors import SpeclocoError
 
 
 def default_mode(directory: bool = False) -> int:
@@ -24,19 +27,58 @@ def default_mode(directory: bool = False) -> int:
     return (0o777 if directory else 0o666) & ~umask
 
 
+DISK_FULL = (errno.ENOSPC, errno.EDQUOT, errno.EFBIG)
+"""The errnos of a write that found no room: a full disk, a spent quota, a file-size limit."""
+
+_DISK_FULL_TEXT = ("No space left on device", "Disk quota exceeded", "File too large")
+
+
+class DiskFullError(SpeclocoError):
+    """A write found no room (full disk, quota, file-size limit): exit 2, one line naming the file.
+    The file written atomically is unchanged (its previous complete version, or none) and no temp file
+    is left."""
+
+    def __init__(self, path: str | os.PathLike, err: BaseException):
+        self.path = Path(path)
+        why = getattr(err, "strerror", None) or next((t for t in _DISK_FULL_TEXT if t in str(err)), str(err))
+        super().__init__(f"cannot write {path}: {why}; the previous complete version (if any) is unchanged. "
+                         f"Free some space and run the same command again")
+
+
+def is_disk_full(err: BaseException) -> bool:
+    """Whether ``err`` says a write found no room: an OSError with a :data:`DISK_FULL` errno, or an
+    error of a library that writes on its own (orbax's tensorstore) whose message says so."""
+    if isinstance(err, DiskFullError):
+        return True
+    if isinstance(err, OSError) and err.errno in DISK_FULL:
+        return True
+    return any(t in str(err) for t in _DISK_FULL_TEXT)
+
+
 def atomic_write(path: str | os.PathLike, writer: Callable[[IO[Any]], Any], *, binary: bool = False) -> Path:
-    """Write ``path`` atomically; ``writer`` receives the open temp file (its parent is created)."""
+    """Write ``path`` atomically; ``writer`` receives the open temp file (its parent is created).
+
+    Raises:
+      DiskFullError: no room for it (the temp file is removed, ``path`` keeps its old content).
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    except OSError as err:
+        if is_disk_full(err):
+            raise DiskFullError(path, err) from None
+        raise
     try:
         os.fchmod(fd, default_mode())
         with os.fdopen(fd, "wb" if binary else "w", **({} if binary else {"encoding": "utf-8", "newline": ""})) as fh:
             writer(fh)
         os.replace(tmp, path)
-    except BaseException:
+    except BaseException as err:
         if os.path.exists(tmp):
             os.unlink(tmp)
+        if isinstance(err, OSError) and is_disk_full(err):
+            raise DiskFullError(path, err) from None
         raise
     return path
 

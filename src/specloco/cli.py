@@ -83,6 +83,13 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
+    except OSError as err:  # a write no helper turned into DiskFullError (a library's own file): still one line
+        from specloco._io import DiskFullError, is_disk_full
+
+        if not is_disk_full(err):
+            raise
+        print(f"error: {DiskFullError(err.filename or 'a file', err)}", file=sys.stderr)
+        return 2
     return int(code or 0)
 
 

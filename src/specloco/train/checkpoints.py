@@ -38,7 +38,9 @@ from flax import serialization
 from flax.training import orbax_utils
 from orbax import checkpoint as ocp
 
-from specloco._io import atomic_write_bytes, atomic_write_text, default_mode, seal, sha256_tree
+from specloco._io import (
+    DiskFullError, atomic_write_bytes, atomic_write_text, default_mode, is_disk_full, seal, sha256_tree,
+)
 from specloco.train.config import RunDirError
 from specloco.train.rundir import (  # noqa: F401  (list_checkpoints, latest_checkpoint re-exported)
     CHECKPOINT_META, CHECKPOINT_PARAMS, Checkpoint, CheckpointError, checkpoint_path, latest_checkpoint,
@@ -135,8 +137,10 @@ def save_checkpoint(run_dir: Path, step: int, params: Any, meta: dict[str, Any])
         tmp.rename(folder)
         if old is not None:
             shutil.rmtree(old, ignore_errors=True)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
+    except BaseException as err:
+        shutil.rmtree(tmp, ignore_errors=True)  # the checkpoints already there are untouched
+        if is_disk_full(err) and not isinstance(err, DiskFullError):  # orbax's writer says it in its own words
+            raise DiskFullError(folder, err) from None
         raise
     return Checkpoint(folder, int(step), meta)
 
