@@ -36,6 +36,7 @@ import math
 import os
 import shutil
 import sys
+import textwrap
 import time
 from pathlib import Path
 
@@ -54,6 +55,7 @@ from specloco.train import preset  # noqa: E402
 from specloco.train.ppo import train  # noqa: E402
 
 PAGE = ROOT / "docs" / "benchmarks.md"  # where `render` writes the tables
+README = ROOT / "README.md"  # and its fine-tuning bullet
 DEFAULT_REWARDS = {
     ("finetune", "mg"): ("heuristic", "stl:human-mg-fitted", "stl:paper-gpt55-mg-fitted", "stl:paper-qwen36-mg-fitted"),
     ("scratch", "mg"): ("heuristic", "stl:human-mg-fitted"),
@@ -95,6 +97,7 @@ def checkpoints(run_dir: Path) -> list[Path]:
 def finetune(args, out: Path, env) -> dict:
     start = distilled_policy(args.setting)
     figures = {START: protocol(start, args.setting, FINETUNE_SPEEDS, args.rollouts, args.eval_steps, env)}
+    weights: dict[str, dict[str, float] | None] = {}
     report(START, figures[START])
     for ref in args.rewards:
         t0 = time.monotonic()
@@ -103,10 +106,19 @@ def finetune(args, out: Path, env) -> dict:
         run_dir = out / result_name(ref)
         train(cfg, run_dir, progress=False)
         figures[ref] = protocol(run_dir, args.setting, FINETUNE_SPEEDS, args.rollouts, args.eval_steps, env)
+        weights[ref] = group_weights(run_dir)
         report(f"{ref} ({time.monotonic() - t0:.0f} s)", figures[ref])
     return {"speeds": list(FINETUNE_SPEEDS), "steps": args.steps, "seed": args.seed, "rollouts": args.rollouts,
             "eval_steps": args.eval_steps, "settings": {"preset": "smoke", **FINE_TUNE_OVERRIDES},
-            "figures": figures}
+            "group_weights": weights, "figures": figures}
+
+
+def group_weights(run_dir: Path) -> dict[str, float] | None:
+    """The STL reward's group weights a training run used (its ``config.yaml``; None for other rewards)."""
+    from specloco.train.rundir import read_config
+
+    reward = read_config(run_dir).get("reward") or {}
+    return dict((reward.get("config") or {}).get("weights") or {}) or None
 
 
 def scratch(args, out: Path, env) -> dict:
@@ -169,8 +181,33 @@ def scratch_table(data: dict) -> str:
 TABLES = {"finetune": finetune_table, "scratch": scratch_table}
 
 
-def render(page: Path, setting: str) -> None:
-    """Rewrite the learnability blocks of ``page`` (default :data:`PAGE`) from the raw outputs."""
+def readme_summary(data: dict) -> str:
+    """The README's bullet on fine-tuning: per reward, the speeds where success fell below 80 %."""
+    p = data["provenance"]
+    parts = []
+    for name, fig in data["figures"].items():
+        low = [f"{s} m/s ({_pct(f['success'])} %)" for s, f in fig.items() if f["success"] < 0.8]
+        w = (data.get("group_weights") or {}).get(name) or {}
+        label = "the distilled start" if name == START else f"`{name.partition(':')[2] or name}`"
+        if w.get("tracking", 1.0) != 1.0:
+            label += f" (tracking weight {w['tracking']:g})"
+        parts.append(f"{label}: " + (f"below 80 % at {', '.join(low)}" if low else "≥ 80 % at every speed"))
+    body = (f"- Fine-tuning that policy for {data['steps']:,} PPO steps with each reward (seed {data['seed']}, "
+            f"{data['rollouts']} rollouts × {data['eval_steps']} steps at 0.3–1.6 m/s; commit `{p['commit']}`, "
+            f"{p['date'][:10]}, `results/bench/learnability-finetune-{data['setting']}.json`): " + "; ".join(parts)
+            + ". One seed; the CPU table below has three, and fine-tuning is seed-sensitive.")
+    return "\n".join(textwrap.wrap(body, 104, subsequent_indent="  ", break_on_hyphens=False))
+
+
+def render(page: Path, setting: str, readme: Path | None = README) -> None:
+    """Rewrite the learnability blocks of ``page`` (default :data:`PAGE`) and the README's fine-tuning
+    bullet (``readme``; None: leave it) from the raw outputs."""
+    finetune_raw = RESULTS / f"learnability-finetune-{setting}.json"
+    if readme is not None and finetune_raw.is_file():
+        summary = readme_summary(json.loads(finetune_raw.read_text(encoding="utf-8")))
+        atomic_write_text(readme, replace_block(readme.read_text(encoding="utf-8"), "measured-finetune", summary,
+                                                f"`python benchmarks/learnability.py render` from "
+                                                f"`results/bench/{finetune_raw.name}`"))
     text = page.read_text(encoding="utf-8")
     for name, table in TABLES.items():
         path = RESULTS / f"learnability-{name}-{setting}.json"

@@ -49,9 +49,14 @@ def test_learnability_tables_are_what_the_raw_outputs_give(tmp_path):
     text = page.read_text(encoding="utf-8")
     copy = tmp_path / "benchmarks.md"
     copy.write_text(text, encoding="utf-8")
-    lb.render(copy, "mg")
+    readme = lb.README.read_text(encoding="utf-8")
+    readme_copy = tmp_path / "README.md"
+    readme_copy.write_text(readme, encoding="utf-8")
+    lb.render(copy, "mg", readme=readme_copy)
     assert copy.read_text(encoding="utf-8") == text, (
         "docs/benchmarks.md's learnability tables differ from results/bench/: run python benchmarks/learnability.py render")
+    assert readme_copy.read_text(encoding="utf-8") == readme, (
+        "the README's fine-tuning bullet differs from results/bench/: run python benchmarks/learnability.py render")
     for path in raw:
         name = path.stem.split("-")[1]
         assert f"<!-- learnability:{name}:begin (generated" in text, name
