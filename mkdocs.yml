@@ -76,6 +76,7 @@ nav:
   - Results:
       - Evaluation and reports: evaluation.md
       - Experiments and Ray: experiments.md
+      - Faults and resuming: faults.md
       - GPUs and clusters: gpu.md
       - Benchmarks: benchmarks.md
   - Reference:
