@@ -50,8 +50,10 @@ WORKER_IP = "127.0.0.3"
 GRID = ["run", "--preset", "smoke", "--setting", "mg", "--methods", "gpt55,qwen", "--seeds", "1", "--no-video",
         "--train-steps", "1280", "--train-envs", "8", "--speeds", "1.0", "--rollouts", "1", "--eval-steps", "60"]
 
-CLOCK_KEYS = {"created", "date", "time", "started", "wall_s"}
-"""Keys of wall-clock values (times of day, durations) in the JSON and YAML outputs."""
+CLOCK_KEYS = {"created", "date", "time", "started", "wall_s", "self_sha256", "params_sha256"}
+"""Keys of wall-clock values (times of day, durations) in the JSON and YAML outputs, and of the hashes
+over content that holds them (a file's own ``self_sha256``; a checkpoint's ``params_sha256`` over
+orbax's files, which record their commit times)."""
 CLOCK_COLUMNS = {"wall_s", "training/sps", "training/walltime"}
 """Wall-clock columns of a training's metrics.csv."""
 NOT_COMPARED = {
