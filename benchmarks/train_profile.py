@@ -63,9 +63,10 @@ import jax.numpy as jnp  # noqa: E402
 from _envbench import interleaved_times  # noqa: E402
 
 from specloco.train import preset  # noqa: E402
-from specloco.train.ppo import (  # noqa: E402
-    _fixed_key_randomization, make_env, network_factory, run_ppo, wrap_for_training,
-)
+from specloco.train.envs import make_env  # noqa: E402
+from specloco.train.networks import network_factory  # noqa: E402
+from specloco.train.ppo import _fixed_key_randomization, run_ppo  # noqa: E402
+from specloco.train.wrappers import wrap_for_training  # noqa: E402
 
 POLICY_SCALE = 0.69  # softplus(0) + 0.001: the action std of brax's freshly initialised tanh-normal policy
 
@@ -128,7 +129,7 @@ def piece_programs(cfg, bundle):
     from brax.training.acme import running_statistics
 
     from specloco.env.rollout import on_model
-    from specloco.train.ppo import initial_params
+    from specloco.train.networks import initial_params
 
     env, n, t = bundle.env, cfg.num_envs, cfg.unroll_length
     # the models run_ppo trains on (brax binds the per-env keys; ours come from the seed alone)

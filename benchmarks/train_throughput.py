@@ -52,7 +52,8 @@ from specloco.env.joystick import BarkourJoystick, default_config  # noqa: E402
 from specloco.env.reward import ZeroReward  # noqa: E402
 from specloco.rewards import HeuristicReward  # noqa: E402
 from specloco.train import preset  # noqa: E402
-from specloco.train.ppo import make_env, run_ppo  # noqa: E402
+from specloco.train.envs import make_env  # noqa: E402
+from specloco.train.ppo import run_ppo  # noqa: E402
 
 
 def stl_reward(ref: str, horizon: int):

@@ -29,7 +29,8 @@ def test_time_budget_flag_reaches_the_config(capsys):
 def test_budget_stops_at_the_first_evaluation_after_it(tmp_path):
     from train_toy import toy_factory
 
-    from specloco.train.ppo import read_run_state, resume, train
+    from specloco.train.ppo import resume, train
+    from specloco.train.rundir import read_run_state
     from specloco.train.rundir import policy_path
 
     # one batch = 80 env steps; 2 epochs of 3 batches (240 each); a tiny budget stops after the first

@@ -49,16 +49,14 @@ from specloco.train.checkpoints import (
 from specloco.train.config import (
     RunDirError, TrainConfig, TrainConfigError, TrainError, normalize_setting, resolved_stage_steps, to_dict, validate,
 )
-from specloco.train.envs import (  # noqa: F401  (names re-exported for callers of ppo)
-    EnvBundle, build_reward, make_env, reward_record, survival_warning, window_warning,
-)
+from specloco.train.envs import EnvBundle, build_reward, make_env, reward_record, survival_warning, window_warning
 from specloco.train.init import load_init_params
 from specloco.train.logging import MetricsLog, Progress
 from specloco.train.networks import initial_params, network_factory
 from specloco.train.policy import network_meta
-from specloco.train.rundir import (  # noqa: F401  (names re-exported for callers of ppo)
-    CHECKPOINT_META, CONFIG_FILE, METRICS_FILE, RUN_FILE, TB_DIR, latest_checkpoint, package_versions, policy_path,
-    read_config, read_json, read_run_config, read_run_state, write_config,
+from specloco.train.rundir import (
+    CHECKPOINT_META, CONFIG_FILE, RUN_FILE, latest_checkpoint, package_versions, policy_path, read_config, read_json,
+    read_run_config, read_run_state, write_config,
 )
 from specloco.train.wrappers import wrap_for_training
 
@@ -447,8 +445,4 @@ def _resume_here(run_dir: Path, *, num_timesteps: int | None, out: str | Path | 
                         progress=progress)
 
 
-__all__ = [
-    "EnvBundle", "TrainError", "TrainConfigError", "TrainResult", "build_reward", "initial_params", "make_env",
-    "num_evals_for", "read_run_config", "read_run_state", "realised_steps", "resume", "run_ppo", "train",
-    "wrap_for_training",
-]
+__all__ = ["TrainError", "TrainConfigError", "TrainResult", "num_evals_for", "realised_steps", "resume", "run_ppo", "train"]
