@@ -155,6 +155,9 @@ metadata:
     - bound_swing_clearance
     dropped: []
     date: '2026-12-24T13:49:26+00:00'
+  reward_defaults:
+    weights.tracking: 2.0
+    termination_penalty: 2.133
 specs:
 - name: bounded_roll
   group: safety

@@ -101,6 +101,9 @@ metadata:
     - low_diagonal_support
     dropped: []
     date: '2026-12-24T13:54:57+00:00'
+  reward_defaults:
+    weights.tracking: 2.0
+    termination_penalty: 2.133
 specs:
 - name: roll_bound
   group: safety
