@@ -21,6 +21,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import textwrap
 from pathlib import Path
 
 os.environ.setdefault("JAX_PLATFORMS", "cpu")
@@ -33,6 +34,7 @@ from specloco._io import atomic_write_text  # noqa: E402
 from specloco.eval import audit as au  # noqa: E402
 
 PAGE = ROOT / "docs" / "fitting.md"
+README = ROOT / "README.md"
 NEAR = (au.SLOW_NEAR, au.FAST_NEAR)
 SPEEDS = (0.3, 0.5, 0.7, 1.0, 1.3, 1.6)
 DEFAULT_REWARDS = {
@@ -75,16 +77,37 @@ def table(data: dict) -> str:
     return "\n".join(lines)
 
 
-def render(page: Path, setting: str) -> None:
+def readme_summary(data: dict) -> str:
+    """The README's bullet: per reward, the speeds where a near miss is valued at least as the expert."""
+    p = data["provenance"]
+    parts = []
+    for ref, fig in data["figures"].items():
+        wins = near_miss_wins(fig)
+        w = fig["weights"].get("tracking")
+        label = f"`{ref.partition(':')[2] or ref}`" + (f" (tracking weight {w:g})" if w not in (None, 1.0) else "")
+        parts.append(f"{label} at {', '.join(wins)} m/s" if wins else f"{label} at none")
+    body = ("- Which speed does each reward value most? A near miss (the expert commanded 0.8× or 1.2×, just "
+            "outside the success band) is valued at least as the expert by "
+            + "; ".join(parts) + f" of {', '.join(next(iter(data['figures'].values()))['speeds'])} m/s "
+            f"(commit `{p['commit']}`, {p['date'][:10]}, `results/bench/near-misses-{data['setting']}.json`; "
+            "[Fitting](docs/fitting.md#near-misses-what-fine-tuning-drifts-to)).")
+    return "\n".join(textwrap.wrap(body, 104, subsequent_indent="  ", break_on_hyphens=False))
+
+
+def render(page: Path, setting: str, readme: Path | None = README) -> None:
+    """Rewrite ``page``'s near-miss table and the README's bullet (``readme``; None: leave it)."""
     data = read_raw(f"near-misses-{setting}")
     if data is None:
         sys.exit(f"no results/bench/near-misses-{setting}.json: run `python benchmarks/near_misses.py measure` first")
+    source = f"`python benchmarks/near_misses.py render` from `results/bench/near-misses-{setting}.json`"
+    if readme is not None:
+        atomic_write_text(readme, replace_block(readme.read_text(encoding="utf-8"), "measured-near-misses",
+                                                readme_summary(data), source))
     p = data["provenance"]
     body = (f"Measured with `{p['command']}` ({measured(p)}); each cell: the expert's value / the better near "
             f"miss's (bold where it is at least the expert's), {data['rollouts']} rollouts × {data['steps']} steps.\n\n"
             + table(data))
-    text = replace_block(page.read_text(encoding="utf-8"), "near-misses", body,
-                         f"`python benchmarks/near_misses.py render` from `results/bench/near-misses-{setting}.json`")
+    text = replace_block(page.read_text(encoding="utf-8"), "near-misses", body, source)
     atomic_write_text(page, text)
 
 

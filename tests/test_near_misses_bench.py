@@ -38,6 +38,12 @@ def test_table_and_wins_from_a_hand_made_raw_output():
         "| Reward | 0.5 m/s | 1 m/s |", "|---|---:|---:|",
         "| `heuristic` | 0.706 / **0.789 (slow_0.8x)** | 0.247 / 0.078 (slow_0.8x) |",
         "| `stl:x` (tracking weight 2) | 0.300 / **0.300 (fast_1.2x)** | 0.200 / 0.100 (slow_0.8x) |"]
+    data.update(provenance={"commit": "abc1234", "date": "2026-12-24T00:00:00+00:00"}, setting="mg")
+    assert nm.readme_summary(data) == (
+        "- Which speed does each reward value most? A near miss (the expert commanded 0.8× or 1.2×, just outside\n"
+        "  the success band) is valued at least as the expert by `heuristic` at 0.5 m/s; `x` (tracking weight 2)\n"
+        "  at 0.5 m/s of 0.5, 1 m/s (commit `abc1234`, 2026-12-24, `results/bench/near-misses-mg.json`;\n"
+        "  [Fitting](docs/fitting.md#near-misses-what-fine-tuning-drifts-to)).")
 
 
 def test_docs_block_is_what_the_raw_output_gives(tmp_path):
@@ -47,7 +53,10 @@ def test_docs_block_is_what_the_raw_output_gives(tmp_path):
     text = nm.PAGE.read_text(encoding="utf-8")
     copy = tmp_path / "fitting.md"
     copy.write_text(text, encoding="utf-8")
-    nm.render(copy, "mg")
-    assert copy.read_text(encoding="utf-8") == text, (
-        "docs/fitting.md's near-miss table differs from results/bench/near-misses-mg.json: run "
-        "python benchmarks/near_misses.py render")
+    readme = nm.README.read_text(encoding="utf-8")
+    readme_copy = tmp_path / "README.md"
+    readme_copy.write_text(readme, encoding="utf-8")
+    nm.render(copy, "mg", readme=readme_copy)
+    assert copy.read_text(encoding="utf-8") == text and readme_copy.read_text(encoding="utf-8") == readme, (
+        "docs/fitting.md's near-miss table or the README's bullet differs from results/bench/near-misses-mg.json: "
+        "run python benchmarks/near_misses.py render")
