@@ -15,8 +15,6 @@ horizon: 10
 metadata:
   source: human
   author: specloco
-  reward_defaults:
-    alphas.tracking: 10.0
   fit:
     data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
@@ -56,6 +54,10 @@ metadata:
     - vy_tracking
     dropped: []
     date: '2026-12-24T14:19:31+00:00'
+  reward_defaults:
+    alphas.tracking: 10.0
+    weights.tracking: 2.0
+    termination_penalty: 2.133
 specs:
 - name: torque_limit
   group: safety

@@ -75,6 +75,9 @@ metadata:
     - stance_contact_count_bounds
     dropped: []
     date: '2026-12-24T13:44:13+00:00'
+  reward_defaults:
+    weights.tracking: 3.0
+    termination_penalty: 2.667
 specs:
 - name: forward_velocity_tracking
   group: tracking

@@ -87,8 +87,8 @@ metadata:
     dropped: []
     date: '2026-12-24T14:34:18+00:00'
   reward_defaults:
-    weights.tracking: 2.0
-    termination_penalty: 2.133
+    weights.tracking: 3.0
+    termination_penalty: 2.666
 specs:
 - name: vel_track_x
   group: tracking
