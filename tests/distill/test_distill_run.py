@@ -52,6 +52,7 @@ def test_distill_writes_a_training_run_directory(distilled, capsys):
 
 def test_train_init_starts_from_the_exact_policy_and_refuses_another_setting(distilled, tmp_path, capsys):
     from specloco.train import load_policy
+    from specloco._io import seal
     from specloco.train.rundir import list_checkpoints
 
     # the smoke preset's training (the campaign rehearsal, test_smoke_cli.py and test_time_budget.py run
@@ -88,7 +89,7 @@ def test_an_interrupted_distillation_resumes_from_its_last_iteration(distilled, 
     (run / "dagger" / "iter_001.npz").unlink()
     state.update(status="interrupted", iteration=1, steps=4 * (20 + 10),
                  last_checkpoint=str(list_checkpoints(run)[-1].path.relative_to(run)))
-    (run / "run.json").write_text(json.dumps(state))
+    (run / "run.json").write_text(json.dumps(seal(state)))  # sealed, as distillation writes it
     assert main(["distill", "--resume", str(run), "--no-progress"]) == 0
     state = json.loads((run / "run.json").read_text())
     assert state["status"] == "complete" and state["iteration"] == 2 and state["steps"] == 2 * 4 * (20 + 10)

@@ -33,8 +33,13 @@ from typing import Any
 import jax
 import jax.numpy as jnp
 import numpy as np
-from brax.training import checkpoint as brax_checkpoint
-from flax import serialization
+
+from specloco.versions import import_mjx_quietly
+
+import_mjx_quietly()  # brax imports mujoco.mjx, whose absent-Warp notices would land on stdout (--json outputs)
+
+from brax.training import checkpoint as brax_checkpoint  # noqa: E402
+from flax import serialization  # noqa: E402
 from flax.training import orbax_utils
 from orbax import checkpoint as ocp
 
