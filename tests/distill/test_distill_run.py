@@ -52,7 +52,6 @@ def test_distill_writes_a_training_run_directory(distilled, capsys):
 
 def test_train_init_starts_from_the_exact_policy_and_refuses_another_setting(distilled, tmp_path, capsys):
     from specloco.train import load_policy
-    from specloco._io import seal
     from specloco.train.rundir import list_checkpoints
 
     # the smoke preset's training (the campaign rehearsal, test_smoke_cli.py and test_time_budget.py run
@@ -78,6 +77,7 @@ def test_train_init_starts_from_the_exact_policy_and_refuses_another_setting(dis
 def test_an_interrupted_distillation_resumes_from_its_last_iteration(distilled, tmp_path):
     import shutil
 
+    from specloco._io import seal
     from specloco.train.rundir import list_checkpoints
 
     run = tmp_path / "cut"
