@@ -120,6 +120,7 @@ def test_killed_training_resumes_and_finished_stages_are_not_redone(tmp_path):
     (run / "mg" / "train" / "KILL_ONCE").write_text("")
     st = FakeStages()
     report, outcomes = run_pipeline(cfg, stages=st)
+    assert not (run / ".lock").exists()  # released: a run acquired it twice and released it once
     s = _status(outcomes)
     assert s["mg/train/gpt55/H10/s0"] == "failed"
     reason = next(o.reason for o in outcomes if o.key == "mg/train/gpt55/H10/s0")

@@ -320,8 +320,10 @@ class Runner:
         except BaseException:
             self.executor.close()
             raise
-        with lock:
+        try:  # not `with lock`: its __enter__ would acquire a second time, and one release would keep it
             return self._run_locked()
+        finally:
+            lock.release()
 
     def _run_locked(self) -> tuple[Path | None, list[Outcome]]:
         atomic_write_text(self.root / "pipeline.json", json.dumps(self.cfg.to_dict(), indent=1, default=str) + "\n")
