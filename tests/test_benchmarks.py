@@ -32,6 +32,17 @@ def _benchmark(name: str):
     return module
 
 
+def _renders_unchanged(tmp_path: Path, render, page: Path, readme: Path) -> tuple[bool, bool]:
+    """Whether ``render(page_copy, "mg", readme=readme_copy)`` leaves copies of ``page`` and ``readme`` as they are."""
+    copies = []
+    for path in (page, readme):
+        copy = tmp_path / path.name
+        copy.write_text(path.read_text(encoding="utf-8"), encoding="utf-8")
+        copies.append(copy)
+    render(copies[0], "mg", readme=copies[1])
+    return tuple(c.read_text(encoding="utf-8") == p.read_text(encoding="utf-8") for c, p in zip(copies, (page, readme)))
+
+
 def _learnability():
     return _benchmark("learnability")
 
@@ -47,15 +58,10 @@ def test_learnability_tables_are_what_the_raw_outputs_give(tmp_path):
     if not raw:
         pytest.skip("no learnability raw output committed yet")
     text = page.read_text(encoding="utf-8")
-    copy = tmp_path / "benchmarks.md"
-    copy.write_text(text, encoding="utf-8")
-    readme = lb.README.read_text(encoding="utf-8")
-    readme_copy = tmp_path / "README.md"
-    readme_copy.write_text(readme, encoding="utf-8")
-    lb.render(copy, "mg", readme=readme_copy)
-    assert copy.read_text(encoding="utf-8") == text, (
+    page_same, readme_same = _renders_unchanged(tmp_path, lb.render, page, lb.README)
+    assert page_same, (
         "docs/benchmarks.md's learnability tables differ from results/bench/: run python benchmarks/learnability.py render")
-    assert readme_copy.read_text(encoding="utf-8") == readme, (
+    assert readme_same, (
         "the README's fine-tuning bullet differs from results/bench/: run python benchmarks/learnability.py render")
     for path in raw:
         name = path.stem.split("-")[1]
@@ -192,3 +198,37 @@ def test_measured_figures_from_hand_made_raw_outputs(tmp_path):
     assert table.splitlines() == ["| vx cmd | 0.3 | 1.6 | 2.0 | 2.1 |", "|---|---|---|---|---|", "| survival % | 100 | 100 | 100 | 50 |",
                          "| success % | 100 | 95 | 80 | 0 |", "| mean vx | 0.300 | 1.580 | 1.750 | 1.760 |",
                          "| gait (classifier) | walking-trot | trot | bound | – |"]
+
+
+def _row(expert: float, slow: float, fast: float) -> dict:
+    return {"expert": {"value": expert, "vx": 1.0}, "slow_0.8x": {"value": slow, "vx": 0.8},
+            "fast_1.2x": {"value": fast, "vx": 1.2}}
+
+
+def test_near_miss_table_and_wins_from_a_hand_made_raw_output():
+    nm = _benchmark("near_misses")
+    # at 0.5 m/s slow_0.8x (0.789) beats the expert (0.706): a win, in bold; at 1.0 the expert leads
+    fig = {"weights": {}, "speeds": {"0.5": _row(0.706, 0.789, 0.486), "1": _row(0.247, 0.078, -0.277)}}
+    stl = {"weights": {"tracking": 2.0}, "speeds": {"0.5": _row(0.3, 0.1, 0.3), "1": _row(0.2, 0.1, -0.1)}}
+    data = {"figures": {"heuristic": fig, "stl:x": stl}}
+    assert nm.near_miss_wins(fig) == ["0.5"]
+    assert nm.near_miss_wins(stl) == ["0.5"]  # a tie counts: the expert must be strictly first
+    assert nm.table(data).splitlines() == [
+        "| Reward | 0.5 m/s | 1 m/s |", "|---|---:|---:|",
+        "| `heuristic` | 0.706 / **0.789 (slow_0.8x)** | 0.247 / 0.078 (slow_0.8x) |",
+        "| `stl:x` (tracking weight 2) | 0.300 / **0.300 (fast_1.2x)** | 0.200 / 0.100 (slow_0.8x) |"]
+    data.update(provenance={"commit": "abc1234", "date": "2026-12-24T00:00:00+00:00"}, setting="mg")
+    assert nm.readme_summary(data) == (
+        "- Which speed does each reward value most? A near miss (the expert commanded 0.8× or 1.2×, just outside\n"
+        "  the success band) is valued at least as the expert by `heuristic` at 0.5 m/s; `x` (tracking weight 2)\n"
+        "  at 0.5 m/s of 0.5, 1 m/s (commit `abc1234`, 2026-12-24, `results/bench/near-misses-mg.json`;\n"
+        "  [Fitting](docs/fitting.md#near-misses-what-fine-tuning-drifts-to)).")
+
+
+def test_near_miss_blocks_are_what_the_raw_output_gives(tmp_path):
+    nm = _benchmark("near_misses")
+    if nm.read_raw("near-misses-mg") is None:
+        pytest.skip("no near-misses raw output committed yet")
+    assert all(_renders_unchanged(tmp_path, nm.render, nm.PAGE, nm.README)), (
+        "docs/fitting.md's near-miss table or the README's bullet differs from results/bench/near-misses-mg.json: "
+        "run python benchmarks/near_misses.py render")
