@@ -3,10 +3,14 @@ here on loopback addresses (``conftest.py``), against ``specloco run`` with the 
 
 A tiny grid: setting mg, methods gpt55 and qwen, one training seed each, the smallest training budget
 (one PPO batch, 1280 env steps, 8 envs) and evaluation (1 speed, 1 rollout, 60 steps). The two
-trainings run at once, one on each node; the worker node is SIGKILLed as soon as a training starts on
-it, so that method's evaluation has no seed and is skipped while the other method goes on to its
-evaluation; the same command is then run again with a new worker node and must redo only the lost
-training and what reads it (its evaluation, the report), not the other method's.
+methods' chains run side by side, one on each node; the worker node is SIGKILLed as soon as a reward
+audit or a training starts on it. Which of the two that is depends on Ray's placement and the machine's
+load (each node has one CPU: an audit that is slow on the worker lets the head take both trainings), so
+the test accepts either: a lost training leaves its method's evaluation without a seed (skipped) while
+the other method goes on to its evaluation; a lost audit (which training does not wait for without
+``--strict-audit``) leaves both evaluations done. The same command is then run again with a new worker
+node and must redo only the lost stage and what reads it (a training's evaluation; the report), not the
+other method's.
 
 One seed per method, not two (issue 27: the test took 711 s with a cold cache): each training is a
 child process that costs about two minutes on a loaded 2-core machine whether or not the compilation
@@ -112,10 +116,14 @@ def _compare(local: Path, remote: Path) -> tuple[list[str], list[str]]:
     return differ, one_side
 
 
-class KillWorkerAtFirstTraining(threading.Thread):
-    """SIGKILLs the cluster's worker node as soon as a training task has started on it: within 0.2 s,
-    while its training child still imports JAX (long before its first checkpoint), so the re-run
-    trains that seed from the start."""
+LOSABLE = ("/audit/", "/train/")
+"""The stages whose start on the worker node has it killed (:class:`KillWorkerAtFirstLongStage`)."""
+
+
+class KillWorkerAtFirstLongStage(threading.Thread):
+    """SIGKILLs the cluster's worker node as soon as an audit or training task (:data:`LOSABLE`) has
+    started on it: within 0.2 s, while it still compiles (a training: its child still imports JAX, long
+    before its first checkpoint, so the re-run trains that seed from the start)."""
 
     def __init__(self, cluster, since: dict[str, int]):
         super().__init__(daemon=True)
@@ -124,7 +132,7 @@ class KillWorkerAtFirstTraining(threading.Thread):
     def run(self):
         while not self.done.is_set():
             started = [t for t, ips in self.cluster.task_nodes(self.since).items()
-                       if "/train/" in t and WORKER_IP in ips]
+                       if any(k in t for k in LOSABLE) and WORKER_IP in ips]
             if started:
                 self.cluster.kill_worker()
                 self.killed = started[0]
@@ -145,7 +153,7 @@ def test_smoke_grid_on_two_nodes_equals_local_and_resumes_after_losing_a_node(ra
     cluster.disconnect()  # `specloco run --address` makes its own connection
     worker = cluster.worker_id
     mark = cluster.log_mark()  # the tasks of the Ray tests before this one are not this run's
-    killer = KillWorkerAtFirstTraining(cluster, mark)
+    killer = KillWorkerAtFirstLongStage(cluster, mark)
     killer.start()
     t1 = time.monotonic()
     try:
@@ -155,17 +163,19 @@ def test_smoke_grid_on_two_nodes_equals_local_and_resumes_after_losing_a_node(ra
         killer.join(30)
     t_ray = time.monotonic() - t1
     placed = cluster.task_nodes(mark)
-    assert killer.killed is not None, f"no training started on the worker node: {placed}"
+    assert killer.killed is not None, f"no audit or training started on the worker node: {placed}"
     assert rc == 1  # a stage failed
     assert {ip for ips in placed.values() for ip in ips} == {"127.0.0.2", WORKER_IP}, placed
     first = _stages(remote)
     lost = killer.killed
     assert first[lost]["status"] == "failed" and "was lost" in first[lost]["reason"], first[lost]
-    method_eval = "mg/eval/" + lost.split("/")[2] + "/H10"  # its method's only seed: nothing to evaluate
+    lost_method = lost.split("/")[2]
+    # a lost training: its method's only seed, nothing to evaluate; a lost audit: nothing reads it but the report
+    readers = ["mg/eval/" + lost_method + "/H10"] if "/train/" in lost else []
     not_done = {k: r["status"] for k, r in first.items() if r["status"] != "done"}
-    assert not_done == {lost: "failed", method_eval: "skipped"}, first  # the other method went on
-    other = [k for k in first if "/train/" in k and k != lost]
-    assert len(other) == 1 and first["mg/eval/" + other[0].split("/")[2] + "/H10"]["status"] == "done"
+    assert not_done == {lost: "failed", **{k: "skipped" for k in readers}}, first  # the other method went on
+    other = [k for k in first if "/eval/" in k and lost_method not in k]
+    assert len(other) == 1 and first[other[0]]["status"] == "done", first
 
     # the same command again, on a new worker node: only the lost training and what reads it run
     cluster.add_worker()
@@ -178,8 +188,9 @@ def test_smoke_grid_on_two_nodes_equals_local_and_resumes_after_losing_a_node(ra
     second = _stages(remote)
     assert all(r["status"] == "done" for r in second.values()), second
     rerun = sorted(k for k, r in second.items() if r["started_at"] >= t2)
-    assert rerun == sorted([lost, method_eval, "report"]), rerun
-    assert second[lost]["resumed_from"] is None  # killed before its first checkpoint: trained from the start
+    assert rerun == sorted([lost, *readers, "report"]), rerun
+    if "/train/" in lost:
+        assert second[lost]["resumed_from"] is None  # killed before its first checkpoint: trained from the start
     for key in (k for k in second if "/train/" in k and k != lost):  # trained once, in the first run
         log = (remote / "logs" / (key.replace("/", "_") + ".log")).read_text()
         assert log.count("\n$ ") == 1, key
