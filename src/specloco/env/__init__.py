@@ -5,7 +5,7 @@ Submodules: :mod:`specloco.env.signals` (one compute function per signal of
 :mod:`specloco.env.config` (the env config and its defaults), :mod:`specloco.env.randomize` (domain
 randomisation), :mod:`specloco.env.reward` (the reward interface the env calls),
 :mod:`specloco.env.joystick` (the env and its rollouts), :mod:`specloco.env.rollout` (the batched
-rollout engine every caller runs on). This module only holds the typed errors, so importing a
+rollout engine every caller runs on), :mod:`specloco.env.physics_c` (the ``mujoco_c`` physics backend). This module only holds the typed errors, so importing a
 submodule stays cheap.
 """
 
@@ -23,4 +23,9 @@ class EnvConfigError(EnvError):
     """An env config key or value is invalid (the message names the key and the valid choices)."""
 
 
-__all__ = ["EnvConfigError", "EnvError", "SignalError"]
+class PhysicsBackendError(EnvConfigError):
+    """The ``physics`` option names an unknown backend, or ``mujoco_c`` where it cannot run (a GPU,
+    several local devices)."""
+
+
+__all__ = ["EnvConfigError", "EnvError", "PhysicsBackendError", "SignalError"]

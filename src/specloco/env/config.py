@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from specloco._overrides import override
-from specloco.env import EnvConfigError
+from specloco.env import EnvConfigError, PhysicsBackendError
 from specloco.robot import constants as C
 from specloco.vocab import DEFAULT_SIGNAL_WINDOW, REGIME_THRESHOLDS, Setting, SettingError
 
@@ -125,6 +125,10 @@ class EnvConfig:
       window: W, length of the window statistics' contact buffer, control steps.
       sensors: keep MuJoCo's sensors on (off by default: the env computes everything from the state and
         MJX sensors cost about a third of the physics time).
+      physics: the physics backend, one of :data:`PHYSICS_BACKENDS`: ``mjx`` (MJX inside the jitted
+        step) or ``mujoco_c`` (MuJoCo C on host threads through ``jax.pure_callback``, CPU only, one
+        local device; see :mod:`specloco.env.physics_c`).
+      physics_threads: threads of the ``mujoco_c`` backend (0: the cores this process may use).
       command, gait, curriculum, noise, push, dr, termination: sub-configs.
     """
 
@@ -135,6 +139,8 @@ class EnvConfig:
     history: int = 15
     window: int = DEFAULT_SIGNAL_WINDOW
     sensors: bool = False
+    physics: str = "mjx"
+    physics_threads: int = 0
     command: CommandConfig = field(default_factory=CommandConfig)
     gait: GaitConfig = field(default_factory=GaitConfig)
     curriculum: CurriculumConfig = field(default_factory=CurriculumConfig)
@@ -146,6 +152,10 @@ class EnvConfig:
     @property
     def gait_aware(self) -> bool:
         return self.setting == "gait_aware"
+
+
+PHYSICS_BACKENDS = ("mjx", "mujoco_c")
+"""The env's physics backends (``EnvConfig.physics``)."""
 
 
 def _normalise_setting(setting: str) -> str:
@@ -195,6 +205,10 @@ def override_config(cfg: EnvConfig, overrides: dict[str, Any]) -> EnvConfig:
 def validate_config(cfg: EnvConfig) -> None:
     """Raise :class:`EnvConfigError` for values that cannot work."""
     _normalise_setting(cfg.setting)
+    if cfg.physics not in PHYSICS_BACKENDS:
+        raise PhysicsBackendError(f"physics must be one of {', '.join(PHYSICS_BACKENDS)}, got {cfg.physics!r}")
+    if cfg.physics_threads < 0:
+        raise EnvConfigError(f"physics_threads must be >= 0 (0: all cores), got {cfg.physics_threads}")
     n = cfg.ctrl_dt / cfg.sim_dt
     if cfg.sim_dt <= 0 or abs(n - round(n)) > 1e-6 or round(n) < 1:
         raise EnvConfigError(f"ctrl_dt ({cfg.ctrl_dt}) must be a positive multiple of sim_dt ({cfg.sim_dt})")

@@ -64,6 +64,7 @@ from brax.envs.base import Env, State
 from mujoco import mjx
 
 from specloco.env import EnvError, gaits
+from specloco.env import physics_c
 from specloco.env import rollout as engine
 from specloco.env import signals as sig
 from specloco.env.config import EnvConfig, default_config, validate_config
@@ -86,6 +87,14 @@ class BarkourJoystick(Env):
         term (:class:`~specloco.env.reward.ZeroReward`, reward 0 and no metrics). Trainers pass theirs,
         e.g. :class:`~specloco.rewards.heuristic.HeuristicReward`.
       model_path: MJCF to load instead of the bundled model (see :func:`specloco.robot.load_model`).
+
+    With ``config.physics == "mujoco_c"`` the physics substeps run in MuJoCo C
+    (:mod:`specloco.env.physics_c`) and ``pipeline_state`` is a :class:`~specloco.env.physics_c.CData`
+    (the ``mjx.Data`` fields the env reads); ``env.sys`` stays the ``mjx.Model`` (domain randomisation
+    swaps it as before; the backend reads its randomised fields).
+
+    Raises:
+      PhysicsBackendError: ``mujoco_c`` on a JAX backend other than the CPU, or with several devices.
     """
 
     def __init__(self, config: EnvConfig | None = None, reward: RewardSource | None = None,
@@ -103,6 +112,11 @@ class BarkourJoystick(Env):
         self.mj_model = m
         self.sys = mjx.put_model(m)
         self._n_substeps = int(round(cfg.ctrl_dt / cfg.sim_dt))
+        self._c = None  # the mujoco_c backend's pool (None: MJX)
+        if cfg.physics == "mujoco_c":
+            physics_c.check_platform()
+            self._c = physics_c.CPhysics(m, physics_c.CPhysicsConfig(n_substeps=self._n_substeps,
+                                                                     threads=cfg.physics_threads))
         self._home_qpos = np.asarray(m.key_qpos[home_key_id(m)], np.float32)
         self._home_joints = self._home_qpos[7:].copy()
         self._lower = C.ENV_JOINT_LOWER.astype(np.float32)
@@ -139,8 +153,11 @@ class BarkourJoystick(Env):
     def reset(self, rng: jax.Array) -> State:
         rng, key = jax.random.split(rng)
         qpos = jnp.asarray(self._home_qpos)
-        data = mjx.make_data(self.sys).replace(qpos=qpos, qvel=jnp.zeros(self.sys.nv), ctrl=qpos[7:])
-        data = mjx.forward(self.sys, data)
+        if self._c is not None:
+            data = physics_c.init_data(self._c, self.sys, qpos, jnp.zeros(self.sys.nv, jnp.float32), qpos[7:])
+        else:
+            data = mjx.make_data(self.sys).replace(qpos=qpos, qvel=jnp.zeros(self.sys.nv), ctrl=qpos[7:])
+            data = mjx.forward(self.sys, data)
         level = jnp.asarray(self.config.curriculum.start_level, jnp.int32)
         persistent = {
             "rng": rng,
@@ -256,7 +273,10 @@ class BarkourJoystick(Env):
         return _finite_tree(sig.compute_signals(inputs)), window
 
     def physics_step(self, data: mjx.Data, targets: jax.Array) -> mjx.Data:
-        """Advance one control step (all substeps) holding joint targets (12,) (no clipping)."""
+        """Advance one control step (all substeps) holding joint targets (12,) (no clipping).
+
+        ``data``: an ``mjx.Data``, or under ``physics: mujoco_c`` a :class:`~specloco.env.physics_c.CData`
+        (what ``reset`` puts in ``pipeline_state``)."""
         return self._physics(data, targets)
 
     def action_to_targets(self, action: jax.Array) -> jax.Array:
@@ -270,6 +290,8 @@ class BarkourJoystick(Env):
     # --- internals ---
 
     def _physics(self, data: mjx.Data, targets: jax.Array) -> mjx.Data:
+        if self._c is not None:  # MuJoCo C on the host (data is a physics_c.CData)
+            return physics_c.physics_step(self._c, self.sys, data, targets)
         data = data.replace(ctrl=targets)
 
         def body(d, _):
