@@ -22,25 +22,23 @@ campaign:
   # the machine loaded by other jobs, so CPU jobs keep all 20 rollouts.
 
 gates:
+  # Each verdict is read from the raw output it names (src/specloco/campaign/gates.py): every reward
+  # listed keeps at least min_survival of its rollouts alive at every measured speed. `specloco
+  # campaign status` prints each verdict with the file's commit and figures.
   stl-learnability-mg:
-    holds: true
-    evidence: >-
-      benchmarks/learnability.py --setting mg, 2026-12-16 on the 2-core CPU (README, Benchmarks):
-      eval episode length final/initial 1.166 (human-mg-fitted) and 1.282 (paper-gpt55-mg-fitted),
-      >= 1; over the heuristic's final 1.730 and 1.902, >= 0.9.
+    measured: results/bench/learnability-finetune-mg.json
+    rewards: ["stl:human-mg-fitted", "stl:paper-gpt55-mg-fitted"]
+    min_survival: 0.9
   stl-learnability-ga:
-    holds: true
-    evidence: >-
-      benchmarks/learnability.py --setting ga, 2026-12-16 on the 2-core CPU (loaded by other jobs):
-      eval episode length 155.9 -> 199.3 (human-ga-fitted) and -> 200.0 (paper-gpt55-ga-fitted), the
-      heuristic 155.9 -> 127.9; RESULT human_ga_fitted_end_over_start=1.279 human_ga_fitted_vs_heuristic=1.558
-      paper_gpt55_ga_fitted_end_over_start=1.283 paper_gpt55_ga_fitted_vs_heuristic=1.563 (targets >= 1, >= 0.9).
+    # no GA raw output yet (no GA distilled policy to fine-tune): written by `python benchmarks/learnability.py
+    # scratch --setting ga --rewards heuristic,stl:human-ga-fitted,stl:paper-gpt55-ga-fitted`
+    measured: results/bench/learnability-scratch-ga.json
+    rewards: ["stl:human-ga-fitted", "stl:paper-gpt55-ga-fitted"]
+    min_survival: 0.9
   stl-learnability-qwen-mg:
-    holds: true
-    evidence: >-
-      benchmarks/learnability.py --rewards heuristic,stl:paper-qwen36-mg-fitted, 2026-12-16 on the
-      2-core CPU (loaded by other jobs): eval episode length 156.0 -> 200.0, the heuristic 156.0 -> 105.1;
-      RESULT paper_qwen36_mg_fitted_end_over_start=1.282 paper_qwen36_mg_fitted_vs_heuristic=1.902.
+    measured: results/bench/learnability-finetune-mg.json
+    rewards: ["stl:paper-qwen36-mg-fitted"]
+    min_survival: 0.9
 
 jobs:
   # Table II of the paper (MG, gait-aware)

@@ -46,23 +46,28 @@ def test_the_plan_is_in_the_issue_order():
 
 
 def test_next_job_follows_the_ledger_and_the_gates(tmp_path):
-    # The plan with its GA and Qwen gates unmet, whatever the committed plan records.
+    # The plan with its GA and Qwen gates unmet (their raw output absent) and the MG gate met,
+    # whatever the committed raw outputs show.
     doc = yaml.safe_load(PLAN.read_text())
     for gate in ("stl-learnability-ga", "stl-learnability-qwen-mg"):
-        doc["gates"][gate]["holds"] = False
+        doc["gates"][gate]["measured"] = "results/bench/not-measured.json"
+    doc["gates"]["stl-learnability-mg"]["measured"] = "mg-finetune.json"
+    figures = {"survival": 1.0, "success": 1.0, "vx": 1.0, "abs_vx_error": 0.0}
+    (tmp_path / "mg-finetune.json").write_text(json.dumps({"figures": {
+        r: {"0.5": figures, "1": figures} for r in doc["gates"]["stl-learnability-mg"]["rewards"]}}))
     (tmp_path / "plan.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
     plan = load_plan(tmp_path / "plan.yaml")
     root = tmp_path / "results"
-    assert next_job(plan, root, REPO).key == "mg/heuristic/0"
+    assert next_job(plan, root, tmp_path).key == "mg/heuristic/0"
     for key in ("mg/heuristic/0", "mg/human/0", "mg/gpt55/0"):
         _fake_entry(root, key)
-    assert next_job(plan, root, REPO).key == "ga/heuristic/0"
+    assert next_job(plan, root, tmp_path).key == "ga/heuristic/0"
     _fake_entry(root, "ga/heuristic/0")
-    states = {s.job.key: s for s in job_states(plan, root, REPO)}
+    states = {s.job.key: s for s in job_states(plan, root, tmp_path)}
     assert states["ga/human/0"].state == "blocked" and states["ga/human/0"].unmet == ("gate:stl-learnability-ga",)
     assert states["mg/t2r/0"].unmet == ("file:results/inputs/t2r-mg.py",)
     # the GA STL jobs and t2r / qwen are blocked: the next one is the first ablation cell
-    assert next_job(plan, root, REPO).key == "mg/human-h1/0"
+    assert next_job(plan, root, tmp_path).key == "mg/human-h1/0"
 
 
 def test_a_partial_entry_is_no_entry(tmp_path):
@@ -71,7 +76,7 @@ def test_a_partial_entry_is_no_entry(tmp_path):
     entry = _fake_entry(root, "mg/heuristic/0")
     (entry / "eval" / "metrics.json").unlink()
     assert not lg.is_whole(entry)
-    assert next_job(plan, root, REPO).key == "mg/heuristic/0"
+    assert next_job(plan, root, tmp_path).key == "mg/heuristic/0"
 
 
 def test_file_needs_are_met_by_the_file(tmp_path):

@@ -108,6 +108,9 @@ def _status(args: argparse.Namespace) -> int:
     for d in DEVICES:
         if args.device in (None, d) and any(s.job.device == d for s in states):
             print(f"next {d}: {nxt[d] or 'none (every job is done or blocked)'}")
+    for name, gate in plan.gates.items():
+        v = gate.verdict(Path("."))
+        print(f"gate {name}: {'holds' if v.holds else 'does not hold'}: {v.why}")
     return 0
 
 

@@ -4,7 +4,8 @@ A plan has three sections::
 
     campaign:   settings shared by every job (preset, env-step budget, time budget, evaluation protocol),
                 and a ``cpu:`` block of what CPU jobs do differently (rollouts, eval_steps, time_budget)
-    gates:      named conditions with a recorded verdict, e.g. "the STL reward is learnable on the CPU"
+    gates:      named conditions on measured evidence, each read from a committed raw output, e.g. "the
+                STL reward keeps the robot alive when fine-tuned on the CPU" (:mod:`specloco.campaign.gates`)
     jobs:       the jobs, in the order they are run; each names its setting, method, seed, reward and
                 what it needs (``gate:<name>`` holding, ``file:<repo path>`` existing), and where and how
                 it trains: ``device`` (``gpu``, the default, or ``cpu``) and ``protocol`` (``scratch``,
@@ -28,6 +29,7 @@ import yaml
 from specloco.campaign.ledger import is_whole
 from specloco.campaign.protocol import DEFAULT_DEVICE, DEFAULT_PROTOCOL, DEVICES, PROTOCOLS, Protocol
 from specloco.campaign.errors import CampaignError
+from specloco.campaign.gates import Gate, parse_gate
 from specloco.vocab import SETTINGS
 
 PAPER_STEPS = 400_000_000
@@ -35,21 +37,6 @@ PAPER_STEPS = 400_000_000
 
 _METHOD = re.compile(r"^[a-z0-9][a-z0-9_-]*$")
 _GATE = re.compile(r"^[a-z0-9][a-z0-9_.-]*$")
-
-
-@dataclass(frozen=True)
-class Gate:
-    """A named condition with a recorded verdict.
-
-    Attributes:
-      name: the name jobs refer to as ``gate:<name>``.
-      holds: the verdict; jobs that need the gate are blocked while it is false.
-      evidence: where the verdict comes from (a benchmark, its date and figures).
-    """
-
-    name: str
-    holds: bool
-    evidence: str = ""
 
 
 @dataclass(frozen=True)
@@ -197,9 +184,7 @@ def parse_plan(doc: Any, path: Path | None = None) -> Plan:
     for name, raw in (doc.get("gates") or {}).items():
         if not isinstance(name, str) or not _GATE.match(name):
             raise _err(path, f"gate name {name!r}: use lower-case letters, digits, '.', '_' or '-'")
-        if not isinstance(raw, Mapping) or not isinstance(raw.get("holds"), bool):
-            raise _err(path, f"gate {name!r}: expected {{holds: true|false, evidence: ...}}, got {raw!r}")
-        gates[name] = Gate(name=name, holds=raw["holds"], evidence=str(raw.get("evidence", "")))
+        gates[name] = parse_gate(name, raw, str(path or "plan"))
     jobs_raw = doc.get("jobs")
     if not isinstance(jobs_raw, list) or not jobs_raw:
         raise _err(path, "'jobs' must be a non-empty list")
@@ -346,7 +331,7 @@ def unmet_needs(job: Job, plan: Plan, root: Path) -> tuple[str, ...]:
     out = []
     for n in job.needs:
         kind, _, target = n.partition(":")
-        if kind == "gate" and not plan.gates[target].holds:
+        if kind == "gate" and not plan.gates[target].verdict(root).holds:
             out.append(n)
         elif kind == "file" and not (root / target).is_file():
             out.append(n)
