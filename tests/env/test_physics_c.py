@@ -250,3 +250,19 @@ def test_env_rollouts_agree():
         tol = SIGNAL_ATOL + SIGNAL_RTOL * max(1.0, float(np.max(np.abs(x))))
         assert np.max(np.abs(x - y)) <= tol, (name, float(np.max(np.abs(x - y))))
     assert np.max(np.abs(a.reward - b.reward)) < 2e-2 * max(1.0, float(np.max(np.abs(a.reward))))
+
+
+def test_nested_vmap_matches_flat_batch(traj):
+    """Under two vmaps (the callback's inputs then carry two batch axes, some of size 1) the result
+    equals one vmap over the flattened batch."""
+    env = traj["env"]
+    data = jax.tree_util.tree_map(lambda x: x[:6].reshape(2, 3, *x.shape[1:]), traj["c"])
+    targets = jnp.asarray(traj["targets"][:6].reshape(2, 3, 12), jnp.float32)
+    nested = jax.jit(jax.vmap(jax.vmap(env.physics_step)))(data, targets)
+    flat_in = jax.tree_util.tree_map(lambda x: x.reshape(6, *x.shape[2:]), data)
+    flat = jax.jit(jax.vmap(env.physics_step))(flat_in, targets.reshape(6, 12))
+    np.testing.assert_array_equal(np.asarray(nested.qpos).reshape(6, -1), np.asarray(flat.qpos))
+    # one target for every env of the inner axis (that input unbatched there)
+    one = jax.jit(jax.vmap(jax.vmap(env.physics_step, in_axes=(0, None))))(data, targets[:, 0])
+    ref = jax.jit(jax.vmap(env.physics_step))(flat_in, jnp.repeat(targets[:, 0], 3, axis=0))
+    np.testing.assert_array_equal(np.asarray(one.qpos).reshape(6, -1), np.asarray(ref.qpos))

@@ -33,6 +33,7 @@ caller at a time (:func:`check_platform`).
 
 from __future__ import annotations
 
+import copy
 import os
 import threading
 from concurrent.futures import ThreadPoolExecutor
@@ -162,7 +163,7 @@ class CPhysics:
         self.config = config or CPhysicsConfig()
         self.model = model
         n = self.config.num_threads
-        self._models = [_copy_model(model) for _ in range(n)]
+        self._models = [copy.copy(model) for _ in range(n)]  # independent copies
         self._datas = [mujoco.MjData(m) for m in self._models]
         self._pool = ThreadPoolExecutor(n - 1, thread_name_prefix="specloco-mjc") if n > 1 else None
         self._lock = threading.Lock()
@@ -269,12 +270,6 @@ _STATE_ORDER = ("qpos", "qvel", "qacc_warmstart", "ctrl")
 _STATE_SPEC = int(mujoco.mjtState.mjSTATE_QPOS | mujoco.mjtState.mjSTATE_QVEL | mujoco.mjtState.mjSTATE_WARMSTART
                   | mujoco.mjtState.mjSTATE_CTRL)
 """What mj_setState / mj_getState carry, in their order (mjtState's bit order)."""
-
-
-def _copy_model(model: mujoco.MjModel) -> mujoco.MjModel:
-    import copy
-
-    return copy.copy(model)
 
 
 def _rows(x, shape: tuple[int, ...]) -> np.ndarray:
