@@ -90,11 +90,11 @@ def test_trajectory_matches_mjx_and_c(traj):
     # test_mjx_vs_c.py's tolerances: one step 1e-4, the 25-step open-loop rollout 1e-2
     assert np.max(np.abs(q_c[0] - q_mjx[0])) < 1e-4
     err = np.max(np.abs(q_c - q_mjx))
-    assert err < 1e-2, err
+    assert err < 1e-2, err  # measured 8e-7 (test_mjx_vs_c.py: 1e-2); without the warm start: 2e-2
     np.testing.assert_allclose(traj["c"].qvel[0], traj["mjx"].qvel[0], atol=1e-4)
     # against plain MuJoCo C the only difference is the float32 state between control steps
     err_ref = np.max(np.abs(q_c - traj["ref"]))
-    assert err_ref < 1e-3, err_ref
+    assert err_ref < 1e-5, err_ref  # measured 1.5e-7; without the warm start carried: 2e-2
     assert np.all(np.isfinite(q_c)) and q_c.shape == (STEPS, 19)
 
 
