@@ -101,6 +101,12 @@ def test_cli_dry_run_prints_resolved_config(capsys):
     assert cfg["learning_rate"] == 1e-4 and cfg["env_overrides"] == {"noise.obs": 0.001} and cfg["num_envs"] == 8192
 
 
+@pytest.mark.parametrize("bad, named", [("physics=bullet", "physics"), ("command.nope=1", "nope")])
+def test_cli_dry_run_refuses_a_bad_env_override_as_the_run_would(bad, named, capsys):
+    assert main(["train", "--env-set", bad, "--out", "unused", "--dry-run"]) == 2
+    assert named in capsys.readouterr().err
+
+
 def test_cli_dry_run_prints_the_resolved_stl_reward_config(capsys):
     assert main(["train", "--reward", "stl:human-mg-fitted", "--reward-set", "termination_penalty=2.5",
                  "--reward-set", "weights.pattern=0.5", "--reward-set", "reward_clip=[-10, 10]", "--horizon", "20",
