@@ -43,17 +43,17 @@ def _check_run_dir(run: Path, steps: int) -> list[dict[str, str]]:
 
 def test_heuristic_smoke_then_resume(tmp_path, capsys):
     run = tmp_path / "heur"
-    assert main(["train", "--reward", "heuristic", "--setting", "mg", "--preset", "smoke", "--steps", "20000",
+    # one epoch, then resumed for one more (each epoch of the smoke preset is 10 240 env steps)
+    assert main(["train", "--reward", "heuristic", "--setting", "mg", "--preset", "smoke", "--steps", "10000",
                  "--out", str(run), "--no-progress"]) == 0
+    rows = _check_run_dir(run, 10_240)
+    assert [int(r["step"]) for r in rows] == [0, 10_240]
+    assert any(c.startswith("eval/episode_reward/") for c in rows[0])  # heuristic terms, reward/*
+    assert main(["train", "--resume", str(run), "--steps", "20000", "--no-progress"]) == 0
     rows = _check_run_dir(run, 20_480)
     assert [int(r["step"]) for r in rows] == [0, 10_240, 20_480]
-    assert any(c.startswith("eval/episode_reward/") for c in rows[0])  # heuristic terms, reward/*
-    # resumed for one epoch more (two took 156 s on a loaded 2-core machine, the first segment 41 s)
-    assert main(["train", "--resume", str(run), "--steps", "30000", "--no-progress"]) == 0
-    rows = _check_run_dir(run, 30_720)
-    assert [int(r["step"]) for r in rows] == [0, 10_240, 20_480, 30_720]
     state = json.loads((run / "run.json").read_text())
-    assert [(s["start_step"], s["end_step"]) for s in state["segments"]] == [(0, 20_480), (20_480, 30_720)]
+    assert [(s["start_step"], s["end_step"]) for s in state["segments"]] == [(0, 10_240), (10_240, 20_480)]
 
     import jax
     from specloco.env.config import default_config
