@@ -1,7 +1,8 @@
 """``specloco run --backend ray`` with the real stages, smoke preset, on a two-node Ray cluster started
 here on loopback addresses (``conftest.py``), against ``specloco run`` with the local backend (slow).
 
-A tiny grid: setting mg, methods gpt55 and qwen, one training seed each, the smallest training budget
+A tiny grid: setting mg, methods heuristic (no specs: its training starts at once) and gpt55 (the STL
+chain: specs, expert data, fit, filter, audit, training), one training seed each, the smallest training budget
 (one PPO batch, 1280 env steps, 8 envs) and evaluation (1 speed, 1 rollout, 60 steps). The two
 methods' chains run side by side, one on each node; the worker node is SIGKILLed as soon as a reward
 audit or a training starts on it. Which of the two that is depends on Ray's placement and the machine's
@@ -15,7 +16,8 @@ other method's.
 One seed per method, not two (issue 27: the test took 711 s with a cold cache): each training is a
 child process that costs about two minutes on a loaded 2-core machine whether or not the compilation
 cache holds its programs (start-up, tracing, the run), and the grid had 9 of them (4 local, 4 on Ray,
-1 re-run); now 5. Pooling seeds into one evaluation and resuming with a seed of the same method done
+1 re-run); now 5. One STL method beside the heuristic, not two STL methods: each STL method's reward
+audit compiles two rollout programs of its own (about two minutes of the local run in CI). Pooling seeds into one evaluation and resuming with a seed of the same method done
 are covered with the fake stages on the same cluster (``test_ray_run.py``) and locally
 (``test_run.py``); here the real stages, the file-by-file equality with the local backend and the
 node loss are what is tested.
@@ -51,7 +53,7 @@ from specloco.cli import main  # noqa: E402
 pytestmark = pytest.mark.slow
 
 WORKER_IP = "127.0.0.3"
-GRID = ["run", "--preset", "smoke", "--setting", "mg", "--methods", "gpt55,qwen", "--seeds", "1", "--no-video",
+GRID = ["run", "--preset", "smoke", "--setting", "mg", "--methods", "heuristic,gpt55", "--seeds", "1", "--no-video",
         "--train-steps", "1280", "--train-envs", "8", "--speeds", "1.0", "--rollouts", "1", "--eval-steps", "60"]
 
 CLOCK_KEYS = {"created", "date", "time", "started", "wall_s", "self_sha256", "params_sha256"}
@@ -171,7 +173,7 @@ def test_smoke_grid_on_two_nodes_equals_local_and_resumes_after_losing_a_node(ra
     assert first[lost]["status"] == "failed" and "was lost" in first[lost]["reason"], first[lost]
     lost_method = lost.split("/")[2]
     # a lost training: its method's only seed, nothing to evaluate; a lost audit: nothing reads it but the report
-    readers = ["mg/eval/" + lost_method + "/H10"] if "/train/" in lost else []
+    readers = [k for k in first if k.startswith(f"mg/eval/{lost_method}")] if "/train/" in lost else []
     not_done = {k: r["status"] for k, r in first.items() if r["status"] != "done"}
     assert not_done == {lost: "failed", **{k: "skipped" for k in readers}}, first  # the other method went on
     other = [k for k in first if "/eval/" in k and lost_method not in k]
