@@ -17,8 +17,8 @@ against env steps.
 
 Each protocol writes its raw output (commit, date, machine, command, every figure) to
 ``results/bench/learnability-<protocol>-<setting>.json``; ``render`` writes the tables of the benchmarks
-docs page (``docs/benchmarks.md``) from those files between the ``<!-- learnability:<protocol>:begin/end -->``
-markers, each with the commit, date, machine and command it was measured with. Last line:
+docs page (``docs/benchmarks.md``) from those files between the
+``<!-- learnability:<protocol>-<setting>:begin/end -->`` markers, each with the commit, date, machine and command it was measured with. Last line:
 
     RESULT <name>_min_success=<lowest success over the speeds> ...            (finetune)
     RESULT <name>_vx_<speed>=<mean vx at the last checkpoint> ...             (scratch)
@@ -211,13 +211,14 @@ def render(page: Path, setting: str, readme: Path | None = README) -> None:
     text = page.read_text(encoding="utf-8")
     for name, table in TABLES.items():
         path = RESULTS / f"learnability-{name}-{setting}.json"
-        if not path.is_file() or f"<!-- learnability:{name}:begin" not in text:
+        marker = f"learnability:{name}-{setting}"
+        if not path.is_file() or f"<!-- {marker}:begin" not in text:
             continue
         data = json.loads(path.read_text(encoding="utf-8"))
         p = data["provenance"]
         body = (f"Measured {p['date'][:10]} at commit `{p['commit']}` on {p['machine']}: `{p['command']}`\n\n"
                 f"{table(data)}")
-        text = replace_block(text, f"learnability:{name}", body,
+        text = replace_block(text, marker, body,
                              f"`python benchmarks/learnability.py render` from `results/bench/{path.name}`")
     atomic_write_text(page, text)
 

@@ -324,7 +324,8 @@ def main() -> None:
 
     if setup_times.RAW.is_file():
         setup_times.render(README)
-    learnability.render(PAGE, "mg")
+    for setting in ("mg", "ga"):
+        learnability.render(PAGE, setting)
 
 
 if __name__ == "__main__":

@@ -30,8 +30,7 @@ gates:
     rewards: ["stl:human-mg-fitted", "stl:paper-gpt55-mg-fitted"]
     min_survival: 0.9
   stl-learnability-ga:
-    # no GA raw output yet (no GA distilled policy to fine-tune): written by `python benchmarks/learnability.py
-    # scratch --setting ga --rewards heuristic,stl:human-ga-fitted,stl:paper-gpt55-ga-fitted`
+    # from scratch (there is no GA distilled policy to fine-tune): 5 x 10^5 steps, both stand and survive
     measured: results/bench/learnability-scratch-ga.json
     rewards: ["stl:human-ga-fitted", "stl:paper-gpt55-ga-fitted"]
     min_survival: 0.9

@@ -32,14 +32,14 @@ def _benchmark(name: str):
     return module
 
 
-def _renders_unchanged(tmp_path: Path, render, page: Path, readme: Path) -> tuple[bool, bool]:
-    """Whether ``render(page_copy, "mg", readme=readme_copy)`` leaves copies of ``page`` and ``readme`` as they are."""
+def _renders_unchanged(tmp_path: Path, render, page: Path, readme: Path, setting: str = "mg") -> tuple[bool, bool]:
+    """Whether ``render(page_copy, setting, readme=readme_copy)`` leaves copies of ``page`` and ``readme`` as they are."""
     copies = []
     for path in (page, readme):
         copy = tmp_path / path.name
         copy.write_text(path.read_text(encoding="utf-8"), encoding="utf-8")
         copies.append(copy)
-    render(copies[0], "mg", readme=copies[1])
+    render(copies[0], setting, readme=copies[1])
     return tuple(c.read_text(encoding="utf-8") == p.read_text(encoding="utf-8") for c, p in zip(copies, (page, readme)))
 
 
@@ -54,17 +54,19 @@ def test_learnability_tables_are_what_the_raw_outputs_give(tmp_path):
     lb = _learnability()
     page = lb.PAGE
     assert page == BENCHMARKS.parent / "docs" / "benchmarks.md"
-    raw = sorted(lb.RESULTS.glob("learnability-*-mg.json"))
+    raw = sorted(lb.RESULTS.glob("learnability-*-*.json"))
     if not raw:
         pytest.skip("no learnability raw output committed yet")
     text = page.read_text(encoding="utf-8")
     page_same, readme_same = _renders_unchanged(tmp_path, lb.render, page, lb.README)
+    for setting in {path.stem.split("-")[2] for path in raw} - {"mg"}:  # the other settings' blocks too
+        page_same = page_same and _renders_unchanged(tmp_path, lb.render, page, lb.README, setting)[0]
     assert page_same, (
         "docs/benchmarks.md's learnability tables differ from results/bench/: run python benchmarks/learnability.py render")
     assert readme_same, (
         "the README's fine-tuning bullet differs from results/bench/: run python benchmarks/learnability.py render")
     for path in raw:
-        name = path.stem.split("-")[1]
+        name = path.stem.partition("-")[2]  # <protocol>-<setting>
         assert f"<!-- learnability:{name}:begin (generated" in text, name
         block = text.partition(f"<!-- learnability:{name}:begin")[2].partition(f"<!-- learnability:{name}:end -->")[0]
         assert "Measured 20" in block and "at commit `" in block, f"{name}: no provenance beside the table"
