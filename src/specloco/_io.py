@@ -12,6 +12,7 @@ import hashlib
 import json
 import os
 import tempfile
+import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import IO, Any
@@ -55,6 +56,46 @@ def is_disk_full(err: BaseException) -> bool:
     return any(t in str(err) for t in _DISK_FULL_TEXT)
 
 
+FAULT_HOOK_ENV = "SPECLOCO_TEST_FAULT_PAUSE"
+"""Test-only (the fault-injection suite, tests/faults/): ``<match>:<n>`` makes the n-th atomic write
+(1-based, counted in this process) whose target path contains ``<match>`` stop just before its rename:
+the temp file (or folder) is complete, the target still holds its old version (or is missing). It then
+writes the marker file ``.<name>.fault-paused`` next to the target, holding the temp path, and sleeps
+until killed. Unset (always, outside tests), nothing of it runs."""
+
+FAULT_MARKER_SUFFIX = ".fault-paused"
+
+
+class _FaultPause:
+    def __init__(self, spec: str):
+        match, _, n = spec.rpartition(":")
+        if not match or not n.isdigit() or int(n) < 1:
+            raise ValueError(f"{FAULT_HOOK_ENV}={spec!r}: expected <match>:<n> with n >= 1")
+        self.match, self.n, self.seen = match, int(n), 0
+
+    def __call__(self, target: Path, tmp: str | os.PathLike) -> None:
+        if self.match not in target.as_posix():
+            return
+        self.seen += 1
+        if self.seen != self.n:
+            return
+        marker = target.parent / f".{target.name}{FAULT_MARKER_SUFFIX}"
+        with open(marker, "w", encoding="utf-8") as fh:
+            fh.write(f"{os.fspath(tmp)}\n")
+        while True:  # until the test's SIGKILL
+            time.sleep(3600)
+
+
+_fault_pause = _FaultPause(os.environ[FAULT_HOOK_ENV]) if os.environ.get(FAULT_HOOK_ENV) else None
+
+
+def fault_point(target: str | os.PathLike, tmp: str | os.PathLike) -> None:
+    """The fault-injection suite's pause point (see :data:`FAULT_HOOK_ENV`), for a writer that renames a
+    complete temp file or folder ``tmp`` onto ``target`` itself: call it just before the rename."""
+    if _fault_pause is not None:
+        _fault_pause(Path(target), tmp)
+
+
 def atomic_write(path: str | os.PathLike, writer: Callable[[IO[Any]], Any], *, binary: bool = False) -> Path:
     """Write ``path`` atomically; ``writer`` receives the open temp file (its parent is created).
 
@@ -73,6 +114,8 @@ def atomic_write(path: str | os.PathLike, writer: Callable[[IO[Any]], Any], *, b
         os.fchmod(fd, default_mode())
         with os.fdopen(fd, "wb" if binary else "w", **({} if binary else {"encoding": "utf-8", "newline": ""})) as fh:
             writer(fh)
+        if _fault_pause is not None:
+            _fault_pause(path, tmp)
         os.replace(tmp, path)
     except BaseException as err:
         if os.path.exists(tmp):

@@ -44,7 +44,7 @@ from flax.training import orbax_utils
 from orbax import checkpoint as ocp
 
 from specloco._io import (
-    DiskFullError, atomic_write_bytes, atomic_write_text, default_mode, is_disk_full, seal, sha256_tree,
+    DiskFullError, atomic_write_bytes, atomic_write_text, default_mode, fault_point, is_disk_full, seal, sha256_tree,
 )
 from specloco.train.config import RunDirError
 from specloco.train.rundir import (  # noqa: F401  (list_checkpoints, latest_checkpoint re-exported)
@@ -135,6 +135,7 @@ def save_checkpoint(run_dir: Path, step: int, params: Any, meta: dict[str, Any])
                 "time": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
                 "params_sha256": sha256_tree(tmp / CHECKPOINT_PARAMS)}  # orbax's files carry no checksum
         write_json(tmp / CHECKPOINT_META, meta)
+        fault_point(folder, tmp)  # test-only pause (SPECLOCO_TEST_FAULT_PAUSE); nothing when unset
         old = None
         if folder.exists():
             old = root / f".{folder.name}.old-{uuid.uuid4().hex[:8]}"
