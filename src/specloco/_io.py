@@ -80,8 +80,9 @@ class _FaultPause:
         if self.seen != self.n:
             return
         marker = target.parent / f".{target.name}{FAULT_MARKER_SUFFIX}"
-        with open(marker, "w", encoding="utf-8") as fh:
-            fh.write(f"{os.fspath(tmp)}\n")
+        part = marker.with_name(marker.name + ".part")  # renamed when whole: the test never reads half of it
+        part.write_text(f"{os.fspath(tmp)}\n", encoding="utf-8")
+        os.replace(part, marker)
         while True:  # until the test's SIGKILL
             time.sleep(3600)
 

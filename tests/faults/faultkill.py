@@ -14,7 +14,11 @@ import time
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+import yaml
+
 from specloco._io import FAULT_HOOK_ENV, FAULT_MARKER_SUFFIX
+from synthetic_datasets import regime_data
 
 CLOCK_KEYS = {"created", "date", "time", "started", "wall_s", "self_sha256", "params_sha256"}
 """Keys of wall-clock values (and of hashes over content holding them), left out of comparisons (the
@@ -39,7 +43,10 @@ def run(cmd: list[str], cwd: Path, timeout: float = 300) -> subprocess.Completed
 
 
 def markers(root: Path) -> list[Path]:
-    return sorted(root.rglob(f".*{FAULT_MARKER_SUFFIX}"))
+    """The hook's marker files under ``root`` (os.walk: a temp folder renamed or removed while it is
+    scanned is skipped, where rglob would raise)."""
+    return sorted(Path(d) / f for d, _, files in os.walk(root) for f in files
+                  if f.startswith(".") and f.endswith(FAULT_MARKER_SUFFIX))
 
 
 @dataclasses.dataclass
@@ -51,6 +58,10 @@ class Paused:
     target: Path
     tmp: Path
     marker: Path
+    log: Path
+
+    def output(self) -> str:
+        return self.log.read_text()
 
     def kill(self) -> None:
         self.proc.send_signal(signal.SIGKILL)
@@ -73,7 +84,7 @@ def pause_in_write(cmd: list[str], cwd: Path, match: str, n: int = 1, timeout: f
                 tmp = Path(marker.read_text().strip())
                 target = marker.parent / marker.name[1:-len(FAULT_MARKER_SUFFIX)]
                 assert proc.poll() is None, "the hook did not hold the process"
-                return Paused(proc, target, tmp, marker)
+                return Paused(proc, target, tmp, marker, Path(log.name))
             if proc.poll() is not None:
                 raise AssertionError(f"{cmd} ended (exit {proc.returncode}) before write {n} of {match!r}:\n"
                                      + Path(log.name).read_text()[-3000:])
@@ -91,17 +102,17 @@ def pause_in_write(cmd: list[str], cwd: Path, match: str, n: int = 1, timeout: f
 def kill_at(cmd: list[str], cwd: Path, offset: float) -> bool:
     """Start ``cmd`` and SIGKILL it ``offset`` seconds later; True if it was killed, False if it had
     already finished (exit 0: a valid case too, the re-run then starts from a complete output)."""
-    proc = subprocess.Popen(cmd, cwd=cwd, env=env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    log = cwd / f"killed-{time.monotonic_ns()}.log"
+    with open(log, "w") as fh:  # a file, not a pipe: a full pipe would stall the child
+        proc = subprocess.Popen(cmd, cwd=cwd, env=env(), stdout=fh, stderr=subprocess.STDOUT, text=True)
     try:
         proc.wait(timeout=offset)
     except subprocess.TimeoutExpired:
         proc.send_signal(signal.SIGKILL)
-        assert proc.wait(timeout=30) == -signal.SIGKILL
-        proc.stderr.close()
-        return True
-    err = proc.stderr.read()
-    proc.stderr.close()
-    assert proc.returncode == 0, err[-3000:]
+        if proc.wait(timeout=30) == -signal.SIGKILL:
+            return True
+        # it ended on its own between the timeout and the signal: a finished run, checked below
+    assert proc.returncode == 0, log.read_text()[-3000:]
     return False
 
 
@@ -128,3 +139,29 @@ def tree(root: Path, *, skip: tuple[str, ...] = ()) -> dict[str, bytes]:
     by a kill, and ``skip`` names left out)."""
     return {p.relative_to(root).as_posix(): p.read_bytes() for p in sorted(root.rglob("*"))
             if p.is_file() and not any(part.startswith(".") or part in skip for part in p.relative_to(root).parts)}
+
+
+SPEC_SET = {
+    "specloco_spec_set": 1, "name": "faults", "setting": "mg", "horizon": 3,
+    "specs": [
+        {"name": "walk_x", "group": "pattern", "mode": "walking_trot", "formula": "G[0,H](x <= a)",
+         "params": {"a": {"fit": "auto"}}},
+        {"name": "shared_floor", "group": "safety", "formula": "G[0,H](x >= b)", "params": {"b": {"fit": "auto"}}},
+        {"name": "too_strict", "group": "safety", "mode": "trot", "formula": "G[0,H](x <= c)",
+         "params": {"c": {"fit": "auto", "quantile": 0.2}}},
+    ],
+}
+
+
+def make_inputs(root: Path) -> tuple[Path, Path]:
+    """A two-regime synthetic dataset and a spec set with three free parameters, under ``root``."""
+    from specloco.data import SignalInfo, build_meta, write_dataset
+
+    rng = np.random.default_rng(0)
+    data = {"walking_trot": regime_data("walking_trot", {"x": rng.normal(0, 1, (3, 80))}),
+            "trot": regime_data("trot", {"x": rng.normal(5, 1, (3, 80))})}
+    dataset = write_dataset(root / "data", data, build_meta({"x": SignalInfo("x", "1")}, data,
+                                                             expert={"id": "synthetic"}))
+    spec = root / "spec.yaml"
+    spec.write_text(yaml.safe_dump(SPEC_SET, sort_keys=False))
+    return dataset, spec

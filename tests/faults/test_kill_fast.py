@@ -7,37 +7,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
-import yaml
-
-from faultkill import cli, mask_clock, pause_in_write, run
-from synthetic_datasets import regime_data
-
-SPEC_SET = {
-    "specloco_spec_set": 1, "name": "faults", "setting": "mg", "horizon": 3,
-    "specs": [
-        {"name": "walk_x", "group": "pattern", "mode": "walking_trot", "formula": "G[0,H](x <= a)",
-         "params": {"a": {"fit": "auto"}}},
-        {"name": "shared_floor", "group": "safety", "formula": "G[0,H](x >= b)", "params": {"b": {"fit": "auto"}}},
-        {"name": "too_strict", "group": "safety", "mode": "trot", "formula": "G[0,H](x <= c)",
-         "params": {"c": {"fit": "auto", "quantile": 0.2}}},
-    ],
-}
-
-
-def make_inputs(root: Path) -> tuple[Path, Path]:
-    """A two-regime synthetic dataset and a spec set with three free parameters, under ``root``."""
-    from specloco.data import SignalInfo, build_meta, write_dataset
-
-    rng = np.random.default_rng(0)
-    data = {"walking_trot": regime_data("walking_trot", {"x": rng.normal(0, 1, (3, 80))}),
-            "trot": regime_data("trot", {"x": rng.normal(5, 1, (3, 80))})}
-    dataset = write_dataset(root / "data", data, build_meta({"x": SignalInfo("x", "1")}, data,
-                                                             expert={"id": "synthetic"}))
-    spec = root / "spec.yaml"
-    spec.write_text(yaml.safe_dump(SPEC_SET, sort_keys=False))
-    return dataset, spec
-
+from faultkill import cli, make_inputs, mask_clock, pause_in_write, run
 
 def test_fit_killed_inside_its_output_write_then_rerun(tmp_path, monkeypatch, capsys):
     from specloco.cli import main
