@@ -170,7 +170,7 @@ TRAIN_CHAIN = [  # (what the hook matches, the n-th such write of that process) 
 """The kill points of the training chain, in order; each start after the first resumes the run. The
 offset stays in the first 5 s of a resumption: it compiles for longer, so the kill lands before the
 next checkpoint. No point reaches the last checkpoint (640): a kill after it is
-test_train_killed_after_its_last_checkpoint's case, which fails today."""
+test_train_killed_after_its_last_checkpoint's case."""
 
 
 def test_train_killed_again_and_again_resumes_from_the_last_complete_checkpoint(tmp_path):
@@ -228,23 +228,20 @@ def test_train_killed_again_and_again_resumes_from_the_last_complete_checkpoint(
     assert set(range(0, 641, 80)) - set(logged) <= resumed_from and 160 not in logged
 
 
-# Two kill points that lose a run today (found by this suite; the fix belongs in specloco.train.ppo):
-# the same command cannot go on without removing or editing files by hand.
+# Two kill points that lost a run until this suite found them (the same command could not go on without
+# removing or editing files by hand): --resume now trains a run with no complete checkpoint again from
+# step 0, and records a run whose last checkpoint completes its budget as complete.
 
 
-@pytest.mark.xfail(strict=True, reason="a run killed before its first checkpoint is complete can neither be "
-                   "resumed (no complete checkpoint) nor started again (the folder already holds a run)")
 def test_train_killed_before_its_first_checkpoint(tmp_path):
     cmd = [sys.executable, str(TOY_MAIN), "run"]
     paused = pause_in_write(cmd, tmp_path, "checkpoints/000000000000", n=1)
     assert _complete_steps(tmp_path / "run") == [] and (tmp_path / "run" / "run.json").exists()
     paused.kill()
-    out = run(cmd, tmp_path)  # today: RunDirError "no complete checkpoint under checkpoints/"
+    out = run(cmd, tmp_path)  # --resume trains it again from step 0 (it raised "no complete checkpoint")
     assert "RESULT status=complete steps=640" in out.stdout
 
 
-@pytest.mark.xfail(strict=True, reason="a run killed after its last checkpoint but before run.json says "
-                   "complete stays 'running', and --resume refuses it (budget already reached)")
 def test_train_killed_after_its_last_checkpoint(tmp_path):
     cmd = [sys.executable, str(TOY_MAIN), "run"]
     # the final in-place rewrite of the last checkpoint's meta.json (reason "final"), before the final
@@ -253,6 +250,6 @@ def test_train_killed_after_its_last_checkpoint(tmp_path):
     assert _complete_steps(tmp_path / "run") == list(range(0, 641, 80))
     assert json.loads((tmp_path / "run" / "run.json").read_text())["status"] == "running"
     paused.kill()
-    out = run(cmd, tmp_path)  # today: RunDirError "already reached 640 env steps of its 640-step budget"
+    out = run(cmd, tmp_path)  # --resume records it complete (it raised "already reached 640 env steps")
     assert "RESULT status=complete steps=640" in out.stdout
     assert json.loads((tmp_path / "run" / "run.json").read_text())["status"] == "complete"

@@ -55,8 +55,8 @@ from specloco.train.logging import MetricsLog, Progress
 from specloco.train.networks import initial_params, network_factory
 from specloco.train.policy import network_meta
 from specloco.train.rundir import (
-    CHECKPOINT_META, CONFIG_FILE, RUN_FILE, latest_checkpoint, package_versions, policy_path, read_config, read_json,
-    read_run_config, read_run_state, write_config,
+    CHECKPOINT_META, CONFIG_FILE, METRICS_FILE, RUN_FILE, TB_DIR, latest_checkpoint, package_versions, policy_path,
+    read_config, read_json, read_run_config, read_run_state, scan_checkpoints, write_config,
 )
 from specloco.train.wrappers import wrap_for_training
 
@@ -416,12 +416,16 @@ def _resume_here(run_dir: Path, *, num_timesteps: int | None, out: str | Path | 
     cfg = read_run_config(run_dir)
     cfg = cfg.replace(setting=normalize_setting(cfg.setting))  # parsed once, a plain "ga"/"mg" from here on
     state = read_run_state(run_dir)
-    ckpt = latest_checkpoint(run_dir)
     if num_timesteps is not None:
         cfg = cfg.replace(num_timesteps=int(num_timesteps))
     if time_budget is not None:
         cfg = cfg.replace(time_budget=float(time_budget))
+    if out is None and scan_checkpoints(run_dir) == ([], []):
+        return _restart(run_dir, cfg, reward=reward, env_factory=env_factory, progress=progress)
+    ckpt = latest_checkpoint(run_dir)
     if ckpt.step >= cfg.num_timesteps:
+        if num_timesteps is None and state.get("status") != "complete":
+            return _finish(run_dir, state)
         raise RunDirError(f"{run_dir} already reached {ckpt.step} env steps of its {cfg.num_timesteps}-step budget; "
                           f"pass a larger --steps to continue")
     if out is not None:
@@ -443,6 +447,35 @@ def _resume_here(run_dir: Path, *, num_timesteps: int | None, out: str | Path | 
     bundle = env_factory(cfg, ckpt.step) if env_factory is not None else make_env(cfg, ckpt.step, reward=reward)
     return _run_segment(cfg, run_dir, bundle, offset=ckpt.step, segment=segment, restore=params, state=state,
                         progress=progress)
+
+
+def _restart(run_dir: Path, cfg: TrainConfig, *, reward, env_factory: Callable | None, progress: bool) -> TrainResult:
+    """A run stopped (killed) before its first checkpoint was complete: nothing of its training is
+    kept, so it starts again from step 0 with its stored config; its bookkeeping files go first."""
+    print(f"{run_dir}: no checkpoint was completed before the run stopped; training it again from step 0 "
+          "with its stored config", file=sys.stderr)
+    for name in (RUN_FILE, CONFIG_FILE, METRICS_FILE):
+        (run_dir / name).unlink(missing_ok=True)
+    shutil.rmtree(run_dir / TB_DIR, ignore_errors=True)
+    policy_path(run_dir).unlink(missing_ok=True)
+    return _train_here(cfg, run_dir, reward=reward, env_factory=env_factory, progress=progress)
+
+
+def _finish(run_dir: Path, state: dict[str, Any]) -> TrainResult:
+    """A run stopped (killed) after its last checkpoint but before it recorded the end: that checkpoint
+    is the end of the run; mark it final, write its policy file and the run's state as complete."""
+    ckpt, params = load_latest_intact(run_dir)
+    print(f"{run_dir}: its last checkpoint (step {ckpt.step}) completes the budget; recording the run as complete",
+          file=sys.stderr)
+    meta = {**read_json(ckpt.path / CHECKPOINT_META), "reason": "final"}
+    write_json(ckpt.path / CHECKPOINT_META, meta)
+    save_policy_file(policy_path(run_dir), params, meta)
+    if state.get("segments"):
+        state["segments"][-1].update(end_step=ckpt.step, status="complete")
+    state.update(status="complete", steps=ckpt.step, last_checkpoint=str(ckpt.path.relative_to(run_dir)))
+    write_json(run_dir / RUN_FILE, state)
+    return TrainResult(run_dir=run_dir, steps=ckpt.step, status="complete", metrics={}, checkpoint=ckpt.path,
+                       wall_s=0.0)
 
 
 __all__ = ["TrainError", "TrainConfigError", "TrainResult", "num_evals_for", "realised_steps", "resume", "run_ppo", "train"]
