@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import tarfile
 from pathlib import Path
 
@@ -189,3 +190,12 @@ def test_update_readme_replaces_between_the_markers(tmp_path):
 
 def test_plan_yaml_parses_as_plain_yaml():
     assert isinstance(yaml.safe_load(PLAN.read_text()), dict)
+
+
+def test_no_machine_path_in_the_committed_ledger():
+    """Ledger entries are committed: no absolute path of the machine that made them (a policy is named
+    by its entry, ``<key>/policy.msgpack``)."""
+    found = [f"{p.relative_to(REPO)}: {m.group(0)}" for p in sorted((REPO / "results").rglob("*"))
+             if p.is_file() and p.suffix in (".json", ".yaml", ".csv", ".md")
+             for m in re.finditer(r'"/[^"\s]+/[^"\s]*"', p.read_text(encoding="utf-8", errors="replace"))]
+    assert found == [], found[:5]

@@ -423,13 +423,18 @@ def _write_calls(work: Path, job: Job, calls: list[dict[str, Any]]) -> None:
 def _evaluate(job: Job, ecfg, run_dir: Path, eval_dir: Path, out: Path | None, phases: dict[str, float]):
     """Evaluate the trained run with ``ecfg`` into ``eval_dir``; after a failure the run is packed under
     ``out`` (:func:`_keep_training`)."""
+    import dataclasses
+
     from specloco.eval import rollout as ro
     from specloco.experts.actors import policy_actor
+    from specloco.train.rundir import POLICY_FILE
 
     t = time.monotonic()
     try:
         env = ro.make_env(job.setting, ecfg.obs_noise)
         actor = policy_actor(run_dir, obs_size=env.observation_size, rollouts=ecfg.rollouts, name=job.label)
+        # the entry holds the policy itself; the training folder's path on this machine means nothing in the ledger
+        actor = dataclasses.replace(actor, meta={**actor.meta, "policy": f"{job.key}/{POLICY_FILE}"})
         ev = ro.evaluate(actor, ecfg, method=job.label, horizon=job.horizon, env=env, progress=False,
                          meta={"ledger_key": job.key})
         ro.write_eval_dir(ev, eval_dir)
