@@ -326,12 +326,13 @@ def load_plan(path: str | Path) -> Plan:
     return parse_plan(doc, path)
 
 
-def unmet_needs(job: Job, plan: Plan, root: Path) -> tuple[str, ...]:
-    """The needs of ``job`` that do not hold (``file:`` paths are relative to the repository ``root``)."""
+def unmet_needs(job: Job, plan: Plan, root: Path, holding: Mapping[str, bool] | None = None) -> tuple[str, ...]:
+    """The needs of ``job`` that do not hold (``file:`` paths are relative to the repository ``root``;
+    ``holding``: each gate's verdict, when already read from its raw output)."""
     out = []
     for n in job.needs:
         kind, _, target = n.partition(":")
-        if kind == "gate" and not plan.gates[target].verdict(root).holds:
+        if kind == "gate" and not (holding[target] if holding is not None else plan.gates[target].verdict(root).holds):
             out.append(n)
         elif kind == "file" and not (root / target).is_file():
             out.append(n)
@@ -341,11 +342,12 @@ def unmet_needs(job: Job, plan: Plan, root: Path) -> tuple[str, ...]:
 def job_states(plan: Plan, ledger_root: Path, repo_root: Path) -> list[JobState]:
     """Every job of ``plan`` with its state against the ledger at ``ledger_root``."""
     states = []
+    holding = {name: gate.verdict(Path(repo_root)).holds for name, gate in plan.gates.items()}  # each file read once
     for job in plan.jobs:
         if is_whole(Path(ledger_root) / job.key):
             states.append(JobState(job, "done"))
             continue
-        unmet = unmet_needs(job, plan, Path(repo_root))
+        unmet = unmet_needs(job, plan, Path(repo_root), holding)
         states.append(JobState(job, "blocked" if unmet else "pending", unmet))
     return states
 

@@ -261,20 +261,14 @@ def _run_segment(cfg: TrainConfig, run_dir: Path, bundle: EnvBundle, *, offset: 
         if latest["ckpt"] is None or int(latest["ckpt"].name) != latest["step"]:
             write_checkpoint(latest["step"], params, "final")
         else:  # the last epoch's checkpoint is the end of the run
-            meta_path = latest["ckpt"] / CHECKPOINT_META
-            meta = {**read_json(meta_path), "reason": "final"}
-            write_json(meta_path, meta)
-            save_policy_file(policy_path(run_dir), params, meta)
+            _mark_checkpoint(run_dir, latest["ckpt"], params, "final")
         save_state("complete")
     except _BudgetReached:
         status = "budget"
         if latest["ckpt"] is None or int(latest["ckpt"].name) != latest["step"]:
             write_checkpoint(latest["step"], latest["params"], "budget")
         else:  # the epoch's checkpoint is where the run stops: mark it, and its policy file
-            meta_path = latest["ckpt"] / CHECKPOINT_META
-            meta = {**read_json(meta_path), "reason": "budget"}
-            write_json(meta_path, meta)
-            save_policy_file(policy_path(run_dir), latest["params"], meta)
+            _mark_checkpoint(run_dir, latest["ckpt"], latest["params"], "budget")
         seg["time_budget_s"] = cfg.time_budget
         save_state("budget")
         bar.note(f"time budget of {cfg.time_budget:g} s spent: stopped at {latest['step']} env steps "
@@ -292,6 +286,14 @@ def _run_segment(cfg: TrainConfig, run_dir: Path, bundle: EnvBundle, *, offset: 
         log.close()
     return TrainResult(run_dir=run_dir, steps=latest["step"], status=status, metrics=latest["metrics"],
                        checkpoint=latest["ckpt"], wall_s=time.monotonic() - t_start)
+
+
+def _mark_checkpoint(run_dir: Path, ckpt: Path, params, reason: str) -> None:
+    """Record why the run stopped at the existing checkpoint folder ``ckpt`` (its meta's ``reason``) and
+    write the run's policy file from it."""
+    meta = {**read_json(ckpt / CHECKPOINT_META), "reason": reason}
+    write_json(ckpt / CHECKPOINT_META, meta)
+    save_policy_file(policy_path(run_dir), params, meta)
 
 
 def _write_config(run_dir: Path, cfg: TrainConfig, bundle_env_config: dict | None, reward_info: dict) -> None:
@@ -467,9 +469,7 @@ def _finish(run_dir: Path, state: dict[str, Any]) -> TrainResult:
     ckpt, params = load_latest_intact(run_dir)
     print(f"{run_dir}: its last checkpoint (step {ckpt.step}) completes the budget; recording the run as complete",
           file=sys.stderr)
-    meta = {**read_json(ckpt.path / CHECKPOINT_META), "reason": "final"}
-    write_json(ckpt.path / CHECKPOINT_META, meta)
-    save_policy_file(policy_path(run_dir), params, meta)
+    _mark_checkpoint(run_dir, ckpt.path, params, "final")
     if state.get("segments"):
         state["segments"][-1].update(end_step=ckpt.step, status="complete")
     state.update(status="complete", steps=ckpt.step, last_checkpoint=str(ckpt.path.relative_to(run_dir)))
