@@ -20,9 +20,12 @@ SHARED_WORKER = {
     "tests/train/test_time_budget.py": "the smoke preset's heuristic training",
     "tests/eval/test_cli.py": "the scripted expert's evaluation",
     "tests/eval/test_rollout.py": "the scripted expert's evaluation",
+    "tests/env/test_mjx_vs_c.py": "the MJX physics-step program (env/conftest.py)",
+    "tests/env/test_signals.py": "the MJX physics-step program (env/conftest.py)",
 }
 """Modules that run in the same xdist worker, one after the other, by the name of what they share: a
-session fixture (one two-node Ray cluster, ``pipeline/conftest.py``), or compiled programs that the
+session fixture (one two-node Ray cluster, ``pipeline/conftest.py``; one MJX step program,
+``env/conftest.py``), or compiled programs that the
 first of them to run puts in the persistent compilation cache for the others (two workers compiling
 the same minutes-long program at once would each compile it)."""
 

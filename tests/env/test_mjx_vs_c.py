@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import jax
 import jax.numpy as jnp
 import mujoco
 import numpy as np
@@ -10,14 +9,11 @@ import pytest
 from mujoco import mjx
 
 from specloco.robot import constants as C
-from specloco.robot import load_model
 
 
 @pytest.fixture(scope="module")
-def model():
-    m = load_model()
-    m.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_SENSOR  # as in the env
-    return m
+def model(env_model):
+    return env_model
 
 
 def _states(m):
@@ -46,25 +42,24 @@ def _states(m):
     return out
 
 
-def test_one_step_matches(model):
-    mx = mjx.put_model(model)
-    step = jax.jit(mjx.step)
+def test_one_step_matches(model, physics_steps):
     for name, (qpos, qvel, ctrl) in _states(model).items():
         d = mujoco.MjData(model)
         d.qpos[:], d.qvel[:], d.ctrl[:] = qpos, qvel, ctrl
         mujoco.mj_forward(model, d)
         dx = mjx.put_data(model, d)
         mujoco.mj_step(model, d)
-        dx = step(mx, dx)
-        err_q = np.max(np.abs(np.asarray(dx.qpos) - d.qpos))
-        err_v = np.max(np.abs(np.asarray(dx.qvel) - d.qvel))
+        _, (qs, vs) = physics_steps.run(dx, jnp.tile(jnp.asarray(ctrl, jnp.float32), (physics_steps.count, 1)))
+        err_q = np.max(np.abs(np.asarray(qs[0]) - d.qpos))
+        err_v = np.max(np.abs(np.asarray(vs[0]) - d.qvel))
         assert err_q < 1e-4, (name, err_q)
         assert err_v < 1e-4, (name, err_v)  # measured <= 6e-6 (qpos <= 6e-8)
 
 
-def test_open_loop_rollout_matches(model):
+def test_open_loop_rollout_matches(model, physics_steps):
     """25 control steps (125 physics steps) of a sinusoidal joint-target pattern from home."""
-    steps, sub = 25, int(round(C.CTRL_DT / model.opt.timestep))
+    sub = int(round(C.CTRL_DT / model.opt.timestep))
+    steps = physics_steps.count // sub
     t = np.arange(steps) * C.CTRL_DT
     targets = C.HOME_CTRL[None] + 0.25 * np.sin(2 * np.pi * 2.0 * t[:, None] + np.arange(12)[None])
     targets = np.clip(targets, C.ENV_JOINT_LOWER, C.ENV_JOINT_UPPER)
@@ -80,17 +75,7 @@ def test_open_loop_rollout_matches(model):
             mujoco.mj_step(model, d)
         ref.append(d.qpos.copy())
 
-    mx = mjx.put_model(model)
-
-    @jax.jit
-    def run(dx, targets):
-        def ctrl_step(dx, tgt):
-            dx = dx.replace(ctrl=tgt)
-            dx = jax.lax.fori_loop(0, sub, lambda _, x: mjx.step(mx, x), dx)
-            return dx, dx.qpos
-
-        return jax.lax.scan(ctrl_step, dx, targets)[1]
-
-    out = np.asarray(run(dx, jnp.asarray(targets, jnp.float32)))
+    _, (qs, _) = physics_steps.run(dx, jnp.asarray(np.repeat(targets, sub, axis=0), jnp.float32))
+    out = np.asarray(qs)[sub - 1::sub]  # after each control step's last physics step
     err = np.max(np.abs(out - np.array(ref)))
     assert err < 1e-2, err

@@ -48,23 +48,20 @@ def test_gait_aware_stages_sample_easier_gaits_first():
         assert cmd[:, 0].min() >= 0.0 and cmd[:, 0].max() <= env.config.curriculum.vx_max_stages[lvl]
 
 
-@pytest.mark.parametrize("level", [0, 2])
-def test_gait_aware_reset_commands_and_one_hot_follow_the_stage(level):
-    cfg = override_config(default_config("mg"), {"curriculum.start_level": level})
-    env, s = _reset_batch(cfg)
+@pytest.mark.parametrize("overrides", [{"curriculum.start_level": 0}, {"curriculum.enabled": False}],
+                         ids=["stage0", "curriculum_off"])
+def test_gait_aware_reset_commands_and_one_hot_follow_the_stage(overrides):
+    # Stage 2 (every regime) is the stage sampler's test above; reset is compiled once per case
+    # (~15 s), so the reset cases are the first stage and no curriculum (every regime at once).
+    env, s = _reset_batch(override_config(default_config("mg"), overrides))
     cmd, mode, obs = s.info["command"], s.info["gait_mode"], s.obs
-    np.testing.assert_array_equal(s.info["curriculum_level"], level)
+    np.testing.assert_array_equal(s.info["curriculum_level"], env.config.curriculum.start_level)
     np.testing.assert_array_equal(mode, np.asarray(gaits.gait_mode(jnp.asarray(cmd[:, 0]))))
     np.testing.assert_array_equal(obs[:, 31:34], np.eye(3, dtype=np.float32)[mode])  # newest frame's one-hot
-    if level == 0:
+    if env.config.curriculum.enabled:
         assert np.all(mode == gaits.WALKING_TROT) and cmd[:, 0].max() <= 0.7
     else:
         assert set(np.unique(mode)) == {gaits.WALKING_TROT, gaits.TROT, gaits.BOUND}
-
-
-def test_gait_aware_curriculum_off_samples_every_regime_from_the_start():
-    _, s = _reset_batch(override_config(default_config("mg"), {"curriculum.enabled": False}))
-    assert set(np.unique(s.info["gait_mode"])) == {0, 1, 2}
 
 
 # ------------------------------------------------------------------------------------------------

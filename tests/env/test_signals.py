@@ -381,16 +381,16 @@ def test_foot_force_against_mujoco_c():
     assert got[2:].min() > 1.5 * got[:2].max()  # the hind feet carry more than the front ones here
 
 
-def test_foot_force_after_mjx_steps_carries_the_weight():
+def test_foot_force_after_mjx_steps_carries_the_weight(env_model, physics_steps):
     """Through MJX's own solver: standing still, the four normal forces sum to the robot's weight."""
-    m = load_model()
-    mx = mjx.put_model(m)
+    m = env_model
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, 0)
     dx = mjx.put_data(m, d)
-    dx = dx.replace(ctrl=jnp.asarray(m.key_ctrl[0]) if m.nkey and m.key_ctrl.size else dx.ctrl)
-    step = jax.jit(lambda x: jax.lax.fori_loop(0, 250, lambda _, y: mjx.step(mx, y), x))
-    dx = step(dx)
+    home = m.key_ctrl[0] if m.nkey and m.key_ctrl.size else d.ctrl
+    ctrl = jnp.tile(jnp.asarray(home, jnp.float32), (physics_steps.count, 1))
+    for _ in range(2):  # 250 steps (1 s) to settle
+        dx, _ = physics_steps.run(dx, ctrl)
     force = np.asarray(sig.foot_normal_force(dx, dx.site_xpos[foot_site_ids(m)]))
     weight = mujoco.mj_getTotalmass(m) * 9.81
     assert force.sum() == pytest.approx(weight, rel=0.05)
