@@ -90,6 +90,23 @@ def test_behaviour_names_and_errors():
     assert au.reward_reference("heuristic") == "heuristic" and au.reward_reference("code:r.py") == "code:r.py"
 
 
+def test_trained_policies_are_behaviours_scored_but_not_ranked(tmp_path):
+    run = tmp_path / "run"
+    run.mkdir()
+    # canonical names: a policy by its directory, distilled by its setting
+    assert au.resolve_behaviours(["stand", f"policy:{run}", "distilled"], "mg") == (
+        "expert", "stand", f"policy:{run}", "distilled:mg")
+    with pytest.raises(AuditError, match=r"behaviour 'policy:.*nope'.*no directory"):
+        au.resolve_behaviours(["stand", f"policy:{tmp_path / 'nope'}"], "mg")
+    with pytest.raises(AuditError, match="needs a training run directory"):
+        au.resolve_behaviours(["stand", "policy:"], "mg")
+    with pytest.raises(AuditError, match="besides 'expert'"):  # a policy alone ranks the expert against nothing
+        au.resolve_behaviours(["distilled"], "mg")
+    # the best value of all, yet not the runner-up: a policy is not part of the verdict
+    here = [_score("expert", 1.0, 0.01), _score("stand", 1.0, -0.01), _score("distilled:mg", 1.0, 0.5)]
+    assert au.ranked_values(here, track_min_success=0.5) == {"expert": 0.2, "stand": -0.2}
+
+
 def test_command_scaled_actor_sees_the_scaled_command_and_the_env_keeps_its_own():
     import dataclasses
 

@@ -29,6 +29,11 @@ Behaviours (their names are part of the interface):
   (measured at 0.3, 1.0 and 2.1 m/s).
 * ``other_gait:<regime>`` (gait-aware setting only): the scripted controller forced into another
   regime's gait at this speed (the wrong gait for the command); one per other regime.
+* ``policy:RUN_DIR``, ``distilled[:SETTING]`` (given by name only, never by default): a trained
+  policy (deterministic actions), scored beside the others but **not ranked** — the audit's verdict
+  is about the reward, and a policy is what a reward taught. Scoring the policy a run ended with
+  against the one it started from says whether the reward prefers what training drifted to (a
+  reward question) or the policy is simply worse under it (an optimisation question).
 
 How the controller sees another command than the env: the scripted controller reads its command
 from the actor's ``init`` (``commands``) and from ``state.info["command"]``;
@@ -127,6 +132,26 @@ home, the full action range; the torso sinks below the termination height within
 with hips and knees both at +1 takes 40–45 steps, too slow to tell falling from standing)."""
 
 BASE_BEHAVIOURS: tuple[str, ...] = (EXPERT, STAND, SLOW, FAST, SLOW_NEAR, FAST_NEAR, BACKWARDS, FALL)
+CONTROLLER_PREFIXES: tuple[str, ...] = ("policy:", "distilled")
+"""Behaviour names that are controller references (:mod:`specloco.experts.reference`): scored, not ranked."""
+
+
+def is_controller(behaviour: str) -> bool:
+    """Whether a behaviour name is a trained policy's reference (scored, not ranked)."""
+    return behaviour.startswith(CONTROLLER_PREFIXES)
+
+
+def _controller_name(name: str) -> str:
+    """The canonical text of a controller behaviour, checked (``distilled`` -> ``distilled:mg``)."""
+    from specloco.experts.reference import parse_actor_ref
+
+    try:
+        ref = parse_actor_ref(name)
+    except SpeclocoError as err:
+        raise AuditError(f"behaviour {name!r}: {err}") from None
+    if ref.kind == "policy" and not Path(ref.run_dir).is_dir():
+        raise AuditError(f"behaviour {name!r}: no directory {ref.run_dir} (expected a training run directory)")
+    return str(ref)
 
 
 class AuditError(EvalError):
@@ -154,15 +179,18 @@ def resolve_behaviours(names: Sequence[str] | None, setting: str) -> tuple[str, 
         return valid
     out: list[str] = []
     for n in (str(n).strip() for n in names):
-        if n not in valid:
+        if is_controller(n):
+            n = _controller_name(n)
+        elif n not in valid:
             hint = (" (other_gait behaviours exist in the gait-aware setting only)"
                     if n.startswith(OTHER_GAIT + ":") and setting == "ga" else "")
-            raise AuditError(f"unknown behaviour {n!r}{hint}; valid in setting {setting!r}: {', '.join(valid)}")
+            raise AuditError(f"unknown behaviour {n!r}{hint}; valid in setting {setting!r}: {', '.join(valid)}, "
+                             "and policy:RUN_DIR or distilled (a trained policy, scored but not ranked)")
         if n in out:
             raise AuditError(f"behaviour {n!r} given twice")
         out.append(n)
     out = [EXPERT] + [n for n in out if n != EXPERT]
-    if len(out) < 2:
+    if not [n for n in out[1:] if not is_controller(n)]:
         raise AuditError(f"give at least one behaviour besides {EXPERT!r} to rank it against; valid: {', '.join(valid)}")
     return tuple(out)
 
@@ -469,10 +497,12 @@ def ranked_values(scores: Sequence[Score], track_min_success: float) -> dict[str
     """behaviour -> value of the scores of one speed that are ranked: all but the wrong-speed behaviours
     (``slow_*``, ``fast_*``) that move within the success band anyway (at least ``track_min_success``
     of their rollouts succeed), which are not a wrong speed there (the scripted bound tops out below
-    1.8 m/s, so ``fast_1.2x`` at 1.9 m/s runs as fast as the expert)."""
+    1.8 m/s, so ``fast_1.2x`` at 1.9 m/s runs as fast as the expert) and the trained policies
+    (:func:`is_controller`), which are scored, not ranked."""
     return {s.behaviour: s.value for s in scores
-            if not (s.behaviour in COMMAND_SCALES and s.behaviour not in (EXPERT, BACKWARDS)
-                    and s.success_rate >= track_min_success)}
+            if not is_controller(s.behaviour)
+            and not (s.behaviour in COMMAND_SCALES and s.behaviour not in (EXPERT, BACKWARDS)
+                     and s.success_rate >= track_min_success)}
 
 
 def judge(table: Mapping[float, Mapping[str, float]], tracks: Mapping[float, bool] | None = None,
@@ -642,6 +672,8 @@ class AuditResult:
             return "\n".join(lines).rstrip() + "\n"
         lines += self._md_matrix("alive_fraction", f"{h}# Share of the budget alive", fmt=lambda x: f"{x:.0%}",
                                  bold=False)
+        lines += self._md_matrix("mean_vx", f"{h}# Mean forward speed after the warm-up (m/s)",
+                                 fmt=lambda x: f"{x:.2f}", bold=False)
         for t in self.term_names:
             lines += self._md_matrix(t, f"{h}# Term `{t}` (mean over the steps alive)", bold=False)
         return "\n".join(lines).rstrip() + "\n"
@@ -681,14 +713,17 @@ class _Run:
     gait: str | None
 
 
-def _runs(behaviours: Sequence[str], cmd_vx: float, action_size: int, scripted: Callable[[str], Any]) -> list[_Run]:
+def _runs(behaviours: Sequence[str], cmd_vx: float, action_size: int, scripted: Callable[[str], Any],
+          controller: Callable[[str], Any]) -> list[_Run]:
     """The rollouts one speed needs: (behaviour, actor, what the controller is commanded, its gait)."""
     from specloco.env import rollout as engine
 
     own = regime_of(cmd_vx)
     out = []
     for b in behaviours:
-        if b in COMMAND_SCALES:
+        if is_controller(b):
+            out.append(_Run(b, controller(b), cmd_vx, None))
+        elif b in COMMAND_SCALES:
             scale = COMMAND_SCALES[b]
             out.append(_Run(b, engine.command_scaled_actor(scripted(own), scale), scale * cmd_vx, own))
         elif b.startswith(OTHER_GAIT + ":"):
@@ -839,6 +874,7 @@ def _audit(ref: str, setting: str, behaviours: tuple[str, ...], config: AuditCon
 
     from specloco.env import rollout as engine
     from specloco.experts.actors import scripted_actor
+    from specloco.experts.reference import resolve_actor
 
     names = tuple(reward.metric_names)
     term_names = tuple(n for n in names if n.startswith("stl_group/")) or names
@@ -850,7 +886,16 @@ def _audit(ref: str, setting: str, behaviours: tuple[str, ...], config: AuditCon
             scripted_cache[gait] = scripted_actor(gait=gait)
         return scripted_cache[gait]
 
-    plan = [(v, _runs(behaviours, v, env.action_size, scripted)) for v in config.speeds]
+    def controller(name: str):
+        if name not in scripted_cache:
+            try:
+                scripted_cache[name] = resolve_actor(name, obs_size=env.observation_size, rollouts=config.rollouts,
+                                                     name=name)
+            except SpeclocoError as err:
+                raise AuditError(f"behaviour {name!r}: {err}") from None
+        return scripted_cache[name]
+
+    plan = [(v, _runs(behaviours, v, env.action_size, scripted, controller)) for v in config.speeds]
     total = sum(len(runs) for _, runs in plan) * config.steps
     chunk = min(config.chunk, config.steps)
     base = jax.random.PRNGKey(config.seed)

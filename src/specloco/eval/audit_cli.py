@@ -16,9 +16,12 @@ examples:
   specloco audit --reward heuristic --setting mg --behaviours stand,slow_0.5x,fall --strict
   specloco audit --run runs/mg-human                  # the reward a training run was trained with
   specloco audit human-mg-fitted --reward-set termination_penalty=3 --horizon 30
+  specloco audit --run runs/mg-gpt --behaviours stand,distilled,policy:runs/mg-gpt --speeds 0.7,1.0
 
 behaviours: expert (always), stand, slow_0.5x, fast_1.5x, slow_0.8x, fast_1.2x (the near misses),
-backwards, fall, and in the gait-aware setting other_gait:walking_trot|trot|bound. Exit 0 on pass; on a failed ranking a warning (exit 0),
+backwards, fall, and in the gait-aware setting other_gait:walking_trot|trot|bound; and trained policies,
+policy:RUN_DIR or distilled, scored beside them but not ranked (does the reward prefer what training
+drifted to?). Exit 0 on pass; on a failed ranking a warning (exit 0),
 or exit 1 with --strict; bad input exits 2.
 """
 
