@@ -8,6 +8,11 @@ import pytest
 _REPO = Path(__file__).resolve().parents[1]
 os.environ.setdefault("JAX_PLATFORMS", "cpu")
 os.environ.setdefault("JAX_COMPILATION_CACHE_DIR", str(_REPO / ".cache" / "jax"))
+# Every compiled program goes to the persistent cache, not only those that took over a second (JAX's
+# default): brax builds new jitted functions for every training call, and the toy trainings of the
+# train tests compile dozens of sub-second programs that the next call would compile again (the
+# train adapter tests: 93 -> 78 s from a cold cache). Child processes inherit it.
+os.environ.setdefault("JAX_PERSISTENT_CACHE_MIN_COMPILE_TIME_SECS", "0")
 
 pytest_plugins = ["synthetic_datasets", "suite_budget"]
 

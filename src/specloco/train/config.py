@@ -109,6 +109,9 @@ class TrainConfig:
         (and value network, from a checkpoint of this run's value sizes) start the run instead of fresh
         parameters, e.g. a ``specloco distill`` run. Its network and env interface must match
         (:mod:`specloco.train.init`). None: fresh parameters.
+      value_warmup_steps: with ``init`` and no value network to start from, env steps of the starting
+        policy's rollouts that the fresh value network is regressed on before PPO
+        (:mod:`specloco.train.value_fit`; not counted in ``num_timesteps``). 0: off.
     """
 
     reward: str = "heuristic"
@@ -147,6 +150,7 @@ class TrainConfig:
     model_path: str | None = None
     max_devices_per_host: int | None = None
     init: str | None = None
+    value_warmup_steps: int = 0
 
     @property
     def steps_per_batch(self) -> int:
@@ -210,6 +214,11 @@ def validate(cfg: TrainConfig) -> None:
     _check(isinstance(cfg.reward_overrides, Mapping), "reward_overrides", cfg.reward_overrides, "must be a mapping")
     _check(cfg.max_devices_per_host is None or cfg.max_devices_per_host >= 1, "max_devices_per_host",
            cfg.max_devices_per_host, "must be >= 1 or null")
+    w = cfg.value_warmup_steps
+    _check(isinstance(w, int) and not isinstance(w, bool) and w >= 0, "value_warmup_steps", w, "must be an integer >= 0")
+    _check(w == 0 or cfg.init is not None, "value_warmup_steps", w,
+           "fits the value network to the policy a run starts from: set init too (or 0)")
+    _check(w == 0 or cfg.discounting < 1.0, "value_warmup_steps", w, "needs discounting < 1")
 
 
 def resolved_stage_steps(cfg: TrainConfig, num_stages: int) -> int:

@@ -350,7 +350,8 @@ def _train_here(cfg: TrainConfig, run_dir: Path, *, reward, env_factory: Callabl
     restore = None
     if cfg.init is not None:  # checked before the run directory exists, so a refused policy leaves nothing
         norm, policy, value = load_init_params(cfg.init, cfg, bundle.env_config)
-        if value is None:
+        fresh_value = value is None
+        if fresh_value:
             value = initial_params(cfg, bundle.env.observation_size, bundle.env.action_size, cfg.seed)[2]
         restore = (norm, policy, value)
     run_dir.mkdir(parents=True, exist_ok=True)
@@ -363,6 +364,17 @@ def _train_here(cfg: TrainConfig, run_dir: Path, *, reward, env_factory: Callabl
     state = {"format": "specloco-run", "version": 1, "status": "running", "steps": 0, "num_timesteps": cfg.num_timesteps,
              "last_checkpoint": None, "segments": [], "compat": compat.active()}
     write_json(run_dir / RUN_FILE, state)
+    if restore is not None and cfg.value_warmup_steps:
+        if fresh_value:
+            from specloco.train.value_fit import fit_value
+
+            value, fit = fit_value(cfg, bundle, restore, steps=cfg.value_warmup_steps, seed=cfg.seed)
+            restore = (restore[0], restore[1], value)
+            state["value_warmup"] = fit.to_dict()
+            write_json(run_dir / RUN_FILE, state)
+            print(fit.summary(), file=sys.stderr)
+        else:
+            print(f"value warm-up skipped: {cfg.init} brought its value network", file=sys.stderr)
     result = _run_segment(cfg, run_dir, bundle, offset=0, segment=0, restore=restore, state=state, progress=progress)
     return _with_digest(result)
 
