@@ -107,6 +107,32 @@ def test_trained_policies_are_behaviours_scored_but_not_ranked(tmp_path):
     assert au.ranked_values(here, track_min_success=0.5) == {"expert": 0.2, "stand": -0.2}
 
 
+def test_noisy_actor_adds_clipped_gaussian_noise_from_the_step_key():
+    import jax
+    import jax.numpy as jnp
+
+    from specloco.env import rollout as engine
+
+    class State:
+        obs = jnp.zeros((2000, 5))
+
+    inner = engine.constant_actor(np.array([0.0, 0.9] + [0.0] * 10, np.float32))
+    a, b = engine.noisy_actor(inner, 0.2), engine.noisy_actor(inner, 0.05)
+    assert a.signature == b.signature == ("action_noise", ("constant", 12))  # one compile for every std
+    key = jax.random.PRNGKey(3)
+    _, x = a.act(a.consts, None, State(), key)
+    x = np.asarray(x)
+    assert x.shape == (2000, 12) and np.all(np.abs(x) <= 1.0)
+    # about 0: N(0, 0.2²) unclipped; about 0.9: clipped at 1, so the mean falls short of 0.9 and the std of 0.2
+    assert abs(x[:, 0].mean()) < 0.02 and abs(x[:, 0].std() - 0.2) < 0.01
+    assert x[:, 1].max() == 1.0 and x[:, 1].mean() < 0.9 and x[:, 1].std() < 0.19
+    _, again = a.act(a.consts, None, State(), key)
+    np.testing.assert_array_equal(x, np.asarray(again))  # the step key decides the noise
+    with pytest.raises(AuditError, match="action_noise must be a std in"):
+        AuditConfig(action_noise=1.5)
+    assert AuditConfig(action_noise=0.2).protocol()["action_noise_std"] == 0.2
+
+
 def test_command_scaled_actor_sees_the_scaled_command_and_the_env_keeps_its_own():
     import dataclasses
 

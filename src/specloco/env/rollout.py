@@ -19,7 +19,7 @@ actors of one structure share a compile::
 ``specloco.eval.rollout.Actor`` (with display name and provenance) is one too. Built here:
 :func:`zero_actor`, :func:`random_actor`, :func:`constant_actor` (one action, as consts) and
 :func:`command_scaled_actor` (an actor that is commanded another speed than the env, e.g. for the
-reward audit's counterfactuals).
+reward audit's counterfactuals) and :func:`noisy_actor` (exploration noise on another actor's actions).
 
 Any env with ``reset(key) -> State``, ``step(state, action) -> State`` (``State.done`` set),
 ``with_command(state, command) -> State`` and, for domain randomisation, ``sys`` and ``config.dr``
@@ -142,6 +142,28 @@ def command_scaled_actor(actor: Actor, scale: Sequence[float] | float | jax.Arra
 # ------------------------------------------------------------------------------------------------
 # records: what each step stores (unbatched functions of the env state after the step, frozen after
 # a termination)
+
+
+def noisy_actor(actor: Actor, std: float | jax.Array) -> Controller:
+    """``actor`` with N(0, std²) added to each action and the sum clipped to [-1, 1]: the exploration
+    noise PPO's rollouts carry (about the tanh-normal policy's std near a zero mean), from the step
+    key (split in two: the inner actor gets one half, the noise the other).
+
+    ``consts`` is ``(actor.consts, std)`` and the signature does not depend on ``std``, so every
+    std of one actor shares a compile. Needs step keys (:func:`run`'s ``step_keys``).
+    """
+    inner = actor.signature if actor.signature is not None else actor
+
+    def init(consts, keys, commands, state):
+        return actor.init(consts[0], keys, commands, state)
+
+    def act(consts, carry, state, key):
+        c, sd = consts
+        k_inner, k_noise = jax.random.split(key)
+        carry, a = actor.act(c, carry, state, k_inner)
+        return carry, jnp.clip(a + sd * jax.random.normal(k_noise, a.shape, a.dtype), -1.0, 1.0)
+
+    return Controller(init, act, consts=(actor.consts, jnp.asarray(std, jnp.float32)), signature=("action_noise", inner))
 
 
 def record_fields(names: Sequence[str]) -> Callable[[Any], dict[str, Any]]:

@@ -237,6 +237,9 @@ class AuditConfig:
       signal_window: W of the window statistics, as ``train --signal-window``.
       reward_overrides: dotted-key reward options, as ``train --reward-set``.
       env_overrides: dotted-key env options, as ``train --env-set``.
+      action_noise: std of Gaussian noise added to every behaviour's actions (clipped to [-1, 1];
+        :func:`specloco.env.rollout.noisy_actor`), as PPO's sampled rollouts carry it (a distilled
+        policy's std is 0.2); the same noise keys for every behaviour. 0: deterministic behaviours.
     """
 
     speeds: tuple[float, ...] = PAPER_SPEEDS
@@ -253,6 +256,7 @@ class AuditConfig:
     signal_window: str | int = "fixed"
     reward_overrides: Mapping[str, Any] = dataclasses.field(default_factory=dict)
     env_overrides: Mapping[str, Any] = dataclasses.field(default_factory=dict)
+    action_noise: float = 0.0
 
     def __post_init__(self) -> None:
         try:
@@ -281,6 +285,9 @@ class AuditConfig:
                              "tracking check averages the speed after the warm-up")
         if not (0.0 <= self.init_noise <= 0.5):
             raise AuditError(f"init_noise must be in [0, 0.5] rad, got {self.init_noise}")
+        if isinstance(self.action_noise, bool) or not isinstance(self.action_noise, (int, float)) \
+                or not 0.0 <= self.action_noise <= 1.0:
+            raise AuditError(f"action_noise must be a std in [0, 1] (action units), got {self.action_noise!r}")
         if not (0.0 < self.track_min_success <= 1.0):
             raise AuditError(f"track_min_success must be in (0, 1], got {self.track_min_success}")
 
@@ -295,7 +302,7 @@ class AuditConfig:
                 "value": "mean over the steps up to termination of the discounted return-to-go (training "
                          "discount); ranks the behaviours",
                 "terms": "mean over the steps up to termination",
-                "track_min_success": self.track_min_success,
+                "track_min_success": self.track_min_success, "action_noise_std": float(self.action_noise),
                 "success_band": f"±{MetricsConfig().success_tolerance:.0%} of the command"}
 
 
@@ -901,6 +908,9 @@ def _audit(ref: str, setting: str, behaviours: tuple[str, ...], config: AuditCon
     base = jax.random.PRNGKey(config.seed)
     keys = jax.vmap(lambda i: jax.random.fold_in(base, i))(jnp.arange(config.rollouts))
     mcfg = MetricsConfig(warmup_steps=config.warmup)
+    noise_base = jax.random.fold_in(base, 1 << 20)  # apart from the rollouts' reset keys
+    step_keys = None if not config.action_noise else (
+        lambda c: jax.random.split(jax.random.fold_in(noise_base, c), chunk))
 
     bar = Progress(TextColumn("audit {task.description}"), BarColumn(), MofNCompleteColumn(), TextColumn("steps"),
                    TimeElapsedColumn(), console=Console(stderr=True)) if progress else None
@@ -913,10 +923,11 @@ def _audit(ref: str, setting: str, behaviours: tuple[str, ...], config: AuditCon
             for run in runs:
                 if bar is not None:
                     bar.update(task, description=f"{run.behaviour} at vx={v:g} m/s")
-                runner = engine.runner(env, run.actor, config.rollouts, chunk, init_noise=float(config.init_noise),
+                actor = run.actor if not config.action_noise else engine.noisy_actor(run.actor, config.action_noise)
+                runner = engine.runner(env, actor, config.rollouts, chunk, init_noise=float(config.init_noise),
                                        record=record)
-                carry = runner.init(run.actor.consts, keys, cmds, None)
-                _, out = engine.run(runner, carry, config.steps, consts=run.actor.consts,
+                carry = runner.init(actor.consts, keys, cmds, None)
+                _, out = engine.run(runner, carry, config.steps, consts=actor.consts, step_keys=step_keys,
                                     on_chunk=(lambda n: bar.advance(task, n)) if bar is not None else None)
                 rec = out.record
                 scores.append(score_rollouts(run.behaviour, v, reward=rec["reward"], alive=out.alive, done=out.done,

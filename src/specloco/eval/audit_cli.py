@@ -39,6 +39,7 @@ def _flags() -> ConfigFlags:
         "warmup": "steps left out of the expert's tracking check",
         "seed": "base seed of the rollouts",
         "init_noise": "initial joint-angle perturbation U[-x, x] rad",
+        "action_noise": "std of Gaussian noise on every behaviour's actions, as PPO's sampled rollouts (0: off)",
         "track_min_success": "the expert tracks a speed when this share of its rollouts succeed (±15 %%)",
         "preset": "training preset the reward's config starts from (its discount gives discounted_return)",
         "horizon": "STL robustness horizon H, as train --horizon (default: the spec set's)",
@@ -62,8 +63,8 @@ def _arguments(p: argparse.ArgumentParser) -> None:
                 "spec set's")
     p.add_argument("--run", default=None, metavar="RUN_DIR",
                    help="audit the reward of this training run (its config.yaml: reward, setting, horizon, overrides)")
-    _flags().add_to(p, "speeds", "behaviours", "rollouts", "steps", "warmup", "seed", "init_noise", "track_min_success",
-                  "horizon", "signal_window", "preset")
+    _flags().add_to(p, "speeds", "behaviours", "rollouts", "steps", "warmup", "seed", "init_noise", "action_noise",
+                    "track_min_success", "horizon", "signal_window", "preset")
     p.add_argument("--reward-set", action="append", default=[], metavar="KEY=VALUE",
                    help="reward option by dotted key, as train --reward-set (repeatable)")
     p.add_argument("--env-set", action="append", default=[], metavar="KEY=VALUE",
