@@ -2,7 +2,8 @@
 
 ``finetune`` (protocol a): PPO from the bundled distilled policy (``experts/distilled/<setting>``)
 for ``--steps`` env steps (default 10⁵) per reward with the settings ``specloco run --init`` uses
-(smoke preset, learning rate 3e-5, no speed curriculum), then the evaluation protocol at 0.3–1.6 m/s
+(smoke preset, learning rate 3e-5, no speed curriculum) on the ``cpu`` preset's batch shape (128 envs,
+batch 128: ``FINE_TUNE_CPU_BATCH``), then the evaluation protocol at 0.3–1.6 m/s
 (10 rollouts × 500 steps, seed 777, deterministic actions, DR off) for the distilled start and each
 fine-tuned policy. Per reward and speed: survival, success (±15 % of the command after the 50-step
 warm-up), mean forward speed and mean |vx − cmd| (the mean over rollouts of each rollout's
@@ -50,7 +51,7 @@ from specloco._io import atomic_write_text  # noqa: E402
 from specloco.eval import rollout as ro  # noqa: E402
 from specloco.experts.actors import policy_actor  # noqa: E402
 from specloco.experts.reference import distilled_policy  # noqa: E402
-from specloco.pipeline.config import FINE_TUNE_OVERRIDES  # noqa: E402
+from specloco.pipeline.config import FINE_TUNE_CPU_BATCH, FINE_TUNE_OVERRIDES  # noqa: E402
 from specloco.train import preset  # noqa: E402
 from specloco.train.ppo import train  # noqa: E402
 
@@ -102,14 +103,14 @@ def finetune(args, out: Path, env) -> dict:
     for ref in args.rewards:
         t0 = time.monotonic()
         cfg = preset("smoke", reward=ref, setting=args.setting, num_timesteps=args.steps, seed=args.seed,
-                     init=str(start), **FINE_TUNE_OVERRIDES)
+                     init=str(start), **FINE_TUNE_OVERRIDES, **FINE_TUNE_CPU_BATCH)
         run_dir = out / result_name(ref)
         train(cfg, run_dir, progress=False)
         figures[ref] = protocol(run_dir, args.setting, FINETUNE_SPEEDS, args.rollouts, args.eval_steps, env)
         weights[ref] = group_weights(run_dir)
         report(f"{ref} ({time.monotonic() - t0:.0f} s)", figures[ref])
     return {"speeds": list(FINETUNE_SPEEDS), "steps": args.steps, "seed": args.seed, "rollouts": args.rollouts,
-            "eval_steps": args.eval_steps, "settings": {"preset": "smoke", **FINE_TUNE_OVERRIDES},
+            "eval_steps": args.eval_steps, "settings": {"preset": "smoke", **FINE_TUNE_OVERRIDES, **FINE_TUNE_CPU_BATCH},
             "group_weights": weights, "figures": figures}
 
 
