@@ -17,7 +17,8 @@ protocol at 0.5 and 1.0 m/s (4 rollouts × 500 steps) on every checkpoint: mean 
 against env steps.
 
 Each protocol writes its raw output (commit, date, machine, command, every figure) to
-``results/bench/learnability-<protocol>-<setting>.json``; ``render`` writes the tables of the benchmarks
+``results/bench/learnability-<protocol>-<setting>.json`` (a fine-tuning run with ``--seed k`` other
+than 0: ``...-seed<k>.json``, summarised beside seed 0's table and in the README); ``render`` writes the tables of the benchmarks
 docs page (``docs/benchmarks.md``) from those files between the
 ``<!-- learnability:<protocol>-<setting>:begin/end -->`` markers, each with the commit, date, machine and command it was measured with. Last line:
 
@@ -71,6 +72,19 @@ SCRATCH_SETTINGS = {"episode_length": 1000, "discounting": 0.97, "entropy_cost":
 joystick settings (long episodes, γ 0.97, more entropy and updates): with the preset as it is, neither
 reward's policy walked in 20 M steps."""
 START = "distilled (before)"
+
+
+def raw_path(protocol: str, setting: str, seed: int = 0) -> Path:
+    """The raw output of a run: ``learnability-<protocol>-<setting>.json`` for seed 0 (the one the
+    tables and gates read), ``...-seed<k>.json`` for a fine-tuning run with another seed."""
+    suffix = f"-seed{seed}" if protocol == "finetune" and seed != 0 else ""
+    return RESULTS / f"learnability-{protocol}-{setting}{suffix}.json"
+
+
+def other_seeds(setting: str) -> list[dict]:
+    """The fine-tuning raw outputs of seeds other than 0, by seed."""
+    found = [json.loads(p.read_text(encoding="utf-8")) for p in RESULTS.glob(f"learnability-finetune-{setting}-seed*.json")]
+    return sorted(found, key=lambda d: d["seed"])
 
 
 def result_name(ref: str) -> str:
@@ -182,8 +196,32 @@ def scratch_table(data: dict) -> str:
 TABLES = {"finetune": finetune_table, "scratch": scratch_table}
 
 
-def readme_summary(data: dict) -> str:
-    """The README's bullet on fine-tuning: per reward, the speeds where success fell below 80 %."""
+def least_success(fig: dict) -> str:
+    """``100 %`` or ``60 % at 1.3 m/s``: a reward's lowest success over the speeds, and where."""
+    low = min(fig.values(), key=lambda f: f["success"])["success"]
+    where = [s for s, f in fig.items() if f["success"] == low]
+    return f"{_pct(low)} %" + ("" if low >= 1.0 else f" at {', '.join(where)} m/s")
+
+
+def seeds_sentence(data: dict, seeds: list[dict]) -> str:
+    """Per reward, the least success of each other seed's run (same settings), or '' without any."""
+    seeds = [d for d in seeds if d.get("settings") == data.get("settings") and d.get("steps") == data.get("steps")]
+    if not seeds:
+        return " One seed; fine-tuning is seed-sensitive."
+    names = ", ".join(str(d["seed"]) for d in seeds)
+    parts = []
+    for name in data["figures"]:
+        if name == START:
+            continue
+        each = [least_success(d["figures"][name]) for d in seeds if name in d["figures"]]
+        parts.append(f"`{name.partition(':')[2] or name}` {' / '.join(each)}")
+    files = f"`results/bench/learnability-finetune-{data['setting']}-seed*.json`"
+    return f" Seeds {names}, the same settings ({files}), least success over the speeds: " + "; ".join(parts) + "."
+
+
+def readme_summary(data: dict, seeds: list[dict] = ()) -> str:
+    """The README's bullet on fine-tuning: per reward, the speeds where success fell below 80 %, and the
+    other seeds' least success."""
     p = data["provenance"]
     parts = []
     for name, fig in data["figures"].items():
@@ -196,7 +234,7 @@ def readme_summary(data: dict) -> str:
     body = (f"- Fine-tuning that policy for {data['steps']:,} PPO steps with each reward (seed {data['seed']}, "
             f"{data['rollouts']} rollouts × {data['eval_steps']} steps at 0.3–1.6 m/s; commit `{p['commit']}`, "
             f"{p['date'][:10]}, `results/bench/learnability-finetune-{data['setting']}.json`): " + "; ".join(parts)
-            + ". One seed; the CPU table below has three, and fine-tuning is seed-sensitive.")
+            + "." + seeds_sentence(data, list(seeds)))
     return "\n".join(textwrap.wrap(body, 104, subsequent_indent="  ", break_on_hyphens=False))
 
 
@@ -205,7 +243,7 @@ def render(page: Path, setting: str, readme: Path | None = README) -> None:
     bullet (``readme``; None: leave it) from the raw outputs."""
     finetune_raw = RESULTS / f"learnability-finetune-{setting}.json"
     if readme is not None and finetune_raw.is_file():
-        summary = readme_summary(json.loads(finetune_raw.read_text(encoding="utf-8")))
+        summary = readme_summary(json.loads(finetune_raw.read_text(encoding="utf-8")), other_seeds(setting))
         atomic_write_text(readme, replace_block(readme.read_text(encoding="utf-8"), "measured-finetune", summary,
                                                 f"`python benchmarks/learnability.py render` from "
                                                 f"`results/bench/{finetune_raw.name}`"))
@@ -219,6 +257,9 @@ def render(page: Path, setting: str, readme: Path | None = README) -> None:
         p = data["provenance"]
         body = (f"Measured {p['date'][:10]} at commit `{p['commit']}` on {p['machine']}: `{p['command']}`\n\n"
                 f"{table(data)}")
+        if name == "finetune":
+            body += "\n\n" + textwrap.fill(seeds_sentence(data, other_seeds(setting)).strip(), 104,
+                                            break_on_hyphens=False)
         text = replace_block(text, marker, body,
                              f"`python benchmarks/learnability.py render` from `results/bench/{path.name}`")
     atomic_write_text(page, text)
@@ -234,7 +275,8 @@ def main() -> None:
     p.add_argument("--eval-every", type=int, default=1_000_000, help="scratch: env steps between checkpoints")
     p.add_argument("--rollouts", type=int, default=None, help="protocol rollouts per speed (finetune 10, scratch 4)")
     p.add_argument("--eval-steps", type=int, default=500, help="control steps per protocol rollout")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=int, default=0,
+                   help="PPO seed; finetune with another seed than 0 writes learnability-finetune-<setting>-seed<k>.json")
     p.add_argument("--out", default="runs/learnability", help="folder of the training runs (replaced)")
     p.add_argument("--page", default=str(PAGE), help="render: the Markdown page to update (default docs/benchmarks.md)")
     args = p.parse_args()
@@ -253,7 +295,7 @@ def main() -> None:
     data = (finetune if args.protocol == "finetune" else scratch)(args, out, env)
     data = {"provenance": meta, "protocol": args.protocol, "setting": args.setting, **data}
     RESULTS.mkdir(parents=True, exist_ok=True)
-    path = RESULTS / f"learnability-{args.protocol}-{args.setting}.json"
+    path = raw_path(args.protocol, args.setting, args.seed)
     atomic_write_text(path, json.dumps(data, indent=2, allow_nan=True) + "\n")
     print(f"wrote {path.relative_to(ROOT)}")
     parts = []

@@ -66,7 +66,12 @@ def test_learnability_tables_are_what_the_raw_outputs_give(tmp_path):
     assert readme_same, (
         "the README's fine-tuning bullet differs from results/bench/: run python benchmarks/learnability.py render")
     for path in raw:
-        name = path.stem.partition("-")[2]  # <protocol>-<setting>
+        name = path.stem.partition("-")[2]  # <protocol>-<setting>[-seed<k>]
+        base, _, seed = name.partition("-seed")
+        if seed:  # another seed's fine-tuning: summarised under seed 0's table
+            block = text.partition(f"<!-- learnability:{base}:begin")[2].partition(f"<!-- learnability:{base}:end -->")[0]
+            assert "Seeds " in block and f"{base}-seed*.json" in block, name
+            continue
         assert f"<!-- learnability:{name}:begin (generated" in text, name
         block = text.partition(f"<!-- learnability:{name}:begin")[2].partition(f"<!-- learnability:{name}:end -->")[0]
         assert "Measured 20" in block and "at commit `" in block, f"{name}: no provenance beside the table"

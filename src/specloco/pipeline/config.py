@@ -56,11 +56,13 @@ first) lost the trot and bound within 10⁵ steps; 3e-5 with every speed from th
 FINE_TUNE_CPU_BATCH: Mapping[str, Any] = {"num_envs": 128, "batch_size": 128}
 """The batch shape of fine-tuning on a CPU (the ``cpu`` preset's: 128 envs, PPO batches of 128 × 4
 minibatches × unroll 10), over the ``smoke`` preset's 32: ``benchmarks/learnability.py finetune``
-uses it. Measured on the bundled distilled policy (docs/distillation.md): with 32-env batches, 10⁵
-steps at 3e-5 are ~625 noisy gradient steps and walked the GPT-MG and Qwen-MG sets' policies off
-the command (0 % success at 1.0 m/s); with 128 they are ~160 steps on 4× larger minibatches and
-every speed 0.3–1.6 m/s kept 100 %. ``specloco run --init`` and the campaign's ``finetune``
-protocol keep their preset's batch (their ledger rows were trained so)."""
+uses it. Measured on the bundled distilled policy (seed 0; docs/distillation.md): with 32-env
+batches, 10⁵ steps at 3e-5 are ~625 gradient steps on minibatches of 320 transitions, and they walked
+the GPT-MG and Qwen-MG policies off the command (0 % success at 1.0 m/s); with 128 they are ~160
+steps on minibatches of 1280, and those two, like the heuristic reward, kept 100 % at 0.3–1.6 m/s,
+while human-mg-fitted, which had kept every speed with 32, lost 1.0 m/s. ``specloco run --init``
+and the campaign's ``finetune`` protocol keep their preset's batch (their ledger rows were trained
+so)."""
 UNTRAINED_METHODS: tuple[str, ...] = ("oracle", "distilled")
 """Methods evaluated as they are, never trained (``--init`` does not apply to them)."""
 
