@@ -95,3 +95,35 @@ def test_pmap_without_recompile_restores_the_flag():
         inside = jax.config.jax_pmap_shmap_merge
     assert jax.config.jax_pmap_shmap_merge == before
     assert inside is False
+
+
+
+def _stats(values: np.ndarray):
+    from brax.training.acme import running_statistics, specs
+
+    state = running_statistics.init_state(specs.Array((values.shape[-1],), jnp.dtype("float32")))
+    return running_statistics.update(state, jnp.asarray(values))
+
+
+def test_welford_normaliser_honours_until_count():
+    """brax 0.14.2 applies ``until_count`` to its EMA normaliser only; patched, a Welford update past the
+    count keeps the state as it was, and without ``until_count`` it is brax's own update."""
+    from brax.training.acme import running_statistics
+
+    compat.install()
+    assert getattr(running_statistics.update, "_specloco_compat", False)
+    assert "normalizer_until_count" in compat.active()
+    rng = np.random.default_rng(0)
+    first = rng.normal(size=(6, 3)).astype(np.float32)
+    batch = rng.normal(loc=5.0, size=(4, 3)).astype(np.float32)
+    state = _stats(first)  # 6 observations
+    kept = running_statistics.update(state, jnp.asarray(batch), until_count=0)
+    for old, new in zip(jax.tree_util.tree_leaves(state), jax.tree_util.tree_leaves(kept)):
+        np.testing.assert_array_equal(np.asarray(old), np.asarray(new))
+    # 6 + 4 = 10 observations: an until_count of 10 still updates (skipped only past it), as None does
+    moved = running_statistics.update(state, jnp.asarray(batch), until_count=10)
+    plain = running_statistics.update(state, jnp.asarray(batch))
+    both = np.concatenate([first, batch])
+    np.testing.assert_allclose(np.asarray(moved.mean), both.mean(axis=0), rtol=1e-5)
+    np.testing.assert_allclose(np.asarray(plain.std), both.std(axis=0), rtol=1e-4)
+    assert int(moved.count.lo) == int(plain.count.lo) == 10

@@ -9,6 +9,11 @@
 * :func:`install` also commits brax's evaluator state to a device. Brax creates that state from
   uncommitted inputs, while every later evaluation passes committed outputs of the previous one, so
   its evaluation program was compiled twice (minutes for an MJX env on a CPU).
+* :func:`install` also makes brax's Welford observation normaliser honour ``until_count``: brax's
+  ``running_statistics.update`` applies it in its EMA mode only, so ``ppo.train``'s
+  ``normalize_until_count`` did nothing with the default (Welford) normaliser. Patched, an update
+  whose count would exceed ``until_count`` returns the state unchanged; ``until_count=None`` (brax's
+  default) is brax's own update. ``TrainConfig.freeze_normalizer`` relies on it.
 * :func:`pmap_without_recompile`: under jax 0.9's default pmap (implemented with shard_map), the
   native ``device_put_replicated`` shards over a mesh axis that differs from the pmap outputs', so
   brax's first training epoch compiles twice. Inside this context the classic pmap is used when jax
@@ -74,6 +79,33 @@ def _patch_evaluator() -> bool:
     return True
 
 
+def _count_float(count: Any) -> jax.Array:
+    """A running-statistics count (brax's ``UInt64`` or an integer) as float32, as brax converts it."""
+    if hasattr(count, "hi"):
+        return jnp.float32(count.hi) * jnp.float32(2.0**32) + jnp.float32(count.lo)
+    return jnp.float32(count)
+
+
+def _patch_normalizer_until_count() -> bool:
+    from brax.training.acme import running_statistics
+
+    update = running_statistics.update
+    if getattr(update, _MARK, False):
+        return False
+
+    @functools.wraps(update)
+    def patched(state, batch, *args, until_count=None, **kwargs):
+        new = update(state, batch, *args, until_count=until_count, **kwargs)
+        if until_count is None or state.mode != running_statistics.NormalizationMode.WELFORD:
+            return new
+        skip = _count_float(new.count) > until_count
+        return jax.tree_util.tree_map(lambda old, upd: jnp.where(skip, old, upd), state, new)
+
+    setattr(patched, _MARK, True)
+    running_statistics.update = patched
+    return True
+
+
 def _has_device_put_replicated() -> bool:
     with warnings.catch_warnings():  # jax 0.9 serves the name with a DeprecationWarning
         warnings.simplefilter("ignore", DeprecationWarning)
@@ -90,8 +122,8 @@ def install() -> list[str]:
     """Apply the fixes that this jax/brax pair needs (idempotent).
 
     Returns:
-      Names of the fixes applied by this call: ``"device_put_replicated"`` (only when jax lacks it)
-      and ``"evaluator_commit"`` (once per process).
+      Names of the fixes applied by this call: ``"device_put_replicated"`` (only when jax lacks it),
+      ``"evaluator_commit"`` and ``"normalizer_until_count"`` (once per process each).
     """
     applied = []
     if not _has_device_put_replicated():
@@ -99,6 +131,8 @@ def install() -> list[str]:
         applied.append("device_put_replicated")
     if _patch_evaluator():
         applied.append("evaluator_commit")
+    if _patch_normalizer_until_count():
+        applied.append("normalizer_until_count")
     return applied
 
 
@@ -111,6 +145,10 @@ def active() -> list[str]:
         out.append("device_put_replicated")
     if getattr(acting.Evaluator.__init__, _MARK, False):
         out.append("evaluator_commit")
+    from brax.training.acme import running_statistics
+
+    if getattr(running_statistics.update, _MARK, False):
+        out.append("normalizer_until_count")
     return out
 
 

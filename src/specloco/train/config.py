@@ -112,6 +112,11 @@ class TrainConfig:
       value_warmup_steps: with ``init`` and no value network to start from, env steps of the starting
         policy's rollouts that the fresh value network is regressed on before PPO
         (:mod:`specloco.train.value_fit`; not counted in ``num_timesteps``). 0: off.
+      freeze_normalizer: with ``init``, keep its observation normaliser as it is: PPO does not update
+        the running mean and std (brax's ``normalize_until_count=0``). The policy was fitted to those
+        statistics, and PPO's rollouts, with their sampled actions, have others: updated, they move
+        the policy before any gradient step does (docs/distillation.md). On in the fine-tuning settings
+        (:data:`specloco.pipeline.config.FINE_TUNE_OVERRIDES`).
     """
 
     reward: str = "heuristic"
@@ -151,6 +156,7 @@ class TrainConfig:
     max_devices_per_host: int | None = None
     init: str | None = None
     value_warmup_steps: int = 0
+    freeze_normalizer: bool = False
 
     @property
     def steps_per_batch(self) -> int:
@@ -219,6 +225,10 @@ def validate(cfg: TrainConfig) -> None:
     _check(w == 0 or cfg.init is not None, "value_warmup_steps", w,
            "fits the value network to the policy a run starts from: set init too (or 0)")
     _check(w == 0 or cfg.discounting < 1.0, "value_warmup_steps", w, "needs discounting < 1")
+    _check(not cfg.freeze_normalizer or cfg.init is not None, "freeze_normalizer", cfg.freeze_normalizer,
+           "keeps the observation statistics of the policy a run starts from: set init too (or false)")
+    _check(not cfg.freeze_normalizer or cfg.normalize_observations, "freeze_normalizer", cfg.freeze_normalizer,
+           "needs normalize_observations (there are no statistics to keep without it)")
 
 
 def resolved_stage_steps(cfg: TrainConfig, num_stages: int) -> int:

@@ -130,6 +130,7 @@ def run_ppo(cfg: TrainConfig, bundle: EnvBundle, *, num_timesteps: int, seed: in
         learning_rate=cfg.learning_rate, entropy_cost=cfg.entropy_cost, discounting=cfg.discounting,
         unroll_length=cfg.unroll_length, batch_size=cfg.batch_size, num_minibatches=cfg.num_minibatches,
         num_updates_per_batch=cfg.num_updates_per_batch, normalize_observations=cfg.normalize_observations,
+        normalize_until_count=0 if cfg.freeze_normalizer else None,  # honoured by compat.install()
         reward_scaling=cfg.reward_scaling, clipping_epsilon=cfg.clipping_epsilon, gae_lambda=cfg.gae_lambda,
         max_grad_norm=cfg.max_grad_norm, network_factory=network_factory(cfg), seed=int(seed),
         num_evals=num_evals_for(cfg, num_timesteps), num_eval_envs=cfg.num_eval_envs,
