@@ -22,7 +22,6 @@ SHARED_WORKER = {
     "tests/campaign/test_rehearsal.py": "the smoke preset's heuristic training",
     "tests/distill/test_distill_run.py": "the smoke preset's heuristic training",
     "tests/train/test_smoke_cli.py": "the smoke preset's heuristic training",
-    "tests/train/test_time_budget.py": "the smoke preset's heuristic training",
     "tests/eval/test_cli.py": "the scripted expert's evaluation",
     "tests/eval/test_rollout.py": "the scripted expert's evaluation",
     "tests/env/test_mjx_vs_c.py": "the MJX physics-step program (env/conftest.py)",

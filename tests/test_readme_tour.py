@@ -4,6 +4,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 import re
 import shlex
@@ -74,6 +75,29 @@ def test_readme_tour_runs_verbatim(tmp_path):
         assert proc.returncode == 0, (
             f"tour command failed (exit {proc.returncode}): {cmd}\n{(proc.stdout + proc.stderr)[-4000:]}")
     print("\n".join(f"{s:5d} s  {c}" for s, c in timings))
+    for cmd in commands:
+        if cmd.startswith("specloco train ") and "--reward stl:" in cmd:
+            _check_stl_run(tmp_path / shlex.split(cmd)[shlex.split(cmd).index("--out") + 1])
+
+
+def _check_stl_run(run: Path) -> None:
+    """What an STL reward's training writes (the one CLI training of an STL reward in the suite): its
+    resolved reward config, and every spec's and group's episode robustness in metrics.csv, finite."""
+    import csv
+
+    import yaml
+
+    reward = yaml.safe_load((run / "config.yaml").read_text())["reward"]
+    assert reward["ref"].startswith("stl:") and reward["config"]["step_scale"] > 0 and reward["horizon"] >= 1
+    groups, specs = set(reward["config"]["weights"]), {s["spec"] for s in reward["specs"]}
+    with (run / "metrics.csv").open(newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    assert rows, f"{run}: metrics.csv has no rows"
+    cols = set(rows[-1])
+    assert {f"eval/episode_stl_group/{g}" for g in groups} <= cols, sorted(cols)
+    stl = {c for c in cols if c.startswith("eval/episode_stl/") and not c.endswith("_std")}
+    assert stl == {f"eval/episode_stl/{s}" for s in specs}, sorted(stl)
+    assert all(rows[-1][c] and math.isfinite(float(rows[-1][c])) for c in stl)
 
 
 def test_the_shipped_example_answer_imports_whole_and_says_who_wrote_it(tmp_path):

@@ -54,13 +54,17 @@ def test_train_init_starts_from_the_exact_policy_and_refuses_another_setting(dis
     from specloco.train import load_policy
     from specloco.train.rundir import list_checkpoints
 
-    # the smoke preset's training (the campaign rehearsal, test_smoke_cli.py and test_time_budget.py run
-    # it too, so its programs come from the persistent cache: 46 s on a loaded 2-core machine, against
-    # 157 s for a small config of its own), stopped by the time budget after its first epoch
+    # the smoke preset's training (test_smoke_cli.py runs it too, so its programs come from the persistent
+    # cache: 46 s on a loaded 2-core machine, against 157 s for a small config of its own), stopped by the
+    # time budget after its first epoch: the one check of --time-budget on the Barkour env by the CLI
     small = ["--preset", "smoke", "--steps", "20000", "--time-budget", "0.001", "--no-progress"]
     run = tmp_path / "ft"
+    capsys.readouterr()
     assert main(["train", "--init", str(distilled), "--reward", "heuristic", "--setting", "mg", *small,
-                 "--out", str(run)]) == 0
+                 "--out", str(run), "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["status"] == "budget" and out["steps"] == 10_240  # the first of two 10 240-step epochs
+    assert (run / "policy.msgpack").is_file()
     first = list_checkpoints(run)[0]
     assert first.step == 0
     obs = np.random.default_rng(0).normal(size=(16, 510)).astype(np.float32)

@@ -145,3 +145,38 @@ def test_brax_wrappers_autoreset_dr_nan(env_ga):
     first_ep, later = cmd[0, 2:, 0], cmd[ep + 2, 2:, 0]
     assert np.any(np.abs(first_ep - later) > 1e-6)
     assert np.all(np.abs(cmd[..., 0]) <= cfg.curriculum.vx_max_stages[0] + 1e-6)  # stage 0
+
+
+class _BrokenReward:
+    """The heuristic reward, but NaN every other step, with one metric +inf and one NaN."""
+
+    def __init__(self):
+        self.inner = HeuristicReward()
+        self.name = "broken"
+        self.metric_names = self.inner.metric_names + ("reward/inf", "reward/nan")
+
+    def init(self, signals):
+        return self.inner.init(signals)
+
+    def __call__(self, state, signals, info):
+        state, r, m = self.inner(state, signals, info)
+        r = jnp.where(info["step"] % 2 == 0, jnp.nan, r)
+        return state, r, {**m, "reward/inf": jnp.inf, "reward/nan": jnp.nan}
+
+
+def test_a_non_finite_reward_source_never_leaves_the_env():
+    """A reward source's NaN reward is 0 and its non-finite metrics are finite (inf -> float32 max) in the
+    env's state, before any wrapper; on the other steps the source's reward passes. The C physics
+    backend keeps MJX out of the compiled step (seconds, not a minute); the guard does not depend on it."""
+    import dataclasses
+
+    env = BarkourJoystick(dataclasses.replace(default_config("mg"), physics="mujoco_c"), reward=_BrokenReward())
+    step = jax.jit(env.step)
+    state = jax.jit(env.reset)(jax.random.PRNGKey(0))
+    rewards = []
+    for _ in range(2):  # steps 1 (the source's reward) and 2 (NaN)
+        state = step(state, jnp.zeros(12))
+        rewards.append(float(state.reward))
+        assert float(state.metrics["reward/inf"]) == float(np.finfo(np.float32).max)
+        assert float(state.metrics["reward/nan"]) == 0.0
+    assert np.isfinite(rewards[0]) and rewards[0] != 0.0 and rewards[1] == 0.0

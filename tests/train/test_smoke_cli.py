@@ -1,7 +1,11 @@
-"""`specloco train --preset smoke` on the Barkour env with each reward source, and --resume (slow).
+"""`specloco train --preset smoke` on the Barkour env with the heuristic and a code reward, and --resume
+(slow).
 
 Each run compiles the MJX env step into brax's training and evaluation programs (minutes on a 2-core
-CPU when the persistent compilation cache is cold; a resume of the same run is served from it).
+CPU when the persistent compilation cache is cold; a resume of the same run is served from it). An STL
+reward's training is the README tour's (``tests/test_readme_tour.py`` checks its run folder); a reward
+source's NaN and inf, the env's guard, are ``tests/env/test_env.py``'s (fast), and PPO on NaN rewards
+the toy env's (``tests/train/test_adapter.py``).
 """
 
 from __future__ import annotations
@@ -80,21 +84,6 @@ def test_heuristic_smoke_then_resume(tmp_path, capsys):
     assert np.all((walk.command[..., 0] >= 0.0) & (walk.command[..., 0] <= 0.7))
 
 
-def test_stl_smoke(tmp_path):
-    run = tmp_path / "stl"
-    assert main(["train", "--reward", "stl:human-mg-fitted", "--setting", "mg", "--preset", "smoke", "--steps", "10000",
-                 "--horizon", "10", "--reward-set", "termination_penalty=2.0", "--out", str(run), "--no-progress"]) == 0
-    rows = _check_run_dir(run, 10_240)  # one epoch: the reward's own programs compile either way
-    import yaml
-
-    reward = yaml.safe_load((run / "config.yaml").read_text())["reward"]
-    assert reward["ref"] == "stl:human-mg-fitted" and reward["config"]["termination_penalty"] == 2.0
-    assert reward["config"]["step_scale"] == 0.02 and reward["config"]["horizon"] == 10
-    cols = rows[0].keys()
-    assert any(c.startswith("eval/episode_stl/") for c in cols)
-    assert {"eval/episode_stl_group/safety", "eval/episode_stl_group/tracking", "eval/episode_stl_group/pattern"} <= set(cols)
-
-
 def test_code_smoke(tmp_path):
     from importlib import resources
 
@@ -104,43 +93,3 @@ def test_code_smoke(tmp_path):
                  "--out", str(run), "--no-progress"]) == 0
     rows = _check_run_dir(run, 10_240)
     assert "eval/episode_t2r/reward" in rows[0]
-
-
-class _NaNReward:
-    """The heuristic reward, but NaN on every third step and +inf in a metric."""
-
-    def __init__(self):
-        from specloco.rewards import HeuristicReward
-
-        self.inner = HeuristicReward()
-        self.name = "nan-test"
-        self.metric_names = self.inner.metric_names + ("reward/broken",)
-
-    def init(self, signals):
-        return self.inner.init(signals)
-
-    def __call__(self, state, signals, info):
-        import jax.numpy as jnp
-
-        state, r, m = self.inner(state, signals, info)
-        r = jnp.where(info["step"] % 3 == 0, jnp.nan, r)
-        return state, r, {**m, "reward/broken": jnp.inf}
-
-
-def test_nan_reward_source_never_reaches_ppo(tmp_path):
-    import jax
-
-    from specloco.train import preset, train
-    from specloco.train.checkpoints import list_checkpoints, load_checkpoint_params
-
-    cfg = preset("smoke", num_envs=8, batch_size=8, num_minibatches=2, unroll_length=5, num_timesteps=160,
-                 eval_every=160, episode_length=20, num_eval_envs=4)
-    res = train(cfg, tmp_path / "nan", reward=_NaNReward(), progress=False)
-    assert res.status == "complete"
-    for ck in list_checkpoints(tmp_path / "nan"):
-        for leaf in jax.tree_util.tree_leaves(load_checkpoint_params(ck)):
-            assert np.all(np.isfinite(np.asarray(leaf, dtype=np.float64)))
-    # the env turns +inf into float32's max; the guard clips logged metrics so episode sums stay finite
-    assert np.isfinite(res.metrics["eval/episode_reward"]) and np.isfinite(res.metrics["eval/episode_reward/broken"])
-    rows = _rows(tmp_path / "nan")
-    assert all(np.isfinite(float(r["eval/episode_reward/broken"])) for r in rows)

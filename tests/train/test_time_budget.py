@@ -1,6 +1,8 @@
 """``--time-budget``: the config field, the flag, and training stopping at the next evaluation.
 
-The stop itself is checked on the toy env (compiles in seconds) and, slow, on the smoke preset.
+The stop itself is checked on the toy env (compiles in seconds); on the smoke preset's Barkour
+training, by ``tests/distill/test_distill_run.py`` (``train --init ... --time-budget``, slow) and the
+campaign's CPU rehearsal.
 """
 
 from __future__ import annotations
@@ -49,13 +51,3 @@ def test_budget_stops_at_the_first_evaluation_after_it(tmp_path):
     # a resume without a budget finishes the run
     more = resume(run, env_factory=toy_factory(), progress=False, time_budget=3600)
     assert more.status == "complete" and more.steps >= 400
-
-
-@pytest.mark.slow
-def test_smoke_preset_stops_at_its_first_evaluation(tmp_path, capsys):
-    run = tmp_path / "smoke"
-    code = main(["train", "--preset", "smoke", "--time-budget", "0.001", "--no-progress", "--json", "--out", str(run)])
-    assert code == 0
-    out = json.loads(capsys.readouterr().out)
-    assert out["status"] == "budget" and out["steps"] == 10_240  # the first of two 10 240-step epochs
-    assert (run / "policy.msgpack").is_file()
