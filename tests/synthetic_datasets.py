@@ -8,6 +8,21 @@ import pytest
 from specloco.data import RegimeData, SignalInfo, build_meta, load_dataset, write_dataset
 
 
+TWO_REGIME_SPEC_SET = {
+    "specloco_spec_set": 1, "name": "two-regime", "setting": "mg", "horizon": 3,
+    "specs": [
+        {"name": "walk_x", "group": "pattern", "mode": "walking_trot", "formula": "G[0,H](x <= a)",
+         "params": {"a": {"fit": "auto"}}},
+        {"name": "shared_floor", "group": "safety", "formula": "G[0,H](x >= b)", "params": {"b": {"fit": "auto"}}},
+        {"name": "too_strict", "group": "safety", "mode": "trot", "formula": "G[0,H](x <= c)",
+         "params": {"c": {"fit": "auto", "quantile": 0.2}}},
+    ],
+}
+"""A spec set of three free parameters on one synthetic signal ``x`` for a walking-trot and a trot
+regime (``x`` ~ N(0, 1) and N(5, 1) in the tests): a walking-trot spec, a shared one, and a trot spec
+whose 0.2 quantile its own expert violates, so the filter drops it."""
+
+
 def regime_data(regime: str, signals: dict[str, np.ndarray], done: np.ndarray | None = None) -> RegimeData:
     """RegimeData from signal arrays [N, T, *shape] (commands 0, contacts 0)."""
     first = next(iter(signals.values()))

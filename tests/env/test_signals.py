@@ -320,10 +320,9 @@ def test_stride_averaged_forward_speed_and_its_relative_error(compute):
 
 def test_inputs_from_mjx_data():
     m = load_model()
-    mx = mjx.put_model(m)
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, 0)
-    d.qvel[0:3] = [0.0, 0.5, 0.0]  # world +y while yawed 90 deg -> body -x... set yaw below
+    d.qvel[0:3] = [0.0, 0.5, 0.0]  # world +y; the yaw of +90 deg below makes it body +x
     q = np.zeros(4)
     mujoco.mju_axisAngle2Quat(q, np.array([0.0, 0.0, 1.0]), np.pi / 2)
     d.qpos[3:7] = q

@@ -18,7 +18,7 @@ import numpy as np
 import yaml
 
 from specloco._io import FAULT_HOOK_ENV, FAULT_MARKER_SUFFIX
-from synthetic_datasets import regime_data
+from synthetic_datasets import TWO_REGIME_SPEC_SET, regime_data
 
 CLOCK_KEYS = {"created", "date", "time", "started", "wall_s", "self_sha256", "params_sha256"}
 """Keys of wall-clock values (and of hashes over content holding them), left out of comparisons (the
@@ -141,18 +141,6 @@ def tree(root: Path, *, skip: tuple[str, ...] = ()) -> dict[str, bytes]:
             if p.is_file() and not any(part.startswith(".") or part in skip for part in p.relative_to(root).parts)}
 
 
-SPEC_SET = {
-    "specloco_spec_set": 1, "name": "faults", "setting": "mg", "horizon": 3,
-    "specs": [
-        {"name": "walk_x", "group": "pattern", "mode": "walking_trot", "formula": "G[0,H](x <= a)",
-         "params": {"a": {"fit": "auto"}}},
-        {"name": "shared_floor", "group": "safety", "formula": "G[0,H](x >= b)", "params": {"b": {"fit": "auto"}}},
-        {"name": "too_strict", "group": "safety", "mode": "trot", "formula": "G[0,H](x <= c)",
-         "params": {"c": {"fit": "auto", "quantile": 0.2}}},
-    ],
-}
-
-
 def make_inputs(root: Path) -> tuple[Path, Path]:
     """A two-regime synthetic dataset and a spec set with three free parameters, under ``root``."""
     from specloco.data import SignalInfo, build_meta, write_dataset
@@ -163,5 +151,5 @@ def make_inputs(root: Path) -> tuple[Path, Path]:
     dataset = write_dataset(root / "data", data, build_meta({"x": SignalInfo("x", "1")}, data,
                                                              expert={"id": "synthetic"}))
     spec = root / "spec.yaml"
-    spec.write_text(yaml.safe_dump(SPEC_SET, sort_keys=False))
+    spec.write_text(yaml.safe_dump(TWO_REGIME_SPEC_SET, sort_keys=False))
     return dataset, spec

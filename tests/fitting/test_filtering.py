@@ -15,6 +15,7 @@ from specloco.fitting import FilterConfig, FitConfig, FitError, filter_spec_set,
 from specloco.stl import save_spec_set
 from specloco.stl.errors import SpecSetError
 from specloco.stl.specset import load_spec_set, spec_set_from_dict
+from synthetic_datasets import TWO_REGIME_SPEC_SET
 
 
 def _set(specs, horizon=0, setting="mg"):
@@ -143,16 +144,7 @@ def test_cli_fit_and_filter(make_dataset, tmp_path, capsys):
         "trot": {"x": rng.normal(5, 1, (3, 80)).astype(np.float32)},
     })
     spec_file = tmp_path / "s.yaml"
-    spec_file.write_text(yaml.safe_dump({
-        "specloco_spec_set": 1, "name": "cli", "setting": "mg", "horizon": 3,
-        "specs": [
-            {"name": "walk_x", "group": "pattern", "mode": "walking_trot", "formula": "G[0,H](x <= a)",
-             "params": {"a": {"fit": "auto"}}},
-            {"name": "shared_floor", "group": "safety", "formula": "G[0,H](x >= b)", "params": {"b": {"fit": "auto"}}},
-            {"name": "too_strict", "group": "safety", "mode": "trot", "formula": "G[0,H](x <= c)",
-             "params": {"c": {"fit": "auto", "quantile": 0.2}}},
-        ],
-    }))
+    spec_file.write_text(yaml.safe_dump(TWO_REGIME_SPEC_SET))
     fitted, filtered, report = tmp_path / "fitted.yaml", tmp_path / "filtered.yaml", tmp_path / "r.md"
     assert main(["fit", str(spec_file), "--data", str(ds.path), "--out", str(fitted), "--warmup", "10"]) == 0
     ss = load_spec_set(fitted)

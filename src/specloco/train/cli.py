@@ -201,12 +201,10 @@ def _print_resolved(cfg) -> None:
     """``--dry-run``: the training config and the reward's resolved config, as ``config.yaml`` records them,
     but with the robustness horizon H the run uses (the STL reward's, else
     :func:`~specloco.stl.resolved_horizon`'s default) where the config leaves it open (``horizon: null``)."""
-    from specloco.env.config import default_config, override_config
     from specloco.stl import resolved_horizon
-    from specloco.train.envs import reward_record
+    from specloco.train.envs import env_config, reward_record
 
-    if cfg.env_overrides:  # a bad --env-set fails here as it would in the run (EnvConfigError, exit 2)
-        override_config(default_config(cfg.setting), dict(cfg.env_overrides))
+    env_config(cfg)  # a bad --env-set fails here as it would in the run (EnvConfigError, exit 2)
     reward = reward_record(cfg)
     horizon = reward.get("horizon", resolved_horizon(cfg.horizon))
     if isinstance(reward.get("config"), dict) and "horizon" in reward["config"]:

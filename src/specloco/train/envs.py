@@ -102,26 +102,42 @@ def survival_warning(cfg: TrainConfig, reward) -> str | None:
             "by falling; raise it with --reward-set termination_penalty=...")
 
 
-def make_env(cfg: TrainConfig, step_offset: int = 0, reward=None) -> EnvBundle:
-    """The Barkour joystick env for ``cfg``, with the curriculum placed at global env step ``step_offset``.
+def env_config(cfg: TrainConfig, reward=None):
+    """The env config of ``cfg`` before the curriculum is placed: the setting's defaults with
+    ``env_overrides``, domain randomisation and the signal window applied (``reward``: the run's reward,
+    built from ``cfg`` when None, whose horizon a ``tied`` window follows).
 
-    The env's curriculum counts per-env steps; brax spreads ``num_timesteps`` over ``num_envs``, so a
-    stage of ``S`` env steps is ``S // num_envs`` per-env steps (at least 1).
+    Raises:
+      EnvConfigError: a bad override (its key and value named).
     """
-    from specloco.env.config import config_dict, default_config, override_config
-    from specloco.env.joystick import BarkourJoystick
-    from specloco.env.randomize import make_randomization_fn
+    from specloco.env.config import default_config, override_config
 
-    if reward is None:
-        reward = build_reward(cfg)
     env_cfg = default_config(cfg.setting)
     if cfg.env_overrides:
         env_cfg = override_config(env_cfg, dict(cfg.env_overrides))
     if not cfg.domain_randomization:
         env_cfg = dataclasses.replace(env_cfg, dr=dataclasses.replace(env_cfg.dr, enabled=False))
     if cfg.signal_window != "fixed":
+        if reward is None:
+            reward = build_reward(cfg)
         env_cfg = dataclasses.replace(env_cfg, window=vocab.resolve_signal_window(cfg.signal_window,
                                                                                   used_horizon(cfg, reward)))
+    return env_cfg
+
+
+def make_env(cfg: TrainConfig, step_offset: int = 0, reward=None) -> EnvBundle:
+    """The Barkour joystick env for ``cfg``, with the curriculum placed at global env step ``step_offset``.
+
+    The env's curriculum counts per-env steps; brax spreads ``num_timesteps`` over ``num_envs``, so a
+    stage of ``S`` env steps is ``S // num_envs`` per-env steps (at least 1).
+    """
+    from specloco.env.config import config_dict
+    from specloco.env.joystick import BarkourJoystick
+    from specloco.env.randomize import make_randomization_fn
+
+    if reward is None:
+        reward = build_reward(cfg)
+    env_cfg = env_config(cfg, reward)
     cu = env_cfg.curriculum
     offset = 0
     eval_cfg = env_cfg
@@ -143,5 +159,5 @@ def make_env(cfg: TrainConfig, step_offset: int = 0, reward=None) -> EnvBundle:
     )
 
 
-__all__ = ["EnvBundle", "build_reward", "make_env", "reward_record", "survival_warning", "used_horizon",
+__all__ = ["EnvBundle", "build_reward", "env_config", "make_env", "reward_record", "survival_warning", "used_horizon",
            "window_warning"]

@@ -117,8 +117,7 @@ def fit_value(cfg: TrainConfig, bundle, params, *, steps: int, seed: int, gradie
         logits = net.policy_network.apply(n, p, state.obs)
         return None, dist.sample(logits, key)
 
-    actor = engine.Controller(lambda consts, keys, commands, state: None, act, consts=(norm, policy),
-                              signature=("value-fit", id(net)))
+    actor = engine.Controller(lambda consts, keys, commands, state: None, act, consts=(norm, policy))
     tail = tail_steps(cfg.discounting)
     fitted = cfg.episode_length
     length = fitted + tail
