@@ -5,7 +5,7 @@ Method (timed sub-programs). For each env count N the preset (``--preset``, defa
 scaled to N envs with ``batch_size = N`` (so every env count has the smoke shape per env: 4 unrolls
 of ``unroll_length`` steps per PPO batch, 4 minibatches, 2 passes), and then:
 
-1. **measured epoch**: ``specloco.train.ppo.run_ppo`` (the brax adapter ``specloco train`` uses, no
+1. **measured epoch**: ``specloco.train.brax_call.run_ppo`` (the brax adapter ``specloco train`` uses, no
    evaluation episodes) trains ``--repeats + 1`` epochs of ``--epoch-batches`` PPO batches; the first
    epoch holds the compilation and is not counted, the fastest of the others is the measured epoch.
    Brax times its own epoch program (``training/walltime``); the rest of the interval between two
@@ -65,7 +65,7 @@ from _envbench import interleaved_times  # noqa: E402
 from specloco.train import preset  # noqa: E402
 from specloco.train.envs import make_env  # noqa: E402
 from specloco.train.networks import network_factory  # noqa: E402
-from specloco.train.ppo import _fixed_key_randomization, run_ppo  # noqa: E402
+from specloco.train.brax_call import _fixed_key_randomization, run_ppo  # noqa: E402
 from specloco.train.wrappers import wrap_for_training  # noqa: E402
 
 POLICY_SCALE = 0.69  # softplus(0) + 0.001: the action std of brax's freshly initialised tanh-normal policy

@@ -67,7 +67,7 @@ from specloco.env.reward import ZeroReward  # noqa: E402
 from specloco.rewards import HeuristicReward  # noqa: E402
 from specloco.train import preset  # noqa: E402
 from specloco.train.envs import make_env  # noqa: E402
-from specloco.train.ppo import run_ppo  # noqa: E402
+from specloco.train.brax_call import run_ppo  # noqa: E402
 
 
 def stl_reward(ref: str, horizon: int):

@@ -10,7 +10,7 @@ from specloco.cli import main
 from specloco.stl import load_spec_set
 from specloco.train import PRESETS, TrainConfig, TrainConfigError, preset
 from specloco.train.config import from_dict, resolved_stage_steps, to_dict
-from specloco.train.ppo import num_evals_for, realised_steps
+from specloco.train.brax_call import num_evals_for, realised_steps
 
 
 def test_paper_preset_matches_the_paper_code():

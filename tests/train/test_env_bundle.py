@@ -8,7 +8,7 @@ import numpy as np
 from specloco.env.reward import ZeroReward
 from specloco.train import preset
 from specloco.train.envs import make_env
-from specloco.train.ppo import _fixed_key_randomization
+from specloco.train.brax_call import _fixed_key_randomization
 
 
 def test_gait_agnostic_curriculum_follows_the_budget():
