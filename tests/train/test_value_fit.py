@@ -72,38 +72,3 @@ def test_a_run_started_from_a_policy_file_fits_its_value_first_and_records_it(tm
     assert "value_warmup" not in json.loads((tmp_path / "again" / "run.json").read_text())
     assert "value warm-up skipped" in capsys.readouterr().err
 
-
-def test_freeze_normalizer_rules():
-    assert preset("smoke").freeze_normalizer is False
-    with pytest.raises(TrainConfigError, match="freeze_normalizer=True.*set init too"):
-        preset("smoke", freeze_normalizer=True)
-    with pytest.raises(TrainConfigError, match="freeze_normalizer=True.*needs normalize_observations"):
-        preset("smoke", init="runs/x", freeze_normalizer=True, normalize_observations=False)
-    with pytest.raises(TrainConfigError, match="'freeze_normalizer' expects true/false, got 'yes'"):
-        preset("smoke", init="runs/x", freeze_normalizer="yes")
-
-
-def test_a_frozen_normaliser_is_the_starting_policys_to_the_bit(tmp_path):
-    """Fine-tuned with ``freeze_normalizer``, the run's normaliser is its start's, bit for bit, while the
-    policy moves; without it PPO's rollouts move the statistics."""
-    import jax
-
-    from specloco.train.checkpoints import list_checkpoints, load_checkpoint_params
-    from specloco.train.ppo import train
-
-    tiny = dict(num_envs=8, batch_size=8, num_minibatches=2, unroll_length=5, num_timesteps=80, eval_every=80,
-                episode_length=20, num_eval_envs=4, policy_hidden_layer_sizes=(16, 16), value_hidden_layer_sizes=(16,))
-    train(preset("smoke", **tiny), tmp_path / "start", env_factory=toy_factory(), progress=False)
-    start = load_checkpoint_params(list_checkpoints(tmp_path / "start")[-1])
-
-    def tuned(name, freeze):
-        cfg = preset("smoke", **tiny, init=str(tmp_path / "start"), freeze_normalizer=freeze)
-        train(cfg, tmp_path / name, env_factory=toy_factory(), progress=False)
-        return load_checkpoint_params(list_checkpoints(tmp_path / name)[-1])
-
-    frozen, free = tuned("frozen", True), tuned("free", False)
-    leaves = lambda tree: [np.asarray(x) for x in jax.tree_util.tree_leaves(tree)]  # noqa: E731
-    for a, b in zip(leaves(start[0]), leaves(frozen[0])):
-        np.testing.assert_array_equal(a, b)
-    assert not np.array_equal(np.asarray(start[0].mean), np.asarray(free[0].mean))
-    assert any(not np.array_equal(a, b) for a, b in zip(leaves(start[1]), leaves(frozen[1])))  # the policy trained

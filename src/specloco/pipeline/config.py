@@ -50,12 +50,13 @@ def refine_dir(k: int) -> str:
 INIT_DISTILLED = "distilled"
 """``--init distilled``: fine-tune from the bundled distilled policy of each setting."""
 FINE_TUNE_OVERRIDES: Mapping[str, Any] = {"learning_rate": 3e-5, "env_overrides": {"curriculum.enabled": False},
-                                          "freeze_normalizer": True}
+                                          "freeze_normalizer": True, "init_action_std": 0.1}
 """TrainConfig changes for a run started with ``--init``, each measured on the bundled distilled policy
 (docs/distillation.md, "Fine-tuning from it"): the preset's 3e-4 and its speed curriculum (slow commands
 first) lost the trot and bound within 10⁵ steps, where 3e-5 with every speed from the start kept them;
-and the policy's observation statistics stay as distillation left them (``freeze_normalizer``): PPO's
-updates of them alone slowed it at 1.0 m/s."""
+the policy's observation statistics stay as distillation left them (``freeze_normalizer``): PPO's
+updates of them alone slowed it at 1.0 m/s; and PPO explores with std 0.1 instead of the distilled
+0.2 (``init_action_std``): under the wider noise every reward's fine-tuning drifted slow."""
 FINE_TUNE_CPU_BATCH: Mapping[str, Any] = {"num_envs": 128, "batch_size": 128}
 """The batch shape of fine-tuning on a CPU (the ``cpu`` preset's: 128 envs, PPO batches of 128 × 4
 minibatches × unroll 10), over the ``smoke`` preset's 32: ``benchmarks/learnability.py finetune``

@@ -117,6 +117,12 @@ class TrainConfig:
         statistics, and PPO's rollouts, with their sampled actions, have others: updated, they move
         the policy before any gradient step does (docs/distillation.md). On in the fine-tuning settings
         (:data:`specloco.pipeline.config.FINE_TUNE_OVERRIDES`).
+      init_action_std: with ``init``, the exploration std the run starts with: the starting policy's
+        scale outputs are shifted so that its std at the mean observation is this
+        (:func:`specloco.train.init.with_action_std`; the mean actions are untouched). None: the
+        policy's own (the bundled distilled policy's is 0.2). PPO's sampled rollouts are what it
+        improves, so a wide exploration moves the deterministic policy towards what is good under
+        that noise (docs/distillation.md).
     """
 
     reward: str = "heuristic"
@@ -157,6 +163,7 @@ class TrainConfig:
     init: str | None = None
     value_warmup_steps: int = 0
     freeze_normalizer: bool = False
+    init_action_std: float | None = None
 
     @property
     def steps_per_batch(self) -> int:
@@ -229,6 +236,10 @@ def validate(cfg: TrainConfig) -> None:
            "keeps the observation statistics of the policy a run starts from: set init too (or false)")
     _check(not cfg.freeze_normalizer or cfg.normalize_observations, "freeze_normalizer", cfg.freeze_normalizer,
            "needs normalize_observations (there are no statistics to keep without it)")
+    s = cfg.init_action_std
+    _check(s is None or cfg.init is not None, "init_action_std", s,
+           "sets the exploration of the policy a run starts from: set init too (or null)")
+    _check(s is None or (math.isfinite(s) and s > 0), "init_action_std", s, "must be a number > 0 or null")
 
 
 def resolved_stage_steps(cfg: TrainConfig, num_stages: int) -> int:

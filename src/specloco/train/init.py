@@ -81,3 +81,50 @@ def load_init_params(ref: str | Path, cfg: TrainConfig, env_config: Mapping[str,
         return norm, policy, value
     _, (norm, policy) = load_policy_params(ref)
     return norm, policy, None
+
+
+def with_action_std(norm, policy, cfg: TrainConfig, observation_size: int, action_size: int, std: float):
+    """``policy`` with its exploration std set to ``std`` at the normaliser's mean observation.
+
+    The policy head's second half parametrises brax's tanh-normal scale, ``(softplus(raw) + min_std) ·
+    var_scale`` per action; the last layer's bias of each scale output is shifted by the raw value
+    ``std`` needs minus the raw value the policy gives at the mean observation (where the normalised
+    input is zero). A distilled policy, whose std was fitted to one constant, then has ``std``
+    everywhere; the means of the actions are untouched.
+
+    Args:
+      norm, policy: the normaliser state and policy parameters (brax's, as :func:`load_init_params`).
+      cfg: the run's config (its network sizes).
+      observation_size, action_size: the env's.
+      std: the std to set, > 0.
+
+    Returns:
+      The policy parameters with the shifted bias.
+
+    Raises:
+      TrainConfigError: ``std`` not above the distribution's minimum std, or a policy head that is
+        not brax's tanh-normal one.
+    """
+    import jax.numpy as jnp
+    import numpy as np
+    from brax.training import distribution
+
+    from specloco.train.networks import network_factory
+
+    net = network_factory(cfg)(observation_size, action_size)
+    dist = net.parametric_action_distribution
+    if not isinstance(dist, distribution.NormalTanhDistribution):
+        raise TrainConfigError(f"init_action_std needs brax's tanh-normal policy head, not {type(dist).__name__}")
+    min_std, var_scale = float(dist._min_std), float(dist._var_scale)
+    if not std / var_scale > min_std:
+        raise TrainConfigError(f"training config init_action_std={std!r}: must exceed the policy's minimum std "
+                               f"{min_std * var_scale:g}")
+    logits = net.policy_network.apply(norm, policy, jnp.asarray(norm.mean)[None])
+    raw = np.asarray(jnp.split(logits, 2, axis=-1)[1][0], np.float64)
+    target = np.log(np.expm1(std / var_scale - min_std))  # softplus⁻¹
+    layers = policy["params"]
+    last = max(layers, key=lambda name: int(name.rsplit("_", 1)[-1]))
+    bias = np.array(layers[last]["bias"], np.float64)
+    bias[action_size:] += target - raw
+    shifted = {**layers, last: {**layers[last], "bias": jnp.asarray(bias, jnp.asarray(layers[last]["bias"]).dtype)}}
+    return {**policy, "params": shifted}

@@ -34,7 +34,7 @@ from specloco.train.config import (
 )
 from specloco.train.envs import EnvBundle, build_reward, make_env, reward_record, survival_warning, window_warning
 from specloco.train.brax_call import num_evals_for, realised_steps, run_ppo
-from specloco.train.init import load_init_params
+from specloco.train.init import load_init_params, with_action_std
 from specloco.train.logging import MetricsLog, Progress
 from specloco.train.networks import initial_params
 from specloco.train.policy import network_meta
@@ -253,6 +253,9 @@ def _train_here(cfg: TrainConfig, run_dir: Path, *, reward, env_factory: Callabl
     restore = None
     if cfg.init is not None:  # checked before the run directory exists, so a refused policy leaves nothing
         norm, policy, value = load_init_params(cfg.init, cfg, bundle.env_config)
+        if cfg.init_action_std is not None:
+            policy = with_action_std(norm, policy, cfg, bundle.env.observation_size, bundle.env.action_size,
+                                     cfg.init_action_std)
         fresh_value = value is None
         if fresh_value:
             value = initial_params(cfg, bundle.env.observation_size, bundle.env.action_size, cfg.seed)[2]
