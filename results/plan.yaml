@@ -73,7 +73,8 @@ jobs:
   - {setting: mg, method: human-h30, seed: 0, reward: "stl:human-mg-fitted", horizon: 30, label: Human-MG,
      group: ablation, needs: ["gate:stl-learnability-mg"]}
   # CPU jobs: the MG table (the paper's Table II) fine-tuned from the bundled distilled MG policy
-  # (protocol finetune: smoke preset, FINE_TUNE_OVERRIDES, i.e. lr 3e-5 and no speed curriculum),
+  # (protocol finetune: smoke preset, FINE_TUNE_OVERRIDES and FINE_TUNE_CPU_BATCH, i.e. lr 3e-5, no speed
+  # curriculum, observation statistics kept, exploration std 0.1, 128 envs x batch 128),
   # 100 000 env steps each, three seeds, on a CPU (`specloco campaign next --device cpu`). Their
   # method is the GPU job's with `-ft` (fine-tuned), so their entries results/mg/<method>-ft/<seed>/
   # never meet the GPU jobs' results/mg/<method>/0/; the report shows them in CPU tables of their own.

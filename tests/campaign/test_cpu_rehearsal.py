@@ -27,7 +27,8 @@ PLAN = {
     "jobs": [
         {"setting": "mg", "method": "heuristic", "seed": 0, "reward": "heuristic", "label": "Heuristic"},
         {"setting": "mg", "method": "heuristic-ft", "seed": 0, "reward": "heuristic", "label": "Heuristic",
-         "device": "cpu", "protocol": "finetune", "steps": 2560, "train": {"eval_every": 1280},
+         "device": "cpu", "protocol": "finetune", "steps": 2560,
+         "train": {"eval_every": 1280, "num_envs": 32, "batch_size": 32},  # the smoke preset's batches: 2 here
          "cpu": {"rollouts": 1, "eval_steps": 60}},
     ],
 }
@@ -61,6 +62,8 @@ def test_a_cpu_finetune_job_is_resumed_and_recorded(tmp_path, capsys, monkeypatc
     assert prov["job_device"] == "cpu" and prov["protocol"]["name"] == "finetune"
     assert prov["protocol"]["learning_rate"] == pytest.approx(3e-5)
     assert prov["protocol"]["env_overrides"] == {"curriculum.enabled": False}
+    assert prov["protocol"]["freeze_normalizer"] is True and prov["protocol"]["init_action_std"] == 0.1
+    assert prov["protocol"]["num_envs"] == 32  # the job's own train block over the protocol's 128
     assert prov["preset"] == "smoke" and prov["env_steps"] == 2560 and prov["status"] == "complete"
     assert prov["device"]["backend"] == "cpu" and prov["device"]["cpu_model"] and prov["device"]["cores"] >= 1
     assert prov["commit"] and prov["evaluation"]["rollouts"] == 1 and prov["evaluation"]["steps"] == 60

@@ -10,9 +10,10 @@ This module is the one place they are defined; :mod:`specloco.campaign.plan` val
 ``finetune``
     PPO from the bundled distilled policy of the job's setting
     (:func:`specloco.experts.reference.distilled_policy`) with
-    :data:`specloco.pipeline.config.FINE_TUNE_OVERRIDES` (learning rate 3e-5, no speed curriculum),
-    on the ``smoke`` preset, for the job's env steps: the protocol of ``benchmarks/learnability.py
-    finetune``, which a 2-core CPU can run for 10⁵ steps.
+    :data:`specloco.pipeline.config.FINE_TUNE_OVERRIDES` (learning rate 3e-5, no speed curriculum, the
+    policy's observation statistics kept, exploration std 0.1) on the ``smoke`` preset with the CPU batch shape
+    :data:`specloco.pipeline.config.FINE_TUNE_CPU_BATCH`, for the job's env steps: the protocol of
+    ``benchmarks/learnability.py finetune``, which a 2-core CPU can run for 10⁵ steps.
 
 Importing this module loads no JAX (the fine-tuning overrides and the distilled policy are looked up
 when a job is trained).
@@ -85,17 +86,18 @@ def train_overrides(protocol: Protocol, setting: str, base: str | os.PathLike = 
     if protocol.init is None:
         return {}
     from specloco.experts.reference import distilled_policy
-    from specloco.pipeline.config import FINE_TUNE_OVERRIDES
+    from specloco.pipeline.config import FINE_TUNE_CPU_BATCH, FINE_TUNE_OVERRIDES
 
     init = distilled_policy(setting).resolve()
     root = Path(base).resolve()
     shown = init.relative_to(root) if init.is_relative_to(root) else init
-    return {"init": shown.as_posix(), **copy.deepcopy(dict(FINE_TUNE_OVERRIDES))}
+    return {"init": shown.as_posix(), **copy.deepcopy(dict(FINE_TUNE_OVERRIDES)), **FINE_TUNE_CPU_BATCH}
 
 
 def settings_text(protocol: Protocol) -> str:
     """What ``protocol`` changes from its preset, in words for the tables' notes, e.g. ``the smoke
-    preset, learning rate 3e-05, no speed curriculum`` (from the overrides themselves)."""
+    preset, learning rate 3e-05, no speed curriculum, 128 envs × batch 128, observation statistics kept,
+    exploration std 0.1`` (from the overrides themselves)."""
     over = train_overrides(protocol, "mg") if protocol.init is not None else {}
     parts = [f"the `{protocol.preset}` preset" if protocol.preset else "the job's preset"]
     if "learning_rate" in over:
@@ -103,6 +105,12 @@ def settings_text(protocol: Protocol) -> str:
     curriculum = (over.get("env_overrides") or {}).get("curriculum.enabled")
     if curriculum is False:
         parts.append("no speed curriculum")
+    if "num_envs" in over:
+        parts.append(f"{over['num_envs']} envs × batch {over.get('batch_size', '?')}")
+    if over.get("freeze_normalizer"):
+        parts.append("observation statistics kept")
+    if over.get("init_action_std") is not None:
+        parts.append(f"exploration std {over['init_action_std']:g}")
     return ", ".join(parts)
 
 

@@ -468,7 +468,9 @@ def _record(cfg: CampaignConfig, plan: Plan, job: Job, tcfg, ecfg, ev, run_dir: 
         "horizon": job.horizon, "group": job.group, "rehearsal": cfg.rehearse,
         "job_device": job.device,
         "protocol": {"name": proto.name, "start": proto.start, "init": tcfg.init,
-                     "learning_rate": tcfg.learning_rate, "env_overrides": dict(tcfg.env_overrides or {})},
+                     "learning_rate": tcfg.learning_rate, "env_overrides": dict(tcfg.env_overrides or {}),
+                     **{k: getattr(tcfg, k) for k in train_overrides(proto, job.setting)
+                        if k not in ("init", "learning_rate", "env_overrides")}},
         "preset": tcfg.preset, "status": status,
         "env_steps": steps, "env_steps_planned": tcfg.num_timesteps, "paper_env_steps": PAPER_STEPS,
         "share_of_paper_budget": steps / PAPER_STEPS, "time_budget_s": tcfg.time_budget,

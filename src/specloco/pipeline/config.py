@@ -65,9 +65,9 @@ batches, 10⁵ steps at 3e-5 are ~625 gradient steps on minibatches of 320 trans
 the GPT-MG and Qwen-MG policies off the command (0 % success at 1.0 m/s); with 128 they are ~160
 steps on minibatches of 1280, and those two, like the heuristic reward, kept 100 % at 0.3–1.6 m/s,
 while human-mg-fitted, which had kept every speed with 32, lost 1.0 m/s (kept since by
-``freeze_normalizer``, :data:`FINE_TUNE_OVERRIDES`). ``specloco run --init``
-and the campaign's ``finetune`` protocol keep their preset's batch (their ledger rows were trained
-so)."""
+``freeze_normalizer``, :data:`FINE_TUNE_OVERRIDES`). The campaign's ``finetune`` protocol uses it
+too (:func:`specloco.campaign.protocol.train_overrides`); ``specloco run --init`` keeps its preset's
+batch."""
 UNTRAINED_METHODS: tuple[str, ...] = ("oracle", "distilled")
 """Methods evaluated as they are, never trained (``--init`` does not apply to them)."""
 
