@@ -4,10 +4,10 @@ train:
   setting: mg
   preset: smoke
   num_timesteps: 100000
-  num_envs: 32
+  num_envs: 128
   episode_length: 200
   unroll_length: 10
-  batch_size: 32
+  batch_size: 128
   num_minibatches: 4
   num_updates_per_batch: 2
   discounting: 0.955
@@ -43,6 +43,9 @@ train:
   model_path: null
   max_devices_per_host: null
   init: src/specloco/experts/distilled/mg
+  value_warmup_steps: 0
+  freeze_normalizer: true
+  init_action_std: 0.1
 env:
   setting: gait_aware
   ctrl_dt: 0.02
@@ -51,6 +54,8 @@ env:
   history: 15
   window: 20
   sensors: false
+  physics: mjx
+  physics_threads: 0
   command:
     vx_max: 1.9
     vy_max: 0.2
