@@ -4,13 +4,16 @@
 For one gait regime and one knot speed it searches a box of controller parameters
 (``SEARCH_SPACE[gait]``; the rest stay at the table's / default values) minimising
 
-    cost = mean_i [ 4 (1 - alive_i) + e_i + 3 max(0, e_i - 0.1) + pattern_i + 1.5 (1 - gait_i) ]
-           + 2 max_i (1 - alive_i)
+    cost = mean_i [ 4 (1 - alive_i) + e_i + 3 max(0, e_i - 0.1) + pattern_i + 1.5 (1 - gait_i)
+                    + w_steady (rms_i(wz) + rms_i(vy)) ] + 2 max_i (1 - alive_i)
 
 over ``--rollouts`` rollouts per candidate (alive_i: share of the steps before termination;
 e_i: |mean body vx after the 50-step warm-up - cmd| / cmd; pattern_i: deviation from the gait's
 contact-set pattern, see ``pattern_penalty``; gait_i: share of the strides that specloco's gait
-classifier, ``specloco.eval.gait_classifier``, labels as the regime's gait). All candidates of a generation share their initial
+classifier, ``specloco.eval.gait_classifier``, labels as the regime's gait; rms_i(wz), rms_i(vy): the
+root-mean-square yaw rate (rad/s) and body-frame lateral speed (m/s) after the warm-up, which the
+command asks to be zero: without them a knot can track vx while the body sways and yaws at every step,
+as the walking trot did at 0.6-0.7 m/s, rms yaw rate 0.7 rad/s; ``--w-steady``, default 1). All candidates of a generation share their initial
 perturbation seed (common random numbers) and the seed changes every generation, so the search
 does not overfit one start. The best mean of a generation is re-evaluated on fresh seeds before it
 is accepted as the incumbent, and the incumbent is written to the table after every improvement
@@ -96,7 +99,7 @@ def classifier_share(gait: str, contacts: np.ndarray) -> float:
 
 
 def rollout_costs(out: dict, gait: str, speed: float, warmup: int = 50, w_pat: float = 1.0,
-                  w_cls: float = 1.5) -> np.ndarray:
+                  w_cls: float = 1.5, w_steady: float = 1.0) -> np.ndarray:
     """Per-rollout cost terms (see the module docstring)."""
     alive = out["alive"]
     T = alive.shape[1]
@@ -113,19 +116,20 @@ def rollout_costs(out: dict, gait: str, speed: float, warmup: int = 50, w_pat: f
             pat = pattern_penalty(gait, tuning.contact_shares(out["contacts"][i], valid))
             if w_cls:
                 pat += (w_cls / w_pat) * (1.0 - classifier_share(gait, out["contacts"][i, warmup:end]))
+            sway = np.sqrt(np.mean(out["wz"][i, warmup:end] ** 2)) + np.sqrt(np.mean(out["vy_body"][i, warmup:end] ** 2))
         else:
-            e, pat = 1.0, 1.0
-        costs.append(4 * (1 - f) + e + 3 * max(0.0, e - 0.1) + w_pat * pat)
+            e, pat, sway = 1.0, 1.0, 1.0
+        costs.append(4 * (1 - f) + e + 3 * max(0.0, e - 0.1) + w_pat * pat + w_steady * sway)
     return np.asarray(costs), n_alive / T
 
 
-def evaluate(model, pvecs, gait, speed, rollouts, steps, seed, action_scale):
+def evaluate(model, pvecs, gait, speed, rollouts, steps, seed, action_scale, w_steady=1.0):
     """Cost of each parameter vector (rows of pvecs) over ``rollouts`` seeded rollouts."""
     k = len(pvecs)
     rep = np.repeat(pvecs, rollouts, axis=0)
     out = tuning.rollout_params(model, rep, GAITS.index(gait), speed, steps=steps, seed=seed,
                                 action_scale=action_scale)
-    c, f = rollout_costs(out, gait, speed)
+    c, f = rollout_costs(out, gait, speed, w_steady=w_steady)
     c = c.reshape(k, rollouts)
     f = f.reshape(k, rollouts)
     return c.mean(1) + 2 * (1 - f).max(1)
@@ -243,6 +247,8 @@ def main(argv=None) -> int:
     ap.add_argument("--start-at", type=float, default=None,
                     help="with --start table: interpolate the start point at this speed instead of --speed")
     ap.add_argument("--action-scale", type=float, default=0.3)
+    ap.add_argument("--w-steady", type=float, default=1.0,
+                    help="weight of the rms yaw rate + lateral speed term of the cost (0: the cost before it)")
     ap.add_argument("--only", default=None, help="comma-separated subset of the search space to tune")
     args = ap.parse_args(argv)
     if args.report:
@@ -280,7 +286,7 @@ def main(argv=None) -> int:
     t0 = time.time()
     eval_seed = 10_000 * (args.seed + 1)
     best_u = u0
-    best_cost = float(evaluate(model, to_pvec(u0[None]), gait, speed, 2 * args.rollouts, args.steps, eval_seed, args.action_scale)[0])
+    best_cost = float(evaluate(model, to_pvec(u0[None]), gait, speed, 2 * args.rollouts, args.steps, eval_seed, args.action_scale, args.w_steady)[0])
     print(f"start cost {best_cost:.3f} ({gait} @ {speed} m/s, {len(names)} params, lambda={es.popsize})", flush=True)
     for gen in range(args.gens):
         if time.time() - t0 > args.time_budget:
@@ -288,16 +294,16 @@ def main(argv=None) -> int:
             break
         u = np.asarray(es.ask())
         pen = np.sum((u - np.clip(u, 0, 1)) ** 2, axis=1)  # keep the mean inside the box
-        costs = evaluate(model, to_pvec(u), gait, speed, args.rollouts, args.steps, args.seed * 1000 + gen, args.action_scale)
+        costs = evaluate(model, to_pvec(u), gait, speed, args.rollouts, args.steps, args.seed * 1000 + gen, args.action_scale, args.w_steady)
         es.tell(list(u), list(costs + 10 * pen))
         cand = np.clip(u[int(np.argmin(costs))], 0, 1)
         both = np.stack([cand, np.clip(es.mean, 0, 1)])
-        recheck = evaluate(model, to_pvec(both), gait, speed, 2 * args.rollouts, args.steps, eval_seed + gen + 1, args.action_scale)
+        recheck = evaluate(model, to_pvec(both), gait, speed, 2 * args.rollouts, args.steps, eval_seed + gen + 1, args.action_scale, args.w_steady)
         j = int(np.argmin(recheck))
         improved = recheck[j] < best_cost
         if improved:
             # confirm on the incumbent's seed too, so a lucky seed does not win
-            ref = evaluate(model, to_pvec(np.stack([best_u, both[j]])), gait, speed, 2 * args.rollouts, args.steps, eval_seed, args.action_scale)
+            ref = evaluate(model, to_pvec(np.stack([best_u, both[j]])), gait, speed, 2 * args.rollouts, args.steps, eval_seed, args.action_scale, args.w_steady)
             improved = ref[1] <= ref[0]
             if improved:
                 best_u, best_cost = both[j], float(max(recheck[j], ref[1]))
@@ -306,6 +312,7 @@ def main(argv=None) -> int:
                     "cost": round(best_cost, 4), "generation": gen, "rollouts": args.rollouts,
                     "steps": args.steps, "seed": args.seed, "tuned": sorted(names),
                     "date": _dt.date.today().isoformat(), "action_scale": args.action_scale,
+                    "w_steady": args.w_steady,
                 }
                 save_knot(args.table, gait, speed, params, meta)
         print(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 
 import jax
@@ -101,8 +102,12 @@ def test_zero_action_stands_with_dr(env_mg):
     np.testing.assert_array_equal(res.gait_mode, np.asarray(gaits.gait_mode(jnp.asarray(res.command[..., 0]))))
 
 
-def test_brax_wrappers_autoreset_dr_nan(env_ga):
-    """Brax's training wrappers (DR vmap, 25-step episodes, auto-reset); fixed commands; a NaN state."""
+def test_brax_wrappers_autoreset_dr_nan(monkeypatch, tmp_path):
+    """Brax's training wrappers (DR vmap, 25-step episodes, auto-reset); fixed commands; a NaN state.
+    On MuJoCo C physics (what is tested is the env around the physics; MJX would add ~25 s of compiling),
+    which logs the NaN state's warning to MUJOCO_LOG.TXT in the working directory: a temporary one."""
+    monkeypatch.chdir(tmp_path)
+    env_ga = BarkourJoystick(dataclasses.replace(default_config("ga"), physics="mujoco_c"), reward=HeuristicReward())
     n, ep, steps = 6, 25, 60
     cfg = env_ga.config
     rand = functools.partial(make_randomization_fn(cfg), rng=jax.random.split(jax.random.PRNGKey(3), n))

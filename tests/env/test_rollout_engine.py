@@ -3,13 +3,26 @@
 The reference values were recorded from the code before the refactor (commit 8f736cd, four separate
 jitted loops: ``env.joystick.rollout``, ``data.collect``, ``eval.rollout`` and
 ``experts.scripted.rollout_mjx``, now ``experts.tuning.rollout(engine="mjx")``); any change of these
-numbers is a change of behaviour.
+numbers is a change of behaviour. The scripted expert runs on ``scripted_params_pinned.json`` (the
+bundled parameter table of 29da495, the last one these numbers hold for), so that retuning the
+bundled expert does not move the engine's references.
 """
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
+
+PINNED_PARAMS = Path(__file__).with_name("scripted_params_pinned.json")
+
+
+@pytest.fixture(autouse=True)
+def _pinned_scripted_params(monkeypatch):
+    from specloco.experts import scripted
+
+    monkeypatch.setattr(scripted, "PARAMS_PATH", PINNED_PARAMS)
 
 RTOL = 1e-5
 ATOL = 1e-6
@@ -326,7 +339,7 @@ def scripted_mujoco_values() -> dict[str, float]:
     spec = importlib.util.spec_from_file_location("tune_scripted", path)
     tune = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(tune)
-    cost = tune.evaluate(model, pvecs, "trot", 1.0, 2, 120, 3, 0.3)
+    cost = tune.evaluate(model, pvecs, "trot", 1.0, 2, 120, 3, 0.3, w_steady=0.0)  # the cost before its sway term
     res.update({"tune.cost0": float(cost[0]), "tune.cost1": float(cost[1])})
     return res
 
@@ -390,8 +403,10 @@ def test_numbers(name, values, tmp_path):
 if __name__ == "__main__":  # print the values (how REF was recorded)
     import pprint
     import tempfile
-    from pathlib import Path
 
+    from specloco.experts import scripted
+
+    scripted.PARAMS_PATH = PINNED_PARAMS
     with tempfile.TemporaryDirectory() as tmp:
         dirs = [Path(tmp) / n for n in ("policy", "oracle", "collect")]
         for d in dirs:

@@ -16,7 +16,9 @@ from specloco.env.reward import ZeroReward
 
 
 def _reset_batch(cfg, n=512, seed=0):
-    env = BarkourJoystick(cfg, reward=ZeroReward())
+    # MuJoCo C physics: the commands and the observation do not depend on the backend, and MJX's
+    # reset compiles for ~15 s per config
+    env = BarkourJoystick(dataclasses.replace(cfg, physics="mujoco_c"), reward=ZeroReward())
     state = jax.jit(jax.vmap(env.reset))(jax.random.split(jax.random.PRNGKey(seed), n))
     return env, jax.device_get(state)
 
@@ -51,8 +53,8 @@ def test_gait_aware_stages_sample_easier_gaits_first():
 @pytest.mark.parametrize("overrides", [{"curriculum.start_level": 0}, {"curriculum.enabled": False}],
                          ids=["stage0", "curriculum_off"])
 def test_gait_aware_reset_commands_and_one_hot_follow_the_stage(overrides):
-    # Stage 2 (every regime) is the stage sampler's test above; reset is compiled once per case
-    # (~15 s), so the reset cases are the first stage and no curriculum (every regime at once).
+    # Stage 2 (every regime) is the stage sampler's test above; the reset cases are the first stage
+    # and no curriculum (every regime at once).
     env, s = _reset_batch(override_config(default_config("mg"), overrides))
     cmd, mode, obs = s.info["command"], s.info["gait_mode"], s.obs
     np.testing.assert_array_equal(s.info["curriculum_level"], env.config.curriculum.start_level)

@@ -1,4 +1,4 @@
-"""Tests of the scripted gait expert: parameter table, jit/vmap on MJX data, the contact pattern of
+"""Tests of the scripted gait expert: parameter table, jit/vmap on a batch of states, the contact pattern of
 each regime on short MuJoCo C rollouts (:mod:`specloco.experts.tuning`), and its engines."""
 
 from __future__ import annotations
@@ -7,7 +7,6 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
-from mujoco import mjx
 
 from specloco.eval import gait_classifier as gc
 from specloco.experts import ExpertError
@@ -83,24 +82,21 @@ def test_bad_arguments_raise_expert_error(tmp_path):
 
 
 # ------------------------------------------------------------------------------- jit / vmap
-def test_act_jits_and_vmaps_on_mjx_data(model):
+def test_act_jits_and_vmaps_on_a_batch_of_states(model):
     expert = S.ScriptedExpert()
-    mx = mjx.put_model(model)
     cmds = jnp.asarray([[0.5, 0.0, 0.0], [1.2, 0.1, -0.1], [1.9, 0.0, 0.0]])
     q0 = jnp.asarray(C.HOME_QPOS, jnp.float32)
-
-    d0 = mjx.make_data(mx)
-    datas = jax.tree_util.tree_map(lambda x: jnp.stack([x] * 3), d0)  # a batch of 3 mjx.Data
     dq = jnp.linspace(-0.05, 0.05, 3)[:, None] * jnp.ones((3, 12))
-    datas = datas.replace(qpos=jnp.tile(q0, (3, 1)).at[:, 7:].add(dq), qvel=datas.qvel.at[:, 0].set(0.3))
+    qpos = jnp.tile(q0, (3, 1)).at[:, 7:].add(dq)  # what a batch of 3 mjx.Data holds
+    qvel = jnp.zeros((3, model.nv), jnp.float32).at[:, 0].set(0.3)
     states = jax.vmap(expert.init, in_axes=(None, 0))(None, cmds)
     act = jax.jit(jax.vmap(expert.act))
-    new_states, actions = act(states, datas.qpos, datas.qvel, cmds)
+    new_states, actions = act(states, qpos, qvel, cmds)
     assert actions.shape == (3, 12)
     assert bool(jnp.all(jnp.isfinite(actions))) and float(jnp.max(jnp.abs(actions))) <= 1.0
     assert jax.tree_util.tree_structure(new_states) == jax.tree_util.tree_structure(states)
-    # the batched, jitted call equals the plain unbatched call
-    st1, a1 = expert.act(jax.tree_util.tree_map(lambda x: x[1], states), datas.qpos[1], datas.qvel[1], cmds[1])
+    # the batched call equals the unbatched one
+    st1, a1 = jax.jit(expert.act)(jax.tree_util.tree_map(lambda x: x[1], states), qpos[1], qvel[1], cmds[1])
     np.testing.assert_allclose(np.asarray(actions[1]), np.asarray(a1), atol=1e-5)
     np.testing.assert_allclose(float(new_states["phase"][1]), float(st1["phase"]), atol=1e-6)
 

@@ -197,11 +197,14 @@ def filled(spec_set: SpecSet, value: float = 0.3) -> SpecSet:
 
 @pytest.fixture(scope="module")
 def recorded_rollout():
-    """A short jitted rollout of the gait-aware env (2 envs, 30 steps) with the STL reward of human-mg."""
+    """A short jitted rollout of the gait-aware env (2 envs, 30 steps) with the STL reward of human-mg.
+
+    MuJoCo C physics: what is tested is the reward on the env's signals, and MJX's step would add
+    ~35 s of compiling (the backends' equivalence is tests/env/test_physics_c.py's)."""
     from specloco.env.config import default_config, override_config
     from specloco.env.joystick import BarkourJoystick
 
-    cfg = override_config(default_config("mg"), {"dr.enabled": False})
+    cfg = override_config(default_config("mg"), {"dr.enabled": False, "physics": "mujoco_c"})
     spec_set = filled(load_spec_set("human-mg"))
     per_regime = {"walking_trot": 0.1, "trot": 0.3, "bound": 0.5}  # shared specs: a value per regime
     spec_set = dataclasses.replace(spec_set, specs=tuple(
