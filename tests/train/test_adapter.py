@@ -25,6 +25,8 @@ from specloco.train.logging import MetricsLog
 from train_toy import ToyEnv, toy_factory, without_device_put_replicated
 
 
+# Every training here runs the toy with a NaN reward every 4th step (toy_factory(nan_every=4)): the
+# runs then share their compiled programs through the persistent compilation cache.
 def tiny_config(**changes):
     # one PPO batch = 8 * 2 * 5 = 80 env steps; 400 steps, eval every 200 -> 2 epochs of 3 batches = 480
     base = dict(num_envs=8, batch_size=8, num_minibatches=2, unroll_length=5, num_timesteps=400, eval_every=200,
@@ -83,7 +85,7 @@ def test_a_parsed_setting_is_written_as_its_plain_spelling(tmp_path):
     from specloco.vocab import Setting
 
     run = tmp_path / "run"
-    train(tiny_config(setting=Setting.GA, num_timesteps=80, eval_every=80), run, env_factory=toy_factory(),
+    train(tiny_config(setting=Setting.GA, num_timesteps=80, eval_every=80), run, env_factory=toy_factory(nan_every=4),
           progress=False)
     text = (run / "config.yaml").read_text()
     assert "setting: ga\n" in text and "Setting" not in text
@@ -227,7 +229,7 @@ def test_ctrl_c_writes_a_final_checkpoint_and_resume_continues(tmp_path, monkeyp
             raise KeyboardInterrupt
 
     monkeypatch.setattr(MetricsLog, "add", interrupting_add)
-    res = train(tiny_config(), run, env_factory=toy_factory(), progress=False)
+    res = train(tiny_config(), run, env_factory=toy_factory(nan_every=4), progress=False)
     assert res.status == "interrupted" and res.steps == 240
     meta = json.loads((res.checkpoint / "meta.json").read_text())
     assert meta["reason"] == "interrupt" and meta["step"] == 240
@@ -236,7 +238,7 @@ def test_ctrl_c_writes_a_final_checkpoint_and_resume_continues(tmp_path, monkeyp
     assert read_policy_meta(run).step == 240
     monkeypatch.setattr(MetricsLog, "add", real_add)
     # continue into a copy: the original stays as it was
-    again = resume(run, out=tmp_path / "copy", env_factory=toy_factory(), progress=False)
+    again = resume(run, out=tmp_path / "copy", env_factory=toy_factory(nan_every=4), progress=False)
     assert again.status == "complete" and again.steps == 240 + 160  # 160 remain: 2 epochs of 1 batch
     assert json.loads((run / "run.json").read_text())["steps"] == 240
 
@@ -244,7 +246,7 @@ def test_ctrl_c_writes_a_final_checkpoint_and_resume_continues(tmp_path, monkeyp
 def test_runs_with_the_shim_when_jax_lacks_device_put_replicated(tmp_path):
     with without_device_put_replicated():
         assert not hasattr(jax, "device_put_replicated")
-        res = train(tiny_config(num_timesteps=160, eval_every=160), tmp_path / "r", env_factory=toy_factory(),
+        res = train(tiny_config(num_timesteps=160, eval_every=160), tmp_path / "r", env_factory=toy_factory(nan_every=4),
                     progress=False)
         assert jax.device_put_replicated.__module__ == "specloco.train.compat"
     assert res.status == "complete" and res.steps == 160
