@@ -17,7 +17,8 @@ folder the command that reproduces them: the paper's 50 trajectories × 500 step
 With ``--audit`` (the default) each fitted file's reward is then audited (``specloco audit
 stl:<the fitted file>`` at the audit's defaults: 4 rollouts × 300 steps at the protocol's nine
 speeds, :func:`specloco.eval.audit.audit_reward`) and the audit is appended to its filter report
-under "## Reward audit" (:func:`specloco.eval.audit.append_audit`), beside the filter decisions. The
+under "## Reward audit" (:func:`specloco.eval.audit.append_audit`), beside the filter decisions, and
+written as data to ``<name>-fitted.audit.json``. The
 tracking group's weight is calibrated by the audit: where the default (1) fails, 2 and then 3 are
 tried, and the first that passes goes into the fitted file's ``metadata.reward_defaults`` with the
 termination penalty scaled to it (:func:`specloco.eval.audit.calibrate_tracking_weight`); the report
@@ -31,6 +32,9 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import datetime
+import shlex
+import sys
 import tempfile
 from pathlib import Path
 
@@ -44,8 +48,17 @@ from specloco.fitting.expert_data import BUNDLED_TRACKING_WARMUP
 from specloco.rewards.stl import REWARD_DEFAULTS_KEY
 from specloco.stl import bundled_spec_sets, load_spec_set, save_spec_set
 
-SPECS = Path(__file__).resolve().parents[1] / "src" / "specloco" / "specs"
+ROOT = Path(__file__).resolve().parents[1]
+SPECS = ROOT / "src" / "specloco" / "specs"
+sys.path.insert(0, str(ROOT / "benchmarks"))
+from _provenance import git_commit, load_average, machine  # noqa: E402
 
+
+
+def audit_path(name: str) -> Path:
+    """``<name>-fitted.audit.json``: the audit of a bundled fitted set as data (its meta records the
+    tracking weights tried), from which ``benchmarks/render.py`` writes the README's audit sentence."""
+    return SPECS / f"{name}-fitted.audit.json"
 
 
 def audited(report: str, name: str) -> str:
@@ -68,7 +81,14 @@ def audited(report: str, name: str) -> str:
     if meta != dict(fitted.metadata):
         save_spec_set(dataclasses.replace(fitted, metadata=meta), path)
     # the report names the bundled set, not this machine's path to it
-    audit = dataclasses.replace(cal.audit, reward=f"stl:{name}-fitted")
+    audit = dataclasses.replace(cal.audit, reward=f"stl:{name}-fitted", meta={
+        **cal.audit.meta, "provenance": {
+            "commit": git_commit(), "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+            "machine": machine(), "load_avg_start": load_average(),
+            "command": shlex.join(["python", "scripts/fit_bundled.py", *sys.argv[1:]])},
+        "tracking_weight": cal.weight,
+        "tried": [{"weight": w, "passed": ok, "summary": summary} for w, ok, summary in cal.tried]})
+    audit.write_json(audit_path(name))
     print(f"{name}-fitted: reward audit {audit.summary} ({cal.note()})")
     return append_audit(report, audit).rstrip() + "\n\n" + cal.note() + "\n"
 
