@@ -5,6 +5,8 @@ One command for every generated block of measured figures:
 - README ``<!-- measured-experts:begin/end -->``: the scripted expert (``expert-eval-mg.json``, from
   ``benchmarks/expert_eval.py``) and the bundled distilled policy (the evaluation its
   ``experts/distilled/mg/provenance.json`` records, the distillation time its ``metrics.csv`` does);
+- README ``<!-- measured-audit:begin/end -->``: the bundled fitted sets' reward audits
+  (``src/specloco/specs/<name>-fitted.audit.json``, from ``scripts/fit_bundled.py``);
 - README ``<!-- measured-stl:begin/end -->``: the STL engine against RTAMT (``stl-vs-rtamt.json``) and
   the STL reward's share of an env step (``train-throughput.json``);
 - docs/benchmarks.md ``<!-- bench-summary:begin/end -->``: the table of every benchmark's figures
@@ -109,6 +111,50 @@ def experts_block(results: Path = RESULTS, distilled: Path = DISTILLED) -> str:
                    f"{wall / 60:.0f} min on 2 cores, succeeds at {_pct_range(inside)} at {_speed(lo)}–{_speed(hi)} "
                    f"m/s ({ev['protocol']['rollouts']} rollouts; commit `{prov['commit'][:7]}`, its `provenance.json`; "
                    "[Distillation](docs/distillation.md)).")
+
+
+SPECS = ROOT / "src" / "specloco" / "specs"
+
+
+def _speeds(values: list[float]) -> str:
+    return ", ".join(_speed(v) for v in values) + " m/s"
+
+
+def audit_block(results: Path = RESULTS, specs: Path = SPECS) -> str:
+    """The README's bullet on the bundled fitted sets' reward audits (``<name>-fitted.audit.json``, written
+    by ``scripts/fit_bundled.py``; ``results`` is unused: the audits live beside the sets they judge)."""
+    paths = sorted(specs.glob("*-fitted.audit.json"))
+    if not paths:
+        return _bullet("The bundled fitted sets' reward audits are not measured yet (`python scripts/fit_bundled.py` "
+                       "writes `src/specloco/specs/<name>-fitted.audit.json`).")
+    audits = [json.loads(p.read_text(encoding="utf-8")) for p in paths]
+    passed, failed, whens = [], [], set()
+    for a in audits:
+        name, meta = a["reward"].removeprefix("stl:"), a["meta"]
+        weight = meta.get("tracking_weight", 1.0)
+        label = f"`{name}`" + (f" (tracking weight {weight:g})" if weight != 1 else "")
+        whens.add(_when(meta["provenance"]))
+        if a["passed"]:
+            passed.append(label)
+        else:
+            bad = [v for v in a["verdicts"] if v["status"] == "fail"]
+            tried = ", ".join(f"{t['weight']:g}" for t in meta.get("tried", ()))
+            failed.append(f"{label} at {_speeds([v['cmd_vx'] for v in bad])} (runner-up "
+                          f"{', '.join(sorted({v['runner_up'] for v in bad}))}; weights tried {tried})")
+    untracked = sorted({v["cmd_vx"] for a in audits for v in a["verdicts"] if v["status"] == "untracked"})
+    p = audits[0]["protocol"]
+    text = (f"The reward audit (does the training reward rank the scripted expert above standing, falling, walking "
+            f"backwards, the wrong speed, the near misses at 0.8× and 1.2× and, in MG, the other gaits? "
+            f"{p['rollouts']} rollouts × {p['steps']} steps per behaviour at {len(audits[0]['speeds'])} speeds, "
+            f"seed {p['seed']}) passes for "
+            + (", ".join(passed) if passed else "none of the bundled fitted sets"))
+    if failed:
+        text += "; it fails for " + "; ".join(failed)
+    if untracked:
+        text += f"; not judged where the expert does not track the speed itself ({_speeds(untracked)})"
+    text += (f" ({'; '.join(sorted(whens))}; `src/specloco/specs/<name>-fitted.audit.json`; each set's filter report "
+             "says what was tried; [Fitting](docs/fitting.md#reward-audit-specloco-audit)).")
+    return _bullet(text)
 
 
 def stl_block(results: Path = RESULTS) -> str:
@@ -289,7 +335,7 @@ def distilled_table_block(results: Path = RESULTS, distilled: Path = DISTILLED) 
 FITTING = ROOT / "docs" / "fitting.md"
 DISTILLATION = ROOT / "docs" / "distillation.md"
 BLOCKS = {
-    README: {"measured-experts": experts_block, "measured-stl": stl_block},
+    README: {"measured-experts": experts_block, "measured-audit": audit_block, "measured-stl": stl_block},
     PAGE: {"bench-summary": summary_block, "stl-vs-stljax": stljax_block},
     FITTING: {"expert-eval": expert_table_block},
     DISTILLATION: {"distilled-eval": distilled_table_block},
@@ -299,7 +345,8 @@ BLOCKS = {
 
 def render_text(text: str, blocks: dict, results: Path = RESULTS) -> str:
     for name, make in blocks.items():
-        text = replace_block(text, name, make(results), SOURCE + " from `results/bench/`")
+        where = "`src/specloco/specs/`" if make is audit_block else "`results/bench/`"
+        text = replace_block(text, name, make(results), f"{SOURCE} from {where}")
     return text
 
 

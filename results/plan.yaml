@@ -102,3 +102,11 @@ jobs:
      protocol: finetune, steps: 100000}
   - {setting: mg, method: qwen-ft, seed: 2, reward: "stl:paper-qwen36-mg-fitted", label: Qwen-MG, device: cpu,
      protocol: finetune, steps: 100000}
+  # The Text2Reward baseline's CPU rows use the hand-written example reward (not produced by a language
+  # model; its label says so) until a generated results/inputs/t2r-mg.py is given
+  - {setting: mg, method: t2r-example-ft, seed: 0, reward: "code:src/specloco/rewards/examples/t2r_example_mg.py",
+     label: T2R-MG (hand-written stand-in), device: cpu, protocol: finetune, steps: 100000}
+  - {setting: mg, method: t2r-example-ft, seed: 1, reward: "code:src/specloco/rewards/examples/t2r_example_mg.py",
+     label: T2R-MG (hand-written stand-in), device: cpu, protocol: finetune, steps: 100000}
+  - {setting: mg, method: t2r-example-ft, seed: 2, reward: "code:src/specloco/rewards/examples/t2r_example_mg.py",
+     label: T2R-MG (hand-written stand-in), device: cpu, protocol: finetune, steps: 100000}

@@ -207,6 +207,31 @@ def test_measured_figures_from_hand_made_raw_outputs(tmp_path):
                          "| gait (classifier) | walking-trot | trot | bound | – |"]
 
 
+def test_audit_sentence_from_hand_made_audits(tmp_path):
+    """The README's audit bullet names each bundled fitted set's verdict from its <name>-fitted.audit.json:
+    a pass with its calibrated weight, a fail with its speeds and runner-up, the speeds not judged."""
+    rd = _benchmark("render")
+    prov = {"commit": "abc1234", "date": "2026-12-24T18:00:00+00:00"}
+    protocol = {"rollouts": 4, "steps": 300, "seed": 0}
+    verdict = lambda v, status, runner="stand": {"cmd_vx": v, "status": status, "runner_up": runner}  # noqa: E731
+    audits = {
+        "a-mg": {"reward": "stl:a-mg-fitted", "passed": True, "protocol": protocol, "speeds": [0.5, 2.1],
+                 "verdicts": [verdict(0.5, "pass"), verdict(2.1, "untracked")],
+                 "meta": {"provenance": prov, "tracking_weight": 2.0, "tried": [{"weight": 1.0}, {"weight": 2.0}]}},
+        "b-ga": {"reward": "stl:b-ga-fitted", "passed": False, "protocol": protocol, "speeds": [0.5, 2.1],
+                 "verdicts": [verdict(0.5, "fail", "slow_0.8x"), verdict(2.1, "pass")],
+                 "meta": {"provenance": prov, "tracking_weight": 3.0,
+                          "tried": [{"weight": 1.0}, {"weight": 2.0}, {"weight": 3.0}]}},
+    }
+    for name, audit in audits.items():
+        (tmp_path / f"{name}-fitted.audit.json").write_text(json.dumps(audit), encoding="utf-8")
+    text = " ".join(rd.audit_block(specs=tmp_path).split())
+    assert "4 rollouts × 300 steps per behaviour at 2 speeds, seed 0) passes for `a-mg-fitted` (tracking weight 2);" in text
+    assert ("it fails for `b-ga-fitted` (tracking weight 3) at 0.5 m/s (runner-up slow_0.8x; weights tried 1, 2, 3); "
+            "not judged where the expert does not track the speed itself (2.1 m/s) (commit `abc1234`, 2026-12-24;") in text
+    assert "not measured yet" in rd.audit_block(specs=tmp_path / "none")
+
+
 def _row(expert: float, slow: float, fast: float) -> dict:
     return {"expert": {"value": expert, "vx": 1.0}, "slow_0.8x": {"value": slow, "vx": 0.8},
             "fast_1.2x": {"value": fast, "vx": 1.2}}

@@ -15,14 +15,16 @@ horizon: 10
 metadata:
   source: human
   author: specloco
+  reward_defaults:
+    alphas.tracking: 10.0
   fit:
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     expert:
       id: scripted
       params_file: scripted_params.json
-      params_sha256: 658c6f7dc7004b23910c1f7d3557d80143954d762439fdf450cd1bdfb8d15e6a
+      params_sha256: 7d1aef88af9b5d162d8109b3617d8ccc94d05dfa21986dbf280a4e5578580edd
       gait: from |vx_cmd| (0.7 / 1.7 m/s)
     regimes:
       walking_trot: 50
@@ -35,10 +37,10 @@ metadata:
     warmup: 50
     tracking_warmup: 150
     shared_params: per-regime
-    date: '2026-12-24T14:19:29+00:00'
+    date: '2026-12-25T11:53:46+00:00'
   filter:
     rule: median >= 0
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     horizon: 10
@@ -53,11 +55,7 @@ metadata:
     - vx_tracking
     - vy_tracking
     dropped: []
-    date: '2026-12-24T14:19:31+00:00'
-  reward_defaults:
-    alphas.tracking: 10.0
-    weights.tracking: 2.0
-    termination_penalty: 2.133
+    date: '2026-12-25T11:53:48+00:00'
 specs:
 - name: torque_limit
   group: safety
@@ -69,7 +67,7 @@ specs:
       value: 18.0
       fit: fixed
   scale:
-    value: 4.365179061889648
+    value: 3.83648681640625
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -78,10 +76,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:19:31+00:00'
+      date: '2026-12-25T11:53:48+00:00'
   status: active
   filter:
     decision: kept
@@ -93,8 +91,8 @@ specs:
     samples: 67500
     regimes:
       walking_trot:
-        median: 4.979152679443359
-        q05: 3.8744869232177734
+        median: 4.9428253173828125
+        q05: 1.5254325866699219
         satisfaction: 1.0
         samples: 22500
       trot:
@@ -107,10 +105,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:19:31+00:00'
+    date: '2026-12-25T11:53:48+00:00'
 - name: roll_limit
   group: safety
   mode: null
@@ -118,10 +116,10 @@ specs:
   description: The torso stays level sideways.
   params:
     roll_max:
-      value: 0.15149103105068207
+      value: 0.08375279605388641
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: abs(roll)
@@ -134,10 +132,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:19:29+00:00'
+        date: '2026-12-25T11:53:46+00:00'
         at_data_extreme: false
   scale:
-    value: 0.05496544390916824
+    value: 0.02610127069056034
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -146,39 +144,39 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:19:31+00:00'
+      date: '2026-12-25T11:53:48+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1174 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.05292 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.11739832162857056
+    median: 0.052916865795850754
     q05: 0.0
-    satisfaction: 0.9500888888888889
+    satisfaction: 0.9500444444444445
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.0955456867814064
-        q05: -0.016566500067710876
-        satisfaction: 0.8502666666666666
+        median: 0.05161372944712639
+        q05: 0.044023048132658005
+        satisfaction: 1.0
         samples: 22500
       trot:
-        median: 0.09396911412477493
-        q05: 0.05366656184196472
-        satisfaction: 1.0
+        median: 0.02630937285721302
+        q05: -0.014403373003005981
+        satisfaction: 0.8501333333333333
         samples: 22500
       bound:
-        median: 0.1422109454870224
-        q05: 0.12028834968805313
+        median: 0.07456976920366287
+        q05: 0.053068794310092926
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:19:31+00:00'
+    date: '2026-12-25T11:53:48+00:00'
 - name: pitch_limit
   group: safety
   mode: null
@@ -186,10 +184,10 @@ specs:
   description: The torso stays level front to back.
   params:
     pitch_max:
-      value: 0.12696179747581482
+      value: 0.12698271870613098
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -202,10 +200,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:19:29+00:00'
+        date: '2026-12-25T11:53:46+00:00'
         at_data_extreme: false
   scale:
-    value: 0.08729941956698895
+    value: 0.08124908059835434
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -214,39 +212,39 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:19:31+00:00'
+      date: '2026-12-25T11:53:48+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.07419 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.08335 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.07418732345104218
+    median: 0.08335450291633606
     q05: 0.0
-    satisfaction: 0.9500592592592593
+    satisfaction: 0.9501185185185185
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.08563605695962906
-        q05: 0.04298535734415054
+        median: 0.08662795275449753
+        q05: 0.07689514756202698
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 0.09849274158477783
-        q05: 0.06307142972946167
+        median: 0.09854734688997269
+        q05: 0.06298100762069225
         satisfaction: 0.9994222222222222
         samples: 22500
       bound:
-        median: 0.0090721994638443
-        q05: -0.011228904128074646
-        satisfaction: 0.8507555555555556
+        median: 0.009099386632442474
+        q05: -0.011709600687026978
+        satisfaction: 0.8509333333333333
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:19:31+00:00'
+    date: '2026-12-25T11:53:48+00:00'
 - name: com_height_min
   group: safety
   mode: null
@@ -254,10 +252,10 @@ specs:
   description: The centre of mass stays above a minimum height (no crouching or falling).
   params:
     z_min:
-      value: 0.23695100843906403
+      value: 0.23673388361930847
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: com_height
@@ -270,10 +268,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:19:29+00:00'
+        date: '2026-12-25T11:53:46+00:00'
         at_data_extreme: false
   scale:
-    value: 0.010703012347221375
+    value: 0.00949782133102417
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -282,39 +280,39 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:19:31+00:00'
+      date: '2026-12-25T11:53:48+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.01174 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.01016 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.011744379997253418
+    median: 0.010164842009544373
     q05: 0.0
-    satisfaction: 0.9500444444444445
+    satisfaction: 0.9500148148148149
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.021197155117988586
-        q05: 0.015376384556293489
-        satisfaction: 1.0
+        median: 0.02270027995109558
+        q05: 0.0015852637588977818
+        satisfaction: 0.9829333333333333
         samples: 22500
       trot:
-        median: 0.004208289086818695
-        q05: -0.0015161484479904175
-        satisfaction: 0.8718222222222223
+        median: 0.004420563578605652
+        q05: -0.0013468414545059204
+        satisfaction: 0.8878222222222222
         samples: 22500
       bound:
-        median: 0.011589616537094116
-        q05: 0.0068521648645401
-        satisfaction: 0.9783111111111111
+        median: 0.01180247962474823
+        q05: 0.006950795650482178
+        satisfaction: 0.9792888888888889
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:19:31+00:00'
+    date: '2026-12-25T11:53:48+00:00'
 - name: support_contacts
   group: safety
   mode: null
@@ -325,7 +323,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: contact_count
@@ -338,7 +336,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:19:29+00:00'
+        date: '2026-12-25T11:53:46+00:00'
         at_data_extreme: true
   scale:
     value: 2.0
@@ -350,10 +348,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:19:31+00:00'
+      date: '2026-12-25T11:53:48+00:00'
   status: active
   filter:
     decision: kept
@@ -379,10 +377,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:19:31+00:00'
+    date: '2026-12-25T11:53:48+00:00'
     flags:
     - at_extreme
 - name: vx_tracking
@@ -396,10 +394,10 @@ specs:
     relative, one threshold serves slow and fast commands.'
   params:
     eps_vx:
-      value: 0.10135901719331741
+      value: 0.10135978497564793
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: vx_window_rel_error
@@ -412,10 +410,10 @@ specs:
         warmup: 150
         from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:19:29+00:00'
+        date: '2026-12-25T11:53:46+00:00'
         at_data_extreme: false
   scale:
-    value: 0.02635558694601059
+    value: 0.025821548886597157
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -424,39 +422,39 @@ specs:
       - trot
       - bound
       samples: 52500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 150
-      date: '2026-12-24T14:19:31+00:00'
+      date: '2026-12-25T11:53:48+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.06963 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.0712 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.06963353604078293
-    q05: 0.0
-    satisfaction: 0.9500571428571428
+    median: 0.07120294496417046
+    q05: -3.7252902976284336e-10
+    satisfaction: 0.95
     samples: 52500
     regimes:
       walking_trot:
-        median: 0.07405050098896027
-        q05: 0.04250572994351387
-        satisfaction: 0.9959428571428571
-        samples: 17500
-      trot:
-        median: 0.054764777421951294
-        q05: -0.03255244344472885
-        satisfaction: 0.8542285714285714
-        samples: 17500
-      bound:
-        median: 0.07140418142080307
-        q05: 0.04154784232378006
+        median: 0.0767781138420105
+        q05: 0.05225142203271389
         satisfaction: 1.0
         samples: 17500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      trot:
+        median: 0.05400672182440758
+        q05: -0.03349269405007362
+        satisfaction: 0.8508571428571429
+        samples: 17500
+      bound:
+        median: 0.07171561568975449
+        q05: 0.040833885036408904
+        satisfaction: 0.9991428571428571
+        samples: 17500
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 150
-    date: '2026-12-24T14:19:31+00:00'
+    date: '2026-12-25T11:53:48+00:00'
 - name: vy_tracking
   group: tracking
   mode: null
@@ -466,10 +464,10 @@ specs:
     data); below 0.1 m/s the error is divided by that floor instead.'
   params:
     eps_vy:
-      value: 2.092112529277796
+      value: 2.0802223682403564
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: vy_rel_error
@@ -482,10 +480,10 @@ specs:
         warmup: 150
         from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:19:29+00:00'
+        date: '2026-12-25T11:53:46+00:00'
         at_data_extreme: false
   scale:
-    value: 0.8868862390518188
+    value: 0.45541369915008545
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -494,36 +492,36 @@ specs:
       - trot
       - bound
       samples: 52500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 150
-      date: '2026-12-24T14:19:31+00:00'
+      date: '2026-12-25T11:53:48+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 1.586 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 1.724 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 1.5862535238265991
-    q05: 1.1920929286778938e-08
-    satisfaction: 0.95
+    median: 1.7241607904434204
+    q05: 0.0
+    satisfaction: 0.9501714285714286
     samples: 52500
     regimes:
       walking_trot:
-        median: 1.5338716506958008
-        q05: 0.4345717430114746
+        median: 1.7518510818481445
+        q05: 1.6089855432510376
         satisfaction: 1.0
         samples: 17500
       trot:
-        median: 1.0146456956863403
-        q05: -0.46668076515197754
-        satisfaction: 0.85
+        median: 1.0188672542572021
+        q05: -0.4785130023956299
+        satisfaction: 0.8505142857142857
         samples: 17500
       bound:
-        median: 1.874203085899353
-        q05: 1.4169330596923828
+        median: 1.8659684658050537
+        q05: 1.4560476958751678
         satisfaction: 1.0
         samples: 17500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 150
-    date: '2026-12-24T14:19:31+00:00'
+    date: '2026-12-25T11:53:48+00:00'

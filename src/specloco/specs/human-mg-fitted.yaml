@@ -19,13 +19,13 @@ metadata:
   reward_defaults:
     alphas.tracking: 10.0
   fit:
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     expert:
       id: scripted
       params_file: scripted_params.json
-      params_sha256: 658c6f7dc7004b23910c1f7d3557d80143954d762439fdf450cd1bdfb8d15e6a
+      params_sha256: 7d1aef88af9b5d162d8109b3617d8ccc94d05dfa21986dbf280a4e5578580edd
       gait: from |vx_cmd| (0.7 / 1.7 m/s)
     regimes:
       walking_trot: 50
@@ -38,10 +38,10 @@ metadata:
     warmup: 50
     tracking_warmup: 150
     shared_params: per-regime
-    date: '2026-12-24T14:27:01+00:00'
+    date: '2026-12-25T12:12:55+00:00'
   filter:
     rule: median >= 0
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     horizon: 10
@@ -66,7 +66,7 @@ metadata:
     - bound_alternation
     - bound_flight
     dropped: []
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
 specs:
 - name: torque_limit
   group: safety
@@ -78,7 +78,7 @@ specs:
       value: 18.0
       fit: fixed
   scale:
-    value: 4.365179061889648
+    value: 3.83648681640625
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -87,10 +87,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:27:01+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
@@ -103,8 +103,8 @@ specs:
     samples: 67500
     regimes:
       walking_trot:
-        median: 4.979152679443359
-        q05: 3.8744869232177734
+        median: 4.9428253173828125
+        q05: 1.5254325866699219
         satisfaction: 1.0
         samples: 22500
       trot:
@@ -117,10 +117,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
 - name: roll_limit
   group: safety
   mode: null
@@ -128,14 +128,14 @@ specs:
   description: The torso stays level sideways.
   params:
     roll_max:
-      value: 0.16805753111839294
+      value: 0.0981561690568924
       values:
-        walking_trot: 0.16805753111839294
-        trot: 0.09782446920871735
-        bound: 0.031202681362628937
+        walking_trot: 0.03972974792122841
+        trot: 0.0981561690568924
+        bound: 0.030684001743793488
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: abs(roll)
@@ -148,11 +148,11 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         per_regime:
-          walking_trot: 0.16805753111839294
-          trot: 0.09782446920871735
-          bound: 0.031202681362628937
+          walking_trot: 0.03972974792122841
+          trot: 0.0981561690568924
+          bound: 0.030684001743793488
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -160,7 +160,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.05227099172770977
+    value: 0.02151341736316681
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -169,40 +169,40 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:27:01+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.030384529381990433
+    median: 0.019321180880069733
     q05: 0.0
-    satisfaction: 0.9502074074074074
+    satisfaction: 0.9500444444444445
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.11211218684911728
+        median: 0.007590681314468384
         q05: 0.0
-        satisfaction: 0.9500888888888889
+        satisfaction: 0.9500444444444445
         samples: 22500
       trot:
-        median: 0.04030255228281021
+        median: 0.040712745860219
         q05: 0.0
-        satisfaction: 0.9503111111111111
+        satisfaction: 0.9500444444444445
         samples: 22500
       bound:
-        median: 0.02192259393632412
+        median: 0.021500971168279648
         q05: 0.0
-        satisfaction: 0.9502222222222222
+        satisfaction: 0.9500444444444445
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
 - name: pitch_limit
   group: safety
   mode: null
@@ -210,14 +210,14 @@ specs:
   description: The torso stays level front to back.
   params:
     pitch_max:
-      value: 0.13819070160388947
+      value: 0.13869231939315796
       values:
-        walking_trot: 0.08397644013166428
-        trot: 0.06389036774635315
-        bound: 0.13819070160388947
+        walking_trot: 0.0500875748693943
+        trot: 0.06400171108543867
+        bound: 0.13869231939315796
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -230,11 +230,11 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         per_regime:
-          walking_trot: 0.08397644013166428
-          trot: 0.06389036774635315
-          bound: 0.13819070160388947
+          walking_trot: 0.0500875748693943
+          trot: 0.06400171108543867
+          bound: 0.13869231939315796
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -242,7 +242,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.027689307928085327
+    value: 0.02074049785733223
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -251,40 +251,40 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:27:01+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.02734082192182541
+    median: 0.019906381145119667
     q05: 0.0
-    satisfaction: 0.9503259259259259
+    satisfaction: 0.9502518518518519
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.042650699615478516
+        median: 0.009732808917760849
         q05: 0.0
-        satisfaction: 0.9500888888888889
+        satisfaction: 0.9503111111111111
         samples: 22500
       trot:
-        median: 0.03542131185531616
-        q05: 0.0
-        satisfaction: 0.9504444444444444
+        median: 0.035566335543990135
+        q05: -1.8626451459766564e-09
+        satisfaction: 0.95
         samples: 22500
       bound:
-        median: 0.020301103591918945
+        median: 0.020808987319469452
         q05: 0.0
         satisfaction: 0.9504444444444444
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
 - name: com_height_min
   group: safety
   mode: null
@@ -292,14 +292,14 @@ specs:
   description: The centre of mass stays above a minimum height (no crouching or falling).
   params:
     z_min:
-      value: 0.2354348599910736
+      value: 0.23538704216480255
       values:
-        walking_trot: 0.2523273929953575
-        trot: 0.2354348599910736
-        bound: 0.24380317330360413
+        walking_trot: 0.23831914737820625
+        trot: 0.23538704216480255
+        bound: 0.24368467926979065
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: com_height
@@ -312,11 +312,11 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         per_regime:
-          walking_trot: 0.2523273929953575
-          trot: 0.2354348599910736
-          bound: 0.24380317330360413
+          walking_trot: 0.23831914737820625
+          trot: 0.23538704216480255
+          bound: 0.24368467926979065
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -324,7 +324,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.006283298134803772
+    value: 0.008345920592546463
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -333,40 +333,40 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:27:01+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.005292825400829315
+    median: 0.00637093186378479
     q05: 0.0
-    satisfaction: 0.9501777777777778
+    satisfaction: 0.9501925925925926
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.005820780992507935
-        q05: 1.0430812836117553e-08
+        median: 0.021115019917488098
+        q05: 3.725290298810892e-09
         satisfaction: 0.95
         samples: 22500
       trot:
-        median: 0.0057244375348091125
+        median: 0.005767405033111572
+        q05: 0.0
+        satisfaction: 0.9502222222222222
+        samples: 22500
+      bound:
+        median: 0.004851683974266052
         q05: 0.0
         satisfaction: 0.9503555555555555
         samples: 22500
-      bound:
-        median: 0.004737451672554016
-        q05: 0.0
-        satisfaction: 0.9501777777777778
-        samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
 - name: support_contacts
   group: safety
   mode: null
@@ -381,7 +381,7 @@ specs:
         bound: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: contact_count
@@ -394,7 +394,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         per_regime:
           walking_trot: 2.0
           trot: 1.0
@@ -415,10 +415,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:27:02+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
@@ -445,10 +445,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
     flags:
     - at_extreme
 - name: vx_tracking
@@ -462,14 +462,14 @@ specs:
     relative, one threshold serves slow and fast commands.'
   params:
     eps_vx:
-      value: 0.13391146063804626
+      value: 0.1348524786531925
       values:
-        walking_trot: 0.05885328724980354
-        trot: 0.13391146063804626
-        bound: 0.059811174869537354
+        walking_trot: 0.04910836257040499
+        trot: 0.1348524786531925
+        bound: 0.060525899566709944
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: vx_window_rel_error
@@ -482,11 +482,11 @@ specs:
         warmup: 150
         from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         per_regime:
-          walking_trot: 0.05885328724980354
-          trot: 0.13391146063804626
-          bound: 0.059811174869537354
+          walking_trot: 0.04910836257040499
+          trot: 0.1348524786531925
+          bound: 0.060525899566709944
         samples_per_regime:
           walking_trot: 17500
           trot: 17500
@@ -494,7 +494,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.03139424882829189
+    value: 0.03418830595910549
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -503,40 +503,40 @@ specs:
       - trot
       - bound
       samples: 52500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 150
-      date: '2026-12-24T14:27:02+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.036264318972826004
-    q05: 0.0
-    satisfaction: 0.950247619047619
+    median: 0.03253592923283577
+    q05: 1.1175870951432218e-09
+    satisfaction: 0.95
     samples: 52500
     regimes:
       walking_trot:
-        median: 0.03154476918280125
-        q05: 0.0
-        satisfaction: 0.9503428571428572
+        median: 0.024526692926883698
+        q05: 1.1175870904726822e-09
+        satisfaction: 0.95
         samples: 17500
       trot:
-        median: 0.08731722086668015
-        q05: 0.0
-        satisfaction: 0.9500571428571428
+        median: 0.08749942108988762
+        q05: 5.215406419603765e-09
+        satisfaction: 0.95
         samples: 17500
       bound:
-        median: 0.02985633723437786
-        q05: 0.0
-        satisfaction: 0.9503428571428572
+        median: 0.0308817271143198
+        q05: -1.6763806312231367e-09
+        satisfaction: 0.95
         samples: 17500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 150
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
 - name: vy_tracking
   group: tracking
   mode: null
@@ -546,14 +546,14 @@ specs:
     data); below 0.1 m/s the error is divided by that floor instead.'
   params:
     eps_vy:
-      value: 2.558793306350708
+      value: 2.5587353706359863
       values:
-        walking_trot: 1.6575407981872559
-        trot: 2.558793306350708
-        bound: 0.6751794219017029
+        walking_trot: 0.47123685479164124
+        trot: 2.5587353706359863
+        bound: 0.6241746753454207
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: vy_rel_error
@@ -566,11 +566,11 @@ specs:
         warmup: 150
         from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         per_regime:
-          walking_trot: 1.6575407981872559
-          trot: 2.558793306350708
-          bound: 0.6751794219017029
+          walking_trot: 0.47123685479164124
+          trot: 2.5587353706359863
+          bound: 0.6241746753454207
         samples_per_regime:
           walking_trot: 17500
           trot: 17500
@@ -578,7 +578,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 1.0023205876350403
+    value: 0.6586727201938629
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -587,40 +587,40 @@ specs:
       - trot
       - bound
       samples: 52500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 150
-      date: '2026-12-24T14:27:02+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.6419456005096436
+    median: 0.3558388650417328
     q05: 0.0
-    satisfaction: 0.9502857142857143
+    satisfaction: 0.9501142857142857
     samples: 52500
     regimes:
       walking_trot:
-        median: 1.0992999076843262
+        median: 0.1428655982017517
         q05: 0.0
-        satisfaction: 0.9504
+        satisfaction: 0.9501714285714286
         samples: 17500
       trot:
-        median: 1.4813264608383179
+        median: 1.497380256652832
         q05: 0.0
         satisfaction: 0.9501714285714286
         samples: 17500
       bound:
-        median: 0.45726996660232544
-        q05: 0.0
-        satisfaction: 0.9502857142857143
+        median: 0.40992069244384766
+        q05: -2.0861625662531498e-08
+        satisfaction: 0.95
         samples: 17500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 150
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
 - name: walk_duty
   group: pattern
   mode: walking_trot
@@ -628,10 +628,10 @@ specs:
   description: Walking-trot stance fraction stays in the expert's band (long stance, overlapping support).
   params:
     duty_walk_min:
-      value: 0.675000011920929
+      value: 0.699999988079071
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -642,13 +642,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         at_data_extreme: false
     duty_walk_max:
       value: 0.875
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: duty_factor
@@ -659,10 +659,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         at_data_extreme: false
   scale:
-    value: 0.1625000238418579
+    value: 0.17500001192092896
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -671,10 +671,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:27:02+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
@@ -682,18 +682,18 @@ specs:
     rule: median >= 0
     median: 0.012499988079071045
     q05: 0.0
-    satisfaction: 0.9658222222222222
+    satisfaction: 0.9639111111111112
     samples: 22500
     regimes:
       walking_trot:
         median: 0.012499988079071045
         q05: 0.0
-        satisfaction: 0.9658222222222222
+        satisfaction: 0.9639111111111112
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
 - name: walk_support
   group: pattern
   mode: walking_trot
@@ -701,10 +701,10 @@ specs:
   description: In a walking trot, three or four feet are down for part of every window (double support).
   params:
     p3plus_walk_min:
-      value: 0.5
+      value: 0.44999998807907104
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: p_3plus
@@ -715,7 +715,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         at_data_extreme: false
   scale:
     value: 0.3499999940395355
@@ -727,10 +727,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:27:02+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
@@ -738,18 +738,18 @@ specs:
     rule: median >= 0
     median: 0.050000011920928955
     q05: 0.0
-    satisfaction: 0.9888888888888889
+    satisfaction: 0.9995111111111111
     samples: 22500
     regimes:
       walking_trot:
         median: 0.050000011920928955
         q05: 0.0
-        satisfaction: 0.9888888888888889
+        satisfaction: 0.9995111111111111
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
 - name: walk_no_flight
   group: pattern
   mode: walking_trot
@@ -760,7 +760,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: p_flight
@@ -771,7 +771,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -783,10 +783,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:27:02+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
@@ -802,10 +802,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -819,7 +819,7 @@ specs:
       value: 0.550000011920929
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: p_diag2
@@ -830,7 +830,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -842,10 +842,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:27:02+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
@@ -853,18 +853,18 @@ specs:
     rule: median >= 0
     median: 0.09999996423721313
     q05: 0.0
-    satisfaction: 0.9866222222222222
+    satisfaction: 0.9862222222222222
     samples: 22500
     regimes:
       trot:
         median: 0.09999996423721313
         q05: 0.0
-        satisfaction: 0.9866222222222222
+        satisfaction: 0.9862222222222222
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
 - name: trot_diag_sync
   group: pattern
   mode: trot
@@ -875,7 +875,7 @@ specs:
       value: 0.2750000059604645
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: diag_sync_error
@@ -886,7 +886,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         at_data_extreme: false
   scale:
     value: 0.625
@@ -898,10 +898,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:27:02+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
@@ -909,18 +909,18 @@ specs:
     rule: median >= 0
     median: 0.10000000894069672
     q05: 0.0
-    satisfaction: 0.9862666666666666
+    satisfaction: 0.9855111111111111
     samples: 22500
     regimes:
       trot:
         median: 0.10000000894069672
         q05: 0.0
-        satisfaction: 0.9862666666666666
+        satisfaction: 0.9855111111111111
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
 - name: trot_duty
   group: pattern
   mode: trot
@@ -931,7 +931,7 @@ specs:
       value: 0.5249999761581421
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -942,13 +942,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         at_data_extreme: false
     duty_trot_max:
       value: 0.612500011920929
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: duty_factor
@@ -959,10 +959,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         at_data_extreme: false
   scale:
-    value: 0.1875
+    value: 0.22499996423721313
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -971,10 +971,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:27:02+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
@@ -982,18 +982,18 @@ specs:
     rule: median >= 0
     median: 0.025000035762786865
     q05: -0.012499988079071045
-    satisfaction: 0.9470666666666666
+    satisfaction: 0.9466222222222223
     samples: 22500
     regimes:
       trot:
         median: 0.025000035762786865
         q05: -0.012499988079071045
-        satisfaction: 0.9470666666666666
+        satisfaction: 0.9466222222222223
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
 - name: bound_front_sync
   group: pattern
   mode: bound
@@ -1004,7 +1004,7 @@ specs:
       value: 0.05000000074505806
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: front_sync_error
@@ -1015,10 +1015,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         at_data_extreme: false
   scale:
-    value: 0.850000012665987
+    value: 0.8000000007450581
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -1027,10 +1027,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:27:02+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
@@ -1038,18 +1038,18 @@ specs:
     rule: median >= 0
     median: 0.05000000074505806
     q05: 0.0
-    satisfaction: 0.9851555555555556
+    satisfaction: 0.9846666666666667
     samples: 22500
     regimes:
       bound:
         median: 0.05000000074505806
         q05: 0.0
-        satisfaction: 0.9851555555555556
+        satisfaction: 0.9846666666666667
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
 - name: bound_hind_sync
   group: pattern
   mode: bound
@@ -1060,7 +1060,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: hind_sync_error
@@ -1071,7 +1071,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         at_data_extreme: false
   scale:
     value: 0.8500000238418579
@@ -1083,10 +1083,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:27:02+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
@@ -1094,18 +1094,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.9883555555555555
+    satisfaction: 0.9856888888888888
     samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: 0.0
-        satisfaction: 0.9883555555555555
+        satisfaction: 0.9856888888888888
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
     flags:
     - degenerate
 - name: bound_alternation
@@ -1118,7 +1118,7 @@ specs:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: p_front_pair
@@ -1129,13 +1129,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         at_data_extreme: false
     hind_pair_bound_min:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: p_hind_pair
@@ -1146,7 +1146,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         at_data_extreme: false
   scale:
     value: 0.20000000298023224
@@ -1158,10 +1158,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:27:02+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
@@ -1169,18 +1169,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.9622666666666667
+    satisfaction: 0.9605333333333334
     samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: 0.0
-        satisfaction: 0.9622666666666667
+        satisfaction: 0.9605333333333334
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
     flags:
     - degenerate
 - name: bound_flight
@@ -1193,7 +1193,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: p_flight
@@ -1204,7 +1204,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:27:01+00:00'
+        date: '2026-12-25T12:12:55+00:00'
         at_data_extreme: true
   scale:
     value: 0.05000000074505806
@@ -1216,10 +1216,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:27:02+00:00'
+      date: '2026-12-25T12:12:55+00:00'
   status: active
   filter:
     decision: kept
@@ -1235,9 +1235,9 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:27:02+00:00'
+    date: '2026-12-25T12:12:55+00:00'
     flags:
     - at_extreme

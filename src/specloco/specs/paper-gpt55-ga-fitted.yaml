@@ -38,13 +38,13 @@ metadata:
     ga --name paper-gpt55-ga --out paper-gpt55-ga.yaml'
   importer: specloco 0.1.0 (specloco llm import)
   fit:
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     expert:
       id: scripted
       params_file: scripted_params.json
-      params_sha256: 658c6f7dc7004b23910c1f7d3557d80143954d762439fdf450cd1bdfb8d15e6a
+      params_sha256: 7d1aef88af9b5d162d8109b3617d8ccc94d05dfa21986dbf280a4e5578580edd
       gait: from |vx_cmd| (0.7 / 1.7 m/s)
     regimes:
       walking_trot: 50
@@ -57,10 +57,10 @@ metadata:
     warmup: 50
     tracking_warmup: 150
     shared_params: per-regime
-    date: '2026-12-24T13:44:13+00:00'
+    date: '2026-12-25T11:56:34+00:00'
   filter:
     rule: median >= 0
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     horizon: 10
@@ -74,7 +74,7 @@ metadata:
     - body_tilt_bound
     - stance_contact_count_bounds
     dropped: []
-    date: '2026-12-24T13:44:13+00:00'
+    date: '2026-12-25T11:56:34+00:00'
   reward_defaults:
     weights.tracking: 3.0
     termination_penalty: 2.667
@@ -87,10 +87,10 @@ specs:
     from stl_specifications.specification_group_1.predicates[0]: e_vx <= eps_vx]'
   params:
     eps_vx:
-      value: 0.23023438453674316
+      value: 0.23029553890228271
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: vx_error
@@ -103,10 +103,10 @@ specs:
         warmup: 150
         from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:44:13+00:00'
+        date: '2026-12-25T11:56:34+00:00'
         at_data_extreme: false
   scale:
-    value: 0.08777770400047302
+    value: 0.09253446012735367
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -115,39 +115,39 @@ specs:
       - trot
       - bound
       samples: 52500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 150
-      date: '2026-12-24T13:44:13+00:00'
+      date: '2026-12-25T11:56:34+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1246 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.1257 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.12459397315979004
+    median: 0.12574875354766846
     q05: 0.0
-    satisfaction: 0.9500571428571428
+    satisfaction: 0.9500761904761905
     samples: 52500
     regimes:
       walking_trot:
-        median: 0.1766524612903595
-        q05: 0.13325458765029907
+        median: 0.18339955806732178
+        q05: 0.1516373932361603
         satisfaction: 1.0
         samples: 17500
       trot:
-        median: 0.12187027931213379
-        q05: -0.011072516441345215
-        satisfaction: 0.932
+        median: 0.12137818336486816
+        q05: -0.011011838912963867
+        satisfaction: 0.9317714285714286
         samples: 17500
       bound:
-        median: 0.08254903554916382
-        q05: -0.015674948692321777
-        satisfaction: 0.9181714285714285
+        median: 0.08273482322692871
+        q05: -0.016666769981384277
+        satisfaction: 0.9184571428571429
         samples: 17500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 150
-    date: '2026-12-24T13:44:13+00:00'
+    date: '2026-12-25T11:56:34+00:00'
 - name: lateral_velocity_tracking
   group: tracking
   mode: null
@@ -156,10 +156,10 @@ specs:
     from stl_specifications.specification_group_1.predicates[1]: e_vy <= eps_vy]'
   params:
     eps_vy:
-      value: 0.20921125933527893
+      value: 0.20802225172519684
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: vy_error
@@ -172,10 +172,10 @@ specs:
         warmup: 150
         from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:44:13+00:00'
+        date: '2026-12-25T11:56:34+00:00'
         at_data_extreme: false
   scale:
-    value: 0.08868861943483353
+    value: 0.04554136097431183
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -184,39 +184,39 @@ specs:
       - trot
       - bound
       samples: 52500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 150
-      date: '2026-12-24T13:44:13+00:00'
+      date: '2026-12-25T11:56:34+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1586 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.1724 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.15862536430358887
-    q05: 7.450580928649035e-10
-    satisfaction: 0.95
+    median: 0.1724160984158516
+    q05: 0.0
+    satisfaction: 0.9501714285714286
     samples: 52500
     regimes:
       walking_trot:
-        median: 0.1533871591091156
-        q05: 0.04345718026161194
+        median: 0.17518512904644012
+        q05: 0.16089856624603271
         satisfaction: 1.0
         samples: 17500
       trot:
-        median: 0.10146457701921463
-        q05: -0.04666808247566223
-        satisfaction: 0.85
+        median: 0.10188673436641693
+        q05: -0.04785127937793732
+        satisfaction: 0.8505142857142857
         samples: 17500
       bound:
-        median: 0.1874203085899353
-        q05: 0.1416933238506317
+        median: 0.1865968555212021
+        q05: 0.14560478404164315
         satisfaction: 1.0
         samples: 17500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 150
-    date: '2026-12-24T13:44:13+00:00'
+    date: '2026-12-25T11:56:34+00:00'
 - name: yaw_rate_tracking
   group: tracking
   mode: null
@@ -225,10 +225,10 @@ specs:
     e_wz <= eps_wz]'
   params:
     eps_wz:
-      value: 0.8994917273521423
+      value: 0.3781064525246617
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: wz_error
@@ -241,10 +241,10 @@ specs:
         warmup: 150
         from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:44:13+00:00'
+        date: '2026-12-25T11:56:34+00:00'
         at_data_extreme: false
   scale:
-    value: 0.2520255446434021
+    value: 0.17148733139038086
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -253,39 +253,39 @@ specs:
       - trot
       - bound
       samples: 52500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 150
-      date: '2026-12-24T13:44:13+00:00'
+      date: '2026-12-25T11:56:34+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.6842 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.2459 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.6842390894889832
-    q05: 0.0
-    satisfaction: 0.9501714285714286
+    median: 0.24591176956892014
+    q05: -7.4505805754159675e-09
+    satisfaction: 0.95
     samples: 52500
     regimes:
       walking_trot:
-        median: 0.5389367341995239
-        q05: -0.08341819047927856
-        satisfaction: 0.8525714285714285
-        samples: 17500
-      trot:
-        median: 0.6132383942604065
-        q05: 0.45589494705200195
-        satisfaction: 0.9979428571428571
-        samples: 17500
-      bound:
-        median: 0.8272138237953186
-        q05: 0.67398501932621
+        median: 0.2757006585597992
+        q05: 0.16722619533538818
         satisfaction: 1.0
         samples: 17500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      trot:
+        median: 0.0921330451965332
+        q05: -0.06572282314300537
+        satisfaction: 0.8513714285714286
+        samples: 17500
+      bound:
+        median: 0.30615176260471344
+        q05: 0.15988706052303314
+        satisfaction: 0.9986285714285714
+        samples: 17500
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 150
-    date: '2026-12-24T13:44:13+00:00'
+    date: '2026-12-25T11:56:34+00:00'
 - name: base_height_bounds
   group: safety
   mode: null
@@ -295,10 +295,10 @@ specs:
     <= z_base <= z_max]'
   params:
     z_max:
-      value: 0.28126446902751917
+      value: 0.27266645431518555
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: base_height
@@ -311,13 +311,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:44:13+00:00'
+        date: '2026-12-25T11:56:34+00:00'
         at_data_extreme: false
     z_min:
-      value: 0.23936322331428528
+      value: 0.2392735779285431
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: base_height
@@ -330,10 +330,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:44:13+00:00'
+        date: '2026-12-25T11:56:34+00:00'
         at_data_extreme: false
   scale:
-    value: 0.008644670248031616
+    value: 0.005187030881643295
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -342,39 +342,39 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:44:13+00:00'
+      date: '2026-12-25T11:56:34+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.01017 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.003736 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.010168120265007019
-    q05: -0.0018772453069686881
-    satisfaction: 0.9010666666666667
+    median: 0.0037364065647125244
+    q05: -0.0011812396347522726
+    satisfaction: 0.9045185185185185
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.011998653411865234
-        q05: -0.002976970374584198
-        satisfaction: 0.8589333333333333
+        median: 0.0018905401229858398
+        q05: -0.0003692209720611572
+        satisfaction: 0.9187111111111111
         samples: 22500
       trot:
-        median: 0.004535838961601257
-        q05: -0.0016202479600906372
-        satisfaction: 0.8708
+        median: 0.004625484347343445
+        q05: -0.001551702618598938
+        satisfaction: 0.8754666666666666
         samples: 22500
       bound:
-        median: 0.011791735887527466
-        q05: 0.004419925808906555
-        satisfaction: 0.9734666666666667
+        median: 0.003911465406417847
+        q05: -0.0020020902156829834
+        satisfaction: 0.9193777777777777
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:44:13+00:00'
+    date: '2026-12-25T11:56:34+00:00'
 - name: body_tilt_bound
   group: safety
   mode: null
@@ -383,10 +383,10 @@ specs:
     from stl_specifications.specification_group_2.predicates[1]: body_tilt_angle <= theta_max]'
   params:
     theta_max:
-      value: 0.156950443983078
+      value: 0.12721973657608032
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: tilt
@@ -399,10 +399,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:44:13+00:00'
+        date: '2026-12-25T11:56:34+00:00'
         at_data_extreme: false
   scale:
-    value: 0.07205754518508911
+    value: 0.07244310900568962
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -411,39 +411,39 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:44:13+00:00'
+      date: '2026-12-25T11:56:34+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.07165 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.06807 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.07165088504552841
+    median: 0.06807177513837814
     q05: 0.0
-    satisfaction: 0.9500740740740741
+    satisfaction: 0.9500148148148149
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.09982195496559143
-        q05: -0.011107087135314941
-        satisfaction: 0.8780888888888889
+        median: 0.08686285838484764
+        q05: 0.07713216543197632
+        satisfaction: 1.0
         samples: 22500
       trot:
-        median: 0.09786185622215271
-        q05: 0.05875937640666962
-        satisfaction: 0.9995111111111111
+        median: 0.06833755970001221
+        q05: 0.02861159481108189
+        satisfaction: 0.9952444444444445
         samples: 22500
       bound:
-        median: 0.03906084597110748
-        q05: 0.018759742379188538
-        satisfaction: 0.9726222222222223
+        median: 0.009336404502391815
+        q05: -0.011472582817077637
+        satisfaction: 0.8548
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:44:13+00:00'
+    date: '2026-12-25T11:56:34+00:00'
 - name: stance_contact_count_bounds
   group: safety
   mode: null
@@ -456,7 +456,7 @@ specs:
       value: 4.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: contact_count
@@ -469,13 +469,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:44:13+00:00'
+        date: '2026-12-25T11:56:34+00:00'
         at_data_extreme: true
     n_contact_min:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: contact_count
@@ -488,7 +488,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:44:13+00:00'
+        date: '2026-12-25T11:56:34+00:00'
         at_data_extreme: true
   scale:
     value: 1.0
@@ -500,10 +500,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:44:13+00:00'
+      date: '2026-12-25T11:56:34+00:00'
   status: active
   filter:
     decision: kept
@@ -529,9 +529,9 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:44:13+00:00'
+    date: '2026-12-25T11:56:34+00:00'
     flags:
     - at_extreme

@@ -96,13 +96,13 @@ metadata:
     --name paper-gpt55-mg --out paper-gpt55-mg.yaml'
   importer: specloco 0.1.0 (specloco llm import)
   fit:
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     expert:
       id: scripted
       params_file: scripted_params.json
-      params_sha256: 658c6f7dc7004b23910c1f7d3557d80143954d762439fdf450cd1bdfb8d15e6a
+      params_sha256: 7d1aef88af9b5d162d8109b3617d8ccc94d05dfa21986dbf280a4e5578580edd
       gait: from |vx_cmd| (0.7 / 1.7 m/s)
     regimes:
       walking_trot: 50
@@ -115,10 +115,10 @@ metadata:
     warmup: 50
     tracking_warmup: 150
     shared_params: per-regime
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
   filter:
     rule: median >= 0
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     horizon: 10
@@ -154,10 +154,7 @@ metadata:
     - bound_duty_factor_range
     - bound_swing_clearance
     dropped: []
-    date: '2026-12-24T13:49:26+00:00'
-  reward_defaults:
-    weights.tracking: 2.0
-    termination_penalty: 2.133
+    date: '2026-12-25T12:15:52+00:00'
 specs:
 - name: bounded_roll
   group: safety
@@ -167,14 +164,14 @@ specs:
     Roll <= theta_roll_max]'
   params:
     theta_roll_max:
-      value: 0.16805753111839294
+      value: 0.0981561690568924
       values:
-        walking_trot: 0.16805753111839294
-        trot: 0.09782446920871735
-        bound: 0.031202681362628937
+        walking_trot: 0.03972974792122841
+        trot: 0.0981561690568924
+        bound: 0.030684001743793488
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: abs(roll)
@@ -187,11 +184,11 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         per_regime:
-          walking_trot: 0.16805753111839294
-          trot: 0.09782446920871735
-          bound: 0.031202681362628937
+          walking_trot: 0.03972974792122841
+          trot: 0.0981561690568924
+          bound: 0.030684001743793488
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -199,7 +196,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.05227099172770977
+    value: 0.02151341736316681
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -208,40 +205,40 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.030384529381990433
+    median: 0.019321180880069733
     q05: 0.0
-    satisfaction: 0.9502074074074074
+    satisfaction: 0.9500444444444445
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.11211218684911728
+        median: 0.007590681314468384
         q05: 0.0
-        satisfaction: 0.9500888888888889
+        satisfaction: 0.9500444444444445
         samples: 22500
       trot:
-        median: 0.04030255228281021
+        median: 0.040712745860219
         q05: 0.0
-        satisfaction: 0.9503111111111111
+        satisfaction: 0.9500444444444445
         samples: 22500
       bound:
-        median: 0.02192259393632412
+        median: 0.021500971168279648
         q05: 0.0
-        satisfaction: 0.9502222222222222
+        satisfaction: 0.9500444444444445
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: bounded_pitch
   group: safety
   mode: null
@@ -250,14 +247,14 @@ specs:
     Pitch <= theta_pitch_max]'
   params:
     theta_pitch_max:
-      value: 0.13819070160388947
+      value: 0.13869231939315796
       values:
-        walking_trot: 0.08397644013166428
-        trot: 0.06389036774635315
-        bound: 0.13819070160388947
+        walking_trot: 0.0500875748693943
+        trot: 0.06400171108543867
+        bound: 0.13869231939315796
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -270,11 +267,11 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         per_regime:
-          walking_trot: 0.08397644013166428
-          trot: 0.06389036774635315
-          bound: 0.13819070160388947
+          walking_trot: 0.0500875748693943
+          trot: 0.06400171108543867
+          bound: 0.13869231939315796
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -282,7 +279,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.027689307928085327
+    value: 0.02074049785733223
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -291,40 +288,40 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.02734082192182541
+    median: 0.019906381145119667
     q05: 0.0
-    satisfaction: 0.9503259259259259
+    satisfaction: 0.9502518518518519
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.042650699615478516
+        median: 0.009732808917760849
         q05: 0.0
-        satisfaction: 0.9500888888888889
+        satisfaction: 0.9503111111111111
         samples: 22500
       trot:
-        median: 0.03542131185531616
-        q05: 0.0
-        satisfaction: 0.9504444444444444
+        median: 0.035566335543990135
+        q05: -1.8626451459766564e-09
+        satisfaction: 0.95
         samples: 22500
       bound:
-        median: 0.020301103591918945
+        median: 0.020808987319469452
         q05: 0.0
         satisfaction: 0.9504444444444444
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: bounded_base_height
   group: safety
   mode: null
@@ -334,14 +331,14 @@ specs:
     <= h_base_max]'
   params:
     h_base_max:
-      value: 0.28424142450094225
+      value: 0.27423933148384094
       values:
-        walking_trot: 0.28424142450094225
-        trot: 0.25864747166633606
-        bound: 0.27423903346061707
+        walking_trot: 0.2729572653770447
+        trot: 0.2586406171321869
+        bound: 0.27423933148384094
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: base_height
@@ -354,11 +351,11 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         per_regime:
-          walking_trot: 0.28424142450094225
-          trot: 0.25864747166633606
-          bound: 0.27423903346061707
+          walking_trot: 0.2729572653770447
+          trot: 0.2586406171321869
+          bound: 0.27423933148384094
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -366,14 +363,14 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
     h_base_min:
-      value: 0.23774297535419464
+      value: 0.23772187530994415
       values:
-        walking_trot: 0.2573942244052887
-        trot: 0.23774297535419464
-        bound: 0.24803891777992249
+        walking_trot: 0.2432176172733307
+        trot: 0.23772187530994415
+        bound: 0.24801476299762726
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: base_height
@@ -386,11 +383,11 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         per_regime:
-          walking_trot: 0.2573942244052887
-          trot: 0.23774297535419464
-          bound: 0.24803891777992249
+          walking_trot: 0.2432176172733307
+          trot: 0.23772187530994415
+          bound: 0.24801476299762726
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -398,7 +395,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.003774121403694153
+    value: 0.003687724471092224
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -407,40 +404,40 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.003716900944709778
-    q05: -0.0010342895984649658
-    satisfaction: 0.9053629629629629
+    median: 0.0030714720487594604
+    q05: -0.0012723803520202637
+    satisfaction: 0.9055703703703704
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.003983914852142334
-        q05: -0.0006133615970611572
-        satisfaction: 0.9002222222222223
+        median: 0.0014943554997444153
+        q05: -0.0011038482189178467
+        satisfaction: 0.9007111111111111
         samples: 22500
       trot:
-        median: 0.0032639503479003906
-        q05: -0.0010322898626327509
-        satisfaction: 0.9028444444444444
+        median: 0.0032563209533691406
+        q05: -0.0008896753191947926
+        satisfaction: 0.9030666666666667
         samples: 22500
       bound:
-        median: 0.003932148218154907
-        q05: -0.002752840518951416
-        satisfaction: 0.9130222222222222
+        median: 0.003948986530303955
+        q05: -0.002890080213546753
+        satisfaction: 0.9129333333333334
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: bounded_joint_torque
   group: safety
   mode: null
@@ -451,12 +448,12 @@ specs:
     tau_joint_max:
       value: 18.0
       values:
-        walking_trot: 14.125513076782227
+        walking_trot: 16.474567413330078
         trot: 18.0
         bound: 18.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: max_abs_torque
@@ -469,9 +466,9 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         per_regime:
-          walking_trot: 14.125513076782227
+          walking_trot: 16.474567413330078
           trot: 18.0
           bound: 18.0
         samples_per_regime:
@@ -481,7 +478,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: true
   scale:
-    value: 0.9165630340576172
+    value: 2.3664989471435547
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -490,10 +487,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -502,13 +499,13 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.983437037037037
+    satisfaction: 0.983362962962963
     samples: 67500
     regimes:
       walking_trot:
-        median: 1.104665756225586
+        median: 3.4173927307128906
         q05: 0.0
-        satisfaction: 0.9503111111111111
+        satisfaction: 0.9500888888888889
         samples: 22500
       trot:
         median: 0.0
@@ -520,10 +517,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
     flags:
     - at_extreme
 - name: bounded_slip
@@ -534,14 +531,14 @@ specs:
     shared_specifications.safety_specification.predicates[4]: Slip <= slip_max]'
   params:
     slip_max:
-      value: 2.7678629279136633
+      value: 2.771249294281006
       values:
-        walking_trot: 2.478148937225342
-        trot: 2.7678629279136633
-        bound: 2.630268049240112
+        walking_trot: 2.401002883911133
+        trot: 2.771249294281006
+        bound: 2.6446008682250977
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: foot_slip
@@ -554,11 +551,11 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         per_regime:
-          walking_trot: 2.478148937225342
-          trot: 2.7678629279136633
-          bound: 2.630268049240112
+          walking_trot: 2.401002883911133
+          trot: 2.771249294281006
+          bound: 2.6446008682250977
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -566,7 +563,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.7858904600143433
+    value: 0.8150233030319214
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -575,40 +572,40 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 1.2252302169799805
+    median: 1.2120012044906616
     q05: 0.0
-    satisfaction: 0.9501037037037037
+    satisfaction: 0.9502074074074074
     samples: 67500
     regimes:
       walking_trot:
-        median: 1.4676860570907593
+        median: 1.506122350692749
         q05: 0.0
-        satisfaction: 0.9503111111111111
+        satisfaction: 0.9504
         samples: 22500
       trot:
-        median: 1.3916547298431396
-        q05: 1.0728836075780219e-07
-        satisfaction: 0.95
+        median: 1.3950426578521729
+        q05: 0.0
+        satisfaction: 0.9500444444444445
         samples: 22500
       bound:
-        median: 0.9905698299407959
-        q05: 4.768371582807539e-08
-        satisfaction: 0.95
+        median: 1.0074751377105713
+        q05: 0.0
+        satisfaction: 0.9501777777777778
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: bounded_smoothness
   group: safety
   mode: null
@@ -617,14 +614,14 @@ specs:
     from shared_specifications.safety_specification.predicates[5]: Smoothness <= smoothness_max]'
   params:
     smoothness_max:
-      value: 15.107821464538574
+      value: 15.107812881469727
       values:
-        walking_trot: 2.6843080520629883
-        trot: 8.787480354309082
-        bound: 15.107821464538574
+        walking_trot: 4.021652531623839
+        trot: 8.781881332397461
+        bound: 15.107812881469727
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: action_rate
@@ -637,11 +634,11 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         per_regime:
-          walking_trot: 2.6843080520629883
-          trot: 8.787480354309082
-          bound: 15.107821464538574
+          walking_trot: 4.021652531623839
+          trot: 8.781881332397461
+          bound: 15.107812881469727
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -649,7 +646,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 2.781585931777954
+    value: 3.2855403423309326
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -658,40 +655,40 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 1.4667155742645264
+    median: 2.2620849609375
     q05: 0.0
-    satisfaction: 0.9502666666666667
+    satisfaction: 0.9501777777777778
     samples: 67500
     regimes:
       walking_trot:
-        median: 1.473325252532959
-        q05: 0.0
-        satisfaction: 0.9502666666666667
+        median: 2.8470284938812256
+        q05: 1.6689300548283163e-07
+        satisfaction: 0.95
         samples: 22500
       trot:
-        median: 4.195406436920166
+        median: 4.184322357177734
         q05: 0.0
         satisfaction: 0.9504
         samples: 22500
       bound:
-        median: 0.18616199493408203
+        median: 0.18728160858154297
         q05: 0.0
         satisfaction: 0.9501333333333334
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: bounded_velocity_tracking_error
   group: tracking
   mode: null
@@ -701,14 +698,14 @@ specs:
     <= e_vel_max]'
   params:
     e_vel_max:
-      value: 0.2782132625579834
+      value: 0.27822084128856645
       values:
-        walking_trot: 0.17103509604930878
-        trot: 0.2782132625579834
-        bound: 0.24715358018875122
+        walking_trot: 0.08405452966690063
+        trot: 0.27822084128856645
+        bound: 0.24789400622248614
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: vel_error_norm
@@ -721,11 +718,11 @@ specs:
         warmup: 150
         from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         per_regime:
-          walking_trot: 0.17103509604930878
-          trot: 0.2782132625579834
-          bound: 0.24715358018875122
+          walking_trot: 0.08405452966690063
+          trot: 0.27822084128856645
+          bound: 0.24789400622248614
         samples_per_regime:
           walking_trot: 17500
           trot: 17500
@@ -733,7 +730,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.06387334316968918
+    value: 0.08459975942969322
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -742,40 +739,40 @@ specs:
       - trot
       - bound
       samples: 52500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 150
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.0990201085805893
+    median: 0.059376537799835205
     q05: 0.0
-    satisfaction: 0.9503809523809523
+    satisfaction: 0.9500380952380952
     samples: 52500
     regimes:
       walking_trot:
-        median: 0.09808791056275368
+        median: 0.030677340924739838
         q05: 0.0
-        satisfaction: 0.9505714285714286
+        satisfaction: 0.9501142857142857
         samples: 17500
       trot:
-        median: 0.1037968248128891
-        q05: 0.0
-        satisfaction: 0.9502285714285714
+        median: 0.1041249930858612
+        q05: -8.940696708548417e-09
+        satisfaction: 0.95
         samples: 17500
       bound:
-        median: 0.09686984866857529
-        q05: 0.0
-        satisfaction: 0.9503428571428572
+        median: 0.09856848418712616
+        q05: -2.2351741577027802e-09
+        satisfaction: 0.95
         samples: 17500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 150
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: minimum_support_for_walk
   group: safety
   mode: walking_trot
@@ -787,7 +784,7 @@ specs:
       value: 2.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: contact_count
@@ -798,7 +795,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: true
   scale:
     value: 2.0
@@ -810,10 +807,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -829,10 +826,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -847,7 +844,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: p_flight
@@ -858,7 +855,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -870,10 +867,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -889,10 +886,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -904,10 +901,10 @@ specs:
     from gait_templates[0].gait_specification.predicates[0]: P_3plus >= p_3plus_walk_min]'
   params:
     p_3plus_walk_min:
-      value: 0.5
+      value: 0.44999998807907104
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: p_3plus
@@ -918,7 +915,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
   scale:
     value: 0.3499999940395355
@@ -930,10 +927,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -941,18 +938,18 @@ specs:
     rule: median >= 0
     median: 0.050000011920928955
     q05: 0.0
-    satisfaction: 0.9888888888888889
+    satisfaction: 0.9995111111111111
     samples: 22500
     regimes:
       walking_trot:
         median: 0.050000011920928955
         q05: 0.0
-        satisfaction: 0.9888888888888889
+        satisfaction: 0.9995111111111111
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: walk_duty_factor_range
   group: pattern
   mode: walking_trot
@@ -964,7 +961,7 @@ specs:
       value: 0.875
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: duty_factor
@@ -975,13 +972,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
     df_walk_min:
-      value: 0.675000011920929
+      value: 0.699999988079071
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -992,10 +989,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
   scale:
-    value: 0.1625000238418579
+    value: 0.17500001192092896
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -1004,10 +1001,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1015,18 +1012,18 @@ specs:
     rule: median >= 0
     median: 0.012499988079071045
     q05: 0.0
-    satisfaction: 0.9658222222222222
+    satisfaction: 0.9639111111111112
     samples: 22500
     regimes:
       walking_trot:
         median: 0.012499988079071045
         q05: 0.0
-        satisfaction: 0.9658222222222222
+        satisfaction: 0.9639111111111112
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: walk_swing_clearance
   group: pattern
   mode: walking_trot
@@ -1038,7 +1035,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: swing_clearance
@@ -1049,10 +1046,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: true
   scale:
-    value: 9.926967322826385e-05
+    value: 8.725188672542572e-05
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -1061,10 +1058,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1080,10 +1077,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -1098,7 +1095,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: p_flight
@@ -1109,7 +1106,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -1121,10 +1118,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1140,10 +1137,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -1158,7 +1155,7 @@ specs:
       value: 0.550000011920929
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: p_diag2
@@ -1169,7 +1166,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -1181,10 +1178,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1192,18 +1189,18 @@ specs:
     rule: median >= 0
     median: 0.09999996423721313
     q05: 0.0
-    satisfaction: 0.9866222222222222
+    satisfaction: 0.9862222222222222
     samples: 22500
     regimes:
       trot:
         median: 0.09999996423721313
         q05: 0.0
-        satisfaction: 0.9866222222222222
+        satisfaction: 0.9862222222222222
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: high_two_contact_fraction
   group: pattern
   mode: trot
@@ -1215,7 +1212,7 @@ specs:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: p_2contact
@@ -1226,7 +1223,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
   scale:
     value: 0.3999999761581421
@@ -1238,10 +1235,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1249,18 +1246,18 @@ specs:
     rule: median >= 0
     median: 0.09999996423721313
     q05: 0.0
-    satisfaction: 0.9790666666666666
+    satisfaction: 0.9814666666666667
     samples: 22500
     regimes:
       trot:
         median: 0.09999996423721313
         q05: 0.0
-        satisfaction: 0.9790666666666666
+        satisfaction: 0.9814666666666667
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: low_diagonal_pair_sync_error
   group: pattern
   mode: trot
@@ -1272,7 +1269,7 @@ specs:
       value: 0.2750000059604645
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: diag_sync_error
@@ -1283,7 +1280,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:25+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
   scale:
     value: 0.625
@@ -1295,10 +1292,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1306,18 +1303,18 @@ specs:
     rule: median >= 0
     median: 0.10000000894069672
     q05: 0.0
-    satisfaction: 0.9862666666666666
+    satisfaction: 0.9855111111111111
     samples: 22500
     regimes:
       trot:
         median: 0.10000000894069672
         q05: 0.0
-        satisfaction: 0.9862666666666666
+        satisfaction: 0.9855111111111111
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: trot_duty_factor_range
   group: pattern
   mode: trot
@@ -1329,7 +1326,7 @@ specs:
       value: 0.612500011920929
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: duty_factor
@@ -1340,13 +1337,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:26+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
     df_trot_min:
       value: 0.5249999761581421
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -1357,10 +1354,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:26+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
   scale:
-    value: 0.1875
+    value: 0.22499996423721313
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -1369,10 +1366,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1380,18 +1377,18 @@ specs:
     rule: median >= 0
     median: 0.025000035762786865
     q05: -0.012499988079071045
-    satisfaction: 0.9470666666666666
+    satisfaction: 0.9466222222222223
     samples: 22500
     regimes:
       trot:
         median: 0.025000035762786865
         q05: -0.012499988079071045
-        satisfaction: 0.9470666666666666
+        satisfaction: 0.9466222222222223
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: trot_swing_clearance
   group: pattern
   mode: trot
@@ -1403,7 +1400,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: swing_clearance
@@ -1414,10 +1411,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:26+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: true
   scale:
-    value: 9.926967322826385e-05
+    value: 8.725188672542572e-05
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -1426,29 +1423,29 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.003143 >= 0 on 22500 expert samples (trot)'
+    reason: 'kept: median robustness 0.003134 >= 0 on 22500 expert samples (trot)'
     rule: median >= 0
-    median: 0.0031429510563611984
+    median: 0.0031336378306150436
     q05: 0.0
     satisfaction: 1.0
     samples: 22500
     regimes:
       trot:
-        median: 0.0031429510563611984
+        median: 0.0031336378306150436
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
     flags:
     - at_extreme
 - name: bounded_bound_pitch
@@ -1459,10 +1456,10 @@ specs:
     be useful. [imported from gait_templates[2].mode_specific_safety.predicates[0]: Pitch <= theta_pitch_bound_max]'
   params:
     theta_pitch_bound_max:
-      value: 0.13819070160388947
+      value: 0.13869231939315796
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -1473,10 +1470,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:26+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
   scale:
-    value: 0.08729941956698895
+    value: 0.08124908059835434
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -1485,29 +1482,29 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.0203 >= 0 on 22500 expert samples (bound)'
+    reason: 'kept: median robustness 0.02081 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
-    median: 0.020301103591918945
+    median: 0.020808987319469452
     q05: 0.0
     satisfaction: 0.9504444444444444
     samples: 22500
     regimes:
       bound:
-        median: 0.020301103591918945
+        median: 0.020808987319469452
         q05: 0.0
         satisfaction: 0.9504444444444444
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: bounded_bound_base_height
   group: safety
   mode: bound
@@ -1517,10 +1514,10 @@ specs:
     <= Base_height <= h_base_bound_max]'
   params:
     h_base_bound_max:
-      value: 0.27423903346061707
+      value: 0.27423933148384094
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: base_height
@@ -1531,13 +1528,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:26+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
     h_base_bound_min:
-      value: 0.24803891777992249
+      value: 0.24801476299762726
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: base_height
@@ -1548,10 +1545,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:26+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
   scale:
-    value: 0.009197406470775604
+    value: 0.006096899509429932
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -1560,29 +1557,29 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.003932 >= 0 on 22500 expert samples (bound)'
+    reason: 'kept: median robustness 0.003949 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
-    median: 0.003932148218154907
-    q05: -0.002752840518951416
-    satisfaction: 0.9130222222222222
+    median: 0.003948986530303955
+    q05: -0.002890080213546753
+    satisfaction: 0.9129333333333334
     samples: 22500
     regimes:
       bound:
-        median: 0.003932148218154907
-        q05: -0.002752840518951416
-        satisfaction: 0.9130222222222222
+        median: 0.003948986530303955
+        q05: -0.002890080213546753
+        satisfaction: 0.9129333333333334
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: front_pair_synchronization
   group: pattern
   mode: bound
@@ -1594,7 +1591,7 @@ specs:
       value: 0.05000000074505806
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: front_sync_error
@@ -1605,10 +1602,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:26+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
   scale:
-    value: 0.850000012665987
+    value: 0.8000000007450581
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -1617,10 +1614,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1628,18 +1625,18 @@ specs:
     rule: median >= 0
     median: 0.05000000074505806
     q05: 0.0
-    satisfaction: 0.9851555555555556
+    satisfaction: 0.9846666666666667
     samples: 22500
     regimes:
       bound:
         median: 0.05000000074505806
         q05: 0.0
-        satisfaction: 0.9851555555555556
+        satisfaction: 0.9846666666666667
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: hind_pair_synchronization
   group: pattern
   mode: bound
@@ -1651,7 +1648,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: hind_sync_error
@@ -1662,7 +1659,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:26+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
   scale:
     value: 0.8500000238418579
@@ -1674,10 +1671,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1685,18 +1682,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.9883555555555555
+    satisfaction: 0.9856888888888888
     samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: 0.0
-        satisfaction: 0.9883555555555555
+        satisfaction: 0.9856888888888888
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
     flags:
     - degenerate
 - name: front_hind_phase_offset
@@ -1711,7 +1708,7 @@ specs:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: front_hind_phase
@@ -1722,13 +1719,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:26+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
     phi_bound_min:
       value: 0.10000000149011612
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: front_hind_phase
@@ -1739,7 +1736,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:26+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: true
   scale:
     value: 0.15000000596046448
@@ -1751,10 +1748,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1762,18 +1759,18 @@ specs:
     rule: median >= 0
     median: 0.05000000447034836
     q05: 0.0
-    satisfaction: 0.9581777777777778
+    satisfaction: 0.9576888888888889
     samples: 22500
     regimes:
       bound:
         median: 0.05000000447034836
         q05: 0.0
-        satisfaction: 0.9581777777777778
+        satisfaction: 0.9576888888888889
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
     flags:
     - at_extreme
 - name: front_pair_contact_fraction
@@ -1787,7 +1784,7 @@ specs:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: p_front_pair
@@ -1798,7 +1795,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:26+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
   scale:
     value: 0.20000000298023224
@@ -1810,10 +1807,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1821,18 +1818,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.9827555555555556
+    satisfaction: 0.9822666666666666
     samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: 0.0
-        satisfaction: 0.9827555555555556
+        satisfaction: 0.9822666666666666
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: hind_pair_contact_fraction
   group: pattern
   mode: bound
@@ -1844,7 +1841,7 @@ specs:
       value: 0.20000000298023224
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: p_hind_pair
@@ -1855,7 +1852,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:26+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
   scale:
     value: 0.20000000298023224
@@ -1867,10 +1864,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1878,18 +1875,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: 0.0
-    satisfaction: 0.9790222222222222
+    satisfaction: 0.9775111111111111
     samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: 0.0
-        satisfaction: 0.9790222222222222
+        satisfaction: 0.9775111111111111
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: bound_flight_fraction
   group: pattern
   mode: bound
@@ -1902,7 +1899,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: p_flight
@@ -1913,7 +1910,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:26+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: true
   scale:
     value: 0.05000000074505806
@@ -1925,10 +1922,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -1944,10 +1941,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
     flags:
     - at_extreme
 - name: bound_duty_factor_range
@@ -1961,7 +1958,7 @@ specs:
       value: 0.675000011920929
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: duty_factor
@@ -1972,13 +1969,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:26+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
     df_bound_min:
       value: 0.5249999761581421
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -1989,10 +1986,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:26+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: false
   scale:
-    value: 0.13750004768371582
+    value: 0.17500001192092896
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -2001,10 +1998,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -2012,18 +2009,18 @@ specs:
     rule: median >= 0
     median: 0.0
     q05: -0.02499997615814209
-    satisfaction: 0.9368
+    satisfaction: 0.9352
     samples: 22500
     regimes:
       bound:
         median: 0.0
         q05: -0.02499997615814209
-        satisfaction: 0.9368
+        satisfaction: 0.9352
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
 - name: bound_swing_clearance
   group: pattern
   mode: bound
@@ -2035,7 +2032,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: swing_clearance
@@ -2046,10 +2043,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:49:26+00:00'
+        date: '2026-12-25T12:15:52+00:00'
         at_data_extreme: true
   scale:
-    value: 9.926967322826385e-05
+    value: 8.725188672542572e-05
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -2058,10 +2055,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:49:26+00:00'
+      date: '2026-12-25T12:15:52+00:00'
   status: active
   filter:
     decision: kept
@@ -2077,10 +2074,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:49:26+00:00'
+    date: '2026-12-25T12:15:52+00:00'
     flags:
     - degenerate
     - at_extreme

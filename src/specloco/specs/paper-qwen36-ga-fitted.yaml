@@ -44,13 +44,13 @@ metadata:
     --out paper-qwen36-ga.yaml'
   importer: specloco 0.1.0 (specloco llm import)
   fit:
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     expert:
       id: scripted
       params_file: scripted_params.json
-      params_sha256: 658c6f7dc7004b23910c1f7d3557d80143954d762439fdf450cd1bdfb8d15e6a
+      params_sha256: 7d1aef88af9b5d162d8109b3617d8ccc94d05dfa21986dbf280a4e5578580edd
       gait: from |vx_cmd| (0.7 / 1.7 m/s)
     regimes:
       walking_trot: 50
@@ -63,10 +63,10 @@ metadata:
     warmup: 50
     tracking_warmup: 150
     shared_params: per-regime
-    date: '2026-12-24T14:34:18+00:00'
+    date: '2026-12-25T12:05:12+00:00'
   filter:
     rule: median >= 0
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     horizon: 10
@@ -85,10 +85,10 @@ metadata:
     - contact_rl
     - contact_rr
     dropped: []
-    date: '2026-12-24T14:34:18+00:00'
+    date: '2026-12-25T12:05:12+00:00'
   reward_defaults:
-    weights.tracking: 3.0
-    termination_penalty: 2.666
+    weights.tracking: 2.0
+    termination_penalty: 2.133
 specs:
 - name: vel_track_x
   group: tracking
@@ -98,10 +98,10 @@ specs:
     -eps_vx <= vel_err_x <= eps_vx]'
   params:
     eps_vx:
-      value: 0.23023438453674316
+      value: 0.23029553890228271
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: vx_error
@@ -114,10 +114,10 @@ specs:
         warmup: 150
         from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:34:18+00:00'
+        date: '2026-12-25T12:05:12+00:00'
         at_data_extreme: false
   scale:
-    value: 0.08777770400047302
+    value: 0.09253446012735367
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -126,39 +126,39 @@ specs:
       - trot
       - bound
       samples: 52500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 150
-      date: '2026-12-24T14:34:18+00:00'
+      date: '2026-12-25T12:05:12+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1246 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.1257 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.12459397315979004
+    median: 0.12574875354766846
     q05: 0.0
-    satisfaction: 0.9500571428571428
+    satisfaction: 0.9500761904761905
     samples: 52500
     regimes:
       walking_trot:
-        median: 0.1766524612903595
-        q05: 0.13325458765029907
+        median: 0.18339955806732178
+        q05: 0.1516373932361603
         satisfaction: 1.0
         samples: 17500
       trot:
-        median: 0.12187027931213379
-        q05: -0.011072516441345215
-        satisfaction: 0.932
+        median: 0.12137818336486816
+        q05: -0.011011838912963867
+        satisfaction: 0.9317714285714286
         samples: 17500
       bound:
-        median: 0.08254903554916382
-        q05: -0.015674948692321777
-        satisfaction: 0.9181714285714285
+        median: 0.08273482322692871
+        q05: -0.016666769981384277
+        satisfaction: 0.9184571428571429
         samples: 17500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 150
-    date: '2026-12-24T14:34:18+00:00'
+    date: '2026-12-25T12:05:12+00:00'
 - name: vel_track_y
   group: tracking
   mode: null
@@ -167,10 +167,10 @@ specs:
     -eps_vy <= vel_err_y <= eps_vy]'
   params:
     eps_vy:
-      value: 0.20921125933527893
+      value: 0.20802225172519684
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: vy_error
@@ -183,10 +183,10 @@ specs:
         warmup: 150
         from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:34:18+00:00'
+        date: '2026-12-25T12:05:12+00:00'
         at_data_extreme: false
   scale:
-    value: 0.08868861943483353
+    value: 0.04554136097431183
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -195,39 +195,39 @@ specs:
       - trot
       - bound
       samples: 52500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 150
-      date: '2026-12-24T14:34:18+00:00'
+      date: '2026-12-25T12:05:12+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.1586 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.1724 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.15862536430358887
-    q05: 7.450580928649035e-10
-    satisfaction: 0.95
+    median: 0.1724160984158516
+    q05: 0.0
+    satisfaction: 0.9501714285714286
     samples: 52500
     regimes:
       walking_trot:
-        median: 0.1533871591091156
-        q05: 0.04345718026161194
+        median: 0.17518512904644012
+        q05: 0.16089856624603271
         satisfaction: 1.0
         samples: 17500
       trot:
-        median: 0.10146457701921463
-        q05: -0.04666808247566223
-        satisfaction: 0.85
+        median: 0.10188673436641693
+        q05: -0.04785127937793732
+        satisfaction: 0.8505142857142857
         samples: 17500
       bound:
-        median: 0.1874203085899353
-        q05: 0.1416933238506317
+        median: 0.1865968555212021
+        q05: 0.14560478404164315
         satisfaction: 1.0
         samples: 17500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 150
-    date: '2026-12-24T14:34:18+00:00'
+    date: '2026-12-25T12:05:12+00:00'
 - name: vel_track_yaw
   group: tracking
   mode: null
@@ -236,10 +236,10 @@ specs:
     -eps_vyaw <= vel_err_yaw <= eps_vyaw]'
   params:
     eps_vyaw:
-      value: 0.8994917273521423
+      value: 0.3781064525246617
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: wz_error
@@ -252,10 +252,10 @@ specs:
         warmup: 150
         from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:34:18+00:00'
+        date: '2026-12-25T12:05:12+00:00'
         at_data_extreme: false
   scale:
-    value: 0.2520255446434021
+    value: 0.17148733139038086
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -264,39 +264,39 @@ specs:
       - trot
       - bound
       samples: 52500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 150
-      date: '2026-12-24T14:34:18+00:00'
+      date: '2026-12-25T12:05:12+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.6842 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.2459 >= 0 on 52500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.6842390894889832
-    q05: 0.0
-    satisfaction: 0.9501714285714286
+    median: 0.24591176956892014
+    q05: -7.4505805754159675e-09
+    satisfaction: 0.95
     samples: 52500
     regimes:
       walking_trot:
-        median: 0.5389367341995239
-        q05: -0.08341819047927856
-        satisfaction: 0.8525714285714285
-        samples: 17500
-      trot:
-        median: 0.6132383942604065
-        q05: 0.45589494705200195
-        satisfaction: 0.9979428571428571
-        samples: 17500
-      bound:
-        median: 0.8272138237953186
-        q05: 0.67398501932621
+        median: 0.2757006585597992
+        q05: 0.16722619533538818
         satisfaction: 1.0
         samples: 17500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      trot:
+        median: 0.0921330451965332
+        q05: -0.06572282314300537
+        satisfaction: 0.8513714285714286
+        samples: 17500
+      bound:
+        median: 0.30615176260471344
+        q05: 0.15988706052303314
+        satisfaction: 0.9986285714285714
+        samples: 17500
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 150
-    date: '2026-12-24T14:34:18+00:00'
+    date: '2026-12-25T12:05:12+00:00'
 - name: safe_height
   group: safety
   mode: null
@@ -305,10 +305,10 @@ specs:
     base_height >= h_min]'
   params:
     h_min:
-      value: 0.23936322331428528
+      value: 0.2392735779285431
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: base_height
@@ -321,10 +321,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:34:18+00:00'
+        date: '2026-12-25T12:05:12+00:00'
         at_data_extreme: false
   scale:
-    value: 0.01274774968624115
+    value: 0.010392799973487854
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -333,39 +333,39 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:34:18+00:00'
+      date: '2026-12-25T12:05:12+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.01368 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.01181 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.01368442177772522
+    median: 0.011812418699264526
     q05: 0.0
-    satisfaction: 0.9500740740740741
+    satisfaction: 0.9500444444444445
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.026732832193374634
-        q05: 0.018031001091003418
-        satisfaction: 1.0
+        median: 0.025481224060058594
+        q05: 0.003944039344787598
+        satisfaction: 0.9952444444444445
         samples: 22500
       trot:
-        median: 0.004535838961601257
-        q05: -0.0016202479600906372
-        satisfaction: 0.8708
+        median: 0.004628404974937439
+        q05: -0.001551702618598938
+        satisfaction: 0.8754666666666666
         samples: 22500
       bound:
-        median: 0.01364639401435852
-        q05: 0.008675694465637207
+        median: 0.013730525970458984
+        q05: 0.008741185069084167
         satisfaction: 0.9794222222222222
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:34:18+00:00'
+    date: '2026-12-25T12:05:12+00:00'
 - name: safe_orientation
   group: safety
   mode: null
@@ -374,10 +374,10 @@ specs:
     -ori_max <= orientation_err <= ori_max]'
   params:
     ori_max:
-      value: 0.1689906120300293
+      value: 0.12810484319925305
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: orientation_error
@@ -390,10 +390,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:34:18+00:00'
+        date: '2026-12-25T12:05:12+00:00'
         at_data_extreme: false
   scale:
-    value: 0.06607792526483536
+    value: 0.06398406252264977
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -402,39 +402,39 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:34:18+00:00'
+      date: '2026-12-25T12:05:12+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.07701 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 0.06303 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 0.07701431214809418
-    q05: 0.0
-    satisfaction: 0.9501185185185185
+    median: 0.06302916258573532
+    q05: -7.450580595500813e-09
+    satisfaction: 0.95
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.10043224319815636
-        q05: -0.014697175472974774
-        satisfaction: 0.8682666666666666
+        median: 0.0776825025677681
+        q05: 0.0651036947965622
+        satisfaction: 1.0
         samples: 22500
       trot:
-        median: 0.10549292713403702
-        q05: 0.06534627079963684
-        satisfaction: 0.9989777777777777
+        median: 0.06479405611753464
+        q05: 0.024054668843746185
+        satisfaction: 0.9888
         samples: 22500
       bound:
-        median: 0.050655797123909
-        q05: 0.029545143246650696
-        satisfaction: 0.9831111111111112
+        median: 0.009903483092784882
+        q05: -0.011544033885002136
+        satisfaction: 0.8612
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:34:18+00:00'
+    date: '2026-12-25T12:05:12+00:00'
 - name: low_slip
   group: pattern
   mode: null
@@ -443,10 +443,10 @@ specs:
     slip_velocity <= slip_max]'
   params:
     slip_max:
-      value: 2.64505672454834
+      value: 2.585012674331665
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: foot_slip
@@ -459,10 +459,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:34:18+00:00'
+        date: '2026-12-25T12:05:12+00:00'
         at_data_extreme: false
   scale:
-    value: 0.8042640089988708
+    value: 0.8335321545600891
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -471,39 +471,39 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:34:18+00:00'
+      date: '2026-12-25T12:05:12+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 1.244 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 1.173 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 1.244434118270874
+    median: 1.1730278730392456
     q05: 0.0
-    satisfaction: 0.9500740740740741
+    satisfaction: 0.9501037037037037
     samples: 67500
     regimes:
       walking_trot:
-        median: 1.6345938444137573
-        q05: 0.16690778732299805
-        satisfaction: 0.9627555555555556
+        median: 1.6901321411132812
+        q05: 0.18400979042053223
+        satisfaction: 0.9763111111111111
         samples: 22500
       trot:
-        median: 1.2688484191894531
-        q05: -0.12280620336532577
-        satisfaction: 0.9350222222222222
+        median: 1.208806037902832
+        q05: -0.18623661994934082
+        satisfaction: 0.9291555555555555
         samples: 22500
       bound:
-        median: 1.0053584575653076
-        q05: 0.014788675308227547
-        satisfaction: 0.9524444444444444
+        median: 0.9478869438171387
+        q05: -0.05958819389343262
+        satisfaction: 0.9448444444444445
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:34:18+00:00'
+    date: '2026-12-25T12:05:12+00:00'
 - name: smooth_action
   group: pattern
   mode: null
@@ -512,10 +512,10 @@ specs:
     from stl_specifications.gait_quality_and_efficiency.predicates[1]: action_rate <= rate_max]'
   params:
     rate_max:
-      value: 15.047828674316406
+      value: 15.04691219329834
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: action_rate
@@ -528,10 +528,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T14:34:18+00:00'
+        date: '2026-12-25T12:05:12+00:00'
         at_data_extreme: false
   scale:
-    value: 12.787459373474121
+    value: 12.331338882446289
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -540,39 +540,39 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:34:18+00:00'
+      date: '2026-12-25T12:05:12+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 10.47 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 10.39 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 10.465770721435547
+    median: 10.385335922241211
     q05: 0.0
     satisfaction: 0.9501333333333334
     samples: 67500
     regimes:
       walking_trot:
-        median: 13.836845397949219
-        q05: 12.363520622253418
+        median: 13.87228775024414
+        q05: 11.0252601146698
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 10.455755233764648
-        q05: 6.260348320007324
+        median: 10.449353218078613
+        q05: 6.265030860900879
         satisfaction: 1.0
         samples: 22500
       bound:
-        median: 0.12616920471191406
-        q05: -0.05999279022216797
+        median: 0.12638092041015625
+        q05: -0.06090068817138672
         satisfaction: 0.8504
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:34:18+00:00'
+    date: '2026-12-25T12:05:12+00:00'
 - name: contact_fl
   group: pattern
   mode: null
@@ -584,7 +584,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: foot_force_fl
@@ -597,10 +597,10 @@ specs:
         warmup: 50
         from_step: 50
         over: per step
-        date: '2026-12-24T14:34:18+00:00'
+        date: '2026-12-25T12:05:12+00:00'
         at_data_extreme: true
   scale:
-    value: 28.900464057922363
+    value: 28.02342987060547
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -609,39 +609,39 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:34:18+00:00'
+      date: '2026-12-25T12:05:12+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 75.73 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 73.96 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 75.72651290893555
-    q05: 17.246660232543945
+    median: 73.96014404296875
+    q05: 44.87758255004883
     satisfaction: 1.0
     samples: 67500
     regimes:
       walking_trot:
-        median: 39.86140060424805
-        q05: 5.803436279296875
+        median: 53.76904296875
+        q05: 38.2794303894043
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 95.27888488769531
-        q05: 83.28997039794922
+        median: 95.1249771118164
+        q05: 83.30514526367188
         satisfaction: 1.0
         samples: 22500
       bound:
-        median: 72.4716796875
-        q05: 64.59486389160156
+        median: 72.64806747436523
+        q05: 64.71893310546875
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:34:18+00:00'
+    date: '2026-12-25T12:05:12+00:00'
     flags:
     - at_extreme
 - name: contact_fr
@@ -655,7 +655,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: foot_force_fr
@@ -668,10 +668,10 @@ specs:
         warmup: 50
         from_step: 50
         over: per step
-        date: '2026-12-24T14:34:18+00:00'
+        date: '2026-12-25T12:05:12+00:00'
         at_data_extreme: true
   scale:
-    value: 28.75847625732422
+    value: 28.682565689086914
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -680,39 +680,39 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:34:18+00:00'
+      date: '2026-12-25T12:05:12+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 74.98 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 73.14 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 74.97789001464844
-    q05: 18.0335636138916
+    median: 73.14118194580078
+    q05: 44.20394515991211
     satisfaction: 1.0
     samples: 67500
     regimes:
       walking_trot:
-        median: 39.36210823059082
-        q05: 6.423900127410889
+        median: 54.08709716796875
+        q05: 37.503448486328125
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 95.54776000976562
-        q05: 83.28240203857422
+        median: 95.52313232421875
+        q05: 83.20540618896484
         satisfaction: 1.0
         samples: 22500
       bound:
-        median: 71.75358581542969
-        q05: 64.40228271484375
+        median: 71.78279113769531
+        q05: 64.66500091552734
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:34:18+00:00'
+    date: '2026-12-25T12:05:12+00:00'
     flags:
     - at_extreme
 - name: contact_rl
@@ -726,7 +726,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: foot_force_hl
@@ -739,10 +739,10 @@ specs:
         warmup: 50
         from_step: 50
         over: per step
-        date: '2026-12-24T14:34:18+00:00'
+        date: '2026-12-25T12:05:12+00:00'
         at_data_extreme: true
   scale:
-    value: 23.602264404296875
+    value: 25.211538314819336
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -751,39 +751,39 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:34:18+00:00'
+      date: '2026-12-25T12:05:12+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 78.39 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 77.84 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 78.38973999023438
-    q05: 25.312374114990234
+    median: 77.84326934814453
+    q05: 9.673203468322754
     satisfaction: 1.0
     samples: 67500
     regimes:
       walking_trot:
-        median: 58.555503845214844
-        q05: 18.512725830078125
+        median: 43.367462158203125
+        q05: 7.987518310546875
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 77.8465576171875
-        q05: 65.9596176147461
+        median: 77.79483032226562
+        q05: 65.93775177001953
         satisfaction: 1.0
         samples: 22500
       bound:
-        median: 91.00469207763672
-        q05: 81.79782104492188
+        median: 90.99533081054688
+        q05: 81.79043579101562
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:34:18+00:00'
+    date: '2026-12-25T12:05:12+00:00'
     flags:
     - at_extreme
 - name: contact_rr
@@ -797,7 +797,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: foot_force_hr
@@ -810,10 +810,10 @@ specs:
         warmup: 50
         from_step: 50
         over: per step
-        date: '2026-12-24T14:34:18+00:00'
+        date: '2026-12-25T12:05:12+00:00'
         at_data_extreme: true
   scale:
-    value: 23.588134765625
+    value: 25.19352912902832
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -822,38 +822,38 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T14:34:18+00:00'
+      date: '2026-12-25T12:05:12+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 78.08 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
+    reason: 'kept: median robustness 77.89 >= 0 on 67500 expert samples (walking_trot, trot, bound)'
     rule: median >= 0
-    median: 78.07771301269531
-    q05: 25.63905124664307
+    median: 77.89138793945312
+    q05: 9.783341407775879
     satisfaction: 1.0
     samples: 67500
     regimes:
       walking_trot:
-        median: 58.31373977661133
-        q05: 18.304607391357422
+        median: 44.0976448059082
+        q05: 8.01052188873291
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 77.76775360107422
-        q05: 64.49079895019531
+        median: 77.80072784423828
+        q05: 64.53721618652344
         satisfaction: 1.0
         samples: 22500
       bound:
-        median: 90.83892822265625
-        q05: 82.10029602050781
+        median: 90.86851501464844
+        q05: 82.19113159179688
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T14:34:18+00:00'
+    date: '2026-12-25T12:05:12+00:00'
     flags:
     - at_extreme

@@ -52,13 +52,13 @@ metadata:
     paper-qwen36-mg.yaml'
   importer: specloco 0.1.0 (specloco llm import)
   fit:
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     expert:
       id: scripted
       params_file: scripted_params.json
-      params_sha256: 658c6f7dc7004b23910c1f7d3557d80143954d762439fdf450cd1bdfb8d15e6a
+      params_sha256: 7d1aef88af9b5d162d8109b3617d8ccc94d05dfa21986dbf280a4e5578580edd
       gait: from |vx_cmd| (0.7 / 1.7 m/s)
     regimes:
       walking_trot: 50
@@ -71,10 +71,10 @@ metadata:
     warmup: 50
     tracking_warmup: 150
     shared_params: per-regime
-    date: '2026-12-24T13:54:56+00:00'
+    date: '2026-12-25T12:19:19+00:00'
   filter:
     rule: median >= 0
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     data_path: 'scripted-expert data made by: python scripts/fit_bundled.py --trajectories 50 --steps
       500 --seed 2026'
     horizon: 10
@@ -100,10 +100,7 @@ metadata:
     - front_hind_phase_offset
     - low_diagonal_support
     dropped: []
-    date: '2026-12-24T13:54:57+00:00'
-  reward_defaults:
-    weights.tracking: 2.0
-    termination_penalty: 2.133
+    date: '2026-12-25T12:19:19+00:00'
 specs:
 - name: roll_bound
   group: safety
@@ -113,14 +110,14 @@ specs:
     Roll <= roll_max]'
   params:
     roll_max:
-      value: 0.16805753111839294
+      value: 0.0981561690568924
       values:
-        walking_trot: 0.16805753111839294
-        trot: 0.09782446920871735
-        bound: 0.031202681362628937
+        walking_trot: 0.03972974792122841
+        trot: 0.0981561690568924
+        bound: 0.030684001743793488
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: abs(roll)
@@ -133,11 +130,11 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         per_regime:
-          walking_trot: 0.16805753111839294
-          trot: 0.09782446920871735
-          bound: 0.031202681362628937
+          walking_trot: 0.03972974792122841
+          trot: 0.0981561690568924
+          bound: 0.030684001743793488
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -145,7 +142,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.05227099172770977
+    value: 0.02151341736316681
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -154,40 +151,40 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:56+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.030384529381990433
+    median: 0.019321180880069733
     q05: 0.0
-    satisfaction: 0.9502074074074074
+    satisfaction: 0.9500444444444445
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.11211218684911728
+        median: 0.007590681314468384
         q05: 0.0
-        satisfaction: 0.9500888888888889
+        satisfaction: 0.9500444444444445
         samples: 22500
       trot:
-        median: 0.04030255228281021
+        median: 0.040712745860219
         q05: 0.0
-        satisfaction: 0.9503111111111111
+        satisfaction: 0.9500444444444445
         samples: 22500
       bound:
-        median: 0.02192259393632412
+        median: 0.021500971168279648
         q05: 0.0
-        satisfaction: 0.9502222222222222
+        satisfaction: 0.9500444444444445
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
 - name: pitch_bound
   group: safety
   mode: null
@@ -196,14 +193,14 @@ specs:
     Pitch <= pitch_max]'
   params:
     pitch_max:
-      value: 0.13819070160388947
+      value: 0.13869231939315796
       values:
-        walking_trot: 0.08397644013166428
-        trot: 0.06389036774635315
-        bound: 0.13819070160388947
+        walking_trot: 0.0500875748693943
+        trot: 0.06400171108543867
+        bound: 0.13869231939315796
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -216,11 +213,11 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         per_regime:
-          walking_trot: 0.08397644013166428
-          trot: 0.06389036774635315
-          bound: 0.13819070160388947
+          walking_trot: 0.0500875748693943
+          trot: 0.06400171108543867
+          bound: 0.13869231939315796
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -228,7 +225,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.027689307928085327
+    value: 0.02074049785733223
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -237,40 +234,40 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:56+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.02734082192182541
+    median: 0.019906381145119667
     q05: 0.0
-    satisfaction: 0.9503259259259259
+    satisfaction: 0.9502518518518519
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.042650699615478516
+        median: 0.009732808917760849
         q05: 0.0
-        satisfaction: 0.9500888888888889
+        satisfaction: 0.9503111111111111
         samples: 22500
       trot:
-        median: 0.03542131185531616
-        q05: 0.0
-        satisfaction: 0.9504444444444444
+        median: 0.035566335543990135
+        q05: -1.8626451459766564e-09
+        satisfaction: 0.95
         samples: 22500
       bound:
-        median: 0.020301103591918945
+        median: 0.020808987319469452
         q05: 0.0
         satisfaction: 0.9504444444444444
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
 - name: base_height_bound
   group: safety
   mode: null
@@ -279,14 +276,14 @@ specs:
     base_height_min <= Base_height <= base_height_max]'
   params:
     base_height_max:
-      value: 0.28424142450094225
+      value: 0.27423933148384094
       values:
-        walking_trot: 0.28424142450094225
-        trot: 0.25864747166633606
-        bound: 0.27423903346061707
+        walking_trot: 0.2729572653770447
+        trot: 0.2586406171321869
+        bound: 0.27423933148384094
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: base_height
@@ -299,11 +296,11 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         per_regime:
-          walking_trot: 0.28424142450094225
-          trot: 0.25864747166633606
-          bound: 0.27423903346061707
+          walking_trot: 0.2729572653770447
+          trot: 0.2586406171321869
+          bound: 0.27423933148384094
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -311,14 +308,14 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
     base_height_min:
-      value: 0.23774297535419464
+      value: 0.23772187530994415
       values:
-        walking_trot: 0.2573942244052887
-        trot: 0.23774297535419464
-        bound: 0.24803891777992249
+        walking_trot: 0.2432176172733307
+        trot: 0.23772187530994415
+        bound: 0.24801476299762726
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: base_height
@@ -331,11 +328,11 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         per_regime:
-          walking_trot: 0.2573942244052887
-          trot: 0.23774297535419464
-          bound: 0.24803891777992249
+          walking_trot: 0.2432176172733307
+          trot: 0.23772187530994415
+          bound: 0.24801476299762726
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -343,7 +340,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.003774121403694153
+    value: 0.003687724471092224
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -352,40 +349,40 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:56+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.003716900944709778
-    q05: -0.0010342895984649658
-    satisfaction: 0.9053629629629629
+    median: 0.0030714720487594604
+    q05: -0.0012723803520202637
+    satisfaction: 0.9055703703703704
     samples: 67500
     regimes:
       walking_trot:
-        median: 0.003983914852142334
-        q05: -0.0006133615970611572
-        satisfaction: 0.9002222222222223
+        median: 0.0014943554997444153
+        q05: -0.0011038482189178467
+        satisfaction: 0.9007111111111111
         samples: 22500
       trot:
-        median: 0.0032639503479003906
-        q05: -0.0010322898626327509
-        satisfaction: 0.9028444444444444
+        median: 0.0032563209533691406
+        q05: -0.0008896753191947926
+        satisfaction: 0.9030666666666667
         samples: 22500
       bound:
-        median: 0.003932148218154907
-        q05: -0.002752840518951416
-        satisfaction: 0.9130222222222222
+        median: 0.003948986530303955
+        q05: -0.002890080213546753
+        satisfaction: 0.9129333333333334
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
 - name: slip_bound
   group: safety
   mode: null
@@ -394,14 +391,14 @@ specs:
     Slip <= slip_max]'
   params:
     slip_max:
-      value: 2.7678629279136633
+      value: 2.771249294281006
       values:
-        walking_trot: 2.478148937225342
-        trot: 2.7678629279136633
-        bound: 2.630268049240112
+        walking_trot: 2.401002883911133
+        trot: 2.771249294281006
+        bound: 2.6446008682250977
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: foot_slip
@@ -414,11 +411,11 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         per_regime:
-          walking_trot: 2.478148937225342
-          trot: 2.7678629279136633
-          bound: 2.630268049240112
+          walking_trot: 2.401002883911133
+          trot: 2.771249294281006
+          bound: 2.6446008682250977
         samples_per_regime:
           walking_trot: 22500
           trot: 22500
@@ -426,7 +423,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.7858904600143433
+    value: 0.8150233030319214
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -435,40 +432,40 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:56+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 1.2252302169799805
+    median: 1.2120012044906616
     q05: 0.0
-    satisfaction: 0.9501037037037037
+    satisfaction: 0.9502074074074074
     samples: 67500
     regimes:
       walking_trot:
-        median: 1.4676860570907593
+        median: 1.506122350692749
         q05: 0.0
-        satisfaction: 0.9503111111111111
+        satisfaction: 0.9504
         samples: 22500
       trot:
-        median: 1.3916547298431396
-        q05: 1.0728836075780219e-07
-        satisfaction: 0.95
+        median: 1.3950426578521729
+        q05: 0.0
+        satisfaction: 0.9500444444444445
         samples: 22500
       bound:
-        median: 0.9905698299407959
-        q05: 4.768371582807539e-08
-        satisfaction: 0.95
+        median: 1.0074751377105713
+        q05: 0.0
+        satisfaction: 0.9501777777777778
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
 - name: swing_clearance_bound
   group: safety
   mode: null
@@ -484,7 +481,7 @@ specs:
         bound: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: swing_clearance
@@ -497,7 +494,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         per_regime:
           walking_trot: 0.0
           trot: 0.0
@@ -509,7 +506,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: true
   scale:
-    value: 9.926967322826385e-05
+    value: 8.725188672542572e-05
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -518,10 +515,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:56+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
@@ -539,7 +536,7 @@ specs:
         satisfaction: 1.0
         samples: 22500
       trot:
-        median: 0.0031429510563611984
+        median: 0.0031336378306150436
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
@@ -548,10 +545,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
     flags:
     - at_extreme
 - name: velocity_tracking_error_bound
@@ -562,14 +559,14 @@ specs:
     Velocity_tracking_error <= vel_err_max]'
   params:
     vel_err_max:
-      value: 0.2782132625579834
+      value: 0.27822084128856645
       values:
-        walking_trot: 0.17103509604930878
-        trot: 0.2782132625579834
-        bound: 0.24715358018875122
+        walking_trot: 0.08405452966690063
+        trot: 0.27822084128856645
+        bound: 0.24789400622248614
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: vel_error_norm
@@ -582,11 +579,11 @@ specs:
         warmup: 150
         from_step: 150
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         per_regime:
-          walking_trot: 0.17103509604930878
-          trot: 0.2782132625579834
-          bound: 0.24715358018875122
+          walking_trot: 0.08405452966690063
+          trot: 0.27822084128856645
+          bound: 0.24789400622248614
         samples_per_regime:
           walking_trot: 17500
           trot: 17500
@@ -594,7 +591,7 @@ specs:
         combine: 'per regime (value: the loosest of them)'
         at_data_extreme: false
   scale:
-    value: 0.06387334316968918
+    value: 0.08459975942969322
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -603,40 +600,40 @@ specs:
       - trot
       - bound
       samples: 52500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 150
-      date: '2026-12-24T13:54:56+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
     reason: 'kept in every mode: median robustness >= 0 on each regime''s expert data (walking_trot, trot,
       bound)'
     rule: median >= 0
-    median: 0.0990201085805893
+    median: 0.059376537799835205
     q05: 0.0
-    satisfaction: 0.9503809523809523
+    satisfaction: 0.9500380952380952
     samples: 52500
     regimes:
       walking_trot:
-        median: 0.09808791056275368
+        median: 0.030677340924739838
         q05: 0.0
-        satisfaction: 0.9505714285714286
+        satisfaction: 0.9501142857142857
         samples: 17500
       trot:
-        median: 0.1037968248128891
-        q05: 0.0
-        satisfaction: 0.9502285714285714
+        median: 0.1041249930858612
+        q05: -8.940696708548417e-09
+        satisfaction: 0.95
         samples: 17500
       bound:
-        median: 0.09686984866857529
-        q05: 0.0
-        satisfaction: 0.9503428571428572
+        median: 0.09856848418712616
+        q05: -2.2351741577027802e-09
+        satisfaction: 0.95
         samples: 17500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 150
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
 - name: three_plus_contact_fraction
   group: pattern
   mode: walking_trot
@@ -645,10 +642,10 @@ specs:
     from gait_templates[0].gait_specification.predicates[0]: P_3plus >= p_3plus_min]'
   params:
     p_3plus_min:
-      value: 0.5
+      value: 0.44999998807907104
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: p_3plus
@@ -659,7 +656,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         at_data_extreme: false
   scale:
     value: 0.3499999940395355
@@ -671,10 +668,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:56+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
@@ -682,18 +679,18 @@ specs:
     rule: median >= 0
     median: 0.050000011920928955
     q05: 0.0
-    satisfaction: 0.9888888888888889
+    satisfaction: 0.9995111111111111
     samples: 22500
     regimes:
       walking_trot:
         median: 0.050000011920928955
         q05: 0.0
-        satisfaction: 0.9888888888888889
+        satisfaction: 0.9995111111111111
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
 - name: no_flight_phase
   group: pattern
   mode: walking_trot
@@ -705,7 +702,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: p_flight
@@ -716,7 +713,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -728,10 +725,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:56+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
@@ -747,10 +744,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -762,10 +759,10 @@ specs:
     Duty_factor >= duty_factor_min_walk]'
   params:
     duty_factor_min_walk:
-      value: 0.675000011920929
+      value: 0.699999988079071
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: duty_factor
@@ -776,10 +773,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         at_data_extreme: false
   scale:
-    value: 0.1625000238418579
+    value: 0.17500001192092896
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -788,29 +785,29 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:56+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.0375 >= 0 on 22500 expert samples (walking_trot)'
+    reason: 'kept: median robustness 0.0125 >= 0 on 22500 expert samples (walking_trot)'
     rule: median >= 0
-    median: 0.037499964237213135
+    median: 0.012499988079071045
     q05: 0.0
-    satisfaction: 0.9726666666666667
+    satisfaction: 0.9797333333333333
     samples: 22500
     regimes:
       walking_trot:
-        median: 0.037499964237213135
+        median: 0.012499988079071045
         q05: 0.0
-        satisfaction: 0.9726666666666667
+        satisfaction: 0.9797333333333333
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
 - name: diagonal_pair_support
   group: pattern
   mode: trot
@@ -822,7 +819,7 @@ specs:
       value: 0.550000011920929
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: p_diag2
@@ -833,7 +830,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -845,10 +842,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:56+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
@@ -856,18 +853,18 @@ specs:
     rule: median >= 0
     median: 0.09999996423721313
     q05: 0.0
-    satisfaction: 0.9866222222222222
+    satisfaction: 0.9862222222222222
     samples: 22500
     regimes:
       trot:
         median: 0.09999996423721313
         q05: 0.0
-        satisfaction: 0.9866222222222222
+        satisfaction: 0.9862222222222222
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
 - name: two_contact_dominance
   group: pattern
   mode: trot
@@ -879,7 +876,7 @@ specs:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: p_2contact
@@ -890,7 +887,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         at_data_extreme: false
   scale:
     value: 0.3999999761581421
@@ -902,10 +899,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:56+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
@@ -913,18 +910,18 @@ specs:
     rule: median >= 0
     median: 0.09999996423721313
     q05: 0.0
-    satisfaction: 0.9790666666666666
+    satisfaction: 0.9814666666666667
     samples: 22500
     regimes:
       trot:
         median: 0.09999996423721313
         q05: 0.0
-        satisfaction: 0.9790666666666666
+        satisfaction: 0.9814666666666667
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
 - name: diagonal_sync_error_low
   group: pattern
   mode: trot
@@ -936,7 +933,7 @@ specs:
       value: 0.2750000059604645
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: diag_sync_error
@@ -947,7 +944,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         at_data_extreme: false
   scale:
     value: 0.625
@@ -959,10 +956,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:56+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
@@ -970,18 +967,18 @@ specs:
     rule: median >= 0
     median: 0.10000000894069672
     q05: 0.0
-    satisfaction: 0.9862666666666666
+    satisfaction: 0.9855111111111111
     samples: 22500
     regimes:
       trot:
         median: 0.10000000894069672
         q05: 0.0
-        satisfaction: 0.9862666666666666
+        satisfaction: 0.9855111111111111
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
 - name: low_flight_time
   group: pattern
   mode: trot
@@ -993,7 +990,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: p_flight
@@ -1004,7 +1001,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         at_data_extreme: true
   scale:
     value: 0.10000000149011612
@@ -1016,10 +1013,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:56+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
@@ -1035,10 +1032,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
     flags:
     - degenerate
     - at_extreme
@@ -1050,10 +1047,10 @@ specs:
     may be needed. [imported from gait_templates[2].mode_specific_safety.predicates[0]: Pitch <= pitch_max_bound]'
   params:
     pitch_max_bound:
-      value: 0.13819070160388947
+      value: 0.13869231939315796
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: abs(pitch)
@@ -1064,10 +1061,10 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         at_data_extreme: false
   scale:
-    value: 0.08729941956698895
+    value: 0.08124908059835434
     provenance:
       rule: iqr
       statistic: q75 - q25 of the exact robustness on every regime's expert data
@@ -1076,29 +1073,29 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:56+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
-    reason: 'kept: median robustness 0.0203 >= 0 on 22500 expert samples (bound)'
+    reason: 'kept: median robustness 0.02081 >= 0 on 22500 expert samples (bound)'
     rule: median >= 0
-    median: 0.020301103591918945
+    median: 0.020808987319469452
     q05: 0.0
     satisfaction: 0.9504444444444444
     samples: 22500
     regimes:
       bound:
-        median: 0.020301103591918945
+        median: 0.020808987319469452
         q05: 0.0
         satisfaction: 0.9504444444444444
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
 - name: front_hind_pair_support
   group: pattern
   mode: bound
@@ -1110,7 +1107,7 @@ specs:
       value: 0.550000011920929
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: p_front_pair + p_hind_pair
@@ -1121,7 +1118,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         at_data_extreme: false
   scale:
     value: 0.6000000238418579
@@ -1133,10 +1130,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:57+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
@@ -1144,18 +1141,18 @@ specs:
     rule: median >= 0
     median: 0.050000011920928955
     q05: 0.0
-    satisfaction: 0.9904
+    satisfaction: 0.9892
     samples: 22500
     regimes:
       bound:
         median: 0.050000011920928955
         q05: 0.0
-        satisfaction: 0.9904
+        satisfaction: 0.9892
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
 - name: significant_flight_phase
   group: pattern
   mode: bound
@@ -1167,7 +1164,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: p_flight
@@ -1178,7 +1175,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         at_data_extreme: true
   scale:
     value: 0.05000000074505806
@@ -1190,10 +1187,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:57+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
@@ -1209,10 +1206,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
     flags:
     - at_extreme
 - name: front_hind_phase_offset
@@ -1227,7 +1224,7 @@ specs:
       value: 0.6000000238418579
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: front_hind_phase
@@ -1238,13 +1235,13 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         at_data_extreme: false
     phase_offset_min:
       value: 0.10000000149011612
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.05
         side: lower
         expression: front_hind_phase
@@ -1255,7 +1252,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         at_data_extreme: true
   scale:
     value: 0.15000000596046448
@@ -1267,10 +1264,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:57+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
@@ -1278,18 +1275,18 @@ specs:
     rule: median >= 0
     median: 0.05000000447034836
     q05: 0.0
-    satisfaction: 0.9581777777777778
+    satisfaction: 0.9576888888888889
     samples: 22500
     regimes:
       bound:
         median: 0.05000000447034836
         q05: 0.0
-        satisfaction: 0.9581777777777778
+        satisfaction: 0.9576888888888889
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
     flags:
     - at_extreme
 - name: low_diagonal_support
@@ -1303,7 +1300,7 @@ specs:
       value: 0.0
       fit: auto
       provenance:
-        data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+        data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
         quantile: 0.95
         side: upper
         expression: p_diag2
@@ -1314,7 +1311,7 @@ specs:
         warmup: 50
         from_step: 50
         over: worst over steps t-10..t-0
-        date: '2026-12-24T13:54:56+00:00'
+        date: '2026-12-25T12:19:19+00:00'
         at_data_extreme: true
   scale:
     value: 0.699999988079071
@@ -1326,10 +1323,10 @@ specs:
       - trot
       - bound
       samples: 67500
-      data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+      data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
       horizon: 10
       warmup: 50
-      date: '2026-12-24T13:54:57+00:00'
+      date: '2026-12-25T12:19:19+00:00'
   status: active
   filter:
     decision: kept
@@ -1345,10 +1342,10 @@ specs:
         q05: 0.0
         satisfaction: 1.0
         samples: 22500
-    data: b7928634cf9bf73487d62e8f71bc2cc3f6e7c5df89f2ebc900c112f767db7576
+    data: 827f0119bd312d73a202f5f236db026f66aea92414daa59a7dda095b1a724b07
     horizon: 10
     warmup: 50
-    date: '2026-12-24T13:54:57+00:00'
+    date: '2026-12-25T12:19:19+00:00'
     flags:
     - degenerate
     - at_extreme
