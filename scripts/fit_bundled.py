@@ -81,7 +81,8 @@ def audited(report: str, name: str) -> str:
     if meta != dict(fitted.metadata):
         save_spec_set(dataclasses.replace(fitted, metadata=meta), path)
     # the report names the bundled set, not this machine's path to it
-    audit = dataclasses.replace(cal.audit, reward=f"stl:{name}-fitted", meta={
+    audit = dataclasses.replace(cal.audit, reward=f"stl:{name}-fitted", reward_config={
+        **cal.audit.reward_config, "ref": f"stl:{name}-fitted"}, meta={
         **cal.audit.meta, "provenance": {
             "commit": git_commit(), "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
             "machine": machine(), "load_avg_start": load_average(),

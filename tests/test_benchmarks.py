@@ -148,6 +148,7 @@ def test_measured_figures_are_what_the_raw_outputs_give(tmp_path):
         for name in blocks:
             assert f"<!-- {name}:begin (generated" in text, f"{page.name}: no generated {name} block"
             body = text.partition(f"<!-- {name}:begin")[2].partition(f"<!-- {name}:end -->")[0]
+            body = " ".join(body.split())  # a wrapped line may break between "commit" and its hash
             assert "commit `" in body or "not measured yet" in body, f"{name}: no provenance beside the figures"
 
 

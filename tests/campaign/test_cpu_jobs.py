@@ -176,8 +176,10 @@ def test_the_committed_plan_has_the_cpu_finetune_table():
     cpu = [j for j in plan.jobs if j.device == "cpu"]
     assert {(j.method, j.reward) for j in cpu} == {
         ("heuristic-ft", "heuristic"), ("human-ft", "stl:human-mg-fitted"),
-        ("gpt55-ft", "stl:paper-gpt55-mg-fitted"), ("qwen-ft", "stl:paper-qwen36-mg-fitted")}
-    assert sorted(j.seed for j in cpu) == [0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2]
+        ("gpt55-ft", "stl:paper-gpt55-mg-fitted"), ("qwen-ft", "stl:paper-qwen36-mg-fitted"),
+        ("t2r-example-ft", "code:src/specloco/rewards/examples/t2r_example_mg.py")}
+    assert sorted(j.seed for j in cpu) == [0] * 5 + [1] * 5 + [2] * 5
+    assert all("stand-in" in j.label for j in cpu if j.reward.startswith("code:"))  # not a generated T2R reward
     assert all(j.setting == "mg" and j.protocol == "finetune" and j.steps == 100_000 for j in cpu)
     gpu_keys = {j.key for j in plan.jobs if j.device == "gpu"}
     assert not gpu_keys & {j.key for j in cpu}

@@ -84,7 +84,7 @@ def test_refine_end_to_end_repairs_and_replays_offline_byte_identically(fake_ser
     prompt = first["messages"][1]["content"]
     assert "- bounded_pitch (group safety, mode all): G[0,H](abs(pitch) <= theta_pitch_max)" in prompt
     # the bundled filter report's bounded_pitch row
-    assert "experts: kept; median robustness 0.02734, 5 % quantile 0, satisfied at 95 %" in prompt
+    assert "experts: kept; median robustness 0.01991, 5 % quantile 0, satisfied at 95 %" in prompt
     assert "training: mean robustness per step -0.2 (violated on average)" in prompt  # -4 / 20 at the last row
     assert "violated at 1.9 m/s" in prompt and "survival fell short at: 1.9 m/s" in prompt
     assert "flagged degenerate" in prompt and "Evidence not available" not in prompt
@@ -167,7 +167,7 @@ def test_filter_report_reads_as_the_fitted_sets_own_records():
         read_filter_report(Path(__file__))
     # the report's statistics reach the prompt
     prompt = refine_prompt(ss, gather_evidence(ss, filter_report=REPORT)).messages[1]["content"]
-    assert "median robustness 0.02734, 5 % quantile 0, satisfied at 95 % of the expert steps" in prompt
+    assert "median robustness 0.01991, 5 % quantile 0, satisfied at 95 % of the expert steps" in prompt
 
 
 def test_the_filter_reports_json_is_read_and_an_old_markdown_only_report_still_parses(tmp_path):
