@@ -13,8 +13,8 @@ One command for every generated block of measured figures:
   (``stl-vs-rtamt``, ``stl-vs-stljax``, ``env-throughput``, ``train-throughput``) and
   ``<!-- stl-vs-stljax:begin/end -->``: the stljax table per semantics and H;
 - docs/fitting.md ``<!-- expert-eval:begin/end -->`` and docs/distillation.md
-  ``<!-- distilled-eval:begin/end -->``: the per-speed tables of the scripted expert and the bundled
-  distilled policy;
+  ``<!-- distilled-eval:begin/end -->`` (``distilled-eval-ga``): the per-speed tables of the scripted
+  expert and the bundled distilled policies (MG, GA);
 - and, through their own scripts' ``render``, the README's set-up times (``setup_times.py``) and the
   page's learnability tables (``learnability.py``).
 
@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import functools
 import json
 import math
 import textwrap
@@ -322,7 +323,7 @@ def expert_table_block(results: Path = RESULTS) -> str:
 
 
 def distilled_table_block(results: Path = RESULTS, distilled: Path = DISTILLED) -> str:
-    """docs/distillation.md's table of the bundled distilled policy (the evaluation its provenance records)."""
+    """docs/distillation.md's table of a bundled distilled policy (the evaluation its provenance records)."""
     prov = json.loads((distilled / "provenance.json").read_text(encoding="utf-8"))
     ev = prov["evaluation"]
     rows = [{"cmd_vx": s["cmd_vx"], "survival": s["survival_rate"], "success": s["success_rate"], "vx": s["vx_mean"],
@@ -338,7 +339,8 @@ BLOCKS = {
     README: {"measured-experts": experts_block, "measured-audit": audit_block, "measured-stl": stl_block},
     PAGE: {"bench-summary": summary_block, "stl-vs-stljax": stljax_block},
     FITTING: {"expert-eval": expert_table_block},
-    DISTILLATION: {"distilled-eval": distilled_table_block},
+    DISTILLATION: {"distilled-eval": distilled_table_block,
+                   "distilled-eval-ga": functools.partial(distilled_table_block, distilled=DISTILLED.parent / "ga")},
 }
 """Page -> its blocks of measured figures, each block's body a function of the raw outputs' folder."""
 

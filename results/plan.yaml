@@ -30,7 +30,7 @@ gates:
     rewards: ["stl:human-mg-fitted", "stl:paper-gpt55-mg-fitted"]
     min_survival: 0.9
   stl-learnability-ga:
-    # from scratch (there is no GA distilled policy to fine-tune): 5 x 10^5 steps, both stand and survive
+    # from scratch (measured before a GA distilled policy was bundled): 5 x 10^5 steps, both stand and survive
     measured: results/bench/learnability-scratch-ga.json
     rewards: ["stl:human-ga-fitted", "stl:paper-gpt55-ga-fitted"]
     min_survival: 0.9
@@ -110,3 +110,35 @@ jobs:
      label: T2R-MG (hand-written stand-in), device: cpu, protocol: finetune, steps: 100000}
   - {setting: mg, method: t2r-example-ft, seed: 2, reward: "code:src/specloco/rewards/examples/t2r_example_mg.py",
      label: T2R-MG (hand-written stand-in), device: cpu, protocol: finetune, steps: 100000}
+  # The GA table (the paper's Table I) the same way, fine-tuned from the bundled distilled GA policy;
+  # seed by seed, so that each seed covers every reward before the next starts
+  - {setting: ga, method: heuristic-ft, seed: 0, reward: "heuristic", label: Heuristic, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: ga, method: human-ft, seed: 0, reward: "stl:human-ga-fitted", label: Human-GA, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: ga, method: gpt55-ft, seed: 0, reward: "stl:paper-gpt55-ga-fitted", label: GPT-GA, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: ga, method: qwen-ft, seed: 0, reward: "stl:paper-qwen36-ga-fitted", label: Qwen-GA, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: ga, method: t2r-example-ft, seed: 0, reward: "code:src/specloco/rewards/examples/t2r_example_ga.py", label: T2R-GA (hand-written stand-in), device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: ga, method: heuristic-ft, seed: 1, reward: "heuristic", label: Heuristic, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: ga, method: human-ft, seed: 1, reward: "stl:human-ga-fitted", label: Human-GA, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: ga, method: gpt55-ft, seed: 1, reward: "stl:paper-gpt55-ga-fitted", label: GPT-GA, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: ga, method: qwen-ft, seed: 1, reward: "stl:paper-qwen36-ga-fitted", label: Qwen-GA, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: ga, method: t2r-example-ft, seed: 1, reward: "code:src/specloco/rewards/examples/t2r_example_ga.py", label: T2R-GA (hand-written stand-in), device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: ga, method: heuristic-ft, seed: 2, reward: "heuristic", label: Heuristic, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: ga, method: human-ft, seed: 2, reward: "stl:human-ga-fitted", label: Human-GA, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: ga, method: gpt55-ft, seed: 2, reward: "stl:paper-gpt55-ga-fitted", label: GPT-GA, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: ga, method: qwen-ft, seed: 2, reward: "stl:paper-qwen36-ga-fitted", label: Qwen-GA, device: cpu,
+     protocol: finetune, steps: 100000}
+  - {setting: ga, method: t2r-example-ft, seed: 2, reward: "code:src/specloco/rewards/examples/t2r_example_ga.py", label: T2R-GA (hand-written stand-in), device: cpu,
+     protocol: finetune, steps: 100000}

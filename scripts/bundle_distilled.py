@@ -44,7 +44,9 @@ def bundle_commit() -> str:
     try:
         head = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True,
                               check=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--", "src"], capture_output=True,
+        # the bundles themselves are not the code that made the run (a re-bundle must not count them)
+        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--", "src",
+                                ":(exclude)src/specloco/experts/distilled"], capture_output=True,
                                text=True, check=True).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return "unknown (no git)"

@@ -174,13 +174,15 @@ def test_the_report_shows_cpu_entries_in_their_own_labelled_tables(tmp_path):
 def test_the_committed_plan_has_the_cpu_finetune_table():
     plan = load_plan(PLAN)
     cpu = [j for j in plan.jobs if j.device == "cpu"]
-    assert {(j.method, j.reward) for j in cpu} == {
-        ("heuristic-ft", "heuristic"), ("human-ft", "stl:human-mg-fitted"),
-        ("gpt55-ft", "stl:paper-gpt55-mg-fitted"), ("qwen-ft", "stl:paper-qwen36-mg-fitted"),
-        ("t2r-example-ft", "code:src/specloco/rewards/examples/t2r_example_mg.py")}
-    assert sorted(j.seed for j in cpu) == [0] * 5 + [1] * 5 + [2] * 5
+    for setting in ("mg", "ga"):
+        here = [j for j in cpu if j.setting == setting]
+        assert {(j.method, j.reward) for j in here} == {
+            ("heuristic-ft", "heuristic"), ("human-ft", f"stl:human-{setting}-fitted"),
+            ("gpt55-ft", f"stl:paper-gpt55-{setting}-fitted"), ("qwen-ft", f"stl:paper-qwen36-{setting}-fitted"),
+            ("t2r-example-ft", f"code:src/specloco/rewards/examples/t2r_example_{setting}.py")}
+        assert sorted(j.seed for j in here) == [0] * 5 + [1] * 5 + [2] * 5
     assert all("stand-in" in j.label for j in cpu if j.reward.startswith("code:"))  # not a generated T2R reward
-    assert all(j.setting == "mg" and j.protocol == "finetune" and j.steps == 100_000 for j in cpu)
+    assert all(j.protocol == "finetune" and j.steps == 100_000 for j in cpu)
     gpu_keys = {j.key for j in plan.jobs if j.device == "gpu"}
     assert not gpu_keys & {j.key for j in cpu}
     assert {s.state for s in job_states(plan, REPO / "results", REPO) if s.job.device == "cpu"} <= {"pending", "done"}

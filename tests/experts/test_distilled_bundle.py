@@ -1,7 +1,8 @@
-"""The bundled distilled policy (``distilled`` = ``src/specloco/experts/distilled/mg``) for real, and the
-provenance of every bundled artefact (issue 27, part 2).
+"""The bundled distilled policies (``distilled:mg`` and ``distilled:ga`` =
+``src/specloco/experts/distilled/<setting>``) for real, and the provenance of every bundled artefact
+(issue 27, part 2).
 
-Fast: the policy loads through ``resolve_actor("distilled", ...)`` (interface hash checked, the file's
+Fast: each policy loads through ``resolve_actor("distilled", ...)`` (interface hash checked, the file's
 parameters applied) and acts with the right shapes; its provenance records the commit that bundled it
 and a command today's ``specloco`` parser accepts and that, with today's defaults, is the recipe the
 bundle's config.yaml records; the fitted spec sets' recorded command is one ``scripts/fit_bundled.py``
@@ -34,11 +35,12 @@ from specloco.experts import reference
 from specloco.train.init import interface_hash
 
 REPO = Path(__file__).resolve().parents[2]
-BUNDLE = reference.DISTILLED_DIR / "mg"
+SETTINGS = ("mg", "ga")
+"""The settings a distilled policy is bundled for."""
 
 
-def _provenance() -> dict:
-    return json.loads((BUNDLE / "provenance.json").read_text(encoding="utf-8"))
+def _provenance(setting: str = "mg") -> dict:
+    return json.loads((reference.DISTILLED_DIR / setting / "provenance.json").read_text(encoding="utf-8"))
 
 
 @pytest.fixture(scope="module")
@@ -48,13 +50,17 @@ def env():
     return make_env("mg")
 
 
-def test_the_bundled_policy_loads_checks_its_interface_and_acts(env):
-    assert reference.distilled_policy("mg") == BUNDLE  # raises on another env interface
-    assert _provenance()["interface_sha256"] == interface_hash(config_dict(default_config("mg")))
+@pytest.mark.parametrize("setting", SETTINGS)
+def test_the_bundled_policy_loads_checks_its_interface_and_acts(setting):
+    from specloco.eval.rollout import make_env
+
+    env = make_env(setting)
+    assert reference.distilled_policy(setting) == reference.DISTILLED_DIR / setting  # checks the env interface
+    assert _provenance(setting)["interface_sha256"] == interface_hash(config_dict(default_config(setting)))
     n = 3
-    actor = reference.resolve_actor("distilled", obs_size=env.observation_size, rollouts=n)
-    assert actor.kind == "policy" and actor.setting == "mg" and actor.name == reference.DISTILLED_NAME
-    assert actor.meta["deterministic"] is True and actor.meta["policy_step"] == _provenance()["steps"]
+    actor = reference.resolve_actor(f"distilled:{setting}", obs_size=env.observation_size, rollouts=n)
+    assert actor.kind == "policy" and actor.setting == setting and actor.name == reference.DISTILLED_NAME
+    assert actor.meta["deterministic"] is True and actor.meta["policy_step"] == _provenance(setting)["steps"]
     obs = jax.random.normal(jax.random.PRNGKey(0), (n, env.observation_size))
     state = type("S", (), {"obs": obs})()
     carry = actor.init(actor.consts, jax.random.split(jax.random.PRNGKey(1), n), jnp.zeros((n, 3)), state)
@@ -66,8 +72,9 @@ def test_the_bundled_policy_loads_checks_its_interface_and_acts(env):
     # (that the hoisted actor equals load_policy on the same file: tests/eval/test_rollout.py)
 
 
-def test_the_distilled_provenance_records_its_commit_and_a_command_the_cli_accepts():
-    doc = _provenance()
+@pytest.mark.parametrize("setting", SETTINGS)
+def test_the_distilled_provenance_records_its_commit_and_a_command_the_cli_accepts(setting):
+    doc = _provenance(setting)
     commit = doc.get("commit")  # scripts/bundle_distilled.py's bundle_commit(), or the honest unknown
     found = re.fullmatch(r"([0-9a-f]{40})(\+changes)?", str(commit))
     assert found or str(commit).startswith("unknown ("), commit
@@ -88,8 +95,8 @@ def test_the_distilled_provenance_records_its_commit_and_a_command_the_cli_accep
     # what `specloco distill` builds from these arguments today is the recipe the bundled run recorded
     cfg = DistillConfig(**STAGE_FLAGS.values(args), setting=args.setting,
                         dagger=DaggerConfig(**LOOP_FLAGS.values(args)))
-    recorded = yaml.safe_load((BUNDLE / "config.yaml").read_text(encoding="utf-8"))["distill"]
-    assert dataclasses.asdict(cfg) == recorded
+    recorded = yaml.safe_load((reference.DISTILLED_DIR / setting / "config.yaml").read_text(encoding="utf-8"))["distill"]
+    assert dataclasses.asdict(cfg) == recorded and cfg.setting == setting
     assert cfg.dagger.seed == doc["seed"]
 
 
