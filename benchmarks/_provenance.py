@@ -50,14 +50,15 @@ def load_average() -> list[float] | None:
         return None
 
 
-def provenance(script: str, argv: list[str], *, backend: str | None = None, commit: str | None = None) -> dict:
-    """Commit, date, machine (with its load average now) and the command of this run of ``benchmarks/<script>``."""
+def provenance(script: str, argv: list[str], *, backend: str | None = None, commit: str | None = None,
+               folder: str = "benchmarks") -> dict:
+    """Commit, date, machine (with its load average now) and the command of this run of ``<folder>/<script>``."""
     return {
         "commit": commit or git_commit(),
         "date": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
         "machine": machine(backend),
         "load_avg_start": load_average(),
-        "command": shlex.join(["python", f"benchmarks/{script}", *argv]),
+        "command": shlex.join(["python", f"{folder}/{script}", *argv]),
     }
 
 

@@ -32,8 +32,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import datetime
-import shlex
 import sys
 import tempfile
 from pathlib import Path
@@ -51,7 +49,7 @@ from specloco.stl import bundled_spec_sets, load_spec_set, save_spec_set
 ROOT = Path(__file__).resolve().parents[1]
 SPECS = ROOT / "src" / "specloco" / "specs"
 sys.path.insert(0, str(ROOT / "benchmarks"))
-from _provenance import git_commit, load_average, machine  # noqa: E402
+from _provenance import provenance  # noqa: E402
 
 
 
@@ -83,10 +81,7 @@ def audited(report: str, name: str) -> str:
     # the report names the bundled set, not this machine's path to it
     audit = dataclasses.replace(cal.audit, reward=f"stl:{name}-fitted", reward_config={
         **cal.audit.reward_config, "ref": f"stl:{name}-fitted"}, meta={
-        **cal.audit.meta, "provenance": {
-            "commit": git_commit(), "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-            "machine": machine(), "load_avg_start": load_average(),
-            "command": shlex.join(["python", "scripts/fit_bundled.py", *sys.argv[1:]])},
+        **cal.audit.meta, "provenance": provenance("fit_bundled.py", sys.argv[1:], folder="scripts"),
         "tracking_weight": cal.weight,
         "tried": [{"weight": w, "passed": ok, "summary": summary} for w, ok, summary in cal.tried]})
     audit.write_json(audit_path(name))
